@@ -1,0 +1,96 @@
+//! The `sadr` command line. Each command is a module with an `Args`
+//! struct (clap) and a `run` function; errors are one line on stderr and a
+//! non-zero exit status, and no output file is written unless all are.
+
+pub mod bench;
+pub mod common;
+pub mod demo;
+pub mod triangulate;
+
+use clap::{Parser, Subcommand};
+use std::fmt;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "sadr",
+    version,
+    about = "Exact Delaunay triangulations, free regions and stability-aware refinement",
+    long_about = "sadr: an exact-arithmetic kernel for stability-aware Delaunay refinement.\n\n\
+Every geometric decision is exact (filtered predicates over rationals); numbers that cannot be \
+exact are printed as certified intervals. Coordinates are read exactly: 0.1 means 1/10, '1/3' \
+is one third. Exact values in JSON are strings \"p/q\"; approximations sit under keys ending in \
+_approx; point indices are the input order, 0-based.\n\n\
+Inputs: Triangle .node files, JSON {\"points\": [[x, y], ...]}, or plain text with one 'x y' per \
+line ('-' reads standard input)."
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Delaunay triangulation of a point set (exact), written as JSON, Triangle .node/.ele, SVG or DCEL text.
+    Triangulate(triangulate::Args),
+    /// Benchmarks of the kernel on generated inputs (timings are for comparison within one run).
+    Bench(bench::Args),
+    /// Runs the main job on a built-in example and writes its outputs to a folder.
+    Demo(demo::Args),
+}
+
+/// A failed command: its one-line message and exit status.
+#[derive(Debug)]
+pub struct CliError {
+    pub message: String,
+    pub code: i32,
+}
+
+impl CliError {
+    pub fn new(message: impl Into<String>) -> CliError {
+        CliError { message: message.into(), code: 1 }
+    }
+}
+
+impl fmt::Display for CliError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+macro_rules! cli_error_from {
+    ($($t:ty),*) => {$(
+        impl From<$t> for CliError {
+            fn from(e: $t) -> CliError {
+                CliError::new(e.to_string())
+            }
+        }
+    )*};
+}
+cli_error_from!(crate::io::IoError, crate::mesh::TriangulationError, crate::geom::PointError, std::io::Error);
+
+pub fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        Command::Triangulate(a) => triangulate::run(a),
+        Command::Bench(a) => bench::run(a),
+        Command::Demo(a) => demo::run(a),
+    }
+}
+
+/// Parses the arguments, runs, prints any error as one line; returns the
+/// exit status.
+pub fn main() -> i32 {
+    std::panic::set_hook(Box::new(|info| {
+        let msg = info.payload().downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| info.payload().downcast_ref::<String>().cloned()).unwrap_or_default();
+        let place = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+        eprintln!("sadr: internal error{place}: {msg} (please report this)");
+    }));
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => 0,
+        Err(e) => {
+            let line = e.message.lines().next().unwrap_or("").to_string();
+            eprintln!("sadr: error: {line}");
+            e.code
+        }
+    }
+}

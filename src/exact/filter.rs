@@ -1,0 +1,144 @@
+//! Running error analysis in f64: the floating-point filter in front of
+//! every exact predicate.
+//!
+//! An [`Ef`] is a pair (v, e): an f64 value v and a bound e with
+//! |exact - v| <= e, where "exact" is the real number the expression would
+//! have if every input were exact and every operation exact. The rules
+//! below are the standard forward error bounds for IEEE round-to-nearest
+//! (Higham, *Accuracy and Stability*, Thm 2.2): fl(a op b) = (a op b)(1+d)
+//! + n with |d| <= u = 2^-53 and |n| <= 2^-1075 (n = 0 for + and -).
+//!
+//! - sum:     |(A±B) - fl(a±b)| <= eA + eB + u|fl(a±b)|
+//! - product: |AB - fl(ab)|     <= |a|eB + |b|eA + eA eB + u|fl(ab)| + eta
+//!
+//! The bound e is itself computed in floating point, so it can come out a
+//! little low: by a relative (1+u)^k for an expression of k operations, and
+//! by at most eta for each product term that underflows. [`Ef::sign`]
+//! therefore decides only when |v| > e(1 + 2^-20) + 2^-900: for the short
+//! expressions of sadr's predicates (k < 200) that margin exceeds both
+//! losses by many orders of magnitude, so a decided sign is the exact sign.
+//! Overflow gives inf or NaN, and every comparison with those is false, so
+//! the filter then answers "undecided". Proof: `proofs/filter.md`.
+
+use super::Sign;
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// Unit roundoff of f64 with round-to-nearest.
+pub const U: f64 = f64::EPSILON / 2.0;
+/// Smallest positive subnormal: the absolute error of an underflowing product.
+pub const ETA: f64 = 4.9406564584124654e-324;
+/// Absolute floor below which the filter never decides (see module docs).
+const FLOOR: f64 = f64::from_bits(123u64 << 52); // 2^-900
+const MARGIN: f64 = 1.0 + 1.0 / (1u64 << 20) as f64;
+
+/// An f64 approximation with a proven absolute error bound.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ef {
+    pub v: f64,
+    pub e: f64,
+}
+
+impl Ef {
+    /// An input known exactly (an f64 coordinate that *is* the value).
+    #[inline]
+    pub fn exact(v: f64) -> Ef {
+        Ef { v, e: 0.0 }
+    }
+
+    /// An input approximated by rounding to nearest: |x - v| <= u|x|, and
+    /// u|x| <= u|v| / (1 - u) < 2u|v|; the eta term covers the subnormal
+    /// range, where rounding error is absolute.
+    #[inline]
+    pub fn rounded(v: f64) -> Ef {
+        Ef { v, e: 2.0 * U * v.abs() + ETA }
+    }
+
+    /// The exact sign if the bound proves it, else `None`.
+    #[inline]
+    pub fn sign(self) -> Option<Sign> {
+        let threshold = self.e * MARGIN + FLOOR;
+        if self.v > threshold {
+            Some(Sign::Positive)
+        } else if -self.v > threshold {
+            Some(Sign::Negative)
+        } else if self.v == 0.0 && self.e == 0.0 {
+            // Exact zero: every input exact and every operation exact.
+            Some(Sign::Zero)
+        } else {
+            None
+        }
+    }
+
+    #[inline]
+    pub fn square(self) -> Ef {
+        self * self
+    }
+}
+
+impl Add for Ef {
+    type Output = Ef;
+    #[inline]
+    fn add(self, o: Ef) -> Ef {
+        let v = self.v + o.v;
+        Ef { v, e: self.e + o.e + U * v.abs() }
+    }
+}
+
+impl Sub for Ef {
+    type Output = Ef;
+    #[inline]
+    fn sub(self, o: Ef) -> Ef {
+        let v = self.v - o.v;
+        Ef { v, e: self.e + o.e + U * v.abs() }
+    }
+}
+
+impl Neg for Ef {
+    type Output = Ef;
+    #[inline]
+    fn neg(self) -> Ef {
+        Ef { v: -self.v, e: self.e }
+    }
+}
+
+impl Mul for Ef {
+    type Output = Ef;
+    #[inline]
+    fn mul(self, o: Ef) -> Ef {
+        let v = self.v * o.v;
+        let e = self.v.abs() * o.e + o.v.abs() * self.e + self.e * o.e + U * v.abs() + 4.0 * ETA;
+        Ef { v, e }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exact_zero_is_decided_only_when_exact() {
+        assert_eq!((Ef::exact(1.0) - Ef::exact(1.0)).sign(), Some(Sign::Zero));
+        assert_eq!((Ef::rounded(0.1) - Ef::rounded(0.1)).sign(), None);
+    }
+
+    #[test]
+    fn clear_signs_are_decided() {
+        let x = Ef::rounded(0.1) * Ef::rounded(3.0) - Ef::rounded(0.2);
+        assert_eq!(x.sign(), Some(Sign::Positive));
+        assert_eq!((-x).sign(), Some(Sign::Negative));
+    }
+
+    #[test]
+    fn overflow_is_undecided() {
+        let big = Ef::exact(1e300);
+        assert_eq!((big * big).sign(), None);
+        assert_eq!((big * big - big * big).sign(), None);
+    }
+
+    #[test]
+    fn tiny_values_go_exact() {
+        let t = Ef::exact(1e-300);
+        assert_eq!((t * t).sign(), None);
+        assert!(FLOOR > 0.0 && FLOOR < 1e-270);
+    }
+}

@@ -1,0 +1,275 @@
+//! Exact points and the point store that predicates read.
+//!
+//! Every point keeps its nearest-f64 approximation beside its exact value.
+//! Most inputs are f64 values already (then the approximation *is* the
+//! value and no big number is stored); only points that are not exactly
+//! f64 (decimals such as 0.1, rationals such as 1/3) carry rug rationals
+//! and their homogeneous integer form (X, Y, W), x = X/W, y = Y/W, W > 0,
+//! which the exact predicates use without any division.
+
+use crate::exact::rational::{is_exact_f64, to_f64_nearest};
+use rug::{Integer, Rational};
+use std::fmt;
+
+/// An exact point of the plane.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Point {
+    pub x: Rational,
+    pub y: Rational,
+}
+
+impl Point {
+    pub fn new(x: Rational, y: Rational) -> Point {
+        Point { x, y }
+    }
+
+    /// The exact value of an f64 pair (fails on NaN or infinity).
+    pub fn from_f64(x: f64, y: f64) -> Option<Point> {
+        Some(Point { x: Rational::from_f64(x)?, y: Rational::from_f64(y)? })
+    }
+
+    pub fn approx(&self) -> [f64; 2] {
+        [to_f64_nearest(&self.x), to_f64_nearest(&self.y)]
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum PointError {
+    NotFinite { index: usize },
+    OutOfRange { index: usize },
+}
+
+impl fmt::Display for PointError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PointError::NotFinite { index } => write!(f, "point {index}: coordinate is NaN or infinite"),
+            PointError::OutOfRange { index } => {
+                write!(f, "point {index}: coordinate magnitude exceeds the f64 range (about 1.8e308)")
+            }
+        }
+    }
+}
+
+impl std::error::Error for PointError {}
+
+/// Homogeneous integer coordinates: (x, y) = (X/W, Y/W), W > 0.
+#[derive(Clone, Debug)]
+pub struct Homogeneous {
+    pub x: Integer,
+    pub y: Integer,
+    pub w: Integer,
+}
+
+impl Homogeneous {
+    pub fn of(p: &Point) -> Homogeneous {
+        let w = Integer::from(p.x.denom().lcm_ref(p.y.denom()));
+        let x = Integer::from(&w / p.x.denom()) * p.x.numer();
+        let y = Integer::from(&w / p.y.denom()) * p.y.numer();
+        Homogeneous { x, y, w }
+    }
+}
+
+/// How a point may be evaluated (see `predicates`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub enum Class {
+    /// Exactly f64, every coordinate 0 or of magnitude in [2^-180, 2^180]:
+    /// Shewchuk's adaptive predicates are exact on these (no overflow or
+    /// underflow in their expansions; see `proofs/filter.md`).
+    Fast = 0,
+    /// Exactly f64 but very large or very small: filter, then exact.
+    F64 = 1,
+    /// Not an f64: the approximation is rounded; filter, then exact.
+    Rounded = 2,
+}
+
+#[derive(Clone, Debug)]
+struct Exact {
+    point: Point,
+    hom: Homogeneous,
+}
+
+/// The points of a triangulation, indexed 0..n in input order.
+#[derive(Clone, Debug, Default)]
+pub struct PointSet {
+    approx: Vec<[f64; 2]>,
+    class: Vec<Class>,
+    /// Exact data of `Rounded` points; empty while there are none.
+    exact: Vec<Option<Box<Exact>>>,
+    /// Number of points that are not `Fast`.
+    slow: usize,
+}
+
+const SAFE_MIN: f64 = f64::from_bits((1023 - 180) << 52); // 2^-180
+const SAFE_MAX: f64 = f64::from_bits((1023 + 180) << 52); // 2^180
+
+fn fast_coordinate(c: f64) -> bool {
+    c == 0.0 || (c.abs() >= SAFE_MIN && c.abs() <= SAFE_MAX)
+}
+
+impl PointSet {
+    pub fn new() -> PointSet {
+        PointSet::default()
+    }
+
+    pub fn with_capacity(n: usize) -> PointSet {
+        PointSet { approx: Vec::with_capacity(n), class: Vec::with_capacity(n), exact: Vec::new(), slow: 0 }
+    }
+
+    /// Points given as f64 pairs (each is its own exact value).
+    pub fn from_f64(points: &[[f64; 2]]) -> Result<PointSet, PointError> {
+        let mut set = PointSet::with_capacity(points.len());
+        for &[x, y] in points {
+            set.push_f64(x, y)?;
+        }
+        Ok(set)
+    }
+
+    /// Points given exactly.
+    pub fn from_points(points: Vec<Point>) -> Result<PointSet, PointError> {
+        let mut set = PointSet::with_capacity(points.len());
+        for p in points {
+            set.push(p)?;
+        }
+        Ok(set)
+    }
+
+    pub fn len(&self) -> usize {
+        self.approx.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.approx.is_empty()
+    }
+
+    /// Appends an f64 point; returns its index.
+    pub fn push_f64(&mut self, x: f64, y: f64) -> Result<u32, PointError> {
+        let index = self.len();
+        if !x.is_finite() || !y.is_finite() {
+            return Err(PointError::NotFinite { index });
+        }
+        let class = if fast_coordinate(x) && fast_coordinate(y) { Class::Fast } else { Class::F64 };
+        self.push_raw([x, y], class, None);
+        Ok(index as u32)
+    }
+
+    /// Appends an exact point; returns its index.
+    pub fn push(&mut self, p: Point) -> Result<u32, PointError> {
+        let index = self.len();
+        let a = p.approx();
+        if !a[0].is_finite() || !a[1].is_finite() {
+            return Err(PointError::OutOfRange { index });
+        }
+        if is_exact_f64(&p.x, a[0]) && is_exact_f64(&p.y, a[1]) {
+            return self.push_f64(a[0], a[1]);
+        }
+        let hom = Homogeneous::of(&p);
+        self.push_raw(a, Class::Rounded, Some(Box::new(Exact { point: p, hom })));
+        Ok(index as u32)
+    }
+
+    fn push_raw(&mut self, a: [f64; 2], class: Class, exact: Option<Box<Exact>>) {
+        if class != Class::Fast {
+            self.slow += 1;
+        }
+        if exact.is_some() && self.exact.is_empty() {
+            self.exact.resize_with(self.approx.len(), || None);
+        }
+        if !self.exact.is_empty() {
+            self.exact.push(exact);
+        }
+        self.approx.push(a);
+        self.class.push(class);
+    }
+
+    /// The points `order[0], order[1], ...` as a new set (a permutation).
+    pub fn permuted(&self, order: &[u32]) -> PointSet {
+        PointSet {
+            approx: order.iter().map(|&i| self.approx[i as usize]).collect(),
+            class: order.iter().map(|&i| self.class[i as usize]).collect(),
+            exact: if self.exact.is_empty() {
+                Vec::new()
+            } else {
+                order.iter().map(|&i| self.exact[i as usize].clone()).collect()
+            },
+            slow: self.slow,
+        }
+    }
+
+    /// Moves point `i` to `p` (index and everything else unchanged).
+    pub fn set(&mut self, i: u32, p: Point) -> Result<(), PointError> {
+        let mut one = PointSet::new();
+        one.push(p).map_err(|_| PointError::OutOfRange { index: i as usize })?;
+        let i = i as usize;
+        if self.class[i] != Class::Fast {
+            self.slow -= 1;
+        }
+        if one.class[0] != Class::Fast {
+            self.slow += 1;
+        }
+        self.approx[i] = one.approx[0];
+        self.class[i] = one.class[0];
+        let exact = one.exact.pop().flatten();
+        if exact.is_some() && self.exact.is_empty() {
+            self.exact.resize_with(self.approx.len(), || None);
+        }
+        if !self.exact.is_empty() {
+            self.exact[i] = exact;
+        }
+        Ok(())
+    }
+
+    /// The f64 approximation of point `i` (its exact value when `is_f64`).
+    #[inline]
+    pub fn approx(&self, i: u32) -> [f64; 2] {
+        self.approx[i as usize]
+    }
+
+    pub fn approx_all(&self) -> &[[f64; 2]] {
+        &self.approx
+    }
+
+    #[inline]
+    pub fn class(&self, i: u32) -> Class {
+        self.class[i as usize]
+    }
+
+    /// True when every point is `Fast` (the predicates' shortest path).
+    #[inline]
+    pub fn all_fast(&self) -> bool {
+        self.slow == 0
+    }
+
+    /// Whether point `i`'s approximation is its exact value.
+    #[inline]
+    pub fn is_f64(&self, i: u32) -> bool {
+        self.class[i as usize] != Class::Rounded
+    }
+
+    /// The exact point `i`.
+    pub fn point(&self, i: u32) -> Point {
+        match self.exact.get(i as usize).and_then(|e| e.as_ref()) {
+            Some(e) => e.point.clone(),
+            None => {
+                let [x, y] = self.approx(i);
+                Point::from_f64(x, y).expect("stored f64 coordinates are finite")
+            }
+        }
+    }
+
+    /// Homogeneous integer coordinates of point `i`.
+    pub fn homogeneous(&self, i: u32) -> Homogeneous {
+        match self.exact.get(i as usize).and_then(|e| e.as_ref()) {
+            Some(e) => e.hom.clone(),
+            None => Homogeneous::of(&self.point(i)),
+        }
+    }
+
+    /// Exact coordinate equality of two points.
+    pub fn same(&self, a: u32, b: u32) -> bool {
+        if self.is_f64(a) && self.is_f64(b) {
+            return self.approx(a) == self.approx(b);
+        }
+        self.point(a) == self.point(b)
+    }
+}

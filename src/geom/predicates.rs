@@ -1,0 +1,163 @@
+//! The two predicates of planar Delaunay geometry, decided exactly in three
+//! stages (CGAL's filtered-kernel idea):
+//!
+//! 1. all inputs `Fast` (f64, moderate magnitude): Shewchuk's adaptive
+//!    predicates (`robust`), exact on such inputs;
+//! 2. otherwise the running-error filter [`Ef`] on the f64 approximations,
+//!    with the approximation error of rounded inputs as its starting bound;
+//! 3. when the filter cannot decide: the determinant in rug integers, on
+//!    homogeneous coordinates (no division, no gcd).
+//!
+//! Conventions (DESIGN.md section 2):
+//! - `orient(a,b,c)` = det [[ax,ay,1],[bx,by,1],[cx,cy,1]]
+//!   = (bx-ax)(cy-ay) - (by-ay)(cx-ax), > 0 when a, b, c turn left.
+//! - `incircle(a,b,c,d)` = det of the rows (x, y, x²+y², 1); subtracting
+//!   row d and expanding along the last column gives Shewchuk's 3x3 form
+//!   with rows (ax-dx, ay-dy, |a-d|²): > 0 when d is inside the circle
+//!   through a, b, c taken counter-clockwise.
+
+use super::point::{Homogeneous, PointSet};
+use crate::exact::{Ef, Sign};
+use robust::Coord;
+use rug::Integer;
+
+#[inline]
+fn coord(p: [f64; 2]) -> Coord<f64> {
+    Coord { x: p[0], y: p[1] }
+}
+
+impl PointSet {
+    #[inline]
+    fn ef(&self, i: u32) -> [Ef; 2] {
+        let [x, y] = self.approx(i);
+        if self.is_f64(i) {
+            [Ef::exact(x), Ef::exact(y)]
+        } else {
+            [Ef::rounded(x), Ef::rounded(y)]
+        }
+    }
+
+    #[inline]
+    fn fast(&self, ids: &[u32]) -> bool {
+        self.all_fast() || ids.iter().all(|&i| self.class(i) == super::point::Class::Fast)
+    }
+
+    /// Orientation of the triangle (a, b, c): Positive when counter-clockwise.
+    #[inline]
+    pub fn orient(&self, a: u32, b: u32, c: u32) -> Sign {
+        if self.fast(&[a, b, c]) {
+            return Sign::of_exact_f64(robust::orient2d(
+                coord(self.approx(a)),
+                coord(self.approx(b)),
+                coord(self.approx(c)),
+            ));
+        }
+        let (pa, pb, pc) = (self.ef(a), self.ef(b), self.ef(c));
+        if let Some(s) = orient_filter(pa, pb, pc) {
+            return s;
+        }
+        orient_exact(&self.homogeneous(a), &self.homogeneous(b), &self.homogeneous(c))
+    }
+
+    /// Positive when d lies strictly inside the circle through a, b, c
+    /// (a, b, c counter-clockwise; the sign flips for clockwise a, b, c).
+    #[inline]
+    pub fn incircle(&self, a: u32, b: u32, c: u32, d: u32) -> Sign {
+        if self.fast(&[a, b, c, d]) {
+            return Sign::of_exact_f64(robust::incircle(
+                coord(self.approx(a)),
+                coord(self.approx(b)),
+                coord(self.approx(c)),
+                coord(self.approx(d)),
+            ));
+        }
+        let (pa, pb, pc, pd) = (self.ef(a), self.ef(b), self.ef(c), self.ef(d));
+        if let Some(s) = incircle_filter(pa, pb, pc, pd) {
+            return s;
+        }
+        incircle_exact(
+            &self.homogeneous(a),
+            &self.homogeneous(b),
+            &self.homogeneous(c),
+            &self.homogeneous(d),
+        )
+    }
+
+    /// Exact orientation with the rug stage only (reference for tests).
+    pub fn orient_reference(&self, a: u32, b: u32, c: u32) -> Sign {
+        orient_exact(&self.homogeneous(a), &self.homogeneous(b), &self.homogeneous(c))
+    }
+
+    /// Exact incircle with the rug stage only (reference for tests).
+    pub fn incircle_reference(&self, a: u32, b: u32, c: u32, d: u32) -> Sign {
+        incircle_exact(&self.homogeneous(a), &self.homogeneous(b), &self.homogeneous(c), &self.homogeneous(d))
+    }
+}
+
+/// (bx-ax)(cy-ay) - (by-ay)(cx-ax) with a proven error bound.
+#[inline]
+pub fn orient_filter(a: [Ef; 2], b: [Ef; 2], c: [Ef; 2]) -> Option<Sign> {
+    let (bx, by) = (b[0] - a[0], b[1] - a[1]);
+    let (cx, cy) = (c[0] - a[0], c[1] - a[1]);
+    (bx * cy - by * cx).sign()
+}
+
+/// Shewchuk's 3x3 incircle form (rows translated by d) with an error bound.
+#[inline]
+pub fn incircle_filter(a: [Ef; 2], b: [Ef; 2], c: [Ef; 2], d: [Ef; 2]) -> Option<Sign> {
+    let (adx, ady) = (a[0] - d[0], a[1] - d[1]);
+    let (bdx, bdy) = (b[0] - d[0], b[1] - d[1]);
+    let (cdx, cdy) = (c[0] - d[0], c[1] - d[1]);
+    let alift = adx.square() + ady.square();
+    let blift = bdx.square() + bdy.square();
+    let clift = cdx.square() + cdy.square();
+    let det = alift * (bdx * cdy - cdx * bdy) + blift * (cdx * ady - adx * cdy) + clift * (adx * bdy - bdx * ady);
+    det.sign()
+}
+
+/// det [[Xa,Ya,Wa],[Xb,Yb,Wb],[Xc,Yc,Wc]]: row i is (xi, yi, 1) scaled by
+/// Wi > 0, so its sign is the orientation.
+pub fn orient_exact(a: &Homogeneous, b: &Homogeneous, c: &Homogeneous) -> Sign {
+    let m0 = Integer::from(&b.y * &c.w) - Integer::from(&b.w * &c.y);
+    let m1 = Integer::from(&b.x * &c.w) - Integer::from(&b.w * &c.x);
+    let m2 = Integer::from(&b.x * &c.y) - Integer::from(&b.y * &c.x);
+    let det = m0 * &a.x - m1 * &a.y + m2 * &a.w;
+    Sign::of_ordering(det.cmp0())
+}
+
+/// The 4x4 determinant with rows (X W, Y W, X² + Y², W²): the lifted row
+/// (x, y, x²+y², 1) scaled by W² > 0, so the sign is incircle's.
+/// Expanded by 2x2 minors of columns (0,1) against columns (2,3).
+pub fn incircle_exact(a: &Homogeneous, b: &Homogeneous, c: &Homogeneous, d: &Homogeneous) -> Sign {
+    let row = |p: &Homogeneous| -> [Integer; 4] {
+        [
+            Integer::from(&p.x * &p.w),
+            Integer::from(&p.y * &p.w),
+            Integer::from(p.x.square_ref()) + Integer::from(p.y.square_ref()),
+            Integer::from(p.w.square_ref()),
+        ]
+    };
+    let m = [row(a), row(b), row(c), row(d)];
+    Sign::of_ordering(det4(&m).cmp0())
+}
+
+/// Determinant of a 4x4 integer matrix by Laplace expansion along the
+/// first two columns: sum over row pairs (i,j) of ± minor01(i,j) * minor23(rest).
+pub fn det4(m: &[[Integer; 4]; 4]) -> Integer {
+    let minor = |r0: usize, r1: usize, c0: usize, c1: usize| -> Integer {
+        Integer::from(&m[r0][c0] * &m[r1][c1]) - Integer::from(&m[r1][c0] * &m[r0][c1])
+    };
+    let s0 = minor(0, 1, 0, 1);
+    let s1 = minor(0, 2, 0, 1);
+    let s2 = minor(0, 3, 0, 1);
+    let s3 = minor(1, 2, 0, 1);
+    let s4 = minor(1, 3, 0, 1);
+    let s5 = minor(2, 3, 0, 1);
+    let c0 = minor(0, 1, 2, 3);
+    let c1 = minor(0, 2, 2, 3);
+    let c2 = minor(0, 3, 2, 3);
+    let c3 = minor(1, 2, 2, 3);
+    let c4 = minor(1, 3, 2, 3);
+    let c5 = minor(2, 3, 2, 3);
+    s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0
+}

@@ -1,0 +1,42 @@
+//! Input and output formats. Every reader returns exact points in input
+//! order; every writer prints exact values, so a written file read back
+//! gives the identical rationals.
+//!
+//! - [`input`]: format detection and the plain `x y` and JSON readers;
+//! - [`triangle`]: Triangle's `.node` and `.ele`;
+//! - [`dcel_text`]: the DCEL text format (docs/formats.md);
+//! - [`svg`]: pictures;
+//! - [`output`]: exact number printing and all-or-nothing file writing.
+
+pub mod dcel_text;
+pub mod input;
+pub mod output;
+pub mod svg;
+pub mod triangle;
+
+use std::fmt;
+
+/// An input or output failure, with enough context for a one-line message.
+#[derive(Debug)]
+pub struct IoError {
+    pub message: String,
+}
+
+impl IoError {
+    pub fn new(message: impl Into<String>) -> IoError {
+        IoError { message: message.into() }
+    }
+
+    /// `source:line: message`.
+    pub fn at(source: &str, line: usize, message: impl fmt::Display) -> IoError {
+        IoError { message: format!("{source}:{line}: {message}") }
+    }
+}
+
+impl fmt::Display for IoError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for IoError {}

@@ -1,0 +1,392 @@
+//! Incremental Delaunay triangulation: points inserted in BRIO-Hilbert
+//! order, located by a remembering stochastic visibility walk, inserted by
+//! splitting their face (or edge), then made Delaunay by Lawson flips.
+//!
+//! Geometry enters only through `PointSet::orient` and
+//! `PointSet::incircle`, which are exact; topology only through `Dcel`.
+//! Ghost faces (the hull edge seen from infinity) are handled by one rule:
+//! a point q is in conflict with the ghost face (a, b, ∞) iff q lies
+//! strictly left of a→b, i.e. outside the hull edge b→a (the ghost's
+//! "circumcircle" is that open half-plane). With it, Lawson's flips extend
+//! the convex hull too. Ties (cocircular points) never flip, so every run
+//! gives the same triangulation.
+
+use super::dcel::{face, prev, Dcel, GHOST, NONE};
+use super::order::{brio_hilbert, SplitMix64};
+use crate::exact::Sign;
+use crate::geom::PointSet;
+use std::fmt;
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum TriangulationError {
+    /// Fewer than three distinct points.
+    TooFewPoints { distinct: usize },
+    /// Every point on one line: there is no triangle.
+    AllCollinear,
+}
+
+impl fmt::Display for TriangulationError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            TriangulationError::TooFewPoints { distinct } => {
+                write!(f, "need at least 3 distinct points, got {distinct}")
+            }
+            TriangulationError::AllCollinear => {
+                write!(f, "all points are collinear: no triangulation exists")
+            }
+        }
+    }
+}
+
+impl std::error::Error for TriangulationError {}
+
+/// Where a point is with respect to the triangulation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Location {
+    /// Strictly inside a real face, or in conflict with a ghost face.
+    Face(u32),
+    /// In the relative interior of the edge of this half-edge.
+    Edge(u32),
+    /// Equal to an existing vertex.
+    Vertex(u32),
+}
+
+/// A Delaunay triangulation of a point set. Vertex ids are point indices.
+#[derive(Clone, Debug)]
+pub struct Triangulation {
+    points: PointSet,
+    dcel: Dcel,
+    /// (kept, dropped) pairs, kept being the smallest index of its group.
+    duplicates: Vec<(u32, u32)>,
+    hint: u32,
+    rng: SplitMix64,
+    flip_stack: Vec<u32>,
+}
+
+impl Triangulation {
+    /// The Delaunay triangulation of `points`; duplicates are merged into
+    /// the smallest index of each group.
+    pub fn new(points: PointSet) -> Result<Triangulation, TriangulationError> {
+        let n = points.len();
+        let order = brio_hilbert(points.approx_all(), 0);
+        // Build on a copy of the points stored in insertion order, so that
+        // consecutive insertions touch neighbouring memory; then relabel the
+        // vertices back to input indices.
+        let local = points.permuted(&order);
+        let mut t = Triangulation {
+            dcel: Dcel::with_capacity(n, 2 * n.max(2)),
+            points: local,
+            duplicates: Vec::new(),
+            hint: 0,
+            rng: SplitMix64(0x5ad2),
+            flip_stack: Vec::with_capacity(64),
+        };
+        let first = t.seed_triangle(n as u32)?;
+        for v in 0..n as u32 {
+            if !first.contains(&v) {
+                t.insert_vertex(v);
+            }
+        }
+        t.dcel.relabel_vertices(&order);
+        for pair in &mut t.duplicates {
+            *pair = (order[pair.0 as usize], order[pair.1 as usize]);
+        }
+        t.points = points;
+        t.settle_duplicates();
+        Ok(t)
+    }
+
+    /// A triangulation given by its triangles (counter-clockwise, over the
+    /// point indices), checked exactly: positively oriented faces, one
+    /// boundary cycle, convex hull. It need not be Delaunay
+    /// ([`Triangulation::check_delaunay`] tells).
+    pub fn from_triangles(points: PointSet, triangles: &[[u32; 3]]) -> Result<Triangulation, String> {
+        let dcel = Dcel::from_triangles(points.len(), triangles)?;
+        let t = Triangulation {
+            dcel,
+            points,
+            duplicates: Vec::new(),
+            hint: 0,
+            rng: SplitMix64(0x5ad2),
+            flip_stack: Vec::new(),
+        };
+        for tri in triangles {
+            if t.points.orient(tri[0], tri[1], tri[2]) != Sign::Positive {
+                return Err(format!("triangle ({}, {}, {}) is not counter-clockwise", tri[0], tri[1], tri[2]));
+            }
+        }
+        for e in t.dcel.outgoing(GHOST) {
+            // Ghost (∞, x, y) and the next ghost around ∞: a reflex hull turn
+            // puts the far vertex in conflict with the ghost.
+            let f = face(e);
+            let far = t.dcel.origin(prev(t.dcel.twin(prev(e))));
+            if far != GHOST && t.in_conflict(f, far) {
+                return Err("the boundary is not convex: the triangles do not cover the convex hull".into());
+            }
+        }
+        Ok(t)
+    }
+
+    pub fn points(&self) -> &PointSet {
+        &self.points
+    }
+
+    pub fn dcel(&self) -> &Dcel {
+        &self.dcel
+    }
+
+    /// Number of input points (vertex ids are 0..n).
+    pub fn num_points(&self) -> usize {
+        self.points.len()
+    }
+
+    /// Duplicate points as (kept, dropped), sorted by dropped.
+    pub fn duplicates(&self) -> &[(u32, u32)] {
+        &self.duplicates
+    }
+
+    /// Whether point v is a vertex of the mesh (false for dropped duplicates).
+    pub fn is_vertex(&self, v: u32) -> bool {
+        (v as usize) < self.points.len() && self.dcel.out_edge(v) != NONE
+    }
+
+    /// The first triangle: the first two distinct points of the order and the
+    /// first point not collinear with them.
+    fn seed_triangle(&mut self, n: u32) -> Result<[u32; 3], TriangulationError> {
+        let pts = &self.points;
+        if n == 0 {
+            return Err(TriangulationError::TooFewPoints { distinct: 0 });
+        }
+        let a = 0;
+        let Some(b) = (1..n).find(|&v| !pts.same(a, v)) else {
+            return Err(TriangulationError::TooFewPoints { distinct: 1 });
+        };
+        let Some(c) = (b + 1..n).find(|&v| pts.orient(a, b, v) != Sign::Zero) else {
+            let distinct = count_distinct(pts, n);
+            return Err(if distinct < 3 {
+                TriangulationError::TooFewPoints { distinct }
+            } else {
+                TriangulationError::AllCollinear
+            });
+        };
+        let (a, b) = if pts.orient(a, b, c) == Sign::Positive { (a, b) } else { (b, a) };
+        let d = &mut self.dcel;
+        let f = d.add_face(a, b, c);
+        let g0 = d.add_face(b, a, GHOST);
+        let g1 = d.add_face(c, b, GHOST);
+        let g2 = d.add_face(a, c, GHOST);
+        d.link(f, g0);
+        d.link(f + 1, g1);
+        d.link(f + 2, g2);
+        d.link(g0 + 1, g2 + 2); // a→∞ / ∞→a
+        d.link(g1 + 1, g0 + 2); // b→∞ / ∞→b
+        d.link(g2 + 1, g1 + 2); // c→∞ / ∞→c
+        self.hint = face(f);
+        Ok([a, b, c])
+    }
+
+    /// Inserts point `v` (already in the point set) and restores the
+    /// Delaunay property. Returns the location it was found at.
+    pub fn insert_vertex(&mut self, v: u32) -> Location {
+        let loc = self.locate(v);
+        match loc {
+            Location::Vertex(u) => self.duplicates.push((u, v)),
+            Location::Face(f) => {
+                let opposite = self.dcel.split_face(f, v);
+                self.legalize(v, &opposite);
+            }
+            Location::Edge(e) => {
+                let opposite = self.dcel.split_edge(e, v);
+                self.legalize(v, &opposite);
+            }
+        }
+        loc
+    }
+
+    /// Locates point `v` by a visibility walk from the last face touched.
+    /// Each step crosses an edge that has v strictly on its far side, the
+    /// first such edge in an order that starts at a random edge (the
+    /// stochastic walk of Devillers, Pion and Teillaud, which terminates).
+    pub fn locate(&mut self, v: u32) -> Location {
+        let d = &self.dcel;
+        let mut f = self.hint;
+        if !d.is_live(f) {
+            f = (0..d.face_slots()).find(|&g| d.is_live(g)).unwrap_or(0);
+        }
+        if d.is_ghost_face(f) {
+            let e = (0..3).map(|k| 3 * f + k).find(|&e| d.origin(e) != GHOST && d.dest(e) != GHOST);
+            f = face(d.twin(e.unwrap_or(3 * f)));
+        }
+        let mut came = NONE;
+        'walk: loop {
+            let start = (self.rng.next_u64() % 3) as u32;
+            let mut signs = [Sign::Positive; 3];
+            for k in 0..3 {
+                let slot = (start + k) % 3;
+                let e = 3 * f + slot;
+                if e == came {
+                    continue;
+                }
+                let s = self.points.orient(d.origin(e), d.dest(e), v);
+                if s == Sign::Negative {
+                    let t = d.twin(e);
+                    f = face(t);
+                    came = t;
+                    if d.is_ghost_face(f) {
+                        self.hint = f;
+                        return Location::Face(f);
+                    }
+                    continue 'walk;
+                }
+                signs[slot as usize] = s;
+            }
+            self.hint = f;
+            // No edge has v strictly outside: v is in the closed face.
+            let z = |k: u32| signs[k as usize] == Sign::Zero;
+            return match (z(0), z(1), z(2)) {
+                (false, false, false) => Location::Face(f),
+                (true, false, false) => Location::Edge(3 * f),
+                (false, true, false) => Location::Edge(3 * f + 1),
+                (false, false, true) => Location::Edge(3 * f + 2),
+                // Edges k and k+1 (mod 3) meet at the origin of edge k+1.
+                (true, true, false) => Location::Vertex(d.origin(3 * f + 1)),
+                (false, true, true) => Location::Vertex(d.origin(3 * f + 2)),
+                (true, false, true) => Location::Vertex(d.origin(3 * f)),
+                (true, true, true) => unreachable!("a live real face is not degenerate"),
+            };
+        }
+    }
+
+    /// Whether v is in conflict with face f: strictly inside its circumcircle
+    /// (real face), strictly outside its hull edge (ghost face).
+    #[inline]
+    fn in_conflict(&self, f: u32, v: u32) -> bool {
+        let [a, b, c] = self.dcel.face_vertices(f);
+        if a == GHOST {
+            self.points.orient(b, c, v) == Sign::Positive
+        } else if b == GHOST {
+            self.points.orient(c, a, v) == Sign::Positive
+        } else if c == GHOST {
+            self.points.orient(a, b, v) == Sign::Positive
+        } else {
+            self.points.incircle(a, b, c, v) == Sign::Positive
+        }
+    }
+
+    /// Lawson's flips from the edges opposite the new vertex v.
+    fn legalize(&mut self, v: u32, opposite: &[u32]) {
+        let mut stack = std::mem::take(&mut self.flip_stack);
+        stack.clear();
+        stack.extend_from_slice(opposite);
+        while let Some(e) = stack.pop() {
+            let t = self.dcel.twin(e);
+            if self.in_conflict(face(t), v) {
+                let (x, y) = self.dcel.flip(e);
+                stack.push(x);
+                stack.push(y);
+            }
+        }
+        self.hint = face(self.dcel.out_edge(v));
+        self.flip_stack = stack;
+    }
+
+    /// Makes every duplicate group keep its smallest index.
+    fn settle_duplicates(&mut self) {
+        if self.duplicates.is_empty() {
+            return;
+        }
+        // Each dropped point was found equal to a mesh vertex `kept`.
+        let mut groups: std::collections::BTreeMap<u32, Vec<u32>> = Default::default();
+        for &(kept, dropped) in &self.duplicates {
+            groups.entry(kept).or_default().push(dropped);
+        }
+        let mut pairs = Vec::with_capacity(self.duplicates.len());
+        for (kept, dropped) in groups {
+            let smallest = dropped.iter().copied().min().unwrap_or(kept).min(kept);
+            if smallest != kept {
+                self.dcel.rename_vertex(kept, smallest);
+            }
+            pairs.extend(dropped.into_iter().chain([kept]).filter(|&x| x != smallest).map(|x| (smallest, x)));
+        }
+        pairs.sort_by_key(|p| p.1);
+        self.duplicates = pairs;
+    }
+
+    /// The real triangles, counter-clockwise, as point indices, in storage order.
+    pub fn triangles(&self) -> impl Iterator<Item = [u32; 3]> + '_ {
+        let d = &self.dcel;
+        (0..d.face_slots()).filter(move |&f| d.is_live(f) && !d.is_ghost_face(f)).map(move |f| d.face_vertices(f))
+    }
+
+    /// Triangles rotated to start at their smallest index, then sorted: a
+    /// canonical form for comparisons.
+    pub fn canonical_triangles(&self) -> Vec<[u32; 3]> {
+        let mut tris: Vec<[u32; 3]> = self.triangles().map(rotate_min_first).collect();
+        tris.sort_unstable();
+        tris
+    }
+
+    /// Convex-hull vertices in counter-clockwise order (collinear ones included).
+    pub fn hull(&self) -> Vec<u32> {
+        // Around ∞, half-edge ∞→x lies in the ghost face (∞, x, y) whose real
+        // edge x→y has the outside on its left: the hull runs y→x
+        // counter-clockwise, so the destinations around ∞ come clockwise.
+        let mut hull: Vec<u32> = self.dcel.outgoing(GHOST).map(|e| self.dcel.dest(e)).collect();
+        hull.reverse();
+        hull
+    }
+
+    /// Neighbours of vertex v counter-clockwise (GHOST marks the outside of
+    /// a hull vertex).
+    pub fn neighbours(&self, v: u32) -> Vec<u32> {
+        self.dcel.outgoing(v).map(|e| self.dcel.dest(e)).collect()
+    }
+
+    /// Checks exactly that every edge is locally Delaunay (which implies the
+    /// triangulation is Delaunay) and that the hull is convex. Returns the
+    /// first offending half-edge.
+    pub fn check_delaunay(&self) -> Result<(), String> {
+        let d = &self.dcel;
+        d.validate()?;
+        for f in 0..d.face_slots() {
+            if !d.is_live(f) {
+                continue;
+            }
+            let [a, b, c] = d.face_vertices(f);
+            if !d.is_ghost_face(f) && self.points.orient(a, b, c) != Sign::Positive {
+                return Err(format!("face ({a}, {b}, {c}) is not counter-clockwise"));
+            }
+            for k in 0..3 {
+                let e = 3 * f + k;
+                let opposite = d.origin(prev(d.twin(e)));
+                if opposite == GHOST {
+                    continue;
+                }
+                if self.in_conflict(f, opposite) {
+                    return Err(format!("edge {}-{} is not locally Delaunay", d.origin(e), d.dest(e)));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Distinct points among the first n, counted up to 3.
+fn count_distinct(pts: &PointSet, n: u32) -> usize {
+    let mut reps: Vec<u32> = Vec::new();
+    for v in 0..n {
+        if !reps.iter().any(|&r| pts.same(r, v)) {
+            reps.push(v);
+            if reps.len() >= 3 {
+                break;
+            }
+        }
+    }
+    reps.len()
+}
+
+/// Rotates a triangle so that its smallest index comes first (orientation kept).
+pub fn rotate_min_first(t: [u32; 3]) -> [u32; 3] {
+    let k = (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
+    [t[k], t[(k + 1) % 3], t[(k + 2) % 3]]
+}
