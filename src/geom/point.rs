@@ -172,10 +172,8 @@ impl PointSet {
         if class != Class::Fast {
             self.slow += 1;
         }
-        if exact.is_some() && self.exact.is_empty() {
+        if exact.is_some() || !self.exact.is_empty() {
             self.exact.resize_with(self.approx.len(), || None);
-        }
-        if !self.exact.is_empty() {
             self.exact.push(exact);
         }
         self.approx.push(a);
