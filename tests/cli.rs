@@ -1,0 +1,219 @@
+//! The command line as a user meets it: contracts of `--json`, files
+//! written exactly, and bad input ending in one line and a non-zero exit
+//! with nothing written.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+fn sadr(args: &[&str], stdin: Option<&str>) -> Output {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_sadr"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("run sadr");
+    let mut pipe = child.stdin.take().expect("stdin");
+    if let Some(s) = stdin {
+        pipe.write_all(s.as_bytes()).expect("write stdin");
+    }
+    drop(pipe);
+    child.wait_with_output().expect("sadr output")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli").join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("tmp dir");
+    dir
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).expect("write input");
+    p.to_string_lossy().into_owned()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn triangulate_json_contract() {
+    let dir = tmp("json");
+    let input = write(&dir, "sq.txt", "0 0\n2 0\n2 2\n0 2\n1 1\n0 0\n");
+    let o = sadr(&["triangulate", &input, "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        stdout(&o),
+        "{\"vertices\": 6, \"triangles\": [[0, 1, 4], [0, 4, 3], [1, 2, 4], [2, 3, 4]], \"duplicates\": [[0, 5]], \"hull\": [2, 3, 0, 1]}\n"
+    );
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("valid JSON");
+    assert_eq!(v["vertices"], 6);
+}
+
+#[test]
+fn stdin_json_and_exact_numbers() {
+    // 0.1 as a JSON number is exactly 1/10: the three points are collinear
+    // in exact arithmetic (y = 3x), though not in f64.
+    let text = r#"{"points": [[0.1, 0.3], [0.2, 0.6], [0.3, 0.9]]}"#;
+    let o = sadr(&["triangulate", "-", "--json"], Some(text));
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("collinear"), "{}", stderr(&o));
+    // Rounded to f64 they are not collinear.
+    let o = sadr(&["triangulate", "-", "--json", "--parse", "f64"], Some(text));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("\"triangles\": [["), "{}", stdout(&o));
+}
+
+#[test]
+fn node_output_round_trips_exactly_and_keeps_the_base() {
+    let dir = tmp("node");
+    let input = write(&dir, "in.node", "5 2 0 0\n0 0 0\n1 1/3 0\n2 0.1 1\n3 1 1\n4 1/7 2/7\n");
+    let prefix = dir.join("out").to_string_lossy().into_owned();
+    let o = sadr(&["triangulate", &input, "-o", &prefix], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let node = std::fs::read_to_string(format!("{prefix}.node")).expect("node written");
+    assert!(node.contains("\n0 0 0\n") && node.contains("\n1 1/3 0\n") && node.contains("\n2 0.1 1\n") && node.contains("\n4 1/7 2/7\n"), "{node}");
+    let ele = std::fs::read_to_string(format!("{prefix}.ele")).expect("ele written");
+    assert!(ele.starts_with("4 3 0\n0 "), "{ele}");
+    // Reading the output gives the same triangulation.
+    let a = sadr(&["triangulate", &input, "--json"], None);
+    let b = sadr(&["triangulate", &format!("{prefix}.node"), "--json"], None);
+    assert_eq!(stdout(&a), stdout(&b));
+    // An input without numbering is written from 1, as Triangle does.
+    let xy = write(&dir, "in.txt", "0 0\n1 0\n0 1\n");
+    let o = sadr(&["triangulate", &xy, "-o", &prefix, "--parse", "f64"], None);
+    assert!(o.status.success());
+    let node = std::fs::read_to_string(format!("{prefix}.node")).expect("node");
+    assert!(node.contains("\n1 0 0\n2 1 0\n3 0 1\n"), "{node}");
+}
+
+#[test]
+fn f64_parsing_is_written_exactly() {
+    let dir = tmp("f64");
+    let xy = write(&dir, "in.txt", "0.1 0\n1 0\n0 1\n");
+    let prefix = dir.join("o").to_string_lossy().into_owned();
+    assert!(sadr(&["triangulate", &xy, "-o", &prefix, "--parse", "f64"], None).status.success());
+    let node = std::fs::read_to_string(format!("{prefix}.node")).expect("node");
+    assert!(node.contains("1 0.1000000000000000055511151231257827021181583404541015625 0"), "{node}");
+}
+
+#[test]
+fn svg_and_dcel_outputs() {
+    let dir = tmp("svg");
+    let xy = write(&dir, "in.txt", "0 0\n3 0\n0 3\n1 1\n2 2.5\n");
+    let svg = dir.join("m.svg").to_string_lossy().into_owned();
+    let dcel = dir.join("m.dcel").to_string_lossy().into_owned();
+    let o = sadr(&["triangulate", &xy, "--svg", &svg, "--dcel", &dcel], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "5 points, 4 triangles, 4 hull vertices, 0 duplicates\n");
+    let s = std::fs::read_to_string(&svg).expect("svg");
+    assert!(s.starts_with("<svg") && s.matches("<circle").count() == 5);
+    let d = std::fs::read_to_string(&dcel).expect("dcel");
+    assert!(d.starts_with("sadr-dcel 1\nvertices 5\n"));
+    assert!(d.contains("\nv 4 2 2.5\n") || d.contains("\nv 4 2 5/2\n"), "{d}");
+}
+
+/// Bad input: exit status 1, one line on stderr that says what is wrong,
+/// no panic, no output file.
+fn rejects(name: &str, file: &str, text: &str, needle: &str) {
+    let dir = tmp(name);
+    let input = write(&dir, file, text);
+    let prefix = dir.join("out").to_string_lossy().into_owned();
+    let svg = dir.join("out.svg").to_string_lossy().into_owned();
+    let o = sadr(&["triangulate", &input, "-o", &prefix, "--svg", &svg, "--json"], None);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{name}: {err}");
+    assert_eq!(err.lines().count(), 1, "{name}: {err}");
+    assert!(err.starts_with("sadr: error: ") && err.contains(needle), "{name}: {err}");
+    assert!(!err.contains("internal error") && !err.contains("panicked"), "{name}: {err}");
+    assert!(stdout(&o).is_empty(), "{name}");
+    let left: Vec<_> = std::fs::read_dir(&dir).expect("dir").map(|e| e.expect("entry").file_name()).collect();
+    assert_eq!(left.len(), 1, "{name}: files left behind: {left:?}");
+}
+
+#[test]
+fn bad_inputs_fail_cleanly() {
+    rejects("nan", "a.txt", "0 0\nnan 1\n1 1\n", "NaN");
+    rejects("inf", "a.txt", "0 0\n1 inf\n1 1\n", "infinity");
+    rejects("huge", "a.txt", "0 0\n1 1e400\n1 1\n", "f64 range");
+    rejects("empty", "a.txt", "", "no points");
+    rejects("comments", "a.txt", "# nothing\n\n", "no points");
+    rejects("one", "a.txt", "1 2\n", "at least 3 distinct points, got 1");
+    rejects("two", "a.txt", "1 2\n3 4\n", "got 2");
+    rejects("dups", "a.txt", "1 2\n1 2\n1 2\n1.0 2.00\n", "got 1");
+    rejects("collinear", "a.txt", "0 0\n1 1\n2 2\n1/2 1/2\n", "collinear");
+    rejects("malformed", "a.txt", "0 0\n1 1\n2 x\n", "a.txt:3:");
+    rejects("fields", "a.txt", "0 0\n1 1 1\n", "a.txt:2:");
+    rejects("zero-den", "a.txt", "0 0\n1/0 1\n2 3\n", "zero denominator");
+    rejects("poly", "a.poly", "0 2 0 0\n", "not .poly");
+    rejects("ele", "a.ele", "1 3 0\n", "not .ele");
+    rejects("json", "a.json", "{\"points\": [[0, 0], [1]]}", "points[1]");
+    rejects("json-syntax", "a.json", "{\"points\": [[0, 0]", "malformed JSON");
+    rejects("json-type", "a.json", "{\"points\": [[0, true], [1, 1], [2, 0]]}", "neither a number nor a string");
+    rejects("node-count", "a.node", "4 2 0 0\n1 0 0\n2 1 0\n3 0 1\n", "ends after 3");
+    rejects("node-dim", "a.node", "3 3 0 0\n1 0 0 0\n", "dimension");
+    rejects("binary", "a.txt", "\u{0}\u{1}\u{2}", "a.txt:1:");
+}
+
+#[test]
+fn invalid_utf8_and_missing_files() {
+    let dir = tmp("files");
+    let p = dir.join("bin.txt");
+    std::fs::write(&p, [0xff, 0xfe, 0x00]).expect("write");
+    let o = sadr(&["triangulate", &p.to_string_lossy()], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("not a text file"));
+    let o = sadr(&["triangulate", "/nonexistent/x.txt"], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("cannot read /nonexistent/x.txt"));
+    // An output folder that does not exist: error, nothing written.
+    let xy = write(&dir, "ok.txt", "0 0\n1 0\n0 1\n");
+    let o = sadr(&["triangulate", &xy, "-o", "/nonexistent/dir/out"], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("cannot write"));
+}
+
+#[test]
+fn bench_delaunay_json() {
+    let o = sadr(&["bench", "delaunay", "--n", "2000", "--seed", "3", "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    assert_eq!(v["n"], 2000);
+    assert!(v["seconds"].as_f64().expect("seconds") > 0.0);
+    // 2000 uniform points: T = 2n - h - 2 with a hull of a few dozen.
+    let t = v["triangles"].as_u64().expect("triangles");
+    assert!(t > 3900 && t < 3998, "{t}");
+}
+
+#[test]
+fn demo_runs_and_checks_itself() {
+    let dir = tmp("demo");
+    let out = dir.join("d").to_string_lossy().into_owned();
+    let o = sadr(&["demo", "--out", &out], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.contains("points            24"));
+    assert!(text.contains("triangles         40"));
+    assert!(text.contains("duplicates        [[6, 22]]"));
+    assert!(text.contains("DCEL round trip   identical"));
+    for f in ["demo.node", "demo.ele", "demo.svg", "demo.dcel", "demo.json"] {
+        assert!(Path::new(&out).join(f).exists(), "{f}");
+    }
+}
+
+#[test]
+fn help_lists_the_commands() {
+    let o = sadr(&["--help"], None);
+    assert!(o.status.success());
+    let h = stdout(&o);
+    for c in ["triangulate", "bench", "demo"] {
+        assert!(h.contains(c), "{c} missing from --help");
+    }
+}

@@ -1,0 +1,218 @@
+//! The Delaunay triangulation: exact validity on random, degenerate and
+//! adversarial inputs; counts; determinism; duplicates; errors.
+
+mod common;
+
+use common::*;
+use proptest::prelude::*;
+use rug::Rational;
+use sadr::exact::Sign;
+use sadr::geom::{Point, PointSet};
+use sadr::mesh::{Triangulation, TriangulationError};
+
+/// Global emptiness, by brute force: no point strictly inside any
+/// triangle's circumcircle; every distinct point is a vertex.
+fn brute_force_delaunay(t: &Triangulation) {
+    let pts = t.points();
+    let n = pts.len() as u32;
+    for [a, b, c] in t.triangles() {
+        assert_eq!(pts.orient(a, b, c), Sign::Positive);
+        for d in 0..n {
+            assert_ne!(pts.incircle(a, b, c, d), Sign::Positive, "point {d} inside circle of ({a}, {b}, {c})");
+        }
+    }
+    let dropped: Vec<u32> = t.duplicates().iter().map(|d| d.1).collect();
+    for v in 0..n {
+        assert_eq!(t.is_vertex(v), !dropped.contains(&v), "vertex {v}");
+    }
+}
+
+/// Euler for a triangulated convex polygon: T = 2V - H - 2 (H counts
+/// collinear hull vertices too).
+fn euler(t: &Triangulation) {
+    let v = t.num_points() - t.duplicates().len();
+    assert_eq!(t.triangles().count(), 2 * v - t.hull().len() - 2);
+}
+
+fn tri(points: Vec<Point>) -> Triangulation {
+    let t = Triangulation::new(PointSet::from_points(points).expect("points")).expect("triangulation");
+    t.check_delaunay().expect("locally Delaunay");
+    euler(&t);
+    t
+}
+
+#[test]
+fn square_with_centre() {
+    let pts = vec![f64_point(0.0, 0.0), f64_point(2.0, 0.0), f64_point(2.0, 2.0), f64_point(0.0, 2.0), f64_point(1.0, 1.0)];
+    let t = tri(pts);
+    assert_eq!(t.canonical_triangles(), vec![[0, 1, 4], [0, 4, 3], [1, 2, 4], [2, 3, 4]]);
+    assert_eq!(t.hull().len(), 4);
+}
+
+#[test]
+fn random_sets_are_globally_delaunay() {
+    for seed in 0..20 {
+        brute_force_delaunay(&tri(uniform(60, seed, 1.0, 0.0)));
+        brute_force_delaunay(&tri(rationals(50, seed, 7)));
+        brute_force_delaunay(&tri(grid_subset(7, 30, seed)));
+    }
+}
+
+#[test]
+fn full_grid_is_degenerate_but_valid_and_deterministic() {
+    let pts: Vec<Point> = (0..30).flat_map(|x| (0..30).map(move |y| f64_point(x as f64, y as f64))).collect();
+    let t1 = tri(pts.clone());
+    let t2 = tri(pts);
+    assert_eq!(t1.canonical_triangles(), t2.canonical_triangles());
+    assert_eq!(t1.triangles().count(), 2 * 29 * 29);
+    assert_eq!(t1.hull().len(), 4 * 29);
+}
+
+#[test]
+fn points_on_a_circle() {
+    let t = tri(cocircular(40));
+    brute_force_delaunay(&t);
+    assert_eq!(t.hull().len(), 40);
+}
+
+#[test]
+fn collinear_points_on_the_hull_and_inside() {
+    // A long collinear run on the boundary, then points of that line beyond
+    // both ends (inserted outside the hull, collinear with a hull edge).
+    let mut pts: Vec<Point> = (0..20).map(|i| f64_point(i as f64, 0.0)).collect();
+    pts.push(f64_point(5.0, 3.0));
+    pts.push(f64_point(-7.0, 0.0));
+    pts.push(f64_point(40.0, 0.0));
+    pts.extend((0..10).map(|i| f64_point(2.5, i as f64 * 0.25)));
+    let t = tri(pts);
+    brute_force_delaunay(&t);
+}
+
+#[test]
+fn duplicates_keep_the_smallest_index() {
+    let pts = vec![
+        f64_point(1.0, 1.0),
+        f64_point(0.0, 0.0),
+        f64_point(4.0, 0.0),
+        f64_point(0.0, 4.0),
+        f64_point(1.0, 1.0),
+        f64_point(0.0, 0.0),
+        Point::new(Rational::from(1), Rational::from((4, 4))),
+        f64_point(3.0, 3.0),
+    ];
+    let t = tri(pts);
+    assert_eq!(t.duplicates(), &[(0, 4), (1, 5), (0, 6)]);
+    assert!(t.triangles().all(|tr| !tr.contains(&4) && !tr.contains(&5) && !tr.contains(&6)));
+    // The same when the duplicates come first in insertion order: the
+    // insertion order is spatial, so vary the data until every group's
+    // first-inserted point is not its smallest index.
+    for seed in 0..10 {
+        let mut p = rationals(40, seed, 5);
+        let copies: Vec<Point> = p.iter().take(10).cloned().collect();
+        p.splice(0..0, copies);
+        let t = tri(p.clone());
+        for &(kept, dropped) in t.duplicates() {
+            assert!(kept < dropped);
+            assert_eq!(p[kept as usize], p[dropped as usize]);
+            assert!(t.is_vertex(kept) && !t.is_vertex(dropped));
+        }
+        brute_force_delaunay(&t);
+    }
+}
+
+#[test]
+fn errors() {
+    let e = |pts: Vec<Point>| Triangulation::new(PointSet::from_points(pts).expect("points")).unwrap_err();
+    assert_eq!(e(vec![]), TriangulationError::TooFewPoints { distinct: 0 });
+    assert_eq!(e(vec![f64_point(1.0, 2.0)]), TriangulationError::TooFewPoints { distinct: 1 });
+    assert_eq!(e(vec![f64_point(1.0, 2.0); 5]), TriangulationError::TooFewPoints { distinct: 1 });
+    assert_eq!(e(vec![f64_point(1.0, 2.0), f64_point(3.0, 2.0), f64_point(1.0, 2.0)]), TriangulationError::TooFewPoints { distinct: 2 });
+    let line: Vec<Point> = (0..10).map(|i| Point::new(Rational::from((i, 3)), Rational::from((2 * i, 3)))).collect();
+    assert_eq!(e(line), TriangulationError::AllCollinear);
+}
+
+#[test]
+fn insertion_order_does_not_matter_on_generic_input() {
+    let pts = rationals(300, 99, 100000);
+    let t = tri(pts.clone());
+    assert!(is_generic(&t));
+    let mut rev = pts.clone();
+    rev.reverse();
+    let n = pts.len() as u32;
+    let mapped: Vec<[u32; 3]> = {
+        let r = tri(rev);
+        let mut m: Vec<[u32; 3]> = r.triangles().map(|tr| sadr::mesh::delaunay::rotate_min_first(tr.map(|v| n - 1 - v))).collect();
+        m.sort_unstable();
+        m
+    };
+    assert_eq!(t.canonical_triangles(), mapped);
+}
+
+#[test]
+fn extreme_magnitudes() {
+    for scale in [1e300, 1e-300, 1e-320] {
+        let pts: Vec<Point> = uniform(200, 3, 1.0, 0.0).iter().map(|p| {
+            let a = p.approx();
+            f64_point(a[0] * scale, a[1] * scale)
+        }).collect();
+        let t = tri(pts);
+        brute_force_delaunay(&t);
+    }
+}
+
+#[test]
+fn near_degenerate_clusters() {
+    // Points a few ulps apart around (1e6, 1e6): every predicate is hard.
+    let mut pts = Vec::new();
+    for i in 0..12 {
+        for j in 0..12 {
+            let mut x = 1e6f64;
+            let mut y = 1e6f64;
+            for _ in 0..i { x = x.next_up(); }
+            for _ in 0..(j * j % 7) { y = y.next_up(); }
+            pts.push(f64_point(x, y + j as f64 * 1e-9));
+        }
+    }
+    brute_force_delaunay(&tri(pts));
+}
+
+#[test]
+fn from_triangles_rejects_invalid_meshes() {
+    let pts = PointSet::from_points(vec![f64_point(0.0, 0.0), f64_point(1.0, 0.0), f64_point(1.0, 1.0), f64_point(0.0, 1.0)]).expect("points");
+    assert!(Triangulation::from_triangles(pts.clone(), &[[0, 1, 2], [0, 2, 3]]).is_ok());
+    assert!(Triangulation::from_triangles(pts.clone(), &[[0, 2, 1], [0, 3, 2]]).unwrap_err().contains("counter-clockwise"));
+    assert!(Triangulation::from_triangles(pts.clone(), &[[0, 1, 2]]).is_ok());
+    assert!(Triangulation::from_triangles(pts.clone(), &[[0, 1, 2], [0, 1, 3]]).is_err());
+    let pts5 = PointSet::from_points(vec![f64_point(0.0, 0.0), f64_point(2.0, 0.0), f64_point(1.0, 0.5), f64_point(2.0, 2.0), f64_point(0.0, 2.0)]).expect("points");
+    // A non-convex boundary (vertex 2 reflex) is not a triangulation of the hull.
+    assert!(Triangulation::from_triangles(pts5, &[[0, 2, 4], [2, 3, 4], [2, 1, 3]]).unwrap_err().contains("convex"));
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    /// Small integer coordinates: collinear and cocircular subsets galore.
+    #[test]
+    fn small_integer_sets(v in proptest::collection::vec((0i32..6, 0i32..6), 3..40)) {
+        let pts: Vec<Point> = v.iter().map(|&(x, y)| f64_point(x as f64, y as f64)).collect();
+        match Triangulation::new(PointSet::from_points(pts).expect("points")) {
+            Ok(t) => {
+                t.check_delaunay().expect("locally Delaunay");
+                euler(&t);
+                brute_force_delaunay(&t);
+            }
+            Err(TriangulationError::AllCollinear) | Err(TriangulationError::TooFewPoints { .. }) => {}
+        }
+    }
+
+    /// Rationals with small denominators.
+    #[test]
+    fn small_rational_sets(v in proptest::collection::vec((0i64..9, 1u32..4, 0i64..9, 1u32..4), 3..30)) {
+        let pts: Vec<Point> = v.iter().map(|&(a, b, c, d)| Point::new(Rational::from((a, b)), Rational::from((c, d)))).collect();
+        if let Ok(t) = Triangulation::new(PointSet::from_points(pts).expect("points")) {
+            t.check_delaunay().expect("locally Delaunay");
+            euler(&t);
+            brute_force_delaunay(&t);
+        }
+    }
+}
