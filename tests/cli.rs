@@ -123,7 +123,7 @@ fn svg_and_dcel_outputs() {
 /// Bad input: exit status 1, one line on stderr that says what is wrong,
 /// no panic, no output file.
 fn rejects(name: &str, file: &str, text: &str, needle: &str) {
-    let dir = tmp(name);
+    let dir = tmp(&format!("bad-{name}"));
     let input = write(&dir, file, text);
     let prefix = dir.join("out").to_string_lossy().into_owned();
     let svg = dir.join("out.svg").to_string_lossy().into_owned();
