@@ -38,6 +38,14 @@ pub fn uniform_points(n: usize, seed: u64) -> Vec<[f64; 2]> {
     (0..n).map(|_| [rng.next_f64(), rng.next_f64()]).collect()
 }
 
+/// Peak resident memory of this process so far (VmHWM), in MB (10^6 bytes).
+pub fn peak_rss_mb() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024.0 / 1e6)
+}
+
 pub fn run(a: Args) -> Result<(), CliError> {
     match a.what {
         What::Delaunay(s) => {
@@ -49,10 +57,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
             let t = Triangulation::new(pts)?;
             let seconds = start.elapsed().as_secs_f64();
             let triangles = t.triangles().count();
+            let rss = peak_rss_mb().map(|m| format!("{m:.1}")).unwrap_or_else(|| "null".into());
             if s.json {
-                println!("{{\"n\": {}, \"seconds\": {seconds:.6}, \"triangles\": {triangles}}}", s.n);
+                println!("{{\"n\": {}, \"seconds\": {seconds:.6}, \"triangles\": {triangles}, \"peak_rss_mb\": {rss}}}", s.n);
             } else {
-                println!("delaunay: {} points, {triangles} triangles in {seconds:.3} s", s.n);
+                println!("delaunay: {} points, {triangles} triangles in {seconds:.3} s, peak memory {rss} MB", s.n);
             }
             Ok(())
         }

@@ -271,3 +271,4 @@ impl PointSet {
         self.point(a) == self.point(b)
     }
 }
+

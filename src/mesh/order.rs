@@ -24,17 +24,40 @@ impl SplitMix64 {
     }
 }
 
-/// Hilbert index of (x, y) on a 2^16 x 2^16 grid.
+/// Hilbert index of (x, y) on a 2^16 x 2^16 grid, branch-free.
+///
+/// The classic loop (Wikipedia's `xy2d`) reads one bit of x and y per
+/// level, emits the quadrant digit (3x) XOR y, and then, when y's bit is 0,
+/// swaps the remaining coordinates (and complements them when x's bit is
+/// 1). Swapping and complementing commute and are involutions, so the
+/// accumulated transform is two flags updated by XOR.
 #[inline]
-pub fn hilbert16(mut x: u32, mut y: u32) -> u32 {
+pub fn hilbert16(x: u32, y: u32) -> u32 {
     debug_assert!(x <= 0xFFFF && y <= 0xFFFF);
+    let (mut swap, mut flip) = (0u32, 0u32);
+    let mut d = 0u32;
+    for level in (0..16).rev() {
+        let mut xb = ((x >> level) & 1) ^ flip;
+        let mut yb = ((y >> level) & 1) ^ flip;
+        let t = (xb ^ yb) & swap.wrapping_neg();
+        xb ^= t;
+        yb ^= t;
+        d = (d << 2) | ((3 * xb) ^ yb);
+        let turn = 1 ^ yb;
+        swap ^= turn;
+        flip ^= turn & xb;
+    }
+    d
+}
+
+/// The textbook loop, kept as the reference for `hilbert16`.
+pub fn hilbert16_reference(mut x: u32, mut y: u32) -> u32 {
     let mut d: u32 = 0;
     let mut s: u32 = 1 << 15;
     while s > 0 {
         let rx = u32::from(x & s != 0);
         let ry = u32::from(y & s != 0);
         d += s * s * ((3 * rx) ^ ry);
-        // Rotate the quadrant so the curve stays continuous.
         if ry == 0 {
             if rx == 1 {
                 x = 0xFFFF - x;
@@ -45,6 +68,37 @@ pub fn hilbert16(mut x: u32, mut y: u32) -> u32 {
         s >>= 1;
     }
     d
+}
+
+/// Sorts (key, value) pairs by key: least-significant-digit radix sort,
+/// 8-bit digits, skipping digits on which all keys agree. Stable.
+pub fn radix_sort(items: &mut Vec<(u64, u32)>) {
+    let n = items.len();
+    let (mut or, mut and) = (0u64, u64::MAX);
+    for it in items.iter() {
+        or |= it.0;
+        and &= it.0;
+    }
+    let varying = or ^ and;
+    let mut buf: Vec<(u64, u32)> = vec![(0, 0); n];
+    for shift in (0..64).step_by(8) {
+        if (varying >> shift) & 0xFF == 0 {
+            continue;
+        }
+        let mut count = [0usize; 257];
+        for it in items.iter() {
+            count[((it.0 >> shift) & 0xFF) as usize + 1] += 1;
+        }
+        for k in 1..257 {
+            count[k] += count[k - 1];
+        }
+        for it in items.iter() {
+            let b = ((it.0 >> shift) & 0xFF) as usize;
+            buf[count[b]] = *it;
+            count[b] += 1;
+        }
+        std::mem::swap(items, &mut buf);
+    }
 }
 
 /// A BRIO: point i goes to round r with probability about 2^-(R-r), the
@@ -80,7 +134,7 @@ pub fn brio_hilbert(points: &[[f64; 2]], seed: u64) -> Vec<u32> {
             ((round << 32) | h, i as u32)
         })
         .collect();
-    keys.sort_unstable_by_key(|k| k.0);
+    radix_sort(&mut keys);
     keys.into_iter().map(|(_, i)| i).collect()
 }
 
@@ -93,7 +147,7 @@ mod tests {
         // On the 2^16 grid restricted to the first 4x4 cells, the curve
         // visits 16 distinct indices, consecutive ones at adjacent cells.
         let mut cells: Vec<(u32, u32, u32)> =
-            (0..4).flat_map(|x| (0..4).map(move |y| (hilbert16(x, y), x, y))).collect();
+            (0..4).flat_map(|x| (0..4).map(move |y| (hilbert16_reference(x, y), x, y))).collect();
         cells.sort();
         let idx: Vec<u32> = cells.iter().map(|c| c.0).collect();
         let mut dedup = idx.clone();
@@ -103,6 +157,28 @@ mod tests {
             let (dx, dy) = ((w[0].1 as i32 - w[1].1 as i32).abs(), (w[0].2 as i32 - w[1].2 as i32).abs());
             assert_eq!(dx + dy, 1, "cells {:?} and {:?} are not adjacent", w[0], w[1]);
         }
+    }
+
+    #[test]
+    fn branch_free_hilbert_matches_the_textbook_loop() {
+        let mut rng = SplitMix64(3);
+        for _ in 0..100_000 {
+            let (x, y) = ((rng.next_u64() & 0xFFFF) as u32, (rng.next_u64() & 0xFFFF) as u32);
+            assert_eq!(hilbert16(x, y), hilbert16_reference(x, y), "({x}, {y})");
+        }
+        for (x, y) in [(0, 0), (0xFFFF, 0), (0, 0xFFFF), (0xFFFF, 0xFFFF)] {
+            assert_eq!(hilbert16(x, y), hilbert16_reference(x, y));
+        }
+    }
+
+    #[test]
+    fn radix_sort_sorts_stably() {
+        let mut rng = SplitMix64(4);
+        let mut v: Vec<(u64, u32)> = (0..10_000).map(|i| (rng.next_u64() % 5000 << 20, i)).collect();
+        let mut expected = v.clone();
+        expected.sort_by_key(|k| k.0);
+        radix_sort(&mut v);
+        assert_eq!(v, expected);
     }
 
     #[test]
