@@ -15,17 +15,23 @@ fn delaunay(c: &mut Criterion) {
     for &n in &[10_000usize, 100_000, 1_000_000] {
         let pts = uniform_points(n, 1);
         g.bench_with_input(BenchmarkId::new("sadr", n), &pts, |b, pts| {
-            b.iter(|| Triangulation::new(PointSet::from_f64(pts).expect("finite")).expect("triangulation"))
+            b.iter(|| {
+                Triangulation::new(PointSet::from_f64(pts).expect("finite")).expect("triangulation")
+            })
         });
         g.bench_with_input(BenchmarkId::new("spade_bulk_load", n), &pts, |b, pts| {
             b.iter(|| {
-                let v: Vec<spade::Point2<f64>> = pts.iter().map(|p| spade::Point2::new(p[0], p[1])).collect();
+                let v: Vec<spade::Point2<f64>> =
+                    pts.iter().map(|p| spade::Point2::new(p[0], p[1])).collect();
                 spade::DelaunayTriangulation::<spade::Point2<f64>>::bulk_load(v).expect("spade")
             })
         });
         g.bench_with_input(BenchmarkId::new("delaunator", n), &pts, |b, pts| {
             b.iter(|| {
-                let v: Vec<delaunator::Point> = pts.iter().map(|p| delaunator::Point { x: p[0], y: p[1] }).collect();
+                let v: Vec<delaunator::Point> = pts
+                    .iter()
+                    .map(|p| delaunator::Point { x: p[0], y: p[1] })
+                    .collect();
                 delaunator::triangulate(&v)
             })
         });

@@ -16,24 +16,40 @@ use std::time::Instant;
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let peer = args.get(1).map(String::as_str).unwrap_or("sadr");
-    let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1_000_000);
+    let n: usize = args
+        .get(2)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1_000_000);
     let seed: u64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1);
     let pts = uniform_points(n, seed);
     if peer == "dump" {
         let path = args.get(3).expect("dump N FILE");
-        let bytes: Vec<u8> = pts.iter().flat_map(|p| [p[0].to_le_bytes(), p[1].to_le_bytes()]).flatten().collect();
+        let bytes: Vec<u8> = pts
+            .iter()
+            .flat_map(|p| [p[0].to_le_bytes(), p[1].to_le_bytes()])
+            .flatten()
+            .collect();
         std::fs::write(path, bytes).expect("write points");
         return;
     }
     let start = Instant::now();
     let triangles = match peer {
-        "sadr" => Triangulation::new(PointSet::from_f64(&pts).expect("finite")).expect("sadr").triangles().count(),
+        "sadr" => Triangulation::new(PointSet::from_f64(&pts).expect("finite"))
+            .expect("sadr")
+            .triangles()
+            .count(),
         "spade" => {
-            let v: Vec<spade::Point2<f64>> = pts.iter().map(|p| spade::Point2::new(p[0], p[1])).collect();
-            spade::DelaunayTriangulation::<spade::Point2<f64>>::bulk_load(v).expect("spade").num_inner_faces()
+            let v: Vec<spade::Point2<f64>> =
+                pts.iter().map(|p| spade::Point2::new(p[0], p[1])).collect();
+            spade::DelaunayTriangulation::<spade::Point2<f64>>::bulk_load(v)
+                .expect("spade")
+                .num_inner_faces()
         }
         "delaunator" => {
-            let v: Vec<delaunator::Point> = pts.iter().map(|p| delaunator::Point { x: p[0], y: p[1] }).collect();
+            let v: Vec<delaunator::Point> = pts
+                .iter()
+                .map(|p| delaunator::Point { x: p[0], y: p[1] })
+                .collect();
             delaunator::triangulate(&v).triangles.len() / 3
         }
         "cdt" => {

@@ -51,19 +51,44 @@ fn compare(name: &str, points: &[Point], cgal: &Value) -> &'static str {
         // Cocircular points: several Delaunay triangulations exist. CGAL's
         // must be one (checked exactly) with the same number of triangles.
         assert_eq!(ours.len(), theirs.len(), "{name}: triangle count differs");
-        let theirs_t = Triangulation::from_triangles(point_set(points), &theirs).unwrap_or_else(|e| panic!("{name}: CGAL's mesh: {e}"));
-        theirs_t.check_delaunay().unwrap_or_else(|e| panic!("{name}: CGAL's mesh is not Delaunay for sadr: {e}"));
-        assert_eq!(t.hull().len(), theirs_t.hull().len(), "{name}: hull differs");
+        let theirs_t = Triangulation::from_triangles(point_set(points), &theirs)
+            .unwrap_or_else(|e| panic!("{name}: CGAL's mesh: {e}"));
+        theirs_t
+            .check_delaunay()
+            .unwrap_or_else(|e| panic!("{name}: CGAL's mesh is not Delaunay for sadr: {e}"));
+        assert_eq!(
+            t.hull().len(),
+            theirs_t.hull().len(),
+            "{name}: hull differs"
+        );
     }
     t.check_delaunay().unwrap_or_else(|e| panic!("{name}: {e}"));
     let circles = cgal["circumcircles"].as_array().expect("circumcircles");
     assert_eq!(circles.len(), theirs.len());
     for c in circles {
-        let tri: Vec<usize> = c["triangle"].as_array().expect("triangle").iter().map(|v| v.as_u64().expect("index") as usize).collect();
-        let (centre, r2) = circumcircle(&points[tri[0]], &points[tri[1]], &points[tri[2]]).expect("non-degenerate");
-        assert_eq!(centre.x, rat(&c["center"][0]), "{name}: circumcentre x of {tri:?}");
-        assert_eq!(centre.y, rat(&c["center"][1]), "{name}: circumcentre y of {tri:?}");
-        assert_eq!(r2, rat(&c["squared_radius"]), "{name}: squared radius of {tri:?}");
+        let tri: Vec<usize> = c["triangle"]
+            .as_array()
+            .expect("triangle")
+            .iter()
+            .map(|v| v.as_u64().expect("index") as usize)
+            .collect();
+        let (centre, r2) = circumcircle(&points[tri[0]], &points[tri[1]], &points[tri[2]])
+            .expect("non-degenerate");
+        assert_eq!(
+            centre.x,
+            rat(&c["center"][0]),
+            "{name}: circumcentre x of {tri:?}"
+        );
+        assert_eq!(
+            centre.y,
+            rat(&c["center"][1]),
+            "{name}: circumcentre y of {tri:?}"
+        );
+        assert_eq!(
+            r2,
+            rat(&c["squared_radius"]),
+            "{name}: squared radius of {tri:?}"
+        );
     }
     if generic {
         "generic"
@@ -83,7 +108,8 @@ fn regenerate() {
         obj.insert("kind".into(), Value::String(kind.into()));
         obj.insert("points".into(), points_json(&points));
         let text = serde_json::to_string(&out).expect("json");
-        std::fs::write(fixture_dir().join(format!("{name}.json")), text + "\n").expect("write fixture");
+        std::fs::write(fixture_dir().join(format!("{name}.json")), text + "\n")
+            .expect("write fixture");
         eprintln!("wrote fixture {name} ({kind})");
     }
 }
@@ -98,27 +124,48 @@ fn fixtures_agree_exactly_with_cgal() {
     assert!(cases.len() >= 20);
     for (name, points) in &cases {
         let path = fixture_dir().join(format!("{name}.json"));
-        let text = std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("missing fixture {} (make fixtures)", path.display()));
+        let text = std::fs::read_to_string(&path)
+            .unwrap_or_else(|_| panic!("missing fixture {} (make fixtures)", path.display()));
         let fx: Value = serde_json::from_str(&text).expect("fixture JSON");
         // The committed input must be the case as generated today.
-        let stored: Vec<Point> = fx["points"].as_array().expect("points").iter().map(|p| Point::new(rat(&p[0]), rat(&p[1]))).collect();
-        assert_eq!(&stored, points, "{name}: fixture input differs from the generator");
+        let stored: Vec<Point> = fx["points"]
+            .as_array()
+            .expect("points")
+            .iter()
+            .map(|p| Point::new(rat(&p[0]), rat(&p[1])))
+            .collect();
+        assert_eq!(
+            &stored, points,
+            "{name}: fixture input differs from the generator"
+        );
         let kind = compare(name, points, &fx);
         assert_eq!(fx["kind"].as_str(), Some(kind), "{name}: kind");
         *kinds.entry(kind).or_insert(0) += 1;
     }
-    assert!(kinds.get("generic").copied().unwrap_or(0) >= 12, "{kinds:?}");
-    assert!(kinds.get("degenerate").copied().unwrap_or(0) >= 3, "{kinds:?}");
+    assert!(
+        kinds.get("generic").copied().unwrap_or(0) >= 12,
+        "{kinds:?}"
+    );
+    assert!(
+        kinds.get("degenerate").copied().unwrap_or(0) >= 3,
+        "{kinds:?}"
+    );
 }
 
 #[test]
 fn live_differential_against_cgal() {
     let Some(bin) = cgal_dt() else {
-        assert!(!cgal_required(), "SADR_REQUIRE_CGAL=1 but CGAL (libcgal-dev) is not installed");
+        assert!(
+            !cgal_required(),
+            "SADR_REQUIRE_CGAL=1 but CGAL (libcgal-dev) is not installed"
+        );
         eprintln!("CGAL not installed: live differential test skipped");
         return;
     };
-    let seed = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_nanos() as u64).unwrap_or(1);
+    let seed = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_nanos() as u64)
+        .unwrap_or(1);
     eprintln!("live CGAL differential run, seed {seed}");
     let fresh = [
         ("uniform", uniform(3000, seed, 1.0, 0.0)),

@@ -23,7 +23,9 @@ fn sadr(args: &[&str], stdin: Option<&str>) -> Output {
 }
 
 fn tmp(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli").join(name);
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("cli")
+        .join(name);
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("tmp dir");
     dir
@@ -66,7 +68,10 @@ fn stdin_json_and_exact_numbers() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("collinear"), "{}", stderr(&o));
     // Rounded to f64 they are not collinear.
-    let o = sadr(&["triangulate", "-", "--json", "--parse", "f64"], Some(text));
+    let o = sadr(
+        &["triangulate", "-", "--json", "--parse", "f64"],
+        Some(text),
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("\"triangles\": [["), "{}", stdout(&o));
 }
@@ -74,12 +79,22 @@ fn stdin_json_and_exact_numbers() {
 #[test]
 fn node_output_round_trips_exactly_and_keeps_the_base() {
     let dir = tmp("node");
-    let input = write(&dir, "in.node", "5 2 0 0\n0 0 0\n1 1/3 0\n2 0.1 1\n3 1 1\n4 1/7 2/7\n");
+    let input = write(
+        &dir,
+        "in.node",
+        "5 2 0 0\n0 0 0\n1 1/3 0\n2 0.1 1\n3 1 1\n4 1/7 2/7\n",
+    );
     let prefix = dir.join("out").to_string_lossy().into_owned();
     let o = sadr(&["triangulate", &input, "-o", &prefix], None);
     assert!(o.status.success(), "{}", stderr(&o));
     let node = std::fs::read_to_string(format!("{prefix}.node")).expect("node written");
-    assert!(node.contains("\n0 0 0\n") && node.contains("\n1 1/3 0\n") && node.contains("\n2 0.1 1\n") && node.contains("\n4 1/7 2/7\n"), "{node}");
+    assert!(
+        node.contains("\n0 0 0\n")
+            && node.contains("\n1 1/3 0\n")
+            && node.contains("\n2 0.1 1\n")
+            && node.contains("\n4 1/7 2/7\n"),
+        "{node}"
+    );
     let ele = std::fs::read_to_string(format!("{prefix}.ele")).expect("ele written");
     assert!(ele.starts_with("4 3 0\n0 "), "{ele}");
     // Reading the output gives the same triangulation.
@@ -99,9 +114,16 @@ fn f64_parsing_is_written_exactly() {
     let dir = tmp("f64");
     let xy = write(&dir, "in.txt", "0.1 0\n1 0\n0 1\n");
     let prefix = dir.join("o").to_string_lossy().into_owned();
-    assert!(sadr(&["triangulate", &xy, "-o", &prefix, "--parse", "f64"], None).status.success());
+    assert!(
+        sadr(&["triangulate", &xy, "-o", &prefix, "--parse", "f64"], None)
+            .status
+            .success()
+    );
     let node = std::fs::read_to_string(format!("{prefix}.node")).expect("node");
-    assert!(node.contains("1 0.1000000000000000055511151231257827021181583404541015625 0"), "{node}");
+    assert!(
+        node.contains("1 0.1000000000000000055511151231257827021181583404541015625 0"),
+        "{node}"
+    );
 }
 
 #[test]
@@ -112,12 +134,18 @@ fn svg_and_dcel_outputs() {
     let dcel = dir.join("m.dcel").to_string_lossy().into_owned();
     let o = sadr(&["triangulate", &xy, "--svg", &svg, "--dcel", &dcel], None);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert_eq!(stdout(&o), "5 points, 4 triangles, 4 hull vertices, 0 duplicates\n");
+    assert_eq!(
+        stdout(&o),
+        "5 points, 4 triangles, 4 hull vertices, 0 duplicates\n"
+    );
     let s = std::fs::read_to_string(&svg).expect("svg");
     assert!(s.starts_with("<svg") && s.matches("<circle").count() == 5);
     let d = std::fs::read_to_string(&dcel).expect("dcel");
     assert!(d.starts_with("sadr-dcel 1\nvertices 5\n"));
-    assert!(d.contains("\nv 4 2 2.5\n") || d.contains("\nv 4 2 5/2\n"), "{d}");
+    assert!(
+        d.contains("\nv 4 2 2.5\n") || d.contains("\nv 4 2 5/2\n"),
+        "{d}"
+    );
 }
 
 /// Bad input: exit status 1, one line on stderr that says what is wrong,
@@ -127,14 +155,34 @@ fn rejects(name: &str, file: &str, text: &str, needle: &str) {
     let input = write(&dir, file, text);
     let prefix = dir.join("out").to_string_lossy().into_owned();
     let svg = dir.join("out.svg").to_string_lossy().into_owned();
-    let o = sadr(&["triangulate", &input, "-o", &prefix, "--svg", &svg, "--json"], None);
+    let o = sadr(
+        &[
+            "triangulate",
+            &input,
+            "-o",
+            &prefix,
+            "--svg",
+            &svg,
+            "--json",
+        ],
+        None,
+    );
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{name}: {err}");
     assert_eq!(err.lines().count(), 1, "{name}: {err}");
-    assert!(err.starts_with("sadr: error: ") && err.contains(needle), "{name}: {err}");
-    assert!(!err.contains("internal error") && !err.contains("panicked"), "{name}: {err}");
+    assert!(
+        err.starts_with("sadr: error: ") && err.contains(needle),
+        "{name}: {err}"
+    );
+    assert!(
+        !err.contains("internal error") && !err.contains("panicked"),
+        "{name}: {err}"
+    );
     assert!(stdout(&o).is_empty(), "{name}");
-    let left: Vec<_> = std::fs::read_dir(&dir).expect("dir").map(|e| e.expect("entry").file_name()).collect();
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .expect("dir")
+        .map(|e| e.expect("entry").file_name())
+        .collect();
     assert_eq!(left.len(), 1, "{name}: files left behind: {left:?}");
 }
 
@@ -148,16 +196,36 @@ fn bad_inputs_fail_cleanly() {
     rejects("one", "a.txt", "1 2\n", "at least 3 distinct points, got 1");
     rejects("two", "a.txt", "1 2\n3 4\n", "got 2");
     rejects("dups", "a.txt", "1 2\n1 2\n1 2\n1.0 2.00\n", "got 1");
-    rejects("collinear", "a.txt", "0 0\n1 1\n2 2\n1/2 1/2\n", "collinear");
+    rejects(
+        "collinear",
+        "a.txt",
+        "0 0\n1 1\n2 2\n1/2 1/2\n",
+        "collinear",
+    );
     rejects("malformed", "a.txt", "0 0\n1 1\n2 x\n", "a.txt:3:");
     rejects("fields", "a.txt", "0 0\n1 1 1\n", "a.txt:2:");
     rejects("zero-den", "a.txt", "0 0\n1/0 1\n2 3\n", "zero denominator");
     rejects("poly", "a.poly", "0 2 0 0\n", "not .poly");
     rejects("ele", "a.ele", "1 3 0\n", "not .ele");
     rejects("json", "a.json", "{\"points\": [[0, 0], [1]]}", "points[1]");
-    rejects("json-syntax", "a.json", "{\"points\": [[0, 0]", "malformed JSON");
-    rejects("json-type", "a.json", "{\"points\": [[0, true], [1, 1], [2, 0]]}", "neither a number nor a string");
-    rejects("node-count", "a.node", "4 2 0 0\n1 0 0\n2 1 0\n3 0 1\n", "ends after 3");
+    rejects(
+        "json-syntax",
+        "a.json",
+        "{\"points\": [[0, 0]",
+        "malformed JSON",
+    );
+    rejects(
+        "json-type",
+        "a.json",
+        "{\"points\": [[0, true], [1, 1], [2, 0]]}",
+        "neither a number nor a string",
+    );
+    rejects(
+        "node-count",
+        "a.node",
+        "4 2 0 0\n1 0 0\n2 1 0\n3 0 1\n",
+        "ends after 3",
+    );
     rejects("node-dim", "a.node", "3 3 0 0\n1 0 0 0\n", "dimension");
     rejects("binary", "a.txt", "\u{0}\u{1}\u{2}", "a.txt:1:");
 }
@@ -182,7 +250,10 @@ fn invalid_utf8_and_missing_files() {
 
 #[test]
 fn bench_delaunay_json() {
-    let o = sadr(&["bench", "delaunay", "--n", "2000", "--seed", "3", "--json"], None);
+    let o = sadr(
+        &["bench", "delaunay", "--n", "2000", "--seed", "3", "--json"],
+        None,
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
     assert_eq!(v["n"], 2000);
@@ -203,7 +274,13 @@ fn demo_runs_and_checks_itself() {
     assert!(text.contains("triangles         40"));
     assert!(text.contains("duplicates        [[6, 22]]"));
     assert!(text.contains("DCEL round trip   identical"));
-    for f in ["demo.node", "demo.ele", "demo.svg", "demo.dcel", "demo.json"] {
+    for f in [
+        "demo.node",
+        "demo.ele",
+        "demo.svg",
+        "demo.dcel",
+        "demo.json",
+    ] {
         assert!(Path::new(&out).join(f).exists(), "{f}");
     }
 }

@@ -18,7 +18,11 @@ fn brute_force_delaunay(t: &Triangulation) {
     for [a, b, c] in t.triangles() {
         assert_eq!(pts.orient(a, b, c), Sign::Positive);
         for d in 0..n {
-            assert_ne!(pts.incircle(a, b, c, d), Sign::Positive, "point {d} inside circle of ({a}, {b}, {c})");
+            assert_ne!(
+                pts.incircle(a, b, c, d),
+                Sign::Positive,
+                "point {d} inside circle of ({a}, {b}, {c})"
+            );
         }
     }
     let dropped: Vec<u32> = t.duplicates().iter().map(|d| d.1).collect();
@@ -35,7 +39,8 @@ fn euler(t: &Triangulation) {
 }
 
 fn tri(points: Vec<Point>) -> Triangulation {
-    let t = Triangulation::new(PointSet::from_points(points).expect("points")).expect("triangulation");
+    let t =
+        Triangulation::new(PointSet::from_points(points).expect("points")).expect("triangulation");
     t.check_delaunay().expect("locally Delaunay");
     euler(&t);
     t
@@ -43,9 +48,18 @@ fn tri(points: Vec<Point>) -> Triangulation {
 
 #[test]
 fn square_with_centre() {
-    let pts = vec![f64_point(0.0, 0.0), f64_point(2.0, 0.0), f64_point(2.0, 2.0), f64_point(0.0, 2.0), f64_point(1.0, 1.0)];
+    let pts = vec![
+        f64_point(0.0, 0.0),
+        f64_point(2.0, 0.0),
+        f64_point(2.0, 2.0),
+        f64_point(0.0, 2.0),
+        f64_point(1.0, 1.0),
+    ];
     let t = tri(pts);
-    assert_eq!(t.canonical_triangles(), vec![[0, 1, 4], [0, 4, 3], [1, 2, 4], [2, 3, 4]]);
+    assert_eq!(
+        t.canonical_triangles(),
+        vec![[0, 1, 4], [0, 4, 3], [1, 2, 4], [2, 3, 4]]
+    );
     assert_eq!(t.hull().len(), 4);
 }
 
@@ -60,7 +74,9 @@ fn random_sets_are_globally_delaunay() {
 
 #[test]
 fn full_grid_is_degenerate_but_valid_and_deterministic() {
-    let pts: Vec<Point> = (0..30).flat_map(|x| (0..30).map(move |y| f64_point(x as f64, y as f64))).collect();
+    let pts: Vec<Point> = (0..30)
+        .flat_map(|x| (0..30).map(move |y| f64_point(x as f64, y as f64)))
+        .collect();
     let t1 = tri(pts.clone());
     let t2 = tri(pts);
     assert_eq!(t1.canonical_triangles(), t2.canonical_triangles());
@@ -102,7 +118,9 @@ fn duplicates_keep_the_smallest_index() {
     ];
     let t = tri(pts);
     assert_eq!(t.duplicates(), &[(0, 4), (1, 5), (0, 6)]);
-    assert!(t.triangles().all(|tr| !tr.contains(&4) && !tr.contains(&5) && !tr.contains(&6)));
+    assert!(t
+        .triangles()
+        .all(|tr| !tr.contains(&4) && !tr.contains(&5) && !tr.contains(&6)));
     // The same when the duplicates come first in insertion order: the
     // insertion order is spatial, so vary the data until every group's
     // first-inserted point is not its smallest index.
@@ -122,12 +140,29 @@ fn duplicates_keep_the_smallest_index() {
 
 #[test]
 fn errors() {
-    let e = |pts: Vec<Point>| Triangulation::new(PointSet::from_points(pts).expect("points")).unwrap_err();
+    let e = |pts: Vec<Point>| {
+        Triangulation::new(PointSet::from_points(pts).expect("points")).unwrap_err()
+    };
     assert_eq!(e(vec![]), TriangulationError::TooFewPoints { distinct: 0 });
-    assert_eq!(e(vec![f64_point(1.0, 2.0)]), TriangulationError::TooFewPoints { distinct: 1 });
-    assert_eq!(e(vec![f64_point(1.0, 2.0); 5]), TriangulationError::TooFewPoints { distinct: 1 });
-    assert_eq!(e(vec![f64_point(1.0, 2.0), f64_point(3.0, 2.0), f64_point(1.0, 2.0)]), TriangulationError::TooFewPoints { distinct: 2 });
-    let line: Vec<Point> = (0..10).map(|i| Point::new(Rational::from((i, 3)), Rational::from((2 * i, 3)))).collect();
+    assert_eq!(
+        e(vec![f64_point(1.0, 2.0)]),
+        TriangulationError::TooFewPoints { distinct: 1 }
+    );
+    assert_eq!(
+        e(vec![f64_point(1.0, 2.0); 5]),
+        TriangulationError::TooFewPoints { distinct: 1 }
+    );
+    assert_eq!(
+        e(vec![
+            f64_point(1.0, 2.0),
+            f64_point(3.0, 2.0),
+            f64_point(1.0, 2.0)
+        ]),
+        TriangulationError::TooFewPoints { distinct: 2 }
+    );
+    let line: Vec<Point> = (0..10)
+        .map(|i| Point::new(Rational::from((i, 3)), Rational::from((2 * i, 3))))
+        .collect();
     assert_eq!(e(line), TriangulationError::AllCollinear);
 }
 
@@ -141,7 +176,10 @@ fn insertion_order_does_not_matter_on_generic_input() {
     let n = pts.len() as u32;
     let mapped: Vec<[u32; 3]> = {
         let r = tri(rev);
-        let mut m: Vec<[u32; 3]> = r.triangles().map(|tr| sadr::mesh::delaunay::rotate_min_first(tr.map(|v| n - 1 - v))).collect();
+        let mut m: Vec<[u32; 3]> = r
+            .triangles()
+            .map(|tr| sadr::mesh::delaunay::rotate_min_first(tr.map(|v| n - 1 - v)))
+            .collect();
         m.sort_unstable();
         m
     };
@@ -151,10 +189,13 @@ fn insertion_order_does_not_matter_on_generic_input() {
 #[test]
 fn extreme_magnitudes() {
     for scale in [1e300, 1e-300, 1e-320] {
-        let pts: Vec<Point> = uniform(200, 3, 1.0, 0.0).iter().map(|p| {
-            let a = p.approx();
-            f64_point(a[0] * scale, a[1] * scale)
-        }).collect();
+        let pts: Vec<Point> = uniform(200, 3, 1.0, 0.0)
+            .iter()
+            .map(|p| {
+                let a = p.approx();
+                f64_point(a[0] * scale, a[1] * scale)
+            })
+            .collect();
         let t = tri(pts);
         brute_force_delaunay(&t);
     }
@@ -168,8 +209,12 @@ fn near_degenerate_clusters() {
         for j in 0..12 {
             let mut x = 1e6f64;
             let mut y = 1e6f64;
-            for _ in 0..i { x = x.next_up(); }
-            for _ in 0..(j * j % 7) { y = y.next_up(); }
+            for _ in 0..i {
+                x = x.next_up();
+            }
+            for _ in 0..(j * j % 7) {
+                y = y.next_up();
+            }
             pts.push(f64_point(x, y + j as f64 * 1e-9));
         }
     }
@@ -178,14 +223,35 @@ fn near_degenerate_clusters() {
 
 #[test]
 fn from_triangles_rejects_invalid_meshes() {
-    let pts = PointSet::from_points(vec![f64_point(0.0, 0.0), f64_point(1.0, 0.0), f64_point(1.0, 1.0), f64_point(0.0, 1.0)]).expect("points");
+    let pts = PointSet::from_points(vec![
+        f64_point(0.0, 0.0),
+        f64_point(1.0, 0.0),
+        f64_point(1.0, 1.0),
+        f64_point(0.0, 1.0),
+    ])
+    .expect("points");
     assert!(Triangulation::from_triangles(pts.clone(), &[[0, 1, 2], [0, 2, 3]]).is_ok());
-    assert!(Triangulation::from_triangles(pts.clone(), &[[0, 2, 1], [0, 3, 2]]).unwrap_err().contains("counter-clockwise"));
+    assert!(
+        Triangulation::from_triangles(pts.clone(), &[[0, 2, 1], [0, 3, 2]])
+            .unwrap_err()
+            .contains("counter-clockwise")
+    );
     assert!(Triangulation::from_triangles(pts.clone(), &[[0, 1, 2]]).is_ok());
     assert!(Triangulation::from_triangles(pts.clone(), &[[0, 1, 2], [0, 1, 3]]).is_err());
-    let pts5 = PointSet::from_points(vec![f64_point(0.0, 0.0), f64_point(2.0, 0.0), f64_point(1.0, 0.5), f64_point(2.0, 2.0), f64_point(0.0, 2.0)]).expect("points");
+    let pts5 = PointSet::from_points(vec![
+        f64_point(0.0, 0.0),
+        f64_point(2.0, 0.0),
+        f64_point(1.0, 0.5),
+        f64_point(2.0, 2.0),
+        f64_point(0.0, 2.0),
+    ])
+    .expect("points");
     // A non-convex boundary (vertex 2 reflex) is not a triangulation of the hull.
-    assert!(Triangulation::from_triangles(pts5, &[[0, 2, 4], [2, 3, 4], [2, 1, 3]]).unwrap_err().contains("convex"));
+    assert!(
+        Triangulation::from_triangles(pts5, &[[0, 2, 4], [2, 3, 4], [2, 1, 3]])
+            .unwrap_err()
+            .contains("convex")
+    );
 }
 
 proptest! {

@@ -39,7 +39,10 @@ fn dcel_reader_checks_pointers() {
     let t = Triangulation::new(point_set(&uniform(20, 5, 1.0, 0.0))).expect("triangulation");
     let text = write_dcel(&t);
     let lines: Vec<&str> = text.lines().collect();
-    let h0 = lines.iter().position(|l| l.starts_with("h 0 ")).expect("h 0");
+    let h0 = lines
+        .iter()
+        .position(|l| l.starts_with("h 0 "))
+        .expect("h 0");
     let corrupt = |i: usize, new: &str| -> String {
         let mut l: Vec<String> = lines.iter().map(|s| s.to_string()).collect();
         l[i] = new.to_string();
@@ -47,19 +50,36 @@ fn dcel_reader_checks_pointers() {
     };
     let f: Vec<&str> = lines[h0].split_whitespace().collect();
     for (bad, needle) in [
-        (format!("h 0 {} {} {} {} {}", f[2], 1, f[4], f[5], f[6]), "twin"),
-        (format!("h 0 {} {} {} {} {}", f[2], f[3], f[4], f[6], f[6]), "next and prev"),
-        (format!("h 0 {} {} 999999 {} {}", f[2], f[3], f[5], f[6]), "face does not exist"),
+        (
+            format!("h 0 {} {} {} {} {}", f[2], 1, f[4], f[5], f[6]),
+            "twin",
+        ),
+        (
+            format!("h 0 {} {} {} {} {}", f[2], f[3], f[4], f[6], f[6]),
+            "next and prev",
+        ),
+        (
+            format!("h 0 {} {} 999999 {} {}", f[2], f[3], f[5], f[6]),
+            "face does not exist",
+        ),
         (format!("h 0 {}", f[2]), "expected a 'h' record"),
-        (format!("h 0 99999 {} {} {} {}", f[3], f[4], f[5], f[6]), "not an index below"),
+        (
+            format!("h 0 99999 {} {} {} {}", f[3], f[4], f[5], f[6]),
+            "not an index below",
+        ),
     ] {
-        let e = read_dcel("t.dcel", &corrupt(h0, &bad)).map(|_| ()).unwrap_err();
+        let e = read_dcel("t.dcel", &corrupt(h0, &bad))
+            .map(|_| ())
+            .unwrap_err();
         assert!(e.message.contains(needle), "{bad}: {}", e.message);
     }
     assert!(read_dcel("t.dcel", "sadr-dcel 2\n").is_err());
     assert!(read_dcel("t.dcel", "").is_err());
     // Moving a vertex so that a triangle turns clockwise is caught exactly.
-    let v1 = lines.iter().position(|l| l.starts_with("v 1 ")).expect("v 1");
+    let v1 = lines
+        .iter()
+        .position(|l| l.starts_with("v 1 "))
+        .expect("v 1");
     let moved = corrupt(v1, "v 1 100 100");
     assert!(read_dcel("t.dcel", &moved).is_err());
 }

@@ -12,7 +12,8 @@ use sadr::geom::{Point, PointSet};
 
 /// orient and incircle straight from the definitions, in rug rationals.
 fn orient_rat(a: &Point, b: &Point, c: &Point) -> Sign {
-    let v = Rational::from(&b.x - &a.x) * Rational::from(&c.y - &a.y) - Rational::from(&b.y - &a.y) * Rational::from(&c.x - &a.x);
+    let v = Rational::from(&b.x - &a.x) * Rational::from(&c.y - &a.y)
+        - Rational::from(&b.y - &a.y) * Rational::from(&c.x - &a.x);
     Sign::of_ordering(v.cmp0())
 }
 
@@ -26,7 +27,9 @@ fn incircle_rat(a: &Point, b: &Point, c: &Point, d: &Point) -> Sign {
     let (ax, ay, al) = row(a);
     let (bx, by, bl) = row(b);
     let (cx, cy, cl) = row(c);
-    let m = |p: &Rational, q: &Rational, r: &Rational, s: &Rational| Rational::from(p * q) - Rational::from(r * s);
+    let m = |p: &Rational, q: &Rational, r: &Rational, s: &Rational| {
+        Rational::from(p * q) - Rational::from(r * s)
+    };
     let v = al * m(&bx, &cy, &cx, &by) + bl * m(&cx, &ay, &ax, &cy) + cl * m(&ax, &by, &bx, &ay);
     Sign::of_ordering(v.cmp0())
 }
@@ -38,12 +41,29 @@ fn check_all(points: &[Point]) {
     for a in 0..n {
         for b in 0..n {
             for c in 0..n {
-                let expected = orient_rat(&points[a as usize], &points[b as usize], &points[c as usize]);
-                assert_eq!(set.orient(a, b, c), expected, "orient {a} {b} {c} of {points:?}");
+                let expected = orient_rat(
+                    &points[a as usize],
+                    &points[b as usize],
+                    &points[c as usize],
+                );
+                assert_eq!(
+                    set.orient(a, b, c),
+                    expected,
+                    "orient {a} {b} {c} of {points:?}"
+                );
                 assert_eq!(set.orient_reference(a, b, c), expected);
                 for d in 0..n {
-                    let expected = incircle_rat(&points[a as usize], &points[b as usize], &points[c as usize], &points[d as usize]);
-                    assert_eq!(set.incircle(a, b, c, d), expected, "incircle {a} {b} {c} {d} of {points:?}");
+                    let expected = incircle_rat(
+                        &points[a as usize],
+                        &points[b as usize],
+                        &points[c as usize],
+                        &points[d as usize],
+                    );
+                    assert_eq!(
+                        set.incircle(a, b, c, d),
+                        expected,
+                        "incircle {a} {b} {c} {d} of {points:?}"
+                    );
                     assert_eq!(set.incircle_reference(a, b, c, d), expected);
                 }
             }
@@ -61,13 +81,23 @@ fn ulps(x: f64, k: i64) -> f64 {
 
 #[test]
 fn non_dyadic_rationals() {
-    let pts: Vec<Point> = [("1/3", "2/3"), ("1/10", "3/10"), ("0.7", "0.9"), ("1/3", "1/3"), ("2/3", "1"), ("1/10", "1/10")]
+    let pts: Vec<Point> = [
+        ("1/3", "2/3"),
+        ("1/10", "3/10"),
+        ("0.7", "0.9"),
+        ("1/3", "1/3"),
+        ("2/3", "1"),
+        ("1/10", "1/10"),
+    ]
+    .iter()
+    .map(|(x, y)| Point::new(q(x), q(y)))
+    .collect();
+    check_all(&pts);
+    // Exactly collinear and exactly cocircular rationals that no f64 can show.
+    let line: Vec<Point> = [("1/3", "1/7"), ("2/3", "2/7"), ("1", "3/7"), ("0", "1/2")]
         .iter()
         .map(|(x, y)| Point::new(q(x), q(y)))
         .collect();
-    check_all(&pts);
-    // Exactly collinear and exactly cocircular rationals that no f64 can show.
-    let line: Vec<Point> = [("1/3", "1/7"), ("2/3", "2/7"), ("1", "3/7"), ("0", "1/2")].iter().map(|(x, y)| Point::new(q(x), q(y))).collect();
     check_all(&line);
     check_all(&cocircular(5));
 }
@@ -80,18 +110,34 @@ fn the_regression_that_caught_a_dropped_duplicate() {
 
 #[test]
 fn grids_have_exact_zeros() {
-    let pts: Vec<Point> = (0..3).flat_map(|x| (0..3).map(move |y| f64_point(x as f64, y as f64))).collect();
+    let pts: Vec<Point> = (0..3)
+        .flat_map(|x| (0..3).map(move |y| f64_point(x as f64, y as f64)))
+        .collect();
     check_all(&pts[..6]);
     check_all(&grid_subset(5, 6, 3));
 }
 
 #[test]
 fn huge_and_tiny_magnitudes() {
-    for scale in [1e300, 1e-300, 1e-310, 1e200, 2f64.powi(-180), 2f64.powi(181)] {
-        let pts: Vec<Point> = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (0.5, 0.5), (3.0, 1.0 / 3.0)]
-            .iter()
-            .map(|&(x, y)| f64_point(x * scale, y * scale))
-            .collect();
+    for scale in [
+        1e300,
+        1e-300,
+        1e-310,
+        1e200,
+        2f64.powi(-180),
+        2f64.powi(181),
+    ] {
+        let pts: Vec<Point> = [
+            (0.0, 0.0),
+            (1.0, 0.0),
+            (1.0, 1.0),
+            (0.0, 1.0),
+            (0.5, 0.5),
+            (3.0, 1.0 / 3.0),
+        ]
+        .iter()
+        .map(|&(x, y)| f64_point(x * scale, y * scale))
+        .collect();
         check_all(&pts);
     }
 }

@@ -57,7 +57,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
             let t = Triangulation::new(pts)?;
             let seconds = start.elapsed().as_secs_f64();
             let triangles = t.triangles().count();
-            let rss = peak_rss_mb().map(|m| format!("{m:.1}")).unwrap_or_else(|| "null".into());
+            let rss = peak_rss_mb()
+                .map(|m| format!("{m:.1}"))
+                .unwrap_or_else(|| "null".into());
             if s.json {
                 println!("{{\"n\": {}, \"seconds\": {seconds:.6}, \"triangles\": {triangles}, \"peak_rss_mb\": {rss}}}", s.n);
             } else {

@@ -51,17 +51,27 @@ pub const EXAMPLE: &str = "\
 ";
 
 pub fn example() -> PointInput {
-    parse_xy("built-in example", EXAMPLE).unwrap_or(PointInput { points: Vec::new(), node_base: None })
+    parse_xy("built-in example", EXAMPLE).unwrap_or(PointInput {
+        points: Vec::new(),
+        node_base: None,
+    })
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {
     let input = example();
     let n = input.points.len();
     let t = Triangulation::new(PointSet::from_points(input.points)?)?;
-    std::fs::create_dir_all(&a.out).map_err(|e| CliError::new(format!("cannot create {}: {e}", a.out)))?;
+    std::fs::create_dir_all(&a.out)
+        .map_err(|e| CliError::new(format!("cannot create {}: {e}", a.out)))?;
     let dir = Path::new(&a.out);
     let path = |name: &str| dir.join(name).to_string_lossy().into_owned();
-    let mut out = outputs(&t, 1, Some(&path("demo")), Some(&path("demo.svg")), Some(&path("demo.dcel")));
+    let mut out = outputs(
+        &t,
+        1,
+        Some(&path("demo")),
+        Some(&path("demo.svg")),
+        Some(&path("demo.dcel")),
+    );
     out.add(path("demo.json"), triangulation_json(&t));
     let written: Vec<String> = out.paths().map(|p| p.display().to_string()).collect();
     out.commit()?;
@@ -77,9 +87,29 @@ pub fn run(a: Args) -> Result<(), CliError> {
     println!("  points            {n}");
     println!("  triangles         {}", t.triangles().count());
     println!("  hull vertices     {} ({:?})", t.hull().len(), t.hull());
-    println!("  duplicates        {:?}  [kept, dropped]", t.duplicates().iter().map(|&(k, d)| [k, d]).collect::<Vec<_>>());
-    println!("  Delaunay (exact)  {}", if delaunay.is_ok() { "yes".to_string() } else { format!("NO: {delaunay:?}") });
-    println!("  DCEL round trip   {}", if same_mesh && same_points { "identical" } else { "DIFFERENT" });
+    println!(
+        "  duplicates        {:?}  [kept, dropped]",
+        t.duplicates()
+            .iter()
+            .map(|&(k, d)| [k, d])
+            .collect::<Vec<_>>()
+    );
+    println!(
+        "  Delaunay (exact)  {}",
+        if delaunay.is_ok() {
+            "yes".to_string()
+        } else {
+            format!("NO: {delaunay:?}")
+        }
+    );
+    println!(
+        "  DCEL round trip   {}",
+        if same_mesh && same_points {
+            "identical"
+        } else {
+            "DIFFERENT"
+        }
+    );
     for w in &written {
         println!("  wrote             {w}");
     }

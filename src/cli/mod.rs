@@ -47,7 +47,10 @@ pub struct CliError {
 
 impl CliError {
     pub fn new(message: impl Into<String>) -> CliError {
-        CliError { message: message.into(), code: 1 }
+        CliError {
+            message: message.into(),
+            code: 1,
+        }
     }
 }
 
@@ -66,7 +69,12 @@ macro_rules! cli_error_from {
         }
     )*};
 }
-cli_error_from!(crate::io::IoError, crate::mesh::TriangulationError, crate::geom::PointError, std::io::Error);
+cli_error_from!(
+    crate::io::IoError,
+    crate::mesh::TriangulationError,
+    crate::geom::PointError,
+    std::io::Error
+);
 
 pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
@@ -80,8 +88,16 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
 /// exit status.
 pub fn main() -> i32 {
     std::panic::set_hook(Box::new(|info| {
-        let msg = info.payload().downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| info.payload().downcast_ref::<String>().cloned()).unwrap_or_default();
-        let place = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+        let msg = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_default();
+        let place = info
+            .location()
+            .map(|l| format!(" at {}:{}", l.file(), l.line()))
+            .unwrap_or_default();
         eprintln!("sadr: internal error{place}: {msg} (please report this)");
     }));
     let cli = Cli::parse();

@@ -47,15 +47,32 @@ pub fn triangulation_json(t: &Triangulation) -> String {
 }
 
 /// The output files a triangulation is written to (not yet committed).
-pub fn outputs(t: &Triangulation, base: u32, prefix: Option<&str>, svg_path: Option<&str>, dcel_path: Option<&str>) -> OutputSet {
+pub fn outputs(
+    t: &Triangulation,
+    base: u32,
+    prefix: Option<&str>,
+    svg_path: Option<&str>,
+    dcel_path: Option<&str>,
+) -> OutputSet {
     let mut out = OutputSet::new();
     if let Some(prefix) = prefix {
-        let points: Vec<_> = (0..t.num_points() as u32).map(|i| t.points().point(i)).collect();
-        out.add(format!("{prefix}.node"), triangle::write_node(&points, base));
-        out.add(format!("{prefix}.ele"), triangle::write_ele(&t.canonical_triangles(), base));
+        let points: Vec<_> = (0..t.num_points() as u32)
+            .map(|i| t.points().point(i))
+            .collect();
+        out.add(
+            format!("{prefix}.node"),
+            triangle::write_node(&points, base),
+        );
+        out.add(
+            format!("{prefix}.ele"),
+            triangle::write_ele(&t.canonical_triangles(), base),
+        );
     }
     if let Some(path) = svg_path {
-        out.add(path, svg::triangulation_svg(t, "sadr: Delaunay triangulation"));
+        out.add(
+            path,
+            svg::triangulation_svg(t, "sadr: Delaunay triangulation"),
+        );
     }
     if let Some(path) = dcel_path {
         out.add(path, dcel_text::write_dcel(t));
@@ -66,7 +83,13 @@ pub fn outputs(t: &Triangulation, base: u32, prefix: Option<&str>, svg_path: Opt
 pub fn run(a: Args) -> Result<(), CliError> {
     let loaded = a.input.load()?;
     let t = Triangulation::new(loaded.points)?;
-    let out = outputs(&t, loaded.node_base, a.output.as_deref(), a.svg.as_deref(), a.dcel.as_deref());
+    let out = outputs(
+        &t,
+        loaded.node_base,
+        a.output.as_deref(),
+        a.svg.as_deref(),
+        a.dcel.as_deref(),
+    );
     out.commit()?;
     if a.json {
         print!("{}", triangulation_json(&t));

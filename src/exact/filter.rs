@@ -26,7 +26,7 @@ use std::ops::{Add, Mul, Neg, Sub};
 /// Unit roundoff of f64 with round-to-nearest.
 pub const U: f64 = f64::EPSILON / 2.0;
 /// Smallest positive subnormal: the absolute error of an underflowing product.
-pub const ETA: f64 = 4.9406564584124654e-324;
+pub const ETA: f64 = 5e-324;
 /// Absolute floor below which the filter never decides (see module docs).
 const FLOOR: f64 = f64::from_bits(123u64 << 52); // 2^-900
 const MARGIN: f64 = 1.0 + 1.0 / (1u64 << 20) as f64;
@@ -50,7 +50,10 @@ impl Ef {
     /// range, where rounding error is absolute.
     #[inline]
     pub fn rounded(v: f64) -> Ef {
-        Ef { v, e: 2.0 * U * v.abs() + ETA }
+        Ef {
+            v,
+            e: 2.0 * U * v.abs() + ETA,
+        }
     }
 
     /// The exact sign if the bound proves it, else `None`.
@@ -80,7 +83,10 @@ impl Add for Ef {
     #[inline]
     fn add(self, o: Ef) -> Ef {
         let v = self.v + o.v;
-        Ef { v, e: self.e + o.e + U * v.abs() }
+        Ef {
+            v,
+            e: self.e + o.e + U * v.abs(),
+        }
     }
 }
 
@@ -89,7 +95,10 @@ impl Sub for Ef {
     #[inline]
     fn sub(self, o: Ef) -> Ef {
         let v = self.v - o.v;
-        Ef { v, e: self.e + o.e + U * v.abs() }
+        Ef {
+            v,
+            e: self.e + o.e + U * v.abs(),
+        }
     }
 }
 
@@ -97,7 +106,10 @@ impl Neg for Ef {
     type Output = Ef;
     #[inline]
     fn neg(self) -> Ef {
-        Ef { v: -self.v, e: self.e }
+        Ef {
+            v: -self.v,
+            e: self.e,
+        }
     }
 }
 
@@ -139,6 +151,6 @@ mod tests {
     fn tiny_values_go_exact() {
         let t = Ef::exact(1e-300);
         assert_eq!((t * t).sign(), None);
-        assert!(FLOOR > 0.0 && FLOOR < 1e-270);
+        assert_eq!(FLOOR, 2f64.powi(-900));
     }
 }

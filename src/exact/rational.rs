@@ -30,7 +30,10 @@ impl fmt::Display for ParseError {
 impl std::error::Error for ParseError {}
 
 fn err(text: &str, why: &'static str) -> ParseError {
-    ParseError { text: text.to_string(), why }
+    ParseError {
+        text: text.to_string(),
+        why,
+    }
 }
 
 /// Parses one exact rational.
@@ -83,13 +86,17 @@ fn parse_decimal(s: &str) -> Result<Rational, &'static str> {
             b'e' | b'E' => break,
             b'_' | b',' => return Err("digit separators are not accepted"),
             _ => {
-                return Err(if s.eq_ignore_ascii_case("nan")
-                    || s.trim_start_matches(['+', '-']).to_ascii_lowercase().starts_with("inf")
-                {
-                    "NaN and infinity are not coordinates"
-                } else {
-                    "unexpected character"
-                })
+                return Err(
+                    if s.eq_ignore_ascii_case("nan")
+                        || s.trim_start_matches(['+', '-'])
+                            .to_ascii_lowercase()
+                            .starts_with("inf")
+                    {
+                        "NaN and infinity are not coordinates"
+                    } else {
+                        "unexpected character"
+                    },
+                )
             }
         }
         i += 1;
@@ -187,7 +194,24 @@ mod tests {
 
     #[test]
     fn rejects_garbage() {
-        for bad in ["", "nan", "NaN", "inf", "-inf", "Infinity", "1/0", "0x10", "1e", "1e+", "--1", "1.2.3", "1,5", "e5", "1e99999999", "abc"] {
+        for bad in [
+            "",
+            "nan",
+            "NaN",
+            "inf",
+            "-inf",
+            "Infinity",
+            "1/0",
+            "0x10",
+            "1e",
+            "1e+",
+            "--1",
+            "1.2.3",
+            "1,5",
+            "e5",
+            "1e99999999",
+            "abc",
+        ] {
             assert!(parse_rational(bad).is_err(), "accepted {bad:?}");
         }
     }

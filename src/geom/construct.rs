@@ -43,7 +43,10 @@ mod tests {
     #[test]
     fn rational_centre() {
         let (c, r2) = circumcircle(&p(0, 0), &p(3, 0), &p(1, 1)).unwrap();
-        assert_eq!(c, Point::new(Rational::from((3, 2)), Rational::from((-1, 2))));
+        assert_eq!(
+            c,
+            Point::new(Rational::from((3, 2)), Rational::from((-1, 2)))
+        );
         assert_eq!(r2, Rational::from((5, 2)));
     }
 }

@@ -5,4 +5,4 @@ pub mod construct;
 pub mod point;
 pub mod predicates;
 
-pub use point::{Point, PointSet, PointError};
+pub use point::{Point, PointError, PointSet};

@@ -25,7 +25,10 @@ impl Point {
 
     /// The exact value of an f64 pair (fails on NaN or infinity).
     pub fn from_f64(x: f64, y: f64) -> Option<Point> {
-        Some(Point { x: Rational::from_f64(x)?, y: Rational::from_f64(y)? })
+        Some(Point {
+            x: Rational::from_f64(x)?,
+            y: Rational::from_f64(y)?,
+        })
     }
 
     pub fn approx(&self) -> [f64; 2] {
@@ -42,9 +45,14 @@ pub enum PointError {
 impl fmt::Display for PointError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            PointError::NotFinite { index } => write!(f, "point {index}: coordinate is NaN or infinite"),
+            PointError::NotFinite { index } => {
+                write!(f, "point {index}: coordinate is NaN or infinite")
+            }
             PointError::OutOfRange { index } => {
-                write!(f, "point {index}: coordinate magnitude exceeds the f64 range (about 1.8e308)")
+                write!(
+                    f,
+                    "point {index}: coordinate magnitude exceeds the f64 range (about 1.8e308)"
+                )
             }
         }
     }
@@ -113,7 +121,12 @@ impl PointSet {
     }
 
     pub fn with_capacity(n: usize) -> PointSet {
-        PointSet { approx: Vec::with_capacity(n), class: Vec::with_capacity(n), exact: Vec::new(), slow: 0 }
+        PointSet {
+            approx: Vec::with_capacity(n),
+            class: Vec::with_capacity(n),
+            exact: Vec::new(),
+            slow: 0,
+        }
     }
 
     /// Points given as f64 pairs (each is its own exact value).
@@ -148,7 +161,11 @@ impl PointSet {
         if !x.is_finite() || !y.is_finite() {
             return Err(PointError::NotFinite { index });
         }
-        let class = if fast_coordinate(x) && fast_coordinate(y) { Class::Fast } else { Class::F64 };
+        let class = if fast_coordinate(x) && fast_coordinate(y) {
+            Class::Fast
+        } else {
+            Class::F64
+        };
         self.push_raw([x, y], class, None);
         Ok(index as u32)
     }
@@ -188,7 +205,10 @@ impl PointSet {
             exact: if self.exact.is_empty() {
                 Vec::new()
             } else {
-                order.iter().map(|&i| self.exact[i as usize].clone()).collect()
+                order
+                    .iter()
+                    .map(|&i| self.exact[i as usize].clone())
+                    .collect()
             },
             slow: self.slow,
         }
@@ -197,7 +217,8 @@ impl PointSet {
     /// Moves point `i` to `p` (index and everything else unchanged).
     pub fn set(&mut self, i: u32, p: Point) -> Result<(), PointError> {
         let mut one = PointSet::new();
-        one.push(p).map_err(|_| PointError::OutOfRange { index: i as usize })?;
+        one.push(p)
+            .map_err(|_| PointError::OutOfRange { index: i as usize })?;
         let i = i as usize;
         if self.class[i] != Class::Fast {
             self.slow -= 1;
@@ -271,4 +292,3 @@ impl PointSet {
         self.point(a) == self.point(b)
     }
 }
-

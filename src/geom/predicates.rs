@@ -39,7 +39,10 @@ impl PointSet {
 
     #[inline]
     fn fast(&self, ids: &[u32]) -> bool {
-        self.all_fast() || ids.iter().all(|&i| self.class(i) == super::point::Class::Fast)
+        self.all_fast()
+            || ids
+                .iter()
+                .all(|&i| self.class(i) == super::point::Class::Fast)
     }
 
     /// Orientation of the triangle (a, b, c): Positive when counter-clockwise.
@@ -56,7 +59,11 @@ impl PointSet {
         if let Some(s) = orient_filter(pa, pb, pc) {
             return s;
         }
-        orient_exact(&self.homogeneous(a), &self.homogeneous(b), &self.homogeneous(c))
+        orient_exact(
+            &self.homogeneous(a),
+            &self.homogeneous(b),
+            &self.homogeneous(c),
+        )
     }
 
     /// Positive when d lies strictly inside the circle through a, b, c
@@ -85,12 +92,21 @@ impl PointSet {
 
     /// Exact orientation with the rug stage only (reference for tests).
     pub fn orient_reference(&self, a: u32, b: u32, c: u32) -> Sign {
-        orient_exact(&self.homogeneous(a), &self.homogeneous(b), &self.homogeneous(c))
+        orient_exact(
+            &self.homogeneous(a),
+            &self.homogeneous(b),
+            &self.homogeneous(c),
+        )
     }
 
     /// Exact incircle with the rug stage only (reference for tests).
     pub fn incircle_reference(&self, a: u32, b: u32, c: u32, d: u32) -> Sign {
-        incircle_exact(&self.homogeneous(a), &self.homogeneous(b), &self.homogeneous(c), &self.homogeneous(d))
+        incircle_exact(
+            &self.homogeneous(a),
+            &self.homogeneous(b),
+            &self.homogeneous(c),
+            &self.homogeneous(d),
+        )
     }
 }
 
@@ -111,7 +127,9 @@ pub fn incircle_filter(a: [Ef; 2], b: [Ef; 2], c: [Ef; 2], d: [Ef; 2]) -> Option
     let alift = adx.square() + ady.square();
     let blift = bdx.square() + bdy.square();
     let clift = cdx.square() + cdy.square();
-    let det = alift * (bdx * cdy - cdx * bdy) + blift * (cdx * ady - adx * cdy) + clift * (adx * bdy - bdx * ady);
+    let det = alift * (bdx * cdy - cdx * bdy)
+        + blift * (cdx * ady - adx * cdy)
+        + clift * (adx * bdy - bdx * ady);
     det.sign()
 }
 

@@ -41,9 +41,9 @@ pub fn write_dcel(t: &Triangulation) -> String {
     let mut outer_from: HashMap<u32, usize> = HashMap::new();
     for k in 0..inner {
         let (a, b, _) = he[k];
-        if !id.contains_key(&(b, a)) {
+        if let std::collections::hash_map::Entry::Vacant(e) = id.entry((b, a)) {
             outer_from.insert(b, he.len());
-            id.insert((b, a), he.len());
+            e.insert(he.len());
             he.push((b, a, 0));
         }
     }
@@ -52,13 +52,22 @@ pub fn write_dcel(t: &Triangulation) -> String {
     let _ = writeln!(s, "vertices {}", pts.len());
     for i in 0..pts.len() as u32 {
         let p = pts.point(i);
-        let _ = writeln!(s, "v {i} {} {}", format_decimal_or_fraction(&p.x), format_decimal_or_fraction(&p.y));
+        let _ = writeln!(
+            s,
+            "v {i} {} {}",
+            format_decimal_or_fraction(&p.x),
+            format_decimal_or_fraction(&p.y)
+        );
     }
     let _ = writeln!(s, "halfedges {}", he.len());
     let mut prev = vec![0usize; he.len()];
     let mut next = vec![0usize; he.len()];
     for (k, &(_, b, f)) in he.iter().enumerate() {
-        next[k] = if f == 0 { outer_from[&b] } else { 3 * (k / 3) + (k % 3 + 1) % 3 };
+        next[k] = if f == 0 {
+            outer_from[&b]
+        } else {
+            3 * (k / 3) + (k % 3 + 1) % 3
+        };
         prev[next[k]] = k;
     }
     for (k, &(a, b, f)) in he.iter().enumerate() {
@@ -72,22 +81,42 @@ pub fn write_dcel(t: &Triangulation) -> String {
     s
 }
 
+type Records<'a> = Box<dyn Iterator<Item = (usize, Vec<&'a str>)> + 'a>;
+
 struct Reader<'a> {
     source: &'a str,
-    lines: std::iter::Peekable<Box<dyn Iterator<Item = (usize, Vec<&'a str>)> + 'a>>,
+    lines: Records<'a>,
 }
 
 impl<'a> Reader<'a> {
     fn record(&mut self, tag: &str, len: usize) -> Result<(usize, Vec<&'a str>), IoError> {
-        let (line, f) = self.lines.next().ok_or_else(|| IoError::new(format!("{}: file ends where a '{tag}' record was expected", self.source)))?;
+        let (line, f) = self.lines.next().ok_or_else(|| {
+            IoError::new(format!(
+                "{}: file ends where a '{tag}' record was expected",
+                self.source
+            ))
+        })?;
         if f[0] != tag || f.len() != len {
-            return Err(IoError::at(self.source, line, format!("expected a '{tag}' record with {} fields", len - 1)));
+            return Err(IoError::at(
+                self.source,
+                line,
+                format!("expected a '{tag}' record with {} fields", len - 1),
+            ));
         }
         Ok((line, f))
     }
 
     fn int(&self, line: usize, text: &str, below: usize) -> Result<usize, IoError> {
-        text.parse::<usize>().ok().filter(|&v| v < below).ok_or_else(|| IoError::at(self.source, line, format!("'{text}' is not an index below {below}")))
+        text.parse::<usize>()
+            .ok()
+            .filter(|&v| v < below)
+            .ok_or_else(|| {
+                IoError::at(
+                    self.source,
+                    line,
+                    format!("'{text}' is not an index below {below}"),
+                )
+            })
     }
 
     fn count(&mut self, tag: &str) -> Result<usize, IoError> {
@@ -99,14 +128,26 @@ impl<'a> Reader<'a> {
 /// Reads a DCEL file; checks every pointer and that the faces form a
 /// triangulation of the convex hull of the vertices.
 pub fn read_dcel(source: &str, text: &str) -> Result<Triangulation, IoError> {
-    let it: Box<dyn Iterator<Item = (usize, Vec<&str>)>> = Box::new(text.lines().enumerate().filter_map(|(i, raw)| {
-        let f: Vec<&str> = raw.split('#').next().unwrap_or("").split_whitespace().collect();
+    let it: Records = Box::new(text.lines().enumerate().filter_map(|(i, raw)| {
+        let f: Vec<&str> = raw
+            .split('#')
+            .next()
+            .unwrap_or("")
+            .split_whitespace()
+            .collect();
         (!f.is_empty()).then_some((i + 1, f))
     }));
-    let mut r = Reader { source, lines: it.peekable() };
-    let (line, magic) = r.lines.next().ok_or_else(|| IoError::new(format!("{source}: empty file")))?;
+    let mut r = Reader { source, lines: it };
+    let (line, magic) = r
+        .lines
+        .next()
+        .ok_or_else(|| IoError::new(format!("{source}: empty file")))?;
     if magic != ["sadr-dcel", "1"] {
-        return Err(IoError::at(source, line, "not a sadr DCEL file (expected 'sadr-dcel 1')"));
+        return Err(IoError::at(
+            source,
+            line,
+            "not a sadr DCEL file (expected 'sadr-dcel 1')",
+        ));
     }
     let n = r.count("vertices")?;
     let mut points = Vec::with_capacity(n.min(1 << 24));
@@ -115,7 +156,10 @@ pub fn read_dcel(source: &str, text: &str) -> Result<Triangulation, IoError> {
         if r.int(line, f[1], n)? != i {
             return Err(IoError::at(source, line, format!("vertex {i} expected")));
         }
-        points.push(Point::new(coordinate(source, line, f[2])?, coordinate(source, line, f[3])?));
+        points.push(Point::new(
+            coordinate(source, line, f[2])?,
+            coordinate(source, line, f[3])?,
+        ));
     }
     let m = r.count("halfedges")?;
     let mut he = Vec::with_capacity(m.min(1 << 26));
@@ -124,7 +168,13 @@ pub fn read_dcel(source: &str, text: &str) -> Result<Triangulation, IoError> {
         if r.int(line, f[1], m)? != i {
             return Err(IoError::at(source, line, format!("half-edge {i} expected")));
         }
-        let rec = [r.int(line, f[2], n)?, r.int(line, f[3], m)?, r.int(line, f[4], 1 << 31)?, r.int(line, f[5], m)?, r.int(line, f[6], m)?];
+        let rec = [
+            r.int(line, f[2], n)?,
+            r.int(line, f[3], m)?,
+            r.int(line, f[4], 1 << 31)?,
+            r.int(line, f[5], m)?,
+            r.int(line, f[6], m)?,
+        ];
         he.push((line, rec));
     }
     let nf = r.count("faces")?;
@@ -170,10 +220,19 @@ pub fn read_dcel(source: &str, text: &str) -> Result<Triangulation, IoError> {
             cycle.push(nx);
         }
         if cycle.len() != 3 || he[start].1[2] != fid {
-            return Err(IoError::at(source, line, format!("face {fid} is not a triangle of its own half-edges")));
+            return Err(IoError::at(
+                source,
+                line,
+                format!("face {fid} is not a triangle of its own half-edges"),
+            ));
         }
-        triangles.push([he[cycle[0]].1[0] as u32, he[cycle[1]].1[0] as u32, he[cycle[2]].1[0] as u32]);
+        triangles.push([
+            he[cycle[0]].1[0] as u32,
+            he[cycle[1]].1[0] as u32,
+            he[cycle[2]].1[0] as u32,
+        ]);
     }
     let pts = PointSet::from_points(points).map_err(|e| IoError::new(format!("{source}: {e}")))?;
-    Triangulation::from_triangles(pts, &triangles).map_err(|e| IoError::new(format!("{source}: {e}")))
+    Triangulation::from_triangles(pts, &triangles)
+        .map_err(|e| IoError::new(format!("{source}: {e}")))
 }

@@ -40,11 +40,15 @@ pub struct PointInput {
 pub fn read_source(path: &str) -> Result<String, IoError> {
     if path == "-" {
         let mut s = String::new();
-        std::io::stdin().read_to_string(&mut s).map_err(|e| IoError::new(format!("cannot read standard input: {e}")))?;
+        std::io::stdin()
+            .read_to_string(&mut s)
+            .map_err(|e| IoError::new(format!("cannot read standard input: {e}")))?;
         Ok(s)
     } else {
-        let bytes = std::fs::read(path).map_err(|e| IoError::new(format!("cannot read {path}: {e}")))?;
-        String::from_utf8(bytes).map_err(|_| IoError::new(format!("{path}: not a text file (invalid UTF-8)")))
+        let bytes =
+            std::fs::read(path).map_err(|e| IoError::new(format!("cannot read {path}: {e}")))?;
+        String::from_utf8(bytes)
+            .map_err(|_| IoError::new(format!("{path}: not a text file (invalid UTF-8)")))
     }
 }
 
@@ -79,7 +83,12 @@ pub fn read_points(path: &str, format: Format, mode: ParseMode) -> Result<PointI
 }
 
 /// Parses a point set already in memory; `source` names it in errors.
-pub fn parse_points(source: &str, text: &str, format: Format, mode: ParseMode) -> Result<PointInput, IoError> {
+pub fn parse_points(
+    source: &str,
+    text: &str,
+    format: Format,
+    mode: ParseMode,
+) -> Result<PointInput, IoError> {
     let input = match detect(source, text, format)? {
         Format::Node => triangle::parse_node(source, text)?,
         Format::Json => parse_json(source, text)?,
@@ -90,7 +99,10 @@ pub fn parse_points(source: &str, text: &str, format: Format, mode: ParseMode) -
     }
     Ok(match mode {
         ParseMode::Exact => input,
-        ParseMode::F64 => PointInput { points: input.points.into_iter().map(round_point).collect(), ..input },
+        ParseMode::F64 => PointInput {
+            points: input.points.into_iter().map(round_point).collect(),
+            ..input
+        },
     })
 }
 
@@ -103,7 +115,11 @@ fn round_point(p: Point) -> Point {
 pub fn coordinate(source: &str, line: usize, text: &str) -> Result<Rational, IoError> {
     let r = parse_rational(text).map_err(|e| IoError::at(source, line, e))?;
     if !to_f64_nearest(&r).is_finite() {
-        return Err(IoError::at(source, line, format!("coordinate {text} is beyond the f64 range")));
+        return Err(IoError::at(
+            source,
+            line,
+            format!("coordinate {text} is beyond the f64 range"),
+        ));
     }
     Ok(r)
 }
@@ -116,38 +132,65 @@ pub fn parse_xy(source: &str, text: &str) -> Result<PointInput, IoError> {
         if line.is_empty() {
             continue;
         }
-        let fields: Vec<&str> = line.split(|c: char| c.is_whitespace() || c == ',').filter(|f| !f.is_empty()).collect();
+        let fields: Vec<&str> = line
+            .split(|c: char| c.is_whitespace() || c == ',')
+            .filter(|f| !f.is_empty())
+            .collect();
         if fields.len() != 2 {
-            return Err(IoError::at(source, i + 1, format!("expected two coordinates 'x y', found {} fields", fields.len())));
+            return Err(IoError::at(
+                source,
+                i + 1,
+                format!(
+                    "expected two coordinates 'x y', found {} fields",
+                    fields.len()
+                ),
+            ));
         }
-        points.push(Point::new(coordinate(source, i + 1, fields[0])?, coordinate(source, i + 1, fields[1])?));
+        points.push(Point::new(
+            coordinate(source, i + 1, fields[0])?,
+            coordinate(source, i + 1, fields[1])?,
+        ));
     }
-    Ok(PointInput { points, node_base: None })
+    Ok(PointInput {
+        points,
+        node_base: None,
+    })
 }
 
 /// `{"points": [[x, y], ...]}` with each coordinate a JSON number (read
 /// from its exact decimal text) or a string such as `"1/3"`.
 pub fn parse_json(source: &str, text: &str) -> Result<PointInput, IoError> {
-    let value: serde_json::Value =
-        serde_json::from_str(text).map_err(|e| IoError::new(format!("{source}: malformed JSON: {e}")))?;
+    let value: serde_json::Value = serde_json::from_str(text)
+        .map_err(|e| IoError::new(format!("{source}: malformed JSON: {e}")))?;
     let list = value
         .get("points")
         .and_then(|p| p.as_array())
-        .ok_or_else(|| IoError::new(format!("{source}: expected an object with a \"points\" array")))?;
+        .ok_or_else(|| {
+            IoError::new(format!(
+                "{source}: expected an object with a \"points\" array"
+            ))
+        })?;
     let mut points = Vec::with_capacity(list.len());
     for (i, item) in list.iter().enumerate() {
-        let pair = item.as_array().filter(|a| a.len() == 2).ok_or_else(|| {
-            IoError::new(format!("{source}: points[{i}] is not a pair [x, y]"))
-        })?;
+        let pair = item
+            .as_array()
+            .filter(|a| a.len() == 2)
+            .ok_or_else(|| IoError::new(format!("{source}: points[{i}] is not a pair [x, y]")))?;
         let mut xy = Vec::with_capacity(2);
         for c in pair {
-            xy.push(json_rational(c).map_err(|why| IoError::new(format!("{source}: points[{i}]: {why}")))?);
+            xy.push(
+                json_rational(c)
+                    .map_err(|why| IoError::new(format!("{source}: points[{i}]: {why}")))?,
+            );
         }
         let y = xy.pop().unwrap_or_default();
         let x = xy.pop().unwrap_or_default();
         points.push(Point::new(x, y));
     }
-    Ok(PointInput { points, node_base: None })
+    Ok(PointInput {
+        points,
+        node_base: None,
+    })
 }
 
 /// A JSON number (its exact text) or string as a rational.

@@ -2,11 +2,11 @@
 //! order; every writer prints exact values, so a written file read back
 //! gives the identical rationals.
 //!
-//! - [`input`]: format detection and the plain `x y` and JSON readers;
-//! - [`triangle`]: Triangle's `.node` and `.ele`;
-//! - [`dcel_text`]: the DCEL text format (docs/formats.md);
-//! - [`svg`]: pictures;
-//! - [`output`]: exact number printing and all-or-nothing file writing.
+//! - [`input`] detects formats and reads plain `x y` and JSON;
+//! - [`triangle`] reads and writes Triangle's `.node` and `.ele`;
+//! - [`dcel_text`] is the DCEL text format (docs/formats.md);
+//! - [`svg`] draws pictures;
+//! - [`output`] prints exact numbers and writes files all-or-nothing.
 
 pub mod dcel_text;
 pub mod input;
@@ -24,12 +24,16 @@ pub struct IoError {
 
 impl IoError {
     pub fn new(message: impl Into<String>) -> IoError {
-        IoError { message: message.into() }
+        IoError {
+            message: message.into(),
+        }
     }
 
     /// `source:line: message`.
     pub fn at(source: &str, line: usize, message: impl fmt::Display) -> IoError {
-        IoError { message: format!("{source}:{line}: {message}") }
+        IoError {
+            message: format!("{source}:{line}: {message}"),
+        }
     }
 }
 

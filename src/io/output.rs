@@ -22,7 +22,8 @@ pub fn format_decimal_or_fraction(r: &Rational) -> String {
     }
     // r = p / (2^a 5^b) = p * 2^(k-a) * 5^(k-b) / 10^k with k = max(a, b).
     let k = twos.max(fives);
-    let scaled = Integer::from(r.numer() << (k - twos)) * Integer::from(Integer::u_pow_u(5, k - fives));
+    let scaled =
+        Integer::from(r.numer() << (k - twos)) * Integer::from(Integer::u_pow_u(5, k - fives));
     let negative = scaled < 0;
     let digits = Integer::from(scaled.abs_ref()).to_string();
     let k = k as usize;
@@ -55,7 +56,8 @@ impl OutputSet {
     }
 
     pub fn add(&mut self, path: impl AsRef<Path>, contents: impl Into<Vec<u8>>) {
-        self.files.push((path.as_ref().to_path_buf(), contents.into()));
+        self.files
+            .push((path.as_ref().to_path_buf(), contents.into()));
     }
 
     pub fn paths(&self) -> impl Iterator<Item = &Path> {
@@ -70,19 +72,28 @@ impl OutputSet {
             }
         };
         for (path, contents) in &self.files {
-            let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+            let name = path
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default();
             let tmp = path.with_file_name(format!(".{name}.sadr-tmp{}", std::process::id()));
             if let Err(e) = std::fs::write(&tmp, contents) {
                 cleanup(&temps);
                 let _ = std::fs::remove_file(&tmp);
-                return Err(IoError::new(format!("cannot write {}: {e}", path.display())));
+                return Err(IoError::new(format!(
+                    "cannot write {}: {e}",
+                    path.display()
+                )));
             }
             temps.push((tmp, path.clone()));
         }
         for (tmp, path) in &temps {
             if let Err(e) = std::fs::rename(tmp, path) {
                 cleanup(&temps);
-                return Err(IoError::new(format!("cannot write {}: {e}", path.display())));
+                return Err(IoError::new(format!(
+                    "cannot write {}: {e}",
+                    path.display()
+                )));
             }
         }
         Ok(())
@@ -96,15 +107,36 @@ mod tests {
 
     #[test]
     fn decimals_round_trip() {
-        for s in ["0.1", "-3.25", "1/3", "7", "-1/7", "1e-20", "123456.000001", "-0.5"] {
+        for s in [
+            "0.1",
+            "-3.25",
+            "1/3",
+            "7",
+            "-1/7",
+            "1e-20",
+            "123456.000001",
+            "-0.5",
+        ] {
             let r = parse_rational(s).unwrap();
             let text = format_decimal_or_fraction(&r);
             assert_eq!(parse_rational(&text).unwrap(), r, "{s} -> {text}");
         }
-        assert_eq!(format_decimal_or_fraction(&parse_rational("1/8").unwrap()), "0.125");
-        assert_eq!(format_decimal_or_fraction(&parse_rational("-1/40").unwrap()), "-0.025");
-        assert_eq!(format_decimal_or_fraction(&parse_rational("2/3").unwrap()), "2/3");
+        assert_eq!(
+            format_decimal_or_fraction(&parse_rational("1/8").unwrap()),
+            "0.125"
+        );
+        assert_eq!(
+            format_decimal_or_fraction(&parse_rational("-1/40").unwrap()),
+            "-0.025"
+        );
+        assert_eq!(
+            format_decimal_or_fraction(&parse_rational("2/3").unwrap()),
+            "2/3"
+        );
         let tenth = Rational::from_f64(0.1).unwrap();
-        assert_eq!(format_decimal_or_fraction(&tenth), "0.1000000000000000055511151231257827021181583404541015625");
+        assert_eq!(
+            format_decimal_or_fraction(&tenth),
+            "0.1000000000000000055511151231257827021181583404541015625"
+        );
     }
 }

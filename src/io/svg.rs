@@ -29,7 +29,11 @@ impl Viewport {
             hi = [1.0; 2];
         }
         let span = (hi[0] - lo[0]).max(hi[1] - lo[1]);
-        let span = if span > 0.0 && span.is_finite() { span } else { 1.0 };
+        let span = if span > 0.0 && span.is_finite() {
+            span
+        } else {
+            1.0
+        };
         let margin = 0.05 * size;
         let scale = (size - 2.0 * margin) / span;
         Viewport {
@@ -43,7 +47,10 @@ impl Viewport {
 
     #[inline]
     pub fn map(&self, p: [f64; 2]) -> (f64, f64) {
-        (self.margin + (p[0] - self.min[0]) * self.scale, self.height - self.margin - (p[1] - self.min[1]) * self.scale)
+        (
+            self.margin + (p[0] - self.min[0]) * self.scale,
+            self.height - self.margin - (p[1] - self.min[1]) * self.scale,
+        )
     }
 }
 
@@ -58,7 +65,9 @@ pub fn document(view: &Viewport, title: &str, body: &str) -> String {
 }
 
 pub fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 /// The triangles as one path, the vertices as dots, labels when few.
@@ -81,10 +90,18 @@ pub fn mesh_layer(t: &Triangulation, view: &Viewport) -> String {
     }
     let _ = writeln!(s, "</g>");
     if n <= 200 {
-        let _ = writeln!(s, "<g font-family=\"sans-serif\" font-size=\"9\" fill=\"#7a1f1f\">");
+        let _ = writeln!(
+            s,
+            "<g font-family=\"sans-serif\" font-size=\"9\" fill=\"#7a1f1f\">"
+        );
         for v in (0..n).filter(|&v| t.is_vertex(v)) {
             let (x, y) = view.map(pts.approx(v));
-            let _ = writeln!(s, "<text x=\"{:.2}\" y=\"{:.2}\">{v}</text>", x + 3.0, y - 3.0);
+            let _ = writeln!(
+                s,
+                "<text x=\"{:.2}\" y=\"{:.2}\">{v}</text>",
+                x + 3.0,
+                y - 3.0
+            );
         }
         let _ = writeln!(s, "</g>");
     }

@@ -27,7 +27,13 @@ fn records(text: &str) -> impl Iterator<Item = (usize, Vec<&str>)> {
 }
 
 fn count(source: &str, line: usize, what: &str, text: &str) -> Result<usize, IoError> {
-    text.parse::<usize>().map_err(|_| IoError::at(source, line, format!("{what} must be a non-negative integer, found '{text}'")))
+    text.parse::<usize>().map_err(|_| {
+        IoError::at(
+            source,
+            line,
+            format!("{what} must be a non-negative integer, found '{text}'"),
+        )
+    })
 }
 
 /// Parses the vertex block of a `.node` (or `.poly`) file starting at the
@@ -36,38 +42,82 @@ pub fn parse_vertex_block<'a>(
     source: &str,
     recs: &mut impl Iterator<Item = (usize, Vec<&'a str>)>,
 ) -> Result<(Vec<Point>, Option<u32>), IoError> {
-    let (line, header) = recs.next().ok_or_else(|| IoError::new(format!("{source}: empty file")))?;
+    let (line, header) = recs
+        .next()
+        .ok_or_else(|| IoError::new(format!("{source}: empty file")))?;
     if header.len() < 2 {
-        return Err(IoError::at(source, line, "header must be '<#vertices> <dimension> [<#attributes> [<#markers>]]'"));
+        return Err(IoError::at(
+            source,
+            line,
+            "header must be '<#vertices> <dimension> [<#attributes> [<#markers>]]'",
+        ));
     }
     let n = count(source, line, "the number of vertices", header[0])?;
     let dim = count(source, line, "the dimension", header[1])?;
     if dim != 2 {
-        return Err(IoError::at(source, line, format!("dimension must be 2, found {dim}")));
+        return Err(IoError::at(
+            source,
+            line,
+            format!("dimension must be 2, found {dim}"),
+        ));
     }
-    let attributes = header.get(2).map(|a| count(source, line, "the number of attributes", a)).transpose()?.unwrap_or(0);
-    let markers = header.get(3).map(|m| count(source, line, "the number of boundary markers", m)).transpose()?.unwrap_or(0);
+    let attributes = header
+        .get(2)
+        .map(|a| count(source, line, "the number of attributes", a))
+        .transpose()?
+        .unwrap_or(0);
+    let markers = header
+        .get(3)
+        .map(|m| count(source, line, "the number of boundary markers", m))
+        .transpose()?
+        .unwrap_or(0);
     if markers > 1 {
-        return Err(IoError::at(source, line, "the number of boundary markers must be 0 or 1"));
+        return Err(IoError::at(
+            source,
+            line,
+            "the number of boundary markers must be 0 or 1",
+        ));
     }
     let mut points = Vec::with_capacity(n.min(1 << 24));
     let mut base = None;
     for k in 0..n {
         let (line, f) = recs.next().ok_or_else(|| {
-            IoError::new(format!("{source}: the header announces {n} vertices but the file ends after {k}"))
+            IoError::new(format!(
+                "{source}: the header announces {n} vertices but the file ends after {k}"
+            ))
         })?;
         if f.len() < 3 || f.len() > 3 + attributes + markers {
             return Err(IoError::at(source, line, format!("expected '<vertex#> <x> <y>' with {attributes} attribute(s) and {markers} marker(s)")));
         }
-        let number = f[0].parse::<u64>().map_err(|_| IoError::at(source, line, format!("vertex number '{}' is not an integer", f[0])))?;
+        let number = f[0].parse::<u64>().map_err(|_| {
+            IoError::at(
+                source,
+                line,
+                format!("vertex number '{}' is not an integer", f[0]),
+            )
+        })?;
         let b = *base.get_or_insert(number);
         if b > 1 {
-            return Err(IoError::at(source, line, "vertices must be numbered from 0 or from 1"));
+            return Err(IoError::at(
+                source,
+                line,
+                "vertices must be numbered from 0 or from 1",
+            ));
         }
         if number != b + k as u64 {
-            return Err(IoError::at(source, line, format!("vertex number {number} out of sequence (expected {})", b + k as u64)));
+            return Err(IoError::at(
+                source,
+                line,
+                format!(
+                    "vertex number {number} out of sequence (expected {})",
+                    b + k as u64
+                ),
+            ));
         }
-        points.push(Point::new(coordinate(source, line, f[1])?, coordinate(source, line, f[2])?));
+        points.push(Point::new(
+            coordinate(source, line, f[1])?,
+            coordinate(source, line, f[2])?,
+        ));
     }
     Ok((points, base.map(|b| b as u32)))
 }
@@ -77,9 +127,16 @@ pub fn parse_node(source: &str, text: &str) -> Result<PointInput, IoError> {
     let mut recs = records(text);
     let (points, base) = parse_vertex_block(source, &mut recs)?;
     if let Some((line, _)) = recs.next() {
-        return Err(IoError::at(source, line, "unexpected data after the last vertex"));
+        return Err(IoError::at(
+            source,
+            line,
+            "unexpected data after the last vertex",
+        ));
     }
-    Ok(PointInput { points, node_base: Some(base.unwrap_or(1)) })
+    Ok(PointInput {
+        points,
+        node_base: Some(base.unwrap_or(1)),
+    })
 }
 
 /// A `.node` file of `points`, numbered from `base`.
@@ -88,7 +145,13 @@ pub fn write_node(points: &[Point], base: u32) -> String {
     let _ = writeln!(s, "# written by sadr; coordinates are exact");
     let _ = writeln!(s, "{} 2 0 0", points.len());
     for (i, p) in points.iter().enumerate() {
-        let _ = writeln!(s, "{} {} {}", i as u64 + u64::from(base), format_decimal_or_fraction(&p.x), format_decimal_or_fraction(&p.y));
+        let _ = writeln!(
+            s,
+            "{} {} {}",
+            i as u64 + u64::from(base),
+            format_decimal_or_fraction(&p.x),
+            format_decimal_or_fraction(&p.y)
+        );
     }
     s
 }
@@ -98,7 +161,14 @@ pub fn write_ele(triangles: &[[u32; 3]], base: u32) -> String {
     let mut s = String::with_capacity(triangles.len() * 32);
     let _ = writeln!(s, "{} 3 0", triangles.len());
     for (i, t) in triangles.iter().enumerate() {
-        let _ = writeln!(s, "{} {} {} {}", i as u64 + u64::from(base), t[0] + base, t[1] + base, t[2] + base);
+        let _ = writeln!(
+            s,
+            "{} {} {} {}",
+            i as u64 + u64::from(base),
+            t[0] + base,
+            t[1] + base,
+            t[2] + base
+        );
     }
     s
 }
@@ -107,21 +177,44 @@ pub fn write_ele(triangles: &[[u32; 3]], base: u32) -> String {
 /// returns 0-based triangles.
 pub fn parse_ele(source: &str, text: &str, n: usize, base: u32) -> Result<Vec<[u32; 3]>, IoError> {
     let mut recs = records(text);
-    let (line, header) = recs.next().ok_or_else(|| IoError::new(format!("{source}: empty file")))?;
+    let (line, header) = recs
+        .next()
+        .ok_or_else(|| IoError::new(format!("{source}: empty file")))?;
     let m = count(source, line, "the number of triangles", header[0])?;
     if header.get(1).is_some_and(|&k| k != "3") {
-        return Err(IoError::at(source, line, "only 3-node triangles are supported"));
+        return Err(IoError::at(
+            source,
+            line,
+            "only 3-node triangles are supported",
+        ));
     }
     let mut tris = Vec::with_capacity(m.min(1 << 24));
     for k in 0..m {
-        let (line, f) = recs.next().ok_or_else(|| IoError::new(format!("{source}: the header announces {m} triangles but the file ends after {k}")))?;
+        let (line, f) = recs.next().ok_or_else(|| {
+            IoError::new(format!(
+                "{source}: the header announces {m} triangles but the file ends after {k}"
+            ))
+        })?;
         if f.len() < 4 {
-            return Err(IoError::at(source, line, "expected '<triangle#> <v0> <v1> <v2>'"));
+            return Err(IoError::at(
+                source,
+                line,
+                "expected '<triangle#> <v0> <v1> <v2>'",
+            ));
         }
         let mut t = [0u32; 3];
         for j in 0..3 {
-            let v = f[1 + j].parse::<u64>().ok().filter(|&v| v >= u64::from(base) && v - u64::from(base) < n as u64);
-            t[j] = v.map(|v| (v - u64::from(base)) as u32).ok_or_else(|| IoError::at(source, line, format!("vertex '{}' does not exist", f[1 + j])))?;
+            let v = f[1 + j]
+                .parse::<u64>()
+                .ok()
+                .filter(|&v| v >= u64::from(base) && v - u64::from(base) < n as u64);
+            t[j] = v.map(|v| (v - u64::from(base)) as u32).ok_or_else(|| {
+                IoError::at(
+                    source,
+                    line,
+                    format!("vertex '{}' does not exist", f[1 + j]),
+                )
+            })?;
         }
         tris.push(t);
     }

@@ -30,7 +30,7 @@ pub fn next(e: u32) -> u32 {
 
 #[inline]
 pub fn prev(e: u32) -> u32 {
-    if e % 3 == 0 {
+    if e.is_multiple_of(3) {
         e + 2
     } else {
         e - 1
@@ -185,7 +185,12 @@ impl Dcel {
     pub fn flip(&mut self, e: u32) -> (u32, u32) {
         let t = self.twin(e);
         let (e1, e2, t1, t2) = (next(e), prev(e), next(t), prev(t));
-        let (a, b, c, d) = (self.origin(e), self.origin(t), self.origin(e2), self.origin(t2));
+        let (a, b, c, d) = (
+            self.origin(e),
+            self.origin(t),
+            self.origin(e2),
+            self.origin(t2),
+        );
         let (x1, x2, y1, y2) = (self.twin(e1), self.twin(e2), self.twin(t1), self.twin(t2));
         // Face of e becomes (c, a, d): slots e, e1, e2.
         self.set(e, c, x2);
@@ -226,7 +231,12 @@ impl Dcel {
     pub fn split_edge(&mut self, e: u32, v: u32) -> [u32; 4] {
         let t = self.twin(e);
         let (e1, e2, t1, t2) = (next(e), prev(e), next(t), prev(t));
-        let (a, b, c, d) = (self.origin(e), self.origin(t), self.origin(e2), self.origin(t2));
+        let (a, b, c, d) = (
+            self.origin(e),
+            self.origin(t),
+            self.origin(e2),
+            self.origin(t2),
+        );
         let (x1, y1) = (self.twin(e1), self.twin(t1));
         let g = self.add_face(v, b, c);
         let h = self.add_face(v, a, d);
@@ -249,7 +259,11 @@ impl Dcel {
     /// Half-edges leaving `v`, counter-clockwise.
     pub fn outgoing(&self, v: u32) -> Outgoing<'_> {
         let start = self.out_edge(v);
-        Outgoing { dcel: self, start, current: start }
+        Outgoing {
+            dcel: self,
+            start,
+            current: start,
+        }
     }
 
     /// Renames vertex `from` to `to` (used to keep the smallest index of a
@@ -274,8 +288,15 @@ impl Dcel {
             }
             let e = d.add_face(t[0], t[1], t[2]);
             for k in 0..3 {
-                if edges.insert((t[k as usize], t[(k as usize + 1) % 3]), e + k).is_some() {
-                    return Err(format!("edge {}-{} is used twice in the same direction", t[k as usize], t[(k as usize + 1) % 3]));
+                if edges
+                    .insert((t[k as usize], t[(k as usize + 1) % 3]), e + k)
+                    .is_some()
+                {
+                    return Err(format!(
+                        "edge {}-{} is used twice in the same direction",
+                        t[k as usize],
+                        t[(k as usize + 1) % 3]
+                    ));
                 }
             }
         }
@@ -285,7 +306,9 @@ impl Dcel {
                 Some(&t) => d.twin[e as usize] = t,
                 None => {
                     if boundary.insert(a, e).is_some() {
-                        return Err(format!("vertex {a} is on the boundary twice (pinched mesh)"));
+                        return Err(format!(
+                            "vertex {a} is on the boundary twice (pinched mesh)"
+                        ));
                     }
                 }
             }
@@ -306,7 +329,9 @@ impl Dcel {
         for &(a, e) in &sorted {
             let b = d.dest(e);
             let g = ghost_of[&a];
-            let h = *ghost_of.get(&b).ok_or_else(|| format!("the boundary is not closed at vertex {b}"))?;
+            let h = *ghost_of
+                .get(&b)
+                .ok_or_else(|| format!("the boundary is not closed at vertex {b}"))?;
             d.link(g + 2, h + 1); // ∞→b / b→∞
         }
         if d.outgoing(GHOST).count() != sorted.len() {

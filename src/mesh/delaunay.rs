@@ -82,10 +82,7 @@ impl Triangulation {
             rng: SplitMix64(0x5ad2),
             flip_stack: Vec::with_capacity(64),
         };
-        let first = match t.seed_triangle(n as u32) {
-            Ok(first) => first,
-            Err(e) => return Err(e),
-        };
+        let first = t.seed_triangle(n as u32)?;
         for v in 0..n as u32 {
             if !first.contains(&v) {
                 t.insert_vertex(v);
@@ -104,7 +101,10 @@ impl Triangulation {
     /// point indices), checked exactly: positively oriented faces, one
     /// boundary cycle, convex hull. It need not be Delaunay
     /// ([`Triangulation::check_delaunay`] tells).
-    pub fn from_triangles(points: PointSet, triangles: &[[u32; 3]]) -> Result<Triangulation, String> {
+    pub fn from_triangles(
+        points: PointSet,
+        triangles: &[[u32; 3]],
+    ) -> Result<Triangulation, String> {
         let dcel = Dcel::from_triangles(points.len(), triangles)?;
         let t = Triangulation {
             dcel,
@@ -116,7 +116,10 @@ impl Triangulation {
         };
         for tri in triangles {
             if t.points.orient(tri[0], tri[1], tri[2]) != Sign::Positive {
-                return Err(format!("triangle ({}, {}, {}) is not counter-clockwise", tri[0], tri[1], tri[2]));
+                return Err(format!(
+                    "triangle ({}, {}, {}) is not counter-clockwise",
+                    tri[0], tri[1], tri[2]
+                ));
             }
         }
         for e in t.dcel.outgoing(GHOST) {
@@ -125,7 +128,9 @@ impl Triangulation {
             let f = face(e);
             let far = t.dcel.origin(prev(t.dcel.twin(prev(e))));
             if far != GHOST && t.in_conflict(f, far) {
-                return Err("the boundary is not convex: the triangles do not cover the convex hull".into());
+                return Err(
+                    "the boundary is not convex: the triangles do not cover the convex hull".into(),
+                );
             }
         }
         Ok(t)
@@ -173,7 +178,11 @@ impl Triangulation {
                 TriangulationError::AllCollinear
             });
         };
-        let (a, b) = if pts.orient(a, b, c) == Sign::Positive { (a, b) } else { (b, a) };
+        let (a, b) = if pts.orient(a, b, c) == Sign::Positive {
+            (a, b)
+        } else {
+            (b, a)
+        };
         let d = &mut self.dcel;
         let f = d.add_face(a, b, c);
         let g0 = d.add_face(b, a, GHOST);
@@ -218,7 +227,9 @@ impl Triangulation {
             f = (0..d.face_slots()).find(|&g| d.is_live(g)).unwrap_or(0);
         }
         if d.is_ghost_face(f) {
-            let e = (0..3).map(|k| 3 * f + k).find(|&e| d.origin(e) != GHOST && d.dest(e) != GHOST);
+            let e = (0..3)
+                .map(|k| 3 * f + k)
+                .find(|&e| d.origin(e) != GHOST && d.dest(e) != GHOST);
             f = face(d.twin(e.unwrap_or(3 * f)));
         }
         let mut came = NONE;
@@ -310,7 +321,13 @@ impl Triangulation {
             if smallest != kept {
                 self.dcel.rename_vertex(kept, smallest);
             }
-            pairs.extend(dropped.into_iter().chain([kept]).filter(|&x| x != smallest).map(|x| (smallest, x)));
+            pairs.extend(
+                dropped
+                    .into_iter()
+                    .chain([kept])
+                    .filter(|&x| x != smallest)
+                    .map(|x| (smallest, x)),
+            );
         }
         pairs.sort_by_key(|p| p.1);
         self.duplicates = pairs;
@@ -319,7 +336,9 @@ impl Triangulation {
     /// The real triangles, counter-clockwise, as point indices, in storage order.
     pub fn triangles(&self) -> impl Iterator<Item = [u32; 3]> + '_ {
         let d = &self.dcel;
-        (0..d.face_slots()).filter(move |&f| d.is_live(f) && !d.is_ghost_face(f)).map(move |f| d.face_vertices(f))
+        (0..d.face_slots())
+            .filter(move |&f| d.is_live(f) && !d.is_ghost_face(f))
+            .map(move |f| d.face_vertices(f))
     }
 
     /// Triangles rotated to start at their smallest index, then sorted: a
@@ -335,7 +354,11 @@ impl Triangulation {
         // Around ∞, half-edge ∞→x lies in the ghost face (∞, x, y) whose real
         // edge x→y has the outside on its left: the hull runs y→x
         // counter-clockwise, so the destinations around ∞ come clockwise.
-        let mut hull: Vec<u32> = self.dcel.outgoing(GHOST).map(|e| self.dcel.dest(e)).collect();
+        let mut hull: Vec<u32> = self
+            .dcel
+            .outgoing(GHOST)
+            .map(|e| self.dcel.dest(e))
+            .collect();
         hull.reverse();
         hull
     }
@@ -367,7 +390,11 @@ impl Triangulation {
                     continue;
                 }
                 if self.in_conflict(f, opposite) {
-                    return Err(format!("edge {}-{} is not locally Delaunay", d.origin(e), d.dest(e)));
+                    return Err(format!(
+                        "edge {}-{} is not locally Delaunay",
+                        d.origin(e),
+                        d.dest(e)
+                    ));
                 }
             }
         }

@@ -117,7 +117,7 @@ pub fn brio_hilbert(points: &[[f64; 2]], seed: u64) -> Vec<u32> {
     }
     let scale = |k: usize, v: f64| -> u32 {
         let w = hi[k] - lo[k];
-        if !(w > 0.0) || !w.is_finite() {
+        if w.is_nan() || w <= 0.0 || !w.is_finite() {
             return 0;
         }
         (((v - lo[k]) / w) * 65535.0).clamp(0.0, 65535.0) as u32
@@ -146,16 +146,26 @@ mod tests {
     fn hilbert_is_a_bijection_on_a_small_grid() {
         // On the 2^16 grid restricted to the first 4x4 cells, the curve
         // visits 16 distinct indices, consecutive ones at adjacent cells.
-        let mut cells: Vec<(u32, u32, u32)> =
-            (0..4).flat_map(|x| (0..4).map(move |y| (hilbert16_reference(x, y), x, y))).collect();
+        let mut cells: Vec<(u32, u32, u32)> = (0..4)
+            .flat_map(|x| (0..4).map(move |y| (hilbert16_reference(x, y), x, y)))
+            .collect();
         cells.sort();
         let idx: Vec<u32> = cells.iter().map(|c| c.0).collect();
         let mut dedup = idx.clone();
         dedup.dedup();
         assert_eq!(dedup.len(), 16);
         for w in cells.windows(2) {
-            let (dx, dy) = ((w[0].1 as i32 - w[1].1 as i32).abs(), (w[0].2 as i32 - w[1].2 as i32).abs());
-            assert_eq!(dx + dy, 1, "cells {:?} and {:?} are not adjacent", w[0], w[1]);
+            let (dx, dy) = (
+                (w[0].1 as i32 - w[1].1 as i32).abs(),
+                (w[0].2 as i32 - w[1].2 as i32).abs(),
+            );
+            assert_eq!(
+                dx + dy,
+                1,
+                "cells {:?} and {:?} are not adjacent",
+                w[0],
+                w[1]
+            );
         }
     }
 
@@ -163,7 +173,10 @@ mod tests {
     fn branch_free_hilbert_matches_the_textbook_loop() {
         let mut rng = SplitMix64(3);
         for _ in 0..100_000 {
-            let (x, y) = ((rng.next_u64() & 0xFFFF) as u32, (rng.next_u64() & 0xFFFF) as u32);
+            let (x, y) = (
+                (rng.next_u64() & 0xFFFF) as u32,
+                (rng.next_u64() & 0xFFFF) as u32,
+            );
             assert_eq!(hilbert16(x, y), hilbert16_reference(x, y), "({x}, {y})");
         }
         for (x, y) in [(0, 0), (0xFFFF, 0), (0, 0xFFFF), (0xFFFF, 0xFFFF)] {
@@ -174,7 +187,9 @@ mod tests {
     #[test]
     fn radix_sort_sorts_stably() {
         let mut rng = SplitMix64(4);
-        let mut v: Vec<(u64, u32)> = (0..10_000).map(|i| (rng.next_u64() % 5000 << 20, i)).collect();
+        let mut v: Vec<(u64, u32)> = (0..10_000)
+            .map(|i| ((rng.next_u64() % 5000) << 20, i))
+            .collect();
         let mut expected = v.clone();
         expected.sort_by_key(|k| k.0);
         radix_sort(&mut v);
@@ -184,7 +199,9 @@ mod tests {
     #[test]
     fn brio_is_a_permutation() {
         let mut rng = SplitMix64(7);
-        let pts: Vec<[f64; 2]> = (0..1000).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
+        let pts: Vec<[f64; 2]> = (0..1000)
+            .map(|_| [rng.next_f64(), rng.next_f64()])
+            .collect();
         let mut order = brio_hilbert(&pts, 1);
         order.sort();
         assert_eq!(order, (0..1000).collect::<Vec<u32>>());

@@ -20,7 +20,9 @@ pub fn q(s: &str) -> Rational {
 
 pub fn uniform(n: usize, seed: u64, scale: f64, offset: f64) -> Vec<Point> {
     let mut r = SplitMix64(seed);
-    (0..n).map(|_| f64_point(offset + scale * r.next_f64(), offset + scale * r.next_f64())).collect()
+    (0..n)
+        .map(|_| f64_point(offset + scale * r.next_f64(), offset + scale * r.next_f64()))
+        .collect()
 }
 
 /// A random subset of the k x k integer grid (many cocircular quadruples).
@@ -32,7 +34,10 @@ pub fn grid_subset(k: i64, n: usize, seed: u64) -> Vec<Point> {
         cells.swap(i, j);
     }
     cells.truncate(n);
-    cells.into_iter().map(|(x, y)| Point::new(Rational::from(x), Rational::from(y))).collect()
+    cells
+        .into_iter()
+        .map(|(x, y)| Point::new(Rational::from(x), Rational::from(y)))
+        .collect()
 }
 
 /// Random non-dyadic rationals a/b, b <= den.
@@ -49,7 +54,14 @@ pub fn rationals(n: usize, seed: u64, den: u64) -> Vec<Point> {
 /// Three-digit decimals in [0, 10): exact 1/1000 multiples, not f64.
 pub fn decimals(n: usize, seed: u64) -> Vec<Point> {
     let mut r = SplitMix64(seed);
-    (0..n).map(|_| Point::new(Rational::from((r.next_u64() % 10000, 1000u32)), Rational::from((r.next_u64() % 10000, 1000u32)))).collect()
+    (0..n)
+        .map(|_| {
+            Point::new(
+                Rational::from((r.next_u64() % 10000, 1000u32)),
+                Rational::from((r.next_u64() % 10000, 1000u32)),
+            )
+        })
+        .collect()
 }
 
 /// The integer grid jittered by small random non-dyadic rationals.
@@ -98,7 +110,10 @@ pub fn lines(n: usize, seed: u64) -> Vec<Point> {
 pub fn cases() -> Vec<(String, Vec<Point>)> {
     let mut c: Vec<(String, Vec<Point>)> = Vec::new();
     for (n, seed) in [(50, 1), (200, 2), (500, 3), (1000, 4)] {
-        c.push((format!("uniform_f64_{n}_s{seed}"), uniform(n, seed, 1.0, 0.0)));
+        c.push((
+            format!("uniform_f64_{n}_s{seed}"),
+            uniform(n, seed, 1.0, 0.0),
+        ));
     }
     c.push(("offset_f64_400".into(), uniform(400, 5, 1e-3, 1e6)));
     c.push(("huge_f64_300".into(), uniform(300, 6, 1e300, 0.0)));
@@ -122,7 +137,12 @@ pub fn cases() -> Vec<(String, Vec<Point>)> {
     c.push(("duplicates_69".into(), dups));
     c.push((
         "square_4".into(),
-        vec![f64_point(0.0, 0.0), f64_point(1.0, 0.0), f64_point(1.0, 1.0), f64_point(0.0, 1.0)],
+        vec![
+            f64_point(0.0, 0.0),
+            f64_point(1.0, 0.0),
+            f64_point(1.0, 1.0),
+            f64_point(0.0, 1.0),
+        ],
     ));
     c
 }
@@ -133,9 +153,14 @@ pub fn is_generic(t: &Triangulation) -> bool {
     let d = t.dcel();
     for [a, b, c] in t.triangles() {
         for (u, v) in [(a, b), (b, c), (c, a)] {
-            let e = d.outgoing(u).find(|&e| d.dest(e) == v).expect("edge exists");
+            let e = d
+                .outgoing(u)
+                .find(|&e| d.dest(e) == v)
+                .expect("edge exists");
             let far = d.origin(sadr::mesh::dcel::prev(d.twin(e)));
-            if far != sadr::mesh::dcel::GHOST && t.points().incircle(a, b, c, far) == sadr::exact::Sign::Zero {
+            if far != sadr::mesh::dcel::GHOST
+                && t.points().incircle(a, b, c, far) == sadr::exact::Sign::Zero
+            {
                 return false;
             }
         }
@@ -164,7 +189,10 @@ pub fn cgal_dt() -> Option<PathBuf> {
     }
     let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/cgal/dt.cpp");
     let bin = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cgal-dt");
-    let fresh = match (std::fs::metadata(&bin).and_then(|m| m.modified()), std::fs::metadata(&src).and_then(|m| m.modified())) {
+    let fresh = match (
+        std::fs::metadata(&bin).and_then(|m| m.modified()),
+        std::fs::metadata(&src).and_then(|m| m.modified()),
+    ) {
         (Ok(b), Ok(s)) => b >= s,
         _ => false,
     };
@@ -191,10 +219,23 @@ pub fn run_cgal(bin: &PathBuf, points: &[Point]) -> serde_json::Value {
     use std::io::Write;
     let mut input = format!("{}\n", points.len());
     for p in points {
-        input.push_str(&format!("{} {}\n", format_rational(&p.x), format_rational(&p.y)));
+        input.push_str(&format!(
+            "{} {}\n",
+            format_rational(&p.x),
+            format_rational(&p.y)
+        ));
     }
-    let mut child = Command::new(bin).stdin(Stdio::piped()).stdout(Stdio::piped()).spawn().expect("run CGAL generator");
-    child.stdin.take().expect("stdin").write_all(input.as_bytes()).expect("write to CGAL");
+    let mut child = Command::new(bin)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .expect("run CGAL generator");
+    child
+        .stdin
+        .take()
+        .expect("stdin")
+        .write_all(input.as_bytes())
+        .expect("write to CGAL");
     let out = child.wait_with_output().expect("CGAL output");
     assert!(out.status.success(), "CGAL generator failed");
     serde_json::from_slice(&out.stdout).expect("CGAL JSON")
