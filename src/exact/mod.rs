@@ -8,9 +8,13 @@
 //! - [`Sign`]: the result type of every predicate.
 
 pub mod filter;
+pub mod interval;
+pub mod oneroot;
 pub mod rational;
 
 pub use filter::Ef;
+pub use interval::Interval;
+pub use oneroot::{OneRoot, RootPoint};
 pub use rational::{format_rational, parse_rational, to_f64_nearest, ParseError};
 
 /// Sign of an exact quantity. Every predicate returns one; floats never do.

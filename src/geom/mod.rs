@@ -2,6 +2,7 @@
 //! predicates that decide everything. Nothing here knows about a mesh.
 
 pub mod construct;
+pub mod gcircle;
 pub mod point;
 pub mod predicates;
 

@@ -1,0 +1,182 @@
+//! Certified intervals: MPFR floats (rug) with outward (directed) rounding.
+//! Every operation rounds its lower end down and its upper end up, so the
+//! exact real value always lies in [lo, hi]. Used for everything that
+//! cannot be exact: distances (square roots), areas (angles), centroids.
+
+use super::oneroot::OneRoot;
+use rug::float::{Constant, Round};
+use rug::ops::{AddAssignRound, DivAssignRound, MulAssignRound, SubAssignRound};
+use rug::{Float, Integer, Rational};
+
+/// Default working precision in bits.
+pub const PREC: u32 = 160;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Interval {
+    pub lo: Float,
+    pub hi: Float,
+}
+
+impl Interval {
+    pub fn point(v: &Rational) -> Interval {
+        Interval::of_rational(v, PREC)
+    }
+
+    pub fn of_rational(v: &Rational, prec: u32) -> Interval {
+        Interval {
+            lo: Float::with_val_round(prec, v, Round::Down).0,
+            hi: Float::with_val_round(prec, v, Round::Up).0,
+        }
+    }
+
+    pub fn of_integer(v: &Integer, prec: u32) -> Interval {
+        Interval::of_rational(&Rational::from(v), prec)
+    }
+
+    pub fn zero() -> Interval {
+        Interval { lo: Float::new(PREC), hi: Float::new(PREC) }
+    }
+
+    pub fn pi(prec: u32) -> Interval {
+        Interval {
+            lo: Float::with_val_round(prec, Constant::Pi, Round::Down).0,
+            hi: Float::with_val_round(prec, Constant::Pi, Round::Up).0,
+        }
+    }
+
+    fn prec(&self) -> u32 {
+        self.lo.prec().max(self.hi.prec())
+    }
+
+    /// √v for v ≥ 0 (a negative lower end is clamped to 0).
+    pub fn sqrt(&self) -> Interval {
+        let p = self.prec();
+        let mut lo = if self.lo.is_sign_negative() { Float::new(p) } else { self.lo.clone() };
+        lo.sqrt_round(Round::Down);
+        let mut hi = self.hi.clone();
+        if hi.is_sign_negative() {
+            hi = Float::new(p);
+        }
+        hi.sqrt_round(Round::Up);
+        Interval { lo, hi }
+    }
+
+    pub fn add(&self, o: &Interval) -> Interval {
+        let mut lo = self.lo.clone();
+        lo.add_assign_round(&o.lo, Round::Down);
+        let mut hi = self.hi.clone();
+        hi.add_assign_round(&o.hi, Round::Up);
+        Interval { lo, hi }
+    }
+
+    pub fn sub(&self, o: &Interval) -> Interval {
+        let mut lo = self.lo.clone();
+        lo.sub_assign_round(&o.hi, Round::Down);
+        let mut hi = self.hi.clone();
+        hi.sub_assign_round(&o.lo, Round::Up);
+        Interval { lo, hi }
+    }
+
+    pub fn neg(&self) -> Interval {
+        Interval { lo: -self.hi.clone(), hi: -self.lo.clone() }
+    }
+
+    pub fn mul(&self, o: &Interval) -> Interval {
+        self.corners(o, |x, b, r| {
+            x.mul_assign_round(b, r);
+        })
+    }
+
+    /// self / o for an interval o not containing 0.
+    pub fn div(&self, o: &Interval) -> Option<Interval> {
+        if o.contains_zero() {
+            return None;
+        }
+        Some(self.corners(o, |x, b, r| {
+            x.div_assign_round(b, r);
+        }))
+    }
+
+    /// The hull of `op` over the four corner pairs, rounded outward: valid
+    /// for * and / (monotone in each argument on each sign-constant piece).
+    fn corners(&self, o: &Interval, op: impl Fn(&mut Float, &Float, Round)) -> Interval {
+        let pairs = [(&self.lo, &o.lo), (&self.lo, &o.hi), (&self.hi, &o.lo), (&self.hi, &o.hi)];
+        let eval = |k: usize, r: Round| {
+            let mut x = pairs[k].0.clone();
+            op(&mut x, pairs[k].1, r);
+            x
+        };
+        let mut lo = eval(0, Round::Down);
+        let mut hi = eval(0, Round::Up);
+        for k in 1..4 {
+            let l = eval(k, Round::Down);
+            if l < lo {
+                lo = l;
+            }
+            let h = eval(k, Round::Up);
+            if h > hi {
+                hi = h;
+            }
+        }
+        Interval { lo, hi }
+    }
+
+    pub fn contains_zero(&self) -> bool {
+        self.lo <= 0 && self.hi >= 0
+    }
+
+    /// The interval of a one-root number a + b√d.
+    pub fn of_oneroot(v: &OneRoot, prec: u32) -> Interval {
+        let a = Interval::of_rational(&v.a, prec);
+        if v.is_rational() {
+            return a;
+        }
+        let s = Interval::of_integer(&v.d, prec).sqrt();
+        a.add(&Interval::of_rational(&v.b, prec).mul(&s))
+    }
+
+    /// The smaller of two intervals' values: [min lo, min hi].
+    pub fn min(&self, o: &Interval) -> Interval {
+        let lo = if self.lo < o.lo { self.lo.clone() } else { o.lo.clone() };
+        let hi = if self.hi < o.hi { self.hi.clone() } else { o.hi.clone() };
+        Interval { lo, hi }
+    }
+
+    /// [lo, hi] as f64 rounded outward: the JSON contract's certified pair.
+    pub fn to_f64_pair(&self) -> [f64; 2] {
+        [self.lo.to_f64_round(Round::Down), self.hi.to_f64_round(Round::Up)]
+    }
+
+    pub fn width(&self) -> Float {
+        let mut w = self.hi.clone();
+        w.sub_assign_round(&self.lo, Round::Up);
+        w
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sqrt_two_is_enclosed() {
+        let s = Interval::of_rational(&Rational::from(2), 64).sqrt();
+        assert!(s.lo < s.hi);
+        let lo2 = Float::with_val(256, &s.lo).square();
+        let hi2 = Float::with_val(256, &s.hi).square();
+        assert!(lo2 <= 2 && hi2 >= 2);
+        let [l, h] = s.to_f64_pair();
+        assert!(l <= std::f64::consts::SQRT_2 && h >= std::f64::consts::SQRT_2 && l < h);
+    }
+
+    #[test]
+    fn a_third_is_enclosed() {
+        let t = Interval::point(&Rational::from((1, 3)));
+        let three = Interval::point(&Rational::from(3));
+        let one = t.mul(&three);
+        assert!(one.lo <= 1 && one.hi >= 1);
+        let back = one.div(&three).unwrap();
+        assert!(back.lo <= t.lo && back.hi >= t.hi);
+        assert!(Interval::point(&Rational::from(-1)).sub(&Interval::point(&Rational::from(1))).hi < 0);
+    }
+}

@@ -1,0 +1,318 @@
+//! Generalized circles g(q) = a|q|² + bx·qx + by·qy + c with integer
+//! coefficients, and the open set g > 0 they bound: a disc (a < 0), the
+//! complement of a disc (a > 0) or a half-plane (a = 0). Every free-region
+//! constraint is one (DESIGN.md §2); no division is needed to form it.
+//!
+//! Coefficients are kept primitive (gcd 1), so two constraints are the same
+//! curve with the same side iff their coefficient vectors are equal, and the
+//! same curve with opposite sides iff they are negatives of each other.
+
+use super::point::Homogeneous;
+use super::Point;
+use crate::exact::oneroot::{sign_one, OneRoot, RootPoint};
+use crate::exact::Sign;
+use rug::{Integer, Rational};
+
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct GCircle {
+    pub a: Integer,
+    pub bx: Integer,
+    pub by: Integer,
+    pub c: Integer,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shape {
+    /// g > 0 inside a circle (a < 0).
+    Disc,
+    /// g > 0 outside a circle (a > 0).
+    Complement,
+    /// g > 0 on one side of a line (a = 0).
+    HalfPlane,
+}
+
+impl Shape {
+    pub fn name(self) -> &'static str {
+        match self {
+            Shape::Disc => "disc",
+            Shape::Complement => "complement",
+            Shape::HalfPlane => "halfplane",
+        }
+    }
+}
+
+fn det3(m: [[&Integer; 3]; 3]) -> Integer {
+    let minor = |r: usize, s: usize, c0: usize, c1: usize| Integer::from(m[r][c0] * m[s][c1]) - Integer::from(m[s][c0] * m[r][c1]);
+    Integer::from(m[0][0] * &minor(1, 2, 1, 2)) - Integer::from(m[0][1] * &minor(1, 2, 0, 2)) + Integer::from(m[0][2] * &minor(1, 2, 0, 1))
+}
+
+impl GCircle {
+    /// The constraint with these coefficients made primitive; `None` when
+    /// all are zero (no curve).
+    pub fn new(a: Integer, bx: Integer, by: Integer, c: Integer) -> Option<GCircle> {
+        let g = Integer::from(a.gcd_ref(&bx)).gcd(&by).gcd(&c);
+        if g == 0 {
+            return None;
+        }
+        Some(GCircle { a: a / &g, bx: bx / &g, by: by / &g, c: c / &g })
+    }
+
+    /// g(q) = incircle(p1, p2, p3, q): the 4x4 determinant with rows
+    /// (XW, YW, X²+Y², W²) for p1, p2, p3 and (qx, qy, |q|², 1) for q,
+    /// expanded along q's row: g = Σ_j q_j C_4j with cofactors
+    /// C_4j = (-1)^(4+j) M_4j. Scaling p's rows by W² > 0 keeps the sign.
+    pub fn incircle_of(p1: &Homogeneous, p2: &Homogeneous, p3: &Homogeneous) -> Option<GCircle> {
+        let rows: Vec<[Integer; 4]> = [p1, p2, p3]
+            .iter()
+            .map(|p| {
+                [
+                    Integer::from(&p.x * &p.w),
+                    Integer::from(&p.y * &p.w),
+                    Integer::from(p.x.square_ref()) + Integer::from(p.y.square_ref()),
+                    Integer::from(p.w.square_ref()),
+                ]
+            })
+            .collect();
+        let minor = |skip: usize| {
+            let cols: Vec<usize> = (0..4).filter(|&c| c != skip).collect();
+            det3([0, 1, 2].map(|r| [&rows[r][cols[0]], &rows[r][cols[1]], &rows[r][cols[2]]]))
+        };
+        // (-1)^(4+j) with j = 1..4 for columns x, y, lift, 1.
+        let bx = -minor(0);
+        let by = minor(1);
+        let a = -minor(2);
+        let c = minor(3);
+        GCircle::new(a, bx, by, c)
+    }
+
+    /// g(q) = orient(p1, p2, q) = det[[X1,Y1,W1],[X2,Y2,W2],[qx,qy,1]]
+    /// expanded along the last row.
+    pub fn orient_of(p1: &Homogeneous, p2: &Homogeneous) -> Option<GCircle> {
+        let bx = Integer::from(&p1.y * &p2.w) - Integer::from(&p1.w * &p2.y);
+        let by = Integer::from(&p1.w * &p2.x) - Integer::from(&p1.x * &p2.w);
+        let c = Integer::from(&p1.x * &p2.y) - Integer::from(&p1.y * &p2.x);
+        GCircle::new(Integer::new(), bx, by, c)
+    }
+
+    pub fn negated(&self) -> GCircle {
+        GCircle { a: -self.a.clone(), bx: -self.bx.clone(), by: -self.by.clone(), c: -self.c.clone() }
+    }
+
+    pub fn is_line(&self) -> bool {
+        self.a == 0
+    }
+
+    pub fn shape(&self) -> Shape {
+        match self.a.cmp0() {
+            std::cmp::Ordering::Less => Shape::Disc,
+            std::cmp::Ordering::Greater => Shape::Complement,
+            std::cmp::Ordering::Equal => Shape::HalfPlane,
+        }
+    }
+
+    /// Exact sign of g at a rational point: W²g = a(X²+Y²) + bx XW + by YW + cW².
+    pub fn sign_at(&self, p: &Point) -> Sign {
+        self.sign_at_hom(&Homogeneous::of(p))
+    }
+
+    pub fn sign_at_hom(&self, h: &Homogeneous) -> Sign {
+        let v = Integer::from(&self.a * (Integer::from(h.x.square_ref()) + Integer::from(h.y.square_ref())))
+            + Integer::from(&self.bx * &h.x) * &h.w
+            + Integer::from(&self.by * &h.y) * &h.w
+            + Integer::from(&self.c * Integer::from(h.w.square_ref()));
+        Sign::of_ordering(v.cmp0())
+    }
+
+    /// g at a rational point, exactly.
+    pub fn value_at(&self, p: &Point) -> Rational {
+        let q2 = Rational::from(p.x.square_ref()) + Rational::from(p.y.square_ref());
+        q2 * &self.a + Rational::from(&p.x * &self.bx) + Rational::from(&p.y * &self.by) + &self.c
+    }
+
+    /// Exact sign of g at a one-root point (x0 + x1√d, y0 + y1√d):
+    /// g = A + B√d with A = a(x0² + y0² + (x1² + y1²)d) + bx x0 + by y0 + c
+    /// and B = 2a(x0x1 + y0y1) + bx x1 + by y1.
+    pub fn sign_at_root(&self, p: &RootPoint) -> Sign {
+        let (x0, x1, y0, y1) = (&p.x.a, &p.x.b, &p.y.a, &p.y.b);
+        let d = p.d();
+        let sq = Rational::from(x0.square_ref()) + Rational::from(y0.square_ref());
+        let sq1 = (Rational::from(x1.square_ref()) + Rational::from(y1.square_ref())) * d;
+        let big_a = (sq + sq1) * &self.a + Rational::from(x0 * &self.bx) + Rational::from(y0 * &self.by) + &self.c;
+        let cross = Rational::from(x0 * x1) + Rational::from(y0 * y1);
+        let big_b = cross * Integer::from(&self.a * 2u32) + Rational::from(x1 * &self.bx) + Rational::from(y1 * &self.by);
+        sign_one(&big_a, &big_b, d)
+    }
+
+    /// Centre of a circle: -b / (2a).
+    pub fn center(&self) -> Option<Point> {
+        if self.is_line() {
+            return None;
+        }
+        let two_a = Integer::from(&self.a * 2u32);
+        Some(Point::new(Rational::from((-self.bx.clone(), two_a.clone())), Rational::from((-self.by.clone(), two_a))))
+    }
+
+    /// Squared radius of a circle: |b|² / (4a²) - c / a.
+    pub fn radius2(&self) -> Option<Rational> {
+        if self.is_line() {
+            return None;
+        }
+        let b2 = Integer::from(self.bx.square_ref()) + Integer::from(self.by.square_ref());
+        let four_a2 = Integer::from(self.a.square_ref()) * 4u32;
+        Some(Rational::from((b2, four_a2)) - Rational::from((self.c.clone(), self.a.clone())))
+    }
+
+    /// The gradient ∇g = (2a qx + bx, 2a qy + by) at a one-root point.
+    pub fn gradient_at(&self, p: &RootPoint) -> [OneRoot; 2] {
+        let two_a = Rational::from(Integer::from(&self.a * 2u32));
+        let comp = |v: &OneRoot, b: &Integer| {
+            OneRoot::new(Rational::from(&v.a * &two_a) + b, Rational::from(&v.b * &two_a), v.d.clone())
+        };
+        [comp(&p.x, &self.bx), comp(&p.y, &self.by)]
+    }
+
+    /// The points where g = 0 and o = 0 (none for equal, concentric or
+    /// parallel curves). Two circles meet on their radical line
+    /// o.a g - a o = 0; a line meets a circle where its parametrisation
+    /// q0 + t dir solves a quadratic; the roots share one radicand.
+    pub fn intersect(&self, o: &GCircle) -> Vec<RootPoint> {
+        let (circle, line) = match (self.is_line(), o.is_line()) {
+            (true, true) => return lines_meet(self, o).into_iter().collect(),
+            (false, true) => (self, o.clone()),
+            (true, false) => (o, self.clone()),
+            (false, false) => {
+                let l = GCircle {
+                    a: Integer::new(),
+                    bx: Integer::from(&o.a * &self.bx) - Integer::from(&self.a * &o.bx),
+                    by: Integer::from(&o.a * &self.by) - Integer::from(&self.a * &o.by),
+                    c: Integer::from(&o.a * &self.c) - Integer::from(&self.a * &o.c),
+                };
+                if l.bx == 0 && l.by == 0 {
+                    return Vec::new();
+                }
+                (self, l)
+            }
+        };
+        line_meets_circle(&line, circle)
+    }
+
+    /// A rational point on the line g = 0 (a = 0): -c u / |u|².
+    pub fn line_point(&self) -> Point {
+        let u2 = Integer::from(self.bx.square_ref()) + Integer::from(self.by.square_ref());
+        Point::new(Rational::from((-Integer::from(&self.c * &self.bx), u2.clone())), Rational::from((-Integer::from(&self.c * &self.by), u2)))
+    }
+
+    /// Direction of travel along the curve with g > 0 on the left, at a
+    /// point: ∇g rotated clockwise, (∂g/∂y, -∂g/∂x).
+    pub fn travel_direction_at(&self, p: &RootPoint) -> [OneRoot; 2] {
+        let [gx, gy] = self.gradient_at(p);
+        [gy, OneRoot { a: -gx.a, b: -gx.b, d: gx.d }]
+    }
+}
+
+fn lines_meet(l1: &GCircle, l2: &GCircle) -> Option<RootPoint> {
+    let det = Integer::from(&l1.bx * &l2.by) - Integer::from(&l1.by * &l2.bx);
+    if det == 0 {
+        return None;
+    }
+    let x = Integer::from(&l2.c * &l1.by) - Integer::from(&l1.c * &l2.by);
+    let y = Integer::from(&l1.c * &l2.bx) - Integer::from(&l2.c * &l1.bx);
+    Some(RootPoint::rational(Rational::from((x, det.clone())), Rational::from((y, det))))
+}
+
+/// Points of the line `l` on the circle `c`: q = q0 + t dir with
+/// q0 = -w u/|u|², dir = (-uy, ux) (so q0 ⟂ dir), and
+/// A t² + B t + C = 0 with A = a|dir|², B = b·dir, C = g(q0).
+fn line_meets_circle(l: &GCircle, c: &GCircle) -> Vec<RootPoint> {
+    let q0 = l.line_point();
+    let (dx, dy) = (Rational::from(-l.by.clone()), Rational::from(l.bx.clone()));
+    let dir2 = Rational::from(dx.square_ref()) + Rational::from(dy.square_ref());
+    let big_a = dir2 * &c.a;
+    let big_b = Rational::from(&dx * &c.bx) + Rational::from(&dy * &c.by);
+    let big_c = c.value_at(&q0);
+    let disc = Rational::from(big_b.square_ref()) - Rational::from(&big_a * &big_c) * 4u32;
+    if disc < 0 {
+        return Vec::new();
+    }
+    // √(p/q) = √(pq)/q: an integer radicand.
+    let (p, q) = disc.into_numer_denom();
+    let d = Integer::from(&p * &q);
+    let two_a = Rational::from(&big_a * 2u32);
+    let t0 = Rational::from(-&big_b) / &two_a;
+    let t1 = Rational::from((Integer::from(1), q)) / &two_a;
+    let point = |s: i32| {
+        let t1s = if s > 0 { t1.clone() } else { Rational::from(-&t1) };
+        let x = OneRoot::new(Rational::from(&dx * &t0) + &q0.x, Rational::from(&dx * &t1s), d.clone());
+        let y = OneRoot::new(Rational::from(&dy * &t0) + &q0.y, Rational::from(&dy * &t1s), d.clone());
+        RootPoint { x, y }
+    };
+    if d == 0 {
+        vec![point(1)]
+    } else {
+        vec![point(1), point(-1)]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: i64, y: i64) -> Point {
+        Point::new(Rational::from(x), Rational::from(y))
+    }
+
+    fn h(x: i64, y: i64) -> Homogeneous {
+        Homogeneous::of(&p(x, y))
+    }
+
+    #[test]
+    fn incircle_coefficients() {
+        // Unit circle through (1,0), (0,1), (-1,0), ccw: g > 0 inside.
+        let g = GCircle::incircle_of(&h(1, 0), &h(0, 1), &h(-1, 0)).unwrap();
+        assert_eq!(g, GCircle { a: Integer::from(-1), bx: Integer::new(), by: Integer::new(), c: Integer::from(1) });
+        assert_eq!(g.shape(), Shape::Disc);
+        assert_eq!(g.sign_at(&p(0, 0)), Sign::Positive);
+        assert_eq!(g.sign_at(&p(0, -1)), Sign::Zero);
+        assert_eq!(g.sign_at(&p(2, 0)), Sign::Negative);
+        // Clockwise triple: the complement.
+        let g = GCircle::incircle_of(&h(-1, 0), &h(0, 1), &h(1, 0)).unwrap();
+        assert_eq!(g.shape(), Shape::Complement);
+        // Collinear triple: a half-plane.
+        let g = GCircle::incircle_of(&h(0, 0), &h(1, 1), &h(2, 2)).unwrap();
+        assert_eq!(g.shape(), Shape::HalfPlane);
+        assert_eq!(g.center(), None);
+    }
+
+    #[test]
+    fn orient_coefficients() {
+        let g = GCircle::orient_of(&h(0, 0), &h(1, 0)).unwrap();
+        assert_eq!(g.sign_at(&p(5, 1)), Sign::Positive);
+        assert_eq!(g.sign_at(&p(5, -1)), Sign::Negative);
+        assert_eq!(g.sign_at(&p(-3, 0)), Sign::Zero);
+    }
+
+    #[test]
+    fn intersections() {
+        let unit = GCircle::incircle_of(&h(1, 0), &h(0, 1), &h(-1, 0)).unwrap();
+        let shifted = GCircle::incircle_of(&h(2, 0), &h(1, 1), &h(0, 0)).unwrap(); // centre (1,0), r = 1
+        let pts = unit.intersect(&shifted);
+        assert_eq!(pts.len(), 2);
+        for q in &pts {
+            assert_eq!(unit.sign_at_root(q), Sign::Zero);
+            assert_eq!(shifted.sign_at_root(q), Sign::Zero);
+            assert!(!q.is_rational()); // (1/2, ±√3/2)
+            assert_eq!(q.x.a, Rational::from((1, 2)));
+        }
+        // Through a common rational point: the other point is rational too.
+        let c2 = GCircle::incircle_of(&h(1, 0), &h(3, 2), &h(5, 0)).unwrap();
+        let pts = unit.intersect(&c2);
+        assert!(pts.iter().all(|q| q.is_rational()), "{pts:?}");
+        assert!(pts.iter().any(|q| q.same(&RootPoint::rational(Rational::from(1), Rational::new()))));
+        let l = GCircle::orient_of(&h(0, 0), &h(1, 1)).unwrap();
+        assert_eq!(unit.intersect(&l).len(), 2);
+        assert_eq!(l.intersect(&GCircle::orient_of(&h(0, 1), &h(1, 2)).unwrap()).len(), 0);
+        let m = GCircle::orient_of(&h(0, 2), &h(2, 0)).unwrap();
+        let x = l.intersect(&m);
+        assert!(x[0].same(&RootPoint::rational(Rational::from(1), Rational::from(1))));
+    }
+}
