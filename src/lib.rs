@@ -12,3 +12,4 @@ pub mod exact;
 pub mod geom;
 pub mod io;
 pub mod mesh;
+pub mod stability;

@@ -34,7 +34,10 @@ impl Interval {
     }
 
     pub fn zero() -> Interval {
-        Interval { lo: Float::new(PREC), hi: Float::new(PREC) }
+        Interval {
+            lo: Float::new(PREC),
+            hi: Float::new(PREC),
+        }
     }
 
     pub fn pi(prec: u32) -> Interval {
@@ -51,7 +54,11 @@ impl Interval {
     /// √v for v ≥ 0 (a negative lower end is clamped to 0).
     pub fn sqrt(&self) -> Interval {
         let p = self.prec();
-        let mut lo = if self.lo.is_sign_negative() { Float::new(p) } else { self.lo.clone() };
+        let mut lo = if self.lo.is_sign_negative() {
+            Float::new(p)
+        } else {
+            self.lo.clone()
+        };
         lo.sqrt_round(Round::Down);
         let mut hi = self.hi.clone();
         if hi.is_sign_negative() {
@@ -78,7 +85,10 @@ impl Interval {
     }
 
     pub fn neg(&self) -> Interval {
-        Interval { lo: -self.hi.clone(), hi: -self.lo.clone() }
+        Interval {
+            lo: -self.hi.clone(),
+            hi: -self.lo.clone(),
+        }
     }
 
     pub fn mul(&self, o: &Interval) -> Interval {
@@ -100,7 +110,12 @@ impl Interval {
     /// The hull of `op` over the four corner pairs, rounded outward: valid
     /// for * and / (monotone in each argument on each sign-constant piece).
     fn corners(&self, o: &Interval, op: impl Fn(&mut Float, &Float, Round)) -> Interval {
-        let pairs = [(&self.lo, &o.lo), (&self.lo, &o.hi), (&self.hi, &o.lo), (&self.hi, &o.hi)];
+        let pairs = [
+            (&self.lo, &o.lo),
+            (&self.lo, &o.hi),
+            (&self.hi, &o.lo),
+            (&self.hi, &o.hi),
+        ];
         let eval = |k: usize, r: Round| {
             let mut x = pairs[k].0.clone();
             op(&mut x, pairs[k].1, r);
@@ -137,14 +152,25 @@ impl Interval {
 
     /// The smaller of two intervals' values: [min lo, min hi].
     pub fn min(&self, o: &Interval) -> Interval {
-        let lo = if self.lo < o.lo { self.lo.clone() } else { o.lo.clone() };
-        let hi = if self.hi < o.hi { self.hi.clone() } else { o.hi.clone() };
+        let lo = if self.lo < o.lo {
+            self.lo.clone()
+        } else {
+            o.lo.clone()
+        };
+        let hi = if self.hi < o.hi {
+            self.hi.clone()
+        } else {
+            o.hi.clone()
+        };
         Interval { lo, hi }
     }
 
     /// [lo, hi] as f64 rounded outward: the JSON contract's certified pair.
     pub fn to_f64_pair(&self) -> [f64; 2] {
-        [self.lo.to_f64_round(Round::Down), self.hi.to_f64_round(Round::Up)]
+        [
+            self.lo.to_f64_round(Round::Down),
+            self.hi.to_f64_round(Round::Up),
+        ]
     }
 
     pub fn width(&self) -> Float {
@@ -177,6 +203,11 @@ mod tests {
         assert!(one.lo <= 1 && one.hi >= 1);
         let back = one.div(&three).unwrap();
         assert!(back.lo <= t.lo && back.hi >= t.hi);
-        assert!(Interval::point(&Rational::from(-1)).sub(&Interval::point(&Rational::from(1))).hi < 0);
+        assert!(
+            Interval::point(&Rational::from(-1))
+                .sub(&Interval::point(&Rational::from(1)))
+                .hi
+                < 0
+        );
     }
 }

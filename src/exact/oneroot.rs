@@ -27,7 +27,10 @@ fn sign_of(r: &Rational) -> Sign {
 
 /// sign(a + b√d) for d ≥ 0.
 pub fn sign_one(a: &Rational, b: &Rational, d: &Integer) -> Sign {
-    let (sa, sb) = (sign_of(a), if d.is_zero() { Sign::Zero } else { sign_of(b) });
+    let (sa, sb) = (
+        sign_of(a),
+        if d.is_zero() { Sign::Zero } else { sign_of(b) },
+    );
     if sb == Sign::Zero {
         return sa;
     }
@@ -55,7 +58,8 @@ pub fn sign_two(a: &Rational, b: &Rational, d: &Integer, c: &Rational, e: &Integ
         return sy;
     }
     // |X| vs |c|√e: sign of X² - c²e = (a² + b²d - c²e) + 2ab√d.
-    let p = Rational::from(a.square_ref()) + Rational::from(b.square_ref()) * d - Rational::from(c.square_ref()) * e;
+    let p = Rational::from(a.square_ref()) + Rational::from(b.square_ref()) * d
+        - Rational::from(c.square_ref()) * e;
     let q = Rational::from(a * b) * 2u32;
     match sign_one(&p, &q, d) {
         Sign::Positive => sx,
@@ -66,7 +70,11 @@ pub fn sign_two(a: &Rational, b: &Rational, d: &Integer, c: &Rational, e: &Integ
 
 impl OneRoot {
     pub fn rational(a: Rational) -> OneRoot {
-        OneRoot { a, b: Rational::new(), d: Integer::new() }
+        OneRoot {
+            a,
+            b: Rational::new(),
+            d: Integer::new(),
+        }
     }
 
     /// a + b√d, folded to a rational when d is a perfect square or b = 0.
@@ -114,6 +122,68 @@ impl OneRoot {
         }
     }
 
+    fn common_d(&self, o: &OneRoot) -> Integer {
+        debug_assert!(
+            self.d == 0 || o.d == 0 || self.d == o.d,
+            "different radicands"
+        );
+        if self.d == 0 {
+            o.d.clone()
+        } else {
+            self.d.clone()
+        }
+    }
+
+    /// Sum of two numbers with the same radicand (or a rational).
+    pub fn add(&self, o: &OneRoot) -> OneRoot {
+        OneRoot::new(
+            Rational::from(&self.a + &o.a),
+            Rational::from(&self.b + &o.b),
+            self.common_d(o),
+        )
+    }
+
+    pub fn sub(&self, o: &OneRoot) -> OneRoot {
+        OneRoot::new(
+            Rational::from(&self.a - &o.a),
+            Rational::from(&self.b - &o.b),
+            self.common_d(o),
+        )
+    }
+
+    /// Product of two numbers with the same radicand (or a rational):
+    /// (a1 + b1√d)(a2 + b2√d) = a1a2 + b1b2 d + (a1b2 + a2b1)√d.
+    pub fn mul(&self, o: &OneRoot) -> OneRoot {
+        let d = self.common_d(o);
+        let a = Rational::from(&self.a * &o.a) + Rational::from(&self.b * &o.b) * &d;
+        let b = Rational::from(&self.a * &o.b) + Rational::from(&self.b * &o.a);
+        OneRoot::new(a, b, d)
+    }
+
+    pub fn sub_rational(&self, r: &Rational) -> OneRoot {
+        OneRoot {
+            a: Rational::from(&self.a - r),
+            b: self.b.clone(),
+            d: self.d.clone(),
+        }
+    }
+
+    pub fn scale(&self, r: &Rational) -> OneRoot {
+        OneRoot::new(
+            Rational::from(&self.a * r),
+            Rational::from(&self.b * r),
+            self.d.clone(),
+        )
+    }
+
+    pub fn neg(&self) -> OneRoot {
+        OneRoot {
+            a: Rational::from(-&self.a),
+            b: Rational::from(-&self.b),
+            d: self.d.clone(),
+        }
+    }
+
     /// Nearest f64 (through a 128-bit evaluation; for display and filters).
     pub fn to_f64(&self) -> f64 {
         if self.is_rational() {
@@ -135,7 +205,10 @@ pub struct RootPoint {
 
 impl RootPoint {
     pub fn rational(x: Rational, y: Rational) -> RootPoint {
-        RootPoint { x: OneRoot::rational(x), y: OneRoot::rational(y) }
+        RootPoint {
+            x: OneRoot::rational(x),
+            y: OneRoot::rational(y),
+        }
     }
 
     /// The radicand shared by both coordinates (0 if the point is rational).
@@ -158,6 +231,11 @@ impl RootPoint {
 
     pub fn approx(&self) -> [f64; 2] {
         [self.x.to_f64(), self.y.to_f64()]
+    }
+
+    /// self - p for a rational point p: a one-root vector.
+    pub fn minus(&self, p: &crate::geom::Point) -> [OneRoot; 2] {
+        [self.x.sub_rational(&p.x), self.y.sub_rational(&p.y)]
     }
 }
 
@@ -183,12 +261,24 @@ mod tests {
         // √2 + √3 - √10 < 0 < √2 + √3 - √9.8
         let (d2, d3) = (Integer::from(2), Integer::from(3));
         // 1 + √2 - √3 > 0 (2.414 > 1.732)
-        assert_eq!(sign_two(&r(1, 1), &r(1, 1), &d2, &r(-1, 1), &d3), Sign::Positive);
+        assert_eq!(
+            sign_two(&r(1, 1), &r(1, 1), &d2, &r(-1, 1), &d3),
+            Sign::Positive
+        );
         // √2 - √3 + 0.3178 < 0; √2 - √3 + 0.3179 > 0
-        assert_eq!(sign_two(&r(3178, 10000), &r(1, 1), &d2, &r(-1, 1), &d3), Sign::Negative);
-        assert_eq!(sign_two(&r(3179, 10000), &r(1, 1), &d2, &r(-1, 1), &d3), Sign::Positive);
+        assert_eq!(
+            sign_two(&r(3178, 10000), &r(1, 1), &d2, &r(-1, 1), &d3),
+            Sign::Negative
+        );
+        assert_eq!(
+            sign_two(&r(3179, 10000), &r(1, 1), &d2, &r(-1, 1), &d3),
+            Sign::Positive
+        );
         // 2√2 - √8 = 0
-        assert_eq!(sign_two(&r(0, 1), &r(2, 1), &d2, &r(-1, 1), &Integer::from(8)), Sign::Zero);
+        assert_eq!(
+            sign_two(&r(0, 1), &r(2, 1), &d2, &r(-1, 1), &Integer::from(8)),
+            Sign::Zero
+        );
     }
 
     #[test]

@@ -42,8 +42,11 @@ impl Shape {
 }
 
 fn det3(m: [[&Integer; 3]; 3]) -> Integer {
-    let minor = |r: usize, s: usize, c0: usize, c1: usize| Integer::from(m[r][c0] * m[s][c1]) - Integer::from(m[s][c0] * m[r][c1]);
-    Integer::from(m[0][0] * &minor(1, 2, 1, 2)) - Integer::from(m[0][1] * &minor(1, 2, 0, 2)) + Integer::from(m[0][2] * &minor(1, 2, 0, 1))
+    let minor = |r: usize, s: usize, c0: usize, c1: usize| {
+        Integer::from(m[r][c0] * m[s][c1]) - Integer::from(m[s][c0] * m[r][c1])
+    };
+    Integer::from(m[0][0] * &minor(1, 2, 1, 2)) - Integer::from(m[0][1] * &minor(1, 2, 0, 2))
+        + Integer::from(m[0][2] * &minor(1, 2, 0, 1))
 }
 
 impl GCircle {
@@ -54,7 +57,33 @@ impl GCircle {
         if g == 0 {
             return None;
         }
-        Some(GCircle { a: a / &g, bx: bx / &g, by: by / &g, c: c / &g })
+        Some(GCircle {
+            a: a / &g,
+            bx: bx / &g,
+            by: by / &g,
+            c: c / &g,
+        })
+    }
+
+    /// The constraint from rational coefficients (scaled to integers).
+    pub fn from_rationals(
+        a: &Rational,
+        bx: &Rational,
+        by: &Rational,
+        c: &Rational,
+    ) -> Option<GCircle> {
+        let den = [a, bx, by, c]
+            .iter()
+            .fold(Integer::from(1), |l, r| l.lcm(r.denom()));
+        let int = |r: &Rational| Integer::from(r.numer() * Integer::from(&den / r.denom()));
+        GCircle::new(int(a), int(bx), int(by), int(c))
+    }
+
+    /// The line through p with direction d, with g > 0 on its left:
+    /// g(q) = d × (q - p) = -dy qx + dx qy + (dy px - dx py).
+    pub fn line_through(p: &Point, d: &[Rational; 2]) -> Option<GCircle> {
+        let c = Rational::from(&d[1] * &p.x) - Rational::from(&d[0] * &p.y);
+        GCircle::from_rationals(&Rational::new(), &Rational::from(-&d[1]), &d[0], &c)
     }
 
     /// g(q) = incircle(p1, p2, p3, q): the 4x4 determinant with rows
@@ -95,7 +124,12 @@ impl GCircle {
     }
 
     pub fn negated(&self) -> GCircle {
-        GCircle { a: -self.a.clone(), bx: -self.bx.clone(), by: -self.by.clone(), c: -self.c.clone() }
+        GCircle {
+            a: -self.a.clone(),
+            bx: -self.bx.clone(),
+            by: -self.by.clone(),
+            c: -self.c.clone(),
+        }
     }
 
     pub fn is_line(&self) -> bool {
@@ -116,8 +150,9 @@ impl GCircle {
     }
 
     pub fn sign_at_hom(&self, h: &Homogeneous) -> Sign {
-        let v = Integer::from(&self.a * (Integer::from(h.x.square_ref()) + Integer::from(h.y.square_ref())))
-            + Integer::from(&self.bx * &h.x) * &h.w
+        let v = Integer::from(
+            &self.a * (Integer::from(h.x.square_ref()) + Integer::from(h.y.square_ref())),
+        ) + Integer::from(&self.bx * &h.x) * &h.w
             + Integer::from(&self.by * &h.y) * &h.w
             + Integer::from(&self.c * Integer::from(h.w.square_ref()));
         Sign::of_ordering(v.cmp0())
@@ -137,9 +172,14 @@ impl GCircle {
         let d = p.d();
         let sq = Rational::from(x0.square_ref()) + Rational::from(y0.square_ref());
         let sq1 = (Rational::from(x1.square_ref()) + Rational::from(y1.square_ref())) * d;
-        let big_a = (sq + sq1) * &self.a + Rational::from(x0 * &self.bx) + Rational::from(y0 * &self.by) + &self.c;
+        let big_a = (sq + sq1) * &self.a
+            + Rational::from(x0 * &self.bx)
+            + Rational::from(y0 * &self.by)
+            + &self.c;
         let cross = Rational::from(x0 * x1) + Rational::from(y0 * y1);
-        let big_b = cross * Integer::from(&self.a * 2u32) + Rational::from(x1 * &self.bx) + Rational::from(y1 * &self.by);
+        let big_b = cross * Integer::from(&self.a * 2u32)
+            + Rational::from(x1 * &self.bx)
+            + Rational::from(y1 * &self.by);
         sign_one(&big_a, &big_b, d)
     }
 
@@ -149,7 +189,10 @@ impl GCircle {
             return None;
         }
         let two_a = Integer::from(&self.a * 2u32);
-        Some(Point::new(Rational::from((-self.bx.clone(), two_a.clone())), Rational::from((-self.by.clone(), two_a))))
+        Some(Point::new(
+            Rational::from((-self.bx.clone(), two_a.clone())),
+            Rational::from((-self.by.clone(), two_a)),
+        ))
     }
 
     /// Squared radius of a circle: |b|² / (4a²) - c / a.
@@ -166,7 +209,11 @@ impl GCircle {
     pub fn gradient_at(&self, p: &RootPoint) -> [OneRoot; 2] {
         let two_a = Rational::from(Integer::from(&self.a * 2u32));
         let comp = |v: &OneRoot, b: &Integer| {
-            OneRoot::new(Rational::from(&v.a * &two_a) + b, Rational::from(&v.b * &two_a), v.d.clone())
+            OneRoot::new(
+                Rational::from(&v.a * &two_a) + b,
+                Rational::from(&v.b * &two_a),
+                v.d.clone(),
+            )
         };
         [comp(&p.x, &self.bx), comp(&p.y, &self.by)]
     }
@@ -199,14 +246,24 @@ impl GCircle {
     /// A rational point on the line g = 0 (a = 0): -c u / |u|².
     pub fn line_point(&self) -> Point {
         let u2 = Integer::from(self.bx.square_ref()) + Integer::from(self.by.square_ref());
-        Point::new(Rational::from((-Integer::from(&self.c * &self.bx), u2.clone())), Rational::from((-Integer::from(&self.c * &self.by), u2)))
+        Point::new(
+            Rational::from((-Integer::from(&self.c * &self.bx), u2.clone())),
+            Rational::from((-Integer::from(&self.c * &self.by), u2)),
+        )
     }
 
     /// Direction of travel along the curve with g > 0 on the left, at a
     /// point: ∇g rotated clockwise, (∂g/∂y, -∂g/∂x).
     pub fn travel_direction_at(&self, p: &RootPoint) -> [OneRoot; 2] {
         let [gx, gy] = self.gradient_at(p);
-        [gy, OneRoot { a: -gx.a, b: -gx.b, d: gx.d }]
+        [
+            gy,
+            OneRoot {
+                a: -gx.a,
+                b: -gx.b,
+                d: gx.d,
+            },
+        ]
     }
 }
 
@@ -217,7 +274,10 @@ fn lines_meet(l1: &GCircle, l2: &GCircle) -> Option<RootPoint> {
     }
     let x = Integer::from(&l2.c * &l1.by) - Integer::from(&l1.c * &l2.by);
     let y = Integer::from(&l1.c * &l2.bx) - Integer::from(&l2.c * &l1.bx);
-    Some(RootPoint::rational(Rational::from((x, det.clone())), Rational::from((y, det))))
+    Some(RootPoint::rational(
+        Rational::from((x, det.clone())),
+        Rational::from((y, det)),
+    ))
 }
 
 /// Points of the line `l` on the circle `c`: q = q0 + t dir with
@@ -241,9 +301,21 @@ fn line_meets_circle(l: &GCircle, c: &GCircle) -> Vec<RootPoint> {
     let t0 = Rational::from(-&big_b) / &two_a;
     let t1 = Rational::from((Integer::from(1), q)) / &two_a;
     let point = |s: i32| {
-        let t1s = if s > 0 { t1.clone() } else { Rational::from(-&t1) };
-        let x = OneRoot::new(Rational::from(&dx * &t0) + &q0.x, Rational::from(&dx * &t1s), d.clone());
-        let y = OneRoot::new(Rational::from(&dy * &t0) + &q0.y, Rational::from(&dy * &t1s), d.clone());
+        let t1s = if s > 0 {
+            t1.clone()
+        } else {
+            Rational::from(-&t1)
+        };
+        let x = OneRoot::new(
+            Rational::from(&dx * &t0) + &q0.x,
+            Rational::from(&dx * &t1s),
+            d.clone(),
+        );
+        let y = OneRoot::new(
+            Rational::from(&dy * &t0) + &q0.y,
+            Rational::from(&dy * &t1s),
+            d.clone(),
+        );
         RootPoint { x, y }
     };
     if d == 0 {
@@ -269,7 +341,15 @@ mod tests {
     fn incircle_coefficients() {
         // Unit circle through (1,0), (0,1), (-1,0), ccw: g > 0 inside.
         let g = GCircle::incircle_of(&h(1, 0), &h(0, 1), &h(-1, 0)).unwrap();
-        assert_eq!(g, GCircle { a: Integer::from(-1), bx: Integer::new(), by: Integer::new(), c: Integer::from(1) });
+        assert_eq!(
+            g,
+            GCircle {
+                a: Integer::from(-1),
+                bx: Integer::new(),
+                by: Integer::new(),
+                c: Integer::from(1)
+            }
+        );
         assert_eq!(g.shape(), Shape::Disc);
         assert_eq!(g.sign_at(&p(0, 0)), Sign::Positive);
         assert_eq!(g.sign_at(&p(0, -1)), Sign::Zero);
@@ -307,10 +387,16 @@ mod tests {
         let c2 = GCircle::incircle_of(&h(1, 0), &h(3, 2), &h(5, 0)).unwrap();
         let pts = unit.intersect(&c2);
         assert!(pts.iter().all(|q| q.is_rational()), "{pts:?}");
-        assert!(pts.iter().any(|q| q.same(&RootPoint::rational(Rational::from(1), Rational::new()))));
+        assert!(pts
+            .iter()
+            .any(|q| q.same(&RootPoint::rational(Rational::from(1), Rational::new()))));
         let l = GCircle::orient_of(&h(0, 0), &h(1, 1)).unwrap();
         assert_eq!(unit.intersect(&l).len(), 2);
-        assert_eq!(l.intersect(&GCircle::orient_of(&h(0, 1), &h(1, 2)).unwrap()).len(), 0);
+        assert_eq!(
+            l.intersect(&GCircle::orient_of(&h(0, 1), &h(1, 2)).unwrap())
+                .len(),
+            0
+        );
         let m = GCircle::orient_of(&h(0, 2), &h(2, 0)).unwrap();
         let x = l.intersect(&m);
         assert!(x[0].same(&RootPoint::rational(Rational::from(1), Rational::from(1))));

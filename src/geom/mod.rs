@@ -2,8 +2,11 @@
 //! predicates that decide everything. Nothing here knows about a mesh.
 
 pub mod construct;
+pub mod curve_order;
 pub mod gcircle;
 pub mod point;
 pub mod predicates;
+pub mod region;
+pub mod region_area;
 
 pub use point::{Point, PointError, PointSet};

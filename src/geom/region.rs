@@ -1,0 +1,499 @@
+//! The open set {q : g_i(q) > 0 for every i} of a finite family of
+//! generalized circles, as exact curvilinear cycles: the free region of a
+//! Delaunay node, its lateral and radial roaming regions, and any other
+//! intersection of discs, disc complements and half-planes.
+//!
+//! Construction (every step exact):
+//! 1. vertices: the pairwise intersection points of the curves at which
+//!    every constraint holds in the closed sense (g ≥ 0), merged when
+//!    equal, each with the list of curves through it;
+//! 2. pieces: each curve is cut at its vertices; a piece between
+//!    consecutive vertices lies on the boundary iff every other constraint
+//!    is strictly positive at one rational point strictly inside it (no
+//!    sign can change between consecutive vertices: a change would be a
+//!    further vertex);
+//! 3. cycles: pieces are chained head to tail, the region kept on the left;
+//!    at a vertex with several choices the next piece is the first one
+//!    clockwise from the reversed incoming direction (tangent angle, then
+//!    curvature); pieces that run to infinity are chained counter-clockwise
+//!    along the circle at infinity;
+//! 4. components: bounded cycles with positive area are outer boundaries,
+//!    with negative area holes; a point is located by ray parity.
+
+use super::curve_order::{
+    curvature_cmp, direction_cmp, line_direction, sample_point, strictly_between, travel_cmp,
+    travel_curvature,
+};
+use super::gcircle::GCircle;
+use super::Point;
+use crate::exact::oneroot::{OneRoot, RootPoint};
+use crate::exact::{Interval, Sign};
+use rug::Rational;
+use std::cmp::Ordering;
+
+/// A constraint curve with a rational point on it (sample points are
+/// constructed from it).
+#[derive(Clone, Debug)]
+pub struct Curve {
+    pub g: GCircle,
+    pub anchor: Point,
+}
+
+#[derive(Clone, Debug)]
+pub struct Vertex {
+    pub point: RootPoint,
+    /// Curves through the vertex (g = 0 there), ascending.
+    pub curves: Vec<usize>,
+}
+
+/// A boundary piece: along `curve` from vertex `from` to vertex `to`
+/// (`None` = at infinity on a line; both `None` on a circle = the whole
+/// circle), or, with `curve` `None`, counter-clockwise along the circle at
+/// infinity.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Piece {
+    pub curve: Option<usize>,
+    pub from: Option<usize>,
+    pub to: Option<usize>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CycleKind {
+    /// Bounded, counter-clockwise: the outer boundary of a component.
+    Outer,
+    /// Bounded, clockwise: a hole.
+    Hole,
+    /// Through infinity: the boundary of an unbounded component.
+    Unbounded,
+}
+
+#[derive(Clone, Debug)]
+pub struct Cycle {
+    pub pieces: Vec<Piece>,
+    pub kind: CycleKind,
+    /// Signed area (bounded cycles).
+    pub area: Option<Interval>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Region {
+    pub vertices: Vec<Vertex>,
+    pub cycles: Vec<Cycle>,
+    /// Two constraints on one curve with opposite sides: no interior at all.
+    pub opposed: bool,
+}
+
+/// Where a point is found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Located {
+    /// In the component bounded by this outer or unbounded cycle.
+    Cycle(usize),
+    /// In the unbounded component that has holes only (no outer cycle).
+    Plane,
+    /// Not in the region.
+    Outside,
+}
+
+impl Region {
+    /// The region of the given curves (which must be pairwise distinct).
+    pub fn new(curves: &[Curve]) -> Region {
+        let n = curves.len();
+        let opposed = (0..n).any(|i| (i + 1..n).any(|j| curves[i].g == curves[j].g.negated()));
+        if opposed {
+            return Region {
+                vertices: Vec::new(),
+                cycles: Vec::new(),
+                opposed,
+            };
+        }
+        let vertices = find_vertices(curves);
+        let pieces = boundary_pieces(curves, &vertices);
+        let cycles = chain(curves, &vertices, pieces);
+        Region {
+            vertices,
+            cycles,
+            opposed,
+        }
+    }
+
+    /// Number of connected components of the open set: one per outer or
+    /// unbounded cycle, plus one unbounded component bounded by holes only
+    /// when some hole lies in no other cycle (a rational point strictly
+    /// inside one of the hole's pieces is located by ray parity).
+    pub fn count_components(&self, curves: &[Curve]) -> usize {
+        let outer = self
+            .cycles
+            .iter()
+            .filter(|c| c.kind != CycleKind::Hole)
+            .count();
+        let free_hole = self
+            .cycles
+            .iter()
+            .filter(|c| c.kind == CycleKind::Hole)
+            .any(|h| {
+                let Some(z) = h.pieces.iter().find_map(|pc| {
+                    let i = pc.curve?;
+                    sample_point(
+                        &curves[i].g,
+                        &curves[i].anchor,
+                        pc.from.map(|v| &self.vertices[v].point),
+                        pc.to.map(|v| &self.vertices[v].point),
+                    )
+                }) else {
+                    return false;
+                };
+                let dir = ray_direction(&z, &self.vertices);
+                !self.cycles.iter().any(|c| {
+                    c.kind != CycleKind::Hole && ray_parity(curves, &self.vertices, c, &z, &dir)
+                })
+            });
+        outer + usize::from(free_hole)
+    }
+
+    /// The component containing the rational point p, which must satisfy
+    /// every constraint strictly (use [`Region::touching`] otherwise).
+    pub fn locate(&self, curves: &[Curve], p: &Point) -> Located {
+        if curves.iter().any(|c| c.g.sign_at(p) != Sign::Positive) {
+            return Located::Outside;
+        }
+        let dir = ray_direction(p, &self.vertices);
+        let mut best: Option<(usize, Option<Interval>)> = None;
+        for (k, cyc) in self.cycles.iter().enumerate() {
+            if cyc.kind == CycleKind::Hole || !ray_parity(curves, &self.vertices, cyc, p, &dir) {
+                continue;
+            }
+            // Innermost: the smallest bounded area wins over larger and unbounded ones.
+            let better = match (&best, &cyc.area) {
+                (None, _) => true,
+                (Some((_, None)), Some(_)) => true,
+                (Some((_, Some(b))), Some(a)) => a.hi < b.lo,
+                _ => false,
+            };
+            if better {
+                best = Some((k, cyc.area.clone()));
+            }
+        }
+        match best {
+            Some((k, _)) => Located::Cycle(k),
+            None => Located::Plane,
+        }
+    }
+
+    /// The first cycle whose closure contains p (p on its boundary).
+    pub fn touching(&self, curves: &[Curve], p: &Point) -> Option<usize> {
+        let rp = RootPoint::rational(p.x.clone(), p.y.clone());
+        self.cycles.iter().position(|cyc| {
+            cyc.pieces.iter().any(|pc| {
+                let Some(i) = pc.curve else { return false };
+                let at = |v: Option<usize>| v.is_some_and(|v| self.vertices[v].point.same(&rp));
+                if at(pc.from) || at(pc.to) {
+                    return true;
+                }
+                curves[i].g.sign_at(p) == Sign::Zero
+                    && strictly_between(
+                        &curves[i].g,
+                        pc.from.map(|v| &self.vertices[v].point),
+                        &rp,
+                        pc.to.map(|v| &self.vertices[v].point),
+                    )
+            })
+        })
+    }
+}
+
+/// Step 1: candidate vertices satisfying every constraint (closed).
+fn find_vertices(curves: &[Curve]) -> Vec<Vertex> {
+    let mut out: Vec<Vertex> = Vec::new();
+    for i in 0..curves.len() {
+        for j in i + 1..curves.len() {
+            for z in curves[i].g.intersect(&curves[j].g) {
+                // Already found from another pair through this point.
+                if out
+                    .iter()
+                    .any(|v| v.curves.contains(&i) && v.curves.contains(&j) && v.point.same(&z))
+                {
+                    continue;
+                }
+                let mut on = Vec::new();
+                let mut feasible = true;
+                for (k, c) in curves.iter().enumerate() {
+                    let s = if k == i || k == j {
+                        Sign::Zero
+                    } else {
+                        c.g.sign_at_root(&z)
+                    };
+                    match s {
+                        Sign::Negative => {
+                            feasible = false;
+                            break;
+                        }
+                        Sign::Zero => on.push(k),
+                        Sign::Positive => {}
+                    }
+                }
+                if feasible {
+                    out.push(Vertex {
+                        point: z,
+                        curves: on,
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Step 2: the pieces of every curve that bound the open set.
+fn boundary_pieces(curves: &[Curve], vertices: &[Vertex]) -> Vec<Piece> {
+    let mut pieces = Vec::new();
+    for (i, cur) in curves.iter().enumerate() {
+        let g = &cur.g;
+        let mut on: Vec<usize> = (0..vertices.len())
+            .filter(|&v| vertices[v].curves.contains(&i))
+            .collect();
+        on.sort_by(|&a, &b| travel_cmp(g, &vertices[a].point, &vertices[b].point));
+        let mut cand: Vec<(Option<usize>, Option<usize>)> = Vec::new();
+        if g.is_line() {
+            let mut prev = None;
+            for &v in &on {
+                cand.push((prev, Some(v)));
+                prev = Some(v);
+            }
+            cand.push((prev, None));
+        } else if on.is_empty() {
+            cand.push((None, None));
+        } else {
+            for k in 0..on.len() {
+                cand.push((Some(on[k]), Some(on[(k + 1) % on.len()])));
+            }
+        }
+        for (from, to) in cand {
+            let at = |v: Option<usize>| v.map(|v| &vertices[v].point);
+            let Some(s) = sample_point(g, &cur.anchor, at(from), at(to)) else {
+                continue;
+            };
+            if curves
+                .iter()
+                .enumerate()
+                .all(|(k, c)| k == i || c.g.sign_at(&s) == Sign::Positive)
+            {
+                pieces.push(Piece {
+                    curve: Some(i),
+                    from,
+                    to,
+                });
+            }
+        }
+    }
+    pieces
+}
+
+/// Direction of a piece at its start (outgoing) or, reversed, at its end,
+/// with the curvature of travel in that direction.
+fn piece_key(
+    curves: &[Curve],
+    vertices: &[Vertex],
+    p: &Piece,
+    at_end: bool,
+) -> ([OneRoot; 2], (i32, Option<Rational>)) {
+    let i = p.curve.expect("finite piece");
+    let v = if at_end { p.to } else { p.from }.expect("vertex end");
+    let g = &curves[i].g;
+    let d = g.travel_direction_at(&vertices[v].point);
+    let (s, r) = travel_curvature(g);
+    if at_end {
+        ([d[0].neg(), d[1].neg()], (-s, r))
+    } else {
+        (d, (s, r))
+    }
+}
+
+fn key_cmp(
+    a: &([OneRoot; 2], (i32, Option<Rational>)),
+    b: &([OneRoot; 2], (i32, Option<Rational>)),
+) -> Ordering {
+    direction_cmp(&a.0, &b.0).then_with(|| curvature_cmp(&a.1, &b.1))
+}
+
+/// Step 3: chain pieces into cycles, and classify them.
+fn chain(curves: &[Curve], vertices: &[Vertex], pieces: Vec<Piece>) -> Vec<Cycle> {
+    let n = pieces.len();
+    let mut next: Vec<Option<usize>> = vec![None; n];
+    let mut infinity_after: Vec<bool> = vec![false; n];
+    for (k, p) in pieces.iter().enumerate() {
+        if p.from.is_none() && p.to.is_none() && !curves[p.curve.unwrap_or(0)].g.is_line() {
+            next[k] = Some(k); // a whole circle
+            continue;
+        }
+        let Some(v) = p.to else { continue };
+        let outs: Vec<usize> = (0..n).filter(|&o| pieces[o].from == Some(v)).collect();
+        next[k] = match outs.len() {
+            0 => None,
+            1 => Some(outs[0]),
+            _ => {
+                // First outgoing clockwise from the reversed incoming direction.
+                let kin = piece_key(curves, vertices, p, true);
+                let mut keyed: Vec<(usize, ([OneRoot; 2], (i32, Option<Rational>)))> = outs
+                    .iter()
+                    .map(|&o| (o, piece_key(curves, vertices, &pieces[o], false)))
+                    .collect();
+                keyed.sort_by(|a, b| key_cmp(&a.1, &b.1));
+                let below = keyed
+                    .iter()
+                    .rev()
+                    .find(|(_, k)| key_cmp(k, &kin) == Ordering::Less);
+                below.or(keyed.last()).map(|(o, _)| *o)
+            }
+        };
+    }
+    // Ends at infinity: position angle(d) for an end, angle(-d) for a start.
+    let dir_of = |p: &Piece, start: bool| -> [OneRoot; 2] {
+        let [dx, dy] = line_direction(&curves[p.curve.unwrap_or(0)].g);
+        let s = if start {
+            Rational::from(-1)
+        } else {
+            Rational::from(1)
+        };
+        [OneRoot::rational(dx * &s), OneRoot::rational(dy * s)]
+    };
+    let ends: Vec<usize> = (0..n)
+        .filter(|&k| pieces[k].to.is_none() && curves[pieces[k].curve.unwrap_or(0)].g.is_line())
+        .collect();
+    let mut starts: Vec<usize> = (0..n)
+        .filter(|&k| pieces[k].from.is_none() && curves[pieces[k].curve.unwrap_or(0)].g.is_line())
+        .collect();
+    starts.sort_by(|&a, &b| direction_cmp(&dir_of(&pieces[a], true), &dir_of(&pieces[b], true)));
+    for &e in &ends {
+        let pos = dir_of(&pieces[e], false);
+        let after = starts
+            .iter()
+            .find(|&&s| direction_cmp(&dir_of(&pieces[s], true), &pos) != Ordering::Less);
+        if let Some(&s) = after.or(starts.first()) {
+            next[e] = Some(s);
+            infinity_after[e] = true;
+        }
+    }
+    let mut used = vec![false; n];
+    let mut cycles = Vec::new();
+    for start in 0..n {
+        if used[start] {
+            continue;
+        }
+        let mut cyc = Vec::new();
+        let mut k = start;
+        let mut unbounded = false;
+        loop {
+            used[k] = true;
+            cyc.push(pieces[k]);
+            if infinity_after[k] {
+                cyc.push(Piece {
+                    curve: None,
+                    from: None,
+                    to: None,
+                });
+                unbounded = true;
+            }
+            match next[k] {
+                Some(nk) if nk == start => break,
+                Some(nk) if !used[nk] => k = nk,
+                _ => break,
+            }
+        }
+        let area = if unbounded {
+            None
+        } else {
+            Some(super::region_area::cycle_area(curves, vertices, &cyc))
+        };
+        let kind = match &area {
+            None => CycleKind::Unbounded,
+            Some(a) if a.hi < 0 => CycleKind::Hole,
+            Some(_) => CycleKind::Outer,
+        };
+        cycles.push(Cycle {
+            pieces: cyc,
+            kind,
+            area,
+        });
+    }
+    cycles
+}
+
+/// A rational ray direction from p that passes through no vertex.
+fn ray_direction(p: &Point, vertices: &[Vertex]) -> [Rational; 2] {
+    for k in 0..1000i64 {
+        let dir = [Rational::from(7 + k), Rational::from((2 * k + 1, 3))];
+        let hits = vertices.iter().any(|v| {
+            let [vx, vy] = v.point.minus(p);
+            vx.scale(&dir[1]).sub(&vy.scale(&dir[0])).sign() == Sign::Zero
+        });
+        if !hits {
+            return dir;
+        }
+    }
+    [Rational::from(1), Rational::new()]
+}
+
+/// Whether the ray p + t dir (t > 0) crosses the cycle an odd number of
+/// times (the ray avoids every vertex; tangencies do not cross).
+fn ray_parity(
+    curves: &[Curve],
+    vertices: &[Vertex],
+    cyc: &Cycle,
+    p: &Point,
+    dir: &[Rational; 2],
+) -> bool {
+    let Some(line) = GCircle::line_through(p, dir) else {
+        return false;
+    };
+    let at = |v: Option<usize>| v.map(|v| &vertices[v].point);
+    let mut crossings = 0usize;
+    for (k, pc) in cyc.pieces.iter().enumerate() {
+        let Some(i) = pc.curve else {
+            crossings += usize::from(infinity_arc_contains(curves, cyc, k, dir));
+            continue;
+        };
+        let g = &curves[i].g;
+        let pts = g.intersect(&line);
+        if pts.len() == 1 && !g.is_line() {
+            continue; // tangent
+        }
+        for z in pts {
+            let [vx, vy] = z.minus(p);
+            let forward = vx.scale(&dir[0]).add(&vy.scale(&dir[1])).sign() == Sign::Positive;
+            if forward && strictly_between(g, at(pc.from), &z, at(pc.to)) {
+                crossings += 1;
+            }
+        }
+    }
+    crossings % 2 == 1
+}
+
+/// Whether direction `dir` lies on the arc at infinity `cyc.pieces[k]`,
+/// which runs counter-clockwise from the end direction of the piece before
+/// it to the start position of the piece after it.
+fn infinity_arc_contains(curves: &[Curve], cyc: &Cycle, k: usize, dir: &[Rational; 2]) -> bool {
+    let m = cyc.pieces.len();
+    let (before, after) = (&cyc.pieces[(k + m - 1) % m], &cyc.pieces[(k + 1) % m]);
+    let (Some(bi), Some(ai)) = (before.curve, after.curve) else {
+        return false;
+    };
+    let lined = |i: usize, sgn: i32| -> [OneRoot; 2] {
+        let [dx, dy] = line_direction(&curves[i].g);
+        let s = Rational::from(sgn);
+        [OneRoot::rational(dx * &s), OneRoot::rational(dy * s)]
+    };
+    let (e, s) = (lined(bi, 1), lined(ai, -1));
+    let r = [
+        OneRoot::rational(dir[0].clone()),
+        OneRoot::rational(dir[1].clone()),
+    ];
+    match direction_cmp(&e, &s) {
+        Ordering::Less => {
+            direction_cmp(&e, &r) == Ordering::Less && direction_cmp(&r, &s) == Ordering::Less
+        }
+        Ordering::Greater => {
+            direction_cmp(&e, &r) == Ordering::Less || direction_cmp(&r, &s) == Ordering::Less
+        }
+        Ordering::Equal => false,
+    }
+}

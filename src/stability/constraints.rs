@@ -1,0 +1,277 @@
+//! The constraints on a node's position (DESIGN.md §2).
+//!
+//! Node P with neighbours v_0..v_{k-1} counter-clockwise and triangles
+//! t_j = (P, v_j, v_{j+1}). Moving P to q keeps the triangulation a valid
+//! Delaunay triangulation with the same combinatorics exactly when, strictly:
+//!
+//! | constraint | protects | g(q) > 0 with g = |
+//! |---|---|---|
+//! | lateral L_j | spoke P–v_j locally Delaunay | incircle(v_{j-1}, v_j, v_{j+1}, q) |
+//! | radial R_j | limit edge v_j v_{j+1} locally Delaunay (far vertex w_j) | -incircle(v_{j+1}, v_j, w_j, q) |
+//! | hull edge | limit edge on the hull keeps P inside | orient(v_j, v_{j+1}, q) |
+//! | orientation | t_j stays counter-clockwise | orient(v_j, v_{j+1}, q) |
+//! | convexity | a hull node's hull stays convex at a, P, b | orient(a', a, q), orient(b, a, q), orient(b, b', q) |
+//!
+//! Lateral: the spoke P–v_j is locally Delaunay iff v_{j+1} is not inside
+//! the circle (P, v_{j-1}, v_j), i.e. incircle(P, v_{j-1}, v_j, v_{j+1}) < 0;
+//! moving P to the last place is a cyclic shift of four arguments (odd), so
+//! the condition is incircle(v_{j-1}, v_j, v_{j+1}, P) > 0, whatever the
+//! orientation of the triple. Its |q|² coefficient is -orient(v_{j-1}, v_j,
+//! v_{j+1}): a disc when v_j is convex in the link, the complement of a
+//! disc when v_j is reflex (not the disc the thesis intersects), a
+//! half-plane when the triple is collinear. `proofs/free-region.md`.
+
+use crate::geom::gcircle::{GCircle, Shape};
+use crate::geom::region::Curve;
+use crate::mesh::dcel::GHOST;
+use crate::mesh::Triangulation;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NodeKind {
+    /// Neither P nor any neighbour is on the convex hull (the thesis's internal nodes).
+    Interior,
+    /// P is not on the hull but a neighbour is.
+    HullAdjacent,
+    /// P is a convex-hull vertex.
+    Hull,
+}
+
+impl NodeKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            NodeKind::Interior => "interior",
+            NodeKind::HullAdjacent => "hull_adjacent",
+            NodeKind::Hull => "hull",
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ConstraintType {
+    Lateral,
+    Radial,
+    HullEdge,
+    Orientation,
+    Convexity,
+}
+
+impl ConstraintType {
+    pub fn name(self) -> &'static str {
+        match self {
+            ConstraintType::Lateral => "lateral",
+            ConstraintType::Radial => "radial",
+            ConstraintType::HullEdge => "hull_edge",
+            ConstraintType::Orientation => "orientation",
+            ConstraintType::Convexity => "convexity",
+        }
+    }
+}
+
+/// One constraint: g > 0, with the input points its curve passes through.
+#[derive(Clone, Debug)]
+pub struct Constraint {
+    pub ty: ConstraintType,
+    pub through: Vec<u32>,
+    pub g: GCircle,
+    /// Types of identical constraints merged into this one.
+    pub merged: Vec<ConstraintType>,
+}
+
+impl Constraint {
+    pub fn shape(&self) -> Shape {
+        self.g.shape()
+    }
+}
+
+/// A node and its link.
+#[derive(Clone, Debug)]
+pub struct Neighbourhood {
+    pub node: u32,
+    pub kind: NodeKind,
+    /// Neighbours counter-clockwise; for a hull node from the hull
+    /// neighbour after P (b) round to the one before P (a).
+    pub link: Vec<u32>,
+    /// Whether the link is a closed cycle (P not on the hull).
+    pub closed: bool,
+}
+
+fn on_hull(t: &Triangulation, v: u32) -> bool {
+    t.neighbours(v).contains(&GHOST)
+}
+
+/// The neighbourhood of vertex `p`; `None` if p is not a vertex.
+pub fn neighbourhood(t: &Triangulation, p: u32) -> Option<Neighbourhood> {
+    if !t.is_vertex(p) {
+        return None;
+    }
+    let mut link = t.neighbours(p);
+    let closed = !link.contains(&GHOST);
+    if !closed {
+        let g = link.iter().position(|&v| v == GHOST).unwrap_or(0);
+        link.rotate_left(g + 1);
+        link.pop();
+    }
+    let kind = if !closed {
+        NodeKind::Hull
+    } else if link.iter().any(|&v| on_hull(t, v)) {
+        NodeKind::HullAdjacent
+    } else {
+        NodeKind::Interior
+    };
+    Some(Neighbourhood {
+        node: p,
+        kind,
+        link,
+        closed,
+    })
+}
+
+impl Neighbourhood {
+    /// The limit edges (v_j, v_{j+1}) of the real triangles t_j.
+    pub fn limit_edges(&self) -> Vec<(u32, u32)> {
+        let k = self.link.len();
+        let m = if self.closed { k } else { k.saturating_sub(1) };
+        (0..m)
+            .map(|j| (self.link[j], self.link[(j + 1) % k]))
+            .collect()
+    }
+
+    /// The interior spokes P–v_j with their neighbours: (v_{j-1}, v_j, v_{j+1}).
+    pub fn spoke_triples(&self) -> Vec<[u32; 3]> {
+        let k = self.link.len();
+        if self.closed {
+            (0..k)
+                .map(|j| {
+                    [
+                        self.link[(j + k - 1) % k],
+                        self.link[j],
+                        self.link[(j + 1) % k],
+                    ]
+                })
+                .collect()
+        } else {
+            (1..k.saturating_sub(1))
+                .map(|j| [self.link[j - 1], self.link[j], self.link[j + 1]])
+                .collect()
+        }
+    }
+}
+
+/// The vertex across the edge u→v from the face (u, v, ·) on its left, or GHOST.
+fn far_vertex(t: &Triangulation, u: u32, v: u32) -> u32 {
+    let d = t.dcel();
+    // Half-edge v→u lies in the face on the other side of u→v.
+    d.outgoing(v)
+        .find(|&e| d.dest(e) == u)
+        .map(|e| d.origin(crate::mesh::dcel::prev(e)))
+        .unwrap_or(GHOST)
+}
+
+/// Radial triangles (thesis def. 3.2): across each limit edge v_j v_{j+1},
+/// the triangle (v_{j+1}, v_j, w_j) away from P (hull edges have none).
+pub fn radial_triangles(t: &Triangulation, nb: &Neighbourhood) -> Vec<[u32; 3]> {
+    nb.limit_edges()
+        .into_iter()
+        .filter_map(|(a, b)| {
+            let w = far_vertex(t, a, b);
+            (w != GHOST).then_some([b, a, w])
+        })
+        .collect()
+}
+
+/// Lateral triangles (thesis def. 3.3): flipping the spoke P–v_j gives
+/// (v_{j-1}, v_j, v_{j+1}) away from P.
+pub fn lateral_triangles(nb: &Neighbourhood) -> Vec<[u32; 3]> {
+    nb.spoke_triples()
+}
+
+/// All constraints of the node, identical ones merged.
+pub fn constraints(t: &Triangulation, nb: &Neighbourhood) -> Vec<Constraint> {
+    let pts = t.points();
+    let h = |v: u32| pts.homogeneous(v);
+    let mut out: Vec<Constraint> = Vec::new();
+    let mut add = |ty: ConstraintType, through: Vec<u32>, g: Option<GCircle>| {
+        let Some(g) = g else { return };
+        if let Some(c) = out.iter_mut().find(|c| c.g == g) {
+            c.merged.push(ty);
+        } else {
+            out.push(Constraint {
+                ty,
+                through,
+                g,
+                merged: Vec::new(),
+            });
+        }
+    };
+    for [a, b, c] in lateral_triangles(nb) {
+        add(
+            ConstraintType::Lateral,
+            vec![a, b, c],
+            GCircle::incircle_of(&h(a), &h(b), &h(c)),
+        );
+    }
+    for (a, b) in nb.limit_edges() {
+        let w = far_vertex(t, a, b);
+        if w == GHOST {
+            add(
+                ConstraintType::HullEdge,
+                vec![a, b],
+                GCircle::orient_of(&h(a), &h(b)),
+            );
+        } else {
+            add(
+                ConstraintType::Radial,
+                vec![b, a, w],
+                GCircle::incircle_of(&h(b), &h(a), &h(w)).map(|g| g.negated()),
+            );
+        }
+    }
+    for (a, b) in nb.limit_edges() {
+        add(
+            ConstraintType::Orientation,
+            vec![a, b],
+            GCircle::orient_of(&h(a), &h(b)),
+        );
+    }
+    if !nb.closed && nb.link.len() >= 2 {
+        // Hull a → P → b (counter-clockwise); a' before a, b' after b.
+        let (b, a) = (nb.link[0], nb.link[nb.link.len() - 1]);
+        let hull_before = |v: u32| -> u32 {
+            let n = t.neighbours(v);
+            let g = n.iter().position(|&x| x == GHOST).unwrap_or(0);
+            n[(g + n.len() - 1) % n.len()]
+        };
+        let hull_after = |v: u32| -> u32 {
+            let n = t.neighbours(v);
+            let g = n.iter().position(|&x| x == GHOST).unwrap_or(0);
+            n[(g + 1) % n.len()]
+        };
+        let (a1, b1) = (hull_before(a), hull_after(b));
+        add(
+            ConstraintType::Convexity,
+            vec![b, a],
+            GCircle::orient_of(&h(b), &h(a)),
+        );
+        add(
+            ConstraintType::Convexity,
+            vec![a1, a],
+            GCircle::orient_of(&h(a1), &h(a)),
+        );
+        add(
+            ConstraintType::Convexity,
+            vec![b, b1],
+            GCircle::orient_of(&h(b), &h(b1)),
+        );
+    }
+    out
+}
+
+/// The curves of some constraints, each with a rational point on it.
+pub fn curves(t: &Triangulation, cs: &[&Constraint]) -> Vec<Curve> {
+    cs.iter()
+        .map(|c| Curve {
+            g: c.g.clone(),
+            anchor: t.points().point(c.through[0]),
+        })
+        .collect()
+}

@@ -1,0 +1,222 @@
+//! Free regions of Delaunay nodes as exact curvilinear regions.
+//!
+//! R(P) = LR ∩ RR is the open set where every constraint of P holds
+//! (`constraints.rs`); LR uses the lateral constraints, RR the radial and
+//! hull-edge ones. The thesis intersects lateral *discs*; that variant
+//! (every lateral circle taken as a disc, collinear triples skipped) is
+//! computed too, for comparison. The region is built by
+//! `geom::region::Region`; this module picks P's component and describes it.
+
+use super::constraints::{
+    constraints, curves, neighbourhood, Constraint, ConstraintType, NodeKind,
+};
+use super::radius::stability_radius;
+use crate::exact::{Interval, RootPoint};
+use crate::geom::region::{CycleKind, Located, Piece, Region};
+use crate::geom::Point;
+use crate::mesh::Triangulation;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RegionKind {
+    /// R(P): every constraint.
+    Free,
+    /// LR(P): the lateral constraints (with their true orientation).
+    Lateral,
+    /// RR(P): the radial and hull-edge constraints.
+    Radial,
+    /// The thesis's LR: the intersection of the lateral triangles' discs.
+    ThesisLateral,
+    /// The thesis's R: thesis LR ∩ RR.
+    ThesisFree,
+}
+
+/// A boundary piece of P's component: along constraint `constraint`
+/// (index into `FreeRegion::constraints`; `None` = the circle at infinity)
+/// from vertex `from` to vertex `to` (indices into `vertices`; `None` = at
+/// infinity, or both `None` for a whole circle).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BoundaryPiece {
+    pub constraint: Option<usize>,
+    pub from: Option<usize>,
+    pub to: Option<usize>,
+}
+
+#[derive(Clone, Debug)]
+pub struct FreeRegion {
+    pub node: u32,
+    pub kind: NodeKind,
+    pub which: RegionKind,
+    /// Every constraint of the node (the region uses `used` of them).
+    pub constraints: Vec<Constraint>,
+    pub used: Vec<usize>,
+    pub region: Region,
+    /// Open components of the whole feasible set.
+    pub components: usize,
+    pub p_on_boundary: bool,
+    /// P's component (or, P on the boundary, one whose closure has P) is bounded.
+    pub bounded: bool,
+    /// P's component, counter-clockwise, consecutive pieces on one curve merged.
+    pub boundary: Vec<BoundaryPiece>,
+    pub vertices: Vec<RootPoint>,
+    pub area: Interval,
+    pub stability_radius: Interval,
+}
+
+/// The free region (or one of its parts) of vertex `p`; `None` if p is not
+/// a vertex of the triangulation.
+pub fn free_region(t: &Triangulation, p: u32, which: RegionKind) -> Option<FreeRegion> {
+    let nb = neighbourhood(t, p)?;
+    let all = constraints(t, &nb);
+    let (used, family): (Vec<usize>, Vec<Constraint>) = select(&all, which).into_iter().unzip();
+    let refs: Vec<&Constraint> = family.iter().collect();
+    let cur = curves(t, &refs);
+    let region = Region::new(&cur);
+    let point = t.points().point(p);
+    let (rho, on_boundary) = stability_radius(&family, &point);
+    let components = region.count_components(&cur);
+    let cycle = if on_boundary {
+        region
+            .touching(&cur, &point)
+            .map(Located::Cycle)
+            .unwrap_or(Located::Outside)
+    } else {
+        region.locate(&cur, &point)
+    };
+    let mut fr = FreeRegion {
+        node: p,
+        kind: nb.kind,
+        which,
+        constraints: all,
+        used: used.clone(),
+        components,
+        p_on_boundary: on_boundary,
+        bounded: false,
+        boundary: Vec::new(),
+        vertices: Vec::new(),
+        area: Interval::zero(),
+        stability_radius: rho,
+        region,
+    };
+    match cycle {
+        Located::Cycle(k) => {
+            let cyc = &fr.region.cycles[k];
+            fr.bounded = cyc.kind != CycleKind::Unbounded;
+            fr.area = cyc.area.clone().unwrap_or_else(|| {
+                let inf = rug::Float::with_val(crate::exact::interval::PREC, f64::INFINITY);
+                Interval {
+                    lo: inf.clone(),
+                    hi: inf,
+                }
+            });
+            let (pieces, verts) = describe(&fr.region, &cyc.pieces, &used);
+            fr.boundary = pieces;
+            fr.vertices = verts;
+        }
+        Located::Plane => {
+            fr.bounded = false;
+            let inf = rug::Float::with_val(crate::exact::interval::PREC, f64::INFINITY);
+            fr.area = Interval {
+                lo: inf.clone(),
+                hi: inf,
+            };
+        }
+        Located::Outside => {}
+    }
+    Some(fr)
+}
+
+/// The constraints of a region family, with their indices among all; the
+/// thesis's variant replaces each lateral complement by its disc.
+fn select(all: &[Constraint], which: RegionKind) -> Vec<(usize, Constraint)> {
+    let lateral = |c: &Constraint| c.ty == ConstraintType::Lateral;
+    let radial = |c: &Constraint| matches!(c.ty, ConstraintType::Radial | ConstraintType::HullEdge);
+    let thesis = |c: &Constraint| -> Option<Constraint> {
+        if c.g.is_line() {
+            return None;
+        }
+        let mut d = c.clone();
+        if d.g.a > 0 {
+            d.g = d.g.negated();
+        }
+        Some(d)
+    };
+    all.iter()
+        .enumerate()
+        .filter_map(|(i, c)| match which {
+            RegionKind::Free => Some((i, c.clone())),
+            RegionKind::Lateral => lateral(c).then(|| (i, c.clone())),
+            RegionKind::Radial => radial(c).then(|| (i, c.clone())),
+            RegionKind::ThesisLateral => {
+                (if lateral(c) { thesis(c) } else { None }).map(|d| (i, d))
+            }
+            RegionKind::ThesisFree => {
+                if lateral(c) {
+                    thesis(c).map(|d| (i, d))
+                } else {
+                    radial(c).then(|| (i, c.clone()))
+                }
+            }
+        })
+        .collect()
+}
+
+/// Merges consecutive pieces on one curve and numbers the vertices.
+fn describe(
+    region: &Region,
+    pieces: &[Piece],
+    used: &[usize],
+) -> (Vec<BoundaryPiece>, Vec<RootPoint>) {
+    let mut merged: Vec<Piece> = Vec::new();
+    for p in pieces {
+        if let Some(last) = merged.last_mut() {
+            if last.curve.is_some() && last.curve == p.curve && last.to == p.from {
+                last.to = p.to;
+                continue;
+            }
+        }
+        merged.push(*p);
+    }
+    // The cycle may start in the middle of a run on one curve.
+    if merged.len() > 1 {
+        let (first, last) = (merged[0], merged[merged.len() - 1]);
+        if first.curve.is_some() && first.curve == last.curve && last.to == first.from {
+            merged[0].from = last.from;
+            merged.pop();
+        }
+    }
+    if merged.len() == 1 && merged[0].from.is_some() && merged[0].from == merged[0].to {
+        // One curve all round: a whole circle.
+        merged[0].from = None;
+        merged[0].to = None;
+    }
+    let mut ids: Vec<usize> = Vec::new();
+    let mut id_of = |v: Option<usize>| -> Option<usize> {
+        let v = v?;
+        Some(ids.iter().position(|&x| x == v).unwrap_or_else(|| {
+            ids.push(v);
+            ids.len() - 1
+        }))
+    };
+    let out: Vec<BoundaryPiece> = merged
+        .iter()
+        .map(|p| {
+            let from = id_of(p.from);
+            let to = id_of(p.to);
+            BoundaryPiece {
+                constraint: p.curve.map(|c| used[c]),
+                from,
+                to,
+            }
+        })
+        .collect();
+    let verts = ids
+        .iter()
+        .map(|&v| region.vertices[v].point.clone())
+        .collect();
+    (out, verts)
+}
+
+/// P as an exact point (for callers).
+pub fn node_point(t: &Triangulation, p: u32) -> Point {
+    t.points().point(p)
+}

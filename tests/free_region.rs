@@ -1,0 +1,260 @@
+//! Free regions, checked independently of how they are built: points just
+//! inside every boundary piece keep the Delaunay triangulation when the
+//! node moves there, points just outside change it (recomputed from
+//! scratch); the stability radius is a distance to the boundary; special
+//! nodes (hull, degenerate) behave as the proofs say.
+
+mod common;
+
+use common::*;
+use proptest::prelude::*;
+use rug::Rational;
+use sadr::exact::Sign;
+use sadr::geom::curve_order::sample_point;
+use sadr::geom::{Point, PointSet};
+use sadr::mesh::Triangulation;
+use sadr::stability::{free_region, FreeRegion, RegionKind};
+
+fn moved_triangles(points: &[Point], node: u32, to: &Point) -> Option<Vec<[u32; 3]>> {
+    let mut p = points.to_vec();
+    p[node as usize] = to.clone();
+    Triangulation::new(PointSet::from_points(p).ok()?)
+        .ok()
+        .map(|t| t.canonical_triangles())
+}
+
+/// For every finite boundary piece of P's component: a rational point z
+/// strictly inside it, and z ± ε∇g(z) with ε shrunk until, exactly, the
+/// inner point satisfies every constraint and the outer one violates only
+/// the piece's. Returns (inner, outer) pairs.
+fn probes(t: &Triangulation, fr: &FreeRegion) -> Vec<(Point, Point)> {
+    let mut out = Vec::new();
+    for piece in &fr.boundary {
+        let Some(ci) = piece.constraint else { continue };
+        let c = &fr.constraints[ci];
+        let anchor = t.points().point(c.through[0]);
+        let at = |v: Option<usize>| v.map(|v| &fr.vertices[v]);
+        let z = sample_point(&c.g, &anchor, at(piece.from), at(piece.to)).expect("sample point");
+        assert_eq!(c.g.sign_at(&z), Sign::Zero);
+        let two_a = Rational::from(&c.g.a * 2u32);
+        let n = [
+            Rational::from(&z.x * &two_a) + &c.g.bx,
+            Rational::from(&z.y * &two_a) + &c.g.by,
+        ];
+        let norm = n[0].clone().abs() + n[1].clone().abs();
+        let mut eps = Rational::from((1, 1000)) / norm;
+        let mut found = None;
+        for _ in 0..200 {
+            let q = |s: i32| {
+                Point::new(
+                    Rational::from(&n[0] * &eps) * s + &z.x,
+                    Rational::from(&n[1] * &eps) * s + &z.y,
+                )
+            };
+            let (qi, qo) = (q(1), q(-1));
+            let inner_ok = fr
+                .used
+                .iter()
+                .all(|&k| fr.constraints[k].g.sign_at(&qi) == Sign::Positive);
+            let outer_ok = fr.used.iter().all(|&k| {
+                let s = fr.constraints[k].g.sign_at(&qo);
+                if fr.constraints[k].g == c.g {
+                    s == Sign::Negative
+                } else {
+                    s == Sign::Positive
+                }
+            });
+            if inner_ok && outer_ok {
+                found = Some((qi, qo));
+                break;
+            }
+            eps /= 4u32;
+        }
+        out.push(found.expect("probe points exist next to a boundary piece"));
+    }
+    out
+}
+
+fn check_node(points: &[Point], t: &Triangulation, node: u32) -> usize {
+    let fr = free_region(t, node, RegionKind::Free).expect("vertex");
+    let base = t.canonical_triangles();
+    if fr.p_on_boundary {
+        assert_eq!(fr.stability_radius.to_f64_pair(), [0.0, 0.0]);
+        return 0;
+    }
+    assert!(
+        !fr.boundary.is_empty(),
+        "node {node}: P strictly inside but no boundary"
+    );
+    assert!(fr.components >= 1);
+    let pr = probes(t, &fr);
+    for (qi, qo) in &pr {
+        assert_eq!(
+            moved_triangles(points, node, qi).as_ref(),
+            Some(&base),
+            "node {node}: moving inside changed the triangulation"
+        );
+        assert_ne!(
+            moved_triangles(points, node, qo).as_ref(),
+            Some(&base),
+            "node {node}: moving outside kept the triangulation"
+        );
+    }
+    // ρ is at most the distance to any vertex of the boundary, and positive.
+    let rho = fr.stability_radius.to_f64_pair();
+    assert!(rho[0] > 0.0 && rho[0] <= rho[1]);
+    let p = t.points().approx(node);
+    for v in &fr.vertices {
+        let a = v.approx();
+        let d = ((a[0] - p[0]).powi(2) + (a[1] - p[1]).powi(2)).sqrt();
+        assert!(
+            rho[0] <= d * (1.0 + 1e-9),
+            "node {node}: rho {rho:?} > vertex distance {d}"
+        );
+    }
+    if fr.bounded {
+        let area = fr.area.to_f64_pair();
+        let disc = std::f64::consts::PI * rho[0] * rho[0];
+        assert!(
+            area[1] >= disc * (1.0 - 1e-9),
+            "node {node}: area {area:?} smaller than the disc of radius rho"
+        );
+    }
+    pr.len()
+}
+
+fn check_set(points: Vec<Point>, nodes: usize) -> usize {
+    let t = Triangulation::new(point_set(&points)).expect("triangulation");
+    let mut probes = 0;
+    for node in (0..points.len() as u32).take(nodes) {
+        if t.is_vertex(node) {
+            probes += check_node(&points, &t, node);
+        }
+    }
+    probes
+}
+
+#[test]
+fn uniform_points_every_node() {
+    let n = check_set(uniform(40, 11, 1.0, 0.0), 40);
+    assert!(n > 100, "{n} probes");
+}
+
+#[test]
+fn rational_points() {
+    check_set(rationals(30, 12, 1000), 30);
+    check_set(decimals(30, 13), 30);
+}
+
+#[test]
+fn triangle_nodes_have_half_plane_regions() {
+    let pts = vec![
+        f64_point(0.0, 0.0),
+        f64_point(4.0, 0.0),
+        f64_point(1.0, 3.0),
+    ];
+    let t = Triangulation::new(point_set(&pts)).expect("triangulation");
+    for v in 0..3 {
+        let fr = free_region(&t, v, RegionKind::Free).expect("vertex");
+        assert_eq!(fr.kind.name(), "hull");
+        assert!(!fr.bounded);
+        assert_eq!(fr.components, 1);
+        // One line: the opposite edge (orientation, convexity merged into it).
+        let lines: Vec<_> = fr
+            .boundary
+            .iter()
+            .filter(|b| b.constraint.is_some())
+            .collect();
+        assert_eq!(lines.len(), 1, "{:?}", fr.boundary);
+        assert!(
+            fr.boundary.iter().any(|b| b.constraint.is_none()),
+            "the circle at infinity closes the cycle"
+        );
+    }
+}
+
+#[test]
+fn cocircular_neighbourhood_puts_p_on_the_boundary() {
+    // P = (0,0) is cocircular with its neighbours (2,0), (2,2), (0,2):
+    // whichever diagonal the square gets, a lateral or a radial circle
+    // passes through P.
+    let pts = vec![
+        f64_point(0.0, 0.0),
+        f64_point(2.0, 0.0),
+        f64_point(2.0, 2.0),
+        f64_point(0.0, 2.0),
+        f64_point(-2.0, 1.0),
+        f64_point(1.0, -2.0),
+        f64_point(-2.0, -2.0),
+        f64_point(-1.0, 3.0),
+        f64_point(3.0, -1.0),
+    ];
+    let t = Triangulation::new(point_set(&pts)).expect("triangulation");
+    let fr = free_region(&t, 0, RegionKind::Free).expect("vertex");
+    assert_ne!(fr.kind.name(), "hull");
+    assert!(fr.p_on_boundary);
+    assert_eq!(fr.stability_radius.to_f64_pair(), [0.0, 0.0]);
+    // The closure of a component still contains P, and probes around its
+    // pieces behave: every other node is checked as usual.
+    assert!(
+        fr.components >= 1 && !fr.boundary.is_empty(),
+        "{:?}",
+        fr.boundary
+    );
+    for v in 1..pts.len() as u32 {
+        let other = free_region(&t, v, RegionKind::Free).expect("vertex");
+        if !other.p_on_boundary {
+            assert!(other.stability_radius.to_f64_pair()[0] > 0.0);
+        }
+    }
+}
+
+#[test]
+fn thesis_lateral_region_differs_at_reflex_link_vertices() {
+    let pts = uniform(300, 21, 1.0, 0.0);
+    let t = Triangulation::new(point_set(&pts)).expect("triangulation");
+    let (mut reflex, mut empty_at_reflex, mut interior) = (0, 0, 0);
+    for v in 0..300u32 {
+        let exact = free_region(&t, v, RegionKind::Lateral).expect("vertex");
+        if exact.kind.name() != "interior" {
+            continue;
+        }
+        interior += 1;
+        let has_reflex = exact.used.iter().any(|&k| exact.constraints[k].g.a > 0);
+        let thesis = free_region(&t, v, RegionKind::ThesisLateral).expect("vertex");
+        if has_reflex {
+            reflex += 1;
+            // P is strictly outside every reflex triple's circle, so the
+            // intersection of discs does not contain P.
+            assert!(
+                thesis.p_on_boundary || thesis.boundary.is_empty(),
+                "node {v}"
+            );
+            empty_at_reflex += 1;
+        } else {
+            assert_eq!(
+                thesis.boundary.len(),
+                exact.boundary.len(),
+                "node {v}: convex link, same region"
+            );
+        }
+    }
+    assert!(
+        interior > 150 && reflex > 20 && empty_at_reflex == reflex,
+        "{interior} {reflex}"
+    );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    #[test]
+    fn random_small_sets(seed in 0u64..1_000_000, n in 8usize..30) {
+        check_set(uniform(n, seed, 1.0, 0.0), 6);
+    }
+
+    #[test]
+    fn random_rational_sets(seed in 0u64..1_000_000) {
+        check_set(rationals(16, seed, 50), 5);
+    }
+}
