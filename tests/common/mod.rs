@@ -184,11 +184,16 @@ pub fn points_json(points: &[Point]) -> serde_json::Value {
 /// The CGAL generator binary, built once per target dir; `None` when CGAL
 /// or g++ is not installed.
 pub fn cgal_dt() -> Option<PathBuf> {
+    cgal_tool("dt")
+}
+
+/// A CGAL program `tests/cgal/NAME.cpp`, built once per target dir.
+pub fn cgal_tool(name: &str) -> Option<PathBuf> {
     if !std::path::Path::new("/usr/include/CGAL/Delaunay_triangulation_2.h").exists() {
         return None;
     }
-    let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/cgal/dt.cpp");
-    let bin = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cgal-dt");
+    let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("tests/cgal/{name}.cpp"));
+    let bin = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("cgal-{name}"));
     let fresh = match (
         std::fs::metadata(&bin).and_then(|m| m.modified()),
         std::fs::metadata(&src).and_then(|m| m.modified()),
@@ -197,21 +202,31 @@ pub fn cgal_dt() -> Option<PathBuf> {
         _ => false,
     };
     if !fresh {
-        let lock = bin.with_extension("building");
+        let tmp = bin.with_extension(format!("building{}", std::process::id()));
         let status = Command::new("g++")
             .args(["-O2", "-std=c++17"])
             .arg(&src)
             .arg("-o")
-            .arg(&lock)
+            .arg(&tmp)
             .args(["-lgmp", "-lmpfr"])
             .status()
             .ok()?;
         if !status.success() {
-            panic!("building the CGAL generator failed");
+            panic!("building {} failed", src.display());
         }
-        std::fs::rename(&lock, &bin).ok()?;
+        std::fs::rename(&tmp, &bin).ok()?;
     }
     Some(bin)
+}
+
+/// Parses CGAL's one-root number {"a", "b", "d"} (d rational, unsimplified)
+/// into sadr's form a + (b/q)√(pq) with d = p/q.
+pub fn cgal_oneroot(v: &serde_json::Value) -> sadr::exact::OneRoot {
+    let r = |k: &str| q(v[k].as_str().expect("string"));
+    let d = r("d");
+    let (p, den) = d.into_numer_denom();
+    let b = r("b") / Rational::from(den.clone());
+    sadr::exact::OneRoot::new(r("a"), b, p * den)
 }
 
 /// Runs CGAL on the points; returns its JSON.
