@@ -294,3 +294,115 @@ fn help_lists_the_commands() {
         assert!(h.contains(c), "{c} missing from --help");
     }
 }
+
+#[test]
+fn free_region_of_the_square_centre() {
+    let dir = tmp("free-region");
+    let input = write(&dir, "sq.txt", "0 0\n2 0\n2 2\n0 2\n1 1\n");
+    let o = sadr(&["free-region", &input, "--node", "4", "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    assert_eq!(v["node"], 4);
+    assert_eq!(v["kind"], "hull_adjacent");
+    assert_eq!(v["bounded"], true);
+    assert_eq!(v["components"], 1);
+    assert_eq!(v["p_on_boundary"], false);
+    // The four lateral circles are one circle (merged); the region is the
+    // open square: its corners exactly, area exactly 4, radius exactly 1.
+    assert_eq!(v["area"], serde_json::json!([4.0, 4.0]));
+    assert_eq!(v["stability_radius"], serde_json::json!([1.0, 1.0]));
+    let corners: Vec<(String, String)> = v["vertices"]
+        .as_array()
+        .expect("vertices")
+        .iter()
+        .map(|p| {
+            assert_eq!(p["x"]["b"], "0");
+            (
+                p["x"]["a"].as_str().expect("x").to_string(),
+                p["y"]["a"].as_str().expect("y").to_string(),
+            )
+        })
+        .collect();
+    assert_eq!(corners.len(), 4);
+    for c in [("0", "0"), ("2", "0"), ("2", "2"), ("0", "2")] {
+        assert!(
+            corners.contains(&(c.0.to_string(), c.1.to_string())),
+            "{corners:?}"
+        );
+    }
+    let cs = v["constraints"].as_array().expect("constraints");
+    assert_eq!(cs.len(), 5);
+    assert_eq!(cs[0]["type"], "lateral");
+    assert_eq!(cs[0]["shape"], "disc");
+    assert_eq!(cs[0]["alpha"], "-1");
+    assert_eq!(cs[0]["beta"], serde_json::json!(["2", "2"]));
+    assert_eq!(cs[0]["gamma"], "0");
+    assert_eq!(cs[1]["type"], "hull_edge");
+    assert_eq!(cs[1]["shape"], "halfplane");
+    assert_eq!(v["boundary"].as_array().expect("boundary").len(), 4);
+}
+
+#[test]
+fn stability_lists_every_node() {
+    let dir = tmp("stability");
+    let input = write(&dir, "sq.txt", "0 0\n2 0\n2 2\n0 2\n1 1\n1 1\n");
+    let o = sadr(&["stability", &input, "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    let rows = v.as_array().expect("array");
+    assert_eq!(rows.len(), 5, "the dropped duplicate has no entry");
+    assert_eq!(rows[4]["node"], 4);
+    assert_eq!(rows[4]["stability_radius"], serde_json::json!([1.0, 1.0]));
+    // A corner can move along the diagonal until it meets the circle
+    // through the other three... it is collinear on nothing: positive radius.
+    let lo = rows[0]["stability_radius"][0].as_f64().expect("lo");
+    assert!(lo > 0.0 && rows[0]["kind"] == "hull");
+}
+
+#[test]
+fn node_errors_and_render() {
+    let dir = tmp("render");
+    let input = write(&dir, "sq.txt", "0 0\n2 0\n2 2\n0 2\n1 1\n1 1\n");
+    let o = sadr(&["free-region", &input, "--node", "9", "--json"], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("node 9 does not exist: the input has 6 points"),
+        "{}",
+        stderr(&o)
+    );
+    let o = sadr(&["free-region", &input, "--node", "5", "--json"], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("node 5 is a duplicate of point 4"),
+        "{}",
+        stderr(&o)
+    );
+    let svg = dir.join("n.svg").to_string_lossy().into_owned();
+    let o = sadr(&["render", &input, "--node", "4", "-o", &svg], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = std::fs::read_to_string(&svg).expect("svg");
+    assert!(
+        s.contains("free region R = LR ∩ RR")
+            && s.contains("lateral roaming region LR")
+            && s.contains("radial roaming region RR")
+    );
+    assert!(
+        s.as_bytes()
+            .windows(2)
+            .any(|w| w[0] == b'A' && w[1].is_ascii_digit()),
+        "arcs are SVG arcs"
+    );
+    let o = sadr(
+        &[
+            "render",
+            &input,
+            "--node",
+            "7",
+            "-o",
+            &dir.join("m.svg").to_string_lossy(),
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(!dir.join("m.svg").exists());
+}

@@ -1,14 +1,18 @@
 //! `sadr demo`: the main job on a built-in example. It grows with the
 //! kernel; today it triangulates a point set exactly, writes every output
 //! format, reads the DCEL back and checks the result is identical and
-//! Delaunay.
+//! Delaunay, then computes the free region of every node (JSON), draws the
+//! least and the most stable node, and prints their stability radii.
 
 use super::triangulate::{outputs, triangulation_json};
 use super::CliError;
 use crate::geom::PointSet;
 use crate::io::dcel_text;
 use crate::io::input::{parse_xy, PointInput};
+use crate::io::region_json::free_region_json;
+use crate::io::svg_region::stability_svg;
 use crate::mesh::Triangulation;
+use crate::stability::{free_region, RegionKind};
 use clap::Args as ClapArgs;
 use std::path::Path;
 
@@ -73,6 +77,26 @@ pub fn run(a: Args) -> Result<(), CliError> {
         Some(&path("demo.dcel")),
     );
     out.add(path("demo.json"), triangulation_json(&t));
+    // Free regions of every node.
+    let regions: Vec<_> = (0..n as u32)
+        .filter(|&v| t.is_vertex(v))
+        .filter_map(|v| free_region(&t, v, RegionKind::Free))
+        .collect();
+    let doc = serde_json::Value::Array(regions.iter().map(|fr| free_region_json(&t, fr)).collect());
+    out.add(path("free_regions.json"), format!("{doc}\n"));
+    let by_rho = |fr: &&crate::stability::FreeRegion| fr.stability_radius.to_f64_pair()[1];
+    let least = regions
+        .iter()
+        .filter(|fr| !fr.p_on_boundary)
+        .min_by(|a, b| by_rho(a).total_cmp(&by_rho(b)));
+    let most = regions
+        .iter()
+        .max_by(|a, b| by_rho(a).total_cmp(&by_rho(b)));
+    for (name, fr) in [("least_stable.svg", least), ("most_stable.svg", most)] {
+        if let Some(svg) = fr.and_then(|fr| stability_svg(&t, fr.node)) {
+            out.add(path(name), svg);
+        }
+    }
     let written: Vec<String> = out.paths().map(|p| p.display().to_string()).collect();
     out.commit()?;
 
@@ -110,6 +134,37 @@ pub fn run(a: Args) -> Result<(), CliError> {
             "DIFFERENT"
         }
     );
+    println!("  free regions      {} nodes: {} interior, {} next to the hull, {} on the hull; {} with a disconnected feasible set",
+        regions.len(),
+        regions.iter().filter(|r| r.kind.name() == "interior").count(),
+        regions.iter().filter(|r| r.kind.name() == "hull_adjacent").count(),
+        regions.iter().filter(|r| r.kind.name() == "hull").count(),
+        regions.iter().filter(|r| r.components > 1).count());
+    println!();
+    println!(
+        "  {:>4}  {:<14} {:>26}  {}",
+        "node", "kind", "stability radius (certified)", ""
+    );
+    let mut sorted: Vec<_> = regions.iter().collect();
+    sorted.sort_by(|a, b| by_rho(a).total_cmp(&by_rho(b)));
+    for fr in &sorted {
+        let [lo, hi] = fr.stability_radius.to_f64_pair();
+        let tag = if Some(fr.node) == least.map(|l| l.node) {
+            "least stable"
+        } else if Some(fr.node) == most.map(|m| m.node) {
+            "most stable"
+        } else if fr.p_on_boundary {
+            "on its region's boundary"
+        } else {
+            ""
+        };
+        println!(
+            "  {:>4}  {:<14} [{lo:.6e}, {hi:.6e}]  {tag}",
+            fr.node,
+            fr.kind.name()
+        );
+    }
+    println!();
     for w in &written {
         println!("  wrote             {w}");
     }

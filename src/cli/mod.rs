@@ -5,6 +5,7 @@
 pub mod bench;
 pub mod common;
 pub mod demo;
+pub mod node;
 pub mod triangulate;
 
 use clap::{Parser, Subcommand};
@@ -32,6 +33,12 @@ pub struct Cli {
 pub enum Command {
     /// Delaunay triangulation of a point set (exact), written as JSON, Triangle .node/.ele, SVG or DCEL text.
     Triangulate(triangulate::Args),
+    /// The free region of one node (or its lateral / radial roaming region): exact vertices, certified area and stability radius.
+    FreeRegion(node::FreeRegionArgs),
+    /// The certified stability radius of every node (O(k) per node, no region construction).
+    Stability(node::StabilityArgs),
+    /// An SVG of one node: radial and lateral triangles and discs, RR, LR and the free region.
+    Render(node::RenderArgs),
     /// Benchmarks of the kernel on generated inputs (timings are for comparison within one run).
     Bench(bench::Args),
     /// Runs the main job on a built-in example and writes its outputs to a folder.
@@ -79,6 +86,9 @@ cli_error_from!(
 pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Triangulate(a) => triangulate::run(a),
+        Command::FreeRegion(a) => node::run_free_region(a),
+        Command::Stability(a) => node::run_stability(a),
+        Command::Render(a) => node::run_render(a),
         Command::Bench(a) => bench::run(a),
         Command::Demo(a) => demo::run(a),
     }

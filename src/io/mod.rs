@@ -11,7 +11,9 @@
 pub mod dcel_text;
 pub mod input;
 pub mod output;
+pub mod region_json;
 pub mod svg;
+pub mod svg_region;
 pub mod triangle;
 
 use std::fmt;

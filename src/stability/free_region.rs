@@ -30,6 +30,18 @@ pub enum RegionKind {
     ThesisFree,
 }
 
+impl RegionKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            RegionKind::Free => "free",
+            RegionKind::Lateral => "lateral",
+            RegionKind::Radial => "radial",
+            RegionKind::ThesisLateral => "thesis-lateral",
+            RegionKind::ThesisFree => "thesis-free",
+        }
+    }
+}
+
 /// A boundary piece of P's component: along constraint `constraint`
 /// (index into `FreeRegion::constraints`; `None` = the circle at infinity)
 /// from vertex `from` to vertex `to` (indices into `vertices`; `None` = at

@@ -1,0 +1,164 @@
+//! `sadr free-region`, `sadr stability` and `sadr render`: a node's free
+//! region, every node's stability radius, and the picture of a node.
+
+use super::common::InputArgs;
+use super::CliError;
+use crate::io::output::OutputSet;
+use crate::io::region_json::{free_region_json, interval};
+use crate::io::svg_region::stability_svg;
+use crate::mesh::Triangulation;
+use crate::stability::constraints::{constraints, neighbourhood};
+use crate::stability::{free_region, stability_radius, RegionKind};
+use clap::{Args as ClapArgs, ValueEnum};
+use serde_json::json;
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum RegionArg {
+    /// R = LR ∩ RR: every constraint.
+    Free,
+    /// LR: lateral constraints (true orientation).
+    Lateral,
+    /// RR: radial and hull-edge constraints.
+    Radial,
+    /// The thesis's LR: intersection of the lateral triangles' discs.
+    ThesisLateral,
+    /// The thesis's R: its LR ∩ RR.
+    ThesisFree,
+}
+
+impl RegionArg {
+    fn kind(self) -> RegionKind {
+        match self {
+            RegionArg::Free => RegionKind::Free,
+            RegionArg::Lateral => RegionKind::Lateral,
+            RegionArg::Radial => RegionKind::Radial,
+            RegionArg::ThesisLateral => RegionKind::ThesisLateral,
+            RegionArg::ThesisFree => RegionKind::ThesisFree,
+        }
+    }
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct FreeRegionArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+    /// The node (input index, 0-based).
+    #[arg(long)]
+    pub node: u64,
+    /// Which region.
+    #[arg(long, value_enum, default_value = "free")]
+    pub region: RegionArg,
+    /// Print the region as JSON (exact vertices, constraints, certified area and stability radius).
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct StabilityArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+    /// Print [{"node", "kind", "stability_radius": [lo, hi]}, ...].
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct RenderArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+    /// The node to draw.
+    #[arg(long)]
+    pub node: u64,
+    /// The SVG file to write.
+    #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
+    pub output: String,
+}
+
+/// Loads and triangulates the input.
+pub fn triangulate(input: &InputArgs) -> Result<Triangulation, CliError> {
+    let loaded = input.load()?;
+    Ok(Triangulation::new(loaded.points)?)
+}
+
+/// Checks that `node` names a vertex of `t`.
+pub fn check_node(t: &Triangulation, node: u64) -> Result<u32, CliError> {
+    let n = t.num_points();
+    if node >= n as u64 {
+        return Err(CliError::new(format!(
+            "node {node} does not exist: the input has {n} points (indices 0 to {})",
+            n - 1
+        )));
+    }
+    let v = node as u32;
+    if !t.is_vertex(v) {
+        let kept = t
+            .duplicates()
+            .iter()
+            .find(|d| d.1 == v)
+            .map(|d| d.0)
+            .unwrap_or(v);
+        return Err(CliError::new(format!(
+            "node {node} is a duplicate of point {kept}; use node {kept}"
+        )));
+    }
+    Ok(v)
+}
+
+pub fn run_free_region(a: FreeRegionArgs) -> Result<(), CliError> {
+    let t = triangulate(&a.input)?;
+    let v = check_node(&t, a.node)?;
+    let fr = free_region(&t, v, a.region.kind()).ok_or_else(|| CliError::new("not a vertex"))?;
+    if a.json {
+        println!("{}", free_region_json(&t, &fr));
+    } else {
+        let [lo, hi] = fr.stability_radius.to_f64_pair();
+        println!(
+            "node {v} ({}): {} region, {} component(s), {} boundary pieces, {} vertices, {}{}stability radius in [{lo:e}, {hi:e}]",
+            fr.kind.name(),
+            fr.which.name(),
+            fr.components,
+            fr.boundary.len(),
+            fr.vertices.len(),
+            if fr.bounded { "" } else { "unbounded, " },
+            if fr.p_on_boundary { "node on the boundary, " } else { "" },
+        );
+    }
+    Ok(())
+}
+
+pub fn run_stability(a: StabilityArgs) -> Result<(), CliError> {
+    let t = triangulate(&a.input)?;
+    let mut rows = Vec::new();
+    for v in (0..t.num_points() as u32).filter(|&v| t.is_vertex(v)) {
+        let Some(nb) = neighbourhood(&t, v) else {
+            continue;
+        };
+        let cs = constraints(&t, &nb);
+        let (rho, on_boundary) = stability_radius(&cs, &t.points().point(v));
+        rows.push((v, nb.kind.name(), rho, on_boundary));
+    }
+    if a.json {
+        let out: Vec<_> = rows.iter().map(|(v, k, r, b)| json!({"node": v, "kind": k, "stability_radius": interval(r), "p_on_boundary": b})).collect();
+        println!("{}", serde_json::Value::Array(out));
+    } else {
+        println!(
+            "{:>6}  {:<14} {:>24} {:>24}",
+            "node", "kind", "radius lo", "radius hi"
+        );
+        for (v, k, r, _) in &rows {
+            let [lo, hi] = r.to_f64_pair();
+            println!("{v:>6}  {k:<14} {lo:>24e} {hi:>24e}");
+        }
+    }
+    Ok(())
+}
+
+pub fn run_render(a: RenderArgs) -> Result<(), CliError> {
+    let t = triangulate(&a.input)?;
+    let v = check_node(&t, a.node)?;
+    let svg = stability_svg(&t, v).ok_or_else(|| CliError::new("not a vertex"))?;
+    let mut out = OutputSet::new();
+    out.add(&a.output, svg);
+    out.commit()?;
+    Ok(())
+}
