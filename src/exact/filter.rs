@@ -76,6 +76,38 @@ impl Ef {
     pub fn square(self) -> Ef {
         self * self
     }
+
+    /// self / o, when o is certainly non-zero:
+    /// |A/B - a/b| <= (e_a + |a/b| e_b) / (|b| - e_b), plus rounding.
+    #[inline]
+    pub fn div(self, o: Ef) -> Option<Ef> {
+        let margin = o.v.abs() - o.e * MARGIN - FLOOR;
+        if !(margin > 0.0) {
+            return None;
+        }
+        let v = self.v / o.v;
+        let e = (self.e + v.abs() * o.e) / margin + U * v.abs() + ETA;
+        e.is_finite().then_some(Ef { v, e })
+    }
+
+    /// √self, when self is certainly positive:
+    /// |√A - √a| <= e / (√(a - e) + √a), plus rounding.
+    #[inline]
+    pub fn sqrt(self) -> Option<Ef> {
+        let low = self.v - self.e * MARGIN - FLOOR;
+        if !(low > 0.0) {
+            return None;
+        }
+        let v = self.v.sqrt();
+        let e = self.e / (low.sqrt() + v) + U * v + ETA;
+        Some(Ef { v, e: e * MARGIN })
+    }
+
+    /// The approximation of an exact integer (to_f64 truncates or rounds:
+    /// either way within 2u relative).
+    pub fn of_integer(i: &rug::Integer) -> Ef {
+        Ef::rounded(i.to_f64())
+    }
 }
 
 impl Add for Ef {

@@ -10,7 +10,7 @@
 use super::point::Homogeneous;
 use super::Point;
 use crate::exact::oneroot::{sign_one, OneRoot, RootPoint};
-use crate::exact::Sign;
+use crate::exact::{Ef, Sign};
 use rug::{Integer, Rational};
 
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
@@ -264,6 +264,126 @@ impl GCircle {
                 d: gx.d,
             },
         ]
+    }
+}
+
+/// f64 shadow of a generalized circle's coefficients, with error bounds.
+#[derive(Clone, Copy, Debug)]
+pub struct ApproxCircle {
+    pub a: Ef,
+    pub bx: Ef,
+    pub by: Ef,
+    pub c: Ef,
+}
+
+/// What the filter knows about where two curves meet.
+#[derive(Clone, Debug)]
+pub enum ApproxMeet {
+    /// Certainly no common point.
+    Disjoint,
+    /// Every common point, each within its error bounds.
+    Points(Vec<[Ef; 2]>),
+    /// The filter cannot tell (tangency, parallel, huge numbers...).
+    Unknown,
+}
+
+impl ApproxCircle {
+    /// The coefficients scaled by one power of two so that the largest is
+    /// near 1 (a positive factor: the same constraint; exact in binary), then
+    /// rounded: within 2u relative each, plus the subnormal floor.
+    pub fn of(g: &GCircle) -> ApproxCircle {
+        let coefs = [&g.a, &g.bx, &g.by, &g.c];
+        let top = coefs
+            .iter()
+            .map(|v| v.significant_bits())
+            .max()
+            .unwrap_or(0) as i32;
+        let scaled = |v: &Integer| {
+            if v.is_zero() {
+                return Ef::exact(0.0);
+            }
+            let (m, e) = v.to_f64_exp();
+            let k = e as i32 - top;
+            let x = if k < -1000 { 0.0 } else { m * 2f64.powi(k) };
+            Ef::rounded(x)
+        };
+        ApproxCircle {
+            a: scaled(&g.a),
+            bx: scaled(&g.bx),
+            by: scaled(&g.by),
+            c: scaled(&g.c),
+        }
+    }
+
+    /// g at an approximate point.
+    #[inline]
+    pub fn eval(&self, p: &[Ef; 2]) -> Ef {
+        self.a * (p[0].square() + p[1].square()) + self.bx * p[0] + self.by * p[1] + self.c
+    }
+
+    fn is_line(&self) -> bool {
+        self.a.v == 0.0 && self.a.e == 0.0
+    }
+
+    /// The filtered version of [`GCircle::intersect`] (same formulas).
+    pub fn meet(&self, o: &ApproxCircle) -> ApproxMeet {
+        let (circle, line) = match (self.is_line(), o.is_line()) {
+            (true, true) => {
+                let det = self.bx * o.by - self.by * o.bx;
+                let (Some(x), Some(y)) = (
+                    (o.c * self.by - self.c * o.by).div(det),
+                    (self.c * o.bx - o.c * self.bx).div(det),
+                ) else {
+                    return if det.sign() == Some(Sign::Zero) {
+                        ApproxMeet::Disjoint
+                    } else {
+                        ApproxMeet::Unknown
+                    };
+                };
+                return ApproxMeet::Points(vec![[x, y]]);
+            }
+            (false, true) => (self, *o),
+            (true, false) => (o, *self),
+            (false, false) => (
+                self,
+                ApproxCircle {
+                    a: Ef::exact(0.0),
+                    bx: o.a * self.bx - self.a * o.bx,
+                    by: o.a * self.by - self.a * o.by,
+                    c: o.a * self.c - self.a * o.c,
+                },
+            ),
+        };
+        let u2 = line.bx.square() + line.by.square();
+        let (Some(q0x), Some(q0y)) = ((-(line.c * line.bx)).div(u2), (-(line.c * line.by)).div(u2))
+        else {
+            return ApproxMeet::Unknown;
+        };
+        let (dx, dy) = (-line.by, line.bx);
+        let q0 = [q0x, q0y];
+        let big_a = circle.a * u2;
+        let big_b = circle.bx * dx + circle.by * dy;
+        let big_c = circle.eval(&q0);
+        let disc = big_b.square() - Ef::exact(4.0) * big_a * big_c;
+        match disc.sign() {
+            Some(Sign::Negative) => ApproxMeet::Disjoint,
+            Some(Sign::Positive) => {
+                let (Some(root), Some(inv)) =
+                    (disc.sqrt(), Ef::exact(1.0).div(Ef::exact(2.0) * big_a))
+                else {
+                    return ApproxMeet::Unknown;
+                };
+                let pts = [Ef::exact(1.0), Ef::exact(-1.0)]
+                    .iter()
+                    .map(|&s| {
+                        let t = (-big_b + s * root) * inv;
+                        [q0x + t * dx, q0y + t * dy]
+                    })
+                    .collect();
+                ApproxMeet::Points(pts)
+            }
+            _ => ApproxMeet::Unknown,
+        }
     }
 }
 

@@ -24,19 +24,21 @@ use super::curve_order::{
     curvature_cmp, direction_cmp, line_direction, sample_point, strictly_between, travel_cmp,
     travel_curvature,
 };
-use super::gcircle::GCircle;
+use super::gcircle::{ApproxCircle, ApproxMeet, GCircle};
 use super::Point;
 use crate::exact::oneroot::{OneRoot, RootPoint};
-use crate::exact::{Interval, Sign};
+use crate::exact::{Ef, Interval, Sign};
 use rug::Rational;
 use std::cmp::Ordering;
 
 /// A constraint curve with a rational point on it (sample points are
-/// constructed from it).
+/// constructed from it) and the rational points known to lie on it (the
+/// input points it was built through: handled symbolically).
 #[derive(Clone, Debug)]
 pub struct Curve {
     pub g: GCircle,
     pub anchor: Point,
+    pub known: Vec<Point>,
 }
 
 #[derive(Clone, Debug)]
@@ -201,12 +203,174 @@ impl Region {
     }
 }
 
-/// Step 1: candidate vertices satisfying every constraint (closed).
+/// The sign of constraint k at a rational point: zero when the point is
+/// known to lie on it, else the f64 filter, else exact.
+fn sign_at_point(
+    curves: &[Curve],
+    approx: &[ApproxCircle],
+    k: usize,
+    p: &Point,
+    pa: &[Ef; 2],
+) -> Sign {
+    if curves[k].known.contains(p) {
+        return Sign::Zero;
+    }
+    approx[k]
+        .eval(pa)
+        .sign()
+        .unwrap_or_else(|| curves[k].g.sign_at(p))
+}
+
+fn ef_point(p: &Point) -> [Ef; 2] {
+    let [x, y] = p.approx();
+    let exact = |v: f64, r: &rug::Rational| {
+        if rug::Rational::from_f64(v).is_some_and(|a| a == *r) {
+            Ef::exact(v)
+        } else {
+            Ef::rounded(v)
+        }
+    };
+    [exact(x, &p.x), exact(y, &p.y)]
+}
+
+/// Known points shared by curves i and j.
+fn shared<'a>(curves: &'a [Curve], i: usize, j: usize) -> impl Iterator<Item = &'a Point> + 'a {
+    curves[i]
+        .known
+        .iter()
+        .filter(move |p| curves[j].known.contains(p))
+}
+
+/// What the filter decided about one approximate intersection point.
+enum RootVerdict {
+    /// A known point (decided separately) or certainly infeasible.
+    Skip,
+    /// Possibly a vertex; per constraint, the sign if the filter knows it.
+    Check(Vec<Option<Sign>>),
+}
+
+/// The filter's verdicts on the intersections of curves i and j, in the
+/// order [`GCircle::intersect`] returns them (the same formulas), or `None`
+/// when it cannot tell and everything must be exact.
+fn filter_pair(
+    curves: &[Curve],
+    approx: &[ApproxCircle],
+    i: usize,
+    j: usize,
+) -> Option<Vec<RootVerdict>> {
+    let pts = match approx[i].meet(&approx[j]) {
+        ApproxMeet::Disjoint => return Some(Vec::new()),
+        ApproxMeet::Unknown => return None,
+        ApproxMeet::Points(pts) => pts,
+    };
+    let known: Vec<[Ef; 2]> = shared(curves, i, j).map(ef_point).collect();
+    let apart = |z: &[Ef; 2], k: &[Ef; 2]| {
+        (z[0] - k[0]).sign().is_some_and(|s| s != Sign::Zero)
+            || (z[1] - k[1]).sign().is_some_and(|s| s != Sign::Zero)
+    };
+    let near: Vec<bool> = pts
+        .iter()
+        .map(|z| known.iter().any(|k| !apart(z, k)))
+        .collect();
+    // A root that cannot be told apart from a shared known point is that
+    // point only when the other root certainly is not (two distinct roots,
+    // one of them the shared point); otherwise be exact.
+    let identified = match (pts.len(), known.len()) {
+        (_, 0) => true,
+        (2, 1) => near[0] != near[1],
+        _ => false,
+    };
+    if !identified {
+        return None;
+    }
+    Some(
+        pts.iter()
+            .zip(&near)
+            .map(|(z, &is_known)| {
+                if is_known {
+                    return RootVerdict::Skip;
+                }
+                let signs: Vec<Option<Sign>> = approx
+                    .iter()
+                    .enumerate()
+                    .map(|(k, c)| {
+                        if k == i || k == j {
+                            Some(Sign::Zero)
+                        } else {
+                            c.eval(z).sign()
+                        }
+                    })
+                    .collect();
+                if signs.contains(&Some(Sign::Negative)) {
+                    RootVerdict::Skip
+                } else {
+                    RootVerdict::Check(signs)
+                }
+            })
+            .collect(),
+    )
+}
+
+/// Step 1: vertices satisfying every constraint (closed): the known points
+/// (decided once each, symbolically and by the filter), then the other
+/// pairwise intersections (the filter discards most, and decides most signs
+/// of the rest; only what it cannot tell is computed exactly).
 fn find_vertices(curves: &[Curve]) -> Vec<Vertex> {
+    let approx: Vec<ApproxCircle> = curves.iter().map(|c| ApproxCircle::of(&c.g)).collect();
     let mut out: Vec<Vertex> = Vec::new();
+    let mut known: Vec<&Point> = Vec::new();
+    for c in curves {
+        for p in &c.known {
+            if !known.contains(&p) {
+                known.push(p);
+            }
+        }
+    }
+    for p in &known {
+        let pa = ef_point(p);
+        let mut on = Vec::new();
+        let mut feasible = true;
+        for k in 0..curves.len() {
+            match sign_at_point(curves, &approx, k, p, &pa) {
+                Sign::Negative => {
+                    feasible = false;
+                    break;
+                }
+                Sign::Zero => on.push(k),
+                Sign::Positive => {}
+            }
+        }
+        if feasible && on.len() >= 2 {
+            out.push(Vertex {
+                point: RootPoint::rational(p.x.clone(), p.y.clone()),
+                curves: on,
+            });
+        }
+    }
+    let known_roots: Vec<RootPoint> = known
+        .iter()
+        .map(|p| RootPoint::rational(p.x.clone(), p.y.clone()))
+        .collect();
     for i in 0..curves.len() {
         for j in i + 1..curves.len() {
-            for z in curves[i].g.intersect(&curves[j].g) {
+            let verdicts = filter_pair(curves, &approx, i, j);
+            if verdicts
+                .as_ref()
+                .is_some_and(|v| v.iter().all(|r| matches!(r, RootVerdict::Skip)))
+            {
+                continue;
+            }
+            for (r, z) in curves[i].g.intersect(&curves[j].g).into_iter().enumerate() {
+                let filtered: Option<&Vec<Option<Sign>>> = match verdicts.as_ref().map(|v| v.get(r))
+                {
+                    Some(Some(RootVerdict::Skip)) => continue,
+                    Some(Some(RootVerdict::Check(signs))) => Some(signs),
+                    _ => None,
+                };
+                // Known points were decided above.
+                if z.is_rational() && known_roots.iter().any(|k| k.same(&z)) {
+                    continue;
+                }
                 // Already found from another pair through this point.
                 if out
                     .iter()
@@ -220,7 +384,9 @@ fn find_vertices(curves: &[Curve]) -> Vec<Vertex> {
                     let s = if k == i || k == j {
                         Sign::Zero
                     } else {
-                        c.g.sign_at_root(&z)
+                        filtered
+                            .and_then(|f| f[k])
+                            .unwrap_or_else(|| c.g.sign_at_root(&z))
                     };
                     match s {
                         Sign::Negative => {
@@ -245,6 +411,7 @@ fn find_vertices(curves: &[Curve]) -> Vec<Vertex> {
 
 /// Step 2: the pieces of every curve that bound the open set.
 fn boundary_pieces(curves: &[Curve], vertices: &[Vertex]) -> Vec<Piece> {
+    let approx: Vec<ApproxCircle> = curves.iter().map(|c| ApproxCircle::of(&c.g)).collect();
     let mut pieces = Vec::new();
     for (i, cur) in curves.iter().enumerate() {
         let g = &cur.g;
@@ -272,11 +439,15 @@ fn boundary_pieces(curves: &[Curve], vertices: &[Vertex]) -> Vec<Piece> {
             let Some(s) = sample_point(g, &cur.anchor, at(from), at(to)) else {
                 continue;
             };
-            if curves
-                .iter()
-                .enumerate()
-                .all(|(k, c)| k == i || c.g.sign_at(&s) == Sign::Positive)
-            {
+            let sa = ef_point(&s);
+            if curves.iter().enumerate().all(|(k, c)| {
+                k == i
+                    || approx[k]
+                        .eval(&sa)
+                        .sign()
+                        .unwrap_or_else(|| c.g.sign_at(&s))
+                        == Sign::Positive
+            }) {
                 pieces.push(Piece {
                     curve: Some(i),
                     from,

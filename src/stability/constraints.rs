@@ -266,12 +266,16 @@ pub fn constraints(t: &Triangulation, nb: &Neighbourhood) -> Vec<Constraint> {
     out
 }
 
-/// The curves of some constraints, each with a rational point on it.
+/// The curves of some constraints, with the input points they pass through.
 pub fn curves(t: &Triangulation, cs: &[&Constraint]) -> Vec<Curve> {
     cs.iter()
-        .map(|c| Curve {
-            g: c.g.clone(),
-            anchor: t.points().point(c.through[0]),
+        .map(|c| {
+            let known: Vec<_> = c.through.iter().map(|&v| t.points().point(v)).collect();
+            Curve {
+                g: c.g.clone(),
+                anchor: known[0].clone(),
+                known,
+            }
         })
         .collect()
 }
