@@ -258,3 +258,40 @@ proptest! {
         check_set(rationals(16, seed, 50), 5);
     }
 }
+
+#[test]
+fn fast_stability_radius_agrees_with_the_exact_one() {
+    use sadr::stability::constraints::{constraints, neighbourhood};
+    use sadr::stability::radius::{stability_radius, stability_radius_fast};
+    for points in [
+        uniform(400, 31, 1.0, 0.0),
+        rationals(200, 32, 1000),
+        uniform(200, 33, 1e-3, 1e6),
+    ] {
+        let t = Triangulation::new(point_set(&points)).expect("triangulation");
+        let mut fast = 0;
+        for v in 0..points.len() as u32 {
+            let nb = neighbourhood(&t, v).expect("vertex");
+            let (exact, on) = stability_radius(&constraints(&t, &nb), &t.points().point(v));
+            let [elo, ehi] = exact.to_f64_pair();
+            if let Some(([lo, hi], fon)) = stability_radius_fast(&t, v) {
+                fast += 1;
+                assert!(!on && !fon);
+                // Both enclose the same number.
+                assert!(
+                    lo <= ehi && elo <= hi,
+                    "node {v}: fast [{lo}, {hi}] vs exact [{elo}, {ehi}]"
+                );
+                assert!(
+                    hi - lo <= 1e-6 * hi + 1e-15,
+                    "node {v}: fast interval too wide: [{lo}, {hi}]"
+                );
+            }
+        }
+        assert!(
+            fast * 10 >= points.len() * 9,
+            "fast path used for {fast} of {} nodes",
+            points.len()
+        );
+    }
+}

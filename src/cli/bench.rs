@@ -4,6 +4,8 @@ use super::CliError;
 use crate::geom::PointSet;
 use crate::mesh::order::SplitMix64;
 use crate::mesh::Triangulation;
+use crate::stability::radius::stability_radius_of;
+use crate::stability::{free_region, RegionKind};
 use clap::{Args as ClapArgs, Subcommand};
 use std::time::Instant;
 
@@ -17,6 +19,17 @@ pub struct Args {
 pub enum What {
     /// Delaunay triangulation of N uniform random points in the unit square (the triangulation alone is timed).
     Delaunay(SizeArgs),
+    /// The exact free region (ordered boundary) of every node of the Delaunay triangulation of N uniform points, and the stability radius alone (the triangulation is not timed).
+    FreeRegion(FreeRegionBench),
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct FreeRegionBench {
+    #[command(flatten)]
+    pub size: SizeArgs,
+    /// Worker threads (1 = single-threaded).
+    #[arg(long, default_value_t = 1)]
+    pub threads: usize,
 }
 
 #[derive(ClapArgs, Debug)]
@@ -46,8 +59,86 @@ pub fn peak_rss_mb() -> Option<f64> {
     Some(kb * 1024.0 / 1e6)
 }
 
+/// Per-node timings of free regions: (node degree, microseconds) for every
+/// vertex, computed on `threads` threads; and the total wall time.
+pub fn time_free_regions(
+    t: &Triangulation,
+    threads: usize,
+) -> Result<(Vec<(usize, f64)>, f64), CliError> {
+    use rayon::prelude::*;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.max(1))
+        .build()
+        .map_err(|e| CliError::new(e.to_string()))?;
+    let nodes: Vec<u32> = (0..t.num_points() as u32)
+        .filter(|&v| t.is_vertex(v))
+        .collect();
+    let start = Instant::now();
+    let per: Vec<(usize, f64)> = pool.install(|| {
+        nodes
+            .par_iter()
+            .map(|&v| {
+                let s = Instant::now();
+                let fr = free_region(t, v, RegionKind::Free);
+                let us = s.elapsed().as_secs_f64() * 1e6;
+                (fr.map(|_| t.neighbours(v).len()).unwrap_or(0), us)
+            })
+            .collect()
+    });
+    Ok((per, start.elapsed().as_secs_f64()))
+}
+
+/// Wall time of the stability radius of every node.
+pub fn time_stability_radii(t: &Triangulation, threads: usize) -> Result<f64, CliError> {
+    use rayon::prelude::*;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.max(1))
+        .build()
+        .map_err(|e| CliError::new(e.to_string()))?;
+    let nodes: Vec<u32> = (0..t.num_points() as u32)
+        .filter(|&v| t.is_vertex(v))
+        .collect();
+    let start = Instant::now();
+    let zero = pool.install(|| {
+        nodes
+            .par_iter()
+            .filter(|&&v| stability_radius_of(t, v).is_some_and(|r| r.1))
+            .count()
+    });
+    let _ = zero;
+    Ok(start.elapsed().as_secs_f64())
+}
+
 pub fn run(a: Args) -> Result<(), CliError> {
     match a.what {
+        What::FreeRegion(b) => {
+            let s = b.size;
+            if s.n < 3 {
+                return Err(CliError::new("--n must be at least 3"));
+            }
+            let t = Triangulation::new(PointSet::from_f64(&uniform_points(s.n, s.seed))?)?;
+            let (per, seconds) = time_free_regions(&t, b.threads)?;
+            let nodes = per.len();
+            let rho_seconds = time_stability_radii(&t, b.threads)?;
+            let us = |sec: f64| sec * 1e6 / nodes.max(1) as f64;
+            if s.json {
+                println!(
+                    "{{\"n\": {}, \"nodes\": {nodes}, \"threads\": {}, \"seconds\": {seconds:.6}, \"per_node_us\": {:.3}, \"stability_radius\": {{\"seconds\": {rho_seconds:.6}, \"per_node_us\": {:.3}}}}}",
+                    s.n,
+                    b.threads,
+                    us(seconds),
+                    us(rho_seconds)
+                );
+            } else {
+                println!(
+                    "free regions: {nodes} nodes in {seconds:.3} s ({:.1} us per node, {} thread(s)); stability radii alone: {rho_seconds:.3} s ({:.2} us per node)",
+                    us(seconds),
+                    b.threads,
+                    us(rho_seconds)
+                );
+            }
+            Ok(())
+        }
         What::Delaunay(s) => {
             if s.n < 3 {
                 return Err(CliError::new("--n must be at least 3"));

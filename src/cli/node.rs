@@ -7,8 +7,9 @@ use crate::io::output::OutputSet;
 use crate::io::region_json::{free_region_json, interval};
 use crate::io::svg_region::stability_svg;
 use crate::mesh::Triangulation;
-use crate::stability::constraints::{constraints, neighbourhood};
-use crate::stability::{free_region, stability_radius, RegionKind};
+use crate::stability::constraints::neighbourhood;
+use crate::stability::radius::stability_radius_of;
+use crate::stability::{free_region, RegionKind};
 use clap::{Args as ClapArgs, ValueEnum};
 use serde_json::json;
 
@@ -133,8 +134,9 @@ pub fn run_stability(a: StabilityArgs) -> Result<(), CliError> {
         let Some(nb) = neighbourhood(&t, v) else {
             continue;
         };
-        let cs = constraints(&t, &nb);
-        let (rho, on_boundary) = stability_radius(&cs, &t.points().point(v));
+        let Some((rho, on_boundary)) = stability_radius_of(&t, v) else {
+            continue;
+        };
         rows.push((v, nb.kind.name(), rho, on_boundary));
     }
     if a.json {

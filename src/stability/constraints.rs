@@ -185,83 +185,94 @@ pub fn lateral_triangles(nb: &Neighbourhood) -> Vec<[u32; 3]> {
     nb.spoke_triples()
 }
 
+/// Where a constraint comes from: its type and the input points its curve
+/// passes through: three for a circle (g = incircle(p1, p2, p3, q), negated
+/// for a radial constraint), two for a line (g = orient(p1, p2, q)).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Source {
+    pub ty: ConstraintType,
+    pub through: Vec<u32>,
+}
+
+/// The constraints of a node, before their coefficients are computed (in
+/// the order of the table above; duplicates not yet merged).
+pub fn sources(t: &Triangulation, nb: &Neighbourhood) -> Vec<Source> {
+    let mut out: Vec<Source> = lateral_triangles(nb)
+        .into_iter()
+        .map(|tr| Source {
+            ty: ConstraintType::Lateral,
+            through: tr.to_vec(),
+        })
+        .collect();
+    for (a, b) in nb.limit_edges() {
+        let w = far_vertex(t, a, b);
+        out.push(if w == GHOST {
+            Source {
+                ty: ConstraintType::HullEdge,
+                through: vec![a, b],
+            }
+        } else {
+            Source {
+                ty: ConstraintType::Radial,
+                through: vec![b, a, w],
+            }
+        });
+    }
+    out.extend(nb.limit_edges().into_iter().map(|(a, b)| Source {
+        ty: ConstraintType::Orientation,
+        through: vec![a, b],
+    }));
+    if !nb.closed && nb.link.len() >= 2 {
+        // Hull a → P → b (counter-clockwise); a' before a, b' after b.
+        let (b, a) = (nb.link[0], nb.link[nb.link.len() - 1]);
+        let ghost_neighbour = |v: u32, step: usize| -> u32 {
+            let n = t.neighbours(v);
+            let g = n.iter().position(|&x| x == GHOST).unwrap_or(0);
+            n[(g + step) % n.len()]
+        };
+        let (a1, b1) = (
+            ghost_neighbour(a, t.neighbours(a).len() - 1),
+            ghost_neighbour(b, 1),
+        );
+        for through in [vec![b, a], vec![a1, a], vec![b, b1]] {
+            out.push(Source {
+                ty: ConstraintType::Convexity,
+                through,
+            });
+        }
+    }
+    out
+}
+
 /// All constraints of the node, identical ones merged.
 pub fn constraints(t: &Triangulation, nb: &Neighbourhood) -> Vec<Constraint> {
     let pts = t.points();
     let h = |v: u32| pts.homogeneous(v);
     let mut out: Vec<Constraint> = Vec::new();
-    let mut add = |ty: ConstraintType, through: Vec<u32>, g: Option<GCircle>| {
-        let Some(g) = g else { return };
+    for src in sources(t, nb) {
+        let g = match src.through.as_slice() {
+            [a, b, c] => {
+                let g = GCircle::incircle_of(&h(*a), &h(*b), &h(*c));
+                if src.ty == ConstraintType::Radial {
+                    g.map(|g| g.negated())
+                } else {
+                    g
+                }
+            }
+            [a, b] => GCircle::orient_of(&h(*a), &h(*b)),
+            _ => None,
+        };
+        let Some(g) = g else { continue };
         if let Some(c) = out.iter_mut().find(|c| c.g == g) {
-            c.merged.push(ty);
+            c.merged.push(src.ty);
         } else {
             out.push(Constraint {
-                ty,
-                through,
+                ty: src.ty,
+                through: src.through,
                 g,
                 merged: Vec::new(),
             });
         }
-    };
-    for [a, b, c] in lateral_triangles(nb) {
-        add(
-            ConstraintType::Lateral,
-            vec![a, b, c],
-            GCircle::incircle_of(&h(a), &h(b), &h(c)),
-        );
-    }
-    for (a, b) in nb.limit_edges() {
-        let w = far_vertex(t, a, b);
-        if w == GHOST {
-            add(
-                ConstraintType::HullEdge,
-                vec![a, b],
-                GCircle::orient_of(&h(a), &h(b)),
-            );
-        } else {
-            add(
-                ConstraintType::Radial,
-                vec![b, a, w],
-                GCircle::incircle_of(&h(b), &h(a), &h(w)).map(|g| g.negated()),
-            );
-        }
-    }
-    for (a, b) in nb.limit_edges() {
-        add(
-            ConstraintType::Orientation,
-            vec![a, b],
-            GCircle::orient_of(&h(a), &h(b)),
-        );
-    }
-    if !nb.closed && nb.link.len() >= 2 {
-        // Hull a → P → b (counter-clockwise); a' before a, b' after b.
-        let (b, a) = (nb.link[0], nb.link[nb.link.len() - 1]);
-        let hull_before = |v: u32| -> u32 {
-            let n = t.neighbours(v);
-            let g = n.iter().position(|&x| x == GHOST).unwrap_or(0);
-            n[(g + n.len() - 1) % n.len()]
-        };
-        let hull_after = |v: u32| -> u32 {
-            let n = t.neighbours(v);
-            let g = n.iter().position(|&x| x == GHOST).unwrap_or(0);
-            n[(g + 1) % n.len()]
-        };
-        let (a1, b1) = (hull_before(a), hull_after(b));
-        add(
-            ConstraintType::Convexity,
-            vec![b, a],
-            GCircle::orient_of(&h(b), &h(a)),
-        );
-        add(
-            ConstraintType::Convexity,
-            vec![a1, a],
-            GCircle::orient_of(&h(a1), &h(a)),
-        );
-        add(
-            ConstraintType::Convexity,
-            vec![b, b1],
-            GCircle::orient_of(&h(b), &h(b1)),
-        );
     }
     out
 }

@@ -84,7 +84,10 @@ pub fn free_region(t: &Triangulation, p: u32, which: RegionKind) -> Option<FreeR
     let cur = curves(t, &refs);
     let region = Region::new(&cur);
     let point = t.points().point(p);
-    let (rho, on_boundary) = stability_radius(&family, &point);
+    let (rho, on_boundary) = match which {
+        RegionKind::Free => super::radius::stability_radius_of(t, p)?,
+        _ => stability_radius(&family, &point),
+    };
     let components = region.count_components(&cur);
     let cycle = if on_boundary {
         region
