@@ -6,6 +6,7 @@ pub mod bench;
 pub mod common;
 pub mod demo;
 pub mod node;
+pub mod study;
 pub mod triangulate;
 
 use clap::{Parser, Subcommand};
@@ -39,6 +40,8 @@ pub enum Command {
     Stability(node::StabilityArgs),
     /// An SVG of one node: radial and lateral triangles and discs, RR, LR and the free region.
     Render(node::RenderArgs),
+    /// Experiments on seeded random inputs (free-region cost against degree and N).
+    Study(study::Args),
     /// Benchmarks of the kernel on generated inputs (timings are for comparison within one run).
     Bench(bench::Args),
     /// Runs the main job on a built-in example and writes its outputs to a folder.
@@ -89,6 +92,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::FreeRegion(a) => node::run_free_region(a),
         Command::Stability(a) => node::run_stability(a),
         Command::Render(a) => node::run_render(a),
+        Command::Study(a) => study::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Demo(a) => demo::run(a),
     }

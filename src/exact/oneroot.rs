@@ -184,6 +184,14 @@ impl OneRoot {
         }
     }
 
+    /// A quick f64 approximation (a few ulps; never used to decide).
+    pub fn to_f64_fast(&self) -> f64 {
+        if self.is_rational() {
+            return self.a.to_f64();
+        }
+        self.a.to_f64() + self.b.to_f64() * self.d.to_f64().sqrt()
+    }
+
     /// Nearest f64 (through a 128-bit evaluation; for display and filters).
     pub fn to_f64(&self) -> f64 {
         if self.is_rational() {

@@ -149,7 +149,23 @@ fn to_rational(f: &Float) -> Rational {
 /// bisector of the unit vectors, computed at growing precision until an
 /// exact check confirms it.
 fn direction_between(s: &[OneRoot; 2], e: &[OneRoot; 2]) -> Option<[Rational; 2]> {
-    for prec in [53u32, 128, 256, 512, 1024, 4096] {
+    // First in plain f64 (most arcs are wide), then at growing precision.
+    let unit64 = |v: &[OneRoot; 2]| {
+        let (x, y) = (v[0].to_f64_fast(), v[1].to_f64_fast());
+        let n = x.hypot(y);
+        [x / n, y / n]
+    };
+    let (us, ue) = (unit64(s), unit64(e));
+    let (mx, my) = (us[0] + ue[0], us[1] + ue[1]);
+    if mx.is_finite() && my.is_finite() && (mx != 0.0 || my != 0.0) {
+        if let (Some(x), Some(y)) = (Rational::from_f64(mx), Rational::from_f64(my)) {
+            let m = [x, y];
+            if cross_rat_vec(s, &m) == Sign::Positive && cross_rat_vec(e, &m) == Sign::Negative {
+                return Some(m);
+            }
+        }
+    }
+    for prec in [128u32, 256, 512, 1024, 4096] {
         let unit = |v: &[OneRoot; 2]| {
             let x = crate::exact::Interval::of_oneroot(&v[0], prec).lo;
             let y = crate::exact::Interval::of_oneroot(&v[1], prec).lo;

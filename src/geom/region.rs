@@ -46,6 +46,60 @@ pub struct Vertex {
     pub point: RootPoint,
     /// Curves through the vertex (g = 0 there), ascending.
     pub curves: Vec<usize>,
+    /// f64 coordinates with error bounds (for filtered comparisons).
+    pub approx: [Ef; 2],
+}
+
+/// The f64 shadow of an exact one-root point (rounded within 2u).
+fn ef_of_root(z: &RootPoint) -> [Ef; 2] {
+    let [x, y] = z.approx();
+    [Ef::rounded(x), Ef::rounded(y)]
+}
+
+/// Order of two vertices along a curve (as `travel_cmp`), decided by the
+/// f64 filter when it can and exactly otherwise.
+fn vertex_cmp(g: &GCircle, ag: &ApproxCircle, a: &Vertex, b: &Vertex) -> Ordering {
+    let filtered = (|| -> Option<Ordering> {
+        let to_ord = |s: Sign| match s {
+            Sign::Negative => Ordering::Less,
+            Sign::Zero => Ordering::Equal,
+            Sign::Positive => Ordering::Greater,
+        };
+        if g.is_line() {
+            let (dx, dy) = (ag.by, -ag.bx);
+            let key = |v: &Vertex| v.approx[0] * dx + v.approx[1] * dy;
+            let s = (key(a) - key(b)).sign()?;
+            return (s != Sign::Zero).then(|| to_ord(s));
+        }
+        let two_a = Ef::exact(2.0) * ag.a;
+        let (cx, cy) = ((-ag.bx).div(two_a)?, (-ag.by).div(two_a)?);
+        let upper = |v: &Vertex| -> Option<bool> {
+            match (v.approx[1] - cy).sign()? {
+                Sign::Positive => Some(true),
+                Sign::Negative => Some(false),
+                Sign::Zero => None,
+            }
+        };
+        let (ua, ub) = (upper(a)?, upper(b)?);
+        let ccw = match (ua, ub) {
+            (true, false) => Ordering::Less,
+            (false, true) => Ordering::Greater,
+            _ => {
+                let s = (a.approx[0] - b.approx[0]).sign()?;
+                if s == Sign::Zero {
+                    return None;
+                }
+                if ua {
+                    to_ord(s).reverse()
+                } else {
+                    to_ord(s)
+                }
+            }
+        };
+        let _ = cx;
+        Some(if g.a > 0 { ccw.reverse() } else { ccw })
+    })();
+    filtered.unwrap_or_else(|| travel_cmp(g, &a.point, &b.point))
 }
 
 /// A boundary piece: along `curve` from vertex `from` to vertex `to`
@@ -344,6 +398,7 @@ fn find_vertices(curves: &[Curve]) -> Vec<Vertex> {
             out.push(Vertex {
                 point: RootPoint::rational(p.x.clone(), p.y.clone()),
                 curves: on,
+                approx: pa,
             });
         }
     }
@@ -398,9 +453,11 @@ fn find_vertices(curves: &[Curve]) -> Vec<Vertex> {
                     }
                 }
                 if feasible {
+                    let approx = ef_of_root(&z);
                     out.push(Vertex {
                         point: z,
                         curves: on,
+                        approx,
                     });
                 }
             }
@@ -418,7 +475,7 @@ fn boundary_pieces(curves: &[Curve], vertices: &[Vertex]) -> Vec<Piece> {
         let mut on: Vec<usize> = (0..vertices.len())
             .filter(|&v| vertices[v].curves.contains(&i))
             .collect();
-        on.sort_by(|&a, &b| travel_cmp(g, &vertices[a].point, &vertices[b].point));
+        on.sort_by(|&a, &b| vertex_cmp(g, &approx[i], &vertices[a], &vertices[b]));
         let mut cand: Vec<(Option<usize>, Option<usize>)> = Vec::new();
         if g.is_line() {
             let mut prev = None;
