@@ -406,3 +406,29 @@ fn node_errors_and_render() {
     assert_eq!(o.status.code(), Some(1));
     assert!(!dir.join("m.svg").exists());
 }
+
+#[test]
+fn study_lateral_counts_reflex_nodes() {
+    let o = sadr(&["study", "lateral", "--sets", "2", "--points", "60", "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    for g in ["interior", "hull_adjacent"] {
+        let grp = &v["groups"][g];
+        // The thesis's region differs exactly where a link vertex is reflex.
+        assert_eq!(grp["reflex_link"], grp["thesis_lateral_differs"], "{g}");
+        assert_eq!(grp["reflex_link"], grp["thesis_lateral_empty"], "{g}");
+        assert_eq!(grp["differs_without_reflex"], 0);
+    }
+    assert!(v["groups"]["interior"]["nodes"].as_u64().expect("nodes") > 40);
+}
+
+#[test]
+fn bench_free_region_json() {
+    let o = sadr(&["bench", "free-region", "--n", "200", "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    assert_eq!(v["n"], 200);
+    assert_eq!(v["nodes"], 200);
+    assert!(v["per_node_us"].as_f64().expect("us") > 0.0);
+    assert!(v["stability_radius"]["per_node_us"].as_f64().expect("us") > 0.0);
+}

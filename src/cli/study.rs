@@ -24,6 +24,22 @@ pub struct Args {
 pub enum What {
     /// Free-region cost per node against degree, and total cost against N.
     Cost(CostArgs),
+    /// Where the thesis's lateral region (intersection of lateral discs) differs from the exact one.
+    Lateral(LateralArgs),
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct LateralArgs {
+    /// Number of point sets.
+    #[arg(long, default_value_t = 10)]
+    pub sets: usize,
+    /// Points per set (uniform in the unit square).
+    #[arg(long, default_value_t = 100)]
+    pub points: usize,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(ClapArgs, Debug)]
@@ -69,7 +85,87 @@ struct SizeRow {
 pub fn run(a: Args) -> Result<(), CliError> {
     match a.what {
         What::Cost(c) => cost(c),
+        What::Lateral(l) => lateral(l),
     }
+}
+
+#[derive(Default, Clone, Copy)]
+struct LateralCounts {
+    nodes: usize,
+    reflex: usize,
+    differs: usize,
+    empty_at_p: usize,
+    differs_without_reflex: usize,
+}
+
+/// Compares the exact lateral roaming region with the thesis's on every
+/// interior and hull-adjacent node of seeded random sets.
+fn lateral(l: LateralArgs) -> Result<(), CliError> {
+    use crate::geom::gcircle::Shape;
+    use crate::stability::{free_region, RegionKind};
+    let mut groups = [LateralCounts::default(); 2];
+    for set in 0..l.sets {
+        let t = Triangulation::new(PointSet::from_f64(&uniform_points(l.points, l.seed.wrapping_add(set as u64)))?)?;
+        for v in (0..t.num_points() as u32).filter(|&v| t.is_vertex(v)) {
+            let Some(exact) = free_region(&t, v, RegionKind::Lateral) else { continue };
+            let g = match exact.kind.name() {
+                "interior" => 0,
+                "hull_adjacent" => 1,
+                _ => continue,
+            };
+            let Some(thesis) = free_region(&t, v, RegionKind::ThesisLateral) else { continue };
+            let c = &mut groups[g];
+            c.nodes += 1;
+            let reflex = exact.used.iter().any(|&k| exact.constraints[k].shape() == Shape::Complement);
+            let p = t.points().point(v);
+            // The thesis's discs: P must be strictly inside every one.
+            let p_inside = thesis.used.iter().all(|&k| {
+                let mut g = exact.constraints[k].g.clone();
+                if g.a > 0 {
+                    g = g.negated();
+                }
+                g.is_line() || g.sign_at(&p) == crate::exact::Sign::Positive
+            });
+            let same = p_inside
+                && thesis.vertices.len() == exact.vertices.len()
+                && thesis.vertices.iter().all(|z| exact.vertices.iter().any(|w| w.same(z)));
+            c.reflex += usize::from(reflex);
+            c.empty_at_p += usize::from(!p_inside);
+            c.differs += usize::from(!same);
+            c.differs_without_reflex += usize::from(!same && !reflex);
+        }
+    }
+    let share = |a: usize, n: usize| if n == 0 { 0.0 } else { a as f64 / n as f64 };
+    if l.json {
+        let g = |c: &LateralCounts| {
+            format!(
+                "{{\"nodes\": {}, \"reflex_link\": {:.4}, \"thesis_lateral_differs\": {:.4}, \"thesis_lateral_empty\": {:.4}, \"differs_without_reflex\": {}}}",
+                c.nodes,
+                share(c.reflex, c.nodes),
+                share(c.differs, c.nodes),
+                share(c.empty_at_p, c.nodes),
+                c.differs_without_reflex
+            )
+        };
+        println!("{{\"sets\": {}, \"points\": {}, \"seed\": {}, \"groups\": {{\"interior\": {}, \"hull_adjacent\": {}}}}}", l.sets, l.points, l.seed, g(&groups[0]), g(&groups[1]));
+    } else {
+        println!("`sadr study lateral --sets {} --points {} --seed {}`\n", l.sets, l.points, l.seed);
+        println!("| nodes | count | reflex link vertex | thesis LR differs | thesis LR excludes P | differs with no reflex vertex |\n|---|---|---|---|---|---|");
+        for (name, c) in [("interior", &groups[0]), ("next to the hull", &groups[1])] {
+            println!(
+                "| {name} | {} | {} ({:.1} %) | {} ({:.1} %) | {} ({:.1} %) | {} |",
+                c.nodes,
+                c.reflex,
+                100.0 * share(c.reflex, c.nodes),
+                c.differs,
+                100.0 * share(c.differs, c.nodes),
+                c.empty_at_p,
+                100.0 * share(c.empty_at_p, c.nodes),
+                c.differs_without_reflex
+            );
+        }
+    }
+    Ok(())
 }
 
 fn cost(c: CostArgs) -> Result<(), CliError> {
