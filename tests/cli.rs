@@ -409,7 +409,12 @@ fn node_errors_and_render() {
 
 #[test]
 fn study_lateral_counts_reflex_nodes() {
-    let o = sadr(&["study", "lateral", "--sets", "2", "--points", "60", "--json"], None);
+    let o = sadr(
+        &[
+            "study", "lateral", "--sets", "2", "--points", "60", "--json",
+        ],
+        None,
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
     for g in ["interior", "hull_adjacent"] {

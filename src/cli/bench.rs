@@ -59,54 +59,46 @@ pub fn peak_rss_mb() -> Option<f64> {
     Some(kb * 1024.0 / 1e6)
 }
 
+/// `f` applied to every vertex of `t` on `threads` worker threads; the
+/// results in vertex order and the wall time.
+fn over_vertices<T: Send>(
+    t: &Triangulation,
+    threads: usize,
+    f: impl Fn(u32) -> T + Sync,
+) -> Result<(Vec<T>, f64), CliError> {
+    use rayon::prelude::*;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.max(1))
+        .build()
+        .map_err(|e| CliError::new(e.to_string()))?;
+    let nodes: Vec<u32> = (0..t.num_points() as u32)
+        .filter(|&v| t.is_vertex(v))
+        .collect();
+    let start = Instant::now();
+    let out = pool.install(|| nodes.par_iter().map(|&v| f(v)).collect());
+    Ok((out, start.elapsed().as_secs_f64()))
+}
+
 /// Per-node timings of free regions: (node degree, microseconds) for every
 /// vertex, computed on `threads` threads; and the total wall time.
 pub fn time_free_regions(
     t: &Triangulation,
     threads: usize,
 ) -> Result<(Vec<(usize, f64)>, f64), CliError> {
-    use rayon::prelude::*;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.max(1))
-        .build()
-        .map_err(|e| CliError::new(e.to_string()))?;
-    let nodes: Vec<u32> = (0..t.num_points() as u32)
-        .filter(|&v| t.is_vertex(v))
-        .collect();
-    let start = Instant::now();
-    let per: Vec<(usize, f64)> = pool.install(|| {
-        nodes
-            .par_iter()
-            .map(|&v| {
-                let s = Instant::now();
-                let fr = free_region(t, v, RegionKind::Free);
-                let us = s.elapsed().as_secs_f64() * 1e6;
-                (fr.map(|_| t.neighbours(v).len()).unwrap_or(0), us)
-            })
-            .collect()
-    });
-    Ok((per, start.elapsed().as_secs_f64()))
+    over_vertices(t, threads, |v| {
+        let s = Instant::now();
+        let fr = free_region(t, v, RegionKind::Free);
+        let us = s.elapsed().as_secs_f64() * 1e6;
+        (fr.map(|_| t.neighbours(v).len()).unwrap_or(0), us)
+    })
 }
 
 /// Wall time of the stability radius of every node.
 pub fn time_stability_radii(t: &Triangulation, threads: usize) -> Result<f64, CliError> {
-    use rayon::prelude::*;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.max(1))
-        .build()
-        .map_err(|e| CliError::new(e.to_string()))?;
-    let nodes: Vec<u32> = (0..t.num_points() as u32)
-        .filter(|&v| t.is_vertex(v))
-        .collect();
-    let start = Instant::now();
-    let zero = pool.install(|| {
-        nodes
-            .par_iter()
-            .filter(|&&v| stability_radius_of(t, v).is_some_and(|r| r.1))
-            .count()
-    });
-    let _ = zero;
-    Ok(start.elapsed().as_secs_f64())
+    over_vertices(t, threads, |v| {
+        stability_radius_of(t, v).is_some_and(|r| r.1)
+    })
+    .map(|r| r.1)
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {

@@ -105,18 +105,28 @@ fn lateral(l: LateralArgs) -> Result<(), CliError> {
     use crate::stability::{free_region, RegionKind};
     let mut groups = [LateralCounts::default(); 2];
     for set in 0..l.sets {
-        let t = Triangulation::new(PointSet::from_f64(&uniform_points(l.points, l.seed.wrapping_add(set as u64)))?)?;
+        let t = Triangulation::new(PointSet::from_f64(&uniform_points(
+            l.points,
+            l.seed.wrapping_add(set as u64),
+        ))?)?;
         for v in (0..t.num_points() as u32).filter(|&v| t.is_vertex(v)) {
-            let Some(exact) = free_region(&t, v, RegionKind::Lateral) else { continue };
+            let Some(exact) = free_region(&t, v, RegionKind::Lateral) else {
+                continue;
+            };
             let g = match exact.kind.name() {
                 "interior" => 0,
                 "hull_adjacent" => 1,
                 _ => continue,
             };
-            let Some(thesis) = free_region(&t, v, RegionKind::ThesisLateral) else { continue };
+            let Some(thesis) = free_region(&t, v, RegionKind::ThesisLateral) else {
+                continue;
+            };
             let c = &mut groups[g];
             c.nodes += 1;
-            let reflex = exact.used.iter().any(|&k| exact.constraints[k].shape() == Shape::Complement);
+            let reflex = exact
+                .used
+                .iter()
+                .any(|&k| exact.constraints[k].shape() == Shape::Complement);
             let p = t.points().point(v);
             // The thesis's discs: P must be strictly inside every one.
             let p_inside = thesis.used.iter().all(|&k| {
@@ -128,7 +138,10 @@ fn lateral(l: LateralArgs) -> Result<(), CliError> {
             });
             let same = p_inside
                 && thesis.vertices.len() == exact.vertices.len()
-                && thesis.vertices.iter().all(|z| exact.vertices.iter().any(|w| w.same(z)));
+                && thesis
+                    .vertices
+                    .iter()
+                    .all(|z| exact.vertices.iter().any(|w| w.same(z)));
             c.reflex += usize::from(reflex);
             c.empty_at_p += usize::from(!p_inside);
             c.differs += usize::from(!same);
@@ -149,7 +162,10 @@ fn lateral(l: LateralArgs) -> Result<(), CliError> {
         };
         println!("{{\"sets\": {}, \"points\": {}, \"seed\": {}, \"groups\": {{\"interior\": {}, \"hull_adjacent\": {}}}}}", l.sets, l.points, l.seed, g(&groups[0]), g(&groups[1]));
     } else {
-        println!("`sadr study lateral --sets {} --points {} --seed {}`\n", l.sets, l.points, l.seed);
+        println!(
+            "`sadr study lateral --sets {} --points {} --seed {}`\n",
+            l.sets, l.points, l.seed
+        );
         println!("| nodes | count | reflex link vertex | thesis LR differs | thesis LR excludes P | differs with no reflex vertex |\n|---|---|---|---|---|---|");
         for (name, c) in [("interior", &groups[0]), ("next to the hull", &groups[1])] {
             println!(
