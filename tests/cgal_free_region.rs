@@ -136,7 +136,7 @@ fn face_vertices(region: &Region, k: usize) -> Vec<RootPoint> {
     let m = pieces.len();
     (0..m)
         .filter(|&j| m == 1 || pieces[(j + m - 1) % m].curve != pieces[j].curve)
-        .filter_map(|j| pieces[j].from.map(|v| region.vertices[v].point.clone()))
+        .filter_map(|j| pieces[j].from.map(|v| region.vertices[v].point().clone()))
         .collect()
 }
 

@@ -103,6 +103,13 @@ impl Ef {
         Some(Ef { v, e: e * MARGIN })
     }
 
+    /// A bound on |exact - v| that also covers the rounding of the bound
+    /// itself (the margin and floor of [`Ef::sign`]).
+    #[inline]
+    pub fn radius(self) -> f64 {
+        self.e * MARGIN + FLOOR
+    }
+
     /// The approximation of an exact integer (to_f64 truncates or rounds:
     /// either way within 2u relative).
     pub fn of_integer(i: &rug::Integer) -> Ef {

@@ -140,6 +140,16 @@ impl Interval {
         self.lo <= 0 && self.hi >= 0
     }
 
+    /// The enclosure [v - r, v + r] of a filtered value (r its radius).
+    pub fn of_ef(x: super::Ef, prec: u32) -> Interval {
+        let (v, r) = (Float::with_val(prec, x.v), Float::with_val(prec, x.radius()));
+        let mut lo = v.clone();
+        lo.sub_assign_round(&r, Round::Down);
+        let mut hi = v;
+        hi.add_assign_round(&r, Round::Up);
+        Interval { lo, hi }
+    }
+
     /// The interval of a one-root number a + b√d.
     pub fn of_oneroot(v: &OneRoot, prec: u32) -> Interval {
         let a = Interval::of_rational(&v.a, prec);

@@ -400,43 +400,32 @@ fn lines_meet(l1: &GCircle, l2: &GCircle) -> Option<RootPoint> {
     ))
 }
 
-/// Points of the line `l` on the circle `c`: q = q0 + t dir with
-/// q0 = -w u/|u|², dir = (-uy, ux) (so q0 ⟂ dir), and
-/// A t² + B t + C = 0 with A = a|dir|², B = b·dir, C = g(q0).
+/// Points of the line `l` on the circle `c`, in integers over one common
+/// denominator. With u = (l.bx, l.by), w = l.c, U = |u|², the line is
+/// q0 + t dir with q0 = -w u/U and dir = (-uy, ux) (so q0 ⟂ dir). On the
+/// circle: A t² + B t + C = 0 with A = aU, B = b·dir and C = Cn/U,
+/// Cn = a w² - w (b·u) + c U; so D = B² - 4AC = B² - 4a Cn is an integer and
+/// t = (-B ± √D)/(2aU). Then, over the denominator 2aU:
+/// x = (-2a w ux + B uy) ∓ uy √D, y = (-2a w uy - B ux) ± ux √D.
+/// The `+` root (t = (-B + √D)/(2A)) comes first, as in `ApproxCircle::meet`.
 fn line_meets_circle(l: &GCircle, c: &GCircle) -> Vec<RootPoint> {
-    let q0 = l.line_point();
-    let (dx, dy) = (Rational::from(-l.by.clone()), Rational::from(l.bx.clone()));
-    let dir2 = Rational::from(dx.square_ref()) + Rational::from(dy.square_ref());
-    let big_a = dir2 * &c.a;
-    let big_b = Rational::from(&dx * &c.bx) + Rational::from(&dy * &c.by);
-    let big_c = c.value_at(&q0);
-    let disc = Rational::from(big_b.square_ref()) - Rational::from(&big_a * &big_c) * 4u32;
-    if disc < 0 {
+    let (ux, uy, w) = (&l.bx, &l.by, &l.c);
+    let big_u = Integer::from(ux.square_ref()) + Integer::from(uy.square_ref());
+    let big_b = Integer::from(&c.by * ux) - Integer::from(&c.bx * uy);
+    let bu = Integer::from(&c.bx * ux) + Integer::from(&c.by * uy);
+    let cn = Integer::from(&c.a * Integer::from(w.square_ref())) - Integer::from(w * &bu) + Integer::from(&c.c * &big_u);
+    let d = Integer::from(big_b.square_ref()) - Integer::from(&c.a * &cn) * 4u32;
+    if d < 0 {
         return Vec::new();
     }
-    // √(p/q) = √(pq)/q: an integer radicand.
-    let (p, q) = disc.into_numer_denom();
-    let d = Integer::from(&p * &q);
-    let two_a = Rational::from(&big_a * 2u32);
-    let t0 = Rational::from(-&big_b) / &two_a;
-    let t1 = Rational::from((Integer::from(1), q)) / &two_a;
+    let den = Integer::from(&c.a * &big_u) * 2u32;
+    let two_aw = Integer::from(&c.a * w) * 2u32;
+    let x0 = Integer::from(&big_b * uy) - Integer::from(&two_aw * ux);
+    let y0 = -(Integer::from(&two_aw * uy) + Integer::from(&big_b * ux));
     let point = |s: i32| {
-        let t1s = if s > 0 {
-            t1.clone()
-        } else {
-            Rational::from(-&t1)
-        };
-        let x = OneRoot::new(
-            Rational::from(&dx * &t0) + &q0.x,
-            Rational::from(&dx * &t1s),
-            d.clone(),
-        );
-        let y = OneRoot::new(
-            Rational::from(&dy * &t0) + &q0.y,
-            Rational::from(&dy * &t1s),
-            d.clone(),
-        );
-        RootPoint { x, y }
+        let (bx1, by1) = if s > 0 { (Integer::from(-uy), ux.clone()) } else { (uy.clone(), Integer::from(-ux)) };
+        let q = |n: Integer| Rational::from((n, den.clone()));
+        RootPoint { x: OneRoot::new(q(x0.clone()), q(bx1), d.clone()), y: OneRoot::new(q(y0.clone()), q(by1), d.clone()) }
     };
     if d == 0 {
         vec![point(1)]

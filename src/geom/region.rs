@@ -30,6 +30,7 @@ use crate::exact::oneroot::{OneRoot, RootPoint};
 use crate::exact::{Ef, Interval, Sign};
 use rug::Rational;
 use std::cmp::Ordering;
+use std::sync::OnceLock;
 
 /// A constraint curve with a rational point on it (sample points are
 /// constructed from it) and the rational points known to lie on it (the
@@ -41,13 +42,47 @@ pub struct Curve {
     pub known: Vec<Point>,
 }
 
-#[derive(Clone, Debug)]
+/// A vertex of the region. Its exact coordinates are computed only when a
+/// decision or the output needs them: a vertex on exactly two curves whose
+/// every other sign the filter certified is kept as "root `r` of curves
+/// (g1, g2)" until then.
+#[derive(Debug)]
 pub struct Vertex {
-    pub point: RootPoint,
+    exact: OnceLock<RootPoint>,
+    lazy: Option<(GCircle, GCircle, usize)>,
     /// Curves through the vertex (g = 0 there), ascending.
     pub curves: Vec<usize>,
     /// f64 coordinates with error bounds (for filtered comparisons).
     pub approx: [Ef; 2],
+}
+
+impl Clone for Vertex {
+    fn clone(&self) -> Vertex {
+        Vertex { exact: self.exact.clone(), lazy: self.lazy.clone(), curves: self.curves.clone(), approx: self.approx }
+    }
+}
+
+impl Vertex {
+    pub fn exact(point: RootPoint, curves: Vec<usize>, approx: [Ef; 2]) -> Vertex {
+        Vertex { exact: OnceLock::from(point), lazy: None, curves, approx }
+    }
+
+    fn lazy(g1: &GCircle, g2: &GCircle, root: usize, curves: Vec<usize>, approx: [Ef; 2]) -> Vertex {
+        Vertex { exact: OnceLock::new(), lazy: Some((g1.clone(), g2.clone(), root)), curves, approx }
+    }
+
+    /// The exact point (a + b√d coordinates), computed on first use.
+    pub fn point(&self) -> &RootPoint {
+        self.exact.get_or_init(|| {
+            let (g1, g2, r) = self.lazy.as_ref().expect("a vertex is exact or lazy");
+            g1.intersect(g2).swap_remove(*r)
+        })
+    }
+
+    /// Whether the exact coordinates have been computed.
+    pub fn is_materialised(&self) -> bool {
+        self.exact.get().is_some()
+    }
 }
 
 /// The f64 shadow of an exact one-root point (rounded within 2u).
@@ -56,50 +91,168 @@ fn ef_of_root(z: &RootPoint) -> [Ef; 2] {
     [Ef::rounded(x), Ef::rounded(y)]
 }
 
+fn ord_of(s: Sign) -> Ordering {
+    match s {
+        Sign::Negative => Ordering::Less,
+        Sign::Zero => Ordering::Equal,
+        Sign::Positive => Ordering::Greater,
+    }
+}
+
+/// `travel_cmp` on approximate points: `None` when the filter cannot tell
+/// (or the points may coincide).
+fn approx_travel_cmp(g: &GCircle, ag: &ApproxCircle, a: &[Ef; 2], b: &[Ef; 2]) -> Option<Ordering> {
+    if g.is_line() {
+        let (dx, dy) = (ag.by, -ag.bx);
+        let key = |v: &[Ef; 2]| v[0] * dx + v[1] * dy;
+        let s = (key(a) - key(b)).sign()?;
+        return (s != Sign::Zero).then(|| ord_of(s));
+    }
+    let two_a = Ef::exact(2.0) * ag.a;
+    let cy = (-ag.by).div(two_a)?;
+    let upper = |v: &[Ef; 2]| -> Option<bool> {
+        match (v[1] - cy).sign()? {
+            Sign::Positive => Some(true),
+            Sign::Negative => Some(false),
+            Sign::Zero => None,
+        }
+    };
+    let (ua, ub) = (upper(a)?, upper(b)?);
+    let ccw = match (ua, ub) {
+        (true, false) => Ordering::Less,
+        (false, true) => Ordering::Greater,
+        _ => {
+            let s = (a[0] - b[0]).sign()?;
+            if s == Sign::Zero {
+                return None;
+            }
+            if ua {
+                ord_of(s).reverse()
+            } else {
+                ord_of(s)
+            }
+        }
+    };
+    Some(if g.a > 0 { ccw.reverse() } else { ccw })
+}
+
+/// `strictly_between` on approximate points; `None` when undecided.
+fn approx_strictly_between(g: &GCircle, ag: &ApproxCircle, u: Option<&[Ef; 2]>, z: &[Ef; 2], w: Option<&[Ef; 2]>) -> Option<bool> {
+    let lt = |a: &[Ef; 2], b: &[Ef; 2]| approx_travel_cmp(g, ag, a, b).map(|o| o == Ordering::Less);
+    if g.is_line() {
+        let after_u = match u {
+            Some(u) => lt(u, z)?,
+            None => true,
+        };
+        let before_w = match w {
+            Some(w) => lt(z, w)?,
+            None => true,
+        };
+        return Some(after_u && before_w);
+    }
+    match (u, w) {
+        (Some(u), Some(w)) => {
+            let (uz, zw) = (lt(u, z)?, lt(z, w)?);
+            Some(match approx_travel_cmp(g, ag, u, w)? {
+                Ordering::Less => uz && zw,
+                Ordering::Greater => uz || zw,
+                Ordering::Equal => return None,
+            })
+        }
+        _ => Some(true),
+    }
+}
+
 /// Order of two vertices along a curve (as `travel_cmp`), decided by the
 /// f64 filter when it can and exactly otherwise.
 fn vertex_cmp(g: &GCircle, ag: &ApproxCircle, a: &Vertex, b: &Vertex) -> Ordering {
-    let filtered = (|| -> Option<Ordering> {
-        let to_ord = |s: Sign| match s {
-            Sign::Negative => Ordering::Less,
-            Sign::Zero => Ordering::Equal,
-            Sign::Positive => Ordering::Greater,
+    approx_travel_cmp(g, ag, &a.approx, &b.approx).unwrap_or_else(|| travel_cmp(g, a.point(), b.point()))
+}
+
+/// Whether two approximate points are certainly different.
+fn apart(z: &[Ef; 2], k: &[Ef; 2]) -> bool {
+    (z[0] - k[0]).sign().is_some_and(|s| s != Sign::Zero) || (z[1] - k[1]).sign().is_some_and(|s| s != Sign::Zero)
+}
+
+/// A rational point strictly inside a piece, found with filtered decisions
+/// (the exact construction of `curve_order::sample_point` when they fail).
+fn piece_sample(cur: &Curve, ag: &ApproxCircle, vertices: &[Vertex], from: Option<usize>, to: Option<usize>) -> Option<Point> {
+    filtered_sample(cur, ag, vertices, from, to)
+        .or_else(|| sample_point(&cur.g, &cur.anchor, from.map(|v| vertices[v].point()), to.map(|v| vertices[v].point())))
+}
+
+fn filtered_sample(cur: &Curve, ag: &ApproxCircle, vertices: &[Vertex], from: Option<usize>, to: Option<usize>) -> Option<Point> {
+    let g = &cur.g;
+    let p0 = &cur.anchor;
+    let pa = ef_point(p0);
+    let exact_f64 = |m: f64| rug::Rational::from_f64(m);
+    if g.is_line() {
+        let (dx, dy) = (g.by.to_f64(), -g.bx.to_f64());
+        let (edx, edy) = (Ef::of_integer(&g.by), -Ef::of_integer(&g.bx));
+        let d2 = edx.square() + edy.square();
+        let param = |v: usize| ((vertices[v].approx[0] - pa[0]) * edx + (vertices[v].approx[1] - pa[1]) * edy).div(d2);
+        let (tu, tw) = (from.map(param), to.map(param));
+        let t = match (tu, tw) {
+            (None, None) => 0.0,
+            (Some(a), None) => a?.v.ceil() + 1.0,
+            (None, Some(b)) => b?.v.floor() - 1.0,
+            (Some(a), Some(b)) => 0.5 * (a?.v + b?.v),
         };
-        if g.is_line() {
-            let (dx, dy) = (ag.by, -ag.bx);
-            let key = |v: &Vertex| v.approx[0] * dx + v.approx[1] * dy;
-            let s = (key(a) - key(b)).sign()?;
-            return (s != Sign::Zero).then(|| to_ord(s));
+        let te = Ef::exact(t);
+        let ok_u = tu.is_none_or(|a| a.is_some_and(|a| (te - a).sign() == Some(Sign::Positive)));
+        let ok_w = tw.is_none_or(|b| b.is_some_and(|b| (b - te).sign() == Some(Sign::Positive)));
+        if !(ok_u && ok_w) || !t.is_finite() {
+            return None;
         }
-        let two_a = Ef::exact(2.0) * ag.a;
-        let (cx, cy) = ((-ag.bx).div(two_a)?, (-ag.by).div(two_a)?);
-        let upper = |v: &Vertex| -> Option<bool> {
-            match (v.approx[1] - cy).sign()? {
-                Sign::Positive => Some(true),
-                Sign::Negative => Some(false),
-                Sign::Zero => None,
-            }
-        };
-        let (ua, ub) = (upper(a)?, upper(b)?);
-        let ccw = match (ua, ub) {
-            (true, false) => Ordering::Less,
-            (false, true) => Ordering::Greater,
-            _ => {
-                let s = (a.approx[0] - b.approx[0]).sign()?;
-                if s == Sign::Zero {
-                    return None;
-                }
-                if ua {
-                    to_ord(s).reverse()
-                } else {
-                    to_ord(s)
-                }
-            }
-        };
-        let _ = cx;
-        Some(if g.a > 0 { ccw.reverse() } else { ccw })
-    })();
-    filtered.unwrap_or_else(|| travel_cmp(g, &a.point, &b.point))
+        let t = exact_f64(t)?;
+        let _ = (dx, dy);
+        let (rx, ry) = (rug::Rational::from(g.by.clone()), rug::Rational::from(-g.bx.clone()));
+        return Some(Point::new(rx * &t + &p0.x, ry * t + &p0.y));
+    }
+    // Counter-clockwise arc (s, e).
+    let (s, e) = if g.a < 0 { (from, to) } else { (to, from) };
+    let (Some(s), Some(e)) = (s, e) else { return Some(p0.clone()) };
+    let (sa, ea) = (&vertices[s].approx, &vertices[e].approx);
+    // The filter needs the anchor certainly apart from both ends.
+    if !apart(sa, &pa) || !apart(ea, &pa) {
+        return None;
+    }
+    // Counter-clockwise order: the travel order, reversed on a complement.
+    let lt = |a: &[Ef; 2], b: &[Ef; 2]| approx_travel_cmp(g, ag, a, b).map(|o| (if g.a < 0 { o } else { o.reverse() }) == Ordering::Less);
+    let inside = if s == e {
+        true
+    } else {
+        let (sp, pe) = (lt(sa, &pa)?, lt(&pa, ea)?);
+        if lt(sa, ea)? {
+            sp && pe
+        } else {
+            sp || pe
+        }
+    };
+    if inside {
+        return Some(p0.clone());
+    }
+    // Chord directions from p0 to the ends; a rational direction between.
+    let ds = [sa[0] - pa[0], sa[1] - pa[1]];
+    let de = [ea[0] - pa[0], ea[1] - pa[1]];
+    let unit = |v: &[Ef; 2]| {
+        let n = v[0].v.hypot(v[1].v);
+        [v[0].v / n, v[1].v / n]
+    };
+    let (us, ue) = (unit(&ds), unit(&de));
+    let (mx, my) = (us[0] + ue[0], us[1] + ue[1]);
+    let m = [Ef::exact(mx), Ef::exact(my)];
+    let cross = |a: &[Ef; 2], b: &[Ef; 2]| a[0] * b[1] - a[1] * b[0];
+    if cross(&ds, &m).sign() != Some(Sign::Positive) || cross(&de, &m).sign() != Some(Sign::Negative) {
+        return None;
+    }
+    let m = [exact_f64(mx)?, exact_f64(my)?];
+    // g(p0 + λm) = a|m|²λ² + (2a p0·m + b·m)λ: the non-zero root.
+    let m2 = rug::Rational::from(m[0].square_ref()) + rug::Rational::from(m[1].square_ref());
+    let pm = rug::Rational::from(&p0.x * &m[0]) + rug::Rational::from(&p0.y * &m[1]);
+    let bm = rug::Rational::from(&m[0] * &g.bx) + rug::Rational::from(&m[1] * &g.by);
+    let lambda = -(pm * rug::Rational::from(&g.a * 2u32) + bm) / (m2 * &g.a);
+    Some(Point::new(rug::Rational::from(&m[0] * &lambda) + &p0.x, rug::Rational::from(&m[1] * &lambda) + &p0.y))
 }
 
 /// A boundary piece: along `curve` from vertex `from` to vertex `to`
@@ -192,8 +345,8 @@ impl Region {
                     sample_point(
                         &curves[i].g,
                         &curves[i].anchor,
-                        pc.from.map(|v| &self.vertices[v].point),
-                        pc.to.map(|v| &self.vertices[v].point),
+                        pc.from.map(|v| self.vertices[v].point()),
+                        pc.to.map(|v| self.vertices[v].point()),
                     )
                 }) else {
                     return false;
@@ -241,16 +394,16 @@ impl Region {
         self.cycles.iter().position(|cyc| {
             cyc.pieces.iter().any(|pc| {
                 let Some(i) = pc.curve else { return false };
-                let at = |v: Option<usize>| v.is_some_and(|v| self.vertices[v].point.same(&rp));
+                let at = |v: Option<usize>| v.is_some_and(|v| self.vertices[v].point().same(&rp));
                 if at(pc.from) || at(pc.to) {
                     return true;
                 }
                 curves[i].g.sign_at(p) == Sign::Zero
                     && strictly_between(
                         &curves[i].g,
-                        pc.from.map(|v| &self.vertices[v].point),
+                        pc.from.map(|v| self.vertices[v].point()),
                         &rp,
-                        pc.to.map(|v| &self.vertices[v].point),
+                        pc.to.map(|v| self.vertices[v].point()),
                     )
             })
         })
@@ -299,8 +452,9 @@ fn shared<'a>(curves: &'a [Curve], i: usize, j: usize) -> impl Iterator<Item = &
 enum RootVerdict {
     /// A known point (decided separately) or certainly infeasible.
     Skip,
-    /// Possibly a vertex; per constraint, the sign if the filter knows it.
-    Check(Vec<Option<Sign>>),
+    /// Possibly a vertex; per constraint, the sign if the filter knows it,
+    /// and the approximate point.
+    Check(Vec<Option<Sign>>, [Ef; 2]),
 }
 
 /// The filter's verdicts on the intersections of curves i and j, in the
@@ -358,7 +512,7 @@ fn filter_pair(
                 if signs.contains(&Some(Sign::Negative)) {
                     RootVerdict::Skip
                 } else {
-                    RootVerdict::Check(signs)
+                    RootVerdict::Check(signs, *z)
                 }
             })
             .collect(),
@@ -395,11 +549,7 @@ fn find_vertices(curves: &[Curve]) -> Vec<Vertex> {
             }
         }
         if feasible && on.len() >= 2 {
-            out.push(Vertex {
-                point: RootPoint::rational(p.x.clone(), p.y.clone()),
-                curves: on,
-                approx: pa,
-            });
+            out.push(Vertex::exact(RootPoint::rational(p.x.clone(), p.y.clone()), on, pa));
         }
     }
     let known_roots: Vec<RootPoint> = known
@@ -415,11 +565,29 @@ fn find_vertices(curves: &[Curve]) -> Vec<Vertex> {
             {
                 continue;
             }
+            // Roots on exactly these two curves with every other sign
+            // certified positive: kept lazily, no exact arithmetic.
+            let mut all_lazy = false;
+            if let Some(v) = &verdicts {
+                all_lazy = v.iter().all(|r| match r {
+                    RootVerdict::Skip => true,
+                    RootVerdict::Check(signs, _) => signs.iter().enumerate().all(|(k, sg)| k == i || k == j || *sg == Some(Sign::Positive)),
+                });
+                if all_lazy {
+                    for (r, verdict) in v.iter().enumerate() {
+                        if let RootVerdict::Check(_, z) = verdict {
+                            out.push(Vertex::lazy(&curves[i].g, &curves[j].g, r, vec![i, j], *z));
+                        }
+                    }
+                    continue;
+                }
+            }
+            let _ = all_lazy;
             for (r, z) in curves[i].g.intersect(&curves[j].g).into_iter().enumerate() {
                 let filtered: Option<&Vec<Option<Sign>>> = match verdicts.as_ref().map(|v| v.get(r))
                 {
                     Some(Some(RootVerdict::Skip)) => continue,
-                    Some(Some(RootVerdict::Check(signs))) => Some(signs),
+                    Some(Some(RootVerdict::Check(signs, _))) => Some(signs),
                     _ => None,
                 };
                 // Known points were decided above.
@@ -429,7 +597,7 @@ fn find_vertices(curves: &[Curve]) -> Vec<Vertex> {
                 // Already found from another pair through this point.
                 if out
                     .iter()
-                    .any(|v| v.curves.contains(&i) && v.curves.contains(&j) && v.point.same(&z))
+                    .any(|v| v.curves.contains(&i) && v.curves.contains(&j) && v.point().same(&z))
                 {
                     continue;
                 }
@@ -454,11 +622,7 @@ fn find_vertices(curves: &[Curve]) -> Vec<Vertex> {
                 }
                 if feasible {
                     let approx = ef_of_root(&z);
-                    out.push(Vertex {
-                        point: z,
-                        curves: on,
-                        approx,
-                    });
+                    out.push(Vertex::exact(z, on, approx));
                 }
             }
         }
@@ -492,8 +656,7 @@ fn boundary_pieces(curves: &[Curve], vertices: &[Vertex]) -> Vec<Piece> {
             }
         }
         for (from, to) in cand {
-            let at = |v: Option<usize>| v.map(|v| &vertices[v].point);
-            let Some(s) = sample_point(g, &cur.anchor, at(from), at(to)) else {
+            let Some(s) = piece_sample(cur, &approx[i], vertices, from, to) else {
                 continue;
             };
             let sa = ef_point(&s);
@@ -527,7 +690,7 @@ fn piece_key(
     let i = p.curve.expect("finite piece");
     let v = if at_end { p.to } else { p.from }.expect("vertex end");
     let g = &curves[i].g;
-    let d = g.travel_direction_at(&vertices[v].point);
+    let d = g.travel_direction_at(vertices[v].point());
     let (s, r) = travel_curvature(g);
     if at_end {
         ([d[0].neg(), d[1].neg()], (-s, r))
@@ -650,8 +813,13 @@ fn chain(curves: &[Curve], vertices: &[Vertex], pieces: Vec<Piece>) -> Vec<Cycle
 fn ray_direction(p: &Point, vertices: &[Vertex]) -> [Rational; 2] {
     for k in 0..1000i64 {
         let dir = [Rational::from(7 + k), Rational::from((2 * k + 1, 3))];
+        let (pa, da) = (ef_point(p), [Ef::rounded(dir[0].to_f64()), Ef::rounded(dir[1].to_f64())]);
         let hits = vertices.iter().any(|v| {
-            let [vx, vy] = v.point.minus(p);
+            let c = (v.approx[0] - pa[0]) * da[1] - (v.approx[1] - pa[1]) * da[0];
+            if c.sign().is_some_and(|s| s != Sign::Zero) {
+                return false;
+            }
+            let [vx, vy] = v.point().minus(p);
             vx.scale(&dir[1]).sub(&vy.scale(&dir[0])).sign() == Sign::Zero
         });
         if !hits {
@@ -662,18 +830,13 @@ fn ray_direction(p: &Point, vertices: &[Vertex]) -> [Rational; 2] {
 }
 
 /// Whether the ray p + t dir (t > 0) crosses the cycle an odd number of
-/// times (the ray avoids every vertex; tangencies do not cross).
-fn ray_parity(
-    curves: &[Curve],
-    vertices: &[Vertex],
-    cyc: &Cycle,
-    p: &Point,
-    dir: &[Rational; 2],
-) -> bool {
-    let Some(line) = GCircle::line_through(p, dir) else {
-        return false;
-    };
-    let at = |v: Option<usize>| v.map(|v| &vertices[v].point);
+/// times (the ray avoids every vertex; tangencies do not cross). Each piece
+/// is decided by the filter when it can, exactly otherwise.
+fn ray_parity(curves: &[Curve], vertices: &[Vertex], cyc: &Cycle, p: &Point, dir: &[Rational; 2]) -> bool {
+    let Some(line) = GCircle::line_through(p, dir) else { return false };
+    let aline = ApproxCircle::of(&line);
+    let pa = ef_point(p);
+    let da = [Ef::rounded(dir[0].to_f64()), Ef::rounded(dir[1].to_f64())];
     let mut crossings = 0usize;
     for (k, pc) in cyc.pieces.iter().enumerate() {
         let Some(i) = pc.curve else {
@@ -681,19 +844,43 @@ fn ray_parity(
             continue;
         };
         let g = &curves[i].g;
-        let pts = g.intersect(&line);
-        if pts.len() == 1 && !g.is_line() {
-            continue; // tangent
-        }
-        for z in pts {
-            let [vx, vy] = z.minus(p);
-            let forward = vx.scale(&dir[0]).add(&vy.scale(&dir[1])).sign() == Sign::Positive;
-            if forward && strictly_between(g, at(pc.from), &z, at(pc.to)) {
-                crossings += 1;
+        let ag = ApproxCircle::of(g);
+        let filtered = (|| -> Option<usize> {
+            let pts = match ag.meet(&aline) {
+                ApproxMeet::Disjoint => return Some(0),
+                ApproxMeet::Unknown => return None,
+                ApproxMeet::Points(pts) => pts,
+            };
+            let mut n = 0;
+            for z in &pts {
+                let forward = ((z[0] - pa[0]) * da[0] + (z[1] - pa[1]) * da[1]).sign()?;
+                if forward == Sign::Zero {
+                    return None;
+                }
+                let on = approx_strictly_between(g, &ag, pc.from.map(|v| &vertices[v].approx), z, pc.to.map(|v| &vertices[v].approx))?;
+                n += usize::from(forward == Sign::Positive && on);
             }
-        }
+            Some(n)
+        })();
+        crossings += filtered.unwrap_or_else(|| exact_crossings(curves, vertices, pc, i, &line, p, dir));
     }
     crossings % 2 == 1
+}
+
+/// Exact crossings of the ray with one piece.
+fn exact_crossings(curves: &[Curve], vertices: &[Vertex], pc: &Piece, i: usize, line: &GCircle, p: &Point, dir: &[Rational; 2]) -> usize {
+    let g = &curves[i].g;
+    let pts = g.intersect(line);
+    if pts.len() == 1 && !g.is_line() {
+        return 0; // tangent
+    }
+    let at = |v: Option<usize>| v.map(|v| vertices[v].point());
+    pts.iter()
+        .filter(|z| {
+            let [vx, vy] = z.minus(p);
+            vx.scale(&dir[0]).add(&vy.scale(&dir[1])).sign() == Sign::Positive && strictly_between(g, at(pc.from), z, at(pc.to))
+        })
+        .count()
 }
 
 /// Whether direction `dir` lies on the arc at infinity `cyc.pieces[k]`,

@@ -20,7 +20,9 @@ use std::cmp::Ordering;
 
 /// Signed area of a bounded cycle (positive counter-clockwise).
 pub fn cycle_area(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece]) -> Interval {
-    let mut prec = PREC;
+    // 64 bits give an enclosure far narrower than the f64 pair reported;
+    // more only when the branch of an angle needs it.
+    let mut prec = 64;
     loop {
         if let Some(a) = area_at(curves, vertices, pieces, prec) {
             return a;
@@ -45,6 +47,17 @@ fn ivr(r: &Rational, prec: u32) -> Interval {
     Interval::of_rational(r, prec)
 }
 
+/// Coordinates of a vertex as intervals: from its f64 enclosure while its
+/// exact value has not been computed, else from the exact value.
+fn coords(v: &Vertex, prec: u32) -> [Interval; 2] {
+    if v.is_materialised() {
+        let p = v.point();
+        [iv(&p.x, prec), iv(&p.y, prec)]
+    } else {
+        [Interval::of_ef(v.approx[0], prec), Interval::of_ef(v.approx[1], prec)]
+    }
+}
+
 fn area_at(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece], prec: u32) -> Option<Interval> {
     let mut sum = Interval::of_rational(&Rational::new(), prec);
     for pc in pieces {
@@ -52,10 +65,8 @@ fn area_at(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece], prec: u32) -
         let g = &curves[i].g;
         let term = match (g.center(), pc.from, pc.to) {
             (None, Some(u), Some(w)) => {
-                let (u, w) = (&vertices[u].point, &vertices[w].point);
-                iv(&u.x, prec)
-                    .mul(&iv(&w.y, prec))
-                    .sub(&iv(&u.y, prec).mul(&iv(&w.x, prec)))
+                let ([ux, uy], [wx, wy]) = (coords(&vertices[u], prec), coords(&vertices[w], prec));
+                ux.mul(&wy).sub(&uy.mul(&wx))
             }
             (None, _, _) => return None, // unbounded
             (Some(c), from, to) => {
@@ -63,15 +74,9 @@ fn area_at(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece], prec: u32) -
                 let two_pi = Interval::pi(prec).mul(&ivr(&Rational::from(2), prec));
                 match (from, to) {
                     (Some(u), Some(w)) => {
-                        let (u, w) = (&vertices[u].point, &vertices[w].point);
-                        let delta = if g.a < 0 {
-                            ccw_sweep(&c, u, w, prec)?
-                        } else {
-                            ccw_sweep(&c, w, u, prec)?.neg()
-                        };
-                        let lin = ivr(&c.x, prec)
-                            .mul(&iv(&w.y, prec).sub(&iv(&u.y, prec)))
-                            .sub(&ivr(&c.y, prec).mul(&iv(&w.x, prec).sub(&iv(&u.x, prec))));
+                        let delta = if g.a < 0 { sweep(&c, vertices, u, w, prec)? } else { sweep(&c, vertices, w, u, prec)?.neg() };
+                        let ([ux, uy], [wx, wy]) = (coords(&vertices[u], prec), coords(&vertices[w], prec));
+                        let lin = ivr(&c.x, prec).mul(&wy.sub(&uy)).sub(&ivr(&c.y, prec).mul(&wx.sub(&ux)));
                         lin.add(&r2.mul(&delta))
                     }
                     _ => {
@@ -88,6 +93,29 @@ fn area_at(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece], prec: u32) -
         sum = sum.add(&term);
     }
     Some(sum.mul(&ivr(&Rational::from((1, 2)), prec)))
+}
+
+/// The counter-clockwise angle from vertex s to vertex e about c: 2π for
+/// the same vertex (vertices are distinct points), the branch from the
+/// certified sign of the cross product when the enclosures decide it, else
+/// from the exact points (`ccw_sweep`).
+fn sweep(c: &Point, vertices: &[Vertex], s: usize, e: usize, prec: u32) -> Option<Interval> {
+    let pi = Interval::pi(prec);
+    if s == e {
+        return Some(pi.mul(&ivr(&Rational::from(2), prec)));
+    }
+    let ([sx, sy], [ex, ey]) = (coords(&vertices[s], prec), coords(&vertices[e], prec));
+    let (cx, cy) = (ivr(&c.x, prec), ivr(&c.y, prec));
+    let (sx, sy, ex, ey) = (sx.sub(&cx), sy.sub(&cy), ex.sub(&cx), ey.sub(&cy));
+    let cross = sx.mul(&ey).sub(&sy.mul(&ex));
+    let dot = sx.mul(&ex).add(&sy.mul(&ey));
+    if cross.lo > 0 {
+        return Some(atan2_box(&cross, &dot, prec));
+    }
+    if cross.hi < 0 {
+        return Some(atan2_box(&cross, &dot, prec).add(&pi.mul(&ivr(&Rational::from(2), prec))));
+    }
+    ccw_sweep(c, vertices[s].point(), vertices[e].point(), prec)
 }
 
 /// Whether z is strictly inside the counter-clockwise arc from s to e.

@@ -226,7 +226,7 @@ fn describe(
         .collect();
     let verts = ids
         .iter()
-        .map(|&v| region.vertices[v].point.clone())
+        .map(|&v| region.vertices[v].point().clone())
         .collect();
     (out, verts)
 }
