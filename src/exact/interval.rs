@@ -40,6 +40,19 @@ impl Interval {
         }
     }
 
+    /// (-∞, +∞): nothing known.
+    pub fn unbounded(prec: u32) -> Interval {
+        let inf = Float::with_val(prec, f64::INFINITY);
+        Interval { lo: -inf.clone(), hi: inf }
+    }
+
+    /// [+∞, +∞]: an infinite quantity (area of an unbounded region, radius
+    /// with no constraint).
+    pub fn infinite(prec: u32) -> Interval {
+        let inf = Float::with_val(prec, f64::INFINITY);
+        Interval { lo: inf.clone(), hi: inf }
+    }
+
     pub fn pi(prec: u32) -> Interval {
         Interval {
             lo: Float::with_val_round(prec, Constant::Pi, Round::Down).0,
@@ -173,6 +186,17 @@ impl Interval {
             o.hi.clone()
         };
         Interval { lo, hi }
+    }
+
+    pub fn max(&self, o: &Interval) -> Interval {
+        let lo = if self.lo > o.lo { self.lo.clone() } else { o.lo.clone() };
+        let hi = if self.hi > o.hi { self.hi.clone() } else { o.hi.clone() };
+        Interval { lo, hi }
+    }
+
+    /// Whether every value of self is below every value of o.
+    pub fn below(&self, o: &Interval) -> bool {
+        self.hi < o.lo
     }
 
     /// [lo, hi] as f64 rounded outward: the JSON contract's certified pair.

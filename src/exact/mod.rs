@@ -15,7 +15,7 @@ pub mod rational;
 pub use filter::Ef;
 pub use interval::Interval;
 pub use oneroot::{OneRoot, RootPoint};
-pub use rational::{format_rational, parse_rational, to_f64_nearest, ParseError};
+pub use rational::{format_rational, parse_rational, simplest_between, to_f64_nearest, ParseError};
 
 /// Sign of an exact quantity. Every predicate returns one; floats never do.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]

@@ -229,3 +229,52 @@ mod tests {
         assert!(!is_exact_f64(&parse_rational("0.1").unwrap(), 0.1));
     }
 }
+
+/// The simplest rational in the closed interval [lo, hi] (smallest
+/// denominator, then smallest numerator in absolute value): the
+/// Stern–Brocot descent written with continued fractions. With
+/// a = ⌊lo⌋: a itself if lo = a; a + 1 if it is at most hi; otherwise
+/// both ends lie in (a, a + 1) and the answer is a + 1/x with x the
+/// simplest rational in [1/(hi - a), 1/(lo - a)].
+pub fn simplest_between(lo: &Rational, hi: &Rational) -> Rational {
+    debug_assert!(lo <= hi);
+    if *hi < 0 {
+        return -simplest_between(&Rational::from(-hi), &Rational::from(-lo));
+    }
+    if *lo <= 0 {
+        return Rational::new();
+    }
+    let a = Rational::from(lo.floor_ref());
+    if a == *lo {
+        return a;
+    }
+    let a1 = Rational::from(&a + 1u32);
+    if a1 <= *hi {
+        return a1;
+    }
+    let x = simplest_between(
+        &Rational::from(1 / Rational::from(hi - &a)),
+        &Rational::from(1 / Rational::from(lo - &a)),
+    );
+    a + Rational::from(1 / x)
+}
+
+#[cfg(test)]
+mod simplest_tests {
+    use super::*;
+
+    fn q(n: i64, d: u64) -> Rational {
+        Rational::from((n, d))
+    }
+
+    #[test]
+    fn simplest_rationals() {
+        assert_eq!(simplest_between(&q(1, 3), &q(1, 2)), q(1, 2));
+        assert_eq!(simplest_between(&q(3, 10), &q(34, 100)), q(1, 3));
+        assert_eq!(simplest_between(&q(-34, 100), &q(-3, 10)), q(-1, 3));
+        assert_eq!(simplest_between(&q(-1, 7), &q(5, 7)), q(0, 1));
+        // 355/113 = 3.14159292... lies in [3.14159, 3.14160].
+        assert_eq!(simplest_between(&q(314159, 100000), &q(314160, 100000)), q(355, 113));
+        assert_eq!(simplest_between(&q(7, 2), &q(7, 2)), q(7, 2));
+    }
+}

@@ -135,7 +135,7 @@ pub fn curvature_cmp(k1: &(i32, Option<Rational>), k2: &(i32, Option<Rational>))
     }
 }
 
-fn cross_rat_vec(v: &[OneRoot; 2], m: &[Rational; 2]) -> Sign {
+pub fn cross_rat_vec(v: &[OneRoot; 2], m: &[Rational; 2]) -> Sign {
     // v × m = vx my - vy mx
     v[0].scale(&m[1]).sub(&v[1].scale(&m[0])).sign()
 }

@@ -8,5 +8,6 @@ pub mod point;
 pub mod predicates;
 pub mod region;
 pub mod region_area;
+pub mod boundary_samples;
 
 pub use point::{Point, PointError, PointSet};

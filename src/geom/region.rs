@@ -365,6 +365,12 @@ impl Region {
         if curves.iter().any(|c| c.g.sign_at(p) != Sign::Positive) {
             return Located::Outside;
         }
+        self.innermost(curves, p)
+    }
+
+    /// The innermost outer or unbounded cycle around p (by ray parity),
+    /// for a rational point p on no curve of the cycles it is tested against.
+    fn innermost(&self, curves: &[Curve], p: &Point) -> Located {
         let dir = ray_direction(p, &self.vertices);
         let mut best: Option<(usize, Option<Interval>)> = None;
         for (k, cyc) in self.cycles.iter().enumerate() {
@@ -386,6 +392,27 @@ impl Region {
             Some((k, _)) => Located::Cycle(k),
             None => Located::Plane,
         }
+    }
+
+    /// The holes of the component bounded by cycle k: hole cycles whose
+    /// innermost surrounding cycle is k (a rational point strictly inside
+    /// one of the hole's pieces is on no other cycle).
+    pub fn holes_of(&self, curves: &[Curve], k: usize) -> Vec<usize> {
+        (0..self.cycles.len())
+            .filter(|&h| self.cycles[h].kind == CycleKind::Hole)
+            .filter(|&h| {
+                self.cycles[h].pieces.iter().find_map(|pc| {
+                    let i = pc.curve?;
+                    sample_point(
+                        &curves[i].g,
+                        &curves[i].anchor,
+                        pc.from.map(|v| self.vertices[v].point()),
+                        pc.to.map(|v| self.vertices[v].point()),
+                    )
+                })
+                .is_some_and(|z| self.innermost(curves, &z) == Located::Cycle(k))
+            })
+            .collect()
     }
 
     /// The first cycle whose closure contains p (p on its boundary).

@@ -24,19 +24,31 @@ pub fn cycle_area(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece]) -> In
     // more only when the branch of an angle needs it.
     let mut prec = 64;
     loop {
-        if let Some(a) = area_at(curves, vertices, pieces, prec) {
+        if let Some([a, _, _]) = integrate(curves, vertices, pieces, None, false, prec) {
             return a;
         }
         prec *= 4;
         if prec > 40_000 {
             // Unreachable for distinct vertices; stay certified but wide.
-            let inf = Float::with_val(PREC, f64::INFINITY);
-            return Interval {
-                lo: -inf.clone(),
-                hi: inf,
-            };
+            return Interval::unbounded(PREC);
         }
     }
+}
+
+/// Area and first moments [A, Mx, My] of a bounded cycle about `origin`
+/// (Mx = ∬ (x - ox) dA, My = ∬ (y - oy) dA), at working precision `prec`;
+/// `None` when the cycle is unbounded or `prec` cannot fix an angle's
+/// branch. With `exact` the vertices' exact coordinates are used (else
+/// their f64 enclosures, which limits the width however high `prec` is).
+pub fn cycle_moments(
+    curves: &[Curve],
+    vertices: &[Vertex],
+    pieces: &[Piece],
+    origin: &Point,
+    exact: bool,
+    prec: u32,
+) -> Option<[Interval; 3]> {
+    integrate(curves, vertices, pieces, Some(origin), exact, prec)
 }
 
 fn iv(v: &OneRoot, prec: u32) -> Interval {
@@ -48,9 +60,9 @@ fn ivr(r: &Rational, prec: u32) -> Interval {
 }
 
 /// Coordinates of a vertex as intervals: from its f64 enclosure while its
-/// exact value has not been computed, else from the exact value.
-fn coords(v: &Vertex, prec: u32) -> [Interval; 2] {
-    if v.is_materialised() {
+/// exact value has not been computed (unless `exact`), else from the exact value.
+fn coords(v: &Vertex, exact: bool, prec: u32) -> [Interval; 2] {
+    if exact || v.is_materialised() {
         let p = v.point();
         [iv(&p.x, prec), iv(&p.y, prec)]
     } else {
@@ -58,53 +70,106 @@ fn coords(v: &Vertex, prec: u32) -> [Interval; 2] {
     }
 }
 
-fn area_at(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece], prec: u32) -> Option<Interval> {
-    let mut sum = Interval::of_rational(&Rational::new(), prec);
+/// Green's theorem piece by piece, in coordinates relative to the origin
+/// o (zero without moments): A = ½∮(x dy - y dx), Mx = ½∮x² dy,
+/// My = -½∮y² dx.
+///
+/// Segment u → w (x = u + t(w - u)): A = ½(ux wy - uy wx),
+/// Mx = (wy - uy)(ux² + ux wx + wx²)/6, My = -(wx - ux)(uy² + uy wy + wy²)/6.
+///
+/// Arc of centre c, radius r, signed sweep Δ from u to w; X = x - cx,
+/// Y = y - cy, so dX = -Y dθ, dY = X dθ and ∫X dθ = [Y], ∫Y dθ = -[X],
+/// ∫X² dθ = (r²Δ + [XY])/2, ∫Y² dθ = (r²Δ - [XY])/2,
+/// ∫X³ dθ = r²[Y] - [Y³]/3, ∫Y³ dθ = -r²[X] + [X³]/3 ([f] = f(w) - f(u)):
+///   A  = ½(cx [Y] - cy [X] + r²Δ),
+///   Mx = ½(cx² [Y] + cx (r²Δ + [XY]) + r²[Y] - [Y³]/3),
+///   My = ½(-cy² [X] + cy (r²Δ - [XY]) - r²[X] + [X³]/3).
+/// Only Δ is transcendental. A whole circle is Δ = ±2π with u = w.
+fn integrate(
+    curves: &[Curve],
+    vertices: &[Vertex],
+    pieces: &[Piece],
+    origin: Option<&Point>,
+    exact: bool,
+    prec: u32,
+) -> Option<[Interval; 3]> {
+    let moments = origin.is_some();
+    let zero = || ivr(&Rational::new(), prec);
+    let (ox, oy) = match origin {
+        Some(o) => (ivr(&o.x, prec), ivr(&o.y, prec)),
+        None => (zero(), zero()),
+    };
+    let at = |v: usize| {
+        let [x, y] = coords(&vertices[v], exact, prec);
+        [x.sub(&ox), y.sub(&oy)]
+    };
+    let k = |n: i32, d: u32| ivr(&Rational::from((n, d)), prec);
+    let (mut a, mut mx, mut my) = (zero(), zero(), zero());
     for pc in pieces {
-        let i = pc.curve?;
-        let g = &curves[i].g;
-        let term = match (g.center(), pc.from, pc.to) {
-            (None, Some(u), Some(w)) => {
-                let ([ux, uy], [wx, wy]) = (coords(&vertices[u], prec), coords(&vertices[w], prec));
-                ux.mul(&wy).sub(&uy.mul(&wx))
-            }
-            (None, _, _) => return None, // unbounded
-            (Some(c), from, to) => {
-                let r2 = ivr(&g.radius2()?, prec);
-                let two_pi = Interval::pi(prec).mul(&ivr(&Rational::from(2), prec));
-                match (from, to) {
-                    (Some(u), Some(w)) => {
-                        let delta = if g.a < 0 { sweep(&c, vertices, u, w, prec)? } else { sweep(&c, vertices, w, u, prec)?.neg() };
-                        let ([ux, uy], [wx, wy]) = (coords(&vertices[u], prec), coords(&vertices[w], prec));
-                        let lin = ivr(&c.x, prec).mul(&wy.sub(&uy)).sub(&ivr(&c.y, prec).mul(&wx.sub(&ux)));
-                        lin.add(&r2.mul(&delta))
-                    }
-                    _ => {
-                        let full = r2.mul(&two_pi);
-                        if g.a < 0 {
-                            full
-                        } else {
-                            full.neg()
-                        }
-                    }
+        let g = &curves[pc.curve?].g;
+        match g.center() {
+            None => {
+                let ([ux, uy], [wx, wy]) = (at(pc.from?), at(pc.to?));
+                a = a.add(&ux.mul(&wy).sub(&uy.mul(&wx)).mul(&k(1, 2)));
+                if moments {
+                    let qx = ux.mul(&ux).add(&ux.mul(&wx)).add(&wx.mul(&wx));
+                    let qy = uy.mul(&uy).add(&uy.mul(&wy)).add(&wy.mul(&wy));
+                    mx = mx.add(&wy.sub(&uy).mul(&qx).mul(&k(1, 6)));
+                    my = my.sub(&wx.sub(&ux).mul(&qy).mul(&k(1, 6)));
                 }
             }
-        };
-        sum = sum.add(&term);
+            Some(c) => {
+                let r2 = ivr(&g.radius2()?, prec);
+                let (cx, cy) = (ivr(&c.x, prec).sub(&ox), ivr(&c.y, prec).sub(&oy));
+                let (delta, ends) = match (pc.from, pc.to) {
+                    (Some(u), Some(w)) => {
+                        let d = if g.a < 0 { sweep(&c, vertices, u, w, exact, prec)? } else { sweep(&c, vertices, w, u, exact, prec)?.neg() };
+                        (d, Some((at(u), at(w))))
+                    }
+                    _ => {
+                        let full = Interval::pi(prec).mul(&k(2, 1));
+                        (if g.a < 0 { full } else { full.neg() }, None)
+                    }
+                };
+                let r2d = r2.mul(&delta);
+                // [X], [Y], [XY], [X³], [Y³]; all zero for a whole circle.
+                let [dx, dy, dxy, dx3, dy3] = match ends {
+                    Some(([ux, uy], [wx, wy])) => {
+                        let (xu, yu, xw, yw) = (ux.sub(&cx), uy.sub(&cy), wx.sub(&cx), wy.sub(&cy));
+                        let cube = |v: &Interval| v.mul(v).mul(v);
+                        [
+                            xw.sub(&xu),
+                            yw.sub(&yu),
+                            xw.mul(&yw).sub(&xu.mul(&yu)),
+                            cube(&xw).sub(&cube(&xu)),
+                            cube(&yw).sub(&cube(&yu)),
+                        ]
+                    }
+                    None => [zero(), zero(), zero(), zero(), zero()],
+                };
+                a = a.add(&cx.mul(&dy).sub(&cy.mul(&dx)).add(&r2d).mul(&k(1, 2)));
+                if moments {
+                    let tx = cx.mul(&cx).mul(&dy).add(&cx.mul(&r2d.add(&dxy))).add(&r2.mul(&dy)).sub(&dy3.mul(&k(1, 3)));
+                    let ty = cy.mul(&cy).mul(&dx).neg().add(&cy.mul(&r2d.sub(&dxy))).sub(&r2.mul(&dx)).add(&dx3.mul(&k(1, 3)));
+                    mx = mx.add(&tx.mul(&k(1, 2)));
+                    my = my.add(&ty.mul(&k(1, 2)));
+                }
+            }
+        }
     }
-    Some(sum.mul(&ivr(&Rational::from((1, 2)), prec)))
+    Some([a, mx, my])
 }
 
 /// The counter-clockwise angle from vertex s to vertex e about c: 2π for
 /// the same vertex (vertices are distinct points), the branch from the
 /// certified sign of the cross product when the enclosures decide it, else
 /// from the exact points (`ccw_sweep`).
-fn sweep(c: &Point, vertices: &[Vertex], s: usize, e: usize, prec: u32) -> Option<Interval> {
+fn sweep(c: &Point, vertices: &[Vertex], s: usize, e: usize, exact: bool, prec: u32) -> Option<Interval> {
     let pi = Interval::pi(prec);
     if s == e {
         return Some(pi.mul(&ivr(&Rational::from(2), prec)));
     }
-    let ([sx, sy], [ex, ey]) = (coords(&vertices[s], prec), coords(&vertices[e], prec));
+    let ([sx, sy], [ex, ey]) = (coords(&vertices[s], exact, prec), coords(&vertices[e], exact, prec));
     let (cx, cy) = (ivr(&c.x, prec), ivr(&c.y, prec));
     let (sx, sy, ex, ey) = (sx.sub(&cx), sy.sub(&cy), ex.sub(&cx), ey.sub(&cy));
     let cross = sx.mul(&ey).sub(&sy.mul(&ex));

@@ -14,7 +14,7 @@
 use super::dcel::{face, prev, Dcel, GHOST, NONE};
 use super::order::{brio_hilbert, SplitMix64};
 use crate::exact::Sign;
-use crate::geom::PointSet;
+use crate::geom::{Point, PointSet};
 use std::fmt;
 
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -133,6 +133,15 @@ impl Triangulation {
                 );
             }
         }
+        Ok(t)
+    }
+
+    /// The same connectivity with point v moved to q. Still the Delaunay
+    /// triangulation exactly when q is in v's free region (the caller's
+    /// certificate; `check_delaunay` re-verifies it).
+    pub fn with_moved_point(&self, v: u32, q: Point) -> Result<Triangulation, crate::geom::PointError> {
+        let mut t = self.clone();
+        t.points.set(v, q)?;
         Ok(t)
     }
 

@@ -11,8 +11,9 @@ use super::constraints::{
     constraints, curves, neighbourhood, Constraint, ConstraintType, NodeKind,
 };
 use super::radius::stability_radius;
+use crate::exact::interval::PREC;
 use crate::exact::{Interval, RootPoint};
-use crate::geom::region::{CycleKind, Located, Piece, Region};
+use crate::geom::region::{Curve, CycleKind, Located, Piece, Region};
 use crate::geom::Point;
 use crate::mesh::Triangulation;
 
@@ -61,7 +62,11 @@ pub struct FreeRegion {
     /// Every constraint of the node (the region uses `used` of them).
     pub constraints: Vec<Constraint>,
     pub used: Vec<usize>,
+    /// The region's curves: those of `used`, then any clip-box lines.
+    pub curves: Vec<Curve>,
     pub region: Region,
+    /// P's cycle in `region` (or, P on the boundary, one whose closure has P).
+    pub cycle: Option<usize>,
     /// Open components of the whole feasible set.
     pub components: usize,
     pub p_on_boundary: bool,
@@ -77,11 +82,24 @@ pub struct FreeRegion {
 /// The free region (or one of its parts) of vertex `p`; `None` if p is not
 /// a vertex of the triangulation.
 pub fn free_region(t: &Triangulation, p: u32, which: RegionKind) -> Option<FreeRegion> {
+    free_region_within(t, p, which, Vec::new())
+}
+
+/// The region cut by extra curves (a clip box: lines with the box on their
+/// left), which belong to no constraint: their boundary pieces have
+/// `constraint` `None` and the stability radius ignores them.
+pub fn free_region_within(
+    t: &Triangulation,
+    p: u32,
+    which: RegionKind,
+    clip: Vec<Curve>,
+) -> Option<FreeRegion> {
     let nb = neighbourhood(t, p)?;
     let all = constraints(t, &nb);
     let (used, family): (Vec<usize>, Vec<Constraint>) = select(&all, which).into_iter().unzip();
     let refs: Vec<&Constraint> = family.iter().collect();
-    let cur = curves(t, &refs);
+    let mut cur = curves(t, &refs);
+    cur.extend(clip);
     let region = Region::new(&cur);
     let point = t.points().point(p);
     let (rho, on_boundary) = match which {
@@ -103,6 +121,8 @@ pub fn free_region(t: &Triangulation, p: u32, which: RegionKind) -> Option<FreeR
         which,
         constraints: all,
         used: used.clone(),
+        curves: Vec::new(),
+        cycle: None,
         components,
         p_on_boundary: on_boundary,
         bounded: false,
@@ -114,29 +134,21 @@ pub fn free_region(t: &Triangulation, p: u32, which: RegionKind) -> Option<FreeR
     };
     match cycle {
         Located::Cycle(k) => {
+            fr.cycle = Some(k);
             let cyc = &fr.region.cycles[k];
             fr.bounded = cyc.kind != CycleKind::Unbounded;
-            fr.area = cyc.area.clone().unwrap_or_else(|| {
-                let inf = rug::Float::with_val(crate::exact::interval::PREC, f64::INFINITY);
-                Interval {
-                    lo: inf.clone(),
-                    hi: inf,
-                }
-            });
+            fr.area = cyc.area.clone().unwrap_or_else(|| Interval::infinite(PREC));
             let (pieces, verts) = describe(&fr.region, &cyc.pieces, &used);
             fr.boundary = pieces;
             fr.vertices = verts;
         }
         Located::Plane => {
             fr.bounded = false;
-            let inf = rug::Float::with_val(crate::exact::interval::PREC, f64::INFINITY);
-            fr.area = Interval {
-                lo: inf.clone(),
-                hi: inf,
-            };
+            fr.area = Interval::infinite(PREC);
         }
         Located::Outside => {}
     }
+    fr.curves = cur;
     Some(fr)
 }
 
@@ -218,7 +230,7 @@ fn describe(
             let from = id_of(p.from);
             let to = id_of(p.to);
             BoundaryPiece {
-                constraint: p.curve.map(|c| used[c]),
+                constraint: p.curve.and_then(|c| used.get(c).copied()),
                 from,
                 to,
             }

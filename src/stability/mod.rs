@@ -14,3 +14,4 @@ pub mod radius;
 pub use constraints::{neighbourhood, Constraint, ConstraintType, Neighbourhood, NodeKind};
 pub use free_region::{free_region, FreeRegion, RegionKind};
 pub use radius::stability_radius;
+pub mod relocate;

@@ -47,13 +47,7 @@ pub fn stability_radius(constraints: &[Constraint], p: &Point) -> (Interval, boo
         .iter()
         .map(|c| distance_to_curve(&c.g, p))
         .reduce(|a, b| a.min(&b))
-        .unwrap_or_else(|| {
-            let inf = rug::Float::with_val(PREC, f64::INFINITY);
-            Interval {
-                lo: inf.clone(),
-                hi: inf,
-            }
-        });
+        .unwrap_or_else(|| Interval::infinite(PREC));
     (rho, false)
 }
 

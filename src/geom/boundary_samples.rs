@@ -1,0 +1,204 @@
+//! Rational points on the boundary of a curvilinear region, in travel
+//! order, and a certified bound on how far any boundary point is from the
+//! nearest of them. The thesis approximates R by the polygon of such
+//! points (its centre of gravity) and takes the largest empty circle of
+//! them (Toussaint); both need points that are exactly on the arcs.
+//!
+//! The rule (deterministic): `s` points strictly inside each piece, at
+//! equal steps of the piece's parameter; a whole circle gets `s + 1`.
+//! - On a line the parameter is t in z = A + t d (A the anchor, d the
+//!   line's direction): t_k = t_u + k (t_w - t_u) / (s + 1), rounded to a
+//!   double, then kept only if exactly strictly between t_u and t_w.
+//! - On a circle, from a rational point O on the circle outside the arc,
+//!   the chord direction to a point z turns by half the central angle as z
+//!   moves (inscribed angles), so equal steps in the direction angle are
+//!   equal steps along the arc. The direction m (rounded to doubles) is
+//!   kept only if exactly strictly inside the wedge of the arc's ends; the
+//!   point is the second intersection of the line O + λm with the circle,
+//!   λ = -(2a O·m + b·m) / (a |m|²): rational, and exactly on the circle.
+
+use super::curve_order::{cross_rat_vec, line_direction, sample_point};
+use super::gcircle::GCircle;
+use super::region::{Curve, Piece, Vertex};
+use super::Point;
+use crate::exact::{Interval, OneRoot, RootPoint, Sign};
+use rug::Rational;
+use std::cmp::Ordering;
+
+/// The sample points of one piece, in the direction of travel (from `from`
+/// to `to`). Empty for a piece that runs to infinity.
+pub fn piece_samples(curve: &Curve, vertices: &[Vertex], piece: &Piece, s: usize) -> Vec<Point> {
+    let (u, w) = (piece.from.map(|v| vertices[v].point()), piece.to.map(|v| vertices[v].point()));
+    if curve.g.is_line() {
+        return match (u, w) {
+            (Some(u), Some(w)) => line_samples(&curve.g, &curve.anchor, u, w, s),
+            _ => Vec::new(),
+        };
+    }
+    let mut pts = match (u, w) {
+        (Some(u), Some(w)) => {
+            // The counter-clockwise arc (a, e), and a rational point outside
+            // it: inside the complementary piece, travelled from w to u.
+            let (a, e) = if curve.g.a < 0 { (u, w) } else { (w, u) };
+            let Some(o) = sample_point(&curve.g, &curve.anchor, Some(w), Some(u)) else {
+                return Vec::new();
+            };
+            let o_root = RootPoint::rational(o.x.clone(), o.y.clone());
+            if o_root.same(a) || o_root.same(e) {
+                return Vec::new();
+            }
+            arc_samples(&curve.g, &o, a.minus(&o), e.minus(&o), s)
+        }
+        _ => {
+            // Whole circle: from the anchor, directions from the tangent
+            // round through π; the anchor itself is a sample.
+            let o = &curve.anchor;
+            let c = curve.g.center().expect("a circle has a centre");
+            let t = [OneRoot::rational(Rational::from(&c.y - &o.y)), OneRoot::rational(Rational::from(&o.x - &c.x))];
+            let back = [t[0].neg(), t[1].neg()];
+            let mut v = vec![o.clone()];
+            v.extend(arc_samples(&curve.g, o, t, back, s));
+            v
+        }
+    };
+    if curve.g.a > 0 {
+        pts.reverse(); // clockwise travel
+    }
+    pts
+}
+
+fn line_samples(g: &GCircle, anchor: &Point, u: &RootPoint, w: &RootPoint, s: usize) -> Vec<Point> {
+    let [dx, dy] = line_direction(g);
+    let d2 = Rational::from(dx.square_ref()) + Rational::from(dy.square_ref());
+    let inv = Rational::from(1 / d2);
+    let param = |z: &RootPoint| {
+        let [vx, vy] = z.minus(anchor);
+        vx.scale(&dx).add(&vy.scale(&dy)).scale(&inv)
+    };
+    let (tu, tw) = (param(u), param(w));
+    let (fu, fw) = (tu.to_f64(), tw.to_f64());
+    let mut out = Vec::new();
+    for k in 1..=s {
+        let f = fu + (fw - fu) * k as f64 / (s + 1) as f64;
+        let Some(t) = Rational::from_f64(f) else { continue };
+        let (lo, hi) = if tu.cmp_exact(&tw) == Ordering::Less { (&tu, &tw) } else { (&tw, &tu) };
+        if lo.cmp_rational(&t) == Ordering::Less && hi.cmp_rational(&t) == Ordering::Greater {
+            out.push(Point::new(Rational::from(&dx * &t) + &anchor.x, Rational::from(&dy * &t) + &anchor.y));
+        }
+    }
+    out.dedup();
+    out
+}
+
+/// Points of the circle g seen from its point o in directions strictly
+/// between ds and de (counter-clockwise, an opening of at most π), at
+/// equal angular steps.
+fn arc_samples(g: &GCircle, o: &Point, ds: [OneRoot; 2], de: [OneRoot; 2], s: usize) -> Vec<Point> {
+    let ang = |v: &[OneRoot; 2]| v[1].to_f64().atan2(v[0].to_f64());
+    let (fs, fe) = (ang(&ds), ang(&de));
+    let mut span = fe - fs;
+    while span <= 0.0 {
+        span += std::f64::consts::TAU;
+    }
+    let mut out: Vec<Point> = Vec::new();
+    for k in 1..=s {
+        let phi = fs + span * k as f64 / (s + 1) as f64;
+        let (Some(mx), Some(my)) = (Rational::from_f64(phi.cos()), Rational::from_f64(phi.sin())) else {
+            continue;
+        };
+        let m = [mx, my];
+        if cross_rat_vec(&ds, &m) != Sign::Positive || cross_rat_vec(&de, &m) != Sign::Negative {
+            continue;
+        }
+        // g(o + λm) = a|m|²λ² + (2a o·m + b·m)λ (g(o) = 0): the non-zero root.
+        let m2 = Rational::from(m[0].square_ref()) + Rational::from(m[1].square_ref());
+        let om = Rational::from(&o.x * &m[0]) + Rational::from(&o.y * &m[1]);
+        let bm = Rational::from(&m[0] * &g.bx) + Rational::from(&m[1] * &g.by);
+        let lambda = -(om * Rational::from(&g.a * 2u32) + bm) / (m2 * &g.a);
+        let z = Point::new(Rational::from(&m[0] * &lambda) + &o.x, Rational::from(&m[1] * &lambda) + &o.y);
+        if out.last() != Some(&z) {
+            out.push(z);
+        }
+    }
+    out
+}
+
+/// The samples of every piece of a cycle, per piece.
+pub fn cycle_samples(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece], s: usize) -> Vec<Vec<Point>> {
+    pieces
+        .iter()
+        .map(|pc| pc.curve.map(|i| piece_samples(&curves[i], vertices, pc, s)).unwrap_or_default())
+        .collect()
+}
+
+/// An interval whose upper end h bounds the distance from any point of the cycle
+/// to the nearest sample; `None` when a cycle has no sample or runs to
+/// infinity.
+///
+/// The cycle is cut at its vertices and samples into sub-arcs. A point x
+/// of a sub-arc (p, q) with sweep at most π is within |p - q| of p (chord
+/// length grows with the sweep up to π); otherwise within the diameter 2r.
+/// Between consecutive samples a and b (with vertices between them) a
+/// point is within the sum of its run's sub-arc bounds of a (triangle
+/// inequality), so h = the largest such sum.
+pub fn spacing_bound(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece], samples: &[Vec<Point>]) -> Option<Interval> {
+    let prec = 64;
+    // The cycle as a cyclic sequence of (sub-arc bound, the node it ends at is a sample).
+    let mut steps: Vec<(Interval, bool)> = Vec::new();
+    let vx = |v: usize| {
+        let z = vertices[v].point();
+        [Interval::of_oneroot(&z.x, prec), Interval::of_oneroot(&z.y, prec)]
+    };
+    let px = |p: &Point| [Interval::of_rational(&p.x, prec), Interval::of_rational(&p.y, prec)];
+    for (pc, smp) in pieces.iter().zip(samples) {
+        let g = &curves[pc.curve?].g;
+        let mut nodes: Vec<([Interval; 2], bool)> = Vec::new();
+        match (pc.from, pc.to) {
+            (Some(u), Some(w)) => {
+                nodes.push((vx(u), false));
+                nodes.extend(smp.iter().map(|p| (px(p), true)));
+                nodes.push((vx(w), false));
+            }
+            (None, None) if !g.is_line() && !smp.is_empty() => {
+                nodes.extend(smp.iter().map(|p| (px(p), true)));
+                nodes.push((px(&smp[0]), true));
+            }
+            _ => return None,
+        }
+        // The node a piece starts at was the previous piece's end.
+        for pair in nodes.windows(2) {
+            steps.push((sub_arc_bound(g, &pair[0].0, &pair[1].0, prec), pair[1].1));
+        }
+    }
+    let first = steps.iter().position(|s| s.1)?;
+    let n = steps.len();
+    let mut worst = Interval::zero();
+    let mut run = Interval::zero();
+    for k in 1..=n {
+        let (b, is_sample) = &steps[(first + k) % n];
+        run = run.add(b);
+        if *is_sample {
+            worst = worst.max(&run);
+            run = Interval::zero();
+        }
+    }
+    Some(worst)
+}
+
+fn sub_arc_bound(g: &GCircle, p: &[Interval; 2], q: &[Interval; 2], prec: u32) -> Interval {
+    let (dx, dy) = (q[0].sub(&p[0]), q[1].sub(&p[1]));
+    let chord = dx.mul(&dx).add(&dy.mul(&dy)).sqrt();
+    let Some(c) = g.center() else { return chord };
+    let (cx, cy) = (Interval::of_rational(&c.x, prec), Interval::of_rational(&c.y, prec));
+    let (ux, uy, wx, wy) = (p[0].sub(&cx), p[1].sub(&cy), q[0].sub(&cx), q[1].sub(&cy));
+    let cross = ux.mul(&wy).sub(&uy.mul(&wx));
+    // Travel is counter-clockwise on a disc's circle (a < 0): the sweep
+    // is below π iff the cross product is positive; clockwise otherwise.
+    let short = if g.a < 0 { cross.lo > 0 } else { cross.hi < 0 };
+    if short {
+        chord
+    } else {
+        let r2 = Interval::of_rational(&g.radius2().unwrap_or_default(), prec);
+        r2.sqrt().mul(&Interval::of_rational(&Rational::from(2), prec))
+    }
+}
