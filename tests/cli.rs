@@ -437,3 +437,44 @@ fn bench_free_region_json() {
     assert!(v["per_node_us"].as_f64().expect("us") > 0.0);
     assert!(v["stability_radius"]["per_node_us"].as_f64().expect("us") > 0.0);
 }
+
+#[test]
+fn relocate_and_check_contracts() {
+    let dir = tmp("relocate");
+    let input = write(&dir, "sq.txt", "0 0\n2 0\n2 2\n0 2\n1 1\n3 1\n");
+    let cert = dir.join("c.json").to_string_lossy().into_owned();
+    let o = sadr(&["relocate", &input, "--node", "4", "--method", "lec", "--json", "--certificate", &cert], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    for key in ["node", "method", "centroid", "inside", "target", "target_approx", "stability_radius_before", "stability_radius_after", "neighbours_rho_down"] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(v["method"], "lec");
+    assert_eq!(v["inside"], true);
+    let target = v["target"].as_array().expect("target");
+    assert!(target.iter().all(|c| c.as_str().is_some_and(|s| s.parse::<rug::Rational>().is_ok())));
+    let ok = sadr(&["check", &cert], None);
+    assert_eq!(ok.status.code(), Some(0), "{}", stdout(&ok));
+    // Tampered: the target moved to a far point.
+    let text = std::fs::read_to_string(&cert).expect("certificate");
+    let mut c: serde_json::Value = serde_json::from_str(&text).expect("json");
+    c["target"] = serde_json::json!(["7", "7"]);
+    let bad = write(&dir, "bad.json", &c.to_string());
+    let o = sadr(&["check", &bad], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("does not hold"), "{}", stderr(&o));
+    // Malformed: exit 2.
+    let broken = write(&dir, "broken.json", "{\"format\": \"sadr-certificate/1\", \"points\": 3}");
+    assert_eq!(sadr(&["check", &broken], None).status.code(), Some(2));
+    assert_eq!(sadr(&["check", &dir.join("none.json").to_string_lossy()], None).status.code(), Some(2));
+    // cg: the centroid box as [[xlo, xhi], [ylo, yhi]].
+    let o = sadr(&["relocate", &input, "--node", "4", "--method", "cg", "--json"], None);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    let b = v["centroid"].as_array().expect("box");
+    assert_eq!(b.len(), 2);
+    assert!(b[0][0].as_f64() <= b[0][1].as_f64());
+    // Unknown node: a clear error.
+    let o = sadr(&["relocate", &input, "--node", "99"], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("does not exist"));
+}

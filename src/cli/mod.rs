@@ -6,6 +6,7 @@ pub mod bench;
 pub mod common;
 pub mod demo;
 pub mod node;
+pub mod relocate;
 pub mod study;
 pub mod triangulate;
 
@@ -40,6 +41,10 @@ pub enum Command {
     Stability(node::StabilityArgs),
     /// An SVG of one node: radial and lateral triangles and discs, RR, LR and the free region.
     Render(node::RenderArgs),
+    /// Moves a node to the centre of gravity or the largest empty circle of its free region, certified.
+    Relocate(relocate::RelocateArgs),
+    /// Re-verifies a relocation certificate with exact arithmetic only (exit 0 holds, 1 fails, 2 malformed).
+    Check(relocate::CheckArgs),
     /// Experiments on seeded random inputs (free-region cost against degree and N).
     Study(study::Args),
     /// Benchmarks of the kernel on generated inputs (timings are for comparison within one run).
@@ -92,6 +97,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::FreeRegion(a) => node::run_free_region(a),
         Command::Stability(a) => node::run_stability(a),
         Command::Render(a) => node::run_render(a),
+        Command::Relocate(a) => relocate::run_relocate(a),
+        Command::Check(a) => relocate::run_check(a),
         Command::Study(a) => study::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Demo(a) => demo::run(a),

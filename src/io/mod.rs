@@ -12,6 +12,7 @@ pub mod dcel_text;
 pub mod input;
 pub mod output;
 pub mod region_json;
+pub mod relocate_json;
 pub mod svg;
 pub mod svg_region;
 pub mod triangle;

@@ -3,6 +3,7 @@
 //! as {"a", "b", "d"} meaning a + b√d, certified values as [lo, hi].
 
 use crate::exact::{format_rational, Interval, OneRoot};
+use crate::geom::gcircle::GCircle;
 use crate::mesh::Triangulation;
 use crate::stability::constraints::{lateral_triangles, neighbourhood, radial_triangles};
 use crate::stability::FreeRegion;
@@ -22,6 +23,19 @@ pub fn oneroot(v: &OneRoot) -> Value {
     json!({"a": format_rational(&v.a), "b": format_rational(&v.b), "d": v.d.to_string()})
 }
 
+/// A constraint g > 0: its type, the input points its curve passes through,
+/// its exact integer coefficients and its shape.
+pub fn constraint_json(ty: &str, through: &[u32], g: &GCircle) -> Value {
+    json!({
+        "type": ty,
+        "through": through,
+        "alpha": g.a.to_string(),
+        "beta": [g.bx.to_string(), g.by.to_string()],
+        "gamma": g.c.to_string(),
+        "shape": g.shape().name(),
+    })
+}
+
 pub fn free_region_json(t: &Triangulation, fr: &FreeRegion) -> Value {
     let nb = neighbourhood(t, fr.node);
     let constraints: Vec<Value> = fr
@@ -29,17 +43,11 @@ pub fn free_region_json(t: &Triangulation, fr: &FreeRegion) -> Value {
         .iter()
         .enumerate()
         .map(|(k, c)| {
-            json!({
-                "index": k,
-                "type": c.ty.name(),
-                "through": c.through,
-                "alpha": c.g.a.to_string(),
-                "beta": [c.g.bx.to_string(), c.g.by.to_string()],
-                "gamma": c.g.c.to_string(),
-                "shape": c.shape().name(),
-                "in_region": fr.used.contains(&k),
-                "merged": c.merged.iter().map(|m| m.name()).collect::<Vec<_>>(),
-            })
+            let mut v = constraint_json(c.ty.name(), &c.through, &c.g);
+            v["index"] = json!(k);
+            v["in_region"] = json!(fr.used.contains(&k));
+            v["merged"] = json!(c.merged.iter().map(|m| m.name()).collect::<Vec<_>>());
+            v
         })
         .collect();
     let boundary: Vec<Value> = fr

@@ -372,6 +372,18 @@ impl Triangulation {
         hull
     }
 
+    /// The third vertex of the triangle to the left of the edge a → b
+    /// (GHOST outside the hull); `None` when a → b is not an edge.
+    pub fn apex(&self, a: u32, b: u32) -> Option<u32> {
+        if a == GHOST || !self.is_vertex(a) {
+            return None;
+        }
+        let d = &self.dcel;
+        d.outgoing(a)
+            .find(|&e| d.dest(e) == b)
+            .map(|e| d.dest(super::dcel::next(e)))
+    }
+
     /// Neighbours of vertex v counter-clockwise (GHOST marks the outside of
     /// a hull vertex).
     pub fn neighbours(&self, v: u32) -> Vec<u32> {

@@ -15,3 +15,4 @@ pub use constraints::{neighbourhood, Constraint, ConstraintType, Neighbourhood, 
 pub use free_region::{free_region, FreeRegion, RegionKind};
 pub use radius::stability_radius;
 pub mod relocate;
+pub mod certificate;

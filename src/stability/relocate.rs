@@ -160,7 +160,7 @@ pub fn relocate(t: &Triangulation, p: u32, method: Method, opts: &Options) -> Op
             let (best, detail) = largest_empty_circle(&fr, opts.samples, clip_box.is_some());
             r.lec = detail;
             match best {
-                Some((m, _)) => r.proposed = Some(m),
+                Some((m, clearance)) => r.proposed = Some(shorten(&m, &clearance)),
                 None => r.reason = Some("no Voronoi vertex of the samples lies inside the free region".into()),
             }
         }
@@ -235,6 +235,16 @@ fn clip_box_of(t: &Triangulation, p: u32) -> ([Rational; 4], Vec<Curve>) {
         })
         .collect();
     ([x0, y0, x1, y1], lines)
+}
+
+/// A short rational point within c/2^20 (per coordinate) of the centre m
+/// of clearance c: still in R (the disc of radius ρ(m) about m is), and
+/// its clearance is at least c(1 - 2^-19.5) (ρ is 1-Lipschitz).
+fn shorten(m: &Point, c: &Interval) -> Point {
+    let Some(lo) = c.lo.to_rational().filter(|l| *l > 0) else { return m.clone() };
+    let d = lo >> 20u32;
+    let near = |v: &Rational| simplest_between(&Rational::from(v - &d), &Rational::from(v + &d));
+    Point::new(near(&m.x), near(&m.y))
 }
 
 /// The cycles of P's component: its boundary and its holes.

@@ -1,0 +1,147 @@
+//! `sadr relocate` (move a node to the centre of gravity or the largest
+//! empty circle of its free region, with a certificate) and `sadr check`
+//! (re-verify a certificate with exact arithmetic only).
+
+use super::common::InputArgs;
+use super::node::{check_node, triangulate};
+use super::CliError;
+use crate::io::output::OutputSet;
+use crate::io::relocate_json::{certificate_json, parse_certificate, relocation_json};
+use crate::mesh::Triangulation;
+use crate::stability::certificate::{check, Certificate};
+use crate::stability::relocate::{neighbour_changes, relocate, Method, Options, Relocation};
+use clap::{Args as ClapArgs, ValueEnum};
+use serde_json::json;
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum MethodArg {
+    /// Centroid of the exact region (certified box, simplest rational inside it).
+    Cg,
+    /// The thesis's centroid of the polygon of boundary samples (exact).
+    CgPolygon,
+    /// Largest empty circle of the boundary samples (Toussaint), certified clearance.
+    Lec,
+}
+
+impl MethodArg {
+    pub fn method(self) -> Method {
+        match self {
+            MethodArg::Cg => Method::Cg,
+            MethodArg::CgPolygon => Method::CgPolygon,
+            MethodArg::Lec => Method::Lec,
+        }
+    }
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct RelocateArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+    /// The node to move (input index, 0-based).
+    #[arg(long)]
+    pub node: u64,
+    #[arg(long, value_enum, default_value = "cg")]
+    pub method: MethodArg,
+    /// Sample points per boundary piece (cg-polygon, lec).
+    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub samples: u32,
+    /// Centroid box width at most 2^-BITS times the region's diameter.
+    #[arg(long, value_name = "BITS", default_value_t = 40, value_parser = clap::value_parser!(u32).range(1..=2000))]
+    pub precision: u32,
+    /// When the method gives no point inside the region, try the largest empty circle instead.
+    #[arg(long)]
+    pub fallback_lec: bool,
+    #[arg(long)]
+    pub json: bool,
+    /// Write the certificate of the move here (only when there is a target).
+    #[arg(long, value_name = "FILE")]
+    pub certificate: Option<String>,
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct CheckArgs {
+    /// A certificate written by `sadr relocate --certificate`.
+    pub certificate: String,
+    /// Print the checks as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Relocates v; with `fallback_lec`, the LEC when the first method gives no target.
+pub fn relocate_node(t: &Triangulation, v: u32, method: Method, opts: &Options, fallback_lec: bool) -> Result<Relocation, CliError> {
+    let r = relocate(t, v, method, opts).ok_or_else(|| CliError::new("not a vertex"))?;
+    if r.target.is_none() && fallback_lec && method != Method::Lec {
+        return relocate(t, v, Method::Lec, opts).ok_or_else(|| CliError::new("not a vertex"));
+    }
+    Ok(r)
+}
+
+pub fn run_relocate(a: RelocateArgs) -> Result<(), CliError> {
+    let t = triangulate(&a.input)?;
+    let v = check_node(&t, a.node)?;
+    let opts = Options {
+        samples: a.samples as usize,
+        precision: a.precision,
+    };
+    let r = relocate_node(&t, v, a.method.method(), &opts, a.fallback_lec)?;
+    let changes = neighbour_changes(&t, &r);
+    if let Some(path) = &a.certificate {
+        match Certificate::of(&t, &r) {
+            Some(c) => {
+                let mut out = OutputSet::new();
+                out.add(path, format!("{:#}\n", certificate_json(&c)));
+                out.commit()?;
+            }
+            None => eprintln!("sadr: no certificate written: {}", r.reason.as_deref().unwrap_or("no target")),
+        }
+    }
+    if a.json {
+        println!("{}", relocation_json(&r, &changes));
+        return Ok(());
+    }
+    let pair = |i: &crate::exact::Interval| {
+        let [lo, hi] = i.to_f64_pair();
+        format!("[{lo:e}, {hi:e}]")
+    };
+    println!("node {v} ({}), method {}", r.kind.name(), r.method.name());
+    if let Some(q) = &r.target {
+        let [x, y] = q.approx();
+        println!("  target ≈ ({x}, {y}), inside the free region (exact)");
+    } else {
+        println!("  no target: {}", r.reason.as_deref().unwrap_or("none"));
+    }
+    println!("  stability radius before {}", pair(&r.rho_before));
+    if let Some(after) = &r.rho_after {
+        println!("  stability radius after  {}{}", pair(after), if r.improves { " (more stable)" } else { " (no improvement)" });
+    }
+    let down = changes.iter().filter(|c| c.after.below(&c.before)).count();
+    println!("  neighbours less stable after the move: {down} of {}", changes.len());
+    Ok(())
+}
+
+pub fn run_check(a: CheckArgs) -> Result<(), CliError> {
+    let malformed = |m: String| CliError {
+        message: format!("{}: malformed certificate: {m}", a.certificate),
+        code: 2,
+    };
+    let text = std::fs::read_to_string(&a.certificate).map_err(|e| malformed(e.to_string()))?;
+    let cert = parse_certificate(&text).map_err(malformed)?;
+    let report = check(&cert);
+    if a.json {
+        let checks: Vec<_> = report.checks.iter().map(|c| json!({"check": c.name, "holds": c.holds, "detail": c.detail})).collect();
+        println!("{}", json!({"holds": report.holds(), "checks": checks}));
+    } else {
+        for c in &report.checks {
+            println!("{:<16} {}  {}", c.name, if c.holds { "ok  " } else { "FAIL" }, c.detail);
+        }
+    }
+    if report.holds() {
+        Ok(())
+    } else {
+        let first = report.checks.iter().find(|c| !c.holds).map(|c| c.detail.clone()).unwrap_or_default();
+        Err(CliError {
+            message: format!("the certificate does not hold: {first}"),
+            code: 1,
+        })
+    }
+}

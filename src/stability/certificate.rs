@@ -1,0 +1,285 @@
+//! Relocation certificates and their independent checker.
+//!
+//! A certificate claims: moving node `node` of the point set to `target`
+//! keeps the Delaunay triangulation's connectivity, because every listed
+//! constraint holds strictly at the target, the list is the node's whole
+//! constraint set, and the target's distance to the constraint curves (its
+//! stability radius after the move) lies in `clearance`.
+//!
+//! The checker uses exact rational arithmetic only (no filter, no float):
+//! 1. `node`: the node is a vertex of the Delaunay triangulation of the points;
+//! 2. `constraints`: the listed constraints are exactly the node's
+//!    constraints recomputed from that triangulation (none dropped, none added);
+//! 3. `strict`: every constraint is strictly positive at the target;
+//! 4. `star`: with the node moved, its triangles are counter-clockwise, every
+//!    edge of its star is strictly locally Delaunay and, for a hull node,
+//!    the hull stays strictly convex there (rational determinants written
+//!    out here, independent of the filtered predicates);
+//! 5. `retriangulation` (full check only): the Delaunay triangulation of the
+//!    moved set has the same triangles;
+//! 6. `clearance`: lo ≤ ρ(target) ≤ hi, decided exactly by squaring (no
+//!    square root is evaluated).
+
+use super::constraints::{constraints, neighbourhood, Constraint};
+use super::relocate::Relocation;
+use crate::geom::gcircle::GCircle;
+use crate::geom::{Point, PointSet};
+use crate::mesh::dcel::GHOST;
+use crate::mesh::Triangulation;
+use rug::Rational;
+use std::cmp::Ordering;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct CertConstraint {
+    pub ty: String,
+    pub through: Vec<u32>,
+    pub g: GCircle,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Certificate {
+    pub points: Vec<Point>,
+    pub node: u32,
+    pub target: Point,
+    pub constraints: Vec<CertConstraint>,
+    /// [lo, hi], exact (the f64 pair of the JSON, read exactly).
+    pub clearance: [Rational; 2],
+}
+
+impl Certificate {
+    /// The certificate of a relocation with a target (`None` without one).
+    pub fn of(t: &Triangulation, r: &Relocation) -> Option<Certificate> {
+        let target = r.target.clone()?;
+        let [lo, hi] = r.rho_after.as_ref()?.to_f64_pair();
+        Some(Certificate {
+            points: (0..t.num_points() as u32).map(|i| t.points().point(i)).collect(),
+            node: r.node,
+            target,
+            constraints: r.constraints.iter().map(CertConstraint::of).collect(),
+            clearance: [Rational::from_f64(lo)?, Rational::from_f64(hi)?],
+        })
+    }
+}
+
+impl CertConstraint {
+    pub fn of(c: &Constraint) -> CertConstraint {
+        CertConstraint {
+            ty: c.ty.name().to_string(),
+            through: c.through.clone(),
+            g: c.g.clone(),
+        }
+    }
+}
+
+/// One verified claim.
+#[derive(Clone, Debug)]
+pub struct Check {
+    pub name: &'static str,
+    pub holds: bool,
+    pub detail: String,
+}
+
+#[derive(Clone, Debug)]
+pub struct CheckReport {
+    pub checks: Vec<Check>,
+}
+
+impl CheckReport {
+    pub fn holds(&self) -> bool {
+        self.checks.iter().all(|c| c.holds)
+    }
+
+    fn push(&mut self, name: &'static str, holds: bool, detail: impl Into<String>) {
+        self.checks.push(Check {
+            name,
+            holds,
+            detail: detail.into(),
+        });
+    }
+}
+
+/// The full check: triangulates the points, checks the claims, and
+/// re-triangulates the moved set.
+pub fn check(cert: &Certificate) -> CheckReport {
+    let mut report = CheckReport { checks: Vec::new() };
+    let t = match PointSet::from_points(cert.points.clone()).map_err(|e| e.to_string()).and_then(|s| Triangulation::new(s).map_err(|e| e.to_string())) {
+        Ok(t) => t,
+        Err(e) => {
+            report.push("node", false, format!("the points cannot be triangulated: {e}"));
+            return report;
+        }
+    };
+    report = check_local(&t, cert);
+    if !report.holds() {
+        return report;
+    }
+    let mut moved = cert.points.clone();
+    moved[cert.node as usize] = cert.target.clone();
+    let same = PointSet::from_points(moved)
+        .ok()
+        .and_then(|s| Triangulation::new(s).ok())
+        .map(|m| m.canonical_triangles() == t.canonical_triangles());
+    match same {
+        Some(true) => report.push("retriangulation", true, "the Delaunay triangulation of the moved set has the same triangles"),
+        Some(false) => report.push("retriangulation", false, "the Delaunay triangulation of the moved set differs"),
+        None => report.push("retriangulation", false, "the moved set cannot be triangulated"),
+    }
+    report
+}
+
+/// Checks 1-4 and 6 against `t`, the Delaunay triangulation of
+/// `cert.points` (the part of the check that is local to the node).
+pub fn check_local(t: &Triangulation, cert: &Certificate) -> CheckReport {
+    let mut report = CheckReport { checks: Vec::new() };
+    let v = cert.node;
+    let nb = if (v as usize) < t.num_points() && t.is_vertex(v) && cert.points.len() == t.num_points() {
+        neighbourhood(t, v)
+    } else {
+        None
+    };
+    let Some(nb) = nb else {
+        report.push("node", false, format!("{v} is not a vertex of the triangulation of the points"));
+        return report;
+    };
+    report.push("node", true, format!("{v} is a vertex ({})", nb.kind.name()));
+
+    let mut want: Vec<GCircle> = constraints(t, &nb).into_iter().map(|c| c.g).collect();
+    let mut have: Vec<GCircle> = cert.constraints.iter().map(|c| c.g.clone()).collect();
+    let key = |g: &GCircle| (g.a.clone(), g.bx.clone(), g.by.clone(), g.c.clone());
+    want.sort_by_key(key);
+    have.sort_by_key(key);
+    let missing = want.iter().filter(|g| !have.contains(g)).count();
+    let extra = have.iter().filter(|g| !want.contains(g)).count();
+    report.push(
+        "constraints",
+        want == have,
+        if want == have {
+            format!("the {} constraints are the node's", want.len())
+        } else {
+            format!("{missing} of the node's constraints missing, {extra} not the node's (of {} listed)", have.len())
+        },
+    );
+
+    let q = &cert.target;
+    let failing = cert.constraints.iter().position(|c| value_at(&c.g, q) <= 0);
+    report.push(
+        "strict",
+        failing.is_none(),
+        match failing {
+            None => "every constraint holds strictly at the target".to_string(),
+            Some(k) => format!("constraint {k} ({}) does not hold strictly at the target", cert.constraints[k].ty),
+        },
+    );
+
+    let star = star_check(t, v, q);
+    report.push("star", star.is_ok(), star.err().unwrap_or_else(|| "the moved star is strictly Delaunay".into()));
+
+    let [lo, hi] = &cert.clearance;
+    let below = cert.constraints.iter().position(|c| distance_cmp(&c.g, q, lo) == Ordering::Less);
+    let reached = cert.constraints.iter().any(|c| distance_cmp(&c.g, q, hi) != Ordering::Greater);
+    let ok = *lo >= 0 && lo <= hi && below.is_none() && reached;
+    report.push(
+        "clearance",
+        ok,
+        if ok {
+            "lo <= stability radius of the target <= hi".to_string()
+        } else if let Some(k) = below {
+            format!("constraint {k} is nearer than the claimed lower bound")
+        } else {
+            "the claimed interval does not contain the stability radius".to_string()
+        },
+    );
+    report
+}
+
+/// g(q) exactly.
+fn value_at(g: &GCircle, q: &Point) -> Rational {
+    let r2 = Rational::from(q.x.square_ref()) + Rational::from(q.y.square_ref());
+    r2 * &g.a + Rational::from(&q.x * &g.bx) + Rational::from(&q.y * &g.by) + &g.c
+}
+
+/// Compares the distance from q to the curve g = 0 with r ≥ 0, exactly.
+/// Line: d² = g(q)² / |β|². Circle with centre m = -β/(2α), t = r_c² =
+/// |m|² - γ/α and s = |q - m|²: d = √big - √small with {big, small} =
+/// {s, t}, and d ≥ r ⟺ big - small - r² ≥ 2r√small ⟺ L := big - small -
+/// r² ≥ 0 and L² ≥ 4r²·small.
+pub fn distance_cmp(g: &GCircle, q: &Point, r: &Rational) -> Ordering {
+    let r2 = Rational::from(r.square_ref());
+    if g.a == 0 {
+        let v = value_at(g, q);
+        let n2 = Rational::from(g.bx.square_ref()) + Rational::from(g.by.square_ref());
+        return Rational::from(v.square_ref()).cmp(&(r2 * n2));
+    }
+    let a = Rational::from(&g.a);
+    let mx = Rational::from(-&g.bx) / Rational::from(&a * 2u32);
+    let my = Rational::from(-&g.by) / Rational::from(&a * 2u32);
+    let t = Rational::from(mx.square_ref()) + Rational::from(my.square_ref()) - Rational::from(&g.c) / &a;
+    let s = Rational::from(&q.x - &mx).square() + Rational::from(&q.y - &my).square();
+    let (big, small) = if s >= t { (s, t) } else { (t, s) };
+    let l = Rational::from(&big - &small) - &r2;
+    if l < 0 {
+        return Ordering::Less;
+    }
+    let lhs = Rational::from(l.square_ref());
+    let rhs = r2 * small * 4u32;
+    lhs.cmp(&rhs)
+}
+
+/// (b - a) × (c - a).
+fn orient(a: &Point, b: &Point, c: &Point) -> Rational {
+    Rational::from(&b.x - &a.x) * Rational::from(&c.y - &a.y) - Rational::from(&b.y - &a.y) * Rational::from(&c.x - &a.x)
+}
+
+/// The incircle determinant of (a, b, c, d) after translating d to the
+/// origin: rows (x, y, x² + y²) of a - d, b - d, c - d; positive when d
+/// is inside the circle of the counter-clockwise triangle (a, b, c).
+fn incircle(a: &Point, b: &Point, c: &Point, d: &Point) -> Rational {
+    let row = |p: &Point| {
+        let (x, y) = (Rational::from(&p.x - &d.x), Rational::from(&p.y - &d.y));
+        let l = Rational::from(x.square_ref()) + Rational::from(y.square_ref());
+        [x, y, l]
+    };
+    let [r0, r1, r2] = [row(a), row(b), row(c)];
+    let minor = |i: usize, j: usize| Rational::from(&r1[i] * &r2[j]) - Rational::from(&r1[j] * &r2[i]);
+    // Expansion along the first row.
+    Rational::from(&r0[0] * &minor(1, 2)) - Rational::from(&r0[1] * &minor(0, 2)) + Rational::from(&r0[2] * &minor(0, 1))
+}
+
+/// The star of v with v moved to q: triangles counter-clockwise, star
+/// edges strictly locally Delaunay, hull strictly convex at v.
+fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
+    let pt = |u: u32| if u == v { q.clone() } else { t.points().point(u) };
+    let link = t.neighbours(v);
+    let k = link.len();
+    let apex = |a: u32, b: u32| t.apex(a, b);
+    for i in 0..k {
+        let (a, b) = (link[i], link[(i + 1) % k]);
+        if a == GHOST || b == GHOST {
+            continue;
+        }
+        if orient(q, &pt(a), &pt(b)) <= 0 {
+            return Err(format!("triangle ({v}, {a}, {b}) is not counter-clockwise after the move"));
+        }
+        // Edges of the triangle (v, a, b): each with the apex across it.
+        for (x, y, z) in [(v, a, b), (a, b, v), (b, v, a)] {
+            let Some(w) = apex(y, x) else { continue };
+            if w == GHOST {
+                continue;
+            }
+            if incircle(&pt(x), &pt(y), &pt(z), &pt(w)) >= 0 {
+                return Err(format!("edge ({x}, {y}) is not strictly locally Delaunay after the move"));
+            }
+        }
+    }
+    let hull = t.hull();
+    if let Some(i) = hull.iter().position(|&h| h == v) {
+        let n = hull.len();
+        for d in [n - 2, n - 1, 0] {
+            let (a, b, c) = (hull[(i + d) % n], hull[(i + d + 1) % n], hull[(i + d + 2) % n]);
+            if orient(&pt(a), &pt(b), &pt(c)) <= 0 {
+                return Err(format!("the hull is not strictly convex at {b} after the move"));
+            }
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,242 @@
+//! Certified relocation: centroid enclosures against closed forms, targets
+//! decided exactly and re-checked by re-triangulation, LEC clearances
+//! against their bounds, certificates and tampering.
+
+mod common;
+
+use common::{q, uniform};
+use rug::Rational;
+use sadr::exact::Interval;
+use sadr::geom::boundary_samples::{cycle_samples, spacing_bound};
+use sadr::geom::gcircle::GCircle;
+use sadr::geom::region::{Curve, Region};
+use sadr::geom::region_area::cycle_moments;
+use sadr::geom::{Point, PointSet};
+use sadr::io::relocate_json::{certificate_json, parse_certificate};
+use sadr::mesh::Triangulation;
+use sadr::stability::certificate::{check, check_local, Certificate};
+use sadr::stability::relocate::{in_component, neighbour_changes, relocate, Method, Options};
+use sadr::stability::{free_region, RegionKind};
+
+fn pt(x: &str, y: &str) -> Point {
+    Point::new(q(x), q(y))
+}
+
+fn contains(i: &Interval, r: &Rational) -> bool {
+    i.lo <= *r && i.hi >= *r
+}
+
+fn tri(points: Vec<Point>) -> Triangulation {
+    Triangulation::new(PointSet::from_points(points).expect("points")).expect("triangulation")
+}
+
+/// The disc x² + y² < r² with centre (cx, cy): g = -(|q - c|² - r²).
+fn disc(cx: i64, cy: i64, r: i64) -> Curve {
+    let g = GCircle::new((-1).into(), (2 * cx).into(), (2 * cy).into(), (r * r - cx * cx - cy * cy).into()).expect("circle");
+    Curve { g, anchor: Point::new(Rational::from(cx + r), Rational::from(cy)), known: Vec::new() }
+}
+
+#[test]
+fn moments_of_a_disc_and_a_half_disc() {
+    // Disc of radius 3 about (5, -2): area 9π, centroid (5, -2).
+    let curves = vec![disc(5, -2, 3)];
+    let region = Region::new(&curves);
+    assert_eq!(region.cycles.len(), 1);
+    let o = pt("0", "0");
+    let [a, mx, my] = cycle_moments(&curves, &region.vertices, &region.cycles[0].pieces, &o, true, 128).expect("bounded");
+    let cx = mx.div(&a).expect("area > 0");
+    let cy = my.div(&a).expect("area > 0");
+    assert!(contains(&cx, &Rational::from(5)) && contains(&cy, &Rational::from(-2)));
+    assert!(cx.width() < 1e-30 && cy.width() < 1e-30);
+    // Upper half of the unit-radius-2 disc about the origin: y > 0 cuts it.
+    let half = vec![
+        disc(0, 0, 2),
+        Curve { g: GCircle::new(0.into(), 0.into(), 1.into(), 0.into()).expect("line"), anchor: pt("0", "0"), known: Vec::new() },
+    ];
+    let region = Region::new(&half);
+    let k = region.cycles.iter().position(|c| c.area.as_ref().is_some_and(|a| a.lo > 0)).expect("outer");
+    let [a, mx, my] = cycle_moments(&half, &region.vertices, &region.cycles[k].pieces, &o, true, 128).expect("bounded");
+    // Area 2π, ȳ = 4r/(3π) = 8/(3π), x̄ = 0.
+    let pi = std::f64::consts::PI;
+    let [alo, ahi] = a.to_f64_pair();
+    assert!(alo <= 2.0 * pi && 2.0 * pi <= ahi && ahi - alo < 1e-14);
+    let cy = my.div(&a).expect("area").to_f64_pair();
+    assert!(cy[0] <= 8.0 / (3.0 * pi) + 1e-15 && cy[1] >= 8.0 / (3.0 * pi) - 1e-15, "{cy:?}");
+    assert!(contains(&mx.div(&a).expect("area"), &Rational::new()));
+}
+
+/// The centre of a square: its free region is the open square, the
+/// centroid is P itself, and no method may call P's own position an improvement.
+#[test]
+fn square_centre_stays_and_is_no_improvement() {
+    let t = tri(vec![pt("0", "0"), pt("2", "0"), pt("2", "2"), pt("0", "2"), pt("1", "1")]);
+    let opts = Options::default();
+    let cg = relocate(&t, 4, Method::Cg, &opts).expect("vertex");
+    let c = cg.centroid.as_ref().expect("centroid");
+    assert!(contains(&c[0], &Rational::from(1)) && contains(&c[1], &Rational::from(1)));
+    assert_eq!(cg.target, Some(pt("1", "1")));
+    assert!(cg.inside && !cg.improves);
+    assert_eq!(cg.rho_after.as_ref().map(|r| r.to_f64_pair()), Some([1.0, 1.0]));
+    // The samples are symmetric, so the polygon centroid is exactly (1, 1).
+    let poly = relocate(&t, 4, Method::CgPolygon, &opts).expect("vertex");
+    assert_eq!(poly.target, Some(pt("1", "1")));
+    let lec = relocate(&t, 4, Method::Lec, &opts).expect("vertex");
+    let l = lec.lec.as_ref().expect("lec detail");
+    assert_eq!(l.samples, 4 * 16);
+    assert!(!lec.improves, "ρ = 1 is the best possible here");
+    let best = l.optimum_upper.as_ref().expect("bounded").to_f64_pair()[1];
+    assert!(best >= 1.0, "the optimum 1 is below the upper bound {best}");
+}
+
+fn random_set(n: usize, seed: u64) -> Triangulation {
+    tri(uniform(n, seed, 1.0, 0.0))
+}
+
+#[test]
+fn centroid_boxes_are_narrow_and_decided_exactly() {
+    let t = random_set(120, 11);
+    let opts = Options::default();
+    let (mut inside, mut outside) = (0, 0);
+    for v in 0..120u32 {
+        let r = relocate(&t, v, Method::Cg, &opts).expect("vertex");
+        let fr = free_region(&t, v, RegionKind::Free).expect("vertex");
+        let Some([x, y]) = &r.centroid else { continue };
+        // Width at most 2^-40 of the diameter (at most 2 here: the unit square).
+        assert!(x.width() <= 2f64.powi(-39) && y.width() <= 2f64.powi(-39));
+        let p = r.proposed.as_ref().expect("proposed");
+        assert!(contains(x, &p.x) && contains(y, &p.y));
+        if fr.bounded {
+            assert_eq!(r.inside, in_component(&fr, p));
+        }
+        if r.inside {
+            inside += 1;
+            // The target keeps the triangulation: recompute it.
+            let mut pts: Vec<Point> = (0..120).map(|i| t.points().point(i)).collect();
+            pts[v as usize] = p.clone();
+            assert_eq!(tri(pts).canonical_triangles(), t.canonical_triangles(), "node {v}");
+            assert_eq!(r.improves, r.rho_before.below(r.rho_after.as_ref().expect("rho")));
+        } else {
+            outside += 1;
+            assert!(r.target.is_none() && r.reason.is_some());
+            // Outside, exactly: some constraint fails or another component.
+            let violated = r.constraints.iter().any(|c| c.g.sign_at(p) != sadr::exact::Sign::Positive);
+            assert!(violated || fr.components > 1, "node {v}");
+        }
+    }
+    assert!(inside > 100, "{inside} inside");
+    let _ = outside;
+}
+
+#[test]
+fn polygon_centroid_converges_to_the_certified_one() {
+    let t = random_set(60, 5);
+    for v in [3u32, 17, 29] {
+        let exact = relocate(&t, v, Method::Cg, &Options::default()).expect("vertex");
+        let [x, y] = exact.centroid.as_ref().expect("centroid");
+        let poly = relocate(&t, v, Method::CgPolygon, &Options { samples: 48, precision: 40 }).expect("vertex");
+        let p = poly.centroid.as_ref().expect("polygon centroid");
+        let d = (p[0].to_f64_pair()[0] - x.to_f64_pair()[0]).hypot(p[1].to_f64_pair()[0] - y.to_f64_pair()[0]);
+        let rho = exact.rho_before.to_f64_pair()[1];
+        // Chords of 48 steps per arc: the polygon loses O(1/48²) of each cap.
+        assert!(d < 0.05 * rho.max(1e-3), "node {v}: {d} vs ρ {rho}");
+    }
+}
+
+#[test]
+fn lec_clearance_is_bracketed_and_exact() {
+    let t = random_set(80, 23);
+    let opts = Options { samples: 12, precision: 40 };
+    for v in 0..80u32 {
+        let r = relocate(&t, v, Method::Lec, &opts).expect("vertex");
+        let (Some(l), Some(c)) = (&r.lec, &r.rho_after) else { continue };
+        // The sample distance can only overstate the clearance to the arcs
+        // (the centre moved by at most c·2^-20 when shortened).
+        assert!(c.lo <= l.sample_clearance.hi.clone() * (1.0 + 1e-5), "node {v}");
+        if let Some(u) = &l.optimum_upper {
+            assert!(c.lo <= u.hi, "node {v}: clearance above the optimum's bound");
+        }
+        assert!(r.inside, "node {v}: LEC targets are inside by construction");
+        let fr = free_region(&t, v, RegionKind::Free).expect("vertex");
+        let q = r.target.as_ref().expect("target");
+        if fr.bounded {
+            assert!(in_component(&fr, q));
+        }
+        // Every vertex of the region, and every chord midpoint's nearest
+        // arc point, is within the spacing bound of a sample.
+        if let (Some(k), true) = (fr.cycle, fr.bounded) {
+            let pieces = &fr.region.cycles[k].pieces;
+            let smp = cycle_samples(&fr.curves, &fr.region.vertices, pieces, 12);
+            let h = spacing_bound(&fr.curves, &fr.region.vertices, pieces, &smp).expect("bounded").to_f64_pair()[1];
+            let flat: Vec<[f64; 2]> = smp.iter().flatten().map(|p| p.approx()).collect();
+            for z in &fr.vertices {
+                let [x, y] = z.approx();
+                let d = flat.iter().map(|s| (s[0] - x).hypot(s[1] - y)).fold(f64::INFINITY, f64::min);
+                assert!(d <= h * (1.0 + 1e-9), "node {v}: vertex {d} from the samples, bound {h}");
+            }
+            for s in smp.iter().flatten() {
+                assert!(fr.constraints.iter().all(|c| c.g.sign_at(s) != sadr::exact::Sign::Negative));
+                assert!(fr.constraints.iter().any(|c| c.g.sign_at(s) == sadr::exact::Sign::Zero), "samples are exactly on the boundary");
+            }
+        }
+    }
+}
+
+#[test]
+fn certificates_hold_and_tampering_fails() {
+    let t = random_set(50, 9);
+    let opts = Options::default();
+    let mut checked = 0;
+    for v in [4u32, 12, 30] {
+        let r = relocate(&t, v, Method::Lec, &opts).expect("vertex");
+        let cert = Certificate::of(&t, &r).expect("target");
+        let report = check(&cert);
+        assert!(report.holds(), "{:?}", report.checks);
+        assert_eq!(report.checks.len(), 6);
+        // JSON round trip is exact.
+        let back = parse_certificate(&certificate_json(&cert).to_string()).expect("parses");
+        assert_eq!(back, cert);
+        let fails = |c: &Certificate, name: &str| {
+            let rep = check(c);
+            assert!(!rep.holds());
+            assert!(rep.checks.iter().any(|k| k.name == name && !k.holds), "{name}: {:?}", rep.checks);
+        };
+        // Target moved onto a neighbour's circle side: far outside R.
+        let mut moved = cert.clone();
+        let w = t.neighbours(v).into_iter().find(|&w| w != sadr::mesh::dcel::GHOST).expect("neighbour");
+        let pw = t.points().point(w);
+        moved.target = Point::new(Rational::from(&pw.x * 2u32) - &cert.target.x, Rational::from(&pw.y * 2u32) - &cert.target.y);
+        fails(&moved, "strict");
+        // A constraint dropped.
+        let mut dropped = cert.clone();
+        dropped.constraints.remove(0);
+        fails(&dropped, "constraints");
+        // Clearance inflated: lo above the true radius.
+        let mut inflated = cert.clone();
+        inflated.clearance = [Rational::from(&cert.clearance[1] * 2u32), Rational::from(&cert.clearance[1] * 3u32)];
+        fails(&inflated, "clearance");
+        // Clearance hi below the truth.
+        let mut low = cert.clone();
+        low.clearance = [Rational::new(), Rational::from(&cert.clearance[0] / 2u32)];
+        fails(&low, "clearance");
+        // The local part agrees with the full check.
+        assert!(check_local(&t, &cert).holds());
+        checked += 1;
+    }
+    assert_eq!(checked, 3);
+}
+
+#[test]
+fn neighbours_keep_the_connectivity_and_report_their_radii() {
+    let t = random_set(70, 31);
+    let r = relocate(&t, 10, Method::Cg, &Options::default()).expect("vertex");
+    let q = r.target.clone().expect("target");
+    let changes = neighbour_changes(&t, &r);
+    let deg = t.neighbours(10).into_iter().filter(|&w| w != sadr::mesh::dcel::GHOST).count();
+    assert_eq!(changes.len(), deg);
+    let moved = t.with_moved_point(10, q).expect("point");
+    moved.check_delaunay().expect("still Delaunay");
+    for c in &changes {
+        let after = sadr::stability::radius::stability_radius_of(&moved, c.node).expect("vertex").0;
+        assert_eq!(after.to_f64_pair(), c.after.to_f64_pair());
+    }
+}
