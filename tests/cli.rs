@@ -478,3 +478,24 @@ fn relocate_and_check_contracts() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("does not exist"));
 }
+
+#[test]
+fn study_stability_json_contract() {
+    let o = sadr(&["study", "stability", "--sets", "2", "--points", "40", "--seed", "5", "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("set 2/2"), "progress on stderr");
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    assert_eq!(v["sets"], 2);
+    assert_eq!(v["points"], 40);
+    assert_eq!(v["seed"], 5);
+    for g in ["interior", "hull_adjacent"] {
+        let grp = &v["groups"][g];
+        assert!(grp["nodes"].as_u64().expect("nodes") > 0);
+        for k in ["reflex_link", "thesis_lateral_differs", "thesis_lateral_empty", "disconnected", "star_shaped", "cg_outside", "rho_cg_below_p", "rho_lec_below_p", "neighbour_rho_falls"] {
+            let x = grp[k].as_f64().unwrap_or(-1.0);
+            assert!((0.0..=1.0).contains(&x), "{g}.{k} = {x}");
+        }
+        // The thesis's lateral region differs exactly where a link vertex is reflex.
+        assert_eq!(grp["reflex_link"], grp["thesis_lateral_differs"]);
+    }
+}

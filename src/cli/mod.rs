@@ -8,6 +8,7 @@ pub mod demo;
 pub mod node;
 pub mod relocate;
 pub mod study;
+pub mod study_stability;
 pub mod triangulate;
 
 use clap::{Parser, Subcommand};

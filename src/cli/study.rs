@@ -26,6 +26,8 @@ pub enum What {
     Cost(CostArgs),
     /// Where the thesis's lateral region (intersection of lateral discs) differs from the exact one.
     Lateral(LateralArgs),
+    /// The thesis's stability claims: reflex links, thesis LR, disconnected and star-shaped regions, CG and LEC relocations.
+    Stability(super::study_stability::StabilityArgs),
 }
 
 #[derive(ClapArgs, Debug)]
@@ -86,6 +88,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     match a.what {
         What::Cost(c) => cost(c),
         What::Lateral(l) => lateral(l),
+        What::Stability(s) => super::study_stability::run(s),
     }
 }
 
@@ -101,8 +104,8 @@ struct LateralCounts {
 /// Compares the exact lateral roaming region with the thesis's on every
 /// interior and hull-adjacent node of seeded random sets.
 fn lateral(l: LateralArgs) -> Result<(), CliError> {
-    use crate::geom::gcircle::Shape;
-    use crate::stability::{free_region, RegionKind};
+    use crate::stability::thesis::compare_lateral;
+    use crate::stability::NodeKind;
     let mut groups = [LateralCounts::default(); 2];
     for set in 0..l.sets {
         let t = Triangulation::new(PointSet::from_f64(&uniform_points(
@@ -110,42 +113,20 @@ fn lateral(l: LateralArgs) -> Result<(), CliError> {
             l.seed.wrapping_add(set as u64),
         ))?)?;
         for v in (0..t.num_points() as u32).filter(|&v| t.is_vertex(v)) {
-            let Some(exact) = free_region(&t, v, RegionKind::Lateral) else {
+            let Some(cmp) = compare_lateral(&t, v) else {
                 continue;
             };
-            let g = match exact.kind.name() {
-                "interior" => 0,
-                "hull_adjacent" => 1,
-                _ => continue,
-            };
-            let Some(thesis) = free_region(&t, v, RegionKind::ThesisLateral) else {
-                continue;
+            let g = match cmp.kind {
+                NodeKind::Interior => 0,
+                NodeKind::HullAdjacent => 1,
+                NodeKind::Hull => continue,
             };
             let c = &mut groups[g];
             c.nodes += 1;
-            let reflex = exact
-                .used
-                .iter()
-                .any(|&k| exact.constraints[k].shape() == Shape::Complement);
-            let p = t.points().point(v);
-            // The thesis's discs: P must be strictly inside every one.
-            let p_inside = thesis.used.iter().all(|&k| {
-                let mut g = exact.constraints[k].g.clone();
-                if g.a > 0 {
-                    g = g.negated();
-                }
-                g.is_line() || g.sign_at(&p) == crate::exact::Sign::Positive
-            });
-            let same = p_inside
-                && thesis.vertices.len() == exact.vertices.len()
-                && thesis
-                    .vertices
-                    .iter()
-                    .all(|z| exact.vertices.iter().any(|w| w.same(z)));
-            c.reflex += usize::from(reflex);
-            c.empty_at_p += usize::from(!p_inside);
-            c.differs += usize::from(!same);
-            c.differs_without_reflex += usize::from(!same && !reflex);
+            c.reflex += usize::from(cmp.reflex);
+            c.empty_at_p += usize::from(cmp.excludes_p);
+            c.differs += usize::from(cmp.differs);
+            c.differs_without_reflex += usize::from(cmp.differs && !cmp.reflex);
         }
     }
     let share = |a: usize, n: usize| if n == 0 { 0.0 } else { a as f64 / n as f64 };

@@ -196,6 +196,21 @@ pub fn ccw_between(c: &Point, s: &RootPoint, z: &RootPoint, e: &RootPoint) -> bo
     }
 }
 
+/// The antipode 2c - s of s on its circle about c (same radicand as s).
+pub fn antipode(c: &Point, s: &RootPoint) -> RootPoint {
+    let flip = |cv: &Rational, v: &OneRoot| OneRoot {
+        a: Rational::from(cv * 2u32) - &v.a,
+        b: Rational::from(-&v.b),
+        d: v.d.clone(),
+    };
+    RootPoint { x: flip(&c.x, &s.x), y: flip(&c.y, &s.y) }
+}
+
+/// Whether the counter-clockwise sweep from s to e about c is below π.
+pub fn ccw_sweep_below_pi(c: &Point, s: &RootPoint, e: &RootPoint) -> bool {
+    !s.same(e) && ccw_between(c, s, e, &antipode(c, s))
+}
+
 /// The counter-clockwise angle from s to e about c, in (0, 2π]; `None`
 /// when `prec` is too low to separate the (cross, dot) box from the branch.
 pub fn ccw_sweep(c: &Point, s: &RootPoint, e: &RootPoint, prec: u32) -> Option<Interval> {
@@ -203,19 +218,7 @@ pub fn ccw_sweep(c: &Point, s: &RootPoint, e: &RootPoint, prec: u32) -> Option<I
     if s.same(e) {
         return Some(pi.mul(&ivr(&Rational::from(2), prec)));
     }
-    // The antipode of s: 2c - s (same radicand as s).
-    let anti = RootPoint {
-        x: OneRoot {
-            a: Rational::from(&c.x * 2u32) - &s.x.a,
-            b: Rational::from(-&s.x.b),
-            d: s.x.d.clone(),
-        },
-        y: OneRoot {
-            a: Rational::from(&c.y * 2u32) - &s.y.a,
-            b: Rational::from(-&s.y.b),
-            d: s.y.d.clone(),
-        },
-    };
+    let anti = antipode(c, s);
     if e.same(&anti) {
         return Some(pi);
     }

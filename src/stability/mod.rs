@@ -16,3 +16,5 @@ pub use free_region::{free_region, FreeRegion, RegionKind};
 pub use radius::stability_radius;
 pub mod relocate;
 pub mod certificate;
+pub mod shape;
+pub mod thesis;
