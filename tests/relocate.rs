@@ -204,22 +204,22 @@ fn certificates_hold_and_tampering_fails() {
         let mut moved = cert.clone();
         let w = t.neighbours(v).into_iter().find(|&w| w != sadr::mesh::dcel::GHOST).expect("neighbour");
         let pw = t.points().point(w);
-        moved.target = Point::new(Rational::from(&pw.x * 2u32) - &cert.target.x, Rational::from(&pw.y * 2u32) - &cert.target.y);
+        moved.claim.target = Point::new(Rational::from(&pw.x * 2u32) - &cert.claim.target.x, Rational::from(&pw.y * 2u32) - &cert.claim.target.y);
         fails(&moved, "strict");
         // A constraint dropped.
         let mut dropped = cert.clone();
-        dropped.constraints.remove(0);
+        dropped.claim.constraints.remove(0);
         fails(&dropped, "constraints");
         // Clearance inflated: lo above the true radius.
         let mut inflated = cert.clone();
-        inflated.clearance = [Rational::from(&cert.clearance[1] * 2u32), Rational::from(&cert.clearance[1] * 3u32)];
+        inflated.claim.clearance = [Rational::from(&cert.claim.clearance[1] * 2u32), Rational::from(&cert.claim.clearance[1] * 3u32)];
         fails(&inflated, "clearance");
         // Clearance hi below the truth.
         let mut low = cert.clone();
-        low.clearance = [Rational::new(), Rational::from(&cert.clearance[0] / 2u32)];
+        low.claim.clearance = [Rational::new(), Rational::from(&cert.claim.clearance[0] / 2u32)];
         fails(&low, "clearance");
         // The local part agrees with the full check.
-        assert!(check_local(&t, &cert).holds());
+        assert!(check_local(&t, &cert.claim).holds());
         checked += 1;
     }
     assert_eq!(checked, 3);

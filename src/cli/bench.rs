@@ -21,6 +21,19 @@ pub enum What {
     Delaunay(SizeArgs),
     /// The exact free region (ordered boundary) of every node of the Delaunay triangulation of N uniform points, and the stability radius alone (the triangulation is not timed).
     FreeRegion(FreeRegionBench),
+    /// Certified relocation (with its certificate) of every interior node of N uniform points, then the checker on each certificate.
+    Relocate(RelocateBench),
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct RelocateBench {
+    #[command(flatten)]
+    pub size: SizeArgs,
+    #[arg(long, value_enum, default_value = "cg")]
+    pub method: super::relocate::MethodArg,
+    /// Worker threads (1 = single-threaded).
+    #[arg(long, default_value_t = 1)]
+    pub threads: usize,
 }
 
 #[derive(ClapArgs, Debug)]
@@ -66,14 +79,23 @@ fn over_vertices<T: Send>(
     threads: usize,
     f: impl Fn(u32) -> T + Sync,
 ) -> Result<(Vec<T>, f64), CliError> {
+    let nodes: Vec<u32> = (0..t.num_points() as u32)
+        .filter(|&v| t.is_vertex(v))
+        .collect();
+    over_nodes(&nodes, threads, f)
+}
+
+/// `f` applied to `nodes` on `threads` worker threads; results and wall time.
+fn over_nodes<T: Send>(
+    nodes: &[u32],
+    threads: usize,
+    f: impl Fn(u32) -> T + Sync,
+) -> Result<(Vec<T>, f64), CliError> {
     use rayon::prelude::*;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads.max(1))
         .build()
         .map_err(|e| CliError::new(e.to_string()))?;
-    let nodes: Vec<u32> = (0..t.num_points() as u32)
-        .filter(|&v| t.is_vertex(v))
-        .collect();
     let start = Instant::now();
     let out = pool.install(|| nodes.par_iter().map(|&v| f(v)).collect());
     Ok((out, start.elapsed().as_secs_f64()))
@@ -101,8 +123,52 @@ pub fn time_stability_radii(t: &Triangulation, threads: usize) -> Result<f64, Cl
     .map(|r| r.1)
 }
 
+/// Relocation with its claim for every interior node, then the checker.
+fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
+    use crate::stability::certificate::{check_local, Claim};
+    use crate::stability::relocate::{relocate, Options};
+    use crate::stability::{neighbourhood, NodeKind};
+    let s = b.size;
+    if s.n < 3 {
+        return Err(CliError::new("--n must be at least 3"));
+    }
+    let t = Triangulation::new(PointSet::from_f64(&uniform_points(s.n, s.seed))?)?;
+    let interior: Vec<u32> = (0..t.num_points() as u32)
+        .filter(|&v| neighbourhood(&t, v).is_some_and(|nb| nb.kind == NodeKind::Interior))
+        .collect();
+    let method = b.method.method();
+    let opts = Options::default();
+    let (claims, seconds) = over_nodes(&interior, b.threads, |v| relocate(&t, v, method, &opts).and_then(|r| Claim::of(&r)))?;
+    let claims: Vec<Claim> = claims.into_iter().flatten().collect();
+    let (held, check_seconds) = over_nodes(&(0..claims.len() as u32).collect::<Vec<_>>(), b.threads, |k| check_local(&t, &claims[k as usize]).holds())?;
+    let held = held.iter().filter(|&&h| h).count();
+    let nodes = interior.len();
+    let us = |sec: f64, m: usize| sec * 1e6 / m.max(1) as f64;
+    if s.json {
+        println!(
+            "{{\"n\": {}, \"nodes\": {nodes}, \"method\": \"{}\", \"threads\": {}, \"seconds\": {seconds:.6}, \"per_node_us\": {:.3}, \"targets\": {}, \"check\": {{\"seconds\": {check_seconds:.6}, \"per_node_us\": {:.3}, \"holds\": {held}}}}}",
+            s.n,
+            method.name(),
+            b.threads,
+            us(seconds, nodes),
+            claims.len(),
+            us(check_seconds, claims.len())
+        );
+    } else {
+        println!(
+            "relocate ({}): {nodes} interior nodes in {seconds:.3} s ({:.1} us per node), {} targets; checker {check_seconds:.3} s ({:.1} us per certificate), {held} hold",
+            method.name(),
+            us(seconds, nodes),
+            claims.len(),
+            us(check_seconds, claims.len())
+        );
+    }
+    Ok(())
+}
+
 pub fn run(a: Args) -> Result<(), CliError> {
     match a.what {
+        What::Relocate(b) => bench_relocate(b),
         What::FreeRegion(b) => {
             let s = b.size;
             if s.n < 3 {

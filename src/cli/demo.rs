@@ -2,7 +2,9 @@
 //! kernel; today it triangulates a point set exactly, writes every output
 //! format, reads the DCEL back and checks the result is identical and
 //! Delaunay, then computes the free region of every node (JSON), draws the
-//! least and the most stable node, and prints their stability radii.
+//! least and the most stable node, prints their stability radii, relocates
+//! the least stable interior nodes by CG and LEC with certificates, and
+//! re-checks the certificates from the written files.
 
 use super::triangulate::{outputs, triangulation_json};
 use super::CliError;
@@ -12,7 +14,10 @@ use crate::io::input::{parse_xy, PointInput};
 use crate::io::region_json::free_region_json;
 use crate::io::svg_region::stability_svg;
 use crate::mesh::Triangulation;
-use crate::stability::{free_region, RegionKind};
+use crate::io::relocate_json::{certificate_json, parse_certificate};
+use crate::stability::certificate::{check, Certificate};
+use crate::stability::relocate::{relocate, Method, Options};
+use crate::stability::{free_region, NodeKind, RegionKind};
 use clap::Args as ClapArgs;
 use std::path::Path;
 
@@ -97,8 +102,32 @@ pub fn run(a: Args) -> Result<(), CliError> {
             out.add(path(name), svg);
         }
     }
+    // Relocate the least stable interior nodes by CG and by LEC, with certificates.
+    let mut interior: Vec<_> = regions.iter().filter(|fr| fr.kind == NodeKind::Interior).collect();
+    interior.sort_by(|a, b| by_rho(a).total_cmp(&by_rho(b)));
+    let mut moves = Vec::new();
+    for fr in interior.iter().take(3) {
+        for method in [Method::Cg, Method::Lec] {
+            let Some(r) = relocate(&t, fr.node, method, &Options::default()) else { continue };
+            let cert = Certificate::of(&t, &r).map(|c| {
+                let file = path(&format!("certificate_{}_{}.json", fr.node, method.name()));
+                out.add(&file, format!("{:#}\n", certificate_json(&c)));
+                file
+            });
+            moves.push((r, cert));
+        }
+    }
     let written: Vec<String> = out.paths().map(|p| p.display().to_string()).collect();
     out.commit()?;
+    // Re-check every written certificate from its file, as `sadr check` does.
+    let rechecked: Vec<Option<bool>> = moves
+        .iter()
+        .map(|(_, file)| {
+            let file = file.as_ref()?;
+            let text = std::fs::read_to_string(file).ok()?;
+            Some(parse_certificate(&text).map(|c| check(&c).holds()).unwrap_or(false))
+        })
+        .collect();
 
     let dcel_path = path("demo.dcel");
     let text = std::fs::read_to_string(&dcel_path)?;
@@ -165,10 +194,27 @@ pub fn run(a: Args) -> Result<(), CliError> {
         );
     }
     println!();
+    println!("  relocations of the least stable interior nodes (certificates re-checked from their files):");
+    println!("  {:>4}  {:<6} {:>30} {:>30}  {}", "node", "method", "stability radius before", "after", "");
+    for ((r, _), ok) in moves.iter().zip(&rechecked) {
+        let pair = |i: &crate::exact::Interval| {
+            let [lo, hi] = i.to_f64_pair();
+            format!("[{lo:.6e}, {hi:.6e}]")
+        };
+        let after = r.rho_after.as_ref().map(pair).unwrap_or_else(|| "no target".into());
+        let note = match (ok, r.improves) {
+            (Some(true), true) => "more stable; certificate holds".to_string(),
+            (Some(true), false) => format!("certificate holds; {}", r.reason.as_deref().unwrap_or("")),
+            (Some(false), _) => "CERTIFICATE FAILS".to_string(),
+            (None, _) => r.reason.clone().unwrap_or_default(),
+        };
+        println!("  {:>4}  {:<6} {:>30} {:>30}  {note}", r.node, r.method.name(), pair(&r.rho_before), after);
+    }
+    println!();
     for w in &written {
         println!("  wrote             {w}");
     }
-    if delaunay.is_err() || !same_mesh || !same_points {
+    if delaunay.is_err() || !same_mesh || !same_points || rechecked.contains(&Some(false)) {
         return Err(CliError::new("the demo's self-check failed"));
     }
     Ok(())

@@ -8,7 +8,7 @@ use super::region_json::{constraint_json, interval};
 use crate::exact::{format_rational, parse_rational, Interval};
 use crate::geom::gcircle::GCircle;
 use crate::geom::Point;
-use crate::stability::certificate::{CertConstraint, Certificate};
+use crate::stability::certificate::{CertConstraint, Certificate, Claim};
 use crate::stability::relocate::{NeighbourChange, Relocation};
 use rug::{Integer, Rational};
 use serde_json::{json, Value};
@@ -67,10 +67,10 @@ pub fn certificate_json(c: &Certificate) -> Value {
     json!({
         "format": FORMAT,
         "points": c.points.iter().map(point).collect::<Vec<_>>(),
-        "node": c.node,
-        "target": point(&c.target),
-        "constraints": c.constraints.iter().map(|k| constraint_json(&k.ty, &k.through, &k.g)).collect::<Vec<_>>(),
-        "clearance": [f(&c.clearance[0]), f(&c.clearance[1])],
+        "node": c.claim.node,
+        "target": point(&c.claim.target),
+        "constraints": c.claim.constraints.iter().map(|k| constraint_json(&k.ty, &k.through, &k.g)).collect::<Vec<_>>(),
+        "clearance": [f(&c.claim.clearance[0]), f(&c.claim.clearance[1])],
     })
 }
 
@@ -132,5 +132,5 @@ pub fn parse_certificate(text: &str) -> Result<Certificate, String> {
         }
         _ => return Err("\"clearance\" is not a pair [lo, hi]".into()),
     };
-    Ok(Certificate { points, node, target, constraints, clearance })
+    Ok(Certificate { points, claim: Claim { node, target, constraints, clearance } })
 }

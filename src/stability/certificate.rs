@@ -36,9 +36,9 @@ pub struct CertConstraint {
     pub g: GCircle,
 }
 
+/// What a certificate claims about one node of its point set.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Certificate {
-    pub points: Vec<Point>,
+pub struct Claim {
     pub node: u32,
     pub target: Point,
     pub constraints: Vec<CertConstraint>,
@@ -46,17 +46,33 @@ pub struct Certificate {
     pub clearance: [Rational; 2],
 }
 
-impl Certificate {
-    /// The certificate of a relocation with a target (`None` without one).
-    pub fn of(t: &Triangulation, r: &Relocation) -> Option<Certificate> {
+/// A point set and a claim about one of its nodes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Certificate {
+    pub points: Vec<Point>,
+    pub claim: Claim,
+}
+
+impl Claim {
+    /// The claim of a relocation with a target (`None` without one).
+    pub fn of(r: &Relocation) -> Option<Claim> {
         let target = r.target.clone()?;
         let [lo, hi] = r.rho_after.as_ref()?.to_f64_pair();
-        Some(Certificate {
-            points: (0..t.num_points() as u32).map(|i| t.points().point(i)).collect(),
+        Some(Claim {
             node: r.node,
             target,
             constraints: r.constraints.iter().map(CertConstraint::of).collect(),
             clearance: [Rational::from_f64(lo)?, Rational::from_f64(hi)?],
+        })
+    }
+}
+
+impl Certificate {
+    /// The certificate of a relocation with a target (`None` without one).
+    pub fn of(t: &Triangulation, r: &Relocation) -> Option<Certificate> {
+        Some(Certificate {
+            points: (0..t.num_points() as u32).map(|i| t.points().point(i)).collect(),
+            claim: Claim::of(r)?,
         })
     }
 }
@@ -109,12 +125,16 @@ pub fn check(cert: &Certificate) -> CheckReport {
             return report;
         }
     };
-    report = check_local(&t, cert);
+    if t.num_points() != cert.points.len() {
+        report.push("node", false, "the points cannot be triangulated");
+        return report;
+    }
+    report = check_local(&t, &cert.claim);
     if !report.holds() {
         return report;
     }
     let mut moved = cert.points.clone();
-    moved[cert.node as usize] = cert.target.clone();
+    moved[cert.claim.node as usize] = cert.claim.target.clone();
     let same = PointSet::from_points(moved)
         .ok()
         .and_then(|s| Triangulation::new(s).ok())
@@ -127,12 +147,12 @@ pub fn check(cert: &Certificate) -> CheckReport {
     report
 }
 
-/// Checks 1-4 and 6 against `t`, the Delaunay triangulation of
-/// `cert.points` (the part of the check that is local to the node).
-pub fn check_local(t: &Triangulation, cert: &Certificate) -> CheckReport {
+/// Checks 1-4 and 6 of a claim against `t`, the Delaunay triangulation of
+/// the certificate's points (the part of the check that is local to the node).
+pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
     let mut report = CheckReport { checks: Vec::new() };
     let v = cert.node;
-    let nb = if (v as usize) < t.num_points() && t.is_vertex(v) && cert.points.len() == t.num_points() {
+    let nb = if (v as usize) < t.num_points() && t.is_vertex(v) {
         neighbourhood(t, v)
     } else {
         None
