@@ -13,6 +13,7 @@ use super::bench::uniform_points;
 use super::CliError;
 use crate::geom::PointSet;
 use crate::mesh::Triangulation;
+use crate::stability::certificate::{check_local, Claim};
 use crate::stability::relocate::{neighbour_changes, relocate, Method, Options, Relocation};
 use crate::stability::shape::star_shaped;
 use crate::stability::thesis::compare_lateral;
@@ -55,6 +56,9 @@ pub struct Group {
     pub rho_lec_below: usize,
     pub neighbours: usize,
     pub neighbours_down: usize,
+    /// Targets whose claim the exact checker verified, and those it rejected.
+    pub checked: usize,
+    pub check_failed: usize,
 }
 
 impl Group {
@@ -65,7 +69,7 @@ impl Group {
         }
     }
 
-    fn fields(&self) -> [usize; 14] {
+    fn fields(&self) -> [usize; 16] {
         [
             self.nodes,
             self.reflex,
@@ -81,10 +85,12 @@ impl Group {
             self.rho_lec_below,
             self.neighbours,
             self.neighbours_down,
+            self.checked,
+            self.check_failed,
         ]
     }
 
-    fn fields_mut(&mut self) -> [&mut usize; 14] {
+    fn fields_mut(&mut self) -> [&mut usize; 16] {
         [
             &mut self.nodes,
             &mut self.reflex,
@@ -100,6 +106,8 @@ impl Group {
             &mut self.rho_lec_below,
             &mut self.neighbours,
             &mut self.neighbours_down,
+            &mut self.checked,
+            &mut self.check_failed,
         ]
     }
 
@@ -128,13 +136,21 @@ impl Group {
             "rho_lec_below_p": s(self.rho_lec_below),
             "neighbour_rho_falls": Group::share(self.neighbours_down, self.neighbours),
             "neighbours": self.neighbours,
+            "certificates_checked": self.checked,
+            "certificates_failed": self.check_failed,
         })
     }
 }
 
-/// Adds the effect of one relocation: improvement, ρ below P's, neighbours.
-fn tally(t: &Triangulation, r: &Relocation, improves: &mut usize, below: &mut usize, g: &mut (usize, usize)) {
+/// Adds the effect of one relocation: improvement, ρ below P's, neighbours,
+/// and the exact checker's verdict on its claim.
+fn tally(t: &Triangulation, r: &Relocation, c: &mut Group, cg: bool, g: &mut (usize, usize)) {
+    let (improves, below) = if cg { (&mut c.cg_improves, &mut c.rho_cg_below) } else { (&mut c.lec_improves, &mut c.rho_lec_below) };
     *improves += usize::from(r.improves);
+    if let Some(claim) = Claim::of(r) {
+        c.checked += 1;
+        c.check_failed += usize::from(!check_local(t, &claim).holds());
+    }
     if let Some(after) = &r.rho_after {
         *below += usize::from(after.below(&r.rho_before));
         let ch = neighbour_changes(t, r);
@@ -166,10 +182,10 @@ pub fn study_set(t: &Triangulation, samples: usize) -> [Group; 2] {
         let mut nb = (0, 0);
         if let Some(cg) = relocate(t, v, Method::Cg, &opts) {
             c.cg_outside += usize::from(cg.proposed.is_some() && !cg.inside);
-            tally(t, &cg, &mut c.cg_improves, &mut c.rho_cg_below, &mut nb);
+            tally(t, &cg, c, true, &mut nb);
         }
         if let Some(lec) = relocate(t, v, Method::Lec, &opts) {
-            tally(t, &lec, &mut c.lec_improves, &mut c.rho_lec_below, &mut nb);
+            tally(t, &lec, c, false, &mut nb);
         }
         c.neighbours += nb.0;
         c.neighbours_down += nb.1;
@@ -216,7 +232,7 @@ fn markdown(a: &StabilityArgs, groups: &[Group; 2]) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "`sadr study stability --sets {} --points {} --seed {} --samples {}`\n", a.sets, a.points, a.seed, a.samples);
     let _ = writeln!(s, "| measured (share of nodes) | interior | next to the hull |\n|---|---|---|");
-    let rows: [(&str, fn(&Group) -> (usize, usize)); 13] = [
+    let rows: [(&str, fn(&Group) -> (usize, usize)); 14] = [
         ("nodes", |g| (g.nodes, 0)),
         ("reflex link vertex", |g| (g.reflex, g.nodes)),
         ("thesis LR differs from the exact LR", |g| (g.thesis_differs, g.nodes)),
@@ -230,6 +246,7 @@ fn markdown(a: &StabilityArgs, groups: &[Group; 2]) -> String {
         ("ρ(LEC) > ρ(P), certified", |g| (g.lec_improves, g.nodes)),
         ("ρ(LEC) < ρ(P), certified", |g| (g.rho_lec_below, g.nodes)),
         ("neighbours whose ρ falls (of all moved nodes' neighbours)", |g| (g.neighbours_down, g.neighbours)),
+        ("certificates rejected by the exact checker (of all targets)", |g| (g.check_failed, g.checked)),
     ];
     for (name, f) in rows {
         let cell = |g: &Group| {

@@ -493,6 +493,11 @@ fn filter_pair(
     i: usize,
     j: usize,
 ) -> Option<Vec<RootVerdict>> {
+    // Two distinct generalized circles meet in at most two points: through
+    // two shared known points, those are all (and were decided already).
+    if shared(curves, i, j).nth(1).is_some() {
+        return Some(Vec::new());
+    }
     let pts = match approx[i].meet(&approx[j]) {
         ApproxMeet::Disjoint => return Some(Vec::new()),
         ApproxMeet::Unknown => return None,
