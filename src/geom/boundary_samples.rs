@@ -21,7 +21,8 @@ use super::curve_order::{cross_rat_vec, line_direction, sample_point};
 use super::gcircle::GCircle;
 use super::region::{Curve, Piece, Vertex};
 use super::Point;
-use crate::exact::{Interval, OneRoot, RootPoint, Sign};
+use super::approx::ef_point;
+use crate::exact::{Ef, Interval, OneRoot, RootPoint, Sign};
 use rug::Rational;
 use std::cmp::Ordering;
 
@@ -47,7 +48,11 @@ pub fn piece_samples(curve: &Curve, vertices: &[Vertex], piece: &Piece, s: usize
             if o_root.same(a) || o_root.same(e) {
                 return Vec::new();
             }
-            arc_samples(&curve.g, &o, a.minus(&o), e.minus(&o), s)
+            let (pu, pw) = (piece.from.map(|v| vertices[v].approx), piece.to.map(|v| vertices[v].approx));
+            let (aa, ea) = if curve.g.a < 0 { (pu, pw) } else { (pw, pu) };
+            let oa = ef_point(&o);
+            let rel = |z: Option<[Ef; 2]>| z.map(|z| [z[0] - oa[0], z[1] - oa[1]]);
+            arc_samples(&curve.g, &o, (a.minus(&o), rel(aa)), (e.minus(&o), rel(ea)), s)
         }
         _ => {
             // Whole circle: from the anchor, directions from the tangent
@@ -57,7 +62,7 @@ pub fn piece_samples(curve: &Curve, vertices: &[Vertex], piece: &Piece, s: usize
             let t = [OneRoot::rational(Rational::from(&c.y - &o.y)), OneRoot::rational(Rational::from(&o.x - &c.x))];
             let back = [t[0].neg(), t[1].neg()];
             let mut v = vec![o.clone()];
-            v.extend(arc_samples(&curve.g, o, t, back, s));
+            v.extend(arc_samples(&curve.g, o, (t, None), (back, None), s));
             v
         }
     };
@@ -90,11 +95,27 @@ fn line_samples(g: &GCircle, anchor: &Point, u: &RootPoint, w: &RootPoint, s: us
     out
 }
 
+/// One-root vector with an optional f64 enclosure (for the filter).
+type Dir = ([OneRoot; 2], Option<[Ef; 2]>);
+
+/// The sign of v × m: by the filter when it can tell, else exactly.
+fn cross_sign(v: &Dir, m: &[Rational; 2], mf: [f64; 2]) -> Sign {
+    if let Some(a) = v.1 {
+        if let Some(s) = (a[0] * Ef::exact(mf[1]) - a[1] * Ef::exact(mf[0])).sign() {
+            return s;
+        }
+    }
+    cross_rat_vec(&v.0, m)
+}
+
 /// Points of the circle g seen from its point o in directions strictly
 /// between ds and de (counter-clockwise, an opening of at most π), at
 /// equal angular steps.
-fn arc_samples(g: &GCircle, o: &Point, ds: [OneRoot; 2], de: [OneRoot; 2], s: usize) -> Vec<Point> {
-    let ang = |v: &[OneRoot; 2]| v[1].to_f64().atan2(v[0].to_f64());
+fn arc_samples(g: &GCircle, o: &Point, ds: Dir, de: Dir, s: usize) -> Vec<Point> {
+    let ang = |v: &Dir| match v.1 {
+        Some(a) => a[1].v.atan2(a[0].v),
+        None => v.0[1].to_f64().atan2(v.0[0].to_f64()),
+    };
     let (fs, fe) = (ang(&ds), ang(&de));
     let mut span = fe - fs;
     while span <= 0.0 {
@@ -103,11 +124,12 @@ fn arc_samples(g: &GCircle, o: &Point, ds: [OneRoot; 2], de: [OneRoot; 2], s: us
     let mut out: Vec<Point> = Vec::new();
     for k in 1..=s {
         let phi = fs + span * k as f64 / (s + 1) as f64;
-        let (Some(mx), Some(my)) = (Rational::from_f64(phi.cos()), Rational::from_f64(phi.sin())) else {
+        let mf = [phi.cos(), phi.sin()];
+        let (Some(mx), Some(my)) = (Rational::from_f64(mf[0]), Rational::from_f64(mf[1])) else {
             continue;
         };
         let m = [mx, my];
-        if cross_rat_vec(&ds, &m) != Sign::Positive || cross_rat_vec(&de, &m) != Sign::Negative {
+        if cross_sign(&ds, &m, mf) != Sign::Positive || cross_sign(&de, &m, mf) != Sign::Negative {
             continue;
         }
         // g(o + λm) = a|m|²λ² + (2a o·m + b·m)λ (g(o) = 0): the non-zero root.
@@ -146,8 +168,8 @@ pub fn spacing_bound(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece], sa
     // The cycle as a cyclic sequence of (sub-arc bound, the node it ends at is a sample).
     let mut steps: Vec<(Interval, bool)> = Vec::new();
     let vx = |v: usize| {
-        let z = vertices[v].point();
-        [Interval::of_oneroot(&z.x, prec), Interval::of_oneroot(&z.y, prec)]
+        let z = vertices[v].approx;
+        [Interval::of_ef(z[0], prec), Interval::of_ef(z[1], prec)]
     };
     let px = |p: &Point| [Interval::of_rational(&p.x, prec), Interval::of_rational(&p.y, prec)];
     for (pc, smp) in pieces.iter().zip(samples) {

@@ -8,6 +8,7 @@ pub mod point;
 pub mod predicates;
 pub mod region;
 pub mod region_area;
+pub mod approx;
 pub mod boundary_samples;
 
 pub use point::{Point, PointError, PointSet};

@@ -24,6 +24,7 @@ use super::curve_order::{
     curvature_cmp, direction_cmp, line_direction, sample_point, strictly_between, travel_cmp,
     travel_curvature,
 };
+use super::approx::ef_point;
 use super::gcircle::{ApproxCircle, ApproxMeet, GCircle};
 use super::Point;
 use crate::exact::oneroot::{OneRoot, RootPoint};
@@ -453,18 +454,6 @@ fn sign_at_point(
         .eval(pa)
         .sign()
         .unwrap_or_else(|| curves[k].g.sign_at(p))
-}
-
-fn ef_point(p: &Point) -> [Ef; 2] {
-    let [x, y] = p.approx();
-    let exact = |v: f64, r: &rug::Rational| {
-        if rug::Rational::from_f64(v).is_some_and(|a| a == *r) {
-            Ef::exact(v)
-        } else {
-            Ef::rounded(v)
-        }
-    };
-    [exact(x, &p.x), exact(y, &p.y)]
 }
 
 /// Known points shared by curves i and j.

@@ -21,10 +21,11 @@ use super::constraints::{Constraint, NodeKind};
 use super::free_region::{free_region, free_region_within, FreeRegion, RegionKind};
 use super::radius::{stability_radius, stability_radius_of};
 use crate::exact::interval::PREC;
-use crate::exact::{simplest_between, Interval, Sign};
+use crate::exact::{simplest_between, to_f64_nearest, Ef, Interval, Sign};
+use crate::geom::approx as approx_geom;
 use crate::geom::boundary_samples::{cycle_samples, spacing_bound};
 use crate::geom::construct::circumcircle;
-use crate::geom::gcircle::GCircle;
+use crate::geom::gcircle::{ApproxCircle, GCircle};
 use crate::geom::region::{Curve, Located};
 use crate::geom::region_area::cycle_moments;
 use crate::geom::{Point, PointSet};
@@ -160,7 +161,7 @@ pub fn relocate(t: &Triangulation, p: u32, method: Method, opts: &Options) -> Op
             let (best, detail) = largest_empty_circle(&fr, opts.samples, clip_box.is_some());
             r.lec = detail;
             match best {
-                Some((m, clearance)) => r.proposed = Some(shorten(&m, &clearance)),
+                Some(m) => r.proposed = Some(m),
                 None => r.reason = Some("no Voronoi vertex of the samples lies inside the free region".into()),
             }
         }
@@ -235,16 +236,6 @@ fn clip_box_of(t: &Triangulation, p: u32) -> ([Rational; 4], Vec<Curve>) {
         })
         .collect();
     ([x0, y0, x1, y1], lines)
-}
-
-/// A short rational point within c/2^20 (per coordinate) of the centre m
-/// of clearance c: still in R (the disc of radius ρ(m) about m is), and
-/// its clearance is at least c(1 - 2^-19.5) (ρ is 1-Lipschitz).
-fn shorten(m: &Point, c: &Interval) -> Point {
-    let Some(lo) = c.lo.to_rational().filter(|l| *l > 0) else { return m.clone() };
-    let d = lo >> 20u32;
-    let near = |v: &Rational| simplest_between(&Rational::from(v - &d), &Rational::from(v + &d));
-    Point::new(near(&m.x), near(&m.y))
 }
 
 /// The cycles of P's component: its boundary and its holes.
@@ -356,79 +347,200 @@ pub fn polygon_centroid(fr: &FreeRegion, s: usize) -> Option<Point> {
 }
 
 /// Toussaint's largest empty circle of the boundary samples, the centre
-/// chosen by certified clearance to the exact arcs. Returns the centre and
-/// its clearance, and the details.
-fn largest_empty_circle(fr: &FreeRegion, s: usize, clipped: bool) -> (Option<(Point, Interval)>, Option<LecDetail>) {
-    let polys = component_samples(fr, s);
-    let mut all: Vec<Point> = polys.iter().flatten().cloned().collect();
-    all.sort_by(|a, b| a.x.cmp(&b.x).then_with(|| a.y.cmp(&b.y)));
-    all.dedup();
-    let n = all.len();
-    let Ok(set) = PointSet::from_points(all.clone()) else { return (None, None) };
-    let Ok(dt) = Triangulation::new(set) else { return (None, None) };
+/// chosen by certified clearance to the exact arcs. Returns a short
+/// rational point near the best centre, and the details.
+///
+/// The samples S are exact points of the arcs; the Voronoi diagram is
+/// that of their nearest doubles S' (fast, still exact predicates), each
+/// within e of its sample (e enclosed from the exact difference). Every
+/// bound then carries e: dist(x, ∂K) ≤ dist(x, S) ≤ dist(x, S') + e.
+fn largest_empty_circle(fr: &FreeRegion, s: usize, clipped: bool) -> (Option<Point>, Option<LecDetail>) {
     let cycles = component_cycles(fr);
+    let per_cycle: Vec<Vec<Vec<Point>>> = cycles
+        .iter()
+        .map(|&c| cycle_samples(&fr.curves, &fr.region.vertices, &fr.region.cycles[c].pieces, s))
+        .collect();
+    let exact: Vec<&Point> = per_cycle.iter().flatten().flatten().collect();
+    let mut e2 = Rational::new();
+    let mut rounded: Vec<[f64; 2]> = Vec::with_capacity(exact.len());
+    for p in &exact {
+        let r = [to_f64_nearest(&p.x), to_f64_nearest(&p.y)];
+        let dx = Rational::from_f64(r[0]).unwrap_or_default() - &p.x;
+        let dy = Rational::from_f64(r[1]).unwrap_or_default() - &p.y;
+        let d2 = dx.square() + dy.square();
+        if d2 > e2 {
+            e2 = d2;
+        }
+        rounded.push(r);
+    }
+    let e = Interval::point(&e2).sqrt();
+    rounded.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    rounded.dedup();
+    let n = rounded.len();
+    let Ok(set) = PointSet::from_f64(&rounded) else { return (None, None) };
+    let Ok(dt) = Triangulation::new(set) else { return (None, None) };
     let spacing = if clipped {
         None
     } else {
         let mut h: Option<Interval> = Some(Interval::zero());
-        for &c in &cycles {
+        for (&c, per) in cycles.iter().zip(&per_cycle) {
             let pieces = &fr.region.cycles[c].pieces;
-            let per = cycle_samples(&fr.curves, &fr.region.vertices, pieces, s);
-            h = match (h, spacing_bound(&fr.curves, &fr.region.vertices, pieces, &per)) {
+            h = match (h, spacing_bound(&fr.curves, &fr.region.vertices, pieces, per)) {
                 (Some(a), Some(b)) => Some(a.max(&b)),
                 _ => None,
             };
         }
-        h
+        h.map(|h| h.add(&e)) // to the rounded samples
     };
-    // Voronoi vertices: inside R (candidates) or on its closure (bound only).
-    let mut inside: Vec<(Point, Rational)> = Vec::new();
-    let mut closure_r2: Option<Rational> = None;
+    let approx: Vec<ApproxCircle> = fr.constraints.iter().map(|c| ApproxCircle::of(&c.g)).collect();
+    // Voronoi vertices (circumcentres, enclosed in f64): inside K
+    // (candidates) or possibly on its closure (they only raise the bound).
+    let mut inside: Vec<Candidate> = Vec::new();
+    let mut closure_r: f64 = 0.0;
     for tri in dt.triangles() {
-        let [a, b, c] = tri.map(|v| dt.points().point(v));
-        let Some((m, r2)) = circumcircle(&a, &b, &c) else { continue };
-        let signs: Vec<Sign> = fr.constraints.iter().map(|k| k.g.sign_at(&m)).collect();
-        if signs.contains(&Sign::Negative) {
-            continue;
-        }
-        if signs.iter().all(|&g| g == Sign::Positive) && in_component(fr, &m) {
-            inside.push((m, r2));
-        } else if signs.iter().all(|&g| g != Sign::Negative) && closure_r2.as_ref().is_none_or(|x| r2 > *x) {
-            closure_r2 = Some(r2.clone());
+        let [a, b, c] = tri.map(|v| dt.points().approx(v).map(Ef::exact));
+        let cand = match approx_geom::circumcentre(a, b, c) {
+            Some((m, r2)) => {
+                let [lo, hi] = approx_geom::bounds(r2);
+                Candidate { m, r: [lo.max(0.0).sqrt().next_down().max(0.0), hi.max(0.0).sqrt().next_up()], exact: None, tri }
+            }
+            None => {
+                let [a, b, c] = tri.map(|v| dt.points().point(v));
+                let Some((m, r2)) = circumcircle(&a, &b, &c) else { continue };
+                let r = Interval::point(&r2).sqrt().to_f64_pair();
+                Candidate { m: [Ef::rounded(to_f64_nearest(&m.x)), Ef::rounded(to_f64_nearest(&m.y))], r, exact: Some(m), tri }
+            }
+        };
+        match classify(fr, &approx, &cand, &dt) {
+            Some(true) => inside.push(cand),
+            Some(false) => {}
+            None => closure_r = closure_r.max(cand.r[1]),
         }
     }
     let candidates = inside.len();
     // Largest circles first: a clearance is at most the distance to the
-    // samples (they are not in R), so once √r² < the best clearance's lower
-    // end nothing later can win (not for a clipped region: box samples may be in R).
-    inside.sort_by(|a, b| b.1.cmp(&a.1));
-    let mut best: Option<(Point, Interval, Rational)> = None;
-    let mut top_r2: Option<Rational> = inside.first().map(|c| c.1.clone());
-    for (m, r2) in inside {
-        let r = Interval::point(&r2).sqrt();
-        if !clipped && best.as_ref().is_some_and(|b| r.below(&b.1)) {
+    // samples plus e (they are not in R), so once r + e is below the best
+    // clearance's lower end nothing later can win (not for a clipped
+    // region: box samples may be in R).
+    inside.sort_by(|x, y| y.r[1].total_cmp(&x.r[1]));
+    let e_hi = e.to_f64_pair()[1];
+    let mut best: Option<(usize, f64)> = None;
+    for (k, cand) in inside.iter().enumerate() {
+        if !clipped && best.is_some_and(|b| (cand.r[1] + e_hi).next_up() < b.1) {
             break;
         }
-        let clearance = stability_radius(&fr.constraints, &m).0;
-        if best.as_ref().is_none_or(|b| clearance.lo > b.1.lo) {
-            best = Some((m, clearance, r2));
+        let lo = clearance_lower(fr, &approx, cand);
+        if best.is_none_or(|b| lo > b.1) {
+            best = Some((k, lo));
         }
     }
-    if let Some(c) = closure_r2 {
-        if top_r2.as_ref().is_none_or(|t| c > *t) {
-            top_r2 = Some(c);
-        }
-    }
-    let optimum_upper = match (&spacing, &top_r2) {
-        (Some(h), Some(t)) => Some(h.max(&Interval::point(t).sqrt())),
-        (Some(h), None) => Some(h.clone()),
-        _ => None,
-    };
-    let Some((m, clearance, r2)) = best else {
+    let top = inside.first().map(|c| c.r[1]).unwrap_or(0.0).max(closure_r);
+    let optimum_upper = spacing.as_ref().map(|h| h.max(&Interval::point(&Rational::from_f64(top).unwrap_or_default())).add(&e));
+    let Some((k, lo)) = best else {
         return (None, Some(LecDetail { samples: n, candidates, sample_clearance: Interval::infinite(PREC), spacing, optimum_upper }));
     };
-    let detail = LecDetail { samples: n, candidates, sample_clearance: Interval::point(&r2).sqrt(), spacing, optimum_upper };
-    (Some((m, clearance)), Some(detail))
+    let cand = &inside[k];
+    let f = |x: f64| rug::Float::with_val(PREC, x);
+    let detail = LecDetail { samples: n, candidates, sample_clearance: Interval { lo: f(cand.r[0]), hi: f(cand.r[1]) }, spacing, optimum_upper };
+    (centre_point(cand, lo, &dt), Some(detail))
+}
+
+/// A Voronoi vertex of the rounded samples: its centre enclosed in f64
+/// (and exact when the filter could not bound it), and an upper bound on
+/// its circumradius.
+struct Candidate {
+    m: [Ef; 2],
+    /// Bounds on the circumradius.
+    r: [f64; 2],
+    exact: Option<Point>,
+    tri: [u32; 3],
+}
+
+/// The exact centre of a candidate (computed when needed).
+fn exact_centre(cand: &Candidate, dt: &Triangulation) -> Option<Point> {
+    if let Some(m) = &cand.exact {
+        return Some(m.clone());
+    }
+    let [a, b, c] = cand.tri.map(|v| dt.points().point(v));
+    circumcircle(&a, &b, &c).map(|x| x.0)
+}
+
+/// Some(true): the centre is in K; Some(false): certainly not in R's
+/// closure; None: otherwise (on the boundary, in another component, or
+/// beyond the filter and on the boundary). Exact where the filter is not.
+fn classify(fr: &FreeRegion, approx: &[ApproxCircle], cand: &Candidate, dt: &Triangulation) -> Option<bool> {
+    let mut exact: Option<Point> = None;
+    let mut all_positive = true;
+    for (k, ag) in approx.iter().enumerate() {
+        let sg = match ag.eval(&cand.m).sign() {
+            Some(s) => s,
+            None => {
+                if exact.is_none() {
+                    exact = exact_centre(cand, dt);
+                }
+                exact.as_ref().map(|m| fr.constraints[k].g.sign_at(m))?
+            }
+        };
+        match sg {
+            Sign::Negative => return Some(false),
+            Sign::Zero => all_positive = false,
+            Sign::Positive => {}
+        }
+    }
+    if !all_positive {
+        return None;
+    }
+    if fr.components == 1 {
+        return Some(true);
+    }
+    let m = exact.or_else(|| exact_centre(cand, dt))?;
+    in_component(fr, &m).then_some(true)
+}
+
+/// A certified lower bound on the clearance of a candidate: the filtered
+/// distances to every constraint curve, else the exact ones.
+fn clearance_lower(fr: &FreeRegion, approx: &[ApproxCircle], cand: &Candidate) -> f64 {
+    let mut lo = f64::INFINITY;
+    for ag in approx {
+        match approx_geom::distance(ag, &cand.m) {
+            Some(d) => lo = lo.min(approx_geom::bounds(d)[0]),
+            None => {
+                let m = Point::new(
+                    Rational::from_f64(cand.m[0].v).unwrap_or_default(),
+                    Rational::from_f64(cand.m[1].v).unwrap_or_default(),
+                );
+                // The distance at the centre's approximation, less the
+                // approximation's error (distance is 1-Lipschitz).
+                let err = cand.m[0].radius().hypot(cand.m[1].radius()) * (1.0 + 1e-15);
+                let exact = stability_radius(&fr.constraints, &m).0.to_f64_pair()[0];
+                return exact - err;
+            }
+        }
+    }
+    lo
+}
+
+/// A short rational point within ρ·2^-20 per coordinate of the true centre
+/// (ρ > 0 its clearance's lower bound): still in K, whose disc of radius ρ
+/// about the centre lies in K, and its clearance is at least ρ(1 - 2^-19.5).
+/// (The enclosure of the centre is at most half of the tolerance; otherwise
+/// the exact centre is used, and returned as it is when ρ is not positive.)
+fn centre_point(cand: &Candidate, rho_lo: f64, dt: &Triangulation) -> Option<Point> {
+    let delta = rho_lo * 2f64.powi(-21);
+    let enc = cand.m[0].radius().max(cand.m[1].radius());
+    let (centre, d) = if rho_lo > 0.0 && enc < delta {
+        let mid = |k: usize| Rational::from_f64(cand.m[k].v).unwrap_or_default();
+        (Point::new(mid(0), mid(1)), delta)
+    } else {
+        let m = exact_centre(cand, dt)?;
+        if rho_lo <= 0.0 {
+            return Some(m);
+        }
+        (m, 2.0 * delta)
+    };
+    let d = Rational::from_f64(d).unwrap_or_default();
+    let near = |v: &Rational| simplest_between(&Rational::from(v - &d), &Rational::from(v + &d));
+    Some(Point::new(near(&centre.x), near(&centre.y)))
 }
 
 /// A neighbour whose stability radius changed with the move.
