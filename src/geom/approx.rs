@@ -56,6 +56,12 @@ pub fn bounds(x: Ef) -> [f64; 2] {
     [(x.v - r).next_down(), (x.v + r).next_up()]
 }
 
+/// An upper bound on √x for an enclosure x (sqrt is correctly rounded,
+/// so one ulp up covers it).
+pub fn sqrt_upper(x: Ef) -> f64 {
+    bounds(x)[1].max(0.0).sqrt().next_up()
+}
+
 /// A rational point as f64 enclosures: exact when the nearest double is
 /// the value, else rounded.
 pub fn ef_point(p: &Point) -> [Ef; 2] {

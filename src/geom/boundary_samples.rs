@@ -21,7 +21,7 @@ use super::curve_order::{cross_rat_vec, line_direction, sample_point};
 use super::gcircle::GCircle;
 use super::region::{Curve, Piece, Vertex};
 use super::Point;
-use super::approx::ef_point;
+use super::approx::{ef_point, sqrt_upper};
 use crate::exact::{Ef, Interval, OneRoot, RootPoint, Sign};
 use rug::Rational;
 use std::cmp::Ordering;
@@ -164,63 +164,59 @@ pub fn cycle_samples(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece], s:
 /// point is within the sum of its run's sub-arc bounds of a (triangle
 /// inequality), so h = the largest such sum.
 pub fn spacing_bound(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece], samples: &[Vec<Point>]) -> Option<Interval> {
-    let prec = 64;
     // The cycle as a cyclic sequence of (sub-arc bound, the node it ends at is a sample).
-    let mut steps: Vec<(Interval, bool)> = Vec::new();
-    let vx = |v: usize| {
-        let z = vertices[v].approx;
-        [Interval::of_ef(z[0], prec), Interval::of_ef(z[1], prec)]
-    };
-    let px = |p: &Point| [Interval::of_rational(&p.x, prec), Interval::of_rational(&p.y, prec)];
+    let mut steps: Vec<(f64, bool)> = Vec::new();
     for (pc, smp) in pieces.iter().zip(samples) {
         let g = &curves[pc.curve?].g;
-        let mut nodes: Vec<([Interval; 2], bool)> = Vec::new();
+        let mut nodes: Vec<([Ef; 2], bool)> = Vec::new();
         match (pc.from, pc.to) {
             (Some(u), Some(w)) => {
-                nodes.push((vx(u), false));
-                nodes.extend(smp.iter().map(|p| (px(p), true)));
-                nodes.push((vx(w), false));
+                nodes.push((vertices[u].approx, false));
+                nodes.extend(smp.iter().map(|p| (ef_point(p), true)));
+                nodes.push((vertices[w].approx, false));
             }
             (None, None) if !g.is_line() && !smp.is_empty() => {
-                nodes.extend(smp.iter().map(|p| (px(p), true)));
-                nodes.push((px(&smp[0]), true));
+                nodes.extend(smp.iter().map(|p| (ef_point(p), true)));
+                nodes.push((ef_point(&smp[0]), true));
             }
             _ => return None,
         }
         // The node a piece starts at was the previous piece's end.
         for pair in nodes.windows(2) {
-            steps.push((sub_arc_bound(g, &pair[0].0, &pair[1].0, prec), pair[1].1));
+            steps.push((sub_arc_bound(g, &pair[0].0, &pair[1].0)?, pair[1].1));
         }
     }
     let first = steps.iter().position(|s| s.1)?;
     let n = steps.len();
-    let mut worst = Interval::zero();
-    let mut run = Interval::zero();
+    let mut worst = 0.0f64;
+    let mut run = 0.0f64;
     for k in 1..=n {
-        let (b, is_sample) = &steps[(first + k) % n];
-        run = run.add(b);
-        if *is_sample {
-            worst = worst.max(&run);
-            run = Interval::zero();
+        let (b, is_sample) = steps[(first + k) % n];
+        run = (run + b).next_up(); // rounded up: the sum stays an upper bound
+        if is_sample {
+            worst = worst.max(run);
+            run = 0.0;
         }
     }
-    Some(worst)
+    let h = rug::Float::with_val(crate::exact::interval::PREC, worst);
+    Some(Interval { lo: h.clone(), hi: h })
 }
 
-fn sub_arc_bound(g: &GCircle, p: &[Interval; 2], q: &[Interval; 2], prec: u32) -> Interval {
-    let (dx, dy) = (q[0].sub(&p[0]), q[1].sub(&p[1]));
-    let chord = dx.mul(&dx).add(&dy.mul(&dy)).sqrt();
-    let Some(c) = g.center() else { return chord };
-    let (cx, cy) = (Interval::of_rational(&c.x, prec), Interval::of_rational(&c.y, prec));
-    let (ux, uy, wx, wy) = (p[0].sub(&cx), p[1].sub(&cy), q[0].sub(&cx), q[1].sub(&cy));
-    let cross = ux.mul(&wy).sub(&uy.mul(&wx));
+/// An upper bound on the distance from any point of the sub-arc (p, q) of
+/// g to p: the chord |p - q| if the sweep is certainly below π, else 2r.
+fn sub_arc_bound(g: &GCircle, p: &[Ef; 2], q: &[Ef; 2]) -> Option<f64> {
+    let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
+    let chord = sqrt_upper(dx.square() + dy.square());
+    let Some(c) = g.center() else { return Some(chord) };
+    let c = ef_point(&c);
+    let (ux, uy, wx, wy) = (p[0] - c[0], p[1] - c[1], q[0] - c[0], q[1] - c[1]);
     // Travel is counter-clockwise on a disc's circle (a < 0): the sweep
     // is below π iff the cross product is positive; clockwise otherwise.
-    let short = if g.a < 0 { cross.lo > 0 } else { cross.hi < 0 };
-    if short {
-        chord
+    let want = if g.a < 0 { Sign::Positive } else { Sign::Negative };
+    if (ux * wy - uy * wx).sign() == Some(want) {
+        Some(chord)
     } else {
-        let r2 = Interval::of_rational(&g.radius2().unwrap_or_default(), prec);
-        r2.sqrt().mul(&Interval::of_rational(&Rational::from(2), prec))
+        let r2 = Ef::rounded(crate::exact::to_f64_nearest(&g.radius2().unwrap_or_default()));
+        Some((2.0 * sqrt_upper(r2)).next_up())
     }
 }

@@ -401,8 +401,8 @@ fn largest_empty_circle(fr: &FreeRegion, s: usize, clipped: bool) -> (Option<Poi
         let [a, b, c] = tri.map(|v| dt.points().approx(v).map(Ef::exact));
         let cand = match approx_geom::circumcentre(a, b, c) {
             Some((m, r2)) => {
-                let [lo, hi] = approx_geom::bounds(r2);
-                Candidate { m, r: [lo.max(0.0).sqrt().next_down().max(0.0), hi.max(0.0).sqrt().next_up()], exact: None, tri }
+                let lo = approx_geom::bounds(r2)[0];
+                Candidate { m, r: [lo.max(0.0).sqrt().next_down().max(0.0), approx_geom::sqrt_upper(r2)], exact: None, tri }
             }
             None => {
                 let [a, b, c] = tri.map(|v| dt.points().point(v));
