@@ -223,6 +223,15 @@ impl GCircle {
     /// o.a g - a o = 0; a line meets a circle where its parametrisation
     /// q0 + t dir solves a quadratic; the roots share one radicand.
     pub fn intersect(&self, o: &GCircle) -> Vec<RootPoint> {
+        self.meet(o, None)
+    }
+
+    /// Root number `r` of [`GCircle::intersect`] alone (the other is not built).
+    pub fn intersect_root(&self, o: &GCircle, r: usize) -> Option<RootPoint> {
+        self.meet(o, Some(r)).pop()
+    }
+
+    fn meet(&self, o: &GCircle, only: Option<usize>) -> Vec<RootPoint> {
         let (circle, line) = match (self.is_line(), o.is_line()) {
             (true, true) => return lines_meet(self, o).into_iter().collect(),
             (false, true) => (self, o.clone()),
@@ -240,7 +249,7 @@ impl GCircle {
                 (self, l)
             }
         };
-        line_meets_circle(&line, circle)
+        line_meets_circle(&line, circle, only)
     }
 
     /// A rational point on the line g = 0 (a = 0): -c u / |u|².
@@ -408,7 +417,7 @@ fn lines_meet(l1: &GCircle, l2: &GCircle) -> Option<RootPoint> {
 /// t = (-B ± √D)/(2aU). Then, over the denominator 2aU:
 /// x = (-2a w ux + B uy) ∓ uy √D, y = (-2a w uy - B ux) ± ux √D.
 /// The `+` root (t = (-B + √D)/(2A)) comes first, as in `ApproxCircle::meet`.
-fn line_meets_circle(l: &GCircle, c: &GCircle) -> Vec<RootPoint> {
+fn line_meets_circle(l: &GCircle, c: &GCircle, only: Option<usize>) -> Vec<RootPoint> {
     let (ux, uy, w) = (&l.bx, &l.by, &l.c);
     let big_u = Integer::from(ux.square_ref()) + Integer::from(uy.square_ref());
     let big_b = Integer::from(&c.by * ux) - Integer::from(&c.bx * uy);
@@ -427,10 +436,12 @@ fn line_meets_circle(l: &GCircle, c: &GCircle) -> Vec<RootPoint> {
         let q = |n: Integer| Rational::from((n, den.clone()));
         RootPoint { x: OneRoot::new(q(x0.clone()), q(bx1), d.clone()), y: OneRoot::new(q(y0.clone()), q(by1), d.clone()) }
     };
-    if d == 0 {
-        vec![point(1)]
-    } else {
-        vec![point(1), point(-1)]
+    let roots = if d == 0 { 1 } else { 2 };
+    match only {
+        Some(r) if r < roots => vec![point(if r == 0 { 1 } else { -1 })],
+        Some(_) => Vec::new(),
+        None if roots == 1 => vec![point(1)],
+        None => vec![point(1), point(-1)],
     }
 }
 

@@ -76,7 +76,7 @@ impl Vertex {
     pub fn point(&self) -> &RootPoint {
         self.exact.get_or_init(|| {
             let (g1, g2, r) = self.lazy.as_ref().expect("a vertex is exact or lazy");
-            g1.intersect(g2).swap_remove(*r)
+            g1.intersect_root(g2, *r).expect("the filter saw this root")
         })
     }
 
@@ -214,10 +214,13 @@ fn filtered_sample(cur: &Curve, ag: &ApproxCircle, vertices: &[Vertex], from: Op
     let (s, e) = if g.a < 0 { (from, to) } else { (to, from) };
     let (Some(s), Some(e)) = (s, e) else { return Some(p0.clone()) };
     let (sa, ea) = (&vertices[s].approx, &vertices[e].approx);
-    // The filter needs the anchor certainly apart from both ends.
-    if !apart(sa, &pa) || !apart(ea, &pa) {
-        return None;
-    }
+    // The filter needs a rational point of the circle certainly apart from
+    // both ends: the anchor or another known point (pieces often end at
+    // the anchor, which is a link vertex).
+    let (p0, pa) = std::iter::once(p0)
+        .chain(cur.known.iter())
+        .map(|k| (k, ef_point(k)))
+        .find(|(_, ka)| apart(sa, ka) && apart(ea, ka))?;
     // Counter-clockwise order: the travel order, reversed on a complement.
     let lt = |a: &[Ef; 2], b: &[Ef; 2]| approx_travel_cmp(g, ag, a, b).map(|o| (if g.a < 0 { o } else { o.reverse() }) == Ordering::Less);
     let inside = if s == e {
