@@ -12,4 +12,5 @@ pub mod exact;
 pub mod geom;
 pub mod io;
 pub mod mesh;
+pub mod refine;
 pub mod stability;

@@ -499,3 +499,28 @@ fn study_stability_json_contract() {
         assert_eq!(grp["reflex_link"], grp["thesis_lateral_differs"]);
     }
 }
+
+#[test]
+fn refine_json_and_outputs() {
+    let dir = tmp("refine");
+    let input = write(&dir, "p.txt", "0 0\n4 0\n4 3\n0 3\n1 1\n3 2\n2 0.5\n");
+    let prefix = dir.join("out").to_string_lossy().into_owned();
+    let o = sadr(&["refine", &input, "--algorithm", "cg", "--min-angle", "20", "--iterations", "2", "--exact", "-o", &prefix, "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    for k in ["vertices", "triangles", "min_angle_deg", "max_area", "steiner_points", "below_bound"] {
+        assert!(v.get(k).is_some(), "missing {k}");
+    }
+    let rows = v["iterations"].as_array().expect("table");
+    assert_eq!(rows.len(), 3);
+    // Each CG round adds one point per triangle.
+    let p = |k: usize, f: &str| rows[k][f].as_u64().expect("count");
+    assert_eq!(p(1, "points"), p(0, "points") + p(0, "triangles"));
+    assert_eq!(v["steiner_points"].as_u64(), Some(p(2, "points") - 7));
+    let node = std::fs::read_to_string(format!("{prefix}.node")).expect("node written");
+    assert!(node.contains('/'), "exact thirds are written as fractions");
+    assert!(std::fs::metadata(format!("{prefix}.ele")).is_ok());
+    let o = sadr(&["refine", &input, "--algorithm", "cc", "--min-angle", "95"], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("--min-angle"));
+}

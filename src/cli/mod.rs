@@ -6,6 +6,7 @@ pub mod bench;
 pub mod common;
 pub mod demo;
 pub mod node;
+pub mod refine;
 pub mod relocate;
 pub mod study;
 pub mod study_stability;
@@ -46,6 +47,8 @@ pub enum Command {
     Relocate(relocate::RelocateArgs),
     /// Re-verifies a relocation certificate with exact arithmetic only (exit 0 holds, 1 fails, 2 malformed).
     Check(relocate::CheckArgs),
+    /// Refines a triangulation: the thesis's centroid (cg), circumcentre (cc) and quadrangulation (quad) refinements.
+    Refine(refine::Args),
     /// Experiments on seeded random inputs (free-region cost against degree and N).
     Study(study::Args),
     /// Benchmarks of the kernel on generated inputs (timings are for comparison within one run).
@@ -100,6 +103,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Render(a) => node::run_render(a),
         Command::Relocate(a) => relocate::run_relocate(a),
         Command::Check(a) => relocate::run_check(a),
+        Command::Refine(a) => refine::run(a),
         Command::Study(a) => study::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Demo(a) => demo::run(a),

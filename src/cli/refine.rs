@@ -1,0 +1,127 @@
+//! `sadr refine`: the thesis's iterative refinements (CG, CC,
+//! quadrangulation) with their per-iteration tables, written in
+//! Triangle's formats.
+
+use super::common::InputArgs;
+use super::CliError;
+use crate::io::output::OutputSet;
+use crate::io::triangle::{write_ele, write_node};
+use crate::refine::iterative::{refine_insert, refine_quad, CcVariant, IterationStats, Mesh, Steiner};
+use crate::refine::quality::quality;
+use crate::refine::AngleBound;
+use clap::{Args as ClapArgs, ValueEnum};
+use serde_json::json;
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum Algorithm {
+    /// Insert the centroid of every triangle, re-triangulate (thesis §4.2).
+    Cg,
+    /// Insert circumcentres inside the domain (see --cc-variant), re-triangulate.
+    Cc,
+    /// Each triangle into 3 quadrilaterals through centroid and midpoints, each split by a diagonal (6 triangles).
+    Quad,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum CcArg {
+    /// Every triangle whose circumcentre lies inside the convex hull.
+    All,
+    /// Triangles with no vertex on the hull (the thesis's "internal elements").
+    Interior,
+    /// Triangles with an angle below --min-angle.
+    Skinny,
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct Args {
+    #[command(flatten)]
+    pub input: InputArgs,
+    #[arg(long, value_enum)]
+    pub algorithm: Algorithm,
+    /// The minimum angle in degrees: triangles with a smaller angle are skinny.
+    #[arg(long, default_value_t = 20.0)]
+    pub min_angle: f64,
+    /// Refinement rounds.
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(0..=12))]
+    pub iterations: u32,
+    #[arg(long, value_enum, default_value = "interior")]
+    pub cc_variant: CcArg,
+    /// Keep Steiner points exact (default: rounded to the nearest f64; predicates stay exact).
+    #[arg(long)]
+    pub exact: bool,
+    /// Write PREFIX.node and PREFIX.ele.
+    #[arg(short = 'o', long = "output", value_name = "PREFIX")]
+    pub output: Option<String>,
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(a: Args) -> Result<(), CliError> {
+    let bound = AngleBound::new(a.min_angle).ok_or_else(|| CliError::new(format!("--min-angle must be in (0, 90) degrees, got {}", a.min_angle)))?;
+    let loaded = a.input.load()?;
+    let points: Vec<_> = (0..loaded.points.len() as u32).map(|i| loaded.points.point(i)).collect();
+    let n_input = points.len();
+    let mode = if a.exact { Steiner::Exact } else { Steiner::Rounded };
+    let progress = |r: &IterationStats| {
+        if r.iteration > 0 {
+            eprintln!("refine: iteration {} of {}: {} points, {} triangles", r.iteration, a.iterations, r.points, r.triangles);
+        }
+    };
+    let iterations = a.iterations as usize;
+    let (mesh, rows) = match a.algorithm {
+        Algorithm::Cg => refine_insert(points, iterations, &bound, None, mode, progress),
+        Algorithm::Cc => {
+            let v = match a.cc_variant {
+                CcArg::All => CcVariant::All,
+                CcArg::Interior => CcVariant::Interior,
+                CcArg::Skinny => CcVariant::Skinny,
+            };
+            refine_insert(points, iterations, &bound, Some(v), mode, progress)
+        }
+        Algorithm::Quad => refine_quad(points, iterations, &bound, mode, progress),
+    }
+    .map_err(CliError::new)?;
+    let approx: Vec<[f64; 2]> = mesh.points.iter().map(|p| p.approx()).collect();
+    let q = quality(&mesh.points, &approx, &mesh.triangles, &bound);
+    if let Some(prefix) = &a.output {
+        write_mesh(prefix, &mesh)?;
+    }
+    let last = rows.last().copied();
+    if a.json {
+        let table: Vec<_> = rows.iter().map(|r| json!({"iteration": r.iteration, "points": r.points, "triangles": r.triangles, "skinny": r.skinny})).collect();
+        println!(
+            "{}",
+            json!({
+                "algorithm": format!("{:?}", a.algorithm).to_lowercase(),
+                "min_angle": a.min_angle,
+                "vertices": last.map(|r| r.points),
+                "triangles": q.triangles,
+                "steiner_points": mesh.points.len() - n_input,
+                "min_angle_deg": q.min_angle_deg,
+                "max_angle_deg": q.max_angle_deg,
+                "max_area": q.max_area,
+                "max_radius_edge": q.max_radius_edge,
+                "below_bound": q.skinny,
+                "min_angle_histogram": q.min_angle_histogram,
+                "iterations": table,
+                "exact": a.exact,
+            })
+        );
+    } else {
+        println!("| iteration | points | triangles | skinny (< {}°) |\n|---|---|---|---|", a.min_angle);
+        for r in &rows {
+            println!("| {} | {} | {} | {} |", r.iteration, r.points, r.triangles, r.skinny);
+        }
+        println!("\nminimum angle {:.3}°, maximum angle {:.3}°, largest area {:.4e}", q.min_angle_deg, q.max_angle_deg, q.max_area);
+    }
+    Ok(())
+}
+
+/// PREFIX.node and PREFIX.ele, 0-based, exact, all or nothing.
+pub fn write_mesh(prefix: &str, mesh: &Mesh) -> Result<(), CliError> {
+    let mut out = OutputSet::new();
+    out.add(format!("{prefix}.node"), write_node(&mesh.points, 0));
+    out.add(format!("{prefix}.ele"), write_ele(&mesh.triangles, 0));
+    out.commit()?;
+    Ok(())
+}

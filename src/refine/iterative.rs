@@ -1,0 +1,229 @@
+//! The thesis's iterative refinements (§4.2), each reporting, per
+//! iteration, the number of points, triangles and skinny triangles:
+//!
+//! - CG: insert the centroid of every triangle, re-triangulate (Delaunay);
+//! - CC: insert circumcentres that lie strictly inside the convex hull (the
+//!   domain), re-triangulate. The thesis does not say which triangles; the
+//!   variants are `All` (every triangle), `Interior` (triangles with no
+//!   vertex on the hull: the thesis's Fig. 4.11 "internal elements") and
+//!   `Skinny` (triangles with an angle below the bound);
+//! - quadrangulation: each triangle becomes three quadrilaterals through
+//!   its centroid g and edge midpoints, each split by its diagonal from the
+//!   original vertex to g: the 6 triangles (a, m_ab, g), (a, g, m_ca), ...
+//!   per triangle (6k from k). The result is a triangulation with these
+//!   triangles, not a Delaunay one (that is the method).
+//!
+//! Midpoints and centroids of exact points are exact; with rounding they
+//! and circumcentres are rounded to the nearest f64 (`Steiner::Rounded`).
+
+use super::quality::AngleBound;
+use crate::geom::construct::circumcircle;
+use crate::geom::{Point, PointSet};
+use crate::geom::point::Homogeneous;
+use crate::geom::predicates::orient_exact;
+use crate::mesh::Triangulation;
+use crate::exact::Sign;
+use crate::exact::to_f64_nearest;
+use rug::Rational;
+use std::collections::HashMap;
+
+/// How Steiner points are stored.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Steiner {
+    /// Exact rationals (sizes grow with every iteration).
+    Exact,
+    /// Rounded to the nearest f64 (predicates stay exact on them).
+    Rounded,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CcVariant {
+    All,
+    Interior,
+    Skinny,
+}
+
+/// Points, counter-clockwise triangles over them.
+#[derive(Clone, Debug)]
+pub struct Mesh {
+    pub points: Vec<Point>,
+    pub triangles: Vec<[u32; 3]>,
+}
+
+impl Mesh {
+    pub fn of(t: &Triangulation) -> Mesh {
+        Mesh {
+            points: (0..t.num_points() as u32).map(|i| t.points().point(i)).collect(),
+            triangles: t.triangles().collect(),
+        }
+    }
+
+    pub fn skinny(&self, bound: &AngleBound) -> usize {
+        self.triangles.iter().filter(|t| bound.skinny(t.map(|v| &self.points[v as usize]))).count()
+    }
+}
+
+/// One row of a refinement table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct IterationStats {
+    pub iteration: usize,
+    pub points: usize,
+    pub triangles: usize,
+    pub skinny: usize,
+}
+
+fn stats(iteration: usize, m: &Mesh, bound: &AngleBound) -> IterationStats {
+    // Merged duplicates are not vertices: count the points the triangles use.
+    let mut used = vec![false; m.points.len()];
+    for t in &m.triangles {
+        for &v in t {
+            used[v as usize] = true;
+        }
+    }
+    IterationStats {
+        iteration,
+        points: used.iter().filter(|&&u| u).count(),
+        triangles: m.triangles.len(),
+        skinny: m.skinny(bound),
+    }
+}
+
+fn steiner(p: Point, mode: Steiner) -> Point {
+    match mode {
+        Steiner::Exact => p,
+        Steiner::Rounded => Point::new(
+            Rational::from_f64(to_f64_nearest(&p.x)).unwrap_or(p.x),
+            Rational::from_f64(to_f64_nearest(&p.y)).unwrap_or(p.y),
+        ),
+    }
+}
+
+fn centroid(t: [&Point; 3]) -> Point {
+    let x = Rational::from(&t[0].x + &t[1].x) + &t[2].x;
+    let y = Rational::from(&t[0].y + &t[1].y) + &t[2].y;
+    Point::new(x / 3u32, y / 3u32)
+}
+
+fn midpoint(a: &Point, b: &Point) -> Point {
+    Point::new(Rational::from(&a.x + &b.x) / 2u32, Rational::from(&a.y + &b.y) / 2u32)
+}
+
+fn delaunay(points: Vec<Point>) -> Result<Triangulation, String> {
+    let set = PointSet::from_points(points).map_err(|e| e.to_string())?;
+    Triangulation::new(set).map_err(|e| e.to_string())
+}
+
+/// Whether q is strictly inside the convex hull of t.
+fn inside_hull(t: &Triangulation, q: &Point) -> bool {
+    let hull: Vec<Point> = t.hull().into_iter().map(|v| t.points().point(v)).collect();
+    let n = hull.len();
+    (0..n).all(|k| {
+        let (a, b) = (&hull[k], &hull[(k + 1) % n]);
+        let cross = Rational::from(&b.x - &a.x) * Rational::from(&q.y - &a.y) - Rational::from(&b.y - &a.y) * Rational::from(&q.x - &a.x);
+        cross > 0
+    })
+}
+
+/// CG or CC refinement of the Delaunay triangulation of `points`:
+/// `iterations` rounds, with the table (row 0 = the input).
+pub fn refine_insert(
+    points: Vec<Point>,
+    iterations: usize,
+    bound: &AngleBound,
+    cc: Option<CcVariant>,
+    mode: Steiner,
+    mut progress: impl FnMut(&IterationStats),
+) -> Result<(Mesh, Vec<IterationStats>), String> {
+    let mut t = delaunay(points)?;
+    let mut mesh = Mesh::of(&t);
+    let mut rows = vec![stats(0, &mesh, bound)];
+    progress(&rows[0]);
+    for it in 1..=iterations {
+        let on_hull: Vec<bool> = {
+            let mut h = vec![false; t.num_points()];
+            for v in t.hull() {
+                h[v as usize] = true;
+            }
+            h
+        };
+        let mut new = Vec::new();
+        for tri in &mesh.triangles {
+            let p = tri.map(|v| &mesh.points[v as usize]);
+            let q = match cc {
+                None => Some(centroid(p)),
+                Some(variant) => {
+                    let wanted = match variant {
+                        CcVariant::All => true,
+                        CcVariant::Interior => tri.iter().all(|&v| !on_hull[v as usize]),
+                        CcVariant::Skinny => bound.skinny(p),
+                    };
+                    if wanted {
+                        circumcircle(p[0], p[1], p[2]).map(|c| c.0).filter(|c| inside_hull(&t, c))
+                    } else {
+                        None
+                    }
+                }
+            };
+            if let Some(q) = q {
+                new.push(steiner(q, mode));
+            }
+        }
+        let mut pts = mesh.points.clone();
+        pts.extend(new);
+        t = delaunay(pts)?;
+        mesh = Mesh::of(&t);
+        let row = stats(it, &mesh, bound);
+        progress(&row);
+        rows.push(row);
+    }
+    Ok((mesh, rows))
+}
+
+/// Quadrangulation refinement of the Delaunay triangulation of `points`.
+pub fn refine_quad(
+    points: Vec<Point>,
+    iterations: usize,
+    bound: &AngleBound,
+    mode: Steiner,
+    mut progress: impl FnMut(&IterationStats),
+) -> Result<(Mesh, Vec<IterationStats>), String> {
+    let mut mesh = Mesh::of(&delaunay(points)?);
+    let mut rows = vec![stats(0, &mesh, bound)];
+    progress(&rows[0]);
+    for it in 1..=iterations {
+        mesh = quadrangulate(&mesh, mode);
+        let row = stats(it, &mesh, bound);
+        progress(&row);
+        rows.push(row);
+    }
+    Ok((mesh, rows))
+}
+
+/// One round: 6 triangles per triangle (shared edge midpoints created once).
+pub fn quadrangulate(m: &Mesh, mode: Steiner) -> Mesh {
+    let mut points = m.points.clone();
+    let mut mids: HashMap<(u32, u32), u32> = HashMap::new();
+    let mut mid = |a: u32, b: u32, points: &mut Vec<Point>| -> u32 {
+        let key = (a.min(b), a.max(b));
+        *mids.entry(key).or_insert_with(|| {
+            points.push(midpoint(&points[a as usize], &points[b as usize]));
+            points.len() as u32 - 1
+        })
+    };
+    let mut triangles = Vec::with_capacity(6 * m.triangles.len());
+    for &[a, b, c] in &m.triangles {
+        let (mab, mbc, mca) = (mid(a, b, &mut points), mid(b, c, &mut points), mid(c, a, &mut points));
+        let exact = centroid([a, b, c].map(|v| &points[v as usize]));
+        let fan = |g: u32| [[a, mab, g], [a, g, mca], [b, mbc, g], [b, g, mab], [c, mca, g], [c, g, mbc]];
+        // A rounded centroid must keep the six triangles counter-clockwise
+        // (it can only fail for triangles a few ulps wide): else exact.
+        points.push(steiner(exact.clone(), mode));
+        let g = points.len() as u32 - 1;
+        let ccw = |t: &[u32; 3], pts: &[Point]| orient_exact(&Homogeneous::of(&pts[t[0] as usize]), &Homogeneous::of(&pts[t[1] as usize]), &Homogeneous::of(&pts[t[2] as usize])) == Sign::Positive;
+        if mode == Steiner::Rounded && !fan(g).iter().all(|t| ccw(t, &points)) {
+            points[g as usize] = exact;
+        }
+        triangles.extend(fan(g));
+    }
+    Mesh { points, triangles }
+}

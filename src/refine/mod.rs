@@ -1,0 +1,16 @@
+//! Mesh refinement (the thesis's chapters 2 and 4).
+//!
+//! - [`quality`]: the exact "skinny" test against a minimum angle, and the
+//!   quality measures that are only displayed (angles, radius-edge ratio,
+//!   the thesis's aspect ratio);
+//! - [`iterative`]: the thesis's iterative refinements: centroid (CG),
+//!   circumcentre (CC) and quadrangulation.
+//!
+//! Steiner points are exact rationals with `exact`, else rounded to the
+//! nearest f64 (every predicate stays exact on the rounded points).
+
+pub mod iterative;
+pub mod quality;
+
+pub use iterative::{Mesh, Steiner};
+pub use quality::AngleBound;
