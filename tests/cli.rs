@@ -524,3 +524,25 @@ fn refine_json_and_outputs() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("--min-angle"));
 }
+
+#[test]
+fn poly_input_gives_the_constrained_triangulation_of_the_domain() {
+    let dir = tmp("poly");
+    let text = "8 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 0.4 0.4\n6 0.6 0.4\n7 0.6 0.6\n8 0.4 0.6\n8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n1\n1 0.5 0.5\n";
+    let input = write(&dir, "sq.poly", text);
+    let prefix = dir.join("m").to_string_lossy().into_owned();
+    let o = sadr(&["triangulate", &input, "--json", "-o", &prefix], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    assert_eq!(v["triangles"].as_array().expect("tris").len(), 8);
+    assert_eq!(v["segments"].as_array().expect("segs").len(), 8);
+    let poly = std::fs::read_to_string(format!("{prefix}.poly")).expect("poly written");
+    assert!(poly.contains("8 0\n"), "{poly}");
+    // Crossing segments: a clear error, nothing written.
+    let bad = write(&dir, "x.poly", "4 2\n1 0 0\n2 2 2\n3 0 2\n4 2 0\n2 0\n1 1 2\n2 3 4\n0\n");
+    let p2 = dir.join("bad").to_string_lossy().into_owned();
+    let o = sadr(&["triangulate", &bad, "-o", &p2], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("intersect"), "{}", stderr(&o));
+    assert!(std::fs::metadata(format!("{p2}.ele")).is_err());
+}

@@ -24,6 +24,9 @@ pub struct Args {
     /// Also write the mesh in the DCEL text format (docs/formats.md).
     #[arg(long, value_name = "FILE")]
     pub dcel: Option<String>,
+    /// For a .poly input: keep every triangle of the convex hull (holes are still removed).
+    #[arg(long)]
+    pub convex_hull: bool,
 }
 
 /// The `--json` document of a triangulation.
@@ -81,6 +84,9 @@ pub fn outputs(
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {
+    if a.input.input.ends_with(".poly") {
+        return run_poly(a);
+    }
     let loaded = a.input.load()?;
     let t = Triangulation::new(loaded.points)?;
     let out = outputs(
@@ -101,6 +107,38 @@ pub fn run(a: Args) -> Result<(), CliError> {
             t.hull().len(),
             t.duplicates().len()
         );
+    }
+    Ok(())
+}
+
+/// A `.poly` input: the constrained Delaunay triangulation of the graph,
+/// with the outside and the holes removed (Triangle's `-p`), or kept up to
+/// the convex hull with `--convex-hull`.
+fn run_poly(a: Args) -> Result<(), CliError> {
+    let path = &a.input.input;
+    if a.svg.is_some() || a.dcel.is_some() {
+        return Err(CliError::new("--svg and --dcel are not available for a .poly input (use -o for .node/.ele/.poly)"));
+    }
+    let text = crate::io::input::read_source(path)?;
+    let pslg = triangle::parse_poly(path, &text)?;
+    let points = crate::geom::PointSet::from_points(pslg.points.clone())?;
+    let mut t = Triangulation::constrained(points, &pslg.segments).map_err(|e| CliError::new(format!("{path}: {e}")))?;
+    let domain = t.domain(&pslg.holes, a.convex_hull);
+    let mut tris: Vec<[u32; 3]> = t.domain_triangles(&domain).into_iter().map(crate::mesh::delaunay::rotate_min_first).collect();
+    tris.sort_unstable();
+    let segments = t.constrained_edges();
+    let mut out = OutputSet::new();
+    if let Some(prefix) = &a.output {
+        out.add(format!("{prefix}.node"), triangle::write_node(&pslg.points, pslg.base));
+        out.add(format!("{prefix}.ele"), triangle::write_ele(&tris, pslg.base));
+        out.add(format!("{prefix}.poly"), triangle::write_poly(&pslg.points, &segments, &pslg.holes, pslg.base));
+    }
+    out.commit()?;
+    if a.json {
+        let j = serde_json::json!({"vertices": t.num_points(), "triangles": tris, "segments": segments, "holes": pslg.holes.len(), "duplicates": t.duplicates()});
+        println!("{j}");
+    } else {
+        println!("{} points, {} segments (as {} constrained edges), {} holes: {} triangles in the domain", t.num_points(), pslg.segments.len(), segments.len(), pslg.holes.len(), tris.len());
     }
     Ok(())
 }

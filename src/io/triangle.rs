@@ -221,6 +221,72 @@ pub fn parse_ele(source: &str, text: &str, n: usize, base: u32) -> Result<Vec<[u
     Ok(tris)
 }
 
+/// A planar straight-line graph: Triangle's `.poly`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Pslg {
+    pub points: Vec<Point>,
+    /// Segments as 0-based point indices.
+    pub segments: Vec<(u32, u32)>,
+    pub holes: Vec<Point>,
+    pub base: u32,
+}
+
+/// Parses a `.poly` file with its vertices inline: the `.node` block, then
+/// `<#segments> <#markers 0|1>` and `<segment#> <v0> <v1> [marker]`, then
+/// `<#holes>` and `<hole#> <x> <y>`; regional attributes after are ignored.
+pub fn parse_poly(source: &str, text: &str) -> Result<Pslg, IoError> {
+    let mut recs = records(text);
+    let (points, base) = parse_vertex_block(source, &mut recs)?;
+    if points.is_empty() {
+        return Err(IoError::new(format!("{source}: a .poly with its vertices in a separate .node file is not supported; put them inline")));
+    }
+    let base = base.unwrap_or(1);
+    let n = points.len() as u64;
+    let (line, header) = recs.next().ok_or_else(|| IoError::new(format!("{source}: the segment header is missing")))?;
+    let m = count(source, line, "the number of segments", header[0])?;
+    let mut segments = Vec::with_capacity(m.min(1 << 24));
+    for k in 0..m {
+        let (line, f) = recs.next().ok_or_else(|| IoError::new(format!("{source}: the header announces {m} segments but the file ends after {k}")))?;
+        if f.len() < 3 {
+            return Err(IoError::at(source, line, "expected '<segment#> <v0> <v1> [marker]'"));
+        }
+        let v = |t: &str| {
+            t.parse::<u64>()
+                .ok()
+                .filter(|&v| v >= u64::from(base) && v - u64::from(base) < n)
+                .map(|v| (v - u64::from(base)) as u32)
+                .ok_or_else(|| IoError::at(source, line, format!("vertex '{t}' does not exist")))
+        };
+        segments.push((v(f[1])?, v(f[2])?));
+    }
+    let mut holes = Vec::new();
+    if let Some((line, header)) = recs.next() {
+        let h = count(source, line, "the number of holes", header[0])?;
+        for k in 0..h {
+            let (line, f) = recs.next().ok_or_else(|| IoError::new(format!("{source}: the header announces {h} holes but the file ends after {k}")))?;
+            if f.len() < 3 {
+                return Err(IoError::at(source, line, "expected '<hole#> <x> <y>'"));
+            }
+            holes.push(Point::new(coordinate(source, line, f[1])?, coordinate(source, line, f[2])?));
+        }
+    }
+    Ok(Pslg { points, segments, holes, base })
+}
+
+/// A `.poly` file (vertices inline), numbered from `base`.
+pub fn write_poly(points: &[Point], segments: &[(u32, u32)], holes: &[Point], base: u32) -> String {
+    let mut s = write_node(points, base);
+    let _ = writeln!(s, "{} 0", segments.len());
+    for (i, (a, b)) in segments.iter().enumerate() {
+        let _ = writeln!(s, "{} {} {}", i as u64 + u64::from(base), a + base, b + base);
+    }
+    let _ = writeln!(s, "{}", holes.len());
+    for (i, h) in holes.iter().enumerate() {
+        let _ = writeln!(s, "{} {} {}", i as u64 + u64::from(base), format_decimal_or_fraction(&h.x), format_decimal_or_fraction(&h.y));
+    }
+    s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -249,6 +315,26 @@ mod tests {
             ("1 2\n0 0 0\n1 1 1\n", "unexpected data"),
         ] {
             let e = parse_node("t.node", text).unwrap_err();
+            assert!(e.message.contains(needle), "{text:?}: {}", e.message);
+        }
+    }
+
+    #[test]
+    fn poly_round_trip_and_errors() {
+        let text = "4 2 0 1\n1 0 0 1\n2 1 0 1\n3 1 1 1\n4 0 1 1\n4 1\n1 1 2 1\n2 2 3 1\n3 3 4 1\n4 4 1 1\n1\n1 0.5 0.5\n";
+        let p = parse_poly("a.poly", text).unwrap();
+        assert_eq!(p.segments, vec![(0, 1), (1, 2), (2, 3), (3, 0)]);
+        assert_eq!(p.holes.len(), 1);
+        assert_eq!(format_rational(&p.holes[0].x), "1/2");
+        let back = parse_poly("b.poly", &write_poly(&p.points, &p.segments, &p.holes, 1)).unwrap();
+        assert_eq!(back, p);
+        for (text, needle) in [
+            ("0 2 0 0\n0 0\n0\n", "separate .node"),
+            ("2 2\n0 0 0\n1 1 1\n", "segment header"),
+            ("2 2\n0 0 0\n1 1 1\n1 0\n0 0 5\n", "does not exist"),
+            ("2 2\n0 0 0\n1 1 1\n2 0\n0 0 1\n", "ends after 1"),
+        ] {
+            let e = parse_poly("t.poly", text).unwrap_err();
             assert!(e.message.contains(needle), "{text:?}: {}", e.message);
         }
     }

@@ -61,7 +61,12 @@ pub struct Triangulation {
     hint: u32,
     rng: SplitMix64,
     flip_stack: Vec<u32>,
+    /// Constrained edges as (min, max) vertex pairs: never flipped
+    /// (`cdt`); empty for a plain Delaunay triangulation.
+    constrained: std::collections::HashSet<(u32, u32)>,
 }
+
+mod cdt;
 
 impl Triangulation {
     /// The Delaunay triangulation of `points`; duplicates are merged into
@@ -81,6 +86,7 @@ impl Triangulation {
             hint: 0,
             rng: SplitMix64(0x5ad2),
             flip_stack: Vec::with_capacity(64),
+            constrained: Default::default(),
         };
         let first = t.seed_triangle(n as u32)?;
         for v in 0..n as u32 {
@@ -113,6 +119,7 @@ impl Triangulation {
             hint: 0,
             rng: SplitMix64(0x5ad2),
             flip_stack: Vec::new(),
+            constrained: Default::default(),
         };
         for tri in triangles {
             if t.points.orient(tri[0], tri[1], tri[2]) != Sign::Positive {
@@ -218,7 +225,14 @@ impl Triangulation {
                 self.legalize(v, &opposite);
             }
             Location::Edge(e) => {
+                // A constrained edge split by v stays constrained in its halves.
+                let (a, b) = (self.dcel.origin(e), self.dcel.dest(e));
+                let held = !self.constrained.is_empty() && self.constrained.remove(&(a.min(b), a.max(b)));
                 let opposite = self.dcel.split_edge(e, v);
+                if held {
+                    self.constrained.insert((a.min(v), a.max(v)));
+                    self.constrained.insert((v.min(b), v.max(b)));
+                }
                 self.legalize(v, &opposite);
             }
         }
@@ -304,6 +318,9 @@ impl Triangulation {
         stack.extend_from_slice(opposite);
         while let Some(e) = stack.pop() {
             let t = self.dcel.twin(e);
+            if !self.constrained.is_empty() && self.is_constrained(e) {
+                continue;
+            }
             if self.in_conflict(face(t), v) {
                 let (x, y) = self.dcel.flip(e);
                 stack.push(x);
@@ -391,7 +408,8 @@ impl Triangulation {
     }
 
     /// Checks exactly that every edge is locally Delaunay (which implies the
-    /// triangulation is Delaunay) and that the hull is convex. Returns the
+    /// triangulation is Delaunay; constrained edges excepted, which makes it
+    /// constrained Delaunay) and that the hull is convex. Returns the
     /// first offending half-edge.
     pub fn check_delaunay(&self) -> Result<(), String> {
         let d = &self.dcel;
@@ -407,7 +425,7 @@ impl Triangulation {
             for k in 0..3 {
                 let e = 3 * f + k;
                 let opposite = d.origin(prev(d.twin(e)));
-                if opposite == GHOST {
+                if opposite == GHOST || self.is_constrained(e) {
                     continue;
                 }
                 if self.in_conflict(f, opposite) {

@@ -1,0 +1,260 @@
+//! Constrained Delaunay triangulation: segments forced into a Delaunay
+//! triangulation, every other edge locally Delaunay.
+//!
+//! A segment a–b is inserted by walking from a towards b and collecting
+//! the edges it crosses (a vertex exactly on the segment splits it there;
+//! crossing a constrained edge is an error: the input segments intersect).
+//! The crossing edges are removed by Sloan's flips: an edge whose
+//! quadrilateral is strictly convex is flipped, and its new diagonal is
+//! queued again if it still crosses a–b; a non-convex one waits its turn
+//! (Sloan 1993: this terminates with a–b an edge). Lawson's flips on the
+//! new edges, never across a constrained edge, restore the constrained
+//! Delaunay property. Every decision is an exact orientation or incircle.
+
+use super::{Sign, Triangulation};
+use crate::geom::Point;
+use crate::mesh::dcel::{face, next, GHOST};
+use rug::Rational;
+use std::collections::VecDeque;
+
+fn key(a: u32, b: u32) -> (u32, u32) {
+    (a.min(b), a.max(b))
+}
+
+impl Triangulation {
+    /// The constrained Delaunay triangulation of `points` with the
+    /// `segments` (input indices; an endpoint that duplicates an earlier
+    /// point stands for the point kept).
+    pub fn constrained(points: crate::geom::PointSet, segments: &[(u32, u32)]) -> Result<Triangulation, String> {
+        let n = points.len() as u32;
+        let mut t = Triangulation::new(points).map_err(|e| e.to_string())?;
+        let kept: std::collections::HashMap<u32, u32> = t.duplicates().iter().map(|&(k, d)| (d, k)).collect();
+        let rep = |v: u32| kept.get(&v).copied().unwrap_or(v);
+        for (k, &(a, b)) in segments.iter().enumerate() {
+            if a >= n || b >= n {
+                return Err(format!("segment {k} names a vertex that does not exist"));
+            }
+            let (a, b) = (rep(a), rep(b));
+            if a == b {
+                return Err(format!("segment {k} has both ends at point {a}"));
+            }
+            t.insert_segment(a, b).map_err(|e| format!("segment {k}: {e}"))?;
+        }
+        Ok(t)
+    }
+
+    /// Whether the edge of half-edge e is constrained.
+    pub fn is_constrained(&self, e: u32) -> bool {
+        let d = &self.dcel;
+        self.constrained.contains(&key(d.origin(e), d.dest(e)))
+    }
+
+    /// The constrained edges, as (min, max) pairs, sorted.
+    pub fn constrained_edges(&self) -> Vec<(u32, u32)> {
+        let mut v: Vec<(u32, u32)> = self.constrained.iter().copied().collect();
+        v.sort_unstable();
+        v
+    }
+
+    /// The half-edge a → b, if a–b is an edge.
+    pub fn half_edge(&self, a: u32, b: u32) -> Option<u32> {
+        if a == GHOST || !self.is_vertex(a) {
+            return None;
+        }
+        self.dcel.outgoing(a).find(|&e| self.dcel.dest(e) == b)
+    }
+
+    /// Whether x, collinear with a and b, lies beyond a in b's direction:
+    /// (x - a)·(b - a) > 0, exactly.
+    fn forward(&self, a: u32, x: u32, b: u32) -> bool {
+        let (pa, px, pb) = (self.points.point(a), self.points.point(x), self.points.point(b));
+        let dot = Rational::from(&px.x - &pa.x) * Rational::from(&pb.x - &pa.x)
+            + Rational::from(&px.y - &pa.y) * Rational::from(&pb.y - &pa.y);
+        dot > 0
+    }
+
+    /// Forces the segment a–b into the triangulation. Returns the pieces
+    /// it became (split at vertices lying exactly on it), each now a
+    /// constrained edge.
+    pub fn insert_segment(&mut self, a: u32, b: u32) -> Result<Vec<(u32, u32)>, String> {
+        if a == b || !self.is_vertex(a) || !self.is_vertex(b) {
+            return Err(format!("segment {a}-{b} does not join two distinct vertices"));
+        }
+        let mut pieces = Vec::new();
+        let mut from = a;
+        while from != b {
+            if self.half_edge(from, b).is_some() {
+                self.constrained.insert(key(from, b));
+                pieces.push((from, b));
+                break;
+            }
+            let (crossing, to) = self.crossed_edges(from, b)?;
+            self.remove_crossings(from, to, crossing);
+            self.constrained.insert(key(from, to));
+            pieces.push((from, to));
+            from = to;
+        }
+        Ok(pieces)
+    }
+
+    /// The edges crossed by the segment from a towards b, in order, as
+    /// (right, left) vertex pairs, up to b or to the first vertex lying
+    /// exactly on the segment (returned as the end).
+    fn crossed_edges(&self, a: u32, b: u32) -> Result<(Vec<(u32, u32)>, u32), String> {
+        let d = &self.dcel;
+        let pts = &self.points;
+        let mut first = None;
+        for e in d.outgoing(a) {
+            let (x, y) = (d.dest(e), d.dest(next(e)));
+            if x != GHOST && pts.orient(a, b, x) == Sign::Zero && self.forward(a, x, b) {
+                return Ok((Vec::new(), x)); // x on the open segment
+            }
+            if x != GHOST && y != GHOST && pts.orient(a, x, b) == Sign::Positive && pts.orient(a, y, b) == Sign::Negative {
+                first = Some(next(e)); // x → y, x right of a→b, y left
+                break;
+            }
+        }
+        let mut ce = first.ok_or_else(|| format!("segment {a}-{b}: no triangle at {a} towards {b}"))?;
+        let mut crossing = Vec::new();
+        loop {
+            let (u, v) = (d.origin(ce), d.dest(ce));
+            if self.is_constrained(ce) {
+                return Err(format!("segments {a}-{b} and {u}-{v} intersect"));
+            }
+            crossing.push((u, v));
+            let t = d.twin(ce); // v → u in the face (v, u, z)
+            let z = d.dest(next(t));
+            if z == b {
+                return Ok((crossing, b));
+            }
+            if z == GHOST {
+                return Err(format!("segment {a}-{b} leaves the convex hull"));
+            }
+            ce = match pts.orient(a, b, z) {
+                Sign::Zero => return Ok((crossing, z)),
+                Sign::Positive => next(t),            // exits through u–z
+                Sign::Negative => super::prev(t),     // exits through z–v
+            };
+        }
+    }
+
+    /// Whether the segments a–b and c–d cross at a point interior to both.
+    fn crosses(&self, a: u32, b: u32, c: u32, d: u32) -> bool {
+        if c == a || c == b || d == a || d == b {
+            return false;
+        }
+        let p = &self.points;
+        let opposite = |s: Sign, t: Sign| (s == Sign::Positive && t == Sign::Negative) || (s == Sign::Negative && t == Sign::Positive);
+        opposite(p.orient(a, b, c), p.orient(a, b, d)) && opposite(p.orient(c, d, a), p.orient(c, d, b))
+    }
+
+    /// Sloan's flips until a–b is an edge, then Lawson's on the new edges.
+    fn remove_crossings(&mut self, a: u32, b: u32, crossing: Vec<(u32, u32)>) {
+        let mut queue: VecDeque<(u32, u32)> = crossing.into();
+        let mut fresh: Vec<(u32, u32)> = Vec::new();
+        while let Some((u, v)) = queue.pop_front() {
+            let Some(e) = self.half_edge(u, v) else { continue };
+            let d = &self.dcel;
+            let c = d.dest(next(e));
+            let w = d.dest(next(d.twin(e)));
+            let (su, sv) = (self.points.orient(c, w, u), self.points.orient(c, w, v));
+            let convex = (su == Sign::Positive && sv == Sign::Negative) || (su == Sign::Negative && sv == Sign::Positive);
+            if !convex {
+                queue.push_back((u, v));
+                continue;
+            }
+            self.dcel.flip(e);
+            if self.crosses(a, b, c, w) {
+                queue.push_back((c, w));
+            } else {
+                fresh.push((c, w));
+            }
+        }
+        self.constrained.insert(key(a, b));
+        // Lawson on the new edges (the segment itself is now constrained).
+        loop {
+            let mut flipped = false;
+            for k in 0..fresh.len() {
+                let (u, v) = fresh[k];
+                let Some(e) = self.half_edge(u, v) else { continue };
+                if self.is_constrained(e) {
+                    continue;
+                }
+                let d = &self.dcel;
+                let far = d.dest(next(d.twin(e)));
+                if far != GHOST && self.in_conflict(face(e), far) {
+                    let c = d.dest(next(e));
+                    self.dcel.flip(e);
+                    fresh[k] = (c, far);
+                    flipped = true;
+                }
+            }
+            if !flipped {
+                break;
+            }
+        }
+    }
+
+    /// Which faces are in the domain (Triangle's `-p`): faces reachable from
+    /// outside the convex hull, or from a hole point, without crossing a
+    /// constrained edge are removed. Indexed by face slot; ghost and dead
+    /// faces are never in the domain.
+    pub fn domain(&mut self, holes: &[Point], keep_hull: bool) -> Vec<bool> {
+        let n = self.dcel.face_slots() as usize;
+        let mut out = vec![false; n];
+        let mut stack: Vec<u32> = Vec::new();
+        if !keep_hull {
+            for f in 0..n as u32 {
+                if self.dcel.is_live(f) && self.dcel.is_ghost_face(f) {
+                    stack.push(f);
+                }
+            }
+        }
+        for h in holes {
+            let Some(f) = self.face_containing(h) else { continue };
+            stack.push(f);
+        }
+        while let Some(f) = stack.pop() {
+            if out[f as usize] {
+                continue;
+            }
+            out[f as usize] = true;
+            for k in 0..3 {
+                let e = 3 * f + k;
+                if !self.is_constrained(e) {
+                    let g = face(self.dcel.twin(e));
+                    if !out[g as usize] {
+                        stack.push(g);
+                    }
+                }
+            }
+        }
+        (0..n as u32)
+            .map(|f| self.dcel.is_live(f) && !self.dcel.is_ghost_face(f) && !out[f as usize])
+            .collect()
+    }
+
+    /// A real face whose closure contains p (a walk over all faces: holes
+    /// are few).
+    fn face_containing(&self, p: &Point) -> Option<u32> {
+        use crate::geom::point::Homogeneous;
+        use crate::geom::predicates::orient_exact;
+        let hp = Homogeneous::of(p);
+        let d = &self.dcel;
+        (0..d.face_slots()).find(|&f| {
+            d.is_live(f) && !d.is_ghost_face(f) && {
+                let [a, b, c] = d.face_vertices(f);
+                let h = |v: u32| self.points.homogeneous(v);
+                [(a, b), (b, c), (c, a)].iter().all(|&(x, y)| orient_exact(&h(x), &h(y), &hp) != Sign::Negative)
+            }
+        })
+    }
+
+    /// The faces of `domain` as counter-clockwise triangles.
+    pub fn domain_triangles(&self, domain: &[bool]) -> Vec<[u32; 3]> {
+        (0..self.dcel.face_slots())
+            .filter(|&f| domain.get(f as usize).copied().unwrap_or(false))
+            .map(|f| self.dcel.face_vertices(f))
+            .collect()
+    }
+}

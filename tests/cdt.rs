@@ -1,0 +1,118 @@
+//! Constrained Delaunay triangulations: segments present, every other
+//! edge locally Delaunay (exactly), holes and the outside removed.
+
+mod common;
+
+use common::{grid_subset, q, uniform};
+use rug::Rational;
+use sadr::geom::{Point, PointSet};
+use sadr::io::triangle::parse_poly;
+use sadr::mesh::Triangulation;
+
+fn pt(x: &str, y: &str) -> Point {
+    Point::new(q(x), q(y))
+}
+
+fn cdt(points: Vec<Point>, segments: &[(u32, u32)]) -> Result<Triangulation, String> {
+    Triangulation::constrained(PointSet::from_points(points).expect("points"), segments)
+}
+
+fn twice_area(t: &Triangulation, tri: &[u32; 3]) -> Rational {
+    let [a, b, c] = tri.map(|v| t.points().point(v));
+    Rational::from(&b.x - &a.x) * Rational::from(&c.y - &a.y) - Rational::from(&b.y - &a.y) * Rational::from(&c.x - &a.x)
+}
+
+#[test]
+fn square_with_a_square_hole() {
+    let text = "8 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 0.4 0.4\n6 0.6 0.4\n7 0.6 0.6\n8 0.4 0.6\n8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n1\n1 0.5 0.5\n";
+    let p = parse_poly("sq.poly", text).expect("poly");
+    let mut t = cdt(p.points.clone(), &p.segments).expect("cdt");
+    t.check_delaunay().expect("constrained Delaunay");
+    for &(a, b) in &p.segments {
+        assert!(t.half_edge(a, b).is_some(), "segment {a}-{b} is an edge");
+    }
+    let dom = t.domain(&p.holes, false);
+    let tris = t.domain_triangles(&dom);
+    // A polygon with one hole and 8 vertices: 8 + 2·1 - 2 = 8 triangles,
+    // of total area exactly 1 - 0.2² = 24/25.
+    assert_eq!(tris.len(), 8);
+    let area: Rational = tris.iter().map(|tr| twice_area(&t, tr)).sum::<Rational>() / 2u32;
+    assert_eq!(area, Rational::from((24, 25)));
+    // Keeping the hull still removes the hole.
+    let dom = t.domain(&p.holes, true);
+    assert_eq!(t.domain_triangles(&dom).len(), 8);
+    let dom = t.domain(&[], true);
+    assert_eq!(t.domain_triangles(&dom).len(), 10);
+}
+
+#[test]
+fn a_vertex_on_a_segment_splits_it() {
+    let pts = vec![pt("0", "0"), pt("2", "0"), pt("1", "0"), pt("1", "1"), pt("1", "-1"), pt("3", "1")];
+    let mut t = Triangulation::new(PointSet::from_points(pts).expect("p")).expect("dt");
+    let pieces = t.insert_segment(0, 1).expect("segment");
+    assert_eq!(pieces, vec![(0, 2), (2, 1)]);
+    assert_eq!(t.constrained_edges(), vec![(0, 2), (1, 2)]);
+    t.check_delaunay().expect("cdt");
+}
+
+#[test]
+fn crossing_segments_are_an_error() {
+    let pts = vec![pt("0", "0"), pt("2", "2"), pt("0", "2"), pt("2", "0"), pt("1", "3")];
+    let e = cdt(pts, &[(0, 1), (2, 3)]).unwrap_err();
+    assert!(e.contains("intersect"), "{e}");
+}
+
+/// Random segments among random points, kept when they cross none kept so
+/// far (decided exactly); then every piece is an edge and the rest is
+/// locally Delaunay.
+fn random_case(points: Vec<Point>, seed: u64, tries: usize) {
+    let n = points.len() as u32;
+    let mut r = sadr::mesh::order::SplitMix64(seed);
+    let orient = |a: &Point, b: &Point, c: &Point| {
+        (Rational::from(&b.x - &a.x) * Rational::from(&c.y - &a.y) - Rational::from(&b.y - &a.y) * Rational::from(&c.x - &a.x)).cmp0()
+    };
+    let mut segs: Vec<(u32, u32)> = Vec::new();
+    for _ in 0..tries {
+        let (a, b) = ((r.next_u64() % n as u64) as u32, (r.next_u64() % n as u64) as u32);
+        if a == b || points[a as usize] == points[b as usize] {
+            continue;
+        }
+        let (pa, pb) = (&points[a as usize], &points[b as usize]);
+        let bad = segs.iter().any(|&(c, d)| {
+            let (pc, pd) = (&points[c as usize], &points[d as usize]);
+            let (o1, o2) = (orient(pa, pb, pc), orient(pa, pb, pd));
+            let (o3, o4) = (orient(pc, pd, pa), orient(pc, pd, pb));
+            // Any contact other than a shared endpoint, or collinear overlap: skip.
+            let shared = [a, b].contains(&c) || [a, b].contains(&d);
+            (o1 != o2 && o3 != o4 && !shared) || (o1.is_eq() && o2.is_eq())
+        }) || points.iter().enumerate().any(|(k, p)| {
+            // Keep segments free of other points (they would split anyway,
+            // tested separately) to keep the crossing test simple.
+            k as u32 != a && k as u32 != b && orient(pa, pb, p).is_eq()
+        });
+        if !bad {
+            segs.push((a, b));
+        }
+    }
+    let t = cdt(points, &segs).expect("cdt");
+    t.check_delaunay().expect("constrained Delaunay");
+    for &(a, b) in &segs {
+        assert!(t.half_edge(a, b).is_some(), "segment {a}-{b}");
+    }
+    assert_eq!(t.constrained_edges().len(), segs.len());
+}
+
+#[test]
+fn random_segments_uniform_points() {
+    for seed in 0..5 {
+        random_case(uniform(200, seed, 1.0, 0.0), seed + 100, 150);
+    }
+}
+
+#[test]
+fn random_segments_on_a_grid() {
+    // Many cocircular quadruples and collinear triples.
+    for seed in 0..3 {
+        random_case(grid_subset(12, 90, seed), seed + 7, 120);
+    }
+}
