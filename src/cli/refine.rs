@@ -20,6 +20,8 @@ pub enum Algorithm {
     Cc,
     /// Each triangle into 3 quadrilaterals through centroid and midpoints, each split by a diagonal (6 triangles).
     Quad,
+    /// Ruppert's Delaunay refinement of the constrained triangulation (a .poly domain, or the convex hull of points).
+    Ruppert,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -49,7 +51,16 @@ pub struct Args {
     /// Keep Steiner points exact (default: rounded to the nearest f64; predicates stay exact).
     #[arg(long)]
     pub exact: bool,
-    /// Write PREFIX.node and PREFIX.ele.
+    /// Ruppert: the largest triangle area allowed.
+    #[arg(long)]
+    pub max_area: Option<f64>,
+    /// Ruppert: at most this many Steiner points.
+    #[arg(long, default_value_t = 50_000_000)]
+    pub budget: usize,
+    /// Ruppert on a .poly: mesh the whole convex hull (holes still removed).
+    #[arg(long)]
+    pub convex_hull: bool,
+    /// Write PREFIX.node and PREFIX.ele (and PREFIX.poly for Ruppert's segments).
     #[arg(short = 'o', long = "output", value_name = "PREFIX")]
     pub output: Option<String>,
     #[arg(long)]
@@ -58,6 +69,23 @@ pub struct Args {
 
 pub fn run(a: Args) -> Result<(), CliError> {
     let bound = AngleBound::new(a.min_angle).ok_or_else(|| CliError::new(format!("--min-angle must be in (0, 90) degrees, got {}", a.min_angle)))?;
+    match a.algorithm {
+        Algorithm::Ruppert => run_ruppert(a, bound),
+        Algorithm::Cg => run_iterative(a, bound, None),
+        Algorithm::Cc => {
+            let v = match a.cc_variant {
+                CcArg::All => CcVariant::All,
+                CcArg::Interior => CcVariant::Interior,
+                CcArg::Skinny => CcVariant::Skinny,
+            };
+            run_iterative(a, bound, Some(v))
+        }
+        Algorithm::Quad => run_iterative(a, bound, None),
+    }
+}
+
+/// CG (`cc` None, not quad), CC (`cc` Some) and quadrangulation.
+fn run_iterative(a: Args, bound: AngleBound, cc: Option<CcVariant>) -> Result<(), CliError> {
     let loaded = a.input.load()?;
     let points: Vec<_> = (0..loaded.points.len() as u32).map(|i| loaded.points.point(i)).collect();
     let n_input = points.len();
@@ -68,17 +96,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
         }
     };
     let iterations = a.iterations as usize;
-    let (mesh, rows) = match a.algorithm {
-        Algorithm::Cg => refine_insert(points, iterations, &bound, None, mode, progress),
-        Algorithm::Cc => {
-            let v = match a.cc_variant {
-                CcArg::All => CcVariant::All,
-                CcArg::Interior => CcVariant::Interior,
-                CcArg::Skinny => CcVariant::Skinny,
-            };
-            refine_insert(points, iterations, &bound, Some(v), mode, progress)
-        }
-        Algorithm::Quad => refine_quad(points, iterations, &bound, mode, progress),
+    let (mesh, rows) = if a.algorithm == Algorithm::Quad {
+        refine_quad(points, iterations, &bound, mode, progress)
+    } else {
+        refine_insert(points, iterations, &bound, cc, mode, progress)
     }
     .map_err(CliError::new)?;
     let approx: Vec<[f64; 2]> = mesh.points.iter().map(|p| p.approx()).collect();
@@ -123,5 +144,70 @@ pub fn write_mesh(prefix: &str, mesh: &Mesh) -> Result<(), CliError> {
     out.add(format!("{prefix}.node"), write_node(&mesh.points, 0));
     out.add(format!("{prefix}.ele"), write_ele(&mesh.triangles, 0));
     out.commit()?;
+    Ok(())
+}
+
+/// The domain of a refinement: a .poly graph, or the points alone.
+pub fn load_domain(input: &InputArgs) -> Result<crate::io::triangle::Pslg, CliError> {
+    if input.input.ends_with(".poly") {
+        let text = crate::io::input::read_source(&input.input)?;
+        return Ok(crate::io::triangle::parse_poly(&input.input, &text)?);
+    }
+    let loaded = input.load()?;
+    let points = (0..loaded.points.len() as u32).map(|i| loaded.points.point(i)).collect();
+    Ok(crate::io::triangle::Pslg { points, segments: Vec::new(), holes: Vec::new(), base: loaded.node_base })
+}
+
+fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
+    use crate::refine::ruppert::{ruppert, RuppertOptions};
+    if a.min_angle > 34.0 {
+        eprintln!("sadr: warning: Ruppert's algorithm is only guaranteed to terminate for minimum angles up to about 20.7°, and rarely does above 34°; the Steiner budget ({}) ends the run", a.budget);
+    }
+    let max_area = match a.max_area {
+        Some(m) if m > 0.0 && m.is_finite() => Some(rug::Rational::from_f64(m).ok_or_else(|| CliError::new("--max-area must be finite"))?),
+        Some(m) => return Err(CliError::new(format!("--max-area must be positive, got {m}"))),
+        None => None,
+    };
+    let domain = load_domain(&a.input)?;
+    let n_input = domain.points.len();
+    let opts = RuppertOptions { bound: bound.clone(), max_area, mode: if a.exact { Steiner::Exact } else { Steiner::Rounded }, budget: a.budget, convex_hull: a.convex_hull };
+    let r = ruppert(domain.points, &domain.segments, &domain.holes, opts, |s, n| eprintln!("refine: {s} Steiner points, {n} points")).map_err(CliError::new)?;
+    let approx: Vec<[f64; 2]> = r.mesh.points.iter().map(|p| p.approx()).collect();
+    let q = quality(&r.mesh.points, &approx, &r.mesh.triangles, &bound);
+    if let Some(prefix) = &a.output {
+        let mut out = OutputSet::new();
+        out.add(format!("{prefix}.node"), write_node(&r.mesh.points, 0));
+        out.add(format!("{prefix}.ele"), write_ele(&r.mesh.triangles, 0));
+        out.add(format!("{prefix}.poly"), crate::io::triangle::write_poly(&r.mesh.points, &r.segments, &domain.holes, 0));
+        out.commit()?;
+    }
+    let used = {
+        let mut u = vec![false; r.mesh.points.len()];
+        r.mesh.triangles.iter().flatten().for_each(|&v| u[v as usize] = true);
+        u.iter().filter(|&&x| x).count()
+    };
+    if a.json {
+        println!(
+            "{}",
+            json!({
+                "algorithm": "ruppert",
+                "min_angle": a.min_angle,
+                "vertices": used,
+                "triangles": q.triangles,
+                "steiner_points": r.steiner_points,
+                "input_points": n_input,
+                "min_angle_deg": q.min_angle_deg,
+                "max_angle_deg": q.max_angle_deg,
+                "max_area": q.max_area,
+                "below_bound": r.below_bound,
+                "below_bound_reasons": r.below_bound_reasons,
+                "budget_reached": r.budget_reached,
+                "min_angle_histogram": q.min_angle_histogram,
+                "exact": a.exact,
+            })
+        );
+    } else {
+        println!("ruppert: {used} vertices ({} Steiner), {} triangles; minimum angle {:.3}°, largest area {:.4e}; {} below the bound {:?}", r.steiner_points, q.triangles, q.min_angle_deg, q.max_area, r.below_bound, r.below_bound_reasons);
+    }
     Ok(())
 }

@@ -214,6 +214,19 @@ impl PointSet {
         }
     }
 
+    /// Drops the points from index `len` on.
+    pub fn truncate(&mut self, len: usize) {
+        if len >= self.approx.len() {
+            return;
+        }
+        self.slow -= self.class[len..].iter().filter(|&&c| c != Class::Fast).count();
+        self.approx.truncate(len);
+        self.class.truncate(len);
+        if !self.exact.is_empty() {
+            self.exact.truncate(len);
+        }
+    }
+
     /// Moves point `i` to `p` (index and everything else unchanged).
     pub fn set(&mut self, i: u32, p: Point) -> Result<(), PointError> {
         let mut one = PointSet::new();

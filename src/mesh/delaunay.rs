@@ -64,6 +64,11 @@ pub struct Triangulation {
     /// Constrained edges as (min, max) vertex pairs: never flipped
     /// (`cdt`); empty for a plain Delaunay triangulation.
     constrained: std::collections::HashSet<(u32, u32)>,
+    /// Per face slot: in the meshing domain (`cdt::track_domain`); empty
+    /// when not tracked. Kept through insertions: new faces inherit the
+    /// flag of the face they were split from (flips never cross a
+    /// constrained edge, so both faces of a flip share their flag).
+    inside: Vec<bool>,
 }
 
 mod cdt;
@@ -87,6 +92,7 @@ impl Triangulation {
             rng: SplitMix64(0x5ad2),
             flip_stack: Vec::with_capacity(64),
             constrained: Default::default(),
+            inside: Vec::new(),
         };
         let first = t.seed_triangle(n as u32)?;
         for v in 0..n as u32 {
@@ -120,6 +126,7 @@ impl Triangulation {
             rng: SplitMix64(0x5ad2),
             flip_stack: Vec::new(),
             constrained: Default::default(),
+            inside: Vec::new(),
         };
         for tri in triangles {
             if t.points.orient(tri[0], tri[1], tri[2]) != Sign::Positive {
@@ -222,13 +229,17 @@ impl Triangulation {
             Location::Vertex(u) => self.duplicates.push((u, v)),
             Location::Face(f) => {
                 let opposite = self.dcel.split_face(f, v);
+                self.inherit(f, &[face(opposite[1]), face(opposite[2])]);
                 self.legalize(v, &opposite);
             }
             Location::Edge(e) => {
                 // A constrained edge split by v stays constrained in its halves.
                 let (a, b) = (self.dcel.origin(e), self.dcel.dest(e));
                 let held = !self.constrained.is_empty() && self.constrained.remove(&(a.min(b), a.max(b)));
+                let (fe, ft) = (face(e), face(self.dcel.twin(e)));
                 let opposite = self.dcel.split_edge(e, v);
+                self.inherit(fe, &[face(opposite[1])]);
+                self.inherit(ft, &[face(opposite[3])]);
                 if held {
                     self.constrained.insert((a.min(v), a.max(v)));
                     self.constrained.insert((v.min(b), v.max(b)));
@@ -308,6 +319,21 @@ impl Triangulation {
             self.points.orient(a, b, v) == Sign::Positive
         } else {
             self.points.incircle(a, b, c, v) == Sign::Positive
+        }
+    }
+
+    /// New faces take the domain flag of the face they came from.
+    fn inherit(&mut self, from: u32, new: &[u32]) {
+        if self.inside.is_empty() {
+            return;
+        }
+        let n = self.dcel.face_slots() as usize;
+        if self.inside.len() < n {
+            self.inside.resize(n, false);
+        }
+        let flag = self.inside[from as usize];
+        for &f in new {
+            self.inside[f as usize] = flag;
         }
     }
 

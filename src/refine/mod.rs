@@ -11,6 +11,7 @@
 
 pub mod iterative;
 pub mod quality;
+pub mod ruppert;
 
 pub use iterative::{Mesh, Steiner};
 pub use quality::AngleBound;

@@ -11,7 +11,7 @@
 //! new edges, never across a constrained edge, restore the constrained
 //! Delaunay property. Every decision is an exact orientation or incircle.
 
-use super::{Sign, Triangulation};
+use super::{Location, Sign, Triangulation};
 use crate::geom::Point;
 use crate::mesh::dcel::{face, next, GHOST};
 use rug::Rational;
@@ -248,6 +248,117 @@ impl Triangulation {
                 [(a, b), (b, c), (c, a)].iter().all(|&(x, y)| orient_exact(&h(x), &h(y), &hp) != Sign::Negative)
             }
         })
+    }
+
+    /// Keeps `inside` (from [`Triangulation::domain`]) up to date through
+    /// later insertions.
+    pub fn track_domain(&mut self, inside: Vec<bool>) {
+        self.inside = inside;
+        if self.inside.is_empty() {
+            self.inside.push(false); // tracking on, with no face inside
+        }
+    }
+
+    /// Whether face slot f is a live face of the tracked domain.
+    pub fn in_domain(&self, f: u32) -> bool {
+        self.dcel.is_live(f) && !self.dcel.is_ghost_face(f) && self.inside.get(f as usize).copied().unwrap_or(false)
+    }
+
+    /// The tracked domain's faces (slots).
+    pub fn domain_faces(&self) -> Vec<u32> {
+        (0..self.dcel.face_slots()).filter(|&f| self.in_domain(f)).collect()
+    }
+
+    /// Appends a point to the point set (not yet a vertex); its index.
+    pub fn push_point(&mut self, p: Point) -> Result<u32, String> {
+        let v = self.points.push(p).map_err(|e| e.to_string())?;
+        self.dcel.reserve_vertices(v as usize + 1);
+        Ok(v)
+    }
+
+    /// Removes the last pushed point, which must not have been inserted.
+    pub fn pop_point(&mut self) {
+        let n = self.points.len();
+        if n > 0 {
+            self.points.truncate(n - 1);
+        }
+    }
+
+    /// Inserts pushed point v (Lawson's flips, never across a constraint).
+    pub fn insert_point(&mut self, v: u32) -> Location {
+        self.insert_vertex(v)
+    }
+
+    /// The faces around vertex v (real ones).
+    pub fn faces_around(&self, v: u32) -> Vec<u32> {
+        self.dcel.outgoing(v).map(face).filter(|&f| !self.dcel.is_ghost_face(f)).collect()
+    }
+
+    /// The vertices of face slot f.
+    pub fn face_vertices(&self, f: u32) -> [u32; 3] {
+        self.dcel.face_vertices(f)
+    }
+
+    /// The faces in conflict with pushed point v that are reachable from
+    /// face f without crossing a constrained edge (Bowyer–Watson's cavity
+    /// in the constrained triangulation), and the constrained edges on its
+    /// boundary as half-edges with the cavity on their left. `None` when
+    /// the cavity reaches outside the convex hull.
+    pub fn constrained_cavity(&self, f: u32, v: u32) -> Option<(Vec<u32>, Vec<u32>)> {
+        let d = &self.dcel;
+        let mut faces = vec![f];
+        let mut seen = std::collections::HashSet::from([f]);
+        let mut walls = Vec::new();
+        let mut k = 0;
+        while k < faces.len() {
+            let g = faces[k];
+            k += 1;
+            for e in [3 * g, 3 * g + 1, 3 * g + 2] {
+                if self.is_constrained(e) {
+                    walls.push(e);
+                    continue;
+                }
+                let h = face(d.twin(e));
+                if seen.contains(&h) || !self.in_conflict(h, v) {
+                    continue;
+                }
+                if d.is_ghost_face(h) {
+                    return None;
+                }
+                seen.insert(h);
+                faces.push(h);
+            }
+        }
+        Some((faces, walls))
+    }
+
+    /// Whether pushed point v lies in the closed face f (exact orientations).
+    pub fn face_contains(&self, f: u32, v: u32) -> bool {
+        let [a, b, c] = self.dcel.face_vertices(f);
+        [(a, b), (b, c), (c, a)].iter().all(|&(x, y)| self.points.orient(x, y, v) != Sign::Negative)
+    }
+
+    /// The edge (origin, destination) of half-edge e.
+    pub fn edge_ends(&self, e: u32) -> (u32, u32) {
+        (self.dcel.origin(e), self.dcel.dest(e))
+    }
+
+    /// The apexes of the faces on both sides of the edge a–b (GHOST left out).
+    pub fn apexes(&self, a: u32, b: u32) -> Vec<u32> {
+        [self.apex(a, b), self.apex(b, a)].into_iter().flatten().filter(|&w| w != GHOST).collect()
+    }
+
+    /// Constrains the convex hull's edges.
+    pub fn constrain_hull(&mut self) {
+        let h = self.hull();
+        for k in 0..h.len() {
+            self.constrained.insert(key(h[k], h[(k + 1) % h.len()]));
+        }
+    }
+
+    /// Whether a–b is a constrained edge.
+    pub fn is_constrained_pair(&self, a: u32, b: u32) -> bool {
+        self.constrained.contains(&key(a, b))
     }
 
     /// The faces of `domain` as counter-clockwise triangles.

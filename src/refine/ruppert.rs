@@ -1,0 +1,294 @@
+//! Ruppert's Delaunay refinement (the thesis's Algorithm 1), on the
+//! constrained Delaunay triangulation of a planar straight-line graph.
+//!
+//! 1. Every encroached subsegment (a vertex strictly inside its diametral
+//!    circle: (a - p)·(b - p) < 0, exact) is split at its midpoint, which is
+//!    exact and exactly on the segment.
+//! 2. A bad triangle of the domain (an angle below the bound, decided
+//!    exactly; or twice its area above twice the area bound, exactly) gets
+//!    its circumcentre c (exact, or rounded to the nearest f64 by default).
+//!    The cavity of c (faces whose circumcircle holds c, reachable without
+//!    crossing a subsegment) decides: if c encroaches a subsegment on the
+//!    cavity's boundary, or lies beyond one (not visible), those subsegments
+//!    are split instead and the triangle waits; else c is inserted.
+//! 3. Exemptions: a triangle whose every angle below the bound lies between
+//!    two subsegments at one vertex (a small input angle cannot be
+//!    improved); a circumcentre that rounds onto an existing vertex. A
+//!    Steiner budget ends the run. Both are reported.
+//!
+//! Not yet: Ruppert's concentric shells and Chew's off-centres.
+
+use super::iterative::{Mesh, Steiner};
+use super::quality::AngleBound;
+use crate::exact::{to_f64_nearest, Sign};
+use crate::geom::approx::ef_point;
+use crate::geom::construct::circumcircle;
+use crate::geom::{Point, PointSet};
+use crate::mesh::{Location, Triangulation};
+use rug::Rational;
+use std::collections::{BTreeMap, VecDeque};
+
+#[derive(Clone, Debug)]
+pub struct RuppertOptions {
+    pub bound: AngleBound,
+    /// Triangles with a larger area are split.
+    pub max_area: Option<Rational>,
+    pub mode: Steiner,
+    /// At most this many Steiner points.
+    pub budget: usize,
+    /// Keep the whole convex hull as the domain (hull edges become segments).
+    pub convex_hull: bool,
+}
+
+#[derive(Clone, Debug)]
+pub struct RuppertResult {
+    /// The domain's triangles over all points (input points first).
+    pub mesh: Mesh,
+    /// The subsegments (pieces of the input segments), as point pairs.
+    pub segments: Vec<(u32, u32)>,
+    pub steiner_points: usize,
+    /// Triangles of the result still worse than the bound, by reason.
+    pub below_bound: usize,
+    pub below_bound_reasons: BTreeMap<&'static str, usize>,
+    pub budget_reached: bool,
+}
+
+/// Whether p is strictly inside the diametral circle of a–b.
+fn encroaches(a: &Point, b: &Point, p: &Point) -> bool {
+    let (ea, eb, ep) = (ef_point(a), ef_point(b), ef_point(p));
+    let dot = (ea[0] - ep[0]) * (eb[0] - ep[0]) + (ea[1] - ep[1]) * (eb[1] - ep[1]);
+    if let Some(s) = dot.sign() {
+        return s == Sign::Negative;
+    }
+    let d = Rational::from(&a.x - &p.x) * Rational::from(&b.x - &p.x) + Rational::from(&a.y - &p.y) * Rational::from(&b.y - &p.y);
+    d < 0
+}
+
+/// Twice the area of (a, b, c), exactly.
+fn twice_area(a: &Point, b: &Point, c: &Point) -> Rational {
+    Rational::from(&b.x - &a.x) * Rational::from(&c.y - &a.y) - Rational::from(&b.y - &a.y) * Rational::from(&c.x - &a.x)
+}
+
+struct State {
+    t: Triangulation,
+    opts: RuppertOptions,
+    segs: VecDeque<(u32, u32, bool)>,
+    tris: VecDeque<[u32; 3]>,
+    steiner: usize,
+    budget_reached: bool,
+    twice_max: Option<Rational>,
+}
+
+impl State {
+    fn pt(&self, v: u32) -> Point {
+        self.t.points().point(v)
+    }
+
+    fn encroached(&self, a: u32, b: u32) -> bool {
+        let (pa, pb) = (self.pt(a), self.pt(b));
+        self.t.apexes(a, b).into_iter().any(|w| encroaches(&pa, &pb, &self.pt(w)))
+    }
+
+    /// Why the triangle is bad: Some(true) skinny (not exempt), Some(false)
+    /// too large, None good or exempt.
+    fn bad(&self, tri: [u32; 3]) -> Option<bool> {
+        let p = tri.map(|v| self.pt(v));
+        if let Some(m) = &self.twice_max {
+            if twice_area(&p[0], &p[1], &p[2]) > *m {
+                return Some(false);
+            }
+        }
+        let mut skinny = false;
+        for k in 0..3 {
+            let (w, x, y) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
+            if self.opts.bound.angle_below(&p[k], &p[(k + 1) % 3], &p[(k + 2) % 3]) {
+                let corner = self.t.is_constrained_pair(w, x) && self.t.is_constrained_pair(w, y);
+                if !corner {
+                    skinny = true;
+                }
+            }
+        }
+        skinny.then_some(true)
+    }
+
+    /// The face slot of a triangle given by its vertices, if still a face.
+    fn face_of(&self, tri: [u32; 3]) -> Option<u32> {
+        let e = self.t.half_edge(tri[0], tri[1])?;
+        let f = e / 3;
+        let fv = self.t.face_vertices(f);
+        (fv.contains(&tri[2]) && self.t.in_domain(f)).then_some(f)
+    }
+
+    /// Queues what a new vertex v may have made bad or encroached.
+    fn after_insert(&mut self, v: u32) {
+        for f in self.t.faces_around(v) {
+            let fv = self.t.face_vertices(f);
+            if self.t.in_domain(f) {
+                self.tris.push_back(fv);
+            }
+            for k in 0..3 {
+                let (a, b) = (fv[k], fv[(k + 1) % 3]);
+                if self.t.is_constrained_pair(a, b) {
+                    self.segs.push_back((a, b, false));
+                }
+            }
+        }
+    }
+
+    /// Whether the budget allows one more Steiner point.
+    fn can_spend(&mut self) -> bool {
+        if self.steiner >= self.opts.budget {
+            self.budget_reached = true;
+            return false;
+        }
+        true
+    }
+
+    /// Splits the subsegment a–b at its exact midpoint.
+    fn split_segment(&mut self, a: u32, b: u32) -> Result<(), String> {
+        let (pa, pb) = (self.pt(a), self.pt(b));
+        let m = Point::new(Rational::from(&pa.x + &pb.x) / 2u32, Rational::from(&pa.y + &pb.y) / 2u32);
+        let v = self.t.push_point(m)?;
+        match self.t.insert_point(v) {
+            Location::Edge(_) => {}
+            other => return Err(format!("the midpoint of {a}-{b} was found at {other:?}")),
+        }
+        self.after_insert(v);
+        Ok(())
+    }
+
+    /// Handles one bad triangle (face f): insert its circumcentre (true) or
+    /// queue the subsegments in its way (false), or neither (exempt: Err
+    /// with the reason in Ok(None)).
+    fn split_triangle(&mut self, f: u32, tri: [u32; 3]) -> Result<Option<bool>, String> {
+        let p = tri.map(|v| self.pt(v));
+        let Some((c, _)) = circumcircle(&p[0], &p[1], &p[2]) else { return Ok(None) };
+        let c = match self.opts.mode {
+            Steiner::Exact => c,
+            Steiner::Rounded => Point::new(
+                Rational::from_f64(to_f64_nearest(&c.x)).unwrap_or(c.x),
+                Rational::from_f64(to_f64_nearest(&c.y)).unwrap_or(c.y),
+            ),
+        };
+        let v = self.t.push_point(c.clone())?;
+        let Some((faces, walls)) = self.t.constrained_cavity(f, v) else {
+            self.t.pop_point();
+            return Ok(None);
+        };
+        let visible = faces.iter().any(|&g| self.t.face_contains(g, v));
+        let mut blocking = Vec::new();
+        for &e in &walls {
+            let (a, b) = self.t.edge_ends(e);
+            let beyond = self.t.points().orient(a, b, v) == Sign::Negative;
+            if encroaches(&self.pt(a), &self.pt(b), &c) || (!visible && beyond) {
+                blocking.push((a, b));
+            }
+        }
+        if !blocking.is_empty() {
+            self.t.pop_point();
+            for (a, b) in blocking {
+                self.segs.push_back((a, b, true));
+            }
+            self.tris.push_back(tri);
+            return Ok(Some(false));
+        }
+        if !visible {
+            self.t.pop_point();
+            return Ok(None);
+        }
+        match self.t.insert_point(v) {
+            Location::Vertex(_) => Ok(None), // rounded onto a vertex
+            _ => {
+                self.after_insert(v);
+                Ok(Some(true))
+            }
+        }
+    }
+}
+
+/// Refines the constrained Delaunay triangulation of the graph.
+pub fn ruppert(
+    points: Vec<Point>,
+    segments: &[(u32, u32)],
+    holes: &[Point],
+    opts: RuppertOptions,
+    mut progress: impl FnMut(usize, usize),
+) -> Result<RuppertResult, String> {
+    let set = PointSet::from_points(points).map_err(|e| e.to_string())?;
+    let mut t = Triangulation::constrained(set, segments)?;
+    if opts.convex_hull || segments.is_empty() {
+        t.constrain_hull();
+    }
+    let inside = t.domain(holes, opts.convex_hull || segments.is_empty());
+    t.track_domain(inside);
+    let twice_max = opts.max_area.as_ref().map(|m| Rational::from(m * 2u32));
+    let mut s = State { segs: VecDeque::new(), tris: VecDeque::new(), steiner: 0, budget_reached: false, twice_max, opts, t };
+    s.segs.extend(s.t.constrained_edges().into_iter().map(|(a, b)| (a, b, false)));
+    let faces = s.t.domain_faces();
+    s.tris.extend(faces.into_iter().map(|f| s.t.face_vertices(f)));
+    let mut exempt: BTreeMap<[u32; 3], &'static str> = BTreeMap::new();
+    let mut reported = 0;
+    'refine: loop {
+        while let Some((a, b, forced)) = s.segs.pop_front() {
+            if !s.t.is_constrained_pair(a, b) || s.t.half_edge(a, b).is_none() {
+                continue; // already split
+            }
+            if !forced && !s.encroached(a, b) {
+                continue;
+            }
+            if !s.can_spend() {
+                break 'refine;
+            }
+            s.split_segment(a, b)?;
+            s.steiner += 1;
+        }
+        let Some(tri) = s.tris.pop_front() else { break };
+        let Some(f) = s.face_of(tri) else { continue };
+        if s.bad(tri).is_none() || exempt.contains_key(&tri) {
+            continue;
+        }
+        if !s.can_spend() {
+            break;
+        }
+        match s.split_triangle(f, tri)? {
+            Some(true) => s.steiner += 1,
+            Some(false) => {}
+            None => {
+                exempt.insert(tri, "circumcentre not insertable (rounded onto a vertex or outside)");
+            }
+        }
+        if s.steiner >= reported + 4096 {
+            reported = s.steiner;
+            progress(s.steiner, s.t.num_points());
+        }
+    }
+    // What remains below the bound, and why.
+    let mut reasons: BTreeMap<&'static str, usize> = BTreeMap::new();
+    let mut below = 0;
+    let faces = s.t.domain_faces();
+    let tris: Vec<[u32; 3]> = faces.iter().map(|&f| s.t.face_vertices(f)).collect();
+    for &tri in &tris {
+        let p = tri.map(|v| s.pt(v));
+        if !s.opts.bound.skinny([&p[0], &p[1], &p[2]]) {
+            continue;
+        }
+        below += 1;
+        let reason = if s.bad(tri).is_none() {
+            "small input angle"
+        } else if let Some(r) = exempt.get(&tri) {
+            r
+        } else {
+            "Steiner budget reached"
+        };
+        *reasons.entry(reason).or_default() += 1;
+    }
+    let points: Vec<Point> = (0..s.t.num_points() as u32).map(|v| s.pt(v)).collect();
+    Ok(RuppertResult {
+        segments: s.t.constrained_edges(),
+        steiner_points: s.steiner,
+        below_bound: below,
+        below_bound_reasons: reasons,
+        budget_reached: s.budget_reached,
+        mesh: Mesh { points, triangles: tris },
+    })
+}
