@@ -23,6 +23,44 @@ pub enum What {
     FreeRegion(FreeRegionBench),
     /// Certified relocation (with its certificate) of every interior node of N uniform points, then the checker on each certificate.
     Relocate(RelocateBench),
+    /// Ruppert's refinement of the unit square with the hole [0.4, 0.6]² (minimum angle, maximum area).
+    Refine(RefineBench),
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct RefineBench {
+    #[arg(long, default_value_t = 30.0)]
+    pub min_angle: f64,
+    #[arg(long, default_value_t = 1.5e-6)]
+    pub max_area: f64,
+    /// Print {"seconds", "vertices", "triangles", "min_angle_deg"}.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The benchmark domain as a .poly text (read and parsed inside the timing).
+pub const SQUARE_WITH_HOLE: &str = "8 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 0.4 0.4\n6 0.6 0.4\n7 0.6 0.6\n8 0.4 0.6\n8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n1\n1 0.5 0.5\n";
+
+fn bench_refine(b: RefineBench) -> Result<(), CliError> {
+    use crate::refine::iterative::Steiner;
+    use crate::refine::ruppert::{ruppert, RuppertOptions};
+    use crate::refine::AngleBound;
+    let bound = AngleBound::new(b.min_angle).ok_or_else(|| CliError::new("--min-angle must be in (0, 90)"))?;
+    let max_area = rug::Rational::from_f64(b.max_area).filter(|m| *m > 0).ok_or_else(|| CliError::new("--max-area must be positive"))?;
+    let start = Instant::now();
+    let pslg = crate::io::triangle::parse_poly("square-with-hole.poly", SQUARE_WITH_HOLE)?;
+    let opts = RuppertOptions { bound: bound.clone(), max_area: Some(max_area), mode: Steiner::Rounded, budget: usize::MAX, convex_hull: false };
+    let r = ruppert(pslg.points, &pslg.segments, &pslg.holes, opts, |_, _| {}).map_err(CliError::new)?;
+    let seconds = start.elapsed().as_secs_f64();
+    let approx: Vec<[f64; 2]> = r.mesh.points.iter().map(|p| p.approx()).collect();
+    let q = crate::refine::quality::quality(&r.mesh.points, &approx, &r.mesh.triangles, &bound);
+    let vertices = r.mesh.points.len();
+    if b.json {
+        println!("{{\"seconds\": {seconds:.6}, \"vertices\": {vertices}, \"triangles\": {}, \"min_angle_deg\": {:.6}, \"below_bound\": {}}}", q.triangles, q.min_angle_deg, r.below_bound);
+    } else {
+        println!("refine (ruppert): {vertices} vertices, {} triangles in {seconds:.3} s; minimum angle {:.3}°", q.triangles, q.min_angle_deg);
+    }
+    Ok(())
 }
 
 #[derive(ClapArgs, Debug)]
@@ -169,6 +207,7 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
 pub fn run(a: Args) -> Result<(), CliError> {
     match a.what {
         What::Relocate(b) => bench_relocate(b),
+        What::Refine(b) => bench_refine(b),
         What::FreeRegion(b) => {
             let s = b.size;
             if s.n < 3 {

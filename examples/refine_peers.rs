@@ -1,0 +1,47 @@
+//! Ruppert-style refinement of the unit square with the hole [0.4, 0.6]²
+//! by sadr and by spade, in one process each:
+//! `cargo run --release --example refine_peers -- sadr|spade [MAX_AREA] [MIN_ANGLE]`
+//! prints {"peer", "seconds", "vertices", "triangles"} (triangles in the domain).
+
+use spade::{ConstrainedDelaunayTriangulation, Point2, RefinementParameters, AngleLimit, Triangulation as _};
+use std::time::Instant;
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let peer = args.get(1).map(String::as_str).unwrap_or("sadr");
+    let area: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1.5e-6);
+    let angle: f64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(30.0);
+    let start = Instant::now();
+    let (vertices, triangles) = match peer {
+        "sadr" => {
+            use sadr::refine::{iterative::Steiner, ruppert::{ruppert, RuppertOptions}, AngleBound};
+            let pslg = sadr::io::triangle::parse_poly("domain", sadr::cli::bench::SQUARE_WITH_HOLE).expect("poly");
+            let opts = RuppertOptions { bound: AngleBound::new(angle).expect("angle"), max_area: rug::Rational::from_f64(area), mode: Steiner::Rounded, budget: usize::MAX, convex_hull: false };
+            let r = ruppert(pslg.points, &pslg.segments, &pslg.holes, opts, |_, _| {}).expect("refine");
+            (r.mesh.points.len(), r.mesh.triangles.len())
+        }
+        "spade" => {
+            let mut t = ConstrainedDelaunayTriangulation::<Point2<f64>>::new();
+            let square = |lo: f64, hi: f64| [Point2::new(lo, lo), Point2::new(hi, lo), Point2::new(hi, hi), Point2::new(lo, hi)];
+            for ring in [square(0.0, 1.0), square(0.4, 0.6)] {
+                let h: Vec<_> = ring.iter().map(|&p| t.insert(p).expect("insert")).collect();
+                for k in 0..4 {
+                    t.add_constraint(h[k], h[(k + 1) % 4]);
+                }
+            }
+            let params = RefinementParameters::<f64>::new()
+                .with_angle_limit(AngleLimit::from_deg(angle))
+                .with_max_allowed_area(area)
+                .exclude_outer_faces(true)
+                .with_max_additional_vertices(50_000_000);
+            let result = t.refine(params);
+            (t.num_vertices(), t.num_inner_faces() - result.excluded_faces.len())
+        }
+        other => {
+            eprintln!("unknown peer {other}: sadr or spade");
+            std::process::exit(2);
+        }
+    };
+    let seconds = start.elapsed().as_secs_f64();
+    println!("{{\"peer\": \"{peer}\", \"seconds\": {seconds:.4}, \"vertices\": {vertices}, \"triangles\": {triangles}}}");
+}
