@@ -3,7 +3,9 @@
 //! `cargo run --release --example refine_peers -- sadr|spade [MAX_AREA] [MIN_ANGLE]`
 //! prints {"peer", "seconds", "vertices", "triangles"} (triangles in the domain).
 
-use spade::{ConstrainedDelaunayTriangulation, Point2, RefinementParameters, AngleLimit, Triangulation as _};
+use spade::{
+    AngleLimit, ConstrainedDelaunayTriangulation, Point2, RefinementParameters, Triangulation as _,
+};
 use std::time::Instant;
 
 fn main() {
@@ -14,15 +16,34 @@ fn main() {
     let start = Instant::now();
     let (vertices, triangles) = match peer {
         "sadr" => {
-            use sadr::refine::{iterative::Steiner, ruppert::{ruppert, RuppertOptions}, AngleBound};
-            let pslg = sadr::io::triangle::parse_poly("domain", sadr::cli::bench::SQUARE_WITH_HOLE).expect("poly");
-            let opts = RuppertOptions { bound: AngleBound::new(angle).expect("angle"), max_area: rug::Rational::from_f64(area), mode: Steiner::Rounded, budget: usize::MAX, convex_hull: false };
-            let r = ruppert(pslg.points, &pslg.segments, &pslg.holes, opts, |_, _| {}).expect("refine");
+            use sadr::refine::{
+                iterative::Steiner,
+                ruppert::{ruppert, RuppertOptions},
+                AngleBound,
+            };
+            let pslg = sadr::io::triangle::parse_poly("domain", sadr::cli::bench::SQUARE_WITH_HOLE)
+                .expect("poly");
+            let opts = RuppertOptions {
+                bound: AngleBound::new(angle).expect("angle"),
+                max_area: rug::Rational::from_f64(area),
+                mode: Steiner::Rounded,
+                budget: usize::MAX,
+                convex_hull: false,
+            };
+            let r =
+                ruppert(pslg.points, &pslg.segments, &pslg.holes, opts, |_, _| {}).expect("refine");
             (r.mesh.points.len(), r.mesh.triangles.len())
         }
         "spade" => {
             let mut t = ConstrainedDelaunayTriangulation::<Point2<f64>>::new();
-            let square = |lo: f64, hi: f64| [Point2::new(lo, lo), Point2::new(hi, lo), Point2::new(hi, hi), Point2::new(lo, hi)];
+            let square = |lo: f64, hi: f64| {
+                [
+                    Point2::new(lo, lo),
+                    Point2::new(hi, lo),
+                    Point2::new(hi, hi),
+                    Point2::new(lo, hi),
+                ]
+            };
             for ring in [square(0.0, 1.0), square(0.4, 0.6)] {
                 let h: Vec<_> = ring.iter().map(|&p| t.insert(p).expect("insert")).collect();
                 for k in 0..4 {
@@ -35,7 +56,10 @@ fn main() {
                 .exclude_outer_faces(true)
                 .with_max_additional_vertices(50_000_000);
             let result = t.refine(params);
-            (t.num_vertices(), t.num_inner_faces() - result.excluded_faces.len())
+            (
+                t.num_vertices(),
+                t.num_inner_faces() - result.excluded_faces.len(),
+            )
         }
         other => {
             eprintln!("unknown peer {other}: sadr or spade");

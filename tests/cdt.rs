@@ -5,6 +5,7 @@ mod common;
 
 use common::{grid_subset, q, uniform};
 use rug::Rational;
+use sadr::geom::predicates::orient_rational;
 use sadr::geom::{Point, PointSet};
 use sadr::io::triangle::parse_poly;
 use sadr::mesh::Triangulation;
@@ -15,11 +16,6 @@ fn pt(x: &str, y: &str) -> Point {
 
 fn cdt(points: Vec<Point>, segments: &[(u32, u32)]) -> Result<Triangulation, String> {
     Triangulation::constrained(PointSet::from_points(points).expect("points"), segments)
-}
-
-fn twice_area(t: &Triangulation, tri: &[u32; 3]) -> Rational {
-    let [a, b, c] = tri.map(|v| t.points().point(v));
-    Rational::from(&b.x - &a.x) * Rational::from(&c.y - &a.y) - Rational::from(&b.y - &a.y) * Rational::from(&c.x - &a.x)
 }
 
 #[test]
@@ -36,7 +32,14 @@ fn square_with_a_square_hole() {
     // A polygon with one hole and 8 vertices: 8 + 2·1 - 2 = 8 triangles,
     // of total area exactly 1 - 0.2² = 24/25.
     assert_eq!(tris.len(), 8);
-    let area: Rational = tris.iter().map(|tr| twice_area(&t, tr)).sum::<Rational>() / 2u32;
+    let area: Rational = tris
+        .iter()
+        .map(|tr| {
+            let [a, b, c] = tr.map(|v| t.points().point(v));
+            orient_rational(&a, &b, &c)
+        })
+        .sum::<Rational>()
+        / 2u32;
     assert_eq!(area, Rational::from((24, 25)));
     // Keeping the hull still removes the hole.
     let dom = t.domain(&p.holes, true);
@@ -47,7 +50,14 @@ fn square_with_a_square_hole() {
 
 #[test]
 fn a_vertex_on_a_segment_splits_it() {
-    let pts = vec![pt("0", "0"), pt("2", "0"), pt("1", "0"), pt("1", "1"), pt("1", "-1"), pt("3", "1")];
+    let pts = vec![
+        pt("0", "0"),
+        pt("2", "0"),
+        pt("1", "0"),
+        pt("1", "1"),
+        pt("1", "-1"),
+        pt("3", "1"),
+    ];
     let mut t = Triangulation::new(PointSet::from_points(pts).expect("p")).expect("dt");
     let pieces = t.insert_segment(0, 1).expect("segment");
     assert_eq!(pieces, vec![(0, 2), (2, 1)]);
@@ -57,7 +67,13 @@ fn a_vertex_on_a_segment_splits_it() {
 
 #[test]
 fn crossing_segments_are_an_error() {
-    let pts = vec![pt("0", "0"), pt("2", "2"), pt("0", "2"), pt("2", "0"), pt("1", "3")];
+    let pts = vec![
+        pt("0", "0"),
+        pt("2", "2"),
+        pt("0", "2"),
+        pt("2", "0"),
+        pt("1", "3"),
+    ];
     let e = cdt(pts, &[(0, 1), (2, 3)]).unwrap_err();
     assert!(e.contains("intersect"), "{e}");
 }
@@ -69,11 +85,16 @@ fn random_case(points: Vec<Point>, seed: u64, tries: usize) {
     let n = points.len() as u32;
     let mut r = sadr::mesh::order::SplitMix64(seed);
     let orient = |a: &Point, b: &Point, c: &Point| {
-        (Rational::from(&b.x - &a.x) * Rational::from(&c.y - &a.y) - Rational::from(&b.y - &a.y) * Rational::from(&c.x - &a.x)).cmp0()
+        (Rational::from(&b.x - &a.x) * Rational::from(&c.y - &a.y)
+            - Rational::from(&b.y - &a.y) * Rational::from(&c.x - &a.x))
+        .cmp0()
     };
     let mut segs: Vec<(u32, u32)> = Vec::new();
     for _ in 0..tries {
-        let (a, b) = ((r.next_u64() % n as u64) as u32, (r.next_u64() % n as u64) as u32);
+        let (a, b) = (
+            (r.next_u64() % n as u64) as u32,
+            (r.next_u64() % n as u64) as u32,
+        );
         if a == b || points[a as usize] == points[b as usize] {
             continue;
         }

@@ -205,7 +205,7 @@ fn bad_inputs_fail_cleanly() {
     rejects("malformed", "a.txt", "0 0\n1 1\n2 x\n", "a.txt:3:");
     rejects("fields", "a.txt", "0 0\n1 1 1\n", "a.txt:2:");
     rejects("zero-den", "a.txt", "0 0\n1/0 1\n2 3\n", "zero denominator");
-    rejects("poly", "a.poly", "0 2 0 0\n", "not .poly");
+    rejects("poly", "a.poly", "0 2 0 0\n", "separate .node");
     rejects("ele", "a.ele", "1 3 0\n", "not .ele");
     rejects("json", "a.json", "{\"points\": [[0, 0], [1]]}", "points[1]");
     rejects(
@@ -443,16 +443,41 @@ fn relocate_and_check_contracts() {
     let dir = tmp("relocate");
     let input = write(&dir, "sq.txt", "0 0\n2 0\n2 2\n0 2\n1 1\n3 1\n");
     let cert = dir.join("c.json").to_string_lossy().into_owned();
-    let o = sadr(&["relocate", &input, "--node", "4", "--method", "lec", "--json", "--certificate", &cert], None);
+    let o = sadr(
+        &[
+            "relocate",
+            &input,
+            "--node",
+            "4",
+            "--method",
+            "lec",
+            "--json",
+            "--certificate",
+            &cert,
+        ],
+        None,
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
-    for key in ["node", "method", "centroid", "inside", "target", "target_approx", "stability_radius_before", "stability_radius_after", "neighbours_rho_down"] {
+    for key in [
+        "node",
+        "method",
+        "centroid",
+        "inside",
+        "target",
+        "target_approx",
+        "stability_radius_before",
+        "stability_radius_after",
+        "neighbours_rho_down",
+    ] {
         assert!(v.get(key).is_some(), "missing {key}");
     }
     assert_eq!(v["method"], "lec");
     assert_eq!(v["inside"], true);
     let target = v["target"].as_array().expect("target");
-    assert!(target.iter().all(|c| c.as_str().is_some_and(|s| s.parse::<rug::Rational>().is_ok())));
+    assert!(target.iter().all(|c| c
+        .as_str()
+        .is_some_and(|s| s.parse::<rug::Rational>().is_ok())));
     let ok = sadr(&["check", &cert], None);
     assert_eq!(ok.status.code(), Some(0), "{}", stdout(&ok));
     // Tampered: the target moved to a far point.
@@ -464,11 +489,25 @@ fn relocate_and_check_contracts() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("does not hold"), "{}", stderr(&o));
     // Malformed: exit 2.
-    let broken = write(&dir, "broken.json", "{\"format\": \"sadr-certificate/1\", \"points\": 3}");
+    let broken = write(
+        &dir,
+        "broken.json",
+        "{\"format\": \"sadr-certificate/1\", \"points\": 3}",
+    );
     assert_eq!(sadr(&["check", &broken], None).status.code(), Some(2));
-    assert_eq!(sadr(&["check", &dir.join("none.json").to_string_lossy()], None).status.code(), Some(2));
+    assert_eq!(
+        sadr(&["check", &dir.join("none.json").to_string_lossy()], None)
+            .status
+            .code(),
+        Some(2)
+    );
     // cg: the centroid box as [[xlo, xhi], [ylo, yhi]].
-    let o = sadr(&["relocate", &input, "--node", "4", "--method", "cg", "--json"], None);
+    let o = sadr(
+        &[
+            "relocate", &input, "--node", "4", "--method", "cg", "--json",
+        ],
+        None,
+    );
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
     let b = v["centroid"].as_array().expect("box");
     assert_eq!(b.len(), 2);
@@ -481,7 +520,20 @@ fn relocate_and_check_contracts() {
 
 #[test]
 fn study_stability_json_contract() {
-    let o = sadr(&["study", "stability", "--sets", "2", "--points", "40", "--seed", "5", "--json"], None);
+    let o = sadr(
+        &[
+            "study",
+            "stability",
+            "--sets",
+            "2",
+            "--points",
+            "40",
+            "--seed",
+            "5",
+            "--json",
+        ],
+        None,
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stderr(&o).contains("set 2/2"), "progress on stderr");
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
@@ -491,7 +543,17 @@ fn study_stability_json_contract() {
     for g in ["interior", "hull_adjacent"] {
         let grp = &v["groups"][g];
         assert!(grp["nodes"].as_u64().expect("nodes") > 0);
-        for k in ["reflex_link", "thesis_lateral_differs", "thesis_lateral_empty", "disconnected", "star_shaped", "cg_outside", "rho_cg_below_p", "rho_lec_below_p", "neighbour_rho_falls"] {
+        for k in [
+            "reflex_link",
+            "thesis_lateral_differs",
+            "thesis_lateral_empty",
+            "disconnected",
+            "star_shaped",
+            "cg_outside",
+            "rho_cg_below_p",
+            "rho_lec_below_p",
+            "neighbour_rho_falls",
+        ] {
             let x = grp[k].as_f64().unwrap_or(-1.0);
             assert!((0.0..=1.0).contains(&x), "{g}.{k} = {x}");
         }
@@ -505,10 +567,33 @@ fn refine_json_and_outputs() {
     let dir = tmp("refine");
     let input = write(&dir, "p.txt", "0 0\n4 0\n4 3\n0 3\n1 1\n3 2\n2 0.5\n");
     let prefix = dir.join("out").to_string_lossy().into_owned();
-    let o = sadr(&["refine", &input, "--algorithm", "cg", "--min-angle", "20", "--iterations", "2", "--exact", "-o", &prefix, "--json"], None);
+    let o = sadr(
+        &[
+            "refine",
+            &input,
+            "--algorithm",
+            "cg",
+            "--min-angle",
+            "20",
+            "--iterations",
+            "2",
+            "--exact",
+            "-o",
+            &prefix,
+            "--json",
+        ],
+        None,
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
-    for k in ["vertices", "triangles", "min_angle_deg", "max_area", "steiner_points", "below_bound"] {
+    for k in [
+        "vertices",
+        "triangles",
+        "min_angle_deg",
+        "max_area",
+        "steiner_points",
+        "below_bound",
+    ] {
         assert!(v.get(k).is_some(), "missing {k}");
     }
     let rows = v["iterations"].as_array().expect("table");
@@ -520,7 +605,10 @@ fn refine_json_and_outputs() {
     let node = std::fs::read_to_string(format!("{prefix}.node")).expect("node written");
     assert!(node.contains('/'), "exact thirds are written as fractions");
     assert!(std::fs::metadata(format!("{prefix}.ele")).is_ok());
-    let o = sadr(&["refine", &input, "--algorithm", "cc", "--min-angle", "95"], None);
+    let o = sadr(
+        &["refine", &input, "--algorithm", "cc", "--min-angle", "95"],
+        None,
+    );
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("--min-angle"));
 }
@@ -539,7 +627,11 @@ fn poly_input_gives_the_constrained_triangulation_of_the_domain() {
     let poly = std::fs::read_to_string(format!("{prefix}.poly")).expect("poly written");
     assert!(poly.contains("8 0\n"), "{poly}");
     // Crossing segments: a clear error, nothing written.
-    let bad = write(&dir, "x.poly", "4 2\n1 0 0\n2 2 2\n3 0 2\n4 2 0\n2 0\n1 1 2\n2 3 4\n0\n");
+    let bad = write(
+        &dir,
+        "x.poly",
+        "4 2\n1 0 0\n2 2 2\n3 0 2\n4 2 0\n2 0\n1 1 2\n2 3 4\n0\n",
+    );
     let p2 = dir.join("bad").to_string_lossy().into_owned();
     let o = sadr(&["triangulate", &bad, "-o", &p2], None);
     assert_eq!(o.status.code(), Some(1));

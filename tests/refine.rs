@@ -8,7 +8,9 @@ use rug::Rational;
 use sadr::geom::{Point, PointSet};
 use sadr::io::triangle::{parse_ele, parse_node, write_ele, write_node};
 use sadr::mesh::Triangulation;
-use sadr::refine::iterative::{quadrangulate, refine_insert, refine_quad, CcVariant, Mesh, Steiner};
+use sadr::refine::iterative::{
+    quadrangulate, refine_insert, refine_quad, CcVariant, Mesh, Steiner,
+};
 use sadr::refine::AngleBound;
 
 fn pt(x: &str, y: &str) -> Point {
@@ -33,7 +35,8 @@ fn angle_bound_is_exact_next_to_thirty_degrees() {
 }
 
 fn hull_size(m: &Mesh) -> usize {
-    let t = Triangulation::new(PointSet::from_points(m.points.clone()).expect("points")).expect("dt");
+    let t =
+        Triangulation::new(PointSet::from_points(m.points.clone()).expect("points")).expect("dt");
     t.hull().len()
 }
 
@@ -66,14 +69,25 @@ fn quadrangulation_multiplies_triangles_by_six() {
         // V' = V + E + F with E = (3F + h)/2 (h boundary edges, unchanged in number ×2).
     }
     // Every triangle counter-clockwise and the result a valid triangulation.
-    let t = Triangulation::from_triangles(PointSet::from_points(mesh.points.clone()).expect("p"), &mesh.triangles).expect("valid");
+    let t = Triangulation::from_triangles(
+        PointSet::from_points(mesh.points.clone()).expect("p"),
+        &mesh.triangles,
+    )
+    .expect("valid");
     assert_eq!(t.triangles().count(), mesh.triangles.len());
     // One round by hand on a single triangle: 3 + 3 midpoints + 1 centroid.
-    let one = Mesh { points: vec![pt("0", "0"), pt("6", "0"), pt("0", "6")], triangles: vec![[0, 1, 2]] };
+    let one = Mesh {
+        points: vec![pt("0", "0"), pt("6", "0"), pt("0", "6")],
+        triangles: vec![[0, 1, 2]],
+    };
     let m = quadrangulate(&one, Steiner::Exact);
     assert_eq!(m.points.len(), 7);
     assert_eq!(m.triangles.len(), 6);
-    assert!(m.points.contains(&pt("2", "2")) && m.points.contains(&pt("3", "3")) && m.points.contains(&pt("3", "0")));
+    assert!(
+        m.points.contains(&pt("2", "2"))
+            && m.points.contains(&pt("3", "3"))
+            && m.points.contains(&pt("3", "0"))
+    );
 }
 
 #[test]
@@ -81,12 +95,18 @@ fn cc_refinement_inserts_inside_the_hull_and_stays_delaunay() {
     let pts = uniform(30, 4, 1.0, 0.0);
     let bound = AngleBound::new(25.0).expect("bound");
     for v in [CcVariant::All, CcVariant::Interior, CcVariant::Skinny] {
-        let (mesh, rows) = refine_insert(pts.clone(), 3, &bound, Some(v), Steiner::Rounded, |_| {}).expect("refine");
-        let t = Triangulation::new(PointSet::from_points(mesh.points.clone()).expect("p")).expect("dt");
+        let (mesh, rows) = refine_insert(pts.clone(), 3, &bound, Some(v), Steiner::Rounded, |_| {})
+            .expect("refine");
+        let t =
+            Triangulation::new(PointSet::from_points(mesh.points.clone()).expect("p")).expect("dt");
         t.check_delaunay().expect("Delaunay");
         // Inserted points never change the hull: it is the input's.
         let t0 = Triangulation::new(PointSet::from_points(pts.clone()).expect("p")).expect("dt");
-        let hull = |t: &Triangulation| { let mut h: Vec<Point> = t.hull().into_iter().map(|i| t.points().point(i)).collect(); h.sort_by(|a, b| a.x.cmp(&b.x).then(a.y.cmp(&b.y))); h };
+        let hull = |t: &Triangulation| {
+            let mut h: Vec<Point> = t.hull().into_iter().map(|i| t.points().point(i)).collect();
+            h.sort_by(|a, b| a.x.cmp(&b.x).then(a.y.cmp(&b.y)));
+            h
+        };
         assert_eq!(hull(&t), hull(&t0), "{v:?}");
         assert!(rows.windows(2).all(|w| w[1].points >= w[0].points));
         if v == CcVariant::All {
@@ -106,6 +126,9 @@ fn refined_meshes_read_back_exactly() {
     let back = parse_node("mesh.node", &node).expect("node");
     assert_eq!(back.points, mesh.points);
     let ele = write_ele(&mesh.triangles, 0);
-    assert_eq!(parse_ele("mesh.ele", &ele, mesh.points.len(), 0).expect("ele"), mesh.triangles);
+    assert_eq!(
+        parse_ele("mesh.ele", &ele, mesh.points.len(), 0).expect("ele"),
+        mesh.triangles
+    );
     let _ = Rational::new();
 }

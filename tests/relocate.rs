@@ -32,8 +32,18 @@ fn tri(points: Vec<Point>) -> Triangulation {
 
 /// The disc x² + y² < r² with centre (cx, cy): g = -(|q - c|² - r²).
 fn disc(cx: i64, cy: i64, r: i64) -> Curve {
-    let g = GCircle::new((-1).into(), (2 * cx).into(), (2 * cy).into(), (r * r - cx * cx - cy * cy).into()).expect("circle");
-    Curve { g, anchor: Point::new(Rational::from(cx + r), Rational::from(cy)), known: Vec::new() }
+    let g = GCircle::new(
+        (-1).into(),
+        (2 * cx).into(),
+        (2 * cy).into(),
+        (r * r - cx * cx - cy * cy).into(),
+    )
+    .expect("circle");
+    Curve {
+        g,
+        anchor: Point::new(Rational::from(cx + r), Rational::from(cy)),
+        known: Vec::new(),
+    }
 }
 
 #[test]
@@ -43,7 +53,15 @@ fn moments_of_a_disc_and_a_half_disc() {
     let region = Region::new(&curves);
     assert_eq!(region.cycles.len(), 1);
     let o = pt("0", "0");
-    let [a, mx, my] = cycle_moments(&curves, &region.vertices, &region.cycles[0].pieces, &o, true, 128).expect("bounded");
+    let [a, mx, my] = cycle_moments(
+        &curves,
+        &region.vertices,
+        &region.cycles[0].pieces,
+        &o,
+        true,
+        128,
+    )
+    .expect("bounded");
     let cx = mx.div(&a).expect("area > 0");
     let cy = my.div(&a).expect("area > 0");
     assert!(contains(&cx, &Rational::from(5)) && contains(&cy, &Rational::from(-2)));
@@ -51,17 +69,36 @@ fn moments_of_a_disc_and_a_half_disc() {
     // Upper half of the unit-radius-2 disc about the origin: y > 0 cuts it.
     let half = vec![
         disc(0, 0, 2),
-        Curve { g: GCircle::new(0.into(), 0.into(), 1.into(), 0.into()).expect("line"), anchor: pt("0", "0"), known: Vec::new() },
+        Curve {
+            g: GCircle::new(0.into(), 0.into(), 1.into(), 0.into()).expect("line"),
+            anchor: pt("0", "0"),
+            known: Vec::new(),
+        },
     ];
     let region = Region::new(&half);
-    let k = region.cycles.iter().position(|c| c.area.as_ref().is_some_and(|a| a.lo > 0)).expect("outer");
-    let [a, mx, my] = cycle_moments(&half, &region.vertices, &region.cycles[k].pieces, &o, true, 128).expect("bounded");
+    let k = region
+        .cycles
+        .iter()
+        .position(|c| c.area.as_ref().is_some_and(|a| a.lo > 0))
+        .expect("outer");
+    let [a, mx, my] = cycle_moments(
+        &half,
+        &region.vertices,
+        &region.cycles[k].pieces,
+        &o,
+        true,
+        128,
+    )
+    .expect("bounded");
     // Area 2π, ȳ = 4r/(3π) = 8/(3π), x̄ = 0.
     let pi = std::f64::consts::PI;
     let [alo, ahi] = a.to_f64_pair();
     assert!(alo <= 2.0 * pi && 2.0 * pi <= ahi && ahi - alo < 1e-14);
     let cy = my.div(&a).expect("area").to_f64_pair();
-    assert!(cy[0] <= 8.0 / (3.0 * pi) + 1e-15 && cy[1] >= 8.0 / (3.0 * pi) - 1e-15, "{cy:?}");
+    assert!(
+        cy[0] <= 8.0 / (3.0 * pi) + 1e-15 && cy[1] >= 8.0 / (3.0 * pi) - 1e-15,
+        "{cy:?}"
+    );
     assert!(contains(&mx.div(&a).expect("area"), &Rational::new()));
 }
 
@@ -69,14 +106,23 @@ fn moments_of_a_disc_and_a_half_disc() {
 /// centroid is P itself, and no method may call P's own position an improvement.
 #[test]
 fn square_centre_stays_and_is_no_improvement() {
-    let t = tri(vec![pt("0", "0"), pt("2", "0"), pt("2", "2"), pt("0", "2"), pt("1", "1")]);
+    let t = tri(vec![
+        pt("0", "0"),
+        pt("2", "0"),
+        pt("2", "2"),
+        pt("0", "2"),
+        pt("1", "1"),
+    ]);
     let opts = Options::default();
     let cg = relocate(&t, 4, Method::Cg, &opts).expect("vertex");
     let c = cg.centroid.as_ref().expect("centroid");
     assert!(contains(&c[0], &Rational::from(1)) && contains(&c[1], &Rational::from(1)));
     assert_eq!(cg.target, Some(pt("1", "1")));
     assert!(cg.inside && !cg.improves);
-    assert_eq!(cg.rho_after.as_ref().map(|r| r.to_f64_pair()), Some([1.0, 1.0]));
+    assert_eq!(
+        cg.rho_after.as_ref().map(|r| r.to_f64_pair()),
+        Some([1.0, 1.0])
+    );
     // The samples are symmetric, so the polygon centroid is exactly (1, 1).
     let poly = relocate(&t, 4, Method::CgPolygon, &opts).expect("vertex");
     assert_eq!(poly.target, Some(pt("1", "1")));
@@ -113,13 +159,23 @@ fn centroid_boxes_are_narrow_and_decided_exactly() {
             // The target keeps the triangulation: recompute it.
             let mut pts: Vec<Point> = (0..120).map(|i| t.points().point(i)).collect();
             pts[v as usize] = p.clone();
-            assert_eq!(tri(pts).canonical_triangles(), t.canonical_triangles(), "node {v}");
-            assert_eq!(r.improves, r.rho_before.below(r.rho_after.as_ref().expect("rho")));
+            assert_eq!(
+                tri(pts).canonical_triangles(),
+                t.canonical_triangles(),
+                "node {v}"
+            );
+            assert_eq!(
+                r.improves,
+                r.rho_before.below(r.rho_after.as_ref().expect("rho"))
+            );
         } else {
             outside += 1;
             assert!(r.target.is_none() && r.reason.is_some());
             // Outside, exactly: some constraint fails or another component.
-            let violated = r.constraints.iter().any(|c| c.g.sign_at(p) != sadr::exact::Sign::Positive);
+            let violated = r
+                .constraints
+                .iter()
+                .any(|c| c.g.sign_at(p) != sadr::exact::Sign::Positive);
             assert!(violated || fr.components > 1, "node {v}");
         }
     }
@@ -133,9 +189,19 @@ fn polygon_centroid_converges_to_the_certified_one() {
     for v in [3u32, 17, 29] {
         let exact = relocate(&t, v, Method::Cg, &Options::default()).expect("vertex");
         let [x, y] = exact.centroid.as_ref().expect("centroid");
-        let poly = relocate(&t, v, Method::CgPolygon, &Options { samples: 48, precision: 40 }).expect("vertex");
+        let poly = relocate(
+            &t,
+            v,
+            Method::CgPolygon,
+            &Options {
+                samples: 48,
+                precision: 40,
+            },
+        )
+        .expect("vertex");
         let p = poly.centroid.as_ref().expect("polygon centroid");
-        let d = (p[0].to_f64_pair()[0] - x.to_f64_pair()[0]).hypot(p[1].to_f64_pair()[0] - y.to_f64_pair()[0]);
+        let d = (p[0].to_f64_pair()[0] - x.to_f64_pair()[0])
+            .hypot(p[1].to_f64_pair()[0] - y.to_f64_pair()[0]);
         let rho = exact.rho_before.to_f64_pair()[1];
         // Chords of 48 steps per arc: the polygon loses O(1/48²) of each cap.
         assert!(d < 0.05 * rho.max(1e-3), "node {v}: {d} vs ρ {rho}");
@@ -145,15 +211,26 @@ fn polygon_centroid_converges_to_the_certified_one() {
 #[test]
 fn lec_clearance_is_bracketed_and_exact() {
     let t = random_set(80, 23);
-    let opts = Options { samples: 12, precision: 40 };
+    let opts = Options {
+        samples: 12,
+        precision: 40,
+    };
     for v in 0..80u32 {
         let r = relocate(&t, v, Method::Lec, &opts).expect("vertex");
-        let (Some(l), Some(c)) = (&r.lec, &r.rho_after) else { continue };
+        let (Some(l), Some(c)) = (&r.lec, &r.rho_after) else {
+            continue;
+        };
         // The sample distance can only overstate the clearance to the arcs
         // (the centre moved by at most c·2^-20 when shortened).
-        assert!(c.lo <= l.sample_clearance.hi.clone() * (1.0 + 1e-5), "node {v}");
+        assert!(
+            c.lo <= l.sample_clearance.hi.clone() * (1.0 + 1e-5),
+            "node {v}"
+        );
         if let Some(u) = &l.optimum_upper {
-            assert!(c.lo <= u.hi, "node {v}: clearance above the optimum's bound");
+            assert!(
+                c.lo <= u.hi,
+                "node {v}: clearance above the optimum's bound"
+            );
         }
         assert!(r.inside, "node {v}: LEC targets are inside by construction");
         let fr = free_region(&t, v, RegionKind::Free).expect("vertex");
@@ -166,16 +243,32 @@ fn lec_clearance_is_bracketed_and_exact() {
         if let (Some(k), true) = (fr.cycle, fr.bounded) {
             let pieces = &fr.region.cycles[k].pieces;
             let smp = cycle_samples(&fr.curves, &fr.region.vertices, pieces, 12);
-            let h = spacing_bound(&fr.curves, &fr.region.vertices, pieces, &smp).expect("bounded").to_f64_pair()[1];
+            let h = spacing_bound(&fr.curves, &fr.region.vertices, pieces, &smp)
+                .expect("bounded")
+                .to_f64_pair()[1];
             let flat: Vec<[f64; 2]> = smp.iter().flatten().map(|p| p.approx()).collect();
             for z in &fr.vertices {
                 let [x, y] = z.approx();
-                let d = flat.iter().map(|s| (s[0] - x).hypot(s[1] - y)).fold(f64::INFINITY, f64::min);
-                assert!(d <= h * (1.0 + 1e-9), "node {v}: vertex {d} from the samples, bound {h}");
+                let d = flat
+                    .iter()
+                    .map(|s| (s[0] - x).hypot(s[1] - y))
+                    .fold(f64::INFINITY, f64::min);
+                assert!(
+                    d <= h * (1.0 + 1e-9),
+                    "node {v}: vertex {d} from the samples, bound {h}"
+                );
             }
             for s in smp.iter().flatten() {
-                assert!(fr.constraints.iter().all(|c| c.g.sign_at(s) != sadr::exact::Sign::Negative));
-                assert!(fr.constraints.iter().any(|c| c.g.sign_at(s) == sadr::exact::Sign::Zero), "samples are exactly on the boundary");
+                assert!(fr
+                    .constraints
+                    .iter()
+                    .all(|c| c.g.sign_at(s) != sadr::exact::Sign::Negative));
+                assert!(
+                    fr.constraints
+                        .iter()
+                        .any(|c| c.g.sign_at(s) == sadr::exact::Sign::Zero),
+                    "samples are exactly on the boundary"
+                );
             }
         }
     }
@@ -198,13 +291,24 @@ fn certificates_hold_and_tampering_fails() {
         let fails = |c: &Certificate, name: &str| {
             let rep = check(c);
             assert!(!rep.holds());
-            assert!(rep.checks.iter().any(|k| k.name == name && !k.holds), "{name}: {:?}", rep.checks);
+            assert!(
+                rep.checks.iter().any(|k| k.name == name && !k.holds),
+                "{name}: {:?}",
+                rep.checks
+            );
         };
         // Target moved onto a neighbour's circle side: far outside R.
         let mut moved = cert.clone();
-        let w = t.neighbours(v).into_iter().find(|&w| w != sadr::mesh::dcel::GHOST).expect("neighbour");
+        let w = t
+            .neighbours(v)
+            .into_iter()
+            .find(|&w| w != sadr::mesh::dcel::GHOST)
+            .expect("neighbour");
         let pw = t.points().point(w);
-        moved.claim.target = Point::new(Rational::from(&pw.x * 2u32) - &cert.claim.target.x, Rational::from(&pw.y * 2u32) - &cert.claim.target.y);
+        moved.claim.target = Point::new(
+            Rational::from(&pw.x * 2u32) - &cert.claim.target.x,
+            Rational::from(&pw.y * 2u32) - &cert.claim.target.y,
+        );
         fails(&moved, "strict");
         // A constraint dropped.
         let mut dropped = cert.clone();
@@ -212,11 +316,17 @@ fn certificates_hold_and_tampering_fails() {
         fails(&dropped, "constraints");
         // Clearance inflated: lo above the true radius.
         let mut inflated = cert.clone();
-        inflated.claim.clearance = [Rational::from(&cert.claim.clearance[1] * 2u32), Rational::from(&cert.claim.clearance[1] * 3u32)];
+        inflated.claim.clearance = [
+            Rational::from(&cert.claim.clearance[1] * 2u32),
+            Rational::from(&cert.claim.clearance[1] * 3u32),
+        ];
         fails(&inflated, "clearance");
         // Clearance hi below the truth.
         let mut low = cert.clone();
-        low.claim.clearance = [Rational::new(), Rational::from(&cert.claim.clearance[0] / 2u32)];
+        low.claim.clearance = [
+            Rational::new(),
+            Rational::from(&cert.claim.clearance[0] / 2u32),
+        ];
         fails(&low, "clearance");
         // The local part agrees with the full check.
         assert!(check_local(&t, &cert.claim).holds());
@@ -231,12 +341,18 @@ fn neighbours_keep_the_connectivity_and_report_their_radii() {
     let r = relocate(&t, 10, Method::Cg, &Options::default()).expect("vertex");
     let q = r.target.clone().expect("target");
     let changes = neighbour_changes(&t, &r);
-    let deg = t.neighbours(10).into_iter().filter(|&w| w != sadr::mesh::dcel::GHOST).count();
+    let deg = t
+        .neighbours(10)
+        .into_iter()
+        .filter(|&w| w != sadr::mesh::dcel::GHOST)
+        .count();
     assert_eq!(changes.len(), deg);
     let moved = t.with_moved_point(10, q).expect("point");
     moved.check_delaunay().expect("still Delaunay");
     for c in &changes {
-        let after = sadr::stability::radius::stability_radius_of(&moved, c.node).expect("vertex").0;
+        let after = sadr::stability::radius::stability_radius_of(&moved, c.node)
+            .expect("vertex")
+            .0;
         assert_eq!(after.to_f64_pair(), c.after.to_f64_pair());
     }
 }

@@ -6,6 +6,7 @@ mod common;
 
 use common::q;
 use rug::Rational;
+use sadr::geom::predicates::{incircle_rational, orient_rational};
 use sadr::geom::Point;
 use sadr::refine::iterative::Steiner;
 use sadr::refine::ruppert::{ruppert, RuppertOptions, RuppertResult};
@@ -16,32 +17,23 @@ fn pt(x: &str, y: &str) -> Point {
     Point::new(q(x), q(y))
 }
 
-fn orient(a: &Point, b: &Point, c: &Point) -> Rational {
-    Rational::from(&b.x - &a.x) * Rational::from(&c.y - &a.y) - Rational::from(&b.y - &a.y) * Rational::from(&c.x - &a.x)
-}
-
-/// The incircle determinant: positive when d is inside the circle of the
-/// counter-clockwise (a, b, c).
-fn incircle(a: &Point, b: &Point, c: &Point, d: &Point) -> Rational {
-    let row = |p: &Point| {
-        let (x, y) = (Rational::from(&p.x - &d.x), Rational::from(&p.y - &d.y));
-        let l = Rational::from(x.square_ref()) + Rational::from(y.square_ref());
-        [x, y, l]
-    };
-    let [r0, r1, r2] = [row(a), row(b), row(c)];
-    let m = |i: usize, j: usize| Rational::from(&r1[i] * &r2[j]) - Rational::from(&r1[j] * &r2[i]);
-    Rational::from(&r0[0] * &m(1, 2)) - Rational::from(&r0[1] * &m(0, 2)) + Rational::from(&r0[2] * &m(0, 1))
-}
-
-fn check(r: &RuppertResult, input_segments: &[(u32, u32)], bound: &AngleBound, max_area: Option<&Rational>) {
+fn check(
+    r: &RuppertResult,
+    input_segments: &[(u32, u32)],
+    bound: &AngleBound,
+    max_area: Option<&Rational>,
+) {
     let p = &r.mesh.points;
     let is_seg = |a: u32, b: u32| r.segments.contains(&(a.min(b), a.max(b)));
     let mut edges: HashMap<(u32, u32), u32> = HashMap::new();
     for t in &r.mesh.triangles {
         let [a, b, c] = t.map(|v| &p[v as usize]);
-        assert!(orient(a, b, c) > 0, "counter-clockwise");
+        assert!(orient_rational(a, b, c) > 0, "counter-clockwise");
         if let Some(m) = max_area {
-            assert!(orient(a, b, c) <= Rational::from(m * 2u32), "area bound");
+            assert!(
+                orient_rational(a, b, c) <= Rational::from(m * 2u32),
+                "area bound"
+            );
         }
         for k in 0..3 {
             edges.insert((t[k], t[(k + 1) % 3]), t[(k + 2) % 3]);
@@ -52,28 +44,76 @@ fn check(r: &RuppertResult, input_segments: &[(u32, u32)], bound: &AngleBound, m
     for (&(a, b), &c) in &edges {
         if let Some(&d) = edges.get(&(b, a)) {
             if !is_seg(a, b) {
-                assert!(incircle(&p[a as usize], &p[b as usize], &p[c as usize], &p[d as usize]) <= 0, "edge {a}-{b} locally Delaunay");
+                assert!(
+                    incircle_rational(
+                        &p[a as usize],
+                        &p[b as usize],
+                        &p[c as usize],
+                        &p[d as usize]
+                    ) <= 0,
+                    "edge {a}-{b} locally Delaunay"
+                );
             }
         }
     }
     // Every input segment is a chain of subsegments from one end to the other.
     for &(a, b) in input_segments {
         let (pa, pb) = (&p[a as usize], &p[b as usize]);
-        let on: Vec<&(u32, u32)> = r.segments.iter().filter(|&&(u, v)| orient(pa, pb, &p[u as usize]) == 0 && orient(pa, pb, &p[v as usize]) == 0).collect();
-        let len2 = |u: &Point, v: &Point| Rational::from(&u.x - &v.x).square() + Rational::from(&u.y - &v.y).square();
+        let on: Vec<&(u32, u32)> = r
+            .segments
+            .iter()
+            .filter(|&&(u, v)| {
+                orient_rational(pa, pb, &p[u as usize]) == 0
+                    && orient_rational(pa, pb, &p[v as usize]) == 0
+            })
+            .collect();
+        let len2 = |u: &Point, v: &Point| {
+            Rational::from(&u.x - &v.x).square() + Rational::from(&u.y - &v.y).square()
+        };
         // The pieces' lengths add up: Σ|piece| = |ab| (collinear pieces inside ab).
-        let total: f64 = on.iter().map(|&&(u, v)| len2(&p[u as usize], &p[v as usize]).to_f64().sqrt()).sum();
-        assert!((total - len2(pa, pb).to_f64().sqrt()).abs() < 1e-9, "segment {a}-{b} covered");
-        assert!(on.iter().all(|&&(u, v)| edges.contains_key(&(u, v)) || edges.contains_key(&(v, u))));
+        let total: f64 = on
+            .iter()
+            .map(|&&(u, v)| len2(&p[u as usize], &p[v as usize]).to_f64().sqrt())
+            .sum();
+        assert!(
+            (total - len2(pa, pb).to_f64().sqrt()).abs() < 1e-9,
+            "segment {a}-{b} covered"
+        );
+        assert!(on
+            .iter()
+            .all(|&&(u, v)| edges.contains_key(&(u, v)) || edges.contains_key(&(v, u))));
     }
     // Angles: exactly at least the bound, except the reported triangles.
-    let below = r.mesh.triangles.iter().filter(|t| bound.skinny(t.map(|v| &p[v as usize]))).count();
+    let below = r
+        .mesh
+        .triangles
+        .iter()
+        .filter(|t| bound.skinny(t.map(|v| &p[v as usize])))
+        .count();
     assert_eq!(below, r.below_bound);
 }
 
 fn square_with_hole() -> (Vec<Point>, Vec<(u32, u32)>, Vec<Point>) {
-    let pts = vec![pt("0", "0"), pt("1", "0"), pt("1", "1"), pt("0", "1"), pt("0.4", "0.4"), pt("0.6", "0.4"), pt("0.6", "0.6"), pt("0.4", "0.6")];
-    let segs = vec![(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4)];
+    let pts = vec![
+        pt("0", "0"),
+        pt("1", "0"),
+        pt("1", "1"),
+        pt("0", "1"),
+        pt("0.4", "0.4"),
+        pt("0.6", "0.4"),
+        pt("0.6", "0.6"),
+        pt("0.4", "0.6"),
+    ];
+    let segs = vec![
+        (0, 1),
+        (1, 2),
+        (2, 3),
+        (3, 0),
+        (4, 5),
+        (5, 6),
+        (6, 7),
+        (7, 4),
+    ];
     (pts, segs, vec![pt("0.5", "0.5")])
 }
 
@@ -82,7 +122,13 @@ fn square_with_a_hole_at_thirty_degrees() {
     let (pts, segs, holes) = square_with_hole();
     let bound = AngleBound::new(30.0).expect("bound");
     let area = q("1/500");
-    let opts = RuppertOptions { bound: bound.clone(), max_area: Some(area.clone()), mode: Steiner::Rounded, budget: 1_000_000, convex_hull: false };
+    let opts = RuppertOptions {
+        bound: bound.clone(),
+        max_area: Some(area.clone()),
+        mode: Steiner::Rounded,
+        budget: 1_000_000,
+        convex_hull: false,
+    };
     let r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("refine");
     assert_eq!(r.below_bound, 0);
     assert!(!r.budget_reached);
@@ -101,7 +147,13 @@ fn exact_mode_keeps_segment_points_on_their_segments() {
     let pts = vec![pt("0", "0"), pt("3", "0"), pt("1/3", "2"), pt("2", "1/7")];
     let segs = vec![(0, 1), (1, 2), (2, 0)];
     let bound = AngleBound::new(25.0).expect("bound");
-    let opts = RuppertOptions { bound: bound.clone(), max_area: None, mode: Steiner::Exact, budget: 10_000, convex_hull: false };
+    let opts = RuppertOptions {
+        bound: bound.clone(),
+        max_area: None,
+        mode: Steiner::Exact,
+        budget: 10_000,
+        convex_hull: false,
+    };
     let r = ruppert(pts, &segs, &[], opts, |_, _| {}).expect("refine");
     check(&r, &segs, &bound, None);
     assert_eq!(r.below_bound, 0);
@@ -109,7 +161,11 @@ fn exact_mode_keeps_segment_points_on_their_segments() {
     let p = &r.mesh.points;
     for &(u, v) in &r.segments {
         for w in [u, v] {
-            assert!(segs.iter().any(|&(a, b)| orient(&p[a as usize], &p[b as usize], &p[w as usize]) == 0));
+            assert!(segs.iter().any(|&(a, b)| orient_rational(
+                &p[a as usize],
+                &p[b as usize],
+                &p[w as usize]
+            ) == 0));
         }
     }
 }
@@ -120,18 +176,34 @@ fn a_small_input_angle_terminates_and_is_reported() {
     let pts = vec![pt("0", "0"), pt("10", "0"), pt("10", "1")];
     let segs = vec![(0, 1), (1, 2), (2, 0)];
     let bound = AngleBound::new(30.0).expect("bound");
-    let opts = RuppertOptions { bound: bound.clone(), max_area: None, mode: Steiner::Rounded, budget: 20_000, convex_hull: false };
+    let opts = RuppertOptions {
+        bound: bound.clone(),
+        max_area: None,
+        mode: Steiner::Rounded,
+        budget: 20_000,
+        convex_hull: false,
+    };
     let r = ruppert(pts, &segs, &[], opts, |_, _| {}).expect("refine");
     check(&r, &segs, &bound, None);
     assert!(r.below_bound >= 1);
-    assert!(r.below_bound_reasons.contains_key("small input angle") || r.budget_reached, "{:?}", r.below_bound_reasons);
+    assert!(
+        r.below_bound_reasons.contains_key("small input angle") || r.budget_reached,
+        "{:?}",
+        r.below_bound_reasons
+    );
 }
 
 #[test]
 fn the_budget_ends_the_run() {
     let (pts, segs, holes) = square_with_hole();
     let bound = AngleBound::new(30.0).expect("bound");
-    let opts = RuppertOptions { bound: bound.clone(), max_area: Some(q("1/10000")), mode: Steiner::Rounded, budget: 50, convex_hull: false };
+    let opts = RuppertOptions {
+        bound: bound.clone(),
+        max_area: Some(q("1/10000")),
+        mode: Steiner::Rounded,
+        budget: 50,
+        convex_hull: false,
+    };
     let r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("refine");
     assert!(r.budget_reached);
     assert_eq!(r.steiner_points, 50);

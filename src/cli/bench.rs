@@ -45,12 +45,22 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
     use crate::refine::iterative::Steiner;
     use crate::refine::ruppert::{ruppert, RuppertOptions};
     use crate::refine::AngleBound;
-    let bound = AngleBound::new(b.min_angle).ok_or_else(|| CliError::new("--min-angle must be in (0, 90)"))?;
-    let max_area = rug::Rational::from_f64(b.max_area).filter(|m| *m > 0).ok_or_else(|| CliError::new("--max-area must be positive"))?;
+    let bound = AngleBound::new(b.min_angle)
+        .ok_or_else(|| CliError::new("--min-angle must be in (0, 90)"))?;
+    let max_area = rug::Rational::from_f64(b.max_area)
+        .filter(|m| *m > 0)
+        .ok_or_else(|| CliError::new("--max-area must be positive"))?;
     let start = Instant::now();
     let pslg = crate::io::triangle::parse_poly("square-with-hole.poly", SQUARE_WITH_HOLE)?;
-    let opts = RuppertOptions { bound: bound.clone(), max_area: Some(max_area), mode: Steiner::Rounded, budget: usize::MAX, convex_hull: false };
-    let r = ruppert(pslg.points, &pslg.segments, &pslg.holes, opts, |_, _| {}).map_err(CliError::new)?;
+    let opts = RuppertOptions {
+        bound: bound.clone(),
+        max_area: Some(max_area),
+        mode: Steiner::Rounded,
+        budget: usize::MAX,
+        convex_hull: false,
+    };
+    let r = ruppert(pslg.points, &pslg.segments, &pslg.holes, opts, |_, _| {})
+        .map_err(CliError::new)?;
     let seconds = start.elapsed().as_secs_f64();
     let approx: Vec<[f64; 2]> = r.mesh.points.iter().map(|p| p.approx()).collect();
     let q = crate::refine::quality::quality(&r.mesh.points, &approx, &r.mesh.triangles, &bound);
@@ -176,9 +186,15 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
         .collect();
     let method = b.method.method();
     let opts = Options::default();
-    let (claims, seconds) = over_nodes(&interior, b.threads, |v| relocate(&t, v, method, &opts).and_then(|r| Claim::of(&r)))?;
+    let (claims, seconds) = over_nodes(&interior, b.threads, |v| {
+        relocate(&t, v, method, &opts).and_then(|r| Claim::of(&r))
+    })?;
     let claims: Vec<Claim> = claims.into_iter().flatten().collect();
-    let (held, check_seconds) = over_nodes(&(0..claims.len() as u32).collect::<Vec<_>>(), b.threads, |k| check_local(&t, &claims[k as usize]).holds())?;
+    let (held, check_seconds) = over_nodes(
+        &(0..claims.len() as u32).collect::<Vec<_>>(),
+        b.threads,
+        |k| check_local(&t, &claims[k as usize]).holds(),
+    )?;
     let held = held.iter().filter(|&&h| h).count();
     let nodes = interior.len();
     let us = |sec: f64, m: usize| sec * 1e6 / m.max(1) as f64;

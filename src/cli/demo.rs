@@ -12,9 +12,9 @@ use crate::geom::PointSet;
 use crate::io::dcel_text;
 use crate::io::input::{parse_xy, PointInput};
 use crate::io::region_json::free_region_json;
+use crate::io::relocate_json::{certificate_json, parse_certificate};
 use crate::io::svg_region::stability_svg;
 use crate::mesh::Triangulation;
-use crate::io::relocate_json::{certificate_json, parse_certificate};
 use crate::stability::certificate::{check, Certificate};
 use crate::stability::relocate::{relocate, Method, Options};
 use crate::stability::{free_region, NodeKind, RegionKind};
@@ -103,12 +103,17 @@ pub fn run(a: Args) -> Result<(), CliError> {
         }
     }
     // Relocate the least stable interior nodes by CG and by LEC, with certificates.
-    let mut interior: Vec<_> = regions.iter().filter(|fr| fr.kind == NodeKind::Interior).collect();
+    let mut interior: Vec<_> = regions
+        .iter()
+        .filter(|fr| fr.kind == NodeKind::Interior)
+        .collect();
     interior.sort_by(|a, b| by_rho(a).total_cmp(&by_rho(b)));
     let mut moves = Vec::new();
     for fr in interior.iter().take(3) {
         for method in [Method::Cg, Method::Lec] {
-            let Some(r) = relocate(&t, fr.node, method, &Options::default()) else { continue };
+            let Some(r) = relocate(&t, fr.node, method, &Options::default()) else {
+                continue;
+            };
             let cert = Certificate::of(&t, &r).map(|c| {
                 let file = path(&format!("certificate_{}_{}.json", fr.node, method.name()));
                 out.add(&file, format!("{:#}\n", certificate_json(&c)));
@@ -125,7 +130,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
         .map(|(_, file)| {
             let file = file.as_ref()?;
             let text = std::fs::read_to_string(file).ok()?;
-            Some(parse_certificate(&text).map(|c| check(&c).holds()).unwrap_or(false))
+            Some(
+                parse_certificate(&text)
+                    .map(|c| check(&c).holds())
+                    .unwrap_or(false),
+            )
         })
         .collect();
 
@@ -171,8 +180,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
         regions.iter().filter(|r| r.components > 1).count());
     println!();
     println!(
-        "  {:>4}  {:<14} {:>26}  {}",
-        "node", "kind", "stability radius (certified)", ""
+        "  {:>4}  {:<14} {:>26}  ",
+        "node", "kind", "stability radius (certified)"
     );
     let mut sorted: Vec<_> = regions.iter().collect();
     sorted.sort_by(|a, b| by_rho(a).total_cmp(&by_rho(b)));
@@ -195,20 +204,35 @@ pub fn run(a: Args) -> Result<(), CliError> {
     }
     println!();
     println!("  relocations of the least stable interior nodes (certificates re-checked from their files):");
-    println!("  {:>4}  {:<6} {:>30} {:>30}  {}", "node", "method", "stability radius before", "after", "");
+    println!(
+        "  {:>4}  {:<6} {:>30} {:>30}  ",
+        "node", "method", "stability radius before", "after"
+    );
     for ((r, _), ok) in moves.iter().zip(&rechecked) {
         let pair = |i: &crate::exact::Interval| {
             let [lo, hi] = i.to_f64_pair();
             format!("[{lo:.6e}, {hi:.6e}]")
         };
-        let after = r.rho_after.as_ref().map(pair).unwrap_or_else(|| "no target".into());
+        let after = r
+            .rho_after
+            .as_ref()
+            .map(pair)
+            .unwrap_or_else(|| "no target".into());
         let note = match (ok, r.improves) {
             (Some(true), true) => "more stable; certificate holds".to_string(),
-            (Some(true), false) => format!("certificate holds; {}", r.reason.as_deref().unwrap_or("")),
+            (Some(true), false) => {
+                format!("certificate holds; {}", r.reason.as_deref().unwrap_or(""))
+            }
             (Some(false), _) => "CERTIFICATE FAILS".to_string(),
             (None, _) => r.reason.clone().unwrap_or_default(),
         };
-        println!("  {:>4}  {:<6} {:>30} {:>30}  {note}", r.node, r.method.name(), pair(&r.rho_before), after);
+        println!(
+            "  {:>4}  {:<6} {:>30} {:>30}  {note}",
+            r.node,
+            r.method.name(),
+            pair(&r.rho_before),
+            after
+        );
     }
     println!();
     for w in &written {

@@ -6,7 +6,9 @@ use super::common::InputArgs;
 use super::CliError;
 use crate::io::output::OutputSet;
 use crate::io::triangle::{write_ele, write_node};
-use crate::refine::iterative::{refine_insert, refine_quad, CcVariant, IterationStats, Mesh, Steiner};
+use crate::refine::iterative::{
+    refine_insert, refine_quad, CcVariant, IterationStats, Mesh, Steiner,
+};
 use crate::refine::quality::quality;
 use crate::refine::AngleBound;
 use clap::{Args as ClapArgs, ValueEnum};
@@ -68,7 +70,12 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {
-    let bound = AngleBound::new(a.min_angle).ok_or_else(|| CliError::new(format!("--min-angle must be in (0, 90) degrees, got {}", a.min_angle)))?;
+    let bound = AngleBound::new(a.min_angle).ok_or_else(|| {
+        CliError::new(format!(
+            "--min-angle must be in (0, 90) degrees, got {}",
+            a.min_angle
+        ))
+    })?;
     match a.algorithm {
         Algorithm::Ruppert => run_ruppert(a, bound),
         Algorithm::Cg => run_iterative(a, bound, None),
@@ -87,12 +94,21 @@ pub fn run(a: Args) -> Result<(), CliError> {
 /// CG (`cc` None, not quad), CC (`cc` Some) and quadrangulation.
 fn run_iterative(a: Args, bound: AngleBound, cc: Option<CcVariant>) -> Result<(), CliError> {
     let loaded = a.input.load()?;
-    let points: Vec<_> = (0..loaded.points.len() as u32).map(|i| loaded.points.point(i)).collect();
+    let points: Vec<_> = (0..loaded.points.len() as u32)
+        .map(|i| loaded.points.point(i))
+        .collect();
     let n_input = points.len();
-    let mode = if a.exact { Steiner::Exact } else { Steiner::Rounded };
+    let mode = if a.exact {
+        Steiner::Exact
+    } else {
+        Steiner::Rounded
+    };
     let progress = |r: &IterationStats| {
         if r.iteration > 0 {
-            eprintln!("refine: iteration {} of {}: {} points, {} triangles", r.iteration, a.iterations, r.points, r.triangles);
+            eprintln!(
+                "refine: iteration {} of {}: {} points, {} triangles",
+                r.iteration, a.iterations, r.points, r.triangles
+            );
         }
     };
     let iterations = a.iterations as usize;
@@ -129,11 +145,20 @@ fn run_iterative(a: Args, bound: AngleBound, cc: Option<CcVariant>) -> Result<()
             })
         );
     } else {
-        println!("| iteration | points | triangles | skinny (< {}°) |\n|---|---|---|---|", a.min_angle);
+        println!(
+            "| iteration | points | triangles | skinny (< {}°) |\n|---|---|---|---|",
+            a.min_angle
+        );
         for r in &rows {
-            println!("| {} | {} | {} | {} |", r.iteration, r.points, r.triangles, r.skinny);
+            println!(
+                "| {} | {} | {} | {} |",
+                r.iteration, r.points, r.triangles, r.skinny
+            );
         }
-        println!("\nminimum angle {:.3}°, maximum angle {:.3}°, largest area {:.4e}", q.min_angle_deg, q.max_angle_deg, q.max_area);
+        println!(
+            "\nminimum angle {:.3}°, maximum angle {:.3}°, largest area {:.4e}",
+            q.min_angle_deg, q.max_angle_deg, q.max_area
+        );
     }
     Ok(())
 }
@@ -154,8 +179,15 @@ pub fn load_domain(input: &InputArgs) -> Result<crate::io::triangle::Pslg, CliEr
         return Ok(crate::io::triangle::parse_poly(&input.input, &text)?);
     }
     let loaded = input.load()?;
-    let points = (0..loaded.points.len() as u32).map(|i| loaded.points.point(i)).collect();
-    Ok(crate::io::triangle::Pslg { points, segments: Vec::new(), holes: Vec::new(), base: loaded.node_base })
+    let points = (0..loaded.points.len() as u32)
+        .map(|i| loaded.points.point(i))
+        .collect();
+    Ok(crate::io::triangle::Pslg {
+        points,
+        segments: Vec::new(),
+        holes: Vec::new(),
+        base: loaded.node_base,
+    })
 }
 
 fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
@@ -164,26 +196,56 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         eprintln!("sadr: warning: Ruppert's algorithm is only guaranteed to terminate for minimum angles up to about 20.7°, and rarely does above 34°; the Steiner budget ({}) ends the run", a.budget);
     }
     let max_area = match a.max_area {
-        Some(m) if m > 0.0 && m.is_finite() => Some(rug::Rational::from_f64(m).ok_or_else(|| CliError::new("--max-area must be finite"))?),
-        Some(m) => return Err(CliError::new(format!("--max-area must be positive, got {m}"))),
+        Some(m) if m > 0.0 && m.is_finite() => Some(
+            rug::Rational::from_f64(m).ok_or_else(|| CliError::new("--max-area must be finite"))?,
+        ),
+        Some(m) => {
+            return Err(CliError::new(format!(
+                "--max-area must be positive, got {m}"
+            )))
+        }
         None => None,
     };
     let domain = load_domain(&a.input)?;
     let n_input = domain.points.len();
-    let opts = RuppertOptions { bound: bound.clone(), max_area, mode: if a.exact { Steiner::Exact } else { Steiner::Rounded }, budget: a.budget, convex_hull: a.convex_hull };
-    let r = ruppert(domain.points, &domain.segments, &domain.holes, opts, |s, n| eprintln!("refine: {s} Steiner points, {n} points")).map_err(CliError::new)?;
+    let opts = RuppertOptions {
+        bound: bound.clone(),
+        max_area,
+        mode: if a.exact {
+            Steiner::Exact
+        } else {
+            Steiner::Rounded
+        },
+        budget: a.budget,
+        convex_hull: a.convex_hull,
+    };
+    let r = ruppert(
+        domain.points,
+        &domain.segments,
+        &domain.holes,
+        opts,
+        |s, n| eprintln!("refine: {s} Steiner points, {n} points"),
+    )
+    .map_err(CliError::new)?;
     let approx: Vec<[f64; 2]> = r.mesh.points.iter().map(|p| p.approx()).collect();
     let q = quality(&r.mesh.points, &approx, &r.mesh.triangles, &bound);
     if let Some(prefix) = &a.output {
         let mut out = OutputSet::new();
         out.add(format!("{prefix}.node"), write_node(&r.mesh.points, 0));
         out.add(format!("{prefix}.ele"), write_ele(&r.mesh.triangles, 0));
-        out.add(format!("{prefix}.poly"), crate::io::triangle::write_poly(&r.mesh.points, &r.segments, &domain.holes, 0));
+        out.add(
+            format!("{prefix}.poly"),
+            crate::io::triangle::write_poly(&r.mesh.points, &r.segments, &domain.holes, 0),
+        );
         out.commit()?;
     }
     let used = {
         let mut u = vec![false; r.mesh.points.len()];
-        r.mesh.triangles.iter().flatten().for_each(|&v| u[v as usize] = true);
+        r.mesh
+            .triangles
+            .iter()
+            .flatten()
+            .for_each(|&v| u[v as usize] = true);
         u.iter().filter(|&&x| x).count()
     };
     if a.json {

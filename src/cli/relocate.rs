@@ -68,7 +68,13 @@ pub struct CheckArgs {
 }
 
 /// Relocates v; with `fallback_lec`, the LEC when the first method gives no target.
-pub fn relocate_node(t: &Triangulation, v: u32, method: Method, opts: &Options, fallback_lec: bool) -> Result<Relocation, CliError> {
+pub fn relocate_node(
+    t: &Triangulation,
+    v: u32,
+    method: Method,
+    opts: &Options,
+    fallback_lec: bool,
+) -> Result<Relocation, CliError> {
     let r = relocate(t, v, method, opts).ok_or_else(|| CliError::new("not a vertex"))?;
     if r.target.is_none() && fallback_lec && method != Method::Lec {
         return relocate(t, v, Method::Lec, opts).ok_or_else(|| CliError::new("not a vertex"));
@@ -92,7 +98,10 @@ pub fn run_relocate(a: RelocateArgs) -> Result<(), CliError> {
                 out.add(path, format!("{:#}\n", certificate_json(&c)));
                 out.commit()?;
             }
-            None => eprintln!("sadr: no certificate written: {}", r.reason.as_deref().unwrap_or("no target")),
+            None => eprintln!(
+                "sadr: no certificate written: {}",
+                r.reason.as_deref().unwrap_or("no target")
+            ),
         }
     }
     if a.json {
@@ -112,10 +121,21 @@ pub fn run_relocate(a: RelocateArgs) -> Result<(), CliError> {
     }
     println!("  stability radius before {}", pair(&r.rho_before));
     if let Some(after) = &r.rho_after {
-        println!("  stability radius after  {}{}", pair(after), if r.improves { " (more stable)" } else { " (no improvement)" });
+        println!(
+            "  stability radius after  {}{}",
+            pair(after),
+            if r.improves {
+                " (more stable)"
+            } else {
+                " (no improvement)"
+            }
+        );
     }
     let down = changes.iter().filter(|c| c.after.below(&c.before)).count();
-    println!("  neighbours less stable after the move: {down} of {}", changes.len());
+    println!(
+        "  neighbours less stable after the move: {down} of {}",
+        changes.len()
+    );
     Ok(())
 }
 
@@ -128,17 +148,31 @@ pub fn run_check(a: CheckArgs) -> Result<(), CliError> {
     let cert = parse_certificate(&text).map_err(malformed)?;
     let report = check(&cert);
     if a.json {
-        let checks: Vec<_> = report.checks.iter().map(|c| json!({"check": c.name, "holds": c.holds, "detail": c.detail})).collect();
+        let checks: Vec<_> = report
+            .checks
+            .iter()
+            .map(|c| json!({"check": c.name, "holds": c.holds, "detail": c.detail}))
+            .collect();
         println!("{}", json!({"holds": report.holds(), "checks": checks}));
     } else {
         for c in &report.checks {
-            println!("{:<16} {}  {}", c.name, if c.holds { "ok  " } else { "FAIL" }, c.detail);
+            println!(
+                "{:<16} {}  {}",
+                c.name,
+                if c.holds { "ok  " } else { "FAIL" },
+                c.detail
+            );
         }
     }
     if report.holds() {
         Ok(())
     } else {
-        let first = report.checks.iter().find(|c| !c.holds).map(|c| c.detail.clone()).unwrap_or_default();
+        let first = report
+            .checks
+            .iter()
+            .find(|c| !c.holds)
+            .map(|c| c.detail.clone())
+            .unwrap_or_default();
         Err(CliError {
             message: format!("the certificate does not hold: {first}"),
             code: 1,

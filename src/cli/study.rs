@@ -30,8 +30,9 @@ pub enum What {
     Stability(super::study_stability::StabilityArgs),
 }
 
-#[derive(ClapArgs, Debug)]
-pub struct LateralArgs {
+/// Seeded random point sets: set k is `points` uniform points from seed `seed + k`.
+#[derive(ClapArgs, Debug, Clone, Copy)]
+pub struct SetsArgs {
     /// Number of point sets.
     #[arg(long, default_value_t = 10)]
     pub sets: usize,
@@ -40,6 +41,12 @@ pub struct LateralArgs {
     pub points: usize,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct LateralArgs {
+    #[command(flatten)]
+    pub sets: SetsArgs,
     #[arg(long)]
     pub json: bool,
 }
@@ -107,10 +114,10 @@ fn lateral(l: LateralArgs) -> Result<(), CliError> {
     use crate::stability::thesis::compare_lateral;
     use crate::stability::NodeKind;
     let mut groups = [LateralCounts::default(); 2];
-    for set in 0..l.sets {
+    for set in 0..l.sets.sets {
         let t = Triangulation::new(PointSet::from_f64(&uniform_points(
-            l.points,
-            l.seed.wrapping_add(set as u64),
+            l.sets.points,
+            l.sets.seed.wrapping_add(set as u64),
         ))?)?;
         for v in (0..t.num_points() as u32).filter(|&v| t.is_vertex(v)) {
             let Some(cmp) = compare_lateral(&t, v) else {
@@ -141,11 +148,11 @@ fn lateral(l: LateralArgs) -> Result<(), CliError> {
                 c.differs_without_reflex
             )
         };
-        println!("{{\"sets\": {}, \"points\": {}, \"seed\": {}, \"groups\": {{\"interior\": {}, \"hull_adjacent\": {}}}}}", l.sets, l.points, l.seed, g(&groups[0]), g(&groups[1]));
+        println!("{{\"sets\": {}, \"points\": {}, \"seed\": {}, \"groups\": {{\"interior\": {}, \"hull_adjacent\": {}}}}}", l.sets.sets, l.sets.points, l.sets.seed, g(&groups[0]), g(&groups[1]));
     } else {
         println!(
             "`sadr study lateral --sets {} --points {} --seed {}`\n",
-            l.sets, l.points, l.seed
+            l.sets.sets, l.sets.points, l.sets.seed
         );
         println!("| nodes | count | reflex link vertex | thesis LR differs | thesis LR excludes P | differs with no reflex vertex |\n|---|---|---|---|---|---|");
         for (name, c) in [("interior", &groups[0]), ("next to the hull", &groups[1])] {

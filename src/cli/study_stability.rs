@@ -24,14 +24,8 @@ use std::fmt::Write as _;
 
 #[derive(ClapArgs, Debug)]
 pub struct StabilityArgs {
-    /// Number of point sets.
-    #[arg(long, default_value_t = 10)]
-    pub sets: usize,
-    /// Points per set (uniform in the unit square).
-    #[arg(long, default_value_t = 100)]
-    pub points: usize,
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
+    #[command(flatten)]
+    pub set: super::study::SetsArgs,
     /// Sample points per boundary piece for the largest empty circle.
     #[arg(long, default_value_t = 16)]
     pub samples: usize,
@@ -145,7 +139,11 @@ impl Group {
 /// Adds the effect of one relocation: improvement, ρ below P's, neighbours,
 /// and the exact checker's verdict on its claim.
 fn tally(t: &Triangulation, r: &Relocation, c: &mut Group, cg: bool, g: &mut (usize, usize)) {
-    let (improves, below) = if cg { (&mut c.cg_improves, &mut c.rho_cg_below) } else { (&mut c.lec_improves, &mut c.rho_lec_below) };
+    let (improves, below) = if cg {
+        (&mut c.cg_improves, &mut c.rho_cg_below)
+    } else {
+        (&mut c.lec_improves, &mut c.rho_lec_below)
+    };
     *improves += usize::from(r.improves);
     if let Some(claim) = Claim::of(r) {
         c.checked += 1;
@@ -162,9 +160,14 @@ fn tally(t: &Triangulation, r: &Relocation, c: &mut Group, cg: bool, g: &mut (us
 /// The two groups (interior, next to the hull) of one triangulation.
 pub fn study_set(t: &Triangulation, samples: usize) -> [Group; 2] {
     let mut groups = [Group::default(); 2];
-    let opts = Options { samples, ..Options::default() };
+    let opts = Options {
+        samples,
+        ..Options::default()
+    };
     for v in (0..t.num_points() as u32).filter(|&v| t.is_vertex(v)) {
-        let Some(fr) = free_region(t, v, RegionKind::Free) else { continue };
+        let Some(fr) = free_region(t, v, RegionKind::Free) else {
+            continue;
+        };
         let c = match fr.kind {
             NodeKind::Interior => &mut groups[0],
             NodeKind::HullAdjacent => &mut groups[1],
@@ -195,18 +198,18 @@ pub fn study_set(t: &Triangulation, samples: usize) -> [Group; 2] {
 
 pub fn run(a: StabilityArgs) -> Result<(), CliError> {
     use rayon::prelude::*;
-    if a.points < 3 {
+    if a.set.points < 3 {
         return Err(CliError::new("--points must be at least 3"));
     }
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let per_set: Vec<Result<[Group; 2], CliError>> = (0..a.sets)
+    let per_set: Vec<Result<[Group; 2], CliError>> = (0..a.set.sets)
         .into_par_iter()
         .map(|set| {
-            let pts = uniform_points(a.points, a.seed.wrapping_add(set as u64));
+            let pts = uniform_points(a.set.points, a.set.seed.wrapping_add(set as u64));
             let t = Triangulation::new(PointSet::from_f64(&pts)?)?;
             let g = study_set(&t, a.samples);
             let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            eprintln!("study stability: set {k}/{} done", a.sets);
+            eprintln!("study stability: set {k}/{} done", a.set.sets);
             Ok(g)
         })
         .collect();
@@ -219,7 +222,7 @@ pub fn run(a: StabilityArgs) -> Result<(), CliError> {
     if a.json {
         println!(
             "{}",
-            json!({"sets": a.sets, "points": a.points, "seed": a.seed, "samples": a.samples,
+            json!({"sets": a.set.sets, "points": a.set.points, "seed": a.set.seed, "samples": a.samples,
                    "groups": {"interior": groups[0].json(), "hull_adjacent": groups[1].json()}})
         );
     } else {
@@ -230,12 +233,22 @@ pub fn run(a: StabilityArgs) -> Result<(), CliError> {
 
 fn markdown(a: &StabilityArgs, groups: &[Group; 2]) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "`sadr study stability --sets {} --points {} --seed {} --samples {}`\n", a.sets, a.points, a.seed, a.samples);
-    let _ = writeln!(s, "| measured (share of nodes) | interior | next to the hull |\n|---|---|---|");
-    let rows: [(&str, fn(&Group) -> (usize, usize)); 14] = [
+    let _ = writeln!(
+        s,
+        "`sadr study stability --sets {} --points {} --seed {} --samples {}`\n",
+        a.set.sets, a.set.points, a.set.seed, a.samples
+    );
+    let _ = writeln!(
+        s,
+        "| measured (share of nodes) | interior | next to the hull |\n|---|---|---|"
+    );
+    type Row = (&'static str, fn(&Group) -> (usize, usize));
+    let rows: [Row; 14] = [
         ("nodes", |g| (g.nodes, 0)),
         ("reflex link vertex", |g| (g.reflex, g.nodes)),
-        ("thesis LR differs from the exact LR", |g| (g.thesis_differs, g.nodes)),
+        ("thesis LR differs from the exact LR", |g| {
+            (g.thesis_differs, g.nodes)
+        }),
         ("thesis LR excludes P", |g| (g.thesis_excludes_p, g.nodes)),
         ("thesis LR has no interior", |g| (g.thesis_empty, g.nodes)),
         ("feasible set disconnected", |g| (g.disconnected, g.nodes)),
@@ -245,8 +258,14 @@ fn markdown(a: &StabilityArgs, groups: &[Group; 2]) -> String {
         ("ρ(CG) < ρ(P), certified", |g| (g.rho_cg_below, g.nodes)),
         ("ρ(LEC) > ρ(P), certified", |g| (g.lec_improves, g.nodes)),
         ("ρ(LEC) < ρ(P), certified", |g| (g.rho_lec_below, g.nodes)),
-        ("neighbours whose ρ falls (of all moved nodes' neighbours)", |g| (g.neighbours_down, g.neighbours)),
-        ("certificates rejected by the exact checker (of all targets)", |g| (g.check_failed, g.checked)),
+        (
+            "neighbours whose ρ falls (of all moved nodes' neighbours)",
+            |g| (g.neighbours_down, g.neighbours),
+        ),
+        (
+            "certificates rejected by the exact checker (of all targets)",
+            |g| (g.check_failed, g.checked),
+        ),
     ];
     for (name, f) in rows {
         let cell = |g: &Group| {
@@ -257,7 +276,12 @@ fn markdown(a: &StabilityArgs, groups: &[Group; 2]) -> String {
                 format!("{a} ({:.1} %)", 100.0 * Group::share(a, n))
             }
         };
-        let _ = writeln!(s, "| {name} | {} | {} |", cell(&groups[0]), cell(&groups[1]));
+        let _ = writeln!(
+            s,
+            "| {name} | {} | {} |",
+            cell(&groups[0]),
+            cell(&groups[1])
+        );
     }
     s
 }

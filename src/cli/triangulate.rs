@@ -116,22 +116,38 @@ pub fn run(a: Args) -> Result<(), CliError> {
 /// the convex hull with `--convex-hull`.
 fn run_poly(a: Args) -> Result<(), CliError> {
     let path = &a.input.input;
-    if a.svg.is_some() || a.dcel.is_some() {
-        return Err(CliError::new("--svg and --dcel are not available for a .poly input (use -o for .node/.ele/.poly)"));
-    }
     let text = crate::io::input::read_source(path)?;
     let pslg = triangle::parse_poly(path, &text)?;
+    if a.svg.is_some() || a.dcel.is_some() {
+        return Err(CliError::new(
+            "--svg and --dcel are not available for a .poly input (use -o for .node/.ele/.poly)",
+        ));
+    }
     let points = crate::geom::PointSet::from_points(pslg.points.clone())?;
-    let mut t = Triangulation::constrained(points, &pslg.segments).map_err(|e| CliError::new(format!("{path}: {e}")))?;
+    let mut t = Triangulation::constrained(points, &pslg.segments)
+        .map_err(|e| CliError::new(format!("{path}: {e}")))?;
     let domain = t.domain(&pslg.holes, a.convex_hull);
-    let mut tris: Vec<[u32; 3]> = t.domain_triangles(&domain).into_iter().map(crate::mesh::delaunay::rotate_min_first).collect();
+    let mut tris: Vec<[u32; 3]> = t
+        .domain_triangles(&domain)
+        .into_iter()
+        .map(crate::mesh::delaunay::rotate_min_first)
+        .collect();
     tris.sort_unstable();
     let segments = t.constrained_edges();
     let mut out = OutputSet::new();
     if let Some(prefix) = &a.output {
-        out.add(format!("{prefix}.node"), triangle::write_node(&pslg.points, pslg.base));
-        out.add(format!("{prefix}.ele"), triangle::write_ele(&tris, pslg.base));
-        out.add(format!("{prefix}.poly"), triangle::write_poly(&pslg.points, &segments, &pslg.holes, pslg.base));
+        out.add(
+            format!("{prefix}.node"),
+            triangle::write_node(&pslg.points, pslg.base),
+        );
+        out.add(
+            format!("{prefix}.ele"),
+            triangle::write_ele(&tris, pslg.base),
+        );
+        out.add(
+            format!("{prefix}.poly"),
+            triangle::write_poly(&pslg.points, &segments, &pslg.holes, pslg.base),
+        );
     }
     out.commit()?;
     if a.json {

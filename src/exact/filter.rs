@@ -80,8 +80,10 @@ impl Ef {
     /// self / o, when o is certainly non-zero:
     /// |A/B - a/b| <= (e_a + |a/b| e_b) / (|b| - e_b), plus rounding.
     #[inline]
+    #[allow(clippy::should_implement_trait)] // fallible: not `Div`
     pub fn div(self, o: Ef) -> Option<Ef> {
         let margin = o.v.abs() - o.e * MARGIN - FLOOR;
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
         if !(margin > 0.0) {
             return None;
         }
@@ -95,6 +97,7 @@ impl Ef {
     #[inline]
     pub fn sqrt(self) -> Option<Ef> {
         let low = self.v - self.e * MARGIN - FLOOR;
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
         if !(low > 0.0) {
             return None;
         }

@@ -43,14 +43,20 @@ impl Interval {
     /// (-∞, +∞): nothing known.
     pub fn unbounded(prec: u32) -> Interval {
         let inf = Float::with_val(prec, f64::INFINITY);
-        Interval { lo: -inf.clone(), hi: inf }
+        Interval {
+            lo: -inf.clone(),
+            hi: inf,
+        }
     }
 
     /// [+∞, +∞]: an infinite quantity (area of an unbounded region, radius
     /// with no constraint).
     pub fn infinite(prec: u32) -> Interval {
         let inf = Float::with_val(prec, f64::INFINITY);
-        Interval { lo: inf.clone(), hi: inf }
+        Interval {
+            lo: inf.clone(),
+            hi: inf,
+        }
     }
 
     pub fn pi(prec: u32) -> Interval {
@@ -155,7 +161,10 @@ impl Interval {
 
     /// The enclosure [v - r, v + r] of a filtered value (r its radius).
     pub fn of_ef(x: super::Ef, prec: u32) -> Interval {
-        let (v, r) = (Float::with_val(prec, x.v), Float::with_val(prec, x.radius()));
+        let (v, r) = (
+            Float::with_val(prec, x.v),
+            Float::with_val(prec, x.radius()),
+        );
         let mut lo = v.clone();
         lo.sub_assign_round(&r, Round::Down);
         let mut hi = v;
@@ -189,8 +198,16 @@ impl Interval {
     }
 
     pub fn max(&self, o: &Interval) -> Interval {
-        let lo = if self.lo > o.lo { self.lo.clone() } else { o.lo.clone() };
-        let hi = if self.hi > o.hi { self.hi.clone() } else { o.hi.clone() };
+        let lo = if self.lo > o.lo {
+            self.lo.clone()
+        } else {
+            o.lo.clone()
+        };
+        let hi = if self.hi > o.hi {
+            self.hi.clone()
+        } else {
+            o.hi.clone()
+        };
         Interval { lo, hi }
     }
 

@@ -253,10 +253,10 @@ pub fn simplest_between(lo: &Rational, hi: &Rational) -> Rational {
         return a1;
     }
     let x = simplest_between(
-        &Rational::from(1 / Rational::from(hi - &a)),
-        &Rational::from(1 / Rational::from(lo - &a)),
+        &(1 / Rational::from(hi - &a)),
+        &(1 / Rational::from(lo - &a)),
     );
-    a + Rational::from(1 / x)
+    a + (1 / x)
 }
 
 #[cfg(test)]
@@ -274,7 +274,10 @@ mod simplest_tests {
         assert_eq!(simplest_between(&q(-34, 100), &q(-3, 10)), q(-1, 3));
         assert_eq!(simplest_between(&q(-1, 7), &q(5, 7)), q(0, 1));
         // 355/113 = 3.14159292... lies in [3.14159, 3.14160].
-        assert_eq!(simplest_between(&q(314159, 100000), &q(314160, 100000)), q(355, 113));
+        assert_eq!(
+            simplest_between(&q(314159, 100000), &q(314160, 100000)),
+            q(355, 113)
+        );
         assert_eq!(simplest_between(&q(7, 2), &q(7, 2)), q(7, 2));
     }
 }

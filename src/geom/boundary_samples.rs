@@ -17,11 +17,11 @@
 //!   point is the second intersection of the line O + λm with the circle,
 //!   λ = -(2a O·m + b·m) / (a |m|²): rational, and exactly on the circle.
 
+use super::approx::{ef_point, sqrt_upper};
 use super::curve_order::{cross_rat_vec, line_direction, sample_point};
 use super::gcircle::GCircle;
 use super::region::{Curve, Piece, Vertex};
 use super::Point;
-use super::approx::{ef_point, sqrt_upper};
 use crate::exact::{Ef, Interval, OneRoot, RootPoint, Sign};
 use rug::Rational;
 use std::cmp::Ordering;
@@ -29,7 +29,10 @@ use std::cmp::Ordering;
 /// The sample points of one piece, in the direction of travel (from `from`
 /// to `to`). Empty for a piece that runs to infinity.
 pub fn piece_samples(curve: &Curve, vertices: &[Vertex], piece: &Piece, s: usize) -> Vec<Point> {
-    let (u, w) = (piece.from.map(|v| vertices[v].point()), piece.to.map(|v| vertices[v].point()));
+    let (u, w) = (
+        piece.from.map(|v| vertices[v].point()),
+        piece.to.map(|v| vertices[v].point()),
+    );
     if curve.g.is_line() {
         return match (u, w) {
             (Some(u), Some(w)) => line_samples(&curve.g, &curve.anchor, u, w, s),
@@ -48,18 +51,30 @@ pub fn piece_samples(curve: &Curve, vertices: &[Vertex], piece: &Piece, s: usize
             if o_root.same(a) || o_root.same(e) {
                 return Vec::new();
             }
-            let (pu, pw) = (piece.from.map(|v| vertices[v].approx), piece.to.map(|v| vertices[v].approx));
+            let (pu, pw) = (
+                piece.from.map(|v| vertices[v].approx),
+                piece.to.map(|v| vertices[v].approx),
+            );
             let (aa, ea) = if curve.g.a < 0 { (pu, pw) } else { (pw, pu) };
             let oa = ef_point(&o);
             let rel = |z: Option<[Ef; 2]>| z.map(|z| [z[0] - oa[0], z[1] - oa[1]]);
-            arc_samples(&curve.g, &o, (a.minus(&o), rel(aa)), (e.minus(&o), rel(ea)), s)
+            arc_samples(
+                &curve.g,
+                &o,
+                (a.minus(&o), rel(aa)),
+                (e.minus(&o), rel(ea)),
+                s,
+            )
         }
         _ => {
             // Whole circle: from the anchor, directions from the tangent
             // round through π; the anchor itself is a sample.
             let o = &curve.anchor;
             let c = curve.g.center().expect("a circle has a centre");
-            let t = [OneRoot::rational(Rational::from(&c.y - &o.y)), OneRoot::rational(Rational::from(&o.x - &c.x))];
+            let t = [
+                OneRoot::rational(Rational::from(&c.y - &o.y)),
+                OneRoot::rational(Rational::from(&o.x - &c.x)),
+            ];
             let back = [t[0].neg(), t[1].neg()];
             let mut v = vec![o.clone()];
             v.extend(arc_samples(&curve.g, o, (t, None), (back, None), s));
@@ -75,7 +90,7 @@ pub fn piece_samples(curve: &Curve, vertices: &[Vertex], piece: &Piece, s: usize
 fn line_samples(g: &GCircle, anchor: &Point, u: &RootPoint, w: &RootPoint, s: usize) -> Vec<Point> {
     let [dx, dy] = line_direction(g);
     let d2 = Rational::from(dx.square_ref()) + Rational::from(dy.square_ref());
-    let inv = Rational::from(1 / d2);
+    let inv = 1 / d2;
     let param = |z: &RootPoint| {
         let [vx, vy] = z.minus(anchor);
         vx.scale(&dx).add(&vy.scale(&dy)).scale(&inv)
@@ -85,10 +100,19 @@ fn line_samples(g: &GCircle, anchor: &Point, u: &RootPoint, w: &RootPoint, s: us
     let mut out = Vec::new();
     for k in 1..=s {
         let f = fu + (fw - fu) * k as f64 / (s + 1) as f64;
-        let Some(t) = Rational::from_f64(f) else { continue };
-        let (lo, hi) = if tu.cmp_exact(&tw) == Ordering::Less { (&tu, &tw) } else { (&tw, &tu) };
+        let Some(t) = Rational::from_f64(f) else {
+            continue;
+        };
+        let (lo, hi) = if tu.cmp_exact(&tw) == Ordering::Less {
+            (&tu, &tw)
+        } else {
+            (&tw, &tu)
+        };
         if lo.cmp_rational(&t) == Ordering::Less && hi.cmp_rational(&t) == Ordering::Greater {
-            out.push(Point::new(Rational::from(&dx * &t) + &anchor.x, Rational::from(&dy * &t) + &anchor.y));
+            out.push(Point::new(
+                Rational::from(&dx * &t) + &anchor.x,
+                Rational::from(&dy * &t) + &anchor.y,
+            ));
         }
     }
     out.dedup();
@@ -137,7 +161,10 @@ fn arc_samples(g: &GCircle, o: &Point, ds: Dir, de: Dir, s: usize) -> Vec<Point>
         let om = Rational::from(&o.x * &m[0]) + Rational::from(&o.y * &m[1]);
         let bm = Rational::from(&m[0] * &g.bx) + Rational::from(&m[1] * &g.by);
         let lambda = -(om * Rational::from(&g.a * 2u32) + bm) / (m2 * &g.a);
-        let z = Point::new(Rational::from(&m[0] * &lambda) + &o.x, Rational::from(&m[1] * &lambda) + &o.y);
+        let z = Point::new(
+            Rational::from(&m[0] * &lambda) + &o.x,
+            Rational::from(&m[1] * &lambda) + &o.y,
+        );
         if out.last() != Some(&z) {
             out.push(z);
         }
@@ -146,10 +173,19 @@ fn arc_samples(g: &GCircle, o: &Point, ds: Dir, de: Dir, s: usize) -> Vec<Point>
 }
 
 /// The samples of every piece of a cycle, per piece.
-pub fn cycle_samples(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece], s: usize) -> Vec<Vec<Point>> {
+pub fn cycle_samples(
+    curves: &[Curve],
+    vertices: &[Vertex],
+    pieces: &[Piece],
+    s: usize,
+) -> Vec<Vec<Point>> {
     pieces
         .iter()
-        .map(|pc| pc.curve.map(|i| piece_samples(&curves[i], vertices, pc, s)).unwrap_or_default())
+        .map(|pc| {
+            pc.curve
+                .map(|i| piece_samples(&curves[i], vertices, pc, s))
+                .unwrap_or_default()
+        })
         .collect()
 }
 
@@ -163,7 +199,12 @@ pub fn cycle_samples(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece], s:
 /// Between consecutive samples a and b (with vertices between them) a
 /// point is within the sum of its run's sub-arc bounds of a (triangle
 /// inequality), so h = the largest such sum.
-pub fn spacing_bound(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece], samples: &[Vec<Point>]) -> Option<Interval> {
+pub fn spacing_bound(
+    curves: &[Curve],
+    vertices: &[Vertex],
+    pieces: &[Piece],
+    samples: &[Vec<Point>],
+) -> Option<Interval> {
     // The cycle as a cyclic sequence of (sub-arc bound, the node it ends at is a sample).
     let mut steps: Vec<(f64, bool)> = Vec::new();
     for (pc, smp) in pieces.iter().zip(samples) {
@@ -199,7 +240,10 @@ pub fn spacing_bound(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece], sa
         }
     }
     let h = rug::Float::with_val(crate::exact::interval::PREC, worst);
-    Some(Interval { lo: h.clone(), hi: h })
+    Some(Interval {
+        lo: h.clone(),
+        hi: h,
+    })
 }
 
 /// An upper bound on the distance from any point of the sub-arc (p, q) of
@@ -207,16 +251,24 @@ pub fn spacing_bound(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece], sa
 fn sub_arc_bound(g: &GCircle, p: &[Ef; 2], q: &[Ef; 2]) -> Option<f64> {
     let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
     let chord = sqrt_upper(dx.square() + dy.square());
-    let Some(c) = g.center() else { return Some(chord) };
+    let Some(c) = g.center() else {
+        return Some(chord);
+    };
     let c = ef_point(&c);
     let (ux, uy, wx, wy) = (p[0] - c[0], p[1] - c[1], q[0] - c[0], q[1] - c[1]);
     // Travel is counter-clockwise on a disc's circle (a < 0): the sweep
     // is below π iff the cross product is positive; clockwise otherwise.
-    let want = if g.a < 0 { Sign::Positive } else { Sign::Negative };
+    let want = if g.a < 0 {
+        Sign::Positive
+    } else {
+        Sign::Negative
+    };
     if (ux * wy - uy * wx).sign() == Some(want) {
         Some(chord)
     } else {
-        let r2 = Ef::rounded(crate::exact::to_f64_nearest(&g.radius2().unwrap_or_default()));
+        let r2 = Ef::rounded(crate::exact::to_f64_nearest(
+            &g.radius2().unwrap_or_default(),
+        ));
         Some((2.0 * sqrt_upper(r2)).next_up())
     }
 }

@@ -265,9 +265,7 @@ fn sample_on_line(
     // Parameter t of z = anchor + t d: t = (z - anchor)·d / |d|².
     let param = |z: &RootPoint| {
         let [vx, vy] = z.minus(anchor);
-        vx.scale(&dx)
-            .add(&vy.scale(&dy))
-            .scale(&Rational::from(1 / d2.clone()))
+        vx.scale(&dx).add(&vy.scale(&dy)).scale(&(1 / d2.clone()))
     };
     let (tu, tw) = (u.map(param), w.map(param));
     let t = match (&tu, &tw) {

@@ -75,7 +75,7 @@ impl GCircle {
         let den = [a, bx, by, c]
             .iter()
             .fold(Integer::from(1), |l, r| l.lcm(r.denom()));
-        let int = |r: &Rational| Integer::from(r.numer() * Integer::from(&den / r.denom()));
+        let int = |r: &Rational| r.numer() * Integer::from(&den / r.denom());
         GCircle::new(int(a), int(bx), int(by), int(c))
     }
 
@@ -150,11 +150,10 @@ impl GCircle {
     }
 
     pub fn sign_at_hom(&self, h: &Homogeneous) -> Sign {
-        let v = Integer::from(
-            &self.a * (Integer::from(h.x.square_ref()) + Integer::from(h.y.square_ref())),
-        ) + Integer::from(&self.bx * &h.x) * &h.w
+        let v = (&self.a * (Integer::from(h.x.square_ref()) + Integer::from(h.y.square_ref())))
+            + Integer::from(&self.bx * &h.x) * &h.w
             + Integer::from(&self.by * &h.y) * &h.w
-            + Integer::from(&self.c * Integer::from(h.w.square_ref()));
+            + (&self.c * Integer::from(h.w.square_ref()));
         Sign::of_ordering(v.cmp0())
     }
 
@@ -422,7 +421,8 @@ fn line_meets_circle(l: &GCircle, c: &GCircle, only: Option<usize>) -> Vec<RootP
     let big_u = Integer::from(ux.square_ref()) + Integer::from(uy.square_ref());
     let big_b = Integer::from(&c.by * ux) - Integer::from(&c.bx * uy);
     let bu = Integer::from(&c.bx * ux) + Integer::from(&c.by * uy);
-    let cn = Integer::from(&c.a * Integer::from(w.square_ref())) - Integer::from(w * &bu) + Integer::from(&c.c * &big_u);
+    let cn = (&c.a * Integer::from(w.square_ref())) - Integer::from(w * &bu)
+        + Integer::from(&c.c * &big_u);
     let d = Integer::from(big_b.square_ref()) - Integer::from(&c.a * &cn) * 4u32;
     if d < 0 {
         return Vec::new();
@@ -432,9 +432,16 @@ fn line_meets_circle(l: &GCircle, c: &GCircle, only: Option<usize>) -> Vec<RootP
     let x0 = Integer::from(&big_b * uy) - Integer::from(&two_aw * ux);
     let y0 = -(Integer::from(&two_aw * uy) + Integer::from(&big_b * ux));
     let point = |s: i32| {
-        let (bx1, by1) = if s > 0 { (Integer::from(-uy), ux.clone()) } else { (uy.clone(), Integer::from(-ux)) };
+        let (bx1, by1) = if s > 0 {
+            (Integer::from(-uy), ux.clone())
+        } else {
+            (uy.clone(), Integer::from(-ux))
+        };
         let q = |n: Integer| Rational::from((n, den.clone()));
-        RootPoint { x: OneRoot::new(q(x0.clone()), q(bx1), d.clone()), y: OneRoot::new(q(y0.clone()), q(by1), d.clone()) }
+        RootPoint {
+            x: OneRoot::new(q(x0.clone()), q(bx1), d.clone()),
+            y: OneRoot::new(q(y0.clone()), q(by1), d.clone()),
+        }
     };
     let roots = if d == 0 { 1 } else { 2 };
     match only {

@@ -1,6 +1,8 @@
 //! Geometry: exact points with their f64 shadows, and the filtered
 //! predicates that decide everything. Nothing here knows about a mesh.
 
+pub mod approx;
+pub mod boundary_samples;
 pub mod construct;
 pub mod curve_order;
 pub mod gcircle;
@@ -8,7 +10,5 @@ pub mod point;
 pub mod predicates;
 pub mod region;
 pub mod region_area;
-pub mod approx;
-pub mod boundary_samples;
 
 pub use point::{Point, PointError, PointSet};

@@ -219,7 +219,10 @@ impl PointSet {
         if len >= self.approx.len() {
             return;
         }
-        self.slow -= self.class[len..].iter().filter(|&&c| c != Class::Fast).count();
+        self.slow -= self.class[len..]
+            .iter()
+            .filter(|&&c| c != Class::Fast)
+            .count();
         self.approx.truncate(len);
         self.class.truncate(len);
         if !self.exact.is_empty() {

@@ -16,10 +16,10 @@
 //!   with rows (ax-dx, ay-dy, |a-d|²): > 0 when d is inside the circle
 //!   through a, b, c taken counter-clockwise.
 
-use super::point::{Homogeneous, PointSet};
+use super::point::{Homogeneous, Point, PointSet};
 use crate::exact::{Ef, Sign};
 use robust::Coord;
-use rug::Integer;
+use rug::{Integer, Rational};
 
 #[inline]
 fn coord(p: [f64; 2]) -> Coord<f64> {
@@ -178,4 +178,28 @@ pub fn det4(m: &[[Integer; 4]; 4]) -> Integer {
     let c4 = minor(1, 3, 2, 3);
     let c5 = minor(2, 3, 2, 3);
     s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0
+}
+
+/// (b - a) × (c - a) in plain rationals: no filter, no homogeneous
+/// integers; for independent checks (the certificate checker, tests).
+pub fn orient_rational(a: &Point, b: &Point, c: &Point) -> Rational {
+    Rational::from(&b.x - &a.x) * Rational::from(&c.y - &a.y)
+        - Rational::from(&b.y - &a.y) * Rational::from(&c.x - &a.x)
+}
+
+/// The incircle determinant of (a, b, c, d) after translating d to the
+/// origin: rows (x, y, x² + y²) of a - d, b - d, c - d; positive when d
+/// is inside the circle of the counter-clockwise triangle (a, b, c).
+pub fn incircle_rational(a: &Point, b: &Point, c: &Point, d: &Point) -> Rational {
+    let row = |p: &Point| {
+        let (x, y) = (Rational::from(&p.x - &d.x), Rational::from(&p.y - &d.y));
+        let l = Rational::from(x.square_ref()) + Rational::from(y.square_ref());
+        [x, y, l]
+    };
+    let [r0, r1, r2] = [row(a), row(b), row(c)];
+    let minor =
+        |i: usize, j: usize| Rational::from(&r1[i] * &r2[j]) - Rational::from(&r1[j] * &r2[i]);
+    // Expansion along the first row.
+    Rational::from(&r0[0] * &minor(1, 2)) - Rational::from(&r0[1] * &minor(0, 2))
+        + Rational::from(&r0[2] * &minor(0, 1))
 }

@@ -20,11 +20,11 @@
 //! 4. components: bounded cycles with positive area are outer boundaries,
 //!    with negative area holes; a point is located by ray parity.
 
+use super::approx::ef_point;
 use super::curve_order::{
     curvature_cmp, direction_cmp, line_direction, sample_point, strictly_between, travel_cmp,
     travel_curvature,
 };
-use super::approx::ef_point;
 use super::gcircle::{ApproxCircle, ApproxMeet, GCircle};
 use super::Point;
 use crate::exact::oneroot::{OneRoot, RootPoint};
@@ -59,17 +59,38 @@ pub struct Vertex {
 
 impl Clone for Vertex {
     fn clone(&self) -> Vertex {
-        Vertex { exact: self.exact.clone(), lazy: self.lazy.clone(), curves: self.curves.clone(), approx: self.approx }
+        Vertex {
+            exact: self.exact.clone(),
+            lazy: self.lazy.clone(),
+            curves: self.curves.clone(),
+            approx: self.approx,
+        }
     }
 }
 
 impl Vertex {
     pub fn exact(point: RootPoint, curves: Vec<usize>, approx: [Ef; 2]) -> Vertex {
-        Vertex { exact: OnceLock::from(point), lazy: None, curves, approx }
+        Vertex {
+            exact: OnceLock::from(point),
+            lazy: None,
+            curves,
+            approx,
+        }
     }
 
-    fn lazy(g1: &GCircle, g2: &GCircle, root: usize, curves: Vec<usize>, approx: [Ef; 2]) -> Vertex {
-        Vertex { exact: OnceLock::new(), lazy: Some((g1.clone(), g2.clone(), root)), curves, approx }
+    fn lazy(
+        g1: &GCircle,
+        g2: &GCircle,
+        root: usize,
+        curves: Vec<usize>,
+        approx: [Ef; 2],
+    ) -> Vertex {
+        Vertex {
+            exact: OnceLock::new(),
+            lazy: Some((g1.clone(), g2.clone(), root)),
+            curves,
+            approx,
+        }
     }
 
     /// The exact point (a + b√d coordinates), computed on first use.
@@ -138,7 +159,13 @@ fn approx_travel_cmp(g: &GCircle, ag: &ApproxCircle, a: &[Ef; 2], b: &[Ef; 2]) -
 }
 
 /// `strictly_between` on approximate points; `None` when undecided.
-fn approx_strictly_between(g: &GCircle, ag: &ApproxCircle, u: Option<&[Ef; 2]>, z: &[Ef; 2], w: Option<&[Ef; 2]>) -> Option<bool> {
+fn approx_strictly_between(
+    g: &GCircle,
+    ag: &ApproxCircle,
+    u: Option<&[Ef; 2]>,
+    z: &[Ef; 2],
+    w: Option<&[Ef; 2]>,
+) -> Option<bool> {
     let lt = |a: &[Ef; 2], b: &[Ef; 2]| approx_travel_cmp(g, ag, a, b).map(|o| o == Ordering::Less);
     if g.is_line() {
         let after_u = match u {
@@ -167,22 +194,42 @@ fn approx_strictly_between(g: &GCircle, ag: &ApproxCircle, u: Option<&[Ef; 2]>, 
 /// Order of two vertices along a curve (as `travel_cmp`), decided by the
 /// f64 filter when it can and exactly otherwise.
 fn vertex_cmp(g: &GCircle, ag: &ApproxCircle, a: &Vertex, b: &Vertex) -> Ordering {
-    approx_travel_cmp(g, ag, &a.approx, &b.approx).unwrap_or_else(|| travel_cmp(g, a.point(), b.point()))
+    approx_travel_cmp(g, ag, &a.approx, &b.approx)
+        .unwrap_or_else(|| travel_cmp(g, a.point(), b.point()))
 }
 
 /// Whether two approximate points are certainly different.
 fn apart(z: &[Ef; 2], k: &[Ef; 2]) -> bool {
-    (z[0] - k[0]).sign().is_some_and(|s| s != Sign::Zero) || (z[1] - k[1]).sign().is_some_and(|s| s != Sign::Zero)
+    (z[0] - k[0]).sign().is_some_and(|s| s != Sign::Zero)
+        || (z[1] - k[1]).sign().is_some_and(|s| s != Sign::Zero)
 }
 
 /// A rational point strictly inside a piece, found with filtered decisions
 /// (the exact construction of `curve_order::sample_point` when they fail).
-fn piece_sample(cur: &Curve, ag: &ApproxCircle, vertices: &[Vertex], from: Option<usize>, to: Option<usize>) -> Option<Point> {
-    filtered_sample(cur, ag, vertices, from, to)
-        .or_else(|| sample_point(&cur.g, &cur.anchor, from.map(|v| vertices[v].point()), to.map(|v| vertices[v].point())))
+fn piece_sample(
+    cur: &Curve,
+    ag: &ApproxCircle,
+    vertices: &[Vertex],
+    from: Option<usize>,
+    to: Option<usize>,
+) -> Option<Point> {
+    filtered_sample(cur, ag, vertices, from, to).or_else(|| {
+        sample_point(
+            &cur.g,
+            &cur.anchor,
+            from.map(|v| vertices[v].point()),
+            to.map(|v| vertices[v].point()),
+        )
+    })
 }
 
-fn filtered_sample(cur: &Curve, ag: &ApproxCircle, vertices: &[Vertex], from: Option<usize>, to: Option<usize>) -> Option<Point> {
+fn filtered_sample(
+    cur: &Curve,
+    ag: &ApproxCircle,
+    vertices: &[Vertex],
+    from: Option<usize>,
+    to: Option<usize>,
+) -> Option<Point> {
     let g = &cur.g;
     let p0 = &cur.anchor;
     let pa = ef_point(p0);
@@ -191,7 +238,9 @@ fn filtered_sample(cur: &Curve, ag: &ApproxCircle, vertices: &[Vertex], from: Op
         let (dx, dy) = (g.by.to_f64(), -g.bx.to_f64());
         let (edx, edy) = (Ef::of_integer(&g.by), -Ef::of_integer(&g.bx));
         let d2 = edx.square() + edy.square();
-        let param = |v: usize| ((vertices[v].approx[0] - pa[0]) * edx + (vertices[v].approx[1] - pa[1]) * edy).div(d2);
+        let param = |v: usize| {
+            ((vertices[v].approx[0] - pa[0]) * edx + (vertices[v].approx[1] - pa[1]) * edy).div(d2)
+        };
         let (tu, tw) = (from.map(param), to.map(param));
         let t = match (tu, tw) {
             (None, None) => 0.0,
@@ -202,17 +251,22 @@ fn filtered_sample(cur: &Curve, ag: &ApproxCircle, vertices: &[Vertex], from: Op
         let te = Ef::exact(t);
         let ok_u = tu.is_none_or(|a| a.is_some_and(|a| (te - a).sign() == Some(Sign::Positive)));
         let ok_w = tw.is_none_or(|b| b.is_some_and(|b| (b - te).sign() == Some(Sign::Positive)));
-        if !(ok_u && ok_w) || !t.is_finite() {
+        if !ok_u || !ok_w || !t.is_finite() {
             return None;
         }
         let t = exact_f64(t)?;
         let _ = (dx, dy);
-        let (rx, ry) = (rug::Rational::from(g.by.clone()), rug::Rational::from(-g.bx.clone()));
+        let (rx, ry) = (
+            rug::Rational::from(g.by.clone()),
+            rug::Rational::from(-g.bx.clone()),
+        );
         return Some(Point::new(rx * &t + &p0.x, ry * t + &p0.y));
     }
     // Counter-clockwise arc (s, e).
     let (s, e) = if g.a < 0 { (from, to) } else { (to, from) };
-    let (Some(s), Some(e)) = (s, e) else { return Some(p0.clone()) };
+    let (Some(s), Some(e)) = (s, e) else {
+        return Some(p0.clone());
+    };
     let (sa, ea) = (&vertices[s].approx, &vertices[e].approx);
     // The filter needs a rational point of the circle certainly apart from
     // both ends: the anchor or another known point (pieces often end at
@@ -222,7 +276,10 @@ fn filtered_sample(cur: &Curve, ag: &ApproxCircle, vertices: &[Vertex], from: Op
         .map(|k| (k, ef_point(k)))
         .find(|(_, ka)| apart(sa, ka) && apart(ea, ka))?;
     // Counter-clockwise order: the travel order, reversed on a complement.
-    let lt = |a: &[Ef; 2], b: &[Ef; 2]| approx_travel_cmp(g, ag, a, b).map(|o| (if g.a < 0 { o } else { o.reverse() }) == Ordering::Less);
+    let lt = |a: &[Ef; 2], b: &[Ef; 2]| {
+        approx_travel_cmp(g, ag, a, b)
+            .map(|o| (if g.a < 0 { o } else { o.reverse() }) == Ordering::Less)
+    };
     let inside = if s == e {
         true
     } else {
@@ -247,7 +304,9 @@ fn filtered_sample(cur: &Curve, ag: &ApproxCircle, vertices: &[Vertex], from: Op
     let (mx, my) = (us[0] + ue[0], us[1] + ue[1]);
     let m = [Ef::exact(mx), Ef::exact(my)];
     let cross = |a: &[Ef; 2], b: &[Ef; 2]| a[0] * b[1] - a[1] * b[0];
-    if cross(&ds, &m).sign() != Some(Sign::Positive) || cross(&de, &m).sign() != Some(Sign::Negative) {
+    if cross(&ds, &m).sign() != Some(Sign::Positive)
+        || cross(&de, &m).sign() != Some(Sign::Negative)
+    {
         return None;
     }
     let m = [exact_f64(mx)?, exact_f64(my)?];
@@ -256,7 +315,10 @@ fn filtered_sample(cur: &Curve, ag: &ApproxCircle, vertices: &[Vertex], from: Op
     let pm = rug::Rational::from(&p0.x * &m[0]) + rug::Rational::from(&p0.y * &m[1]);
     let bm = rug::Rational::from(&m[0] * &g.bx) + rug::Rational::from(&m[1] * &g.by);
     let lambda = -(pm * rug::Rational::from(&g.a * 2u32) + bm) / (m2 * &g.a);
-    Some(Point::new(rug::Rational::from(&m[0] * &lambda) + &p0.x, rug::Rational::from(&m[1] * &lambda) + &p0.y))
+    Some(Point::new(
+        rug::Rational::from(&m[0] * &lambda) + &p0.x,
+        rug::Rational::from(&m[1] * &lambda) + &p0.y,
+    ))
 }
 
 /// A boundary piece: along `curve` from vertex `from` to vertex `to`
@@ -405,16 +467,19 @@ impl Region {
         (0..self.cycles.len())
             .filter(|&h| self.cycles[h].kind == CycleKind::Hole)
             .filter(|&h| {
-                self.cycles[h].pieces.iter().find_map(|pc| {
-                    let i = pc.curve?;
-                    sample_point(
-                        &curves[i].g,
-                        &curves[i].anchor,
-                        pc.from.map(|v| self.vertices[v].point()),
-                        pc.to.map(|v| self.vertices[v].point()),
-                    )
-                })
-                .is_some_and(|z| self.innermost(curves, &z) == Located::Cycle(k))
+                self.cycles[h]
+                    .pieces
+                    .iter()
+                    .find_map(|pc| {
+                        let i = pc.curve?;
+                        sample_point(
+                            &curves[i].g,
+                            &curves[i].anchor,
+                            pc.from.map(|v| self.vertices[v].point()),
+                            pc.to.map(|v| self.vertices[v].point()),
+                        )
+                    })
+                    .is_some_and(|z| self.innermost(curves, &z) == Located::Cycle(k))
             })
             .collect()
     }
@@ -573,7 +638,11 @@ fn find_vertices(curves: &[Curve]) -> Vec<Vertex> {
             }
         }
         if feasible && on.len() >= 2 {
-            out.push(Vertex::exact(RootPoint::rational(p.x.clone(), p.y.clone()), on, pa));
+            out.push(Vertex::exact(
+                RootPoint::rational(p.x.clone(), p.y.clone()),
+                on,
+                pa,
+            ));
         }
     }
     let known_roots: Vec<RootPoint> = known
@@ -595,7 +664,10 @@ fn find_vertices(curves: &[Curve]) -> Vec<Vertex> {
             if let Some(v) = &verdicts {
                 all_lazy = v.iter().all(|r| match r {
                     RootVerdict::Skip => true,
-                    RootVerdict::Check(signs, _) => signs.iter().enumerate().all(|(k, sg)| k == i || k == j || *sg == Some(Sign::Positive)),
+                    RootVerdict::Check(signs, _) => signs
+                        .iter()
+                        .enumerate()
+                        .all(|(k, sg)| k == i || k == j || *sg == Some(Sign::Positive)),
                 });
                 if all_lazy {
                     for (r, verdict) in v.iter().enumerate() {
@@ -723,6 +795,9 @@ fn piece_key(
     }
 }
 
+/// A piece's leaving direction and curvature at a vertex (its order key).
+type PieceKey = ([OneRoot; 2], (i32, Option<Rational>));
+
 fn key_cmp(
     a: &([OneRoot; 2], (i32, Option<Rational>)),
     b: &([OneRoot; 2], (i32, Option<Rational>)),
@@ -748,7 +823,7 @@ fn chain(curves: &[Curve], vertices: &[Vertex], pieces: Vec<Piece>) -> Vec<Cycle
             _ => {
                 // First outgoing clockwise from the reversed incoming direction.
                 let kin = piece_key(curves, vertices, p, true);
-                let mut keyed: Vec<(usize, ([OneRoot; 2], (i32, Option<Rational>)))> = outs
+                let mut keyed: Vec<(usize, PieceKey)> = outs
                     .iter()
                     .map(|&o| (o, piece_key(curves, vertices, &pieces[o], false)))
                     .collect();
@@ -837,7 +912,10 @@ fn chain(curves: &[Curve], vertices: &[Vertex], pieces: Vec<Piece>) -> Vec<Cycle
 fn ray_direction(p: &Point, vertices: &[Vertex]) -> [Rational; 2] {
     for k in 0..1000i64 {
         let dir = [Rational::from(7 + k), Rational::from((2 * k + 1, 3))];
-        let (pa, da) = (ef_point(p), [Ef::rounded(dir[0].to_f64()), Ef::rounded(dir[1].to_f64())]);
+        let (pa, da) = (
+            ef_point(p),
+            [Ef::rounded(dir[0].to_f64()), Ef::rounded(dir[1].to_f64())],
+        );
         let hits = vertices.iter().any(|v| {
             let c = (v.approx[0] - pa[0]) * da[1] - (v.approx[1] - pa[1]) * da[0];
             if c.sign().is_some_and(|s| s != Sign::Zero) {
@@ -856,8 +934,16 @@ fn ray_direction(p: &Point, vertices: &[Vertex]) -> [Rational; 2] {
 /// Whether the ray p + t dir (t > 0) crosses the cycle an odd number of
 /// times (the ray avoids every vertex; tangencies do not cross). Each piece
 /// is decided by the filter when it can, exactly otherwise.
-fn ray_parity(curves: &[Curve], vertices: &[Vertex], cyc: &Cycle, p: &Point, dir: &[Rational; 2]) -> bool {
-    let Some(line) = GCircle::line_through(p, dir) else { return false };
+fn ray_parity(
+    curves: &[Curve],
+    vertices: &[Vertex],
+    cyc: &Cycle,
+    p: &Point,
+    dir: &[Rational; 2],
+) -> bool {
+    let Some(line) = GCircle::line_through(p, dir) else {
+        return false;
+    };
     let aline = ApproxCircle::of(&line);
     let pa = ef_point(p);
     let da = [Ef::rounded(dir[0].to_f64()), Ef::rounded(dir[1].to_f64())];
@@ -881,18 +967,33 @@ fn ray_parity(curves: &[Curve], vertices: &[Vertex], cyc: &Cycle, p: &Point, dir
                 if forward == Sign::Zero {
                     return None;
                 }
-                let on = approx_strictly_between(g, &ag, pc.from.map(|v| &vertices[v].approx), z, pc.to.map(|v| &vertices[v].approx))?;
+                let on = approx_strictly_between(
+                    g,
+                    &ag,
+                    pc.from.map(|v| &vertices[v].approx),
+                    z,
+                    pc.to.map(|v| &vertices[v].approx),
+                )?;
                 n += usize::from(forward == Sign::Positive && on);
             }
             Some(n)
         })();
-        crossings += filtered.unwrap_or_else(|| exact_crossings(curves, vertices, pc, i, &line, p, dir));
+        crossings +=
+            filtered.unwrap_or_else(|| exact_crossings(curves, vertices, pc, i, &line, p, dir));
     }
     crossings % 2 == 1
 }
 
 /// Exact crossings of the ray with one piece.
-fn exact_crossings(curves: &[Curve], vertices: &[Vertex], pc: &Piece, i: usize, line: &GCircle, p: &Point, dir: &[Rational; 2]) -> usize {
+fn exact_crossings(
+    curves: &[Curve],
+    vertices: &[Vertex],
+    pc: &Piece,
+    i: usize,
+    line: &GCircle,
+    p: &Point,
+    dir: &[Rational; 2],
+) -> usize {
     let g = &curves[i].g;
     let pts = g.intersect(line);
     if pts.len() == 1 && !g.is_line() {
@@ -902,7 +1003,8 @@ fn exact_crossings(curves: &[Curve], vertices: &[Vertex], pc: &Piece, i: usize, 
     pts.iter()
         .filter(|z| {
             let [vx, vy] = z.minus(p);
-            vx.scale(&dir[0]).add(&vy.scale(&dir[1])).sign() == Sign::Positive && strictly_between(g, at(pc.from), z, at(pc.to))
+            vx.scale(&dir[0]).add(&vy.scale(&dir[1])).sign() == Sign::Positive
+                && strictly_between(g, at(pc.from), z, at(pc.to))
         })
         .count()
 }

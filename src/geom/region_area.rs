@@ -66,7 +66,10 @@ fn coords(v: &Vertex, exact: bool, prec: u32) -> [Interval; 2] {
         let p = v.point();
         [iv(&p.x, prec), iv(&p.y, prec)]
     } else {
-        [Interval::of_ef(v.approx[0], prec), Interval::of_ef(v.approx[1], prec)]
+        [
+            Interval::of_ef(v.approx[0], prec),
+            Interval::of_ef(v.approx[1], prec),
+        ]
     }
 }
 
@@ -123,7 +126,11 @@ fn integrate(
                 let (cx, cy) = (ivr(&c.x, prec).sub(&ox), ivr(&c.y, prec).sub(&oy));
                 let (delta, ends) = match (pc.from, pc.to) {
                     (Some(u), Some(w)) => {
-                        let d = if g.a < 0 { sweep(&c, vertices, u, w, exact, prec)? } else { sweep(&c, vertices, w, u, exact, prec)?.neg() };
+                        let d = if g.a < 0 {
+                            sweep(&c, vertices, u, w, exact, prec)?
+                        } else {
+                            sweep(&c, vertices, w, u, exact, prec)?.neg()
+                        };
                         (d, Some((at(u), at(w))))
                     }
                     _ => {
@@ -149,8 +156,19 @@ fn integrate(
                 };
                 a = a.add(&cx.mul(&dy).sub(&cy.mul(&dx)).add(&r2d).mul(&k(1, 2)));
                 if moments {
-                    let tx = cx.mul(&cx).mul(&dy).add(&cx.mul(&r2d.add(&dxy))).add(&r2.mul(&dy)).sub(&dy3.mul(&k(1, 3)));
-                    let ty = cy.mul(&cy).mul(&dx).neg().add(&cy.mul(&r2d.sub(&dxy))).sub(&r2.mul(&dx)).add(&dx3.mul(&k(1, 3)));
+                    let tx = cx
+                        .mul(&cx)
+                        .mul(&dy)
+                        .add(&cx.mul(&r2d.add(&dxy)))
+                        .add(&r2.mul(&dy))
+                        .sub(&dy3.mul(&k(1, 3)));
+                    let ty = cy
+                        .mul(&cy)
+                        .mul(&dx)
+                        .neg()
+                        .add(&cy.mul(&r2d.sub(&dxy)))
+                        .sub(&r2.mul(&dx))
+                        .add(&dx3.mul(&k(1, 3)));
                     mx = mx.add(&tx.mul(&k(1, 2)));
                     my = my.add(&ty.mul(&k(1, 2)));
                 }
@@ -164,12 +182,22 @@ fn integrate(
 /// the same vertex (vertices are distinct points), the branch from the
 /// certified sign of the cross product when the enclosures decide it, else
 /// from the exact points (`ccw_sweep`).
-fn sweep(c: &Point, vertices: &[Vertex], s: usize, e: usize, exact: bool, prec: u32) -> Option<Interval> {
+fn sweep(
+    c: &Point,
+    vertices: &[Vertex],
+    s: usize,
+    e: usize,
+    exact: bool,
+    prec: u32,
+) -> Option<Interval> {
     let pi = Interval::pi(prec);
     if s == e {
         return Some(pi.mul(&ivr(&Rational::from(2), prec)));
     }
-    let ([sx, sy], [ex, ey]) = (coords(&vertices[s], exact, prec), coords(&vertices[e], exact, prec));
+    let ([sx, sy], [ex, ey]) = (
+        coords(&vertices[s], exact, prec),
+        coords(&vertices[e], exact, prec),
+    );
     let (cx, cy) = (ivr(&c.x, prec), ivr(&c.y, prec));
     let (sx, sy, ex, ey) = (sx.sub(&cx), sy.sub(&cy), ex.sub(&cx), ey.sub(&cy));
     let cross = sx.mul(&ey).sub(&sy.mul(&ex));
@@ -203,7 +231,10 @@ pub fn antipode(c: &Point, s: &RootPoint) -> RootPoint {
         b: Rational::from(-&v.b),
         d: v.d.clone(),
     };
-    RootPoint { x: flip(&c.x, &s.x), y: flip(&c.y, &s.y) }
+    RootPoint {
+        x: flip(&c.x, &s.x),
+        y: flip(&c.y, &s.y),
+    }
 }
 
 /// Whether the counter-clockwise sweep from s to e about c is below π.

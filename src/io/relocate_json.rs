@@ -27,7 +27,9 @@ pub fn relocation_json(r: &Relocation, neighbours: &[NeighbourChange]) -> Value 
     let down: Vec<Value> = neighbours
         .iter()
         .filter(|n| n.after.below(&n.before))
-        .map(|n| json!({"node": n.node, "before": interval(&n.before), "after": interval(&n.after)}))
+        .map(
+            |n| json!({"node": n.node, "before": interval(&n.before), "after": interval(&n.after)}),
+        )
         .collect();
     let mut v = json!({
         "node": r.node,
@@ -81,7 +83,9 @@ pub fn parse_certificate(text: &str) -> Result<Certificate, String> {
         return Err(format!("\"format\" is not \"{FORMAT}\""));
     }
     let rat = |x: &Value, what: &str| -> Result<Rational, String> {
-        let s = x.as_str().ok_or_else(|| format!("{what} is not a string"))?;
+        let s = x
+            .as_str()
+            .ok_or_else(|| format!("{what} is not a string"))?;
         parse_rational(s).map_err(|e| format!("{what}: {e}"))
     };
     let pt = |x: &Value, what: &str| -> Result<Point, String> {
@@ -97,10 +101,15 @@ pub fn parse_certificate(text: &str) -> Result<Certificate, String> {
         .enumerate()
         .map(|(i, p)| pt(p, &format!("point {i}")))
         .collect::<Result<Vec<_>, _>>()?;
-    let node = v["node"].as_u64().and_then(|n| u32::try_from(n).ok()).ok_or("\"node\" is not an index")?;
+    let node = v["node"]
+        .as_u64()
+        .and_then(|n| u32::try_from(n).ok())
+        .ok_or("\"node\" is not an index")?;
     let target = pt(&v["target"], "\"target\"")?;
     let int = |x: &Value, what: &str| -> Result<Integer, String> {
-        x.as_str().and_then(|s| s.parse::<Integer>().ok()).ok_or_else(|| format!("{what} is not an integer string"))
+        x.as_str()
+            .and_then(|s| s.parse::<Integer>().ok())
+            .ok_or_else(|| format!("{what} is not an integer string"))
     };
     let constraints = v["constraints"]
         .as_array()
@@ -109,14 +118,26 @@ pub fn parse_certificate(text: &str) -> Result<Certificate, String> {
         .enumerate()
         .map(|(k, c)| -> Result<CertConstraint, String> {
             let what = format!("constraint {k}");
-            let beta = c["beta"].as_array().filter(|b| b.len() == 2).ok_or(format!("{what}: \"beta\" is not a pair"))?;
-            let g = GCircle::new(int(&c["alpha"], &what)?, int(&beta[0], &what)?, int(&beta[1], &what)?, int(&c["gamma"], &what)?)
-                .ok_or(format!("{what} has all coefficients zero"))?;
+            let beta = c["beta"]
+                .as_array()
+                .filter(|b| b.len() == 2)
+                .ok_or(format!("{what}: \"beta\" is not a pair"))?;
+            let g = GCircle::new(
+                int(&c["alpha"], &what)?,
+                int(&beta[0], &what)?,
+                int(&beta[1], &what)?,
+                int(&c["gamma"], &what)?,
+            )
+            .ok_or(format!("{what} has all coefficients zero"))?;
             let through = c["through"]
                 .as_array()
                 .ok_or(format!("{what}: \"through\" is not an array"))?
                 .iter()
-                .map(|i| i.as_u64().and_then(|n| u32::try_from(n).ok()).ok_or(format!("{what}: bad index")))
+                .map(|i| {
+                    i.as_u64()
+                        .and_then(|n| u32::try_from(n).ok())
+                        .ok_or(format!("{what}: bad index"))
+                })
                 .collect::<Result<Vec<_>, _>>()?;
             Ok(CertConstraint {
                 ty: c["type"].as_str().unwrap_or("").to_string(),
@@ -127,10 +148,22 @@ pub fn parse_certificate(text: &str) -> Result<Certificate, String> {
         .collect::<Result<Vec<_>, _>>()?;
     let clearance = match v["clearance"].as_array().map(|a| a.as_slice()) {
         Some([lo, hi]) => {
-            let f = |x: &Value| x.as_f64().and_then(Rational::from_f64).ok_or("\"clearance\" bounds are not finite numbers");
+            let f = |x: &Value| {
+                x.as_f64()
+                    .and_then(Rational::from_f64)
+                    .ok_or("\"clearance\" bounds are not finite numbers")
+            };
             [f(lo)?, f(hi)?]
         }
         _ => return Err("\"clearance\" is not a pair [lo, hi]".into()),
     };
-    Ok(Certificate { points, claim: Claim { node, target, constraints, clearance } })
+    Ok(Certificate {
+        points,
+        claim: Claim {
+            node,
+            target,
+            constraints,
+            clearance,
+        },
+    })
 }

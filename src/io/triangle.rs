@@ -242,13 +242,23 @@ pub fn parse_poly(source: &str, text: &str) -> Result<Pslg, IoError> {
     }
     let base = base.unwrap_or(1);
     let n = points.len() as u64;
-    let (line, header) = recs.next().ok_or_else(|| IoError::new(format!("{source}: the segment header is missing")))?;
+    let (line, header) = recs
+        .next()
+        .ok_or_else(|| IoError::new(format!("{source}: the segment header is missing")))?;
     let m = count(source, line, "the number of segments", header[0])?;
     let mut segments = Vec::with_capacity(m.min(1 << 24));
     for k in 0..m {
-        let (line, f) = recs.next().ok_or_else(|| IoError::new(format!("{source}: the header announces {m} segments but the file ends after {k}")))?;
+        let (line, f) = recs.next().ok_or_else(|| {
+            IoError::new(format!(
+                "{source}: the header announces {m} segments but the file ends after {k}"
+            ))
+        })?;
         if f.len() < 3 {
-            return Err(IoError::at(source, line, "expected '<segment#> <v0> <v1> [marker]'"));
+            return Err(IoError::at(
+                source,
+                line,
+                "expected '<segment#> <v0> <v1> [marker]'",
+            ));
         }
         let v = |t: &str| {
             t.parse::<u64>()
@@ -263,14 +273,26 @@ pub fn parse_poly(source: &str, text: &str) -> Result<Pslg, IoError> {
     if let Some((line, header)) = recs.next() {
         let h = count(source, line, "the number of holes", header[0])?;
         for k in 0..h {
-            let (line, f) = recs.next().ok_or_else(|| IoError::new(format!("{source}: the header announces {h} holes but the file ends after {k}")))?;
+            let (line, f) = recs.next().ok_or_else(|| {
+                IoError::new(format!(
+                    "{source}: the header announces {h} holes but the file ends after {k}"
+                ))
+            })?;
             if f.len() < 3 {
                 return Err(IoError::at(source, line, "expected '<hole#> <x> <y>'"));
             }
-            holes.push(Point::new(coordinate(source, line, f[1])?, coordinate(source, line, f[2])?));
+            holes.push(Point::new(
+                coordinate(source, line, f[1])?,
+                coordinate(source, line, f[2])?,
+            ));
         }
     }
-    Ok(Pslg { points, segments, holes, base })
+    Ok(Pslg {
+        points,
+        segments,
+        holes,
+        base,
+    })
 }
 
 /// A `.poly` file (vertices inline), numbered from `base`.
@@ -278,11 +300,23 @@ pub fn write_poly(points: &[Point], segments: &[(u32, u32)], holes: &[Point], ba
     let mut s = write_node(points, base);
     let _ = writeln!(s, "{} 0", segments.len());
     for (i, (a, b)) in segments.iter().enumerate() {
-        let _ = writeln!(s, "{} {} {}", i as u64 + u64::from(base), a + base, b + base);
+        let _ = writeln!(
+            s,
+            "{} {} {}",
+            i as u64 + u64::from(base),
+            a + base,
+            b + base
+        );
     }
     let _ = writeln!(s, "{}", holes.len());
     for (i, h) in holes.iter().enumerate() {
-        let _ = writeln!(s, "{} {} {}", i as u64 + u64::from(base), format_decimal_or_fraction(&h.x), format_decimal_or_fraction(&h.y));
+        let _ = writeln!(
+            s,
+            "{} {} {}",
+            i as u64 + u64::from(base),
+            format_decimal_or_fraction(&h.x),
+            format_decimal_or_fraction(&h.y)
+        );
     }
     s
 }

@@ -153,7 +153,11 @@ impl Triangulation {
     /// The same connectivity with point v moved to q. Still the Delaunay
     /// triangulation exactly when q is in v's free region (the caller's
     /// certificate; `check_delaunay` re-verifies it).
-    pub fn with_moved_point(&self, v: u32, q: Point) -> Result<Triangulation, crate::geom::PointError> {
+    pub fn with_moved_point(
+        &self,
+        v: u32,
+        q: Point,
+    ) -> Result<Triangulation, crate::geom::PointError> {
         let mut t = self.clone();
         t.points.set(v, q)?;
         Ok(t)
@@ -235,7 +239,8 @@ impl Triangulation {
             Location::Edge(e) => {
                 // A constrained edge split by v stays constrained in its halves.
                 let (a, b) = (self.dcel.origin(e), self.dcel.dest(e));
-                let held = !self.constrained.is_empty() && self.constrained.remove(&(a.min(b), a.max(b)));
+                let held =
+                    !self.constrained.is_empty() && self.constrained.remove(&(a.min(b), a.max(b)));
                 let (fe, ft) = (face(e), face(self.dcel.twin(e)));
                 let opposite = self.dcel.split_edge(e, v);
                 self.inherit(fe, &[face(opposite[1])]);

@@ -17,13 +17,13 @@
 //! and circumcentres are rounded to the nearest f64 (`Steiner::Rounded`).
 
 use super::quality::AngleBound;
+use crate::exact::to_f64_nearest;
+use crate::exact::Sign;
 use crate::geom::construct::circumcircle;
-use crate::geom::{Point, PointSet};
 use crate::geom::point::Homogeneous;
 use crate::geom::predicates::orient_exact;
+use crate::geom::{Point, PointSet};
 use crate::mesh::Triangulation;
-use crate::exact::Sign;
-use crate::exact::to_f64_nearest;
 use rug::Rational;
 use std::collections::HashMap;
 
@@ -53,13 +53,18 @@ pub struct Mesh {
 impl Mesh {
     pub fn of(t: &Triangulation) -> Mesh {
         Mesh {
-            points: (0..t.num_points() as u32).map(|i| t.points().point(i)).collect(),
+            points: (0..t.num_points() as u32)
+                .map(|i| t.points().point(i))
+                .collect(),
             triangles: t.triangles().collect(),
         }
     }
 
     pub fn skinny(&self, bound: &AngleBound) -> usize {
-        self.triangles.iter().filter(|t| bound.skinny(t.map(|v| &self.points[v as usize]))).count()
+        self.triangles
+            .iter()
+            .filter(|t| bound.skinny(t.map(|v| &self.points[v as usize])))
+            .count()
     }
 }
 
@@ -105,7 +110,10 @@ fn centroid(t: [&Point; 3]) -> Point {
 }
 
 fn midpoint(a: &Point, b: &Point) -> Point {
-    Point::new(Rational::from(&a.x + &b.x) / 2u32, Rational::from(&a.y + &b.y) / 2u32)
+    Point::new(
+        Rational::from(&a.x + &b.x) / 2u32,
+        Rational::from(&a.y + &b.y) / 2u32,
+    )
 }
 
 fn delaunay(points: Vec<Point>) -> Result<Triangulation, String> {
@@ -119,7 +127,8 @@ fn inside_hull(t: &Triangulation, q: &Point) -> bool {
     let n = hull.len();
     (0..n).all(|k| {
         let (a, b) = (&hull[k], &hull[(k + 1) % n]);
-        let cross = Rational::from(&b.x - &a.x) * Rational::from(&q.y - &a.y) - Rational::from(&b.y - &a.y) * Rational::from(&q.x - &a.x);
+        let cross = Rational::from(&b.x - &a.x) * Rational::from(&q.y - &a.y)
+            - Rational::from(&b.y - &a.y) * Rational::from(&q.x - &a.x);
         cross > 0
     })
 }
@@ -158,7 +167,9 @@ pub fn refine_insert(
                         CcVariant::Skinny => bound.skinny(p),
                     };
                     if wanted {
-                        circumcircle(p[0], p[1], p[2]).map(|c| c.0).filter(|c| inside_hull(&t, c))
+                        circumcircle(p[0], p[1], p[2])
+                            .map(|c| c.0)
+                            .filter(|c| inside_hull(&t, c))
                     } else {
                         None
                     }
@@ -212,14 +223,33 @@ pub fn quadrangulate(m: &Mesh, mode: Steiner) -> Mesh {
     };
     let mut triangles = Vec::with_capacity(6 * m.triangles.len());
     for &[a, b, c] in &m.triangles {
-        let (mab, mbc, mca) = (mid(a, b, &mut points), mid(b, c, &mut points), mid(c, a, &mut points));
+        let (mab, mbc, mca) = (
+            mid(a, b, &mut points),
+            mid(b, c, &mut points),
+            mid(c, a, &mut points),
+        );
         let exact = centroid([a, b, c].map(|v| &points[v as usize]));
-        let fan = |g: u32| [[a, mab, g], [a, g, mca], [b, mbc, g], [b, g, mab], [c, mca, g], [c, g, mbc]];
+        let fan = |g: u32| {
+            [
+                [a, mab, g],
+                [a, g, mca],
+                [b, mbc, g],
+                [b, g, mab],
+                [c, mca, g],
+                [c, g, mbc],
+            ]
+        };
         // A rounded centroid must keep the six triangles counter-clockwise
         // (it can only fail for triangles a few ulps wide): else exact.
         points.push(steiner(exact.clone(), mode));
         let g = points.len() as u32 - 1;
-        let ccw = |t: &[u32; 3], pts: &[Point]| orient_exact(&Homogeneous::of(&pts[t[0] as usize]), &Homogeneous::of(&pts[t[1] as usize]), &Homogeneous::of(&pts[t[2] as usize])) == Sign::Positive;
+        let ccw = |t: &[u32; 3], pts: &[Point]| {
+            orient_exact(
+                &Homogeneous::of(&pts[t[0] as usize]),
+                &Homogeneous::of(&pts[t[1] as usize]),
+                &Homogeneous::of(&pts[t[2] as usize]),
+            ) == Sign::Positive
+        };
         if mode == Steiner::Rounded && !fan(g).iter().all(|t| ccw(t, &points)) {
             points[g as usize] = exact;
         }

@@ -27,10 +27,19 @@ impl AngleBound {
             return None;
         }
         let prec = 256;
-        let rad = Float::with_val(prec, Float::with_val(prec, degrees) * Float::with_val(prec, rug::float::Constant::Pi)) / 180u32;
-        let cos2 = Float::with_val(prec, rad.cos_ref()).square().to_rational()?;
+        let rad = Float::with_val(
+            prec,
+            Float::with_val(prec, degrees) * Float::with_val(prec, rug::float::Constant::Pi),
+        ) / 180u32;
+        let cos2 = Float::with_val(prec, rad.cos_ref())
+            .square()
+            .to_rational()?;
         let cos2_ef = Ef::rounded(to_f64_nearest(&cos2));
-        Some(AngleBound { degrees, cos2, cos2_ef })
+        Some(AngleBound {
+            degrees,
+            cos2,
+            cos2_ef,
+        })
     }
 
     /// Whether the angle at a of the triangle (a, b, c) is below θ, exactly.
@@ -39,7 +48,8 @@ impl AngleBound {
         let u = [eb[0] - ea[0], eb[1] - ea[1]];
         let v = [ec[0] - ea[0], ec[1] - ea[1]];
         let dot = u[0] * v[0] + u[1] * v[1];
-        let lhs = dot.square() - self.cos2_ef * (u[0].square() + u[1].square()) * (v[0].square() + v[1].square());
+        let lhs = dot.square()
+            - self.cos2_ef * (u[0].square() + u[1].square()) * (v[0].square() + v[1].square());
         match (dot.sign(), lhs.sign()) {
             (Some(Sign::Negative | Sign::Zero), _) => return false,
             (Some(Sign::Positive), Some(sl)) => return sl == Sign::Positive,
@@ -51,7 +61,8 @@ impl AngleBound {
         if dot <= 0 {
             return false;
         }
-        let n = (Rational::from(u[0].square_ref()) + Rational::from(u[1].square_ref())) * (Rational::from(v[0].square_ref()) + Rational::from(v[1].square_ref()));
+        let n = (Rational::from(u[0].square_ref()) + Rational::from(u[1].square_ref()))
+            * (Rational::from(v[0].square_ref()) + Rational::from(v[1].square_ref()));
         dot.square() > n * &self.cos2
     }
 
@@ -65,9 +76,16 @@ impl AngleBound {
 pub fn angles_deg(t: [[f64; 2]; 3]) -> [f64; 3] {
     let ang = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| {
         let (u, v) = ([b[0] - a[0], b[1] - a[1]], [c[0] - a[0], c[1] - a[1]]);
-        (u[0] * v[1] - u[1] * v[0]).abs().atan2(u[0] * v[0] + u[1] * v[1]).to_degrees()
+        (u[0] * v[1] - u[1] * v[0])
+            .abs()
+            .atan2(u[0] * v[0] + u[1] * v[1])
+            .to_degrees()
     };
-    [ang(t[0], t[1], t[2]), ang(t[1], t[2], t[0]), ang(t[2], t[0], t[1])]
+    [
+        ang(t[0], t[1], t[2]),
+        ang(t[1], t[2], t[0]),
+        ang(t[2], t[0], t[1]),
+    ]
 }
 
 /// Area of a counter-clockwise triangle (display only).
@@ -77,7 +95,10 @@ pub fn area(t: [[f64; 2]; 3]) -> f64 {
 
 /// Circumradius over shortest edge (display only): 1/(2 sin α_min).
 pub fn radius_edge(t: [[f64; 2]; 3]) -> f64 {
-    let m = angles_deg(t).into_iter().fold(f64::INFINITY, f64::min).to_radians();
+    let m = angles_deg(t)
+        .into_iter()
+        .fold(f64::INFINITY, f64::min)
+        .to_radians();
     1.0 / (2.0 * m.sin())
 }
 
@@ -96,8 +117,17 @@ pub struct Quality {
 }
 
 /// The quality of `triangles` over `points`.
-pub fn quality(points: &[Point], approx: &[[f64; 2]], triangles: &[[u32; 3]], bound: &AngleBound) -> Quality {
-    let mut q = Quality { triangles: triangles.len(), min_angle_deg: 180.0, ..Quality::default() };
+pub fn quality(
+    points: &[Point],
+    approx: &[[f64; 2]],
+    triangles: &[[u32; 3]],
+    bound: &AngleBound,
+) -> Quality {
+    let mut q = Quality {
+        triangles: triangles.len(),
+        min_angle_deg: 180.0,
+        ..Quality::default()
+    };
     for t in triangles {
         let f = t.map(|v| approx[v as usize]);
         let a = angles_deg(f);

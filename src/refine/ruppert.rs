@@ -23,6 +23,7 @@ use super::quality::AngleBound;
 use crate::exact::{to_f64_nearest, Sign};
 use crate::geom::approx::ef_point;
 use crate::geom::construct::circumcircle;
+use crate::geom::predicates::orient_rational;
 use crate::geom::{Point, PointSet};
 use crate::mesh::{Location, Triangulation};
 use rug::Rational;
@@ -60,13 +61,9 @@ fn encroaches(a: &Point, b: &Point, p: &Point) -> bool {
     if let Some(s) = dot.sign() {
         return s == Sign::Negative;
     }
-    let d = Rational::from(&a.x - &p.x) * Rational::from(&b.x - &p.x) + Rational::from(&a.y - &p.y) * Rational::from(&b.y - &p.y);
+    let d = Rational::from(&a.x - &p.x) * Rational::from(&b.x - &p.x)
+        + Rational::from(&a.y - &p.y) * Rational::from(&b.y - &p.y);
     d < 0
-}
-
-/// Twice the area of (a, b, c), exactly.
-fn twice_area(a: &Point, b: &Point, c: &Point) -> Rational {
-    Rational::from(&b.x - &a.x) * Rational::from(&c.y - &a.y) - Rational::from(&b.y - &a.y) * Rational::from(&c.x - &a.x)
 }
 
 struct State {
@@ -86,7 +83,10 @@ impl State {
 
     fn encroached(&self, a: u32, b: u32) -> bool {
         let (pa, pb) = (self.pt(a), self.pt(b));
-        self.t.apexes(a, b).into_iter().any(|w| encroaches(&pa, &pb, &self.pt(w)))
+        self.t
+            .apexes(a, b)
+            .into_iter()
+            .any(|w| encroaches(&pa, &pb, &self.pt(w)))
     }
 
     /// Why the triangle is bad: Some(true) skinny (not exempt), Some(false)
@@ -94,14 +94,18 @@ impl State {
     fn bad(&self, tri: [u32; 3]) -> Option<bool> {
         let p = tri.map(|v| self.pt(v));
         if let Some(m) = &self.twice_max {
-            if twice_area(&p[0], &p[1], &p[2]) > *m {
+            if orient_rational(&p[0], &p[1], &p[2]) > *m {
                 return Some(false);
             }
         }
         let mut skinny = false;
         for k in 0..3 {
             let (w, x, y) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
-            if self.opts.bound.angle_below(&p[k], &p[(k + 1) % 3], &p[(k + 2) % 3]) {
+            if self
+                .opts
+                .bound
+                .angle_below(&p[k], &p[(k + 1) % 3], &p[(k + 2) % 3])
+            {
                 let corner = self.t.is_constrained_pair(w, x) && self.t.is_constrained_pair(w, y);
                 if !corner {
                     skinny = true;
@@ -147,7 +151,10 @@ impl State {
     /// Splits the subsegment a–b at its exact midpoint.
     fn split_segment(&mut self, a: u32, b: u32) -> Result<(), String> {
         let (pa, pb) = (self.pt(a), self.pt(b));
-        let m = Point::new(Rational::from(&pa.x + &pb.x) / 2u32, Rational::from(&pa.y + &pb.y) / 2u32);
+        let m = Point::new(
+            Rational::from(&pa.x + &pb.x) / 2u32,
+            Rational::from(&pa.y + &pb.y) / 2u32,
+        );
         let v = self.t.push_point(m)?;
         match self.t.insert_point(v) {
             Location::Edge(_) => {}
@@ -162,7 +169,9 @@ impl State {
     /// with the reason in Ok(None)).
     fn split_triangle(&mut self, f: u32, tri: [u32; 3]) -> Result<Option<bool>, String> {
         let p = tri.map(|v| self.pt(v));
-        let Some((c, _)) = circumcircle(&p[0], &p[1], &p[2]) else { return Ok(None) };
+        let Some((c, _)) = circumcircle(&p[0], &p[1], &p[2]) else {
+            return Ok(None);
+        };
         let c = match self.opts.mode {
             Steiner::Exact => c,
             Steiner::Rounded => Point::new(
@@ -222,10 +231,23 @@ pub fn ruppert(
     let inside = t.domain(holes, opts.convex_hull || segments.is_empty());
     t.track_domain(inside);
     let twice_max = opts.max_area.as_ref().map(|m| Rational::from(m * 2u32));
-    let mut s = State { segs: VecDeque::new(), tris: VecDeque::new(), steiner: 0, budget_reached: false, twice_max, opts, t };
-    s.segs.extend(s.t.constrained_edges().into_iter().map(|(a, b)| (a, b, false)));
+    let mut s = State {
+        segs: VecDeque::new(),
+        tris: VecDeque::new(),
+        steiner: 0,
+        budget_reached: false,
+        twice_max,
+        opts,
+        t,
+    };
+    s.segs.extend(
+        s.t.constrained_edges()
+            .into_iter()
+            .map(|(a, b)| (a, b, false)),
+    );
     let faces = s.t.domain_faces();
-    s.tris.extend(faces.into_iter().map(|f| s.t.face_vertices(f)));
+    s.tris
+        .extend(faces.into_iter().map(|f| s.t.face_vertices(f)));
     let mut exempt: BTreeMap<[u32; 3], &'static str> = BTreeMap::new();
     let mut reported = 0;
     'refine: loop {
@@ -254,7 +276,10 @@ pub fn ruppert(
             Some(true) => s.steiner += 1,
             Some(false) => {}
             None => {
-                exempt.insert(tri, "circumcentre not insertable (rounded onto a vertex or outside)");
+                exempt.insert(
+                    tri,
+                    "circumcentre not insertable (rounded onto a vertex or outside)",
+                );
             }
         }
         if s.steiner >= reported + 4096 {
@@ -289,6 +314,9 @@ pub fn ruppert(
         below_bound: below,
         below_bound_reasons: reasons,
         budget_reached: s.budget_reached,
-        mesh: Mesh { points, triangles: tris },
+        mesh: Mesh {
+            points,
+            triangles: tris,
+        },
     })
 }

@@ -13,8 +13,9 @@
 //! 3. `strict`: every constraint is strictly positive at the target;
 //! 4. `star`: with the node moved, its triangles are counter-clockwise, every
 //!    edge of its star is strictly locally Delaunay and, for a hull node,
-//!    the hull stays strictly convex there (rational determinants written
-//!    out here, independent of the filtered predicates);
+//!    the hull stays strictly convex there (plain rational determinants,
+//!    `orient_rational` / `incircle_rational`, independent of the filtered
+//!    predicates);
 //! 5. `retriangulation` (full check only): the Delaunay triangulation of the
 //!    moved set has the same triangles;
 //! 6. `clearance`: lo ≤ ρ(target) ≤ hi, decided exactly by squaring (no
@@ -23,6 +24,7 @@
 use super::constraints::{constraints, neighbourhood, Constraint};
 use super::relocate::Relocation;
 use crate::geom::gcircle::GCircle;
+use crate::geom::predicates::{incircle_rational, orient_rational};
 use crate::geom::{Point, PointSet};
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
@@ -71,7 +73,9 @@ impl Certificate {
     /// The certificate of a relocation with a target (`None` without one).
     pub fn of(t: &Triangulation, r: &Relocation) -> Option<Certificate> {
         Some(Certificate {
-            points: (0..t.num_points() as u32).map(|i| t.points().point(i)).collect(),
+            points: (0..t.num_points() as u32)
+                .map(|i| t.points().point(i))
+                .collect(),
             claim: Claim::of(r)?,
         })
     }
@@ -118,10 +122,17 @@ impl CheckReport {
 /// re-triangulates the moved set.
 pub fn check(cert: &Certificate) -> CheckReport {
     let mut report = CheckReport { checks: Vec::new() };
-    let t = match PointSet::from_points(cert.points.clone()).map_err(|e| e.to_string()).and_then(|s| Triangulation::new(s).map_err(|e| e.to_string())) {
+    let t = match PointSet::from_points(cert.points.clone())
+        .map_err(|e| e.to_string())
+        .and_then(|s| Triangulation::new(s).map_err(|e| e.to_string()))
+    {
         Ok(t) => t,
         Err(e) => {
-            report.push("node", false, format!("the points cannot be triangulated: {e}"));
+            report.push(
+                "node",
+                false,
+                format!("the points cannot be triangulated: {e}"),
+            );
             return report;
         }
     };
@@ -140,9 +151,21 @@ pub fn check(cert: &Certificate) -> CheckReport {
         .and_then(|s| Triangulation::new(s).ok())
         .map(|m| m.canonical_triangles() == t.canonical_triangles());
     match same {
-        Some(true) => report.push("retriangulation", true, "the Delaunay triangulation of the moved set has the same triangles"),
-        Some(false) => report.push("retriangulation", false, "the Delaunay triangulation of the moved set differs"),
-        None => report.push("retriangulation", false, "the moved set cannot be triangulated"),
+        Some(true) => report.push(
+            "retriangulation",
+            true,
+            "the Delaunay triangulation of the moved set has the same triangles",
+        ),
+        Some(false) => report.push(
+            "retriangulation",
+            false,
+            "the Delaunay triangulation of the moved set differs",
+        ),
+        None => report.push(
+            "retriangulation",
+            false,
+            "the moved set cannot be triangulated",
+        ),
     }
     report
 }
@@ -158,10 +181,18 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
         None
     };
     let Some(nb) = nb else {
-        report.push("node", false, format!("{v} is not a vertex of the triangulation of the points"));
+        report.push(
+            "node",
+            false,
+            format!("{v} is not a vertex of the triangulation of the points"),
+        );
         return report;
     };
-    report.push("node", true, format!("{v} is a vertex ({})", nb.kind.name()));
+    report.push(
+        "node",
+        true,
+        format!("{v} is a vertex ({})", nb.kind.name()),
+    );
 
     let mut want: Vec<GCircle> = constraints(t, &nb).into_iter().map(|c| c.g).collect();
     let mut have: Vec<GCircle> = cert.constraints.iter().map(|c| c.g.clone()).collect();
@@ -187,16 +218,30 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
         failing.is_none(),
         match failing {
             None => "every constraint holds strictly at the target".to_string(),
-            Some(k) => format!("constraint {k} ({}) does not hold strictly at the target", cert.constraints[k].ty),
+            Some(k) => format!(
+                "constraint {k} ({}) does not hold strictly at the target",
+                cert.constraints[k].ty
+            ),
         },
     );
 
     let star = star_check(t, v, q);
-    report.push("star", star.is_ok(), star.err().unwrap_or_else(|| "the moved star is strictly Delaunay".into()));
+    report.push(
+        "star",
+        star.is_ok(),
+        star.err()
+            .unwrap_or_else(|| "the moved star is strictly Delaunay".into()),
+    );
 
     let [lo, hi] = &cert.clearance;
-    let below = cert.constraints.iter().position(|c| distance_cmp(&c.g, q, lo) == Ordering::Less);
-    let reached = cert.constraints.iter().any(|c| distance_cmp(&c.g, q, hi) != Ordering::Greater);
+    let below = cert
+        .constraints
+        .iter()
+        .position(|c| distance_cmp(&c.g, q, lo) == Ordering::Less);
+    let reached = cert
+        .constraints
+        .iter()
+        .any(|c| distance_cmp(&c.g, q, hi) != Ordering::Greater);
     let ok = *lo >= 0 && lo <= hi && below.is_none() && reached;
     report.push(
         "clearance",
@@ -233,7 +278,8 @@ pub fn distance_cmp(g: &GCircle, q: &Point, r: &Rational) -> Ordering {
     let a = Rational::from(&g.a);
     let mx = Rational::from(-&g.bx) / Rational::from(&a * 2u32);
     let my = Rational::from(-&g.by) / Rational::from(&a * 2u32);
-    let t = Rational::from(mx.square_ref()) + Rational::from(my.square_ref()) - Rational::from(&g.c) / &a;
+    let t = Rational::from(mx.square_ref()) + Rational::from(my.square_ref())
+        - Rational::from(&g.c) / &a;
     let s = Rational::from(&q.x - &mx).square() + Rational::from(&q.y - &my).square();
     let (big, small) = if s >= t { (s, t) } else { (t, s) };
     let l = Rational::from(&big - &small) - &r2;
@@ -245,30 +291,16 @@ pub fn distance_cmp(g: &GCircle, q: &Point, r: &Rational) -> Ordering {
     lhs.cmp(&rhs)
 }
 
-/// (b - a) × (c - a).
-fn orient(a: &Point, b: &Point, c: &Point) -> Rational {
-    Rational::from(&b.x - &a.x) * Rational::from(&c.y - &a.y) - Rational::from(&b.y - &a.y) * Rational::from(&c.x - &a.x)
-}
-
-/// The incircle determinant of (a, b, c, d) after translating d to the
-/// origin: rows (x, y, x² + y²) of a - d, b - d, c - d; positive when d
-/// is inside the circle of the counter-clockwise triangle (a, b, c).
-fn incircle(a: &Point, b: &Point, c: &Point, d: &Point) -> Rational {
-    let row = |p: &Point| {
-        let (x, y) = (Rational::from(&p.x - &d.x), Rational::from(&p.y - &d.y));
-        let l = Rational::from(x.square_ref()) + Rational::from(y.square_ref());
-        [x, y, l]
-    };
-    let [r0, r1, r2] = [row(a), row(b), row(c)];
-    let minor = |i: usize, j: usize| Rational::from(&r1[i] * &r2[j]) - Rational::from(&r1[j] * &r2[i]);
-    // Expansion along the first row.
-    Rational::from(&r0[0] * &minor(1, 2)) - Rational::from(&r0[1] * &minor(0, 2)) + Rational::from(&r0[2] * &minor(0, 1))
-}
-
 /// The star of v with v moved to q: triangles counter-clockwise, star
 /// edges strictly locally Delaunay, hull strictly convex at v.
 fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
-    let pt = |u: u32| if u == v { q.clone() } else { t.points().point(u) };
+    let pt = |u: u32| {
+        if u == v {
+            q.clone()
+        } else {
+            t.points().point(u)
+        }
+    };
     let link = t.neighbours(v);
     let k = link.len();
     let apex = |a: u32, b: u32| t.apex(a, b);
@@ -277,8 +309,10 @@ fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
         if a == GHOST || b == GHOST {
             continue;
         }
-        if orient(q, &pt(a), &pt(b)) <= 0 {
-            return Err(format!("triangle ({v}, {a}, {b}) is not counter-clockwise after the move"));
+        if orient_rational(q, &pt(a), &pt(b)) <= 0 {
+            return Err(format!(
+                "triangle ({v}, {a}, {b}) is not counter-clockwise after the move"
+            ));
         }
         // Edges of the triangle (v, a, b): each with the apex across it.
         for (x, y, z) in [(v, a, b), (a, b, v), (b, v, a)] {
@@ -286,8 +320,10 @@ fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
             if w == GHOST {
                 continue;
             }
-            if incircle(&pt(x), &pt(y), &pt(z), &pt(w)) >= 0 {
-                return Err(format!("edge ({x}, {y}) is not strictly locally Delaunay after the move"));
+            if incircle_rational(&pt(x), &pt(y), &pt(z), &pt(w)) >= 0 {
+                return Err(format!(
+                    "edge ({x}, {y}) is not strictly locally Delaunay after the move"
+                ));
             }
         }
     }
@@ -295,9 +331,15 @@ fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
     if let Some(i) = hull.iter().position(|&h| h == v) {
         let n = hull.len();
         for d in [n - 2, n - 1, 0] {
-            let (a, b, c) = (hull[(i + d) % n], hull[(i + d + 1) % n], hull[(i + d + 2) % n]);
-            if orient(&pt(a), &pt(b), &pt(c)) <= 0 {
-                return Err(format!("the hull is not strictly convex at {b} after the move"));
+            let (a, b, c) = (
+                hull[(i + d) % n],
+                hull[(i + d + 1) % n],
+                hull[(i + d + 2) % n],
+            );
+            if orient_rational(&pt(a), &pt(b), &pt(c)) <= 0 {
+                return Err(format!(
+                    "the hull is not strictly convex at {b} after the move"
+                ));
             }
         }
     }

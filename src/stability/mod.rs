@@ -14,7 +14,7 @@ pub mod radius;
 pub use constraints::{neighbourhood, Constraint, ConstraintType, Neighbourhood, NodeKind};
 pub use free_region::{free_region, FreeRegion, RegionKind};
 pub use radius::stability_radius;
-pub mod relocate;
 pub mod certificate;
+pub mod relocate;
 pub mod shape;
 pub mod thesis;

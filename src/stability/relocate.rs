@@ -138,7 +138,8 @@ pub fn relocate(t: &Triangulation, p: u32, method: Method, opts: &Options) -> Op
         lec: None,
     };
     if fr.cycle.is_none() {
-        r.reason = Some("the free region is empty: P is on its boundary and it has no interior".into());
+        r.reason =
+            Some("the free region is empty: P is on its boundary and it has no interior".into());
         return Some(r);
     }
     let origin = t.points().point(p);
@@ -162,7 +163,10 @@ pub fn relocate(t: &Triangulation, p: u32, method: Method, opts: &Options) -> Op
             r.lec = detail;
             match best {
                 Some(m) => r.proposed = Some(m),
-                None => r.reason = Some("no Voronoi vertex of the samples lies inside the free region".into()),
+                None => {
+                    r.reason =
+                        Some("no Voronoi vertex of the samples lies inside the free region".into())
+                }
             }
         }
     }
@@ -181,7 +185,14 @@ pub fn relocate(t: &Triangulation, p: u32, method: Method, opts: &Options) -> Op
             r.rho_after = Some(rho);
             r.target = Some(q.clone());
         } else if r.reason.is_none() {
-            r.reason = Some(format!("the {} lies outside the free region", if method == Method::Lec { "centre" } else { "centroid" }));
+            r.reason = Some(format!(
+                "the {} lies outside the free region",
+                if method == Method::Lec {
+                    "centre"
+                } else {
+                    "centroid"
+                }
+            ));
         }
     }
     Some(r)
@@ -190,17 +201,26 @@ pub fn relocate(t: &Triangulation, p: u32, method: Method, opts: &Options) -> Op
 /// Whether q lies in the free region's component of P: every constraint
 /// strictly positive at q (exact), and q located in P's cycle.
 pub fn in_component(fr: &FreeRegion, q: &Point) -> bool {
-    fr.constraints.iter().all(|c| c.g.sign_at(q) == Sign::Positive)
-        && fr.cycle.is_some_and(|k| fr.region.locate(&fr.curves, q) == Located::Cycle(k))
+    fr.constraints
+        .iter()
+        .all(|c| c.g.sign_at(q) == Sign::Positive)
+        && fr
+            .cycle
+            .is_some_and(|k| fr.region.locate(&fr.curves, q) == Located::Cycle(k))
 }
 
 /// The clip box of an unbounded region and its four lines (box on their left).
 fn clip_box_of(t: &Triangulation, p: u32) -> ([Rational; 4], Vec<Curve>) {
     let pts = t.points();
-    let mut ids: Vec<u32> = t.neighbours(p).into_iter().filter(|&v| v != GHOST).collect();
+    let mut ids: Vec<u32> = t
+        .neighbours(p)
+        .into_iter()
+        .filter(|&v| v != GHOST)
+        .collect();
     ids.push(p);
     let first = pts.point(ids[0]);
-    let (mut x0, mut y0, mut x1, mut y1) = (first.x.clone(), first.y.clone(), first.x.clone(), first.y);
+    let (mut x0, mut y0, mut x1, mut y1) =
+        (first.x.clone(), first.y.clone(), first.x.clone(), first.y);
     for &v in &ids[1..] {
         let q = pts.point(v);
         if q.x < x0 {
@@ -272,7 +292,12 @@ pub fn centroid_box(fr: &FreeRegion, origin: &Point, bits: u32) -> Option<[Inter
                 }
             }
             if let (None, None, Some(i)) = (pc.from, pc.to, pc.curve) {
-                diam = diam.max(2.0 * crate::exact::to_f64_nearest(&fr.curves[i].g.radius2().unwrap_or_default()).sqrt());
+                diam = diam.max(
+                    2.0 * crate::exact::to_f64_nearest(
+                        &fr.curves[i].g.radius2().unwrap_or_default(),
+                    )
+                    .sqrt(),
+                );
             }
         }
     }
@@ -282,10 +307,24 @@ pub fn centroid_box(fr: &FreeRegion, origin: &Point, bits: u32) -> Option<[Inter
     let tol = Float::with_val(64, diam) >> bits;
     let (ox, oy) = (Interval::point(&origin.x), Interval::point(&origin.y));
     let mut last = None;
-    for (exact, prec) in [(false, 64), (true, 128), (true, 256), (true, 512), (true, 1024), (true, 4096)] {
+    for (exact, prec) in [
+        (false, 64),
+        (true, 128),
+        (true, 256),
+        (true, 512),
+        (true, 1024),
+        (true, 4096),
+    ] {
         let mut sum: Option<[Interval; 3]> = None;
         for &c in &cycles {
-            let Some(m) = cycle_moments(&fr.curves, verts, &fr.region.cycles[c].pieces, origin, exact, prec) else {
+            let Some(m) = cycle_moments(
+                &fr.curves,
+                verts,
+                &fr.region.cycles[c].pieces,
+                origin,
+                exact,
+                prec,
+            ) else {
                 sum = None;
                 break;
             };
@@ -295,7 +334,9 @@ pub fn centroid_box(fr: &FreeRegion, origin: &Point, bits: u32) -> Option<[Inter
             });
         }
         let Some([a, mx, my]) = sum else { continue };
-        let (Some(cx), Some(cy)) = (mx.div(&a), my.div(&a)) else { continue };
+        let (Some(cx), Some(cy)) = (mx.div(&a), my.div(&a)) else {
+            continue;
+        };
         let done = cx.width() <= tol && cy.width() <= tol;
         last = Some([cx.add(&ox), cy.add(&oy)]);
         if done {
@@ -305,17 +346,28 @@ pub fn centroid_box(fr: &FreeRegion, origin: &Point, bits: u32) -> Option<[Inter
     last
 }
 
+/// The samples of P's component per cycle (its boundary, then its holes),
+/// per piece, in travel order.
+fn component_piece_samples(fr: &FreeRegion, cycles: &[usize], s: usize) -> Vec<Vec<Vec<Point>>> {
+    cycles
+        .iter()
+        .map(|&c| {
+            cycle_samples(
+                &fr.curves,
+                &fr.region.vertices,
+                &fr.region.cycles[c].pieces,
+                s,
+            )
+        })
+        .collect()
+}
+
 /// The samples of P's component, one closed polygon per cycle (the outer
 /// one counter-clockwise, holes clockwise).
 fn component_samples(fr: &FreeRegion, s: usize) -> Vec<Vec<Point>> {
-    component_cycles(fr)
-        .iter()
-        .map(|&c| {
-            cycle_samples(&fr.curves, &fr.region.vertices, &fr.region.cycles[c].pieces, s)
-                .into_iter()
-                .flatten()
-                .collect()
-        })
+    component_piece_samples(fr, &component_cycles(fr), s)
+        .into_iter()
+        .map(|per| per.into_iter().flatten().collect())
         .collect()
 }
 
@@ -331,8 +383,14 @@ pub fn polygon_centroid(fr: &FreeRegion, s: usize) -> Option<Point> {
         let n = poly.len();
         for i in 0..n {
             let (p, q) = (&poly[i], &poly[(i + 1) % n]);
-            let (px, py) = (Rational::from(&p.x - &base.x), Rational::from(&p.y - &base.y));
-            let (qx, qy) = (Rational::from(&q.x - &base.x), Rational::from(&q.y - &base.y));
+            let (px, py) = (
+                Rational::from(&p.x - &base.x),
+                Rational::from(&p.y - &base.y),
+            );
+            let (qx, qy) = (
+                Rational::from(&q.x - &base.x),
+                Rational::from(&q.y - &base.y),
+            );
             let c = Rational::from(&px * &qy) - Rational::from(&py * &qx);
             sx += Rational::from(&px + &qx) * &c;
             sy += Rational::from(&py + &qy) * &c;
@@ -354,12 +412,13 @@ pub fn polygon_centroid(fr: &FreeRegion, s: usize) -> Option<Point> {
 /// that of their nearest doubles S' (fast, still exact predicates), each
 /// within e of its sample (e enclosed from the exact difference). Every
 /// bound then carries e: dist(x, ∂K) ≤ dist(x, S) ≤ dist(x, S') + e.
-fn largest_empty_circle(fr: &FreeRegion, s: usize, clipped: bool) -> (Option<Point>, Option<LecDetail>) {
+fn largest_empty_circle(
+    fr: &FreeRegion,
+    s: usize,
+    clipped: bool,
+) -> (Option<Point>, Option<LecDetail>) {
     let cycles = component_cycles(fr);
-    let per_cycle: Vec<Vec<Vec<Point>>> = cycles
-        .iter()
-        .map(|&c| cycle_samples(&fr.curves, &fr.region.vertices, &fr.region.cycles[c].pieces, s))
-        .collect();
+    let per_cycle = component_piece_samples(fr, &cycles, s);
     let exact: Vec<&Point> = per_cycle.iter().flatten().flatten().collect();
     let mut e2 = Rational::new();
     let mut rounded: Vec<[f64; 2]> = Vec::with_capacity(exact.len());
@@ -377,22 +436,33 @@ fn largest_empty_circle(fr: &FreeRegion, s: usize, clipped: bool) -> (Option<Poi
     rounded.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
     rounded.dedup();
     let n = rounded.len();
-    let Ok(set) = PointSet::from_f64(&rounded) else { return (None, None) };
-    let Ok(dt) = Triangulation::new(set) else { return (None, None) };
+    let Ok(set) = PointSet::from_f64(&rounded) else {
+        return (None, None);
+    };
+    let Ok(dt) = Triangulation::new(set) else {
+        return (None, None);
+    };
     let spacing = if clipped {
         None
     } else {
         let mut h: Option<Interval> = Some(Interval::zero());
         for (&c, per) in cycles.iter().zip(&per_cycle) {
             let pieces = &fr.region.cycles[c].pieces;
-            h = match (h, spacing_bound(&fr.curves, &fr.region.vertices, pieces, per)) {
+            h = match (
+                h,
+                spacing_bound(&fr.curves, &fr.region.vertices, pieces, per),
+            ) {
                 (Some(a), Some(b)) => Some(a.max(&b)),
                 _ => None,
             };
         }
         h.map(|h| h.add(&e)) // to the rounded samples
     };
-    let approx: Vec<ApproxCircle> = fr.constraints.iter().map(|c| ApproxCircle::of(&c.g)).collect();
+    let approx: Vec<ApproxCircle> = fr
+        .constraints
+        .iter()
+        .map(|c| ApproxCircle::of(&c.g))
+        .collect();
     // Voronoi vertices (circumcentres, enclosed in f64): inside K
     // (candidates) or possibly on its closure (they only raise the bound).
     let mut inside: Vec<Candidate> = Vec::new();
@@ -402,13 +472,31 @@ fn largest_empty_circle(fr: &FreeRegion, s: usize, clipped: bool) -> (Option<Poi
         let cand = match approx_geom::circumcentre(a, b, c) {
             Some((m, r2)) => {
                 let lo = approx_geom::bounds(r2)[0];
-                Candidate { m, r: [lo.max(0.0).sqrt().next_down().max(0.0), approx_geom::sqrt_upper(r2)], exact: None, tri }
+                Candidate {
+                    m,
+                    r: [
+                        lo.max(0.0).sqrt().next_down().max(0.0),
+                        approx_geom::sqrt_upper(r2),
+                    ],
+                    exact: None,
+                    tri,
+                }
             }
             None => {
                 let [a, b, c] = tri.map(|v| dt.points().point(v));
-                let Some((m, r2)) = circumcircle(&a, &b, &c) else { continue };
+                let Some((m, r2)) = circumcircle(&a, &b, &c) else {
+                    continue;
+                };
                 let r = Interval::point(&r2).sqrt().to_f64_pair();
-                Candidate { m: [Ef::rounded(to_f64_nearest(&m.x)), Ef::rounded(to_f64_nearest(&m.y))], r, exact: Some(m), tri }
+                Candidate {
+                    m: [
+                        Ef::rounded(to_f64_nearest(&m.x)),
+                        Ef::rounded(to_f64_nearest(&m.y)),
+                    ],
+                    r,
+                    exact: Some(m),
+                    tri,
+                }
             }
         };
         match classify(fr, &approx, &cand, &dt) {
@@ -435,13 +523,36 @@ fn largest_empty_circle(fr: &FreeRegion, s: usize, clipped: bool) -> (Option<Poi
         }
     }
     let top = inside.first().map(|c| c.r[1]).unwrap_or(0.0).max(closure_r);
-    let optimum_upper = spacing.as_ref().map(|h| h.max(&Interval::point(&Rational::from_f64(top).unwrap_or_default())).add(&e));
+    let optimum_upper = spacing.as_ref().map(|h| {
+        h.max(&Interval::point(
+            &Rational::from_f64(top).unwrap_or_default(),
+        ))
+        .add(&e)
+    });
     let Some((k, lo)) = best else {
-        return (None, Some(LecDetail { samples: n, candidates, sample_clearance: Interval::infinite(PREC), spacing, optimum_upper }));
+        return (
+            None,
+            Some(LecDetail {
+                samples: n,
+                candidates,
+                sample_clearance: Interval::infinite(PREC),
+                spacing,
+                optimum_upper,
+            }),
+        );
     };
     let cand = &inside[k];
     let f = |x: f64| rug::Float::with_val(PREC, x);
-    let detail = LecDetail { samples: n, candidates, sample_clearance: Interval { lo: f(cand.r[0]), hi: f(cand.r[1]) }, spacing, optimum_upper };
+    let detail = LecDetail {
+        samples: n,
+        candidates,
+        sample_clearance: Interval {
+            lo: f(cand.r[0]),
+            hi: f(cand.r[1]),
+        },
+        spacing,
+        optimum_upper,
+    };
     (centre_point(cand, lo, &dt), Some(detail))
 }
 
@@ -468,7 +579,12 @@ fn exact_centre(cand: &Candidate, dt: &Triangulation) -> Option<Point> {
 /// Some(true): the centre is in K; Some(false): certainly not in R's
 /// closure; None: otherwise (on the boundary, in another component, or
 /// beyond the filter and on the boundary). Exact where the filter is not.
-fn classify(fr: &FreeRegion, approx: &[ApproxCircle], cand: &Candidate, dt: &Triangulation) -> Option<bool> {
+fn classify(
+    fr: &FreeRegion,
+    approx: &[ApproxCircle],
+    cand: &Candidate,
+    dt: &Triangulation,
+) -> Option<bool> {
     let mut exact: Option<Point> = None;
     let mut all_positive = true;
     for (k, ag) in approx.iter().enumerate() {
@@ -554,15 +670,23 @@ pub struct NeighbourChange {
 /// The neighbours of the moved node with their stability radius before and
 /// after the move (same connectivity: the target is in R).
 pub fn neighbour_changes(t: &Triangulation, r: &Relocation) -> Vec<NeighbourChange> {
-    let Some(q) = &r.target else { return Vec::new() };
-    let Ok(moved) = t.with_moved_point(r.node, q.clone()) else { return Vec::new() };
+    let Some(q) = &r.target else {
+        return Vec::new();
+    };
+    let Ok(moved) = t.with_moved_point(r.node, q.clone()) else {
+        return Vec::new();
+    };
     t.neighbours(r.node)
         .into_iter()
         .filter(|&v| v != GHOST)
         .filter_map(|v| {
             let before = stability_radius_of(t, v)?.0;
             let after = stability_radius_of(&moved, v)?.0;
-            Some(NeighbourChange { node: v, before, after })
+            Some(NeighbourChange {
+                node: v,
+                before,
+                after,
+            })
         })
         .collect()
 }

@@ -36,7 +36,9 @@ pub fn star_shaped(fr: &FreeRegion, p: &Point) -> bool {
         if g.a <= 0 {
             return true; // segment or disc arc
         }
-        let (Some(u), Some(w)) = (pc.from, pc.to) else { return false }; // a whole complement circle
+        let (Some(u), Some(w)) = (pc.from, pc.to) else {
+            return false;
+        }; // a whole complement circle
         let c = g.center().expect("a circle");
         let r2 = g.radius2().expect("a circle");
         let (u, w) = (fr.region.vertices[u].point(), fr.region.vertices[w].point());
@@ -44,7 +46,11 @@ pub fn star_shaped(fr: &FreeRegion, p: &Point) -> bool {
             // (P - c)·(x - c) - r² ≥ 0.
             let dx = Rational::from(&p.x - &c.x);
             let dy = Rational::from(&p.y - &c.y);
-            let f = x.x.sub_rational(&c.x).scale(&dx).add(&x.y.sub_rational(&c.y).scale(&dy)).sub(&OneRoot::rational(r2.clone()));
+            let f =
+                x.x.sub_rational(&c.x)
+                    .scale(&dx)
+                    .add(&x.y.sub_rational(&c.y).scale(&dy))
+                    .sub(&OneRoot::rational(r2.clone()));
             f.sign() != Sign::Negative
         };
         // Clockwise travel from u to w: the counter-clockwise sweep from w to u.

@@ -33,8 +33,16 @@ pub fn compare_lateral(t: &Triangulation, v: u32) -> Option<LateralComparison> {
     Some(compare(t, v, &exact, &thesis))
 }
 
-fn compare(t: &Triangulation, v: u32, exact: &FreeRegion, thesis: &FreeRegion) -> LateralComparison {
-    let reflex = exact.used.iter().any(|&k| exact.constraints[k].shape() == Shape::Complement);
+fn compare(
+    t: &Triangulation,
+    v: u32,
+    exact: &FreeRegion,
+    thesis: &FreeRegion,
+) -> LateralComparison {
+    let reflex = exact
+        .used
+        .iter()
+        .any(|&k| exact.constraints[k].shape() == Shape::Complement);
     let p = t.points().point(v);
     // The thesis's discs: P must be strictly inside every one.
     let p_inside = thesis.used.iter().all(|&k| {
@@ -46,7 +54,10 @@ fn compare(t: &Triangulation, v: u32, exact: &FreeRegion, thesis: &FreeRegion) -
     });
     let same = p_inside
         && thesis.vertices.len() == exact.vertices.len()
-        && thesis.vertices.iter().all(|z| exact.vertices.iter().any(|w| w.same(z)));
+        && thesis
+            .vertices
+            .iter()
+            .all(|z| exact.vertices.iter().any(|w| w.same(z)));
     LateralComparison {
         kind: exact.kind,
         reflex,

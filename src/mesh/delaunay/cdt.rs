@@ -25,10 +25,14 @@ impl Triangulation {
     /// The constrained Delaunay triangulation of `points` with the
     /// `segments` (input indices; an endpoint that duplicates an earlier
     /// point stands for the point kept).
-    pub fn constrained(points: crate::geom::PointSet, segments: &[(u32, u32)]) -> Result<Triangulation, String> {
+    pub fn constrained(
+        points: crate::geom::PointSet,
+        segments: &[(u32, u32)],
+    ) -> Result<Triangulation, String> {
         let n = points.len() as u32;
         let mut t = Triangulation::new(points).map_err(|e| e.to_string())?;
-        let kept: std::collections::HashMap<u32, u32> = t.duplicates().iter().map(|&(k, d)| (d, k)).collect();
+        let kept: std::collections::HashMap<u32, u32> =
+            t.duplicates().iter().map(|&(k, d)| (d, k)).collect();
         let rep = |v: u32| kept.get(&v).copied().unwrap_or(v);
         for (k, &(a, b)) in segments.iter().enumerate() {
             if a >= n || b >= n {
@@ -38,7 +42,8 @@ impl Triangulation {
             if a == b {
                 return Err(format!("segment {k} has both ends at point {a}"));
             }
-            t.insert_segment(a, b).map_err(|e| format!("segment {k}: {e}"))?;
+            t.insert_segment(a, b)
+                .map_err(|e| format!("segment {k}: {e}"))?;
         }
         Ok(t)
     }
@@ -67,7 +72,11 @@ impl Triangulation {
     /// Whether x, collinear with a and b, lies beyond a in b's direction:
     /// (x - a)·(b - a) > 0, exactly.
     fn forward(&self, a: u32, x: u32, b: u32) -> bool {
-        let (pa, px, pb) = (self.points.point(a), self.points.point(x), self.points.point(b));
+        let (pa, px, pb) = (
+            self.points.point(a),
+            self.points.point(x),
+            self.points.point(b),
+        );
         let dot = Rational::from(&px.x - &pa.x) * Rational::from(&pb.x - &pa.x)
             + Rational::from(&px.y - &pa.y) * Rational::from(&pb.y - &pa.y);
         dot > 0
@@ -78,7 +87,9 @@ impl Triangulation {
     /// constrained edge.
     pub fn insert_segment(&mut self, a: u32, b: u32) -> Result<Vec<(u32, u32)>, String> {
         if a == b || !self.is_vertex(a) || !self.is_vertex(b) {
-            return Err(format!("segment {a}-{b} does not join two distinct vertices"));
+            return Err(format!(
+                "segment {a}-{b} does not join two distinct vertices"
+            ));
         }
         let mut pieces = Vec::new();
         let mut from = a;
@@ -109,12 +120,17 @@ impl Triangulation {
             if x != GHOST && pts.orient(a, b, x) == Sign::Zero && self.forward(a, x, b) {
                 return Ok((Vec::new(), x)); // x on the open segment
             }
-            if x != GHOST && y != GHOST && pts.orient(a, x, b) == Sign::Positive && pts.orient(a, y, b) == Sign::Negative {
+            if x != GHOST
+                && y != GHOST
+                && pts.orient(a, x, b) == Sign::Positive
+                && pts.orient(a, y, b) == Sign::Negative
+            {
                 first = Some(next(e)); // x → y, x right of a→b, y left
                 break;
             }
         }
-        let mut ce = first.ok_or_else(|| format!("segment {a}-{b}: no triangle at {a} towards {b}"))?;
+        let mut ce =
+            first.ok_or_else(|| format!("segment {a}-{b}: no triangle at {a} towards {b}"))?;
         let mut crossing = Vec::new();
         loop {
             let (u, v) = (d.origin(ce), d.dest(ce));
@@ -132,8 +148,8 @@ impl Triangulation {
             }
             ce = match pts.orient(a, b, z) {
                 Sign::Zero => return Ok((crossing, z)),
-                Sign::Positive => next(t),            // exits through u–z
-                Sign::Negative => super::prev(t),     // exits through z–v
+                Sign::Positive => next(t),        // exits through u–z
+                Sign::Negative => super::prev(t), // exits through z–v
             };
         }
     }
@@ -144,8 +160,12 @@ impl Triangulation {
             return false;
         }
         let p = &self.points;
-        let opposite = |s: Sign, t: Sign| (s == Sign::Positive && t == Sign::Negative) || (s == Sign::Negative && t == Sign::Positive);
-        opposite(p.orient(a, b, c), p.orient(a, b, d)) && opposite(p.orient(c, d, a), p.orient(c, d, b))
+        let opposite = |s: Sign, t: Sign| {
+            (s == Sign::Positive && t == Sign::Negative)
+                || (s == Sign::Negative && t == Sign::Positive)
+        };
+        opposite(p.orient(a, b, c), p.orient(a, b, d))
+            && opposite(p.orient(c, d, a), p.orient(c, d, b))
     }
 
     /// Sloan's flips until a–b is an edge, then Lawson's on the new edges.
@@ -153,12 +173,15 @@ impl Triangulation {
         let mut queue: VecDeque<(u32, u32)> = crossing.into();
         let mut fresh: Vec<(u32, u32)> = Vec::new();
         while let Some((u, v)) = queue.pop_front() {
-            let Some(e) = self.half_edge(u, v) else { continue };
+            let Some(e) = self.half_edge(u, v) else {
+                continue;
+            };
             let d = &self.dcel;
             let c = d.dest(next(e));
             let w = d.dest(next(d.twin(e)));
             let (su, sv) = (self.points.orient(c, w, u), self.points.orient(c, w, v));
-            let convex = (su == Sign::Positive && sv == Sign::Negative) || (su == Sign::Negative && sv == Sign::Positive);
+            let convex = (su == Sign::Positive && sv == Sign::Negative)
+                || (su == Sign::Negative && sv == Sign::Positive);
             if !convex {
                 queue.push_back((u, v));
                 continue;
@@ -174,9 +197,11 @@ impl Triangulation {
         // Lawson on the new edges (the segment itself is now constrained).
         loop {
             let mut flipped = false;
-            for k in 0..fresh.len() {
-                let (u, v) = fresh[k];
-                let Some(e) = self.half_edge(u, v) else { continue };
+            for slot in fresh.iter_mut() {
+                let (u, v) = *slot;
+                let Some(e) = self.half_edge(u, v) else {
+                    continue;
+                };
                 if self.is_constrained(e) {
                     continue;
                 }
@@ -185,7 +210,7 @@ impl Triangulation {
                 if far != GHOST && self.in_conflict(face(e), far) {
                     let c = d.dest(next(e));
                     self.dcel.flip(e);
-                    fresh[k] = (c, far);
+                    *slot = (c, far);
                     flipped = true;
                 }
             }
@@ -211,7 +236,9 @@ impl Triangulation {
             }
         }
         for h in holes {
-            let Some(f) = self.face_containing(h) else { continue };
+            let Some(f) = self.face_containing(h) else {
+                continue;
+            };
             stack.push(f);
         }
         while let Some(f) = stack.pop() {
@@ -245,7 +272,9 @@ impl Triangulation {
             d.is_live(f) && !d.is_ghost_face(f) && {
                 let [a, b, c] = d.face_vertices(f);
                 let h = |v: u32| self.points.homogeneous(v);
-                [(a, b), (b, c), (c, a)].iter().all(|&(x, y)| orient_exact(&h(x), &h(y), &hp) != Sign::Negative)
+                [(a, b), (b, c), (c, a)]
+                    .iter()
+                    .all(|&(x, y)| orient_exact(&h(x), &h(y), &hp) != Sign::Negative)
             }
         })
     }
@@ -261,12 +290,16 @@ impl Triangulation {
 
     /// Whether face slot f is a live face of the tracked domain.
     pub fn in_domain(&self, f: u32) -> bool {
-        self.dcel.is_live(f) && !self.dcel.is_ghost_face(f) && self.inside.get(f as usize).copied().unwrap_or(false)
+        self.dcel.is_live(f)
+            && !self.dcel.is_ghost_face(f)
+            && self.inside.get(f as usize).copied().unwrap_or(false)
     }
 
     /// The tracked domain's faces (slots).
     pub fn domain_faces(&self) -> Vec<u32> {
-        (0..self.dcel.face_slots()).filter(|&f| self.in_domain(f)).collect()
+        (0..self.dcel.face_slots())
+            .filter(|&f| self.in_domain(f))
+            .collect()
     }
 
     /// Appends a point to the point set (not yet a vertex); its index.
@@ -291,7 +324,11 @@ impl Triangulation {
 
     /// The faces around vertex v (real ones).
     pub fn faces_around(&self, v: u32) -> Vec<u32> {
-        self.dcel.outgoing(v).map(face).filter(|&f| !self.dcel.is_ghost_face(f)).collect()
+        self.dcel
+            .outgoing(v)
+            .map(face)
+            .filter(|&f| !self.dcel.is_ghost_face(f))
+            .collect()
     }
 
     /// The vertices of face slot f.
@@ -335,7 +372,9 @@ impl Triangulation {
     /// Whether pushed point v lies in the closed face f (exact orientations).
     pub fn face_contains(&self, f: u32, v: u32) -> bool {
         let [a, b, c] = self.dcel.face_vertices(f);
-        [(a, b), (b, c), (c, a)].iter().all(|&(x, y)| self.points.orient(x, y, v) != Sign::Negative)
+        [(a, b), (b, c), (c, a)]
+            .iter()
+            .all(|&(x, y)| self.points.orient(x, y, v) != Sign::Negative)
     }
 
     /// The edge (origin, destination) of half-edge e.
@@ -345,7 +384,11 @@ impl Triangulation {
 
     /// The apexes of the faces on both sides of the edge a–b (GHOST left out).
     pub fn apexes(&self, a: u32, b: u32) -> Vec<u32> {
-        [self.apex(a, b), self.apex(b, a)].into_iter().flatten().filter(|&w| w != GHOST).collect()
+        [self.apex(a, b), self.apex(b, a)]
+            .into_iter()
+            .flatten()
+            .filter(|&w| w != GHOST)
+            .collect()
     }
 
     /// Constrains the convex hull's edges.
