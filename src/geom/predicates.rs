@@ -27,8 +27,10 @@ fn coord(p: [f64; 2]) -> Coord<f64> {
 }
 
 impl PointSet {
+    /// Point `i` as f64 enclosures for the filter: exact when `is_f64`,
+    /// else the rounded shadow.
     #[inline]
-    fn ef(&self, i: u32) -> [Ef; 2] {
+    pub fn ef(&self, i: u32) -> [Ef; 2] {
         let [x, y] = self.approx(i);
         if self.is_f64(i) {
             [Ef::exact(x), Ef::exact(y)]

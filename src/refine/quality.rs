@@ -44,17 +44,26 @@ impl AngleBound {
 
     /// Whether the angle at a of the triangle (a, b, c) is below θ, exactly.
     pub fn angle_below(&self, a: &Point, b: &Point, c: &Point) -> bool {
-        let (ea, eb, ec) = (ef_point(a), ef_point(b), ef_point(c));
+        self.angle_below_filtered(ef_point(a), ef_point(b), ef_point(c))
+            .unwrap_or_else(|| self.angle_below_exact(a, b, c))
+    }
+
+    /// The filter's answer from f64 enclosures of the corners, if it knows.
+    pub fn angle_below_filtered(&self, ea: [Ef; 2], eb: [Ef; 2], ec: [Ef; 2]) -> Option<bool> {
         let u = [eb[0] - ea[0], eb[1] - ea[1]];
         let v = [ec[0] - ea[0], ec[1] - ea[1]];
         let dot = u[0] * v[0] + u[1] * v[1];
         let lhs = dot.square()
             - self.cos2_ef * (u[0].square() + u[1].square()) * (v[0].square() + v[1].square());
         match (dot.sign(), lhs.sign()) {
-            (Some(Sign::Negative | Sign::Zero), _) => return false,
-            (Some(Sign::Positive), Some(sl)) => return sl == Sign::Positive,
-            _ => {}
+            (Some(Sign::Negative | Sign::Zero), _) => Some(false),
+            (Some(Sign::Positive), Some(sl)) => Some(sl == Sign::Positive),
+            _ => None,
         }
+    }
+
+    /// The same decision in rationals.
+    pub fn angle_below_exact(&self, a: &Point, b: &Point, c: &Point) -> bool {
         let u = [Rational::from(&b.x - &a.x), Rational::from(&b.y - &a.y)];
         let v = [Rational::from(&c.x - &a.x), Rational::from(&c.y - &a.y)];
         let dot = Rational::from(&u[0] * &v[0]) + Rational::from(&u[1] * &v[1]);

@@ -20,8 +20,8 @@
 
 use super::iterative::{Mesh, Steiner};
 use super::quality::AngleBound;
-use crate::exact::{to_f64_nearest, Sign};
-use crate::geom::approx::ef_point;
+use crate::exact::{to_f64_nearest, Ef, Sign};
+use crate::geom::approx as approx_geom;
 use crate::geom::construct::circumcircle;
 use crate::geom::predicates::orient_rational;
 use crate::geom::{Point, PointSet};
@@ -54,13 +54,15 @@ pub struct RuppertResult {
     pub budget_reached: bool,
 }
 
-/// Whether p is strictly inside the diametral circle of a–b.
-fn encroaches(a: &Point, b: &Point, p: &Point) -> bool {
-    let (ea, eb, ep) = (ef_point(a), ef_point(b), ef_point(p));
+/// Whether point p is strictly inside the diametral circle of a–b:
+/// (a - p)·(b - p) < 0, by the filter on the f64 shadows, else exactly.
+fn encroaches(pts: &PointSet, a: u32, b: u32, p: u32) -> bool {
+    let (ea, eb, ep) = (pts.ef(a), pts.ef(b), pts.ef(p));
     let dot = (ea[0] - ep[0]) * (eb[0] - ep[0]) + (ea[1] - ep[1]) * (eb[1] - ep[1]);
     if let Some(s) = dot.sign() {
         return s == Sign::Negative;
     }
+    let (a, b, p) = (pts.point(a), pts.point(b), pts.point(p));
     let d = Rational::from(&a.x - &p.x) * Rational::from(&b.x - &p.x)
         + Rational::from(&a.y - &p.y) * Rational::from(&b.y - &p.y);
     d < 0
@@ -73,7 +75,8 @@ struct State {
     tris: VecDeque<[u32; 3]>,
     steiner: usize,
     budget_reached: bool,
-    twice_max: Option<Rational>,
+    /// Twice the area bound, exactly and as an f64 enclosure.
+    twice_max: Option<(Rational, Ef)>,
 }
 
 impl State {
@@ -82,30 +85,48 @@ impl State {
     }
 
     fn encroached(&self, a: u32, b: u32) -> bool {
-        let (pa, pb) = (self.pt(a), self.pt(b));
-        self.t
-            .apexes(a, b)
-            .into_iter()
-            .any(|w| encroaches(&pa, &pb, &self.pt(w)))
+        self.t.apexes(a, b).into_iter().any(|w| encroaches(self.t.points(), a, b, w))
+    }
+
+    /// Whether the angle at tri[k] is below the bound (filter, else exact).
+    fn angle_below(&self, tri: [u32; 3], k: usize) -> bool {
+        let (w, x, y) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
+        let pts = self.t.points();
+        self.opts
+            .bound
+            .angle_below_filtered(pts.ef(w), pts.ef(x), pts.ef(y))
+            .unwrap_or_else(|| self.opts.bound.angle_below_exact(&self.pt(w), &self.pt(x), &self.pt(y)))
+    }
+
+    fn skinny(&self, tri: [u32; 3]) -> bool {
+        (0..3).any(|k| self.angle_below(tri, k))
+    }
+
+    /// Whether twice the area exceeds twice the bound (filter, else exact).
+    fn too_large(&self, tri: [u32; 3]) -> bool {
+        let Some((m, mf)) = &self.twice_max else { return false };
+        let pts = self.t.points();
+        let [a, b, c] = tri.map(|v| pts.ef(v));
+        let cross = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+        match (cross - *mf).sign() {
+            Some(s) => s == Sign::Positive,
+            None => {
+                let p = tri.map(|v| self.pt(v));
+                orient_rational(&p[0], &p[1], &p[2]) > *m
+            }
+        }
     }
 
     /// Why the triangle is bad: Some(true) skinny (not exempt), Some(false)
     /// too large, None good or exempt.
     fn bad(&self, tri: [u32; 3]) -> Option<bool> {
-        let p = tri.map(|v| self.pt(v));
-        if let Some(m) = &self.twice_max {
-            if orient_rational(&p[0], &p[1], &p[2]) > *m {
-                return Some(false);
-            }
+        if self.too_large(tri) {
+            return Some(false);
         }
         let mut skinny = false;
         for k in 0..3 {
             let (w, x, y) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
-            if self
-                .opts
-                .bound
-                .angle_below(&p[k], &p[(k + 1) % 3], &p[(k + 2) % 3])
-            {
+            if self.angle_below(tri, k) {
                 let corner = self.t.is_constrained_pair(w, x) && self.t.is_constrained_pair(w, y);
                 if !corner {
                     skinny = true;
@@ -113,6 +134,32 @@ impl State {
             }
         }
         skinny.then_some(true)
+    }
+
+    /// Pushes the Steiner point of a bad triangle: its exact circumcentre,
+    /// or (by default) the circumcentre computed in f64 from the f64
+    /// shadows (within a few ulps of it; every later decision is exact on
+    /// the point actually inserted), exact when the f64 formula fails.
+    fn push_circumcentre(&mut self, tri: [u32; 3]) -> Result<Option<u32>, String> {
+        if self.opts.mode == Steiner::Rounded {
+            let pts = self.t.points();
+            let [a, b, c] = tri.map(|v| pts.approx(v).map(Ef::exact));
+            if let Some((m, _)) = approx_geom::circumcentre(a, b, c) {
+                if m[0].v.is_finite() && m[1].v.is_finite() {
+                    return self.t.push_point_f64(m[0].v, m[1].v).map(Some);
+                }
+            }
+        }
+        let p = tri.map(|v| self.pt(v));
+        let Some((c, _)) = circumcircle(&p[0], &p[1], &p[2]) else { return Ok(None) };
+        let c = match self.opts.mode {
+            Steiner::Exact => c,
+            Steiner::Rounded => Point::new(
+                Rational::from_f64(to_f64_nearest(&c.x)).unwrap_or(c.x),
+                Rational::from_f64(to_f64_nearest(&c.y)).unwrap_or(c.y),
+            ),
+        };
+        self.t.push_point(c).map(Some)
     }
 
     /// The face slot of a triangle given by its vertices, if still a face.
@@ -168,28 +215,20 @@ impl State {
     /// queue the subsegments in its way (false), or neither (exempt: Err
     /// with the reason in Ok(None)).
     fn split_triangle(&mut self, f: u32, tri: [u32; 3]) -> Result<Option<bool>, String> {
-        let p = tri.map(|v| self.pt(v));
-        let Some((c, _)) = circumcircle(&p[0], &p[1], &p[2]) else {
+        let Some(v) = self.push_circumcentre(tri)? else {
             return Ok(None);
         };
-        let c = match self.opts.mode {
-            Steiner::Exact => c,
-            Steiner::Rounded => Point::new(
-                Rational::from_f64(to_f64_nearest(&c.x)).unwrap_or(c.x),
-                Rational::from_f64(to_f64_nearest(&c.y)).unwrap_or(c.y),
-            ),
-        };
-        let v = self.t.push_point(c.clone())?;
         let Some((faces, walls)) = self.t.constrained_cavity(f, v) else {
             self.t.pop_point();
             return Ok(None);
         };
-        let visible = faces.iter().any(|&g| self.t.face_contains(g, v));
+        let home = faces.iter().copied().find(|&g| self.t.face_contains(g, v));
+        let visible = home.is_some();
         let mut blocking = Vec::new();
         for &e in &walls {
             let (a, b) = self.t.edge_ends(e);
             let beyond = self.t.points().orient(a, b, v) == Sign::Negative;
-            if encroaches(&self.pt(a), &self.pt(b), &c) || (!visible && beyond) {
+            if encroaches(self.t.points(), a, b, v) || (!visible && beyond) {
                 blocking.push((a, b));
             }
         }
@@ -205,7 +244,7 @@ impl State {
             self.t.pop_point();
             return Ok(None);
         }
-        match self.t.insert_point(v) {
+        match self.t.insert_point_near(v, home.unwrap_or(f)) {
             Location::Vertex(_) => Ok(None), // rounded onto a vertex
             _ => {
                 self.after_insert(v);
@@ -230,7 +269,11 @@ pub fn ruppert(
     }
     let inside = t.domain(holes, opts.convex_hull || segments.is_empty());
     t.track_domain(inside);
-    let twice_max = opts.max_area.as_ref().map(|m| Rational::from(m * 2u32));
+    let twice_max = opts.max_area.as_ref().map(|m| {
+        let t = Rational::from(m * 2u32);
+        let f = Ef::rounded(to_f64_nearest(&t));
+        (t, f)
+    });
     let mut s = State {
         segs: VecDeque::new(),
         tris: VecDeque::new(),
@@ -293,8 +336,7 @@ pub fn ruppert(
     let faces = s.t.domain_faces();
     let tris: Vec<[u32; 3]> = faces.iter().map(|&f| s.t.face_vertices(f)).collect();
     for &tri in &tris {
-        let p = tri.map(|v| s.pt(v));
-        if !s.opts.bound.skinny([&p[0], &p[1], &p[2]]) {
+        if !s.skinny(tri) {
             continue;
         }
         below += 1;

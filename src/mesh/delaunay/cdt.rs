@@ -17,6 +17,31 @@ use crate::mesh::dcel::{face, next, GHOST};
 use rug::Rational;
 use std::collections::VecDeque;
 
+/// A multiplicative hash for vertex and face ids (the keys are small
+/// integers; SipHash's protection against adversarial keys is not needed).
+#[derive(Default, Clone, Copy)]
+pub struct IdHasher(u64);
+
+impl std::hash::Hasher for IdHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u32(u32::from(b));
+        }
+    }
+    #[inline]
+    fn write_u32(&mut self, v: u32) {
+        self.0 = (self.0.rotate_left(32) ^ u64::from(v)).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
+    #[inline]
+    fn finish(&self) -> u64 {
+        self.0 ^ (self.0 >> 29)
+    }
+}
+
+pub type IdBuild = std::hash::BuildHasherDefault<IdHasher>;
+/// Constrained edges as (min, max) vertex pairs.
+pub type EdgeSet = std::collections::HashSet<(u32, u32), IdBuild>;
+
 fn key(a: u32, b: u32) -> (u32, u32) {
     (a.min(b), a.max(b))
 }
@@ -309,6 +334,13 @@ impl Triangulation {
         Ok(v)
     }
 
+    /// Appends a point given by f64 coordinates (exact as they are).
+    pub fn push_point_f64(&mut self, x: f64, y: f64) -> Result<u32, String> {
+        let v = self.points.push_f64(x, y).map_err(|e| e.to_string())?;
+        self.dcel.reserve_vertices(v as usize + 1);
+        Ok(v)
+    }
+
     /// Removes the last pushed point, which must not have been inserted.
     pub fn pop_point(&mut self) {
         let n = self.points.len();
@@ -319,6 +351,14 @@ impl Triangulation {
 
     /// Inserts pushed point v (Lawson's flips, never across a constraint).
     pub fn insert_point(&mut self, v: u32) -> Location {
+        self.insert_vertex(v)
+    }
+
+    /// Inserts pushed point v, starting the search at face f (near v).
+    pub fn insert_point_near(&mut self, v: u32, f: u32) -> Location {
+        if self.dcel.is_live(f) {
+            self.hint = f;
+        }
         self.insert_vertex(v)
     }
 
@@ -344,7 +384,8 @@ impl Triangulation {
     pub fn constrained_cavity(&self, f: u32, v: u32) -> Option<(Vec<u32>, Vec<u32>)> {
         let d = &self.dcel;
         let mut faces = vec![f];
-        let mut seen = std::collections::HashSet::from([f]);
+        let mut seen: std::collections::HashSet<u32, IdBuild> = Default::default();
+        seen.insert(f);
         let mut walls = Vec::new();
         let mut k = 0;
         while k < faces.len() {
