@@ -72,7 +72,8 @@ struct State {
     t: Triangulation,
     opts: RuppertOptions,
     segs: VecDeque<(u32, u32, bool)>,
-    tris: VecDeque<[u32; 3]>,
+    /// Candidate bad triangles: (face slot, its vertices when queued).
+    tris: VecDeque<(u32, [u32; 3])>,
     steiner: usize,
     budget_reached: bool,
     /// Twice the area bound, exactly and as an f64 enclosure.
@@ -98,8 +99,22 @@ impl State {
             .unwrap_or_else(|| self.opts.bound.angle_below_exact(&self.pt(w), &self.pt(x), &self.pt(y)))
     }
 
+    /// Some angle is below the bound iff the smallest is; it is opposite
+    /// the shortest edge. Only the angles whose opposite edge is within a
+    /// relative 1e-9 of the shortest (by f64 lengths, far coarser than
+    /// their error) are tested, each exactly.
     fn skinny(&self, tri: [u32; 3]) -> bool {
-        (0..3).any(|k| self.angle_below(tri, k))
+        self.min_angle_candidates(tri).any(|k| self.angle_below(tri, k))
+    }
+
+    /// The corners that may hold the smallest angle.
+    fn min_angle_candidates(&self, tri: [u32; 3]) -> impl Iterator<Item = usize> {
+        let p = tri.map(|v| self.t.points().approx(v));
+        let len2 = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2);
+        // Edge opposite corner k joins the other two.
+        let opp = [len2(p[1], p[2]), len2(p[2], p[0]), len2(p[0], p[1])];
+        let m = opp[0].min(opp[1]).min(opp[2]) * (1.0 + 1e-9);
+        (0..3).filter(move |&k| !(opp[k] > m))
     }
 
     /// Whether twice the area exceeds twice the bound (filter, else exact).
@@ -124,7 +139,7 @@ impl State {
             return Some(false);
         }
         let mut skinny = false;
-        for k in 0..3 {
+        for k in self.min_angle_candidates(tri) {
             let (w, x, y) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
             if self.angle_below(tri, k) {
                 let corner = self.t.is_constrained_pair(w, x) && self.t.is_constrained_pair(w, y);
@@ -163,11 +178,9 @@ impl State {
     }
 
     /// The face slot of a triangle given by its vertices, if still a face.
-    fn face_of(&self, tri: [u32; 3]) -> Option<u32> {
-        let e = self.t.half_edge(tri[0], tri[1])?;
-        let f = e / 3;
-        let fv = self.t.face_vertices(f);
-        (fv.contains(&tri[2]) && self.t.in_domain(f)).then_some(f)
+    /// (Slots are reused by flips and splits: the vertices tell.)
+    fn face_of(&self, f: u32, tri: [u32; 3]) -> Option<u32> {
+        (self.t.in_domain(f) && self.t.face_vertices(f) == tri).then_some(f)
     }
 
     /// Queues what a new vertex v may have made bad or encroached.
@@ -175,7 +188,7 @@ impl State {
         for f in self.t.faces_around(v) {
             let fv = self.t.face_vertices(f);
             if self.t.in_domain(f) {
-                self.tris.push_back(fv);
+                self.tris.push_back((f, fv));
             }
             for k in 0..3 {
                 let (a, b) = (fv[k], fv[(k + 1) % 3]);
@@ -237,7 +250,7 @@ impl State {
             for (a, b) in blocking {
                 self.segs.push_back((a, b, true));
             }
-            self.tris.push_back(tri);
+            self.tris.push_back((f, tri));
             return Ok(Some(false));
         }
         if !visible {
@@ -290,7 +303,7 @@ pub fn ruppert(
     );
     let faces = s.t.domain_faces();
     s.tris
-        .extend(faces.into_iter().map(|f| s.t.face_vertices(f)));
+        .extend(faces.into_iter().map(|f| (f, s.t.face_vertices(f))));
     let mut exempt: BTreeMap<[u32; 3], &'static str> = BTreeMap::new();
     let mut reported = 0;
     'refine: loop {
@@ -307,8 +320,8 @@ pub fn ruppert(
             s.split_segment(a, b)?;
             s.steiner += 1;
         }
-        let Some(tri) = s.tris.pop_front() else { break };
-        let Some(f) = s.face_of(tri) else { continue };
+        let Some((f, tri)) = s.tris.pop_front() else { break };
+        let Some(f) = s.face_of(f, tri) else { continue };
         if s.bad(tri).is_none() || exempt.contains_key(&tri) {
             continue;
         }
