@@ -638,3 +638,25 @@ fn poly_input_gives_the_constrained_triangulation_of_the_domain() {
     assert!(stderr(&o).contains("intersect"), "{}", stderr(&o));
     assert!(std::fs::metadata(format!("{p2}.ele")).is_err());
 }
+
+#[test]
+fn thesis_tables_json_contract() {
+    let o = sadr(&["study", "thesis-tables", "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    let cc = v["cc"].as_array().expect("cc");
+    assert_eq!(cc.len(), 4);
+    assert_eq!(cc[0]["rows"].as_array().expect("rows").len(), 9);
+    let cg = v["cg"].as_array().expect("cg");
+    let rows = cg[0]["rows"].as_array().expect("rows");
+    assert_eq!(rows.len(), 5);
+    // CG: one point per triangle per round, three triangles per triangle.
+    for w in rows.windows(2) {
+        let f = |r: &serde_json::Value, k: &str| r[k].as_u64().expect("count");
+        assert_eq!(f(&w[1], "points"), f(&w[0], "points") + f(&w[0], "triangles"));
+        assert_eq!(f(&w[1], "triangles"), 3 * f(&w[0], "triangles"));
+    }
+    let rup = v["ruppert"].as_array().expect("ruppert");
+    assert_eq!(rup.len(), 6);
+    assert!(rup.iter().all(|r| r["initial_triangles"] == 6 && r["skinny"] == 0));
+}

@@ -10,6 +10,7 @@ pub mod refine;
 pub mod relocate;
 pub mod study;
 pub mod study_stability;
+pub mod study_tables;
 pub mod triangulate;
 
 use clap::{Parser, Subcommand};

@@ -28,6 +28,8 @@ pub enum What {
     Lateral(LateralArgs),
     /// The thesis's stability claims: reflex links, thesis LR, disconnected and star-shaped regions, CG and LEC relocations.
     Stability(super::study_stability::StabilityArgs),
+    /// The structure of the thesis's Tables 4.4-4.12: CC and CG refinement of a seeded 10-point set, Ruppert on a 6-triangle input.
+    ThesisTables(super::study_tables::TablesArgs),
 }
 
 /// Seeded random point sets: set k is `points` uniform points from seed `seed + k`.
@@ -96,6 +98,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         What::Cost(c) => cost(c),
         What::Lateral(l) => lateral(l),
         What::Stability(s) => super::study_stability::run(s),
+        What::ThesisTables(t) => super::study_tables::run(t),
     }
 }
 
