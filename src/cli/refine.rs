@@ -24,6 +24,14 @@ pub enum Algorithm {
     Quad,
     /// Ruppert's Delaunay refinement of the constrained triangulation (a .poly domain, or the convex hull of points).
     Ruppert,
+    /// Ruppert, then each free Steiner point relocated in its free region (certified LEC or CG) when that raises its stability radius and keeps the bounds.
+    Stable,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum RelocateArg {
+    Cg,
+    Lec,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -59,6 +67,9 @@ pub struct Args {
     /// Ruppert: at most this many Steiner points.
     #[arg(long, default_value_t = 50_000_000)]
     pub budget: usize,
+    /// Stable: how Steiner points are relocated.
+    #[arg(long, value_enum, default_value = "lec")]
+    pub relocate: RelocateArg,
     /// Ruppert on a .poly: mesh the whole convex hull (holes still removed).
     #[arg(long)]
     pub convex_hull: bool,
@@ -77,7 +88,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         ))
     })?;
     match a.algorithm {
-        Algorithm::Ruppert => run_ruppert(a, bound),
+        Algorithm::Ruppert | Algorithm::Stable => run_ruppert(a, bound),
         Algorithm::Cg => run_iterative(a, bound, None),
         Algorithm::Cc => {
             let v = match a.cc_variant {
@@ -219,14 +230,17 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         budget: a.budget,
         convex_hull: a.convex_hull,
     };
-    let r = ruppert(
-        domain.points,
-        &domain.segments,
-        &domain.holes,
-        opts,
-        |s, n| eprintln!("refine: {s} Steiner points, {n} points"),
-    )
-    .map_err(CliError::new)?;
+    let (r, stable) = if a.algorithm == Algorithm::Stable {
+        let method = match a.relocate {
+            RelocateArg::Cg => crate::stability::relocate::Method::Cg,
+            RelocateArg::Lec => crate::stability::relocate::Method::Lec,
+        };
+        let (r, rep) = crate::refine::stable::stable_refine(domain.points, &domain.segments, &domain.holes, opts, method, |k, n| eprintln!("refine: relocating Steiner point {k} of {n}")).map_err(CliError::new)?;
+        (r, Some(rep))
+    } else {
+        let r = ruppert(domain.points, &domain.segments, &domain.holes, opts, |s, n| eprintln!("refine: {s} Steiner points, {n} points")).map_err(CliError::new)?;
+        (r, None)
+    };
     let approx: Vec<[f64; 2]> = r.mesh.points.iter().map(|p| p.approx()).collect();
     let q = quality(&r.mesh.points, &approx, &r.mesh.triangles, &bound);
     if let Some(prefix) = &a.output {
@@ -249,10 +263,17 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         u.iter().filter(|&&x| x).count()
     };
     if a.json {
+        let stats = |v: &[f64]| {
+            let mut w = v.to_vec();
+            w.sort_by(f64::total_cmp);
+            json!({"min": w.first(), "median": w.get(w.len() / 2), "mean": if w.is_empty() { None } else { Some(w.iter().sum::<f64>() / w.len() as f64) }})
+        };
+        let stability = stable.as_ref().map(|s| json!({"candidates": s.candidates, "moved": s.moved, "refused_quality": s.refused_quality, "rho_before": stats(&s.rho_before), "rho_after": stats(&s.rho_after)}));
         println!(
             "{}",
             json!({
-                "algorithm": "ruppert",
+                "algorithm": if stable.is_some() { "stable" } else { "ruppert" },
+                "stability": stability,
                 "min_angle": a.min_angle,
                 "vertices": used,
                 "triangles": q.triangles,
@@ -269,6 +290,11 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
             })
         );
     } else {
+        if let Some(s) = &stable {
+            let min = |v: &[f64]| v.iter().cloned().fold(f64::INFINITY, f64::min);
+            let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
+            println!("stable: {} of {} free Steiner points moved ({} refused for quality); stability radius min {:.3e} -> {:.3e}, mean {:.3e} -> {:.3e}", s.moved, s.candidates, s.refused_quality, min(&s.rho_before), min(&s.rho_after), mean(&s.rho_before), mean(&s.rho_after));
+        }
         println!("ruppert: {used} vertices ({} Steiner), {} triangles; minimum angle {:.3}°, largest area {:.4e}; {} below the bound {:?}", r.steiner_points, q.triangles, q.min_angle_deg, q.max_area, r.below_bound, r.below_bound_reasons);
     }
     Ok(())

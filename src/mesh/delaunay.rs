@@ -163,6 +163,13 @@ impl Triangulation {
         Ok(t)
     }
 
+    /// Moves vertex v to q in place, keeping the connectivity: the caller
+    /// certifies that q is in v's free region (then the triangulation stays
+    /// the (constrained) Delaunay triangulation; `check_delaunay` tells).
+    pub fn move_point(&mut self, v: u32, q: Point) -> Result<(), crate::geom::PointError> {
+        self.points.set(v, q)
+    }
+
     pub fn points(&self) -> &PointSet {
         &self.points
     }

@@ -12,6 +12,7 @@
 pub mod iterative;
 pub mod quality;
 pub mod ruppert;
+pub mod stable;
 
 pub use iterative::{Mesh, Steiner};
 pub use quality::AngleBound;

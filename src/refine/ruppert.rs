@@ -52,6 +52,10 @@ pub struct RuppertResult {
     pub below_bound: usize,
     pub below_bound_reasons: BTreeMap<&'static str, usize>,
     pub budget_reached: bool,
+    /// The refined constrained triangulation itself (domain tracked).
+    pub triangulation: Triangulation,
+    /// Points before this index are the input's.
+    pub input_points: usize,
 }
 
 /// Whether point p is strictly inside the diametral circle of a–b:
@@ -276,6 +280,7 @@ pub fn ruppert(
     mut progress: impl FnMut(usize, usize),
 ) -> Result<RuppertResult, String> {
     let set = PointSet::from_points(points).map_err(|e| e.to_string())?;
+    let n_input = set.len();
     let mut t = Triangulation::constrained(set, segments)?;
     if opts.convex_hull || segments.is_empty() {
         t.constrain_hull();
@@ -369,9 +374,11 @@ pub fn ruppert(
         below_bound: below,
         below_bound_reasons: reasons,
         budget_reached: s.budget_reached,
+        input_points: n_input,
         mesh: Mesh {
             points,
             triangles: tris,
         },
+        triangulation: s.t,
     })
 }
