@@ -653,10 +653,15 @@ fn thesis_tables_json_contract() {
     // CG: one point per triangle per round, three triangles per triangle.
     for w in rows.windows(2) {
         let f = |r: &serde_json::Value, k: &str| r[k].as_u64().expect("count");
-        assert_eq!(f(&w[1], "points"), f(&w[0], "points") + f(&w[0], "triangles"));
+        assert_eq!(
+            f(&w[1], "points"),
+            f(&w[0], "points") + f(&w[0], "triangles")
+        );
         assert_eq!(f(&w[1], "triangles"), 3 * f(&w[0], "triangles"));
     }
     let rup = v["ruppert"].as_array().expect("ruppert");
     assert_eq!(rup.len(), 6);
-    assert!(rup.iter().all(|r| r["initial_triangles"] == 6 && r["skinny"] == 0));
+    assert!(rup
+        .iter()
+        .all(|r| r["initial_triangles"] == 6 && r["skinny"] == 0));
 }

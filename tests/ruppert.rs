@@ -217,14 +217,27 @@ fn stability_aware_refinement_raises_radii_and_keeps_the_bounds() {
     let (pts, segs, holes) = square_with_hole();
     let bound = AngleBound::new(25.0).expect("bound");
     let area = q("1/200");
-    let opts = RuppertOptions { bound: bound.clone(), max_area: Some(area.clone()), mode: Steiner::Rounded, budget: 100_000, convex_hull: false };
+    let opts = RuppertOptions {
+        bound: bound.clone(),
+        max_area: Some(area.clone()),
+        mode: Steiner::Rounded,
+        budget: 100_000,
+        convex_hull: false,
+    };
     let (r, rep) = stable_refine(pts, &segs, &holes, opts, Method::Lec, |_, _| {}).expect("refine");
     assert!(rep.moved > 0 && rep.moved <= rep.candidates);
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    assert!(mean(&rep.rho_after) > mean(&rep.rho_before), "{} vs {}", mean(&rep.rho_after), mean(&rep.rho_before));
+    assert!(
+        mean(&rep.rho_after) > mean(&rep.rho_before),
+        "{} vs {}",
+        mean(&rep.rho_after),
+        mean(&rep.rho_before)
+    );
     // Every moved point was certified: the mesh is still constrained Delaunay,
     // with the same triangles, every bound kept.
-    r.triangulation.check_delaunay().expect("still constrained Delaunay");
+    r.triangulation
+        .check_delaunay()
+        .expect("still constrained Delaunay");
     check(&r, &segs, &bound, Some(&area));
     assert_eq!(r.below_bound, 0);
 }

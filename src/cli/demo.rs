@@ -4,7 +4,8 @@
 //! Delaunay, then computes the free region of every node (JSON), draws the
 //! least and the most stable node, prints their stability radii, relocates
 //! the least stable interior nodes by CG and LEC with certificates, and
-//! re-checks the certificates from the written files.
+//! re-checks the certificates from the written files, and refines a
+//! built-in domain by Ruppert and by stability-aware refinement.
 
 use super::triangulate::{outputs, triangulation_json};
 use super::CliError;
@@ -122,6 +123,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
             moves.push((r, cert));
         }
     }
+    // Refinement of a built-in domain by Ruppert and by stability-aware
+    // refinement, side by side.
+    let refinement = refine_domain()?;
+    out.add(path("refinement.svg"), refinement.svg.clone());
     let written: Vec<String> = out.paths().map(|p| p.display().to_string()).collect();
     out.commit()?;
     // Re-check every written certificate from its file, as `sadr check` does.
@@ -235,6 +240,22 @@ pub fn run(a: Args) -> Result<(), CliError> {
         );
     }
     println!();
+    println!("  refinement of the unit square with the hole [0.4, 0.6]² (25°, area ≤ 1/250), free Steiner points' stability radii:");
+    println!(
+        "  {:<22} {:>8} {:>9} {:>10} {:>12} {:>12} {:>12}",
+        "method", "vertices", "triangles", "min angle", "ρ min", "ρ median", "ρ mean"
+    );
+    for row in &refinement.rows {
+        println!(
+            "  {:<22} {:>8} {:>9} {:>9.3}° {:>12.4e} {:>12.4e} {:>12.4e}",
+            row.0, row.1, row.2, row.3, row.4[0], row.4[1], row.4[2]
+        );
+    }
+    println!(
+        "  ({} of {} free Steiner points moved, {} refused for the angle bound)",
+        refinement.moved.0, refinement.moved.1, refinement.moved.2
+    );
+    println!();
     for w in &written {
         println!("  wrote             {w}");
     }
@@ -242,4 +263,114 @@ pub fn run(a: Args) -> Result<(), CliError> {
         return Err(CliError::new("the demo's self-check failed"));
     }
     Ok(())
+}
+
+/// The demo's refinement: Ruppert and stability-aware refinement of the
+/// square with a hole, their quality and stability, and the picture.
+struct Refinement {
+    svg: String,
+    /// (method, vertices, triangles, min angle, [ρ min, median, mean]).
+    rows: Vec<(&'static str, usize, usize, f64, [f64; 3])>,
+    /// (moved, candidates, refused).
+    moved: (usize, usize, usize),
+}
+
+fn refine_domain() -> Result<Refinement, CliError> {
+    use crate::io::svg_mesh::{side_by_side, Panel};
+    use crate::refine::iterative::Steiner;
+    use crate::refine::quality::quality;
+    use crate::refine::ruppert::RuppertOptions;
+    use crate::refine::stable::stable_refine;
+    use crate::refine::AngleBound;
+    let pslg = crate::io::triangle::parse_poly("demo domain", super::bench::SQUARE_WITH_HOLE)?;
+    let bound = AngleBound::new(25.0).ok_or_else(|| CliError::new("bound"))?;
+    let opts = RuppertOptions {
+        bound: bound.clone(),
+        max_area: Some(rug::Rational::from((1, 250))),
+        mode: Steiner::Rounded,
+        budget: 100_000,
+        convex_hull: false,
+    };
+    let before = crate::refine::ruppert::ruppert(
+        pslg.points.clone(),
+        &pslg.segments,
+        &pslg.holes,
+        opts.clone(),
+        |_, _| {},
+    )
+    .map_err(CliError::new)?;
+    let (after, rep) = stable_refine(
+        pslg.points,
+        &pslg.segments,
+        &pslg.holes,
+        opts,
+        crate::stability::relocate::Method::Lec,
+        |_, _| {},
+    )
+    .map_err(CliError::new)?;
+    let stats = |v: &[f64]| {
+        let mut w = v.to_vec();
+        w.sort_by(f64::total_cmp);
+        let n = w.len().max(1);
+        [
+            w.first().copied().unwrap_or(0.0),
+            w.get(w.len() / 2).copied().unwrap_or(0.0),
+            w.iter().sum::<f64>() / n as f64,
+        ]
+    };
+    let approx = |m: &crate::refine::Mesh| m.points.iter().map(|p| p.approx()).collect::<Vec<_>>();
+    let (ab, aa) = (approx(&before.mesh), approx(&after.mesh));
+    let (qb, qa) = (
+        quality(&before.mesh.points, &ab, &before.mesh.triangles, &bound),
+        quality(&after.mesh.points, &aa, &after.mesh.triangles, &bound),
+    );
+    let vb: Vec<(u32, f64)> = rep
+        .vertices
+        .iter()
+        .copied()
+        .zip(rep.rho_before.iter().copied())
+        .collect();
+    let va: Vec<(u32, f64)> = rep
+        .vertices
+        .iter()
+        .copied()
+        .zip(rep.rho_after.iter().copied())
+        .collect();
+    let svg = side_by_side(
+        &[
+            Panel {
+                title: "Ruppert",
+                points: &ab,
+                triangles: &before.mesh.triangles,
+                values: &vb,
+            },
+            Panel {
+                title: "stability-aware (LEC relocation)",
+                points: &aa,
+                triangles: &after.mesh.triangles,
+                values: &va,
+            },
+        ],
+        600.0,
+    );
+    Ok(Refinement {
+        svg,
+        rows: vec![
+            (
+                "Ruppert",
+                ab.len(),
+                qb.triangles,
+                qb.min_angle_deg,
+                stats(&rep.rho_before),
+            ),
+            (
+                "stability-aware (LEC)",
+                aa.len(),
+                qa.triangles,
+                qa.min_angle_deg,
+                stats(&rep.rho_after),
+            ),
+        ],
+        moved: (rep.moved, rep.candidates, rep.refused_quality),
+    })
 }

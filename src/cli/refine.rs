@@ -235,10 +235,25 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
             RelocateArg::Cg => crate::stability::relocate::Method::Cg,
             RelocateArg::Lec => crate::stability::relocate::Method::Lec,
         };
-        let (r, rep) = crate::refine::stable::stable_refine(domain.points, &domain.segments, &domain.holes, opts, method, |k, n| eprintln!("refine: relocating Steiner point {k} of {n}")).map_err(CliError::new)?;
+        let (r, rep) = crate::refine::stable::stable_refine(
+            domain.points,
+            &domain.segments,
+            &domain.holes,
+            opts,
+            method,
+            |k, n| eprintln!("refine: relocating Steiner point {k} of {n}"),
+        )
+        .map_err(CliError::new)?;
         (r, Some(rep))
     } else {
-        let r = ruppert(domain.points, &domain.segments, &domain.holes, opts, |s, n| eprintln!("refine: {s} Steiner points, {n} points")).map_err(CliError::new)?;
+        let r = ruppert(
+            domain.points,
+            &domain.segments,
+            &domain.holes,
+            opts,
+            |s, n| eprintln!("refine: {s} Steiner points, {n} points"),
+        )
+        .map_err(CliError::new)?;
         (r, None)
     };
     let approx: Vec<[f64; 2]> = r.mesh.points.iter().map(|p| p.approx()).collect();

@@ -40,10 +40,17 @@ pub fn ten_points(seed: u64) -> Vec<Point> {
 /// decimal) and its centre, the hexagon's sides as segments.
 pub fn hexagon() -> (Vec<Point>, Vec<(u32, u32)>) {
     let q = |s: &str| crate::exact::parse_rational(s).unwrap_or_default();
-    let mut pts: Vec<Point> = [("3", "0"), ("1.5", "2.6"), ("-1.5", "2.6"), ("-3", "0"), ("-1.5", "-2.6"), ("1.5", "-2.6")]
-        .iter()
-        .map(|(x, y)| Point::new(q(x), q(y)))
-        .collect();
+    let mut pts: Vec<Point> = [
+        ("3", "0"),
+        ("1.5", "2.6"),
+        ("-1.5", "2.6"),
+        ("-3", "0"),
+        ("-1.5", "-2.6"),
+        ("1.5", "-2.6"),
+    ]
+    .iter()
+    .map(|(x, y)| Point::new(q(x), q(y)))
+    .collect();
     pts.push(Point::new(q("0"), q("0")));
     let segs = (0..6).map(|k| (k, (k + 1) % 6)).collect();
     (pts, segs)
@@ -54,9 +61,16 @@ fn rows_json(rows: &[IterationStats]) -> Value {
 }
 
 fn table(s: &mut String, title: &str, rows: &[IterationStats]) {
-    let _ = writeln!(s, "{title}\n\n| iteration | points | triangles | skinny |\n|---|---|---|---|");
+    let _ = writeln!(
+        s,
+        "{title}\n\n| iteration | points | triangles | skinny |\n|---|---|---|---|"
+    );
     for r in rows {
-        let _ = writeln!(s, "| {} | {} | {} | {} |", r.iteration, r.points, r.triangles, r.skinny);
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} |",
+            r.iteration, r.points, r.triangles, r.skinny
+        );
     }
     s.push('\n');
 }
@@ -68,15 +82,32 @@ pub fn run(a: TablesArgs) -> Result<(), CliError> {
     let mut cc = Vec::new();
     for angle in [5.0, 10.0, 15.0, 30.0] {
         let b = AngleBound::new(angle).ok_or_else(|| CliError::new("bad angle"))?;
-        let (_, rows) = refine_insert(pts.clone(), 8, &b, Some(CcVariant::Interior), Steiner::Rounded, |_| {}).map_err(CliError::new)?;
-        table(&mut md, &format!("CC refinement, minimum angle {angle}"), &rows);
+        let (_, rows) = refine_insert(
+            pts.clone(),
+            8,
+            &b,
+            Some(CcVariant::Interior),
+            Steiner::Rounded,
+            |_| {},
+        )
+        .map_err(CliError::new)?;
+        table(
+            &mut md,
+            &format!("CC refinement, minimum angle {angle}"),
+            &rows,
+        );
         cc.push(json!({"min_angle": angle, "rows": rows_json(&rows)}));
     }
     let mut cg = Vec::new();
     for angle in [5.0, 10.0, 20.0, 30.0] {
         let b = AngleBound::new(angle).ok_or_else(|| CliError::new("bad angle"))?;
-        let (_, rows) = refine_insert(pts.clone(), 4, &b, None, Steiner::Rounded, |_| {}).map_err(CliError::new)?;
-        table(&mut md, &format!("CG refinement, minimum angle {angle}"), &rows);
+        let (_, rows) = refine_insert(pts.clone(), 4, &b, None, Steiner::Rounded, |_| {})
+            .map_err(CliError::new)?;
+        table(
+            &mut md,
+            &format!("CG refinement, minimum angle {angle}"),
+            &rows,
+        );
         cg.push(json!({"min_angle": angle, "rows": rows_json(&rows)}));
     }
     let (hex, segs) = hexagon();
@@ -84,14 +115,29 @@ pub fn run(a: TablesArgs) -> Result<(), CliError> {
     let mut rup = Vec::new();
     let _ = writeln!(md, "Ruppert's refinement of the 6-triangle hexagon\n\n| initial triangles | area bound | minimum angle | triangles | skinny |\n|---|---|---|---|---|");
     for area in ["8", "3.73", "2.7", "1.99", "1.05", "0.48"] {
-        let max_area = crate::exact::parse_rational(area).map_err(|e| CliError::new(e.to_string()))?;
-        let opts = RuppertOptions { bound: bound.clone(), max_area: Some(max_area), mode: Steiner::Rounded, budget: 1_000_000, convex_hull: false };
+        let max_area =
+            crate::exact::parse_rational(area).map_err(|e| CliError::new(e.to_string()))?;
+        let opts = RuppertOptions {
+            bound: bound.clone(),
+            max_area: Some(max_area),
+            mode: Steiner::Rounded,
+            budget: 1_000_000,
+            convex_hull: false,
+        };
         let r = ruppert(hex.clone(), &segs, &[], opts, |_, _| {}).map_err(CliError::new)?;
-        let _ = writeln!(md, "| 6 | {area} | 30 | {} | {} |", r.mesh.triangles.len(), r.below_bound);
+        let _ = writeln!(
+            md,
+            "| 6 | {area} | 30 | {} | {} |",
+            r.mesh.triangles.len(),
+            r.below_bound
+        );
         rup.push(json!({"max_area": area.parse::<f64>().unwrap_or(0.0), "min_angle": 30.0, "initial_triangles": 6, "triangles": r.mesh.triangles.len(), "skinny": r.below_bound}));
     }
     if a.json {
-        println!("{}", json!({"seed": a.seed, "cc": cc, "cg": cg, "ruppert": rup}));
+        println!(
+            "{}",
+            json!({"seed": a.seed, "cc": cc, "cg": cg, "ruppert": rup})
+        );
     } else {
         print!("{md}");
     }

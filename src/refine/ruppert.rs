@@ -90,7 +90,10 @@ impl State {
     }
 
     fn encroached(&self, a: u32, b: u32) -> bool {
-        self.t.apexes(a, b).into_iter().any(|w| encroaches(self.t.points(), a, b, w))
+        self.t
+            .apexes(a, b)
+            .into_iter()
+            .any(|w| encroaches(self.t.points(), a, b, w))
     }
 
     /// Whether the angle at tri[k] is below the bound (filter, else exact).
@@ -100,7 +103,11 @@ impl State {
         self.opts
             .bound
             .angle_below_filtered(pts.ef(w), pts.ef(x), pts.ef(y))
-            .unwrap_or_else(|| self.opts.bound.angle_below_exact(&self.pt(w), &self.pt(x), &self.pt(y)))
+            .unwrap_or_else(|| {
+                self.opts
+                    .bound
+                    .angle_below_exact(&self.pt(w), &self.pt(x), &self.pt(y))
+            })
     }
 
     /// Some angle is below the bound iff the smallest is; it is opposite
@@ -108,7 +115,8 @@ impl State {
     /// relative 1e-9 of the shortest (by f64 lengths, far coarser than
     /// their error) are tested, each exactly.
     fn skinny(&self, tri: [u32; 3]) -> bool {
-        self.min_angle_candidates(tri).any(|k| self.angle_below(tri, k))
+        self.min_angle_candidates(tri)
+            .any(|k| self.angle_below(tri, k))
     }
 
     /// The corners that may hold the smallest angle.
@@ -118,12 +126,15 @@ impl State {
         // Edge opposite corner k joins the other two.
         let opp = [len2(p[1], p[2]), len2(p[2], p[0]), len2(p[0], p[1])];
         let m = opp[0].min(opp[1]).min(opp[2]) * (1.0 + 1e-9);
-        (0..3).filter(move |&k| !(opp[k] > m))
+        // (NaN lengths keep the corner: the test stays exact.)
+        (0..3).filter(move |&k| opp[k].partial_cmp(&m) != Some(std::cmp::Ordering::Greater))
     }
 
     /// Whether twice the area exceeds twice the bound (filter, else exact).
     fn too_large(&self, tri: [u32; 3]) -> bool {
-        let Some((m, mf)) = &self.twice_max else { return false };
+        let Some((m, mf)) = &self.twice_max else {
+            return false;
+        };
         let pts = self.t.points();
         let [a, b, c] = tri.map(|v| pts.ef(v));
         let cross = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
@@ -170,7 +181,9 @@ impl State {
             }
         }
         let p = tri.map(|v| self.pt(v));
-        let Some((c, _)) = circumcircle(&p[0], &p[1], &p[2]) else { return Ok(None) };
+        let Some((c, _)) = circumcircle(&p[0], &p[1], &p[2]) else {
+            return Ok(None);
+        };
         let c = match self.opts.mode {
             Steiner::Exact => c,
             Steiner::Rounded => Point::new(
@@ -325,7 +338,9 @@ pub fn ruppert(
             s.split_segment(a, b)?;
             s.steiner += 1;
         }
-        let Some((f, tri)) = s.tris.pop_front() else { break };
+        let Some((f, tri)) = s.tris.pop_front() else {
+            break;
+        };
         let Some(f) = s.face_of(f, tri) else { continue };
         if s.bad(tri).is_none() || exempt.contains_key(&tri) {
             continue;

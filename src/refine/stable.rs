@@ -25,6 +25,8 @@ use rug::Rational;
 pub struct StableReport {
     /// Free Steiner points considered.
     pub candidates: usize,
+    /// Those points (the radii below are in this order).
+    pub vertices: Vec<u32>,
     /// Points moved.
     pub moved: usize,
     /// Targets refused because a triangle would break the bounds.
@@ -36,12 +38,28 @@ pub struct StableReport {
 }
 
 /// Whether the triangles around v, with v at q, keep the bounds.
-fn star_keeps_bounds(t: &Triangulation, v: u32, q: &Point, bound: &AngleBound, twice_max: Option<&Rational>) -> bool {
-    let pt = |u: u32| if u == v { q.clone() } else { t.points().point(u) };
-    t.faces_around(v).into_iter().filter(|&f| t.in_domain(f)).all(|f| {
-        let p = t.face_vertices(f).map(pt);
-        !bound.skinny([&p[0], &p[1], &p[2]]) && twice_max.is_none_or(|m| orient_rational(&p[0], &p[1], &p[2]) <= *m)
-    })
+fn star_keeps_bounds(
+    t: &Triangulation,
+    v: u32,
+    q: &Point,
+    bound: &AngleBound,
+    twice_max: Option<&Rational>,
+) -> bool {
+    let pt = |u: u32| {
+        if u == v {
+            q.clone()
+        } else {
+            t.points().point(u)
+        }
+    };
+    t.faces_around(v)
+        .into_iter()
+        .filter(|&f| t.in_domain(f))
+        .all(|f| {
+            let p = t.face_vertices(f).map(pt);
+            !bound.skinny([&p[0], &p[1], &p[2]])
+                && twice_max.is_none_or(|m| orient_rational(&p[0], &p[1], &p[2]) <= *m)
+        })
 }
 
 /// Whether v is a free point: not on a constrained edge, not on the hull.
@@ -52,7 +70,11 @@ fn free(t: &Triangulation, v: u32) -> bool {
 
 fn radii(t: &Triangulation, vs: &[u32]) -> Vec<f64> {
     vs.iter()
-        .map(|&v| stability_radius_of(t, v).map(|r| r.0.to_f64_pair()[0]).unwrap_or(0.0))
+        .map(|&v| {
+            stability_radius_of(t, v)
+                .map(|r| r.0.to_f64_pair()[0])
+                .unwrap_or(0.0)
+        })
         .collect()
 }
 
@@ -69,15 +91,26 @@ pub fn stable_refine(
     let twice_max = opts.max_area.as_ref().map(|m| Rational::from(m * 2u32));
     let mut r = ruppert(points, segments, holes, opts, |_, _| {})?;
     let t = &mut r.triangulation;
-    let steiner: Vec<u32> = (r.input_points as u32..t.num_points() as u32).filter(|&v| t.is_vertex(v) && free(t, v)).collect();
-    let mut rep = StableReport { candidates: steiner.len(), rho_before: radii(t, &steiner), ..Default::default() };
+    let steiner: Vec<u32> = (r.input_points as u32..t.num_points() as u32)
+        .filter(|&v| t.is_vertex(v) && free(t, v))
+        .collect();
+    let mut rep = StableReport {
+        candidates: steiner.len(),
+        vertices: steiner.clone(),
+        rho_before: radii(t, &steiner),
+        ..Default::default()
+    };
     let ropts = Options::default();
     for (k, &v) in steiner.iter().enumerate() {
         if k % 256 == 0 {
             progress(k, steiner.len());
         }
-        let Some(rel) = relocate(t, v, method, &ropts) else { continue };
-        let (Some(q), true) = (rel.target, rel.improves) else { continue };
+        let Some(rel) = relocate(t, v, method, &ropts) else {
+            continue;
+        };
+        let (Some(q), true) = (rel.target, rel.improves) else {
+            continue;
+        };
         if !star_keeps_bounds(t, v, &q, &bound, twice_max.as_ref()) {
             rep.refused_quality += 1;
             continue;
