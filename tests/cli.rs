@@ -205,7 +205,7 @@ fn bad_inputs_fail_cleanly() {
     rejects("malformed", "a.txt", "0 0\n1 1\n2 x\n", "a.txt:3:");
     rejects("fields", "a.txt", "0 0\n1 1 1\n", "a.txt:2:");
     rejects("zero-den", "a.txt", "0 0\n1/0 1\n2 3\n", "zero denominator");
-    rejects("poly", "a.poly", "0 2 0 0\n", "separate .node");
+    rejects("poly", "a.poly", "0 2 0 0\n", "a.node");
     rejects("ele", "a.ele", "1 3 0\n", "not .ele");
     rejects("json", "a.json", "{\"points\": [[0, 0], [1]]}", "points[1]");
     rejects(
@@ -626,6 +626,13 @@ fn poly_input_gives_the_constrained_triangulation_of_the_domain() {
     assert_eq!(v["segments"].as_array().expect("segs").len(), 8);
     let poly = std::fs::read_to_string(format!("{prefix}.poly")).expect("poly written");
     assert!(poly.contains("8 0\n"), "{poly}");
+    // Vertices in a separate .node file, as Triangle reads them.
+    write(&dir, "split.node", "8 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 0.4 0.4\n6 0.6 0.4\n7 0.6 0.6\n8 0.4 0.6\n");
+    let split = write(&dir, "split.poly", "0 2 0 0\n8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n1\n1 0.5 0.5\n");
+    let o = sadr(&["triangulate", &split, "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let w: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    assert_eq!(w["triangles"], v["triangles"]);
     // Crossing segments: a clear error, nothing written.
     let bad = write(
         &dir,

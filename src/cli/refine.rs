@@ -151,6 +151,9 @@ fn run_iterative(a: Args, bound: AngleBound, cc: Option<CcVariant>) -> Result<()
                 "max_radius_edge": q.max_radius_edge,
                 "below_bound": q.skinny,
                 "min_angle_histogram": q.min_angle_histogram,
+                "needles": q.needles,
+                "caps": q.caps,
+                "max_aspect_ratio": q.max_aspect_ratio,
                 "iterations": table,
                 "exact": a.exact,
             })
@@ -186,8 +189,7 @@ pub fn write_mesh(prefix: &str, mesh: &Mesh) -> Result<(), CliError> {
 /// The domain of a refinement: a .poly graph, or the points alone.
 pub fn load_domain(input: &InputArgs) -> Result<crate::io::triangle::Pslg, CliError> {
     if input.input.ends_with(".poly") {
-        let text = crate::io::input::read_source(&input.input)?;
-        return Ok(crate::io::triangle::parse_poly(&input.input, &text)?);
+        return Ok(crate::io::triangle::read_poly(&input.input)?);
     }
     let loaded = input.load()?;
     let points = (0..loaded.points.len() as u32)
@@ -301,6 +303,9 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
                 "below_bound_reasons": r.below_bound_reasons,
                 "budget_reached": r.budget_reached,
                 "min_angle_histogram": q.min_angle_histogram,
+                "needles": q.needles,
+                "caps": q.caps,
+                "max_aspect_ratio": q.max_aspect_ratio,
                 "exact": a.exact,
             })
         );

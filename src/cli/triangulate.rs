@@ -116,8 +116,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
 /// the convex hull with `--convex-hull`.
 fn run_poly(a: Args) -> Result<(), CliError> {
     let path = &a.input.input;
-    let text = crate::io::input::read_source(path)?;
-    let pslg = triangle::parse_poly(path, &text)?;
+    let pslg = triangle::read_poly(path)?;
     if a.svg.is_some() || a.dcel.is_some() {
         return Err(CliError::new(
             "--svg and --dcel are not available for a .poly input (use -o for .node/.ele/.poly)",

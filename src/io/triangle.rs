@@ -235,10 +235,33 @@ pub struct Pslg {
 /// `<#segments> <#markers 0|1>` and `<segment#> <v0> <v1> [marker]`, then
 /// `<#holes>` and `<hole#> <x> <y>`; regional attributes after are ignored.
 pub fn parse_poly(source: &str, text: &str) -> Result<Pslg, IoError> {
+    parse_poly_with(source, text, None)
+}
+
+/// Reads a `.poly` file; when it declares no vertices, they are read from
+/// the `.node` file of the same name, as Triangle does.
+pub fn read_poly(path: &str) -> Result<Pslg, IoError> {
+    let text = super::input::read_source(path)?;
+    let first = records(&text).next().map(|(_, f)| f.first().map(|s| s.to_string()));
+    if first.flatten().as_deref() == Some("0") {
+        let node = format!("{}.node", path.strip_suffix(".poly").unwrap_or(path));
+        let nodes = parse_node(&node, &super::input::read_source(&node)?)?;
+        return parse_poly_with(path, &text, Some((nodes.points, nodes.node_base.unwrap_or(1))));
+    }
+    parse_poly(path, &text)
+}
+
+/// `.poly` parsing with the vertices given from a `.node` file when the
+/// `.poly` declares none.
+fn parse_poly_with(source: &str, text: &str, nodes: Option<(Vec<Point>, u32)>) -> Result<Pslg, IoError> {
     let mut recs = records(text);
-    let (points, base) = parse_vertex_block(source, &mut recs)?;
+    let (mut points, mut base) = parse_vertex_block(source, &mut recs)?;
     if points.is_empty() {
-        return Err(IoError::new(format!("{source}: a .poly with its vertices in a separate .node file is not supported; put them inline")));
+        let Some((p, b)) = nodes else {
+            return Err(IoError::new(format!("{source}: the .poly declares no vertices and no .node file was given")));
+        };
+        points = p;
+        base = Some(b);
     }
     let base = base.unwrap_or(1);
     let n = points.len() as u64;
@@ -363,7 +386,7 @@ mod tests {
         let back = parse_poly("b.poly", &write_poly(&p.points, &p.segments, &p.holes, 1)).unwrap();
         assert_eq!(back, p);
         for (text, needle) in [
-            ("0 2 0 0\n0 0\n0\n", "separate .node"),
+            ("0 2 0 0\n0 0\n0\n", "no .node file"),
             ("2 2\n0 0 0\n1 1 1\n", "segment header"),
             ("2 2\n0 0 0\n1 1 1\n1 0\n0 0 5\n", "does not exist"),
             ("2 2\n0 0 0\n1 1 1\n2 0\n0 0 1\n", "ends after 1"),

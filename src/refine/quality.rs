@@ -111,6 +111,30 @@ pub fn radius_edge(t: [[f64; 2]; 3]) -> f64 {
     1.0 / (2.0 * m.sin())
 }
 
+/// The thesis's aspect ratio: long over short side of the smallest
+/// enclosing rectangle (which has a side along an edge of the triangle),
+/// display only.
+pub fn aspect_ratio(t: [[f64; 2]; 3]) -> f64 {
+    let mut best: Option<(f64, f64)> = None;
+    for k in 0..3 {
+        let (a, b, c) = (t[k], t[(k + 1) % 3], t[(k + 2) % 3]);
+        let d = [b[0] - a[0], b[1] - a[1]];
+        let len = d[0].hypot(d[1]);
+        if len == 0.0 {
+            continue;
+        }
+        let u = [d[0] / len, d[1] / len];
+        let proj = |p: [f64; 2]| (p[0] - a[0]) * u[0] + (p[1] - a[1]) * u[1];
+        let pc = proj(c);
+        let width = len.max(pc) - 0.0f64.min(pc);
+        let height = ((c[0] - a[0]) * u[1] - (c[1] - a[1]) * u[0]).abs();
+        if best.is_none_or(|(w, h)| width * height < w * h) {
+            best = Some((width, height));
+        }
+    }
+    best.map(|(w, h)| w.max(h) / w.min(h)).unwrap_or(f64::INFINITY)
+}
+
 /// Summary of a mesh's quality.
 #[derive(Clone, Debug, Default)]
 pub struct Quality {
@@ -121,6 +145,11 @@ pub struct Quality {
     pub max_radius_edge: f64,
     /// Triangles with an angle below the bound (decided exactly).
     pub skinny: usize,
+    /// Skinny triangles with one angle below the bound (needles: one short
+    /// edge) and with two (caps: the third angle near 180°), exactly.
+    pub needles: usize,
+    pub caps: usize,
+    pub max_aspect_ratio: f64,
     /// Histogram of minimum angles in 10° bins: [0,10), ..., [50,60].
     pub min_angle_histogram: [usize; 6],
 }
@@ -146,10 +175,31 @@ pub fn quality(
         q.max_area = q.max_area.max(area(f));
         q.max_radius_edge = q.max_radius_edge.max(radius_edge(f));
         q.min_angle_histogram[((lo / 10.0) as usize).min(5)] += 1;
-        q.skinny += usize::from(bound.skinny(t.map(|v| &points[v as usize])));
+        let p = t.map(|v| &points[v as usize]);
+        let below = (0..3).filter(|&k| bound.angle_below(p[k], p[(k + 1) % 3], p[(k + 2) % 3])).count();
+        q.skinny += usize::from(below > 0);
+        q.needles += usize::from(below == 1);
+        q.caps += usize::from(below >= 2);
+        q.max_aspect_ratio = q.max_aspect_ratio.max(aspect_ratio(f));
     }
     if triangles.is_empty() {
         q.min_angle_deg = 0.0;
     }
     q
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn aspect_ratios() {
+        // Right isosceles: the rectangle on a leg is 1 × 1.
+        assert!((aspect_ratio([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]) - 1.0).abs() < 1e-12);
+        // Equilateral: on any side, 1 × √3/2.
+        let r = aspect_ratio([[0.0, 0.0], [1.0, 0.0], [0.5, 3f64.sqrt() / 2.0]]);
+        assert!((r - 2.0 / 3f64.sqrt()).abs() < 1e-12);
+        // A cap: base 10, height 0.1: 100.
+        assert!((aspect_ratio([[0.0, 0.0], [10.0, 0.0], [5.0, 0.1]]) - 100.0).abs() < 1e-9);
+    }
 }
