@@ -2,8 +2,8 @@
 //! constrained Delaunay triangulation of a planar straight-line graph.
 //!
 //! 1. Every encroached subsegment (a vertex strictly inside its diametral
-//!    circle: (a - p)·(b - p) < 0, exact) is split at its midpoint, which is
-//!    exact and exactly on the segment.
+//!    circle: (a - p)·(b - p) < 0, exact) is split at a rational parameter
+//!    (its midpoint, or a concentric-shell point): exactly on the segment.
 //! 2. A bad triangle of the domain (an angle below the bound, decided
 //!    exactly; or twice its area above twice the area bound, exactly) gets
 //!    its circumcentre c (exact, or rounded to the nearest f64 by default).
@@ -16,7 +16,8 @@
 //!    improved); a circumcentre that rounds onto an existing vertex. A
 //!    Steiner budget ends the run. Both are reported.
 //!
-//! Not yet: Ruppert's concentric shells and Chew's off-centres.
+//! Subsegments with one input-vertex end are split on concentric shells
+//! (powers of two from that vertex). Not yet: Chew's second algorithm.
 
 use super::iterative::{Mesh, Steiner};
 use super::quality::AngleBound;
@@ -82,6 +83,8 @@ struct State {
     budget_reached: bool,
     /// Twice the area bound, exactly and as an f64 enclosure.
     twice_max: Option<(Rational, Ef)>,
+    /// Points below this index are the input's.
+    n_input: usize,
 }
 
 impl State {
@@ -228,17 +231,43 @@ impl State {
     /// Splits the subsegment a–b at its exact midpoint.
     fn split_segment(&mut self, a: u32, b: u32) -> Result<(), String> {
         let (pa, pb) = (self.pt(a), self.pt(b));
+        let t = self.split_parameter(a, b);
         let m = Point::new(
-            Rational::from(&pa.x + &pb.x) / 2u32,
-            Rational::from(&pa.y + &pb.y) / 2u32,
+            Rational::from(&pb.x - &pa.x) * &t + &pa.x,
+            Rational::from(&pb.y - &pa.y) * &t + &pa.y,
         );
         let v = self.t.push_point(m)?;
-        match self.t.insert_point(v) {
+        // The hint: near the segment's end a.
+        let near = self.t.faces_around(a).first().copied().unwrap_or(0);
+        match self.t.insert_point_near(v, near) {
             Location::Edge(_) => {}
-            other => return Err(format!("the midpoint of {a}-{b} was found at {other:?}")),
+            other => return Err(format!("the split point of {a}-{b} was found at {other:?}")),
         }
         self.after_insert(v);
         Ok(())
+    }
+
+    /// Where to split the subsegment a–b, as the rational parameter t of
+    /// a + t(b - a) (so the point is exactly on the segment): 1/2, or,
+    /// when exactly one end is an input vertex, Ruppert's concentric
+    /// shells: the power of two nearest to half the length measured from
+    /// that vertex (kept in [1/4, 3/4]), so that splits near a small input
+    /// angle stay on common circles about its apex and do not cascade.
+    fn split_parameter(&self, a: u32, b: u32) -> Rational {
+        let half = Rational::from((1, 2));
+        let (ia, ib) = ((a as usize) < self.n_input, (b as usize) < self.n_input);
+        if ia == ib {
+            return half;
+        }
+        let (pa, pb) = (self.t.points().approx(a), self.t.points().approx(b));
+        let len = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
+        if !(len.is_finite() && len > 0.0) {
+            return half;
+        }
+        let d = 2f64.powf((len / 2.0).log2().round());
+        let from_a = (d / len).clamp(0.25, 0.75);
+        let t = if ia { from_a } else { 1.0 - from_a };
+        Rational::from_f64(t).unwrap_or(half)
     }
 
     /// Handles one bad triangle (face f): insert its circumcentre (true) or
@@ -313,6 +342,7 @@ pub fn ruppert(
         twice_max,
         opts,
         t,
+        n_input,
     };
     s.segs.extend(
         s.t.constrained_edges()
