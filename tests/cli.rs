@@ -627,8 +627,16 @@ fn poly_input_gives_the_constrained_triangulation_of_the_domain() {
     let poly = std::fs::read_to_string(format!("{prefix}.poly")).expect("poly written");
     assert!(poly.contains("8 0\n"), "{poly}");
     // Vertices in a separate .node file, as Triangle reads them.
-    write(&dir, "split.node", "8 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 0.4 0.4\n6 0.6 0.4\n7 0.6 0.6\n8 0.4 0.6\n");
-    let split = write(&dir, "split.poly", "0 2 0 0\n8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n1\n1 0.5 0.5\n");
+    write(
+        &dir,
+        "split.node",
+        "8 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 0.4 0.4\n6 0.6 0.4\n7 0.6 0.6\n8 0.4 0.6\n",
+    );
+    let split = write(
+        &dir,
+        "split.poly",
+        "0 2 0 0\n8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n1\n1 0.5 0.5\n",
+    );
     let o = sadr(&["triangulate", &split, "--json"], None);
     assert!(o.status.success(), "{}", stderr(&o));
     let w: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
@@ -644,6 +652,15 @@ fn poly_input_gives_the_constrained_triangulation_of_the_domain() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("intersect"), "{}", stderr(&o));
     assert!(std::fs::metadata(format!("{p2}.ele")).is_err());
+    // On request, the crossing (1, 1) becomes a vertex and splits both.
+    let o = sadr(
+        &["triangulate", &bad, "--split-intersections", "--json"],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    assert_eq!(v["vertices"], 5);
+    assert_eq!(v["segments"].as_array().expect("segments").len(), 4);
 }
 
 #[test]

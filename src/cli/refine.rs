@@ -70,6 +70,9 @@ pub struct Args {
     /// Stable: how Steiner points are relocated.
     #[arg(long, value_enum, default_value = "lec")]
     pub relocate: RelocateArg,
+    /// Ruppert on a .poly: add the crossing points of intersecting segments as vertices (else crossings are an error).
+    #[arg(long)]
+    pub split_intersections: bool,
     /// Ruppert on a .poly: mesh the whole convex hull (holes still removed).
     #[arg(long)]
     pub convex_hull: bool,
@@ -219,7 +222,11 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         }
         None => None,
     };
-    let domain = load_domain(&a.input)?;
+    let mut domain = load_domain(&a.input)?;
+    if a.split_intersections {
+        let extra = crate::geom::segments::crossing_points(&domain.points, &domain.segments);
+        domain.points.extend(extra);
+    }
     let n_input = domain.points.len();
     let opts = RuppertOptions {
         bound: bound.clone(),

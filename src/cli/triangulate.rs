@@ -27,6 +27,9 @@ pub struct Args {
     /// For a .poly input: keep every triangle of the convex hull (holes are still removed).
     #[arg(long)]
     pub convex_hull: bool,
+    /// For a .poly input: add the crossing points of intersecting segments as vertices (else crossings are an error).
+    #[arg(long)]
+    pub split_intersections: bool,
 }
 
 /// The `--json` document of a triangulation.
@@ -116,7 +119,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
 /// the convex hull with `--convex-hull`.
 fn run_poly(a: Args) -> Result<(), CliError> {
     let path = &a.input.input;
-    let pslg = triangle::read_poly(path)?;
+    let mut pslg = triangle::read_poly(path)?;
+    if a.split_intersections {
+        let extra = crate::geom::segments::crossing_points(&pslg.points, &pslg.segments);
+        pslg.points.extend(extra);
+    }
     if a.svg.is_some() || a.dcel.is_some() {
         return Err(CliError::new(
             "--svg and --dcel are not available for a .poly input (use -o for .node/.ele/.poly)",

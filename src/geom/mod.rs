@@ -10,5 +10,6 @@ pub mod point;
 pub mod predicates;
 pub mod region;
 pub mod region_area;
+pub mod segments;
 
 pub use point::{Point, PointError, PointSet};

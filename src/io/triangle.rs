@@ -242,23 +242,35 @@ pub fn parse_poly(source: &str, text: &str) -> Result<Pslg, IoError> {
 /// the `.node` file of the same name, as Triangle does.
 pub fn read_poly(path: &str) -> Result<Pslg, IoError> {
     let text = super::input::read_source(path)?;
-    let first = records(&text).next().map(|(_, f)| f.first().map(|s| s.to_string()));
+    let first = records(&text)
+        .next()
+        .map(|(_, f)| f.first().map(|s| s.to_string()));
     if first.flatten().as_deref() == Some("0") {
         let node = format!("{}.node", path.strip_suffix(".poly").unwrap_or(path));
         let nodes = parse_node(&node, &super::input::read_source(&node)?)?;
-        return parse_poly_with(path, &text, Some((nodes.points, nodes.node_base.unwrap_or(1))));
+        return parse_poly_with(
+            path,
+            &text,
+            Some((nodes.points, nodes.node_base.unwrap_or(1))),
+        );
     }
     parse_poly(path, &text)
 }
 
 /// `.poly` parsing with the vertices given from a `.node` file when the
 /// `.poly` declares none.
-fn parse_poly_with(source: &str, text: &str, nodes: Option<(Vec<Point>, u32)>) -> Result<Pslg, IoError> {
+fn parse_poly_with(
+    source: &str,
+    text: &str,
+    nodes: Option<(Vec<Point>, u32)>,
+) -> Result<Pslg, IoError> {
     let mut recs = records(text);
     let (mut points, mut base) = parse_vertex_block(source, &mut recs)?;
     if points.is_empty() {
         let Some((p, b)) = nodes else {
-            return Err(IoError::new(format!("{source}: the .poly declares no vertices and no .node file was given")));
+            return Err(IoError::new(format!(
+                "{source}: the .poly declares no vertices and no .node file was given"
+            )));
         };
         points = p;
         base = Some(b);

@@ -132,7 +132,8 @@ pub fn aspect_ratio(t: [[f64; 2]; 3]) -> f64 {
             best = Some((width, height));
         }
     }
-    best.map(|(w, h)| w.max(h) / w.min(h)).unwrap_or(f64::INFINITY)
+    best.map(|(w, h)| w.max(h) / w.min(h))
+        .unwrap_or(f64::INFINITY)
 }
 
 /// Summary of a mesh's quality.
@@ -176,7 +177,9 @@ pub fn quality(
         q.max_radius_edge = q.max_radius_edge.max(radius_edge(f));
         q.min_angle_histogram[((lo / 10.0) as usize).min(5)] += 1;
         let p = t.map(|v| &points[v as usize]);
-        let below = (0..3).filter(|&k| bound.angle_below(p[k], p[(k + 1) % 3], p[(k + 2) % 3])).count();
+        let below = (0..3)
+            .filter(|&k| bound.angle_below(p[k], p[(k + 1) % 3], p[(k + 2) % 3]))
+            .count();
         q.skinny += usize::from(below > 0);
         q.needles += usize::from(below == 1);
         q.caps += usize::from(below >= 2);
