@@ -32,7 +32,7 @@ pub fn crossing_points(points: &[Point], segments: &[(u32, u32)]) -> Vec<Point> 
             if !(opposite(&o1, &o2) && opposite(&o3, &o4)) {
                 continue;
             }
-            let t = Rational::from(&o3 / Rational::from(&o3 - &o4));
+            let t: Rational = &o3 / Rational::from(&o3 - &o4);
             let p = Point::new(
                 Rational::from(&pb.x - &pa.x) * &t + &pa.x,
                 Rational::from(&pb.y - &pa.y) * &t + &pa.y,
