@@ -27,7 +27,7 @@ exact are printed as certified intervals. Coordinates are read exactly: 0.1 mean
 is one third. Exact values in JSON are strings \"p/q\"; approximations sit under keys ending in \
 _approx; point indices are the input order, 0-based.\n\n\
 Inputs: Triangle .node files, JSON {\"points\": [[x, y], ...]}, or plain text with one 'x y' per \
-line ('-' reads standard input)."
+line ('-' reads standard input); Triangle .poly domains for triangulate and refine."
 )]
 pub struct Cli {
     #[command(subcommand)]
@@ -36,7 +36,7 @@ pub struct Cli {
 
 #[derive(Subcommand, Debug)]
 pub enum Command {
-    /// Delaunay triangulation of a point set (exact), written as JSON, Triangle .node/.ele, SVG or DCEL text.
+    /// Delaunay triangulation of a point set (exact), or the constrained one of a .poly domain; JSON, Triangle .node/.ele/.poly, SVG or DCEL text.
     Triangulate(triangulate::Args),
     /// The free region of one node (or its lateral / radial roaming region): exact vertices, certified area and stability radius.
     FreeRegion(node::FreeRegionArgs),
@@ -48,9 +48,9 @@ pub enum Command {
     Relocate(relocate::RelocateArgs),
     /// Re-verifies a relocation certificate with exact arithmetic only (exit 0 holds, 1 fails, 2 malformed).
     Check(relocate::CheckArgs),
-    /// Refines a triangulation: the thesis's centroid (cg), circumcentre (cc) and quadrangulation (quad) refinements.
+    /// Refines a mesh: Ruppert, stability-aware Ruppert (stable), and the thesis's centroid (cg), circumcentre (cc) and quadrangulation (quad) refinements.
     Refine(refine::Args),
-    /// Experiments on seeded random inputs (free-region cost against degree and N).
+    /// Experiments on seeded random inputs: free-region cost, the thesis's lateral region, its stability claims, its tables.
     Study(study::Args),
     /// Benchmarks of the kernel on generated inputs (timings are for comparison within one run).
     Bench(bench::Args),

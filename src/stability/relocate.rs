@@ -201,12 +201,16 @@ pub fn relocate(t: &Triangulation, p: u32, method: Method, opts: &Options) -> Op
 /// Whether q lies in the free region's component of P: every constraint
 /// strictly positive at q (exact), and q located in P's cycle.
 pub fn in_component(fr: &FreeRegion, q: &Point) -> bool {
-    fr.constraints
-        .iter()
-        .all(|c| c.g.sign_at(q) == Sign::Positive)
-        && fr
-            .cycle
-            .is_some_and(|k| fr.region.locate(&fr.curves, q) == Located::Cycle(k))
+    if !fr.constraints.iter().all(|c| c.g.sign_at(q) == Sign::Positive) {
+        return false;
+    }
+    // With a clip box, q must also be inside it; with one component (and
+    // no box) every point where all constraints hold is in it.
+    let clipped = fr.curves.len() > fr.used.len();
+    if fr.components == 1 && !clipped && fr.cycle.is_some() {
+        return true;
+    }
+    fr.cycle.is_some_and(|k| fr.region.locate(&fr.curves, q) == Located::Cycle(k))
 }
 
 /// The clip box of an unbounded region and its four lines (box on their left).
