@@ -29,6 +29,7 @@ fn main() {
                 mode: Steiner::Rounded,
                 budget: usize::MAX,
                 convex_hull: false,
+                chew: false,
             };
             let r =
                 ruppert(pslg.points, &pslg.segments, &pslg.holes, opts, |_, _| {}).expect("refine");

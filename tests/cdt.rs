@@ -137,3 +137,30 @@ fn random_segments_on_a_grid() {
         random_case(grid_subset(12, 90, seed), seed + 7, 120);
     }
 }
+
+#[test]
+fn removing_free_vertices_keeps_a_delaunay_triangulation() {
+    for (seed, pts) in [
+        (1u64, uniform(150, 21, 1.0, 0.0)),
+        (2, grid_subset(10, 70, 3)),
+    ] {
+        let mut t = Triangulation::new(PointSet::from_points(pts).expect("p")).expect("dt");
+        let mut r = sadr::mesh::order::SplitMix64(seed);
+        let mut removed = 0;
+        for _ in 0..40 {
+            let v = (r.next_u64() % t.num_points() as u64) as u32;
+            if !t.is_vertex(v) || t.hull().contains(&v) {
+                continue;
+            }
+            assert!(t.remove_free_vertex(v), "vertex {v}");
+            assert!(!t.is_vertex(v));
+            removed += 1;
+            t.check_delaunay().expect("Delaunay after removal");
+        }
+        assert!(removed > 10);
+        let n = (0..t.num_points() as u32)
+            .filter(|&v| t.is_vertex(v))
+            .count();
+        assert_eq!(t.triangles().count(), 2 * n - 2 - t.hull().len());
+    }
+}

@@ -128,6 +128,7 @@ fn square_with_a_hole_at_thirty_degrees() {
         mode: Steiner::Rounded,
         budget: 1_000_000,
         convex_hull: false,
+        chew: false,
     };
     let r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("refine");
     assert_eq!(r.below_bound, 0);
@@ -153,6 +154,7 @@ fn exact_mode_keeps_segment_points_on_their_segments() {
         mode: Steiner::Exact,
         budget: 10_000,
         convex_hull: false,
+        chew: false,
     };
     let r = ruppert(pts, &segs, &[], opts, |_, _| {}).expect("refine");
     check(&r, &segs, &bound, None);
@@ -182,6 +184,7 @@ fn a_small_input_angle_terminates_and_is_reported() {
         mode: Steiner::Rounded,
         budget: 20_000,
         convex_hull: false,
+        chew: false,
     };
     let r = ruppert(pts, &segs, &[], opts, |_, _| {}).expect("refine");
     check(&r, &segs, &bound, None);
@@ -203,6 +206,7 @@ fn the_budget_ends_the_run() {
         mode: Steiner::Rounded,
         budget: 50,
         convex_hull: false,
+        chew: false,
     };
     let r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("refine");
     assert!(r.budget_reached);
@@ -223,6 +227,7 @@ fn stability_aware_refinement_raises_radii_and_keeps_the_bounds() {
         mode: Steiner::Rounded,
         budget: 100_000,
         convex_hull: false,
+        chew: false,
     };
     let (r, rep) = stable_refine(pts, &segs, &holes, opts, Method::Lec, |_, _| {}).expect("refine");
     assert!(rep.moved > 0 && rep.moved <= rep.candidates);
@@ -240,4 +245,34 @@ fn stability_aware_refinement_raises_radii_and_keeps_the_bounds() {
         .expect("still constrained Delaunay");
     check(&r, &segs, &bound, Some(&area));
     assert_eq!(r.below_bound, 0);
+}
+
+#[test]
+fn chews_second_algorithm_meets_the_bounds() {
+    let (pts, segs, holes) = square_with_hole();
+    let bound = AngleBound::new(30.0).expect("bound");
+    let area = q("1/1000");
+    let opts = RuppertOptions {
+        bound: bound.clone(),
+        max_area: Some(area.clone()),
+        mode: Steiner::Rounded,
+        budget: 1_000_000,
+        convex_hull: false,
+        chew: true,
+    };
+    let r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("refine");
+    assert_eq!(r.below_bound, 0);
+    assert!(!r.budget_reached);
+    check(&r, &segs, &bound, Some(&area));
+    r.triangulation
+        .check_delaunay()
+        .expect("constrained Delaunay after deletions");
+    // Deleted points are no longer vertices and no triangle uses them.
+    let used: std::collections::HashSet<u32> = r.mesh.triangles.iter().flatten().copied().collect();
+    for v in used {
+        assert!(
+            r.triangulation.is_vertex(v),
+            "triangle vertex {v} was deleted"
+        );
+    }
 }

@@ -58,6 +58,7 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
         mode: Steiner::Rounded,
         budget: usize::MAX,
         convex_hull: false,
+        chew: false,
     };
     let r = ruppert(pslg.points, &pslg.segments, &pslg.holes, opts, |_, _| {})
         .map_err(CliError::new)?;

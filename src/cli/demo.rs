@@ -290,6 +290,7 @@ fn refine_domain() -> Result<Refinement, CliError> {
         mode: Steiner::Rounded,
         budget: 100_000,
         convex_hull: false,
+        chew: false,
     };
     let before = crate::refine::ruppert::ruppert(
         pslg.points.clone(),

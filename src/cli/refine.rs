@@ -24,6 +24,8 @@ pub enum Algorithm {
     Quad,
     /// Ruppert's Delaunay refinement of the constrained triangulation (a .poly domain, or the convex hull of points).
     Ruppert,
+    /// Chew's second algorithm: subsegments split only when a circumcentre lies beyond them, then the free points in their diametral circle deleted.
+    Chew,
     /// Ruppert, then each free Steiner point relocated in its free region (certified LEC or CG) when that raises its stability radius and keeps the bounds.
     Stable,
 }
@@ -91,7 +93,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         ))
     })?;
     match a.algorithm {
-        Algorithm::Ruppert | Algorithm::Stable => run_ruppert(a, bound),
+        Algorithm::Ruppert | Algorithm::Chew | Algorithm::Stable => run_ruppert(a, bound),
         Algorithm::Cg => run_iterative(a, bound, None),
         Algorithm::Cc => {
             let v = match a.cc_variant {
@@ -238,6 +240,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         },
         budget: a.budget,
         convex_hull: a.convex_hull,
+        chew: a.algorithm == Algorithm::Chew,
     };
     let (r, stable) = if a.algorithm == Algorithm::Stable {
         let method = match a.relocate {
@@ -268,12 +271,13 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
     let approx: Vec<[f64; 2]> = r.mesh.points.iter().map(|p| p.approx()).collect();
     let q = quality(&r.mesh.points, &approx, &r.mesh.triangles, &bound);
     if let Some(prefix) = &a.output {
+        let (mesh, segments) = r.mesh.compacted(r.input_points, &r.segments);
         let mut out = OutputSet::new();
-        out.add(format!("{prefix}.node"), write_node(&r.mesh.points, 0));
-        out.add(format!("{prefix}.ele"), write_ele(&r.mesh.triangles, 0));
+        out.add(format!("{prefix}.node"), write_node(&mesh.points, 0));
+        out.add(format!("{prefix}.ele"), write_ele(&mesh.triangles, 0));
         out.add(
             format!("{prefix}.poly"),
-            crate::io::triangle::write_poly(&r.mesh.points, &r.segments, &domain.holes, 0),
+            crate::io::triangle::write_poly(&mesh.points, &segments, &domain.holes, 0),
         );
         out.commit()?;
     }
@@ -296,7 +300,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         println!(
             "{}",
             json!({
-                "algorithm": if stable.is_some() { "stable" } else { "ruppert" },
+                "algorithm": if stable.is_some() { "stable" } else if a.algorithm == Algorithm::Chew { "chew" } else { "ruppert" },
                 "stability": stability,
                 "min_angle": a.min_angle,
                 "vertices": used,
@@ -322,7 +326,12 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
             let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
             println!("stable: {} of {} free Steiner points moved ({} refused for quality); stability radius min {:.3e} -> {:.3e}, mean {:.3e} -> {:.3e}", s.moved, s.candidates, s.refused_quality, min(&s.rho_before), min(&s.rho_after), mean(&s.rho_before), mean(&s.rho_after));
         }
-        println!("ruppert: {used} vertices ({} Steiner), {} triangles; minimum angle {:.3}°, largest area {:.4e}; {} below the bound {:?}", r.steiner_points, q.triangles, q.min_angle_deg, q.max_area, r.below_bound, r.below_bound_reasons);
+        let name = if a.algorithm == Algorithm::Chew {
+            "chew"
+        } else {
+            "ruppert"
+        };
+        println!("{name}: {used} vertices ({} Steiner), {} triangles; minimum angle {:.3}°, largest area {:.4e}; {} below the bound {:?}", r.steiner_points, q.triangles, q.min_angle_deg, q.max_area, r.below_bound, r.below_bound_reasons);
     }
     Ok(())
 }

@@ -123,6 +123,7 @@ pub fn run(a: TablesArgs) -> Result<(), CliError> {
             mode: Steiner::Rounded,
             budget: 1_000_000,
             convex_hull: false,
+            chew: false,
         };
         let r = ruppert(hex.clone(), &segs, &[], opts, |_, _| {}).map_err(CliError::new)?;
         let _ = writeln!(

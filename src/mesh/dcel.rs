@@ -204,6 +204,42 @@ impl Dcel {
         (e1, t)
     }
 
+    /// Replaces the star of v (its faces, v not on the hull) by the given
+    /// counter-clockwise triangles over v's link, which must tile the star's
+    /// polygon: the link edges keep their outer twins, the new diagonals are
+    /// paired with each other. v is left with no edge. Returns the new faces.
+    pub fn replace_star(&mut self, v: u32, triangles: &[[u32; 3]]) -> Vec<u32> {
+        let outs: Vec<u32> = self.outgoing(v).collect();
+        // The rim x → y of each face (v, x, y), with its outer twin.
+        let mut rim: std::collections::HashMap<(u32, u32), u32> = std::collections::HashMap::new();
+        for &e in &outs {
+            let xy = next(e);
+            rim.insert((self.origin(xy), self.dest(xy)), self.twin(xy));
+        }
+        for &e in &outs {
+            self.remove_face(face(e));
+        }
+        let mut open: std::collections::HashMap<(u32, u32), u32> = std::collections::HashMap::new();
+        let mut faces = Vec::with_capacity(triangles.len());
+        for t in triangles {
+            let e = self.add_face(t[0], t[1], t[2]);
+            faces.push(face(e));
+            for k in 0..3 {
+                let h = e + k as u32;
+                let (x, y) = (t[k], t[(k + 1) % 3]);
+                if let Some(&outer) = rim.get(&(x, y)) {
+                    self.link(h, outer);
+                } else if let Some(other) = open.remove(&(y, x)) {
+                    self.link(h, other);
+                } else {
+                    open.insert((x, y), h);
+                }
+            }
+        }
+        self.out[v as usize] = NONE;
+        faces
+    }
+
     /// Splits face `f` = (a, b, c) at the new vertex v into (a, b, v),
     /// (b, c, v), (c, a, v). Returns the three half-edges opposite v
     /// (a→b, b→c, c→a).

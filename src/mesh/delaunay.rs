@@ -72,6 +72,7 @@ pub struct Triangulation {
 }
 
 mod cdt;
+pub use cdt::{EdgeSet, IdBuild};
 
 impl Triangulation {
     /// The Delaunay triangulation of `points`; duplicates are merged into

@@ -60,6 +60,40 @@ impl Mesh {
         }
     }
 
+    /// The mesh without the points no triangle and no segment uses (points
+    /// deleted by Chew's algorithm, merged duplicates), except the first
+    /// `keep` (the input's); the segments renumbered alike.
+    pub fn compacted(&self, keep: usize, segments: &[(u32, u32)]) -> (Mesh, Vec<(u32, u32)>) {
+        let mut used = vec![false; self.points.len()];
+        used.iter_mut().take(keep).for_each(|u| *u = true);
+        for &v in self
+            .triangles
+            .iter()
+            .flatten()
+            .chain(segments.iter().flat_map(|s| [&s.0, &s.1]))
+        {
+            used[v as usize] = true;
+        }
+        let mut map = vec![u32::MAX; self.points.len()];
+        let mut points = Vec::new();
+        for (v, p) in self.points.iter().enumerate() {
+            if used[v] {
+                map[v] = points.len() as u32;
+                points.push(p.clone());
+            }
+        }
+        let triangles = self
+            .triangles
+            .iter()
+            .map(|t| t.map(|v| map[v as usize]))
+            .collect();
+        let segs = segments
+            .iter()
+            .map(|&(a, b)| (map[a as usize], map[b as usize]))
+            .collect();
+        (Mesh { points, triangles }, segs)
+    }
+
     pub fn skinny(&self, bound: &AngleBound) -> usize {
         self.triangles
             .iter()

@@ -40,6 +40,8 @@ pub struct RuppertOptions {
     pub budget: usize,
     /// Keep the whole convex hull as the domain (hull edges become segments).
     pub convex_hull: bool,
+    /// Chew's second algorithm instead of Ruppert's rule for subsegments.
+    pub chew: bool,
 }
 
 #[derive(Clone, Debug)]
@@ -270,6 +272,47 @@ impl State {
         Rational::from_f64(t).unwrap_or(half)
     }
 
+    /// Chew's second algorithm, after splitting a–b at its midpoint: every
+    /// free Steiner point strictly inside the diametral circle of a–b is
+    /// deleted (the constrained triangulation is repaired by
+    /// `remove_free_vertex`), and the faces around are queued again.
+    fn delete_in_diametral_circle(&mut self, a: u32, b: u32) {
+        // Candidates: the vertices reached from a and b through vertices
+        // inside the circle (the circle's inside is connected in the mesh).
+        let mut stack: Vec<u32> = vec![a, b];
+        let mut seen: std::collections::HashSet<u32, crate::mesh::delaunay::IdBuild> =
+            Default::default();
+        let mut doomed = Vec::new();
+        while let Some(u) = stack.pop() {
+            for w in self.t.neighbours(u) {
+                if w == crate::mesh::dcel::GHOST || !seen.insert(w) || w == a || w == b {
+                    continue;
+                }
+                if encroaches(self.t.points(), a, b, w) {
+                    stack.push(w);
+                    if (w as usize) >= self.n_input {
+                        doomed.push(w);
+                    }
+                }
+            }
+        }
+        for w in doomed {
+            let link = self.t.neighbours(w);
+            if self.t.remove_free_vertex(w) {
+                self.steiner = self.steiner.saturating_sub(1);
+                for u in link {
+                    if u != crate::mesh::dcel::GHOST && self.t.is_vertex(u) {
+                        for f in self.t.faces_around(u) {
+                            if self.t.in_domain(f) {
+                                self.tris.push_back((f, self.t.face_vertices(f)));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
     /// Handles one bad triangle (face f): insert its circumcentre (true) or
     /// queue the subsegments in its way (false), or neither (exempt: Err
     /// with the reason in Ok(None)).
@@ -287,7 +330,8 @@ impl State {
         for &e in &walls {
             let (a, b) = self.t.edge_ends(e);
             let beyond = self.t.points().orient(a, b, v) == Sign::Negative;
-            if encroaches(self.t.points(), a, b, v) || (!visible && beyond) {
+            let encroached = !self.opts.chew && encroaches(self.t.points(), a, b, v);
+            if encroached || (!visible && beyond) {
                 blocking.push((a, b));
             }
         }
@@ -359,13 +403,17 @@ pub fn ruppert(
             if !s.t.is_constrained_pair(a, b) || s.t.half_edge(a, b).is_none() {
                 continue; // already split
             }
-            if !forced && !s.encroached(a, b) {
+            // Chew splits a subsegment only when a circumcentre lies beyond it.
+            if !forced && (s.opts.chew || !s.encroached(a, b)) {
                 continue;
             }
             if !s.can_spend() {
                 break 'refine;
             }
             s.split_segment(a, b)?;
+            if s.opts.chew {
+                s.delete_in_diametral_circle(a, b);
+            }
             s.steiner += 1;
         }
         let Some((f, tri)) = s.tris.pop_front() else {

@@ -201,7 +201,11 @@ pub fn relocate(t: &Triangulation, p: u32, method: Method, opts: &Options) -> Op
 /// Whether q lies in the free region's component of P: every constraint
 /// strictly positive at q (exact), and q located in P's cycle.
 pub fn in_component(fr: &FreeRegion, q: &Point) -> bool {
-    if !fr.constraints.iter().all(|c| c.g.sign_at(q) == Sign::Positive) {
+    if !fr
+        .constraints
+        .iter()
+        .all(|c| c.g.sign_at(q) == Sign::Positive)
+    {
         return false;
     }
     // With a clip box, q must also be inside it; with one component (and
@@ -210,7 +214,8 @@ pub fn in_component(fr: &FreeRegion, q: &Point) -> bool {
     if fr.components == 1 && !clipped && fr.cycle.is_some() {
         return true;
     }
-    fr.cycle.is_some_and(|k| fr.region.locate(&fr.curves, q) == Located::Cycle(k))
+    fr.cycle
+        .is_some_and(|k| fr.region.locate(&fr.curves, q) == Located::Cycle(k))
 }
 
 /// The clip box of an unbounded region and its four lines (box on their left).

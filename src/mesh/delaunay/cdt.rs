@@ -410,6 +410,102 @@ impl Triangulation {
         Some((faces, walls))
     }
 
+    /// Removes a free vertex (not on the hull, no constrained edge): its
+    /// star polygon (the link, counter-clockwise, simple) is re-triangulated
+    /// by clipping ears (a convex corner whose triangle holds no other link
+    /// vertex; a simple polygon always has one), then Lawson's flips from
+    /// the new diagonals and the link restore the constrained Delaunay
+    /// property. The domain flag of the star is kept. Returns false
+    /// (nothing changed) for a vertex that is not free.
+    pub fn remove_free_vertex(&mut self, v: u32) -> bool {
+        if !self.is_vertex(v) {
+            return false;
+        }
+        let link = self.neighbours(v);
+        if link.contains(&GHOST) || link.iter().any(|&w| self.is_constrained_pair(v, w)) {
+            return false;
+        }
+        let flag = self
+            .dcel
+            .outgoing(v)
+            .next()
+            .map(|e| self.inside.get(face(e) as usize).copied().unwrap_or(false));
+        let Some(tris) = self.ear_clip(&link) else {
+            return false;
+        };
+        let faces = self.dcel.replace_star(v, &tris);
+        if let Some(flag) = flag {
+            if !self.inside.is_empty() {
+                let n = self.dcel.face_slots() as usize;
+                if self.inside.len() < n {
+                    self.inside.resize(n, false);
+                }
+                for f in faces {
+                    self.inside[f as usize] = flag;
+                }
+            }
+        }
+        let mut edges: Vec<(u32, u32)> = Vec::new();
+        for t in &tris {
+            edges.extend([(t[0], t[1]), (t[1], t[2]), (t[2], t[0])]);
+        }
+        self.restore_delaunay(edges);
+        true
+    }
+
+    /// Ear clipping of a simple counter-clockwise polygon (exact tests).
+    fn ear_clip(&self, polygon: &[u32]) -> Option<Vec<[u32; 3]>> {
+        let mut poly = polygon.to_vec();
+        let mut out = Vec::with_capacity(poly.len().saturating_sub(2));
+        while poly.len() > 3 {
+            let n = poly.len();
+            let ear = (0..n).find(|&i| {
+                let (a, b, c) = (poly[(i + n - 1) % n], poly[i], poly[(i + 1) % n]);
+                self.points.orient(a, b, c) == Sign::Positive
+                    && poly.iter().all(|&w| {
+                        // Every other vertex strictly outside the closed triangle.
+                        w == a || w == b || w == c || {
+                            let p = &self.points;
+                            [p.orient(a, b, w), p.orient(b, c, w), p.orient(c, a, w)]
+                                .contains(&Sign::Negative)
+                        }
+                    })
+            })?;
+            let (a, b, c) = (poly[(ear + n - 1) % n], poly[ear], poly[(ear + 1) % n]);
+            out.push([a, b, c]);
+            poly.remove(ear);
+        }
+        if poly.len() == 3 {
+            if self.points.orient(poly[0], poly[1], poly[2]) != Sign::Positive {
+                return None;
+            }
+            out.push([poly[0], poly[1], poly[2]]);
+        }
+        Some(out)
+    }
+
+    /// Lawson's flips from the given edges until every non-constrained edge
+    /// reached is locally Delaunay (the flipped quadrilateral's other four
+    /// edges are checked in turn).
+    fn restore_delaunay(&mut self, mut stack: Vec<(u32, u32)>) {
+        while let Some((u, v)) = stack.pop() {
+            let Some(e) = self.half_edge(u, v) else {
+                continue;
+            };
+            if self.is_constrained(e) {
+                continue;
+            }
+            let d = &self.dcel;
+            let far = d.dest(next(d.twin(e)));
+            let c = d.dest(next(e));
+            if far == GHOST || c == GHOST || !self.in_conflict(face(e), far) {
+                continue;
+            }
+            self.dcel.flip(e);
+            stack.extend([(u, far), (far, v), (v, c), (c, u)]);
+        }
+    }
+
     /// Whether pushed point v lies in the closed face f (exact orientations).
     pub fn face_contains(&self, f: u32, v: u32) -> bool {
         let [a, b, c] = self.dcel.face_vertices(f);
