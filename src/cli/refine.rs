@@ -155,6 +155,7 @@ fn run_iterative(a: Args, bound: AngleBound, cc: Option<CcVariant>) -> Result<()
                 "max_area": q.max_area,
                 "max_radius_edge": q.max_radius_edge,
                 "below_bound": q.skinny,
+                "below_bound_reasons": if q.skinny > 0 { json!({"the method inserts points without targeting the bound": q.skinny}) } else { json!({}) },
                 "min_angle_histogram": q.min_angle_histogram,
                 "needles": q.needles,
                 "caps": q.caps,
