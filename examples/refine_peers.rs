@@ -1,6 +1,7 @@
-//! Ruppert-style refinement of the unit square with the hole [0.4, 0.6]²
-//! by sadr and by spade, in one process each:
-//! `cargo run --release --example refine_peers -- sadr|spade [MAX_AREA] [MIN_ANGLE]`
+//! Ruppert-style refinement of a benchmark domain (default: the unit square
+//! with the hole [0.4, 0.6]²; or the L-shape) by sadr and by spade, in one
+//! process each:
+//! `cargo run --release --example refine_peers -- sadr|spade [MAX_AREA] [MIN_ANGLE] [square-hole|l-shape]`
 //! prints {"peer", "seconds", "vertices", "triangles"} (triangles in the domain).
 
 use spade::{
@@ -13,6 +14,10 @@ fn main() {
     let peer = args.get(1).map(String::as_str).unwrap_or("sadr");
     let area: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1.5e-6);
     let angle: f64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(30.0);
+    let domain =
+        sadr::cli::bench::bench_domain(args.get(4).map(String::as_str).unwrap_or("square-hole"))
+            .expect("domain: square-hole or l-shape");
+    let pslg = sadr::io::triangle::parse_poly("domain", domain).expect("poly");
     let start = Instant::now();
     let (vertices, triangles) = match peer {
         "sadr" => {
@@ -21,8 +26,6 @@ fn main() {
                 ruppert::{ruppert, RuppertOptions},
                 AngleBound,
             };
-            let pslg = sadr::io::triangle::parse_poly("domain", sadr::cli::bench::SQUARE_WITH_HOLE)
-                .expect("poly");
             let opts = RuppertOptions {
                 bound: AngleBound::new(angle).expect("angle"),
                 max_area: rug::Rational::from_f64(area),
@@ -37,19 +40,16 @@ fn main() {
         }
         "spade" => {
             let mut t = ConstrainedDelaunayTriangulation::<Point2<f64>>::new();
-            let square = |lo: f64, hi: f64| {
-                [
-                    Point2::new(lo, lo),
-                    Point2::new(hi, lo),
-                    Point2::new(hi, hi),
-                    Point2::new(lo, hi),
-                ]
-            };
-            for ring in [square(0.0, 1.0), square(0.4, 0.6)] {
-                let h: Vec<_> = ring.iter().map(|&p| t.insert(p).expect("insert")).collect();
-                for k in 0..4 {
-                    t.add_constraint(h[k], h[(k + 1) % 4]);
-                }
+            let h: Vec<_> = pslg
+                .points
+                .iter()
+                .map(|p| {
+                    let [x, y] = p.approx();
+                    t.insert(Point2::new(x, y)).expect("insert")
+                })
+                .collect();
+            for &(a, b) in &pslg.segments {
+                t.add_constraint(h[a as usize], h[b as usize]);
             }
             let params = RefinementParameters::<f64>::new()
                 .with_angle_limit(AngleLimit::from_deg(angle))

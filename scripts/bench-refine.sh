@@ -3,11 +3,12 @@
 # sadr, spade and, when installed, Triangle (PyPI `triangle`) and CGAL
 # Mesh_2 (libcgal-dev), each in its own process, interleaved R times;
 # prints each run and the medians.
-# Usage: scripts/bench-refine.sh [AREA=1.5e-6] [R=5]
+# Usage: scripts/bench-refine.sh [AREA=1.5e-6] [R=5] [DOMAIN=square-hole|l-shape]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 area=${1:-1.5e-6}
 r=${2:-5}
+domain=${3:-square-hole}
 cargo build --release --quiet --example refine_peers
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -19,9 +20,9 @@ fi
 for _ in $(seq "$r"); do
   for p in "${peers[@]}"; do
     case "$p" in
-      triangle) python3 scripts/peers/triangle_refine.py "$area" ;;
-      cgal-mesh2) "$tmp/cgal_mesh2" "$area" ;;
-      *) target/release/examples/refine_peers "$p" "$area" ;;
+      triangle) python3 scripts/peers/triangle_refine.py "$area" 30 "$domain" ;;
+      cgal-mesh2) "$tmp/cgal_mesh2" "$area" 30 "$domain" ;;
+      *) target/release/examples/refine_peers "$p" "$area" 30 "$domain" ;;
     esac
   done
 done | tee "$tmp/runs" >&2

@@ -41,6 +41,19 @@ pub struct RefineBench {
 /// The benchmark domain as a .poly text (read and parsed inside the timing).
 pub const SQUARE_WITH_HOLE: &str = "8 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 0.4 0.4\n6 0.6 0.4\n7 0.6 0.6\n8 0.4 0.6\n8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n1\n1 0.5 0.5\n";
 
+/// A second benchmark domain: the L-shaped hexagon (0,0), (2,0), (2,1),
+/// (1,1), (1,2), (0,2) (one reflex corner).
+pub const L_SHAPE: &str = "6 2 0 0\n1 0 0\n2 2 0\n3 2 1\n4 1 1\n5 1 2\n6 0 2\n6 0\n1 1 2\n2 2 3\n3 3 4\n4 4 5\n5 5 6\n6 6 1\n0\n";
+
+/// The benchmark domains by name.
+pub fn bench_domain(name: &str) -> Option<&'static str> {
+    match name {
+        "square-hole" => Some(SQUARE_WITH_HOLE),
+        "l-shape" => Some(L_SHAPE),
+        _ => None,
+    }
+}
+
 fn bench_refine(b: RefineBench) -> Result<(), CliError> {
     use crate::refine::iterative::Steiner;
     use crate::refine::ruppert::{ruppert, RuppertOptions};
