@@ -167,6 +167,8 @@ pub fn quality(
         min_angle_deg: 180.0,
         ..Quality::default()
     };
+    // The filter's enclosures, once per point.
+    let ef: Vec<[Ef; 2]> = points.iter().map(ef_point).collect();
     for t in triangles {
         let f = t.map(|v| approx[v as usize]);
         let a = angles_deg(f);
@@ -176,9 +178,13 @@ pub fn quality(
         q.max_area = q.max_area.max(area(f));
         q.max_radius_edge = q.max_radius_edge.max(radius_edge(f));
         q.min_angle_histogram[((lo / 10.0) as usize).min(5)] += 1;
-        let p = t.map(|v| &points[v as usize]);
         let below = (0..3)
-            .filter(|&k| bound.angle_below(p[k], p[(k + 1) % 3], p[(k + 2) % 3]))
+            .filter(|&k| {
+                let (a, b, c) = (t[k] as usize, t[(k + 1) % 3] as usize, t[(k + 2) % 3] as usize);
+                bound
+                    .angle_below_filtered(ef[a], ef[b], ef[c])
+                    .unwrap_or_else(|| bound.angle_below_exact(&points[a], &points[b], &points[c]))
+            })
             .count();
         q.skinny += usize::from(below > 0);
         q.needles += usize::from(below == 1);
