@@ -110,6 +110,70 @@ fn source_distance(ty: ConstraintType, p: &[[Ef; 2]]) -> Option<(Ef, bool)> {
 /// exact arithmetic): `None` when any decision is beyond the filter
 /// (then [`stability_radius`] on the exact constraints decides).
 pub fn stability_radius_fast(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
+    star_radius(t, v).or_else(|| general_radius(t, v))
+}
+
+/// The fast path for a node whose link is closed (not on the hull) and of
+/// degree at most 32, without allocation: one walk round the star gives
+/// the link x_0..x_{k-1} and, across each limit edge x_j x_{j+1}, the far
+/// vertex w_j (dest of next of the twin of the edge). The sources are
+/// those of `constraints::sources`: lateral (x_{j-1}, x_j, x_{j+1}),
+/// radial (x_{j+1}, x_j, w_j) or hull edge (x_j, x_{j+1}) when w_j is the
+/// ghost, and orientation (x_j, x_{j+1}).
+fn star_radius(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
+    use crate::mesh::dcel::{next, GHOST};
+    if !t.is_vertex(v) {
+        return None;
+    }
+    let d = t.dcel();
+    let mut link = [0u32; 32];
+    let mut far = [0u32; 32];
+    let mut k = 0;
+    for e in d.outgoing(v) {
+        if k == 32 {
+            return None;
+        }
+        let x = d.dest(e);
+        if x == GHOST {
+            return None; // a hull node
+        }
+        link[k] = x;
+        far[k] = d.dest(next(d.twin(next(e))));
+        k += 1;
+    }
+    let pts = t.points();
+    let pv = pts.ef(v);
+    let rel = |i: u32| {
+        let q = pts.ef(i);
+        [q[0] - pv[0], q[1] - pv[1]]
+    };
+    let (mut lo, mut hi) = (f64::INFINITY, f64::INFINITY);
+    let mut take = |ty: ConstraintType, p: &[[Ef; 2]]| -> Option<()> {
+        let (dist, holds) = source_distance(ty, p)?;
+        if !holds {
+            return None;
+        }
+        let margin = dist.e * (1.0 + 1.0 / (1u64 << 20) as f64);
+        lo = lo.min((dist.v - margin).max(0.0).next_down().max(0.0));
+        hi = hi.min((dist.v + margin).next_up());
+        Some(())
+    };
+    for j in 0..k {
+        let (xp, x, xn) = (link[(j + k - 1) % k], link[j], link[(j + 1) % k]);
+        take(ConstraintType::Lateral, &[rel(xp), rel(x), rel(xn)])?;
+        let w = far[j];
+        if w == GHOST {
+            take(ConstraintType::HullEdge, &[rel(x), rel(xn)])?;
+        } else {
+            take(ConstraintType::Radial, &[rel(xn), rel(x), rel(w)])?;
+        }
+        take(ConstraintType::Orientation, &[rel(x), rel(xn)])?;
+    }
+    Some(([lo, hi], false))
+}
+
+/// The fast path through the general source list (hull nodes, high degree).
+fn general_radius(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
     let nb = neighbourhood(t, v)?;
     let pts = t.points();
     let ef = |i: u32| {
