@@ -93,6 +93,23 @@ fn check(
     assert_eq!(below, r.below_bound);
 }
 
+fn options(
+    bound: &AngleBound,
+    max_area: Option<Rational>,
+    mode: Steiner,
+    budget: usize,
+    chew: bool,
+) -> RuppertOptions {
+    RuppertOptions {
+        bound: bound.clone(),
+        max_area,
+        mode,
+        budget,
+        convex_hull: false,
+        chew,
+    }
+}
+
 fn square_with_hole() -> (Vec<Point>, Vec<(u32, u32)>, Vec<Point>) {
     let pts = vec![
         pt("0", "0"),
@@ -122,14 +139,13 @@ fn square_with_a_hole_at_thirty_degrees() {
     let (pts, segs, holes) = square_with_hole();
     let bound = AngleBound::new(30.0).expect("bound");
     let area = q("1/500");
-    let opts = RuppertOptions {
-        bound: bound.clone(),
-        max_area: Some(area.clone()),
-        mode: Steiner::Rounded,
-        budget: 1_000_000,
-        convex_hull: false,
-        chew: false,
-    };
+    let opts = options(
+        &bound,
+        Some(area.clone()),
+        Steiner::Rounded,
+        1_000_000,
+        false,
+    );
     let r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("refine");
     assert_eq!(r.below_bound, 0);
     assert!(!r.budget_reached);
@@ -148,14 +164,7 @@ fn exact_mode_keeps_segment_points_on_their_segments() {
     let pts = vec![pt("0", "0"), pt("3", "0"), pt("1/3", "2"), pt("2", "1/7")];
     let segs = vec![(0, 1), (1, 2), (2, 0)];
     let bound = AngleBound::new(25.0).expect("bound");
-    let opts = RuppertOptions {
-        bound: bound.clone(),
-        max_area: None,
-        mode: Steiner::Exact,
-        budget: 10_000,
-        convex_hull: false,
-        chew: false,
-    };
+    let opts = options(&bound, None, Steiner::Exact, 10_000, false);
     let r = ruppert(pts, &segs, &[], opts, |_, _| {}).expect("refine");
     check(&r, &segs, &bound, None);
     assert_eq!(r.below_bound, 0);
@@ -178,14 +187,7 @@ fn a_small_input_angle_terminates_and_is_reported() {
     let pts = vec![pt("0", "0"), pt("10", "0"), pt("10", "1")];
     let segs = vec![(0, 1), (1, 2), (2, 0)];
     let bound = AngleBound::new(30.0).expect("bound");
-    let opts = RuppertOptions {
-        bound: bound.clone(),
-        max_area: None,
-        mode: Steiner::Rounded,
-        budget: 20_000,
-        convex_hull: false,
-        chew: false,
-    };
+    let opts = options(&bound, None, Steiner::Rounded, 20_000, false);
     let r = ruppert(pts, &segs, &[], opts, |_, _| {}).expect("refine");
     check(&r, &segs, &bound, None);
     assert!(r.below_bound >= 1);
@@ -200,14 +202,7 @@ fn a_small_input_angle_terminates_and_is_reported() {
 fn the_budget_ends_the_run() {
     let (pts, segs, holes) = square_with_hole();
     let bound = AngleBound::new(30.0).expect("bound");
-    let opts = RuppertOptions {
-        bound: bound.clone(),
-        max_area: Some(q("1/10000")),
-        mode: Steiner::Rounded,
-        budget: 50,
-        convex_hull: false,
-        chew: false,
-    };
+    let opts = options(&bound, Some(q("1/10000")), Steiner::Rounded, 50, false);
     let r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("refine");
     assert!(r.budget_reached);
     assert_eq!(r.steiner_points, 50);
@@ -221,14 +216,7 @@ fn stability_aware_refinement_raises_radii_and_keeps_the_bounds() {
     let (pts, segs, holes) = square_with_hole();
     let bound = AngleBound::new(25.0).expect("bound");
     let area = q("1/200");
-    let opts = RuppertOptions {
-        bound: bound.clone(),
-        max_area: Some(area.clone()),
-        mode: Steiner::Rounded,
-        budget: 100_000,
-        convex_hull: false,
-        chew: false,
-    };
+    let opts = options(&bound, Some(area.clone()), Steiner::Rounded, 100_000, false);
     let (r, rep) = stable_refine(pts, &segs, &holes, opts, Method::Lec, |_, _| {}).expect("refine");
     assert!(rep.moved > 0 && rep.moved <= rep.candidates);
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
@@ -252,14 +240,13 @@ fn chews_second_algorithm_meets_the_bounds() {
     let (pts, segs, holes) = square_with_hole();
     let bound = AngleBound::new(30.0).expect("bound");
     let area = q("1/1000");
-    let opts = RuppertOptions {
-        bound: bound.clone(),
-        max_area: Some(area.clone()),
-        mode: Steiner::Rounded,
-        budget: 1_000_000,
-        convex_hull: false,
-        chew: true,
-    };
+    let opts = options(
+        &bound,
+        Some(area.clone()),
+        Steiner::Rounded,
+        1_000_000,
+        true,
+    );
     let r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("refine");
     assert_eq!(r.below_bound, 0);
     assert!(!r.budget_reached);

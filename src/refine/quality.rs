@@ -180,7 +180,11 @@ pub fn quality(
         q.min_angle_histogram[((lo / 10.0) as usize).min(5)] += 1;
         let below = (0..3)
             .filter(|&k| {
-                let (a, b, c) = (t[k] as usize, t[(k + 1) % 3] as usize, t[(k + 2) % 3] as usize);
+                let (a, b, c) = (
+                    t[k] as usize,
+                    t[(k + 1) % 3] as usize,
+                    t[(k + 2) % 3] as usize,
+                );
                 bound
                     .angle_below_filtered(ef[a], ef[b], ef[c])
                     .unwrap_or_else(|| bound.angle_below_exact(&points[a], &points[b], &points[c]))

@@ -219,30 +219,8 @@ impl Triangulation {
             }
         }
         self.constrained.insert(key(a, b));
-        // Lawson on the new edges (the segment itself is now constrained).
-        loop {
-            let mut flipped = false;
-            for slot in fresh.iter_mut() {
-                let (u, v) = *slot;
-                let Some(e) = self.half_edge(u, v) else {
-                    continue;
-                };
-                if self.is_constrained(e) {
-                    continue;
-                }
-                let d = &self.dcel;
-                let far = d.dest(next(d.twin(e)));
-                if far != GHOST && self.in_conflict(face(e), far) {
-                    let c = d.dest(next(e));
-                    self.dcel.flip(e);
-                    *slot = (c, far);
-                    flipped = true;
-                }
-            }
-            if !flipped {
-                break;
-            }
-        }
+        // Lawson from the new edges (the segment itself is now constrained).
+        self.restore_delaunay(fresh);
     }
 
     /// Which faces are in the domain (Triangle's `-p`): faces reachable from
