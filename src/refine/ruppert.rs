@@ -116,9 +116,9 @@ impl State {
     }
 
     /// Some angle is below the bound iff the smallest is; it is opposite
-    /// the shortest edge. Only the angles whose opposite edge is within a
-    /// relative 1e-9 of the shortest (by f64 lengths, far coarser than
-    /// their error) are tested, each exactly.
+    /// the shortest edge. A corner is skipped only when the filter proves
+    /// its opposite edge longer than another edge (so its angle is not the
+    /// smallest); the others are tested, each exactly.
     fn skinny(&self, tri: [u32; 3]) -> bool {
         self.min_angle_candidates(tri)
             .any(|k| self.angle_below(tri, k))
@@ -126,13 +126,11 @@ impl State {
 
     /// The corners that may hold the smallest angle.
     fn min_angle_candidates(&self, tri: [u32; 3]) -> impl Iterator<Item = usize> {
-        let p = tri.map(|v| self.t.points().approx(v));
-        let len2 = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2);
+        let p = tri.map(|v| self.t.points().ef(v));
+        let len2 = |a: [Ef; 2], b: [Ef; 2]| (a[0] - b[0]).square() + (a[1] - b[1]).square();
         // Edge opposite corner k joins the other two.
         let opp = [len2(p[1], p[2]), len2(p[2], p[0]), len2(p[0], p[1])];
-        let m = opp[0].min(opp[1]).min(opp[2]) * (1.0 + 1e-9);
-        // (NaN lengths keep the corner: the test stays exact.)
-        (0..3).filter(move |&k| opp[k].partial_cmp(&m) != Some(std::cmp::Ordering::Greater))
+        (0..3).filter(move |&k| !(0..3).any(|j| (opp[k] - opp[j]).sign() == Some(Sign::Positive)))
     }
 
     /// Whether twice the area exceeds twice the bound (filter, else exact).
@@ -313,9 +311,9 @@ impl State {
         }
     }
 
-    /// Handles one bad triangle (face f): insert its circumcentre (true) or
-    /// queue the subsegments in its way (false), or neither (exempt: Err
-    /// with the reason in Ok(None)).
+    /// Handles one bad triangle (face f): Some(true) its circumcentre was
+    /// inserted, Some(false) the subsegments in its way were queued and the
+    /// triangle waits, None neither is possible (the triangle is exempt).
     fn split_triangle(&mut self, f: u32, tri: [u32; 3]) -> Result<Option<bool>, String> {
         let Some(v) = self.push_circumcentre(tri)? else {
             return Ok(None);

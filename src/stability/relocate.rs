@@ -201,21 +201,27 @@ pub fn relocate(t: &Triangulation, p: u32, method: Method, opts: &Options) -> Op
 /// Whether q lies in the free region's component of P: every constraint
 /// strictly positive at q (exact), and q located in P's cycle.
 pub fn in_component(fr: &FreeRegion, q: &Point) -> bool {
-    if !fr
-        .constraints
+    fr.constraints
         .iter()
         .all(|c| c.g.sign_at(q) == Sign::Positive)
-    {
-        return false;
+        && feasible_in_component(fr, q)
+}
+
+/// One feasible component and no clip box: every point where all
+/// constraints hold is in P's component.
+fn single_component(fr: &FreeRegion) -> bool {
+    fr.components == 1 && fr.curves.len() == fr.used.len()
+}
+
+/// For q where every constraint holds strictly: whether it is in P's
+/// component. With one component and no clip box, always; else by ray
+/// parity (which also checks the clip box's sides).
+fn feasible_in_component(fr: &FreeRegion, q: &Point) -> bool {
+    match fr.cycle {
+        Some(_) if single_component(fr) => true,
+        Some(k) => fr.region.locate(&fr.curves, q) == Located::Cycle(k),
+        None => false,
     }
-    // With a clip box, q must also be inside it; with one component (and
-    // no box) every point where all constraints hold is in it.
-    let clipped = fr.curves.len() > fr.used.len();
-    if fr.components == 1 && !clipped && fr.cycle.is_some() {
-        return true;
-    }
-    fr.cycle
-        .is_some_and(|k| fr.region.locate(&fr.curves, q) == Located::Cycle(k))
 }
 
 /// The clip box of an unbounded region and its four lines (box on their left).
@@ -302,10 +308,7 @@ pub fn centroid_box(fr: &FreeRegion, origin: &Point, bits: u32) -> Option<[Inter
             }
             if let (None, None, Some(i)) = (pc.from, pc.to, pc.curve) {
                 diam = diam.max(
-                    2.0 * crate::exact::to_f64_nearest(
-                        &fr.curves[i].g.radius2().unwrap_or_default(),
-                    )
-                    .sqrt(),
+                    2.0 * to_f64_nearest(&fr.curves[i].g.radius2().unwrap_or_default()).sqrt(),
                 );
             }
         }
@@ -615,11 +618,11 @@ fn classify(
     if !all_positive {
         return None;
     }
-    if fr.components == 1 {
+    if single_component(fr) {
         return Some(true);
     }
     let m = exact.or_else(|| exact_centre(cand, dt))?;
-    in_component(fr, &m).then_some(true)
+    feasible_in_component(fr, &m).then_some(true)
 }
 
 /// A certified lower bound on the clearance of a candidate: the filtered
@@ -638,7 +641,7 @@ fn clearance_lower(fr: &FreeRegion, approx: &[ApproxCircle], cand: &Candidate) -
                 // approximation's error (distance is 1-Lipschitz).
                 let err = cand.m[0].radius().hypot(cand.m[1].radius()) * (1.0 + 1e-15);
                 let exact = stability_radius(&fr.constraints, &m).0.to_f64_pair()[0];
-                return exact - err;
+                return (exact - err).next_down();
             }
         }
     }
