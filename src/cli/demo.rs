@@ -292,14 +292,6 @@ fn refine_domain() -> Result<Refinement, CliError> {
         convex_hull: false,
         chew: false,
     };
-    let before = crate::refine::ruppert::ruppert(
-        pslg.points.clone(),
-        &pslg.segments,
-        &pslg.holes,
-        opts.clone(),
-        |_, _| {},
-    )
-    .map_err(CliError::new)?;
     let (after, rep) = stable_refine(
         pslg.points,
         &pslg.segments,
@@ -309,20 +301,16 @@ fn refine_domain() -> Result<Refinement, CliError> {
         |_, _| {},
     )
     .map_err(CliError::new)?;
-    let stats = |v: &[f64]| {
-        let mut w = v.to_vec();
-        w.sort_by(f64::total_cmp);
-        let n = w.len().max(1);
-        [
-            w.first().copied().unwrap_or(0.0),
-            w.get(w.len() / 2).copied().unwrap_or(0.0),
-            w.iter().sum::<f64>() / n as f64,
-        ]
-    };
+    let stats = crate::refine::stable::summary;
+    // Ruppert's mesh: the same triangles with the moved points put back.
+    let mut before = after.mesh.clone();
+    for (v, p) in &rep.moved_from {
+        before.points[*v as usize] = p.clone();
+    }
     let approx = |m: &crate::refine::Mesh| m.points.iter().map(|p| p.approx()).collect::<Vec<_>>();
-    let (ab, aa) = (approx(&before.mesh), approx(&after.mesh));
+    let (ab, aa) = (approx(&before), approx(&after.mesh));
     let (qb, qa) = (
-        quality(&before.mesh.points, &ab, &before.mesh.triangles, &bound),
+        quality(&before.points, &ab, &before.triangles, &bound),
         quality(&after.mesh.points, &aa, &after.mesh.triangles, &bound),
     );
     let vb: Vec<(u32, f64)> = rep
@@ -342,7 +330,7 @@ fn refine_domain() -> Result<Refinement, CliError> {
             Panel {
                 title: "Ruppert",
                 points: &ab,
-                triangles: &before.mesh.triangles,
+                triangles: &before.triangles,
                 values: &vb,
             },
             Panel {

@@ -282,20 +282,11 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         );
         out.commit()?;
     }
-    let used = {
-        let mut u = vec![false; r.mesh.points.len()];
-        r.mesh
-            .triangles
-            .iter()
-            .flatten()
-            .for_each(|&v| u[v as usize] = true);
-        u.iter().filter(|&&x| x).count()
-    };
+    let used = r.mesh.vertex_count();
     if a.json {
         let stats = |v: &[f64]| {
-            let mut w = v.to_vec();
-            w.sort_by(f64::total_cmp);
-            json!({"min": w.first(), "median": w.get(w.len() / 2), "mean": if w.is_empty() { None } else { Some(w.iter().sum::<f64>() / w.len() as f64) }})
+            let [min, median, mean] = crate::refine::stable::summary(v);
+            json!({"min": min, "median": median, "mean": mean})
         };
         let stability = stable.as_ref().map(|s| json!({"candidates": s.candidates, "moved": s.moved, "refused_quality": s.refused_quality, "rho_before": stats(&s.rho_before), "rho_after": stats(&s.rho_after)}));
         println!(
@@ -323,9 +314,11 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         );
     } else {
         if let Some(s) = &stable {
-            let min = |v: &[f64]| v.iter().cloned().fold(f64::INFINITY, f64::min);
-            let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
-            println!("stable: {} of {} free Steiner points moved ({} refused for quality); stability radius min {:.3e} -> {:.3e}, mean {:.3e} -> {:.3e}", s.moved, s.candidates, s.refused_quality, min(&s.rho_before), min(&s.rho_after), mean(&s.rho_before), mean(&s.rho_after));
+            let ([b0, _, b2], [a0, _, a2]) = (
+                crate::refine::stable::summary(&s.rho_before),
+                crate::refine::stable::summary(&s.rho_after),
+            );
+            println!("stable: {} of {} free Steiner points moved ({} refused for quality); stability radius min {b0:.3e} -> {a0:.3e}, mean {b2:.3e} -> {a2:.3e}", s.moved, s.candidates, s.refused_quality);
         }
         let name = if a.algorithm == Algorithm::Chew {
             "chew"

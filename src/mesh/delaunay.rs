@@ -160,7 +160,7 @@ impl Triangulation {
         q: Point,
     ) -> Result<Triangulation, crate::geom::PointError> {
         let mut t = self.clone();
-        t.points.set(v, q)?;
+        t.move_point(v, q)?;
         Ok(t)
     }
 
@@ -247,15 +247,14 @@ impl Triangulation {
             Location::Edge(e) => {
                 // A constrained edge split by v stays constrained in its halves.
                 let (a, b) = (self.dcel.origin(e), self.dcel.dest(e));
-                let held =
-                    !self.constrained.is_empty() && self.constrained.remove(&(a.min(b), a.max(b)));
+                let held = !self.constrained.is_empty() && self.constrained.remove(&cdt::key(a, b));
                 let (fe, ft) = (face(e), face(self.dcel.twin(e)));
                 let opposite = self.dcel.split_edge(e, v);
                 self.inherit(fe, &[face(opposite[1])]);
                 self.inherit(ft, &[face(opposite[3])]);
                 if held {
-                    self.constrained.insert((a.min(v), a.max(v)));
-                    self.constrained.insert((v.min(b), v.max(b)));
+                    self.constrained.insert(cdt::key(a, v));
+                    self.constrained.insert(cdt::key(v, b));
                 }
                 self.legalize(v, &opposite);
             }
@@ -431,13 +430,8 @@ impl Triangulation {
     /// The third vertex of the triangle to the left of the edge a → b
     /// (GHOST outside the hull); `None` when a → b is not an edge.
     pub fn apex(&self, a: u32, b: u32) -> Option<u32> {
-        if a == GHOST || !self.is_vertex(a) {
-            return None;
-        }
-        let d = &self.dcel;
-        d.outgoing(a)
-            .find(|&e| d.dest(e) == b)
-            .map(|e| d.dest(super::dcel::next(e)))
+        self.half_edge(a, b)
+            .map(|e| self.dcel.dest(super::dcel::next(e)))
     }
 
     /// Neighbours of vertex v counter-clockwise (GHOST marks the outside of

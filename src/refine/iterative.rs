@@ -18,10 +18,8 @@
 
 use super::quality::AngleBound;
 use crate::exact::to_f64_nearest;
-use crate::exact::Sign;
 use crate::geom::construct::circumcircle;
-use crate::geom::point::Homogeneous;
-use crate::geom::predicates::orient_exact;
+use crate::geom::predicates::orient_rational;
 use crate::geom::{Point, PointSet};
 use crate::mesh::Triangulation;
 use rug::Rational;
@@ -94,6 +92,16 @@ impl Mesh {
         (Mesh { points, triangles }, segs)
     }
 
+    /// The points some triangle uses (merged duplicates and deleted points
+    /// are not vertices).
+    pub fn vertex_count(&self) -> usize {
+        let mut used = vec![false; self.points.len()];
+        for &v in self.triangles.iter().flatten() {
+            used[v as usize] = true;
+        }
+        used.iter().filter(|&&u| u).count()
+    }
+
     pub fn skinny(&self, bound: &AngleBound) -> usize {
         self.triangles
             .iter()
@@ -112,16 +120,9 @@ pub struct IterationStats {
 }
 
 fn stats(iteration: usize, m: &Mesh, bound: &AngleBound) -> IterationStats {
-    // Merged duplicates are not vertices: count the points the triangles use.
-    let mut used = vec![false; m.points.len()];
-    for t in &m.triangles {
-        for &v in t {
-            used[v as usize] = true;
-        }
-    }
     IterationStats {
         iteration,
-        points: used.iter().filter(|&&u| u).count(),
+        points: m.vertex_count(),
         triangles: m.triangles.len(),
         skinny: m.skinny(bound),
     }
@@ -155,16 +156,10 @@ fn delaunay(points: Vec<Point>) -> Result<Triangulation, String> {
     Triangulation::new(set).map_err(|e| e.to_string())
 }
 
-/// Whether q is strictly inside the convex hull of t.
-fn inside_hull(t: &Triangulation, q: &Point) -> bool {
-    let hull: Vec<Point> = t.hull().into_iter().map(|v| t.points().point(v)).collect();
+/// Whether q is strictly inside the convex polygon `hull` (counter-clockwise).
+fn inside_hull(hull: &[Point], q: &Point) -> bool {
     let n = hull.len();
-    (0..n).all(|k| {
-        let (a, b) = (&hull[k], &hull[(k + 1) % n]);
-        let cross = Rational::from(&b.x - &a.x) * Rational::from(&q.y - &a.y)
-            - Rational::from(&b.y - &a.y) * Rational::from(&q.x - &a.x);
-        cross > 0
-    })
+    (0..n).all(|k| orient_rational(&hull[k], &hull[(k + 1) % n], q) > 0)
 }
 
 /// CG or CC refinement of the Delaunay triangulation of `points`:
@@ -182,13 +177,12 @@ pub fn refine_insert(
     let mut rows = vec![stats(0, &mesh, bound)];
     progress(&rows[0]);
     for it in 1..=iterations {
-        let on_hull: Vec<bool> = {
-            let mut h = vec![false; t.num_points()];
-            for v in t.hull() {
-                h[v as usize] = true;
-            }
-            h
-        };
+        let hull_ids = t.hull();
+        let hull: Vec<Point> = hull_ids.iter().map(|&v| t.points().point(v)).collect();
+        let mut on_hull = vec![false; t.num_points()];
+        for &v in &hull_ids {
+            on_hull[v as usize] = true;
+        }
         let mut new = Vec::new();
         for tri in &mesh.triangles {
             let p = tri.map(|v| &mesh.points[v as usize]);
@@ -203,7 +197,7 @@ pub fn refine_insert(
                     if wanted {
                         circumcircle(p[0], p[1], p[2])
                             .map(|c| c.0)
-                            .filter(|c| inside_hull(&t, c))
+                            .filter(|c| inside_hull(&hull, c))
                     } else {
                         None
                     }
@@ -278,11 +272,11 @@ pub fn quadrangulate(m: &Mesh, mode: Steiner) -> Mesh {
         points.push(steiner(exact.clone(), mode));
         let g = points.len() as u32 - 1;
         let ccw = |t: &[u32; 3], pts: &[Point]| {
-            orient_exact(
-                &Homogeneous::of(&pts[t[0] as usize]),
-                &Homogeneous::of(&pts[t[1] as usize]),
-                &Homogeneous::of(&pts[t[2] as usize]),
-            ) == Sign::Positive
+            orient_rational(
+                &pts[t[0] as usize],
+                &pts[t[1] as usize],
+                &pts[t[2] as usize],
+            ) > 0
         };
         if mode == Steiner::Rounded && !fan(g).iter().all(|t| ccw(t, &points)) {
             points[g as usize] = exact;

@@ -35,6 +35,20 @@ pub struct StableReport {
     /// after Ruppert and after the pass.
     pub rho_before: Vec<f64>,
     pub rho_after: Vec<f64>,
+    /// The moved points and where Ruppert had put them.
+    pub moved_from: Vec<(u32, Point)>,
+}
+
+/// [min, median, mean] of some radii (display); zeros when empty.
+pub fn summary(v: &[f64]) -> [f64; 3] {
+    let mut w = v.to_vec();
+    w.sort_by(f64::total_cmp);
+    let mean = w.iter().sum::<f64>() / w.len().max(1) as f64;
+    [
+        w.first().copied().unwrap_or(0.0),
+        w.get(w.len() / 2).copied().unwrap_or(0.0),
+        mean,
+    ]
 }
 
 /// Whether the triangles around v, with v at q, keep the bounds.
@@ -115,6 +129,7 @@ pub fn stable_refine(
             rep.refused_quality += 1;
             continue;
         }
+        rep.moved_from.push((v, t.points().point(v)));
         t.move_point(v, q).map_err(|e| e.to_string())?;
         rep.moved += 1;
     }

@@ -157,23 +157,13 @@ impl Neighbourhood {
     }
 }
 
-/// The vertex across the edge u→v from the face (u, v, ·) on its left, or GHOST.
-fn far_vertex(t: &Triangulation, u: u32, v: u32) -> u32 {
-    let d = t.dcel();
-    // Half-edge v→u lies in the face on the other side of u→v.
-    d.outgoing(v)
-        .find(|&e| d.dest(e) == u)
-        .map(|e| d.origin(crate::mesh::dcel::prev(e)))
-        .unwrap_or(GHOST)
-}
-
 /// Radial triangles (thesis def. 3.2): across each limit edge v_j v_{j+1},
 /// the triangle (v_{j+1}, v_j, w_j) away from P (hull edges have none).
 pub fn radial_triangles(t: &Triangulation, nb: &Neighbourhood) -> Vec<[u32; 3]> {
     nb.limit_edges()
         .into_iter()
         .filter_map(|(a, b)| {
-            let w = far_vertex(t, a, b);
+            let w = t.apex(b, a).unwrap_or(GHOST);
             (w != GHOST).then_some([b, a, w])
         })
         .collect()
@@ -205,7 +195,7 @@ pub fn sources(t: &Triangulation, nb: &Neighbourhood) -> Vec<Source> {
         })
         .collect();
     for (a, b) in nb.limit_edges() {
-        let w = far_vertex(t, a, b);
+        let w = t.apex(b, a).unwrap_or(GHOST);
         out.push(if w == GHOST {
             Source {
                 ty: ConstraintType::HullEdge,

@@ -42,7 +42,8 @@ pub type IdBuild = std::hash::BuildHasherDefault<IdHasher>;
 /// Constrained edges as (min, max) vertex pairs.
 pub type EdgeSet = std::collections::HashSet<(u32, u32), IdBuild>;
 
-fn key(a: u32, b: u32) -> (u32, u32) {
+/// The set key of the edge a–b.
+pub(super) fn key(a: u32, b: u32) -> (u32, u32) {
     (a.min(b), a.max(b))
 }
 
@@ -325,11 +326,6 @@ impl Triangulation {
         if n > 0 {
             self.points.truncate(n - 1);
         }
-    }
-
-    /// Inserts pushed point v (Lawson's flips, never across a constraint).
-    pub fn insert_point(&mut self, v: u32) -> Location {
-        self.insert_vertex(v)
     }
 
     /// Inserts pushed point v, starting the search at face f (near v).
