@@ -75,41 +75,44 @@ fn table(s: &mut String, title: &str, rows: &[IterationStats]) {
     s.push('\n');
 }
 
+/// One refinement per minimum angle (CC when `cc` is given, else CG): the
+/// Markdown tables appended to `md`, the JSON entries returned.
+fn series(
+    pts: &[Point],
+    angles: &[f64],
+    rounds: usize,
+    cc: Option<CcVariant>,
+    name: &str,
+    md: &mut String,
+) -> Result<Vec<Value>, CliError> {
+    let mut out = Vec::new();
+    for &angle in angles {
+        let b = AngleBound::new(angle).ok_or_else(|| CliError::new("bad angle"))?;
+        let (_, rows) = refine_insert(pts.to_vec(), rounds, &b, cc, Steiner::Rounded, |_| {})
+            .map_err(CliError::new)?;
+        table(
+            md,
+            &format!("{name} refinement, minimum angle {angle}"),
+            &rows,
+        );
+        out.push(json!({"min_angle": angle, "rows": rows_json(&rows)}));
+    }
+    Ok(out)
+}
+
 pub fn run(a: TablesArgs) -> Result<(), CliError> {
     let pts = ten_points(a.seed);
     let mut md = String::new();
     let _ = writeln!(md, "`sadr study thesis-tables --seed {}`\n", a.seed);
-    let mut cc = Vec::new();
-    for angle in [5.0, 10.0, 15.0, 30.0] {
-        let b = AngleBound::new(angle).ok_or_else(|| CliError::new("bad angle"))?;
-        let (_, rows) = refine_insert(
-            pts.clone(),
-            8,
-            &b,
-            Some(CcVariant::Interior),
-            Steiner::Rounded,
-            |_| {},
-        )
-        .map_err(CliError::new)?;
-        table(
-            &mut md,
-            &format!("CC refinement, minimum angle {angle}"),
-            &rows,
-        );
-        cc.push(json!({"min_angle": angle, "rows": rows_json(&rows)}));
-    }
-    let mut cg = Vec::new();
-    for angle in [5.0, 10.0, 20.0, 30.0] {
-        let b = AngleBound::new(angle).ok_or_else(|| CliError::new("bad angle"))?;
-        let (_, rows) = refine_insert(pts.clone(), 4, &b, None, Steiner::Rounded, |_| {})
-            .map_err(CliError::new)?;
-        table(
-            &mut md,
-            &format!("CG refinement, minimum angle {angle}"),
-            &rows,
-        );
-        cg.push(json!({"min_angle": angle, "rows": rows_json(&rows)}));
-    }
+    let cc = series(
+        &pts,
+        &[5.0, 10.0, 15.0, 30.0],
+        8,
+        Some(CcVariant::Interior),
+        "CC",
+        &mut md,
+    )?;
+    let cg = series(&pts, &[5.0, 10.0, 20.0, 30.0], 4, None, "CG", &mut md)?;
     let (hex, segs) = hexagon();
     let bound = AngleBound::new(30.0).ok_or_else(|| CliError::new("bad angle"))?;
     let mut rup = Vec::new();
