@@ -295,3 +295,67 @@ fn fast_stability_radius_agrees_with_the_exact_one() {
         );
     }
 }
+
+/// The float-first construction (`geom::clip`) and the exact one
+/// (`geom::region`) give the same region: same component count, the same
+/// boundary pieces in the same order, the same vertices as exact one-root
+/// points, overlapping areas. Also on rational inputs (rounded f64 shadows)
+/// and on degenerate ones, where the float-first path must step aside.
+#[test]
+fn float_first_equals_exact() {
+    use sadr::stability::fast_region::fast_free_region;
+    use sadr::stability::free_region::free_region_exact;
+    let mut sets: Vec<Vec<Point>> = (0..8).map(|s| uniform(300, 100 + s, 1.0, 0.0)).collect();
+    sets.push(uniform(300, 7, 1e-3, 12345.0));
+    sets.push(rationals(200, 9, 1000));
+    sets.push(decimals(200, 10));
+    sets.push(jittered_grid(12, 3));
+    let (mut fast, mut closed) = (0, 0);
+    for points in sets {
+        let t = Triangulation::new(point_set(&points)).expect("triangulation");
+        for p in 0..points.len() as u32 {
+            if !t.is_vertex(p) {
+                continue;
+            }
+            let Some(f) = fast_free_region(&t, p) else {
+                continue;
+            };
+            fast += 1;
+            let a = free_region(&t, p, RegionKind::Free).expect("vertex");
+            let b = free_region_exact(&t, p, RegionKind::Free).expect("vertex");
+            assert_eq!(a.components, b.components, "node {p}");
+            assert_eq!(a.components, f.region.cycles.len(), "node {p}");
+            assert_eq!(a.boundary, b.boundary, "node {p}");
+            assert_eq!(a.vertices.len(), b.vertices.len(), "node {p}");
+            for (x, y) in a.vertices.iter().zip(&b.vertices) {
+                assert!(x.same(y), "node {p}: {x:?} vs {y:?}");
+            }
+            assert!(a.area.lo <= b.area.hi && b.area.lo <= a.area.hi, "node {p}");
+            assert!(!a.p_on_boundary && a.bounded);
+        }
+        closed += (0..points.len() as u32)
+            .filter(|&p| sadr::stability::neighbourhood(&t, p).is_some_and(|nb| nb.closed))
+            .count();
+    }
+    // The fast path decides nearly every closed-link node of these sets.
+    assert!(fast * 100 >= closed * 95, "{fast} of {closed}");
+}
+
+#[test]
+fn float_first_steps_aside_on_degenerate_neighbourhoods() {
+    use sadr::stability::fast_region::fast_free_region;
+    // Cocircular points: P on the boundary of its region.
+    let points = cocircular(12);
+    let t = Triangulation::new(point_set(&points)).expect("triangulation");
+    for p in 0..points.len() as u32 {
+        assert!(fast_free_region(&t, p).is_none(), "node {p}");
+    }
+    // Hull nodes are left to the exact construction.
+    let points = uniform(50, 5, 1.0, 0.0);
+    let t = Triangulation::new(point_set(&points)).expect("triangulation");
+    for p in 0..50u32 {
+        if sadr::stability::neighbourhood(&t, p).is_some_and(|nb| !nb.closed) {
+            assert!(fast_free_region(&t, p).is_none(), "node {p}");
+        }
+    }
+}

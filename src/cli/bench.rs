@@ -4,6 +4,7 @@ use super::CliError;
 use crate::geom::PointSet;
 use crate::mesh::order::SplitMix64;
 use crate::mesh::Triangulation;
+use crate::stability::free_region::{free_region_boundary, Boundary};
 use crate::stability::radius::stability_radius_of;
 use crate::stability::{free_region, RegionKind};
 use clap::{Args as ClapArgs, Subcommand};
@@ -105,6 +106,10 @@ pub struct FreeRegionBench {
     /// Worker threads (1 = single-threaded).
     #[arg(long, default_value_t = 1)]
     pub threads: usize,
+    /// Also time the full free region (exact coefficients, materialised
+    /// vertices, MPFR area), as `free-region --json` prints it.
+    #[arg(long)]
+    pub full: bool,
 }
 
 #[derive(ClapArgs, Debug)]
@@ -163,18 +168,33 @@ fn over_nodes<T: Send>(
     Ok((out, start.elapsed().as_secs_f64()))
 }
 
-/// Per-node timings of free regions: (node degree, microseconds) for every
-/// vertex, computed on `threads` threads; and the total wall time.
+/// One node's timing: degree, microseconds, built by the float-first path.
+pub type NodeTiming = (usize, f64, bool);
+
+/// Per-node timings of free regions (the ordered boundary with exact
+/// symbolic vertices, `free_region_boundary`): (node degree, microseconds,
+/// built by the float-first path) for every vertex, computed on `threads`
+/// threads; and the total wall time.
 pub fn time_free_regions(
     t: &Triangulation,
     threads: usize,
-) -> Result<(Vec<(usize, f64)>, f64), CliError> {
+) -> Result<(Vec<NodeTiming>, f64), CliError> {
     over_vertices(t, threads, |v| {
         let s = Instant::now();
-        let fr = free_region(t, v, RegionKind::Free);
+        let b = free_region_boundary(t, v);
         let us = s.elapsed().as_secs_f64() * 1e6;
-        (fr.map(|_| t.neighbours(v).len()).unwrap_or(0), us)
+        let fast = matches!(b, Some(Boundary::Fast(_)));
+        (b.map(|_| t.neighbours(v).len()).unwrap_or(0), us, fast)
     })
+}
+
+/// Wall time of the full free region (exact coefficients, materialised
+/// vertices, MPFR area) of every node.
+pub fn time_full_free_regions(t: &Triangulation, threads: usize) -> Result<f64, CliError> {
+    over_vertices(t, threads, |v| {
+        free_region(t, v, RegionKind::Free).is_some()
+    })
+    .map(|r| r.1)
 }
 
 /// Wall time of the stability radius of every node.
@@ -246,11 +266,25 @@ pub fn run(a: Args) -> Result<(), CliError> {
             let t = Triangulation::new(PointSet::from_f64(&uniform_points(s.n, s.seed))?)?;
             let (per, seconds) = time_free_regions(&t, b.threads)?;
             let nodes = per.len();
+            let fast = per.iter().filter(|p| p.2).count() as f64 / nodes.max(1) as f64;
             let rho_seconds = time_stability_radii(&t, b.threads)?;
+            let full = if b.full {
+                Some(time_full_free_regions(&t, b.threads)?)
+            } else {
+                None
+            };
             let us = |sec: f64| sec * 1e6 / nodes.max(1) as f64;
             if s.json {
+                let full = full
+                    .map(|f| {
+                        format!(
+                            ", \"full\": {{\"seconds\": {f:.6}, \"per_node_us\": {:.3}}}",
+                            us(f)
+                        )
+                    })
+                    .unwrap_or_default();
                 println!(
-                    "{{\"n\": {}, \"nodes\": {nodes}, \"threads\": {}, \"seconds\": {seconds:.6}, \"per_node_us\": {:.3}, \"stability_radius\": {{\"seconds\": {rho_seconds:.6}, \"per_node_us\": {:.3}}}}}",
+                    "{{\"n\": {}, \"nodes\": {nodes}, \"threads\": {}, \"seconds\": {seconds:.6}, \"per_node_us\": {:.3}, \"float_first_share\": {fast:.6}, \"stability_radius\": {{\"seconds\": {rho_seconds:.6}, \"per_node_us\": {:.3}}}{full}}}",
                     s.n,
                     b.threads,
                     us(seconds),
@@ -258,11 +292,15 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 );
             } else {
                 println!(
-                    "free regions: {nodes} nodes in {seconds:.3} s ({:.1} us per node, {} thread(s)); stability radii alone: {rho_seconds:.3} s ({:.2} us per node)",
+                    "free regions: {nodes} nodes in {seconds:.3} s ({:.1} us per node, {} thread(s), {:.2} % by the float-first path); stability radii alone: {rho_seconds:.3} s ({:.2} us per node)",
                     us(seconds),
                     b.threads,
+                    100.0 * fast,
                     us(rho_seconds)
                 );
+                if let Some(f) = full {
+                    println!("full free regions (exact coefficients, vertices, MPFR area): {f:.3} s ({:.1} us per node)", us(f));
+                }
             }
             Ok(())
         }

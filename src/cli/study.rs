@@ -186,7 +186,7 @@ fn cost(c: CostArgs) -> Result<(), CliError> {
         let t = Triangulation::new(PointSet::from_f64(&uniform_points(n, c.seed))?)?;
         let (per, wall) = time_free_regions(&t, c.threads)?;
         let total_us: f64 = per.iter().map(|p| p.1).sum();
-        for &(deg, us) in &per {
+        for &(deg, us, _) in &per {
             let e = by_degree.entry(deg).or_insert((0, 0.0));
             e.0 += 1;
             e.1 += us;

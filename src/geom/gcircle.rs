@@ -289,8 +289,9 @@ pub struct ApproxCircle {
 pub enum ApproxMeet {
     /// Certainly no common point.
     Disjoint,
-    /// Every common point, each within its error bounds.
-    Points(Vec<[Ef; 2]>),
+    /// Every common point (the first `.1` of the array), each within its
+    /// error bounds.
+    Points([[Ef; 2]; 2], usize),
     /// The filter cannot tell (tangency, parallel, huge numbers...).
     Unknown,
 }
@@ -348,7 +349,7 @@ impl ApproxCircle {
                         ApproxMeet::Unknown
                     };
                 };
-                return ApproxMeet::Points(vec![[x, y]]);
+                return ApproxMeet::Points([[x, y]; 2], 1);
             }
             (false, true) => (self, *o),
             (true, false) => (o, *self),
@@ -381,14 +382,11 @@ impl ApproxCircle {
                 else {
                     return ApproxMeet::Unknown;
                 };
-                let pts = [Ef::exact(1.0), Ef::exact(-1.0)]
-                    .iter()
-                    .map(|&s| {
-                        let t = (-big_b + s * root) * inv;
-                        [q0x + t * dx, q0y + t * dy]
-                    })
-                    .collect();
-                ApproxMeet::Points(pts)
+                let pts = [Ef::exact(1.0), Ef::exact(-1.0)].map(|s| {
+                    let t = (-big_b + s * root) * inv;
+                    [q0x + t * dx, q0y + t * dy]
+                });
+                ApproxMeet::Points(pts, 2)
             }
             _ => ApproxMeet::Unknown,
         }

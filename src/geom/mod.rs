@@ -3,6 +3,7 @@
 
 pub mod approx;
 pub mod boundary_samples;
+pub mod clip;
 pub mod construct;
 pub mod curve_order;
 pub mod gcircle;

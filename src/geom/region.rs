@@ -78,7 +78,7 @@ impl Vertex {
         }
     }
 
-    fn lazy(
+    pub fn lazy(
         g1: &GCircle,
         g2: &GCircle,
         root: usize,
@@ -558,7 +558,7 @@ fn filter_pair(
     let pts = match approx[i].meet(&approx[j]) {
         ApproxMeet::Disjoint => return Some(Vec::new()),
         ApproxMeet::Unknown => return None,
-        ApproxMeet::Points(pts) => pts,
+        ApproxMeet::Points(pts, n) => pts[..n].to_vec(),
     };
     let known: Vec<[Ef; 2]> = shared(curves, i, j).map(ef_point).collect();
     let apart = |z: &[Ef; 2], k: &[Ef; 2]| {
@@ -959,7 +959,7 @@ fn ray_parity(
             let pts = match ag.meet(&aline) {
                 ApproxMeet::Disjoint => return Some(0),
                 ApproxMeet::Unknown => return None,
-                ApproxMeet::Points(pts) => pts,
+                ApproxMeet::Points(pts, n) => pts[..n].to_vec(),
             };
             let mut n = 0;
             for z in &pts {

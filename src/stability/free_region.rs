@@ -10,10 +10,13 @@
 use super::constraints::{
     constraints, curves, neighbourhood, Constraint, ConstraintType, NodeKind,
 };
+use super::fast_region::{fast_free_region, FastRegion};
 use super::radius::stability_radius;
 use crate::exact::interval::PREC;
 use crate::exact::{Interval, RootPoint};
-use crate::geom::region::{Curve, CycleKind, Located, Piece, Region};
+use crate::geom::clip::VertexKey;
+use crate::geom::region::{Curve, Cycle, CycleKind, Located, Piece, Region, Vertex};
+use crate::geom::region_area::cycle_area;
 use crate::geom::Point;
 use crate::mesh::Triangulation;
 
@@ -94,6 +97,67 @@ pub fn free_region_within(
     which: RegionKind,
     clip: Vec<Curve>,
 ) -> Option<FreeRegion> {
+    if which == RegionKind::Free && clip.is_empty() {
+        if let Some(fr) = fast_free_region(t, p).and_then(|f| from_fast(t, p, &f)) {
+            return Some(fr);
+        }
+    }
+    exact_free_region_within(t, p, which, clip)
+}
+
+/// P's free region as an ordered boundary with exact (symbolic) vertices:
+/// the float-first construction when it decides everything, else the
+/// exact one. This is what `sadr bench free-region` measures; the full
+/// [`FreeRegion`] adds the exact constraint coefficients, materialised
+/// one-root vertices and the MPFR area.
+#[derive(Clone, Debug)]
+pub enum Boundary {
+    Fast(FastRegion),
+    Exact(Box<FreeRegion>),
+}
+
+impl Boundary {
+    /// Open components of the feasible set.
+    pub fn components(&self) -> usize {
+        match self {
+            Boundary::Fast(f) => f.region.cycles.len(),
+            Boundary::Exact(fr) => fr.components,
+        }
+    }
+
+    /// Pieces of P's cycle (before merging runs on one curve).
+    pub fn pieces(&self) -> usize {
+        match self {
+            Boundary::Fast(f) => f.region.cycles[f.cycle].len(),
+            Boundary::Exact(fr) => fr.boundary.len(),
+        }
+    }
+}
+
+/// The ordered boundary of P's free region; `None` if p is not a vertex.
+pub fn free_region_boundary(t: &Triangulation, p: u32) -> Option<Boundary> {
+    match fast_free_region(t, p) {
+        Some(f) => Some(Boundary::Fast(f)),
+        None => Some(Boundary::Exact(Box::new(free_region_exact(
+            t,
+            p,
+            RegionKind::Free,
+        )?))),
+    }
+}
+
+/// The free region (or one of its parts) built by the exact construction
+/// alone, never the float-first one (for tests that compare the two).
+pub fn free_region_exact(t: &Triangulation, p: u32, which: RegionKind) -> Option<FreeRegion> {
+    exact_free_region_within(t, p, which, Vec::new())
+}
+
+fn exact_free_region_within(
+    t: &Triangulation,
+    p: u32,
+    which: RegionKind,
+    clip: Vec<Curve>,
+) -> Option<FreeRegion> {
     let nb = neighbourhood(t, p)?;
     let all = constraints(t, &nb);
     let (used, family): (Vec<usize>, Vec<Constraint>) = select(&all, which).into_iter().unzip();
@@ -150,6 +214,115 @@ pub fn free_region_within(
     }
     fr.curves = cur;
     Some(fr)
+}
+
+/// The free region from the float-first construction: exact constraints
+/// and curves, vertices exact (known points) or lazy (roots of a named
+/// pair), one outer cycle per component; `None` when the exact constraint
+/// list differs from the sources (identical constraints merged).
+fn from_fast(t: &Triangulation, p: u32, fast: &FastRegion) -> Option<FreeRegion> {
+    let nb = neighbourhood(t, p)?;
+    let all = constraints(t, &nb);
+    let aligned = all.len() == fast.sources.len()
+        && all
+            .iter()
+            .zip(&fast.sources)
+            .all(|(c, s)| c.ty == s.ty && c.through == s.through());
+    if !aligned {
+        return None;
+    }
+    let refs: Vec<&Constraint> = all.iter().collect();
+    let cur = curves(t, &refs);
+    let pts = t.points();
+    let pv = pts.ef(p);
+    let mut index = vec![usize::MAX; fast.region.vertices.len()];
+    let mut vertices: Vec<Vertex> = Vec::new();
+    for pc in fast.region.cycles.iter().flatten() {
+        let v = pc.from as usize;
+        if index[v] != usize::MAX {
+            continue;
+        }
+        index[v] = vertices.len();
+        let fv = &fast.region.vertices[v];
+        let approx = [fv.z[0] + pv[0], fv.z[1] + pv[1]];
+        vertices.push(match fv.key {
+            VertexKey::Known(id) => {
+                let q = pts.point(id);
+                let on = (0..fast.curves.len())
+                    .filter(|&i| fast.curves[i].knows(id))
+                    .collect();
+                Vertex::exact(RootPoint::rational(q.x, q.y), on, approx)
+            }
+            VertexKey::Meet {
+                first,
+                second,
+                root,
+            } => {
+                let (i, j) = (first as usize, second as usize);
+                Vertex::lazy(
+                    &cur[i].g,
+                    &cur[j].g,
+                    root as usize,
+                    vec![i.min(j), i.max(j)],
+                    approx,
+                )
+            }
+        });
+    }
+    let cycles: Vec<Cycle> = fast
+        .region
+        .cycles
+        .iter()
+        .map(|cyc| {
+            let pieces: Vec<Piece> = cyc
+                .iter()
+                .map(|pc| Piece {
+                    curve: Some(pc.curve as usize),
+                    from: Some(index[pc.from as usize]),
+                    to: Some(index[pc.to as usize]),
+                })
+                .collect();
+            let area = cycle_area(&cur, &vertices, &pieces);
+            Cycle {
+                pieces,
+                kind: CycleKind::Outer,
+                area: Some(area),
+            }
+        })
+        .collect();
+    let (rho, on_boundary) = super::radius::stability_radius_of(t, p)?;
+    if on_boundary
+        || cycles
+            .iter()
+            .any(|c| c.area.as_ref().is_some_and(|a| a.lo <= 0))
+    {
+        return None;
+    }
+    let region = Region {
+        vertices,
+        cycles,
+        opposed: false,
+    };
+    let k = fast.cycle;
+    let used: Vec<usize> = (0..all.len()).collect();
+    let (boundary, verts) = describe(&region, &region.cycles[k].pieces, &used);
+    Some(FreeRegion {
+        node: p,
+        kind: nb.kind,
+        which: RegionKind::Free,
+        constraints: all,
+        used,
+        curves: cur,
+        cycle: Some(k),
+        components: region.cycles.len(),
+        p_on_boundary: false,
+        bounded: true,
+        boundary,
+        vertices: verts,
+        area: region.cycles[k].area.clone().unwrap_or_else(Interval::zero),
+        stability_radius: rho,
+        region,
+    })
 }
 
 /// The constraints of a region family, with their indices among all; the
@@ -210,6 +383,14 @@ fn describe(
             merged[0].from = last.from;
             merged.pop();
         }
+    }
+    // Start at the lexicographically least rotation of the constraint
+    // sequence, so that every construction prints the same boundary.
+    let m = merged.len();
+    let seq: Vec<Option<usize>> = merged.iter().map(|p| p.curve).collect();
+    let key = |s: usize| -> Vec<Option<usize>> { (0..m).map(|i| seq[(s + i) % m]).collect() };
+    if let Some(best) = (0..m).min_by_key(|&s| key(s)) {
+        merged.rotate_left(best);
     }
     if merged.len() == 1 && merged[0].from.is_some() && merged[0].from == merged[0].to {
         // One curve all round: a whole circle.

@@ -1,0 +1,847 @@
+//! Float-first construction of a bounded open set {q : g_i(q) > 0}, one
+//! curve at a time: the fast path in front of the exact construction of
+//! [`super::region`].
+//!
+//! The region starts as one disc and is clipped by each further curve g:
+//! 1. every boundary piece (an open arc of curve c from vertex u to vertex
+//!    w, travelled with the region on its left) is cut where g crosses it;
+//!    the sign of g on each sub-piece is the sign at an end that is not on
+//!    g, else the sign of ∇g·t_c there (t_c the travel tangent of c), and
+//!    it flips at every crossing (two distinct curves cross transversally
+//!    at a simple root); sub-pieces with g > 0 stay;
+//! 2. the "events" of g (its crossings with the boundary, and the boundary
+//!    vertices it passes through) are sorted along g; the part of g after
+//!    an event lies inside the old region iff its tangent t_g points into
+//!    the region there: left of t_c at a crossing (∇g·t_c < 0), inside the
+//!    sector counter-clockwise from the outgoing to the reversed incoming
+//!    tangent at a vertex; those parts of g become new pieces;
+//! 3. every vertex must then have one incoming and one outgoing piece.
+//!
+//! Vertices stay symbolic: a known input point, or root r of a named pair
+//! of curves (in the order [`ApproxCircle::meet`] and
+//! `GCircle::intersect` share). Every decision is an [`Ef`] sign, exact
+//! when decided, or the caller's exact sign at a known input point. When a
+//! decision is beyond the filter, or the configuration is one this fast
+//! path does not handle (tangency, three curves through a computed point,
+//! a vertex on two passes of the boundary, a curve that meets the
+//! boundary nowhere but might lie inside the region), the construction
+//! returns `None` and the caller falls back to the exact construction.
+//!
+//! A curve whose points all lie outside a certified bounding box of the
+//! region is redundant (the box, convex, is on one side of the curve, and
+//! the reference point, inside the region, is on the positive side): it is
+//! skipped in O(1), which with curves applied nearest first is the common
+//! case. `proofs/free-region.md`, section "Float-first construction".
+
+use super::gcircle::{ApproxCircle, ApproxMeet};
+use crate::exact::{Ef, Sign};
+
+/// A curve for clipping, in coordinates where the reference point (the
+/// node P) is the origin.
+#[derive(Clone, Copy, Debug)]
+pub struct ClipCurve {
+    pub g: ApproxCircle,
+    /// Exact sign of the |q|² coefficient: `Negative` a disc, `Positive`
+    /// the complement of a disc, `Zero` a half-plane.
+    pub shape: Sign,
+    /// Input points the curve passes through (by definition, not by test).
+    pub known: [u32; 3],
+    pub nknown: u8,
+    /// Centre and squared radius of a circle, enclosed.
+    centre: [Ef; 2],
+    r2: Ef,
+}
+
+impl ClipCurve {
+    /// `None` when the filter cannot place the centre of a circle.
+    pub fn new(g: ApproxCircle, shape: Sign, known: &[u32]) -> Option<ClipCurve> {
+        let mut ids = [u32::MAX; 3];
+        ids[..known.len()].copy_from_slice(known);
+        let (centre, r2) = if shape == Sign::Zero {
+            ([Ef::exact(0.0); 2], Ef::exact(0.0))
+        } else {
+            // g = a|q - m|² - a r²: m = -b/(2a), r² = |m|² - c/a.
+            let two_a = Ef::exact(2.0) * g.a;
+            let m = [(-g.bx).div(two_a)?, (-g.by).div(two_a)?];
+            let r2 = m[0].square() + m[1].square() - g.c.div(g.a)?;
+            (m, r2)
+        };
+        Some(ClipCurve {
+            g,
+            shape,
+            known: ids,
+            nknown: known.len() as u8,
+            centre,
+            r2,
+        })
+    }
+
+    pub fn knows(&self, id: u32) -> bool {
+        self.known[..self.nknown as usize].contains(&id)
+    }
+
+    fn known_ids(&self) -> &[u32] {
+        &self.known[..self.nknown as usize]
+    }
+
+    /// Travel tangent at z: ∇g turned clockwise, (∂g/∂y, -∂g/∂x), so that
+    /// g > 0 lies on its left.
+    fn tangent(&self, z: &[Ef; 2]) -> [Ef; 2] {
+        let two_a = Ef::exact(2.0) * self.g.a;
+        let gx = two_a * z[0] + self.g.bx;
+        let gy = two_a * z[1] + self.g.by;
+        [gy, -gx]
+    }
+
+    fn gradient(&self, z: &[Ef; 2]) -> [Ef; 2] {
+        let two_a = Ef::exact(2.0) * self.g.a;
+        [two_a * z[0] + self.g.bx, two_a * z[1] + self.g.by]
+    }
+
+    /// Whether z lies strictly between u and w along the direction of
+    /// travel (the three points on the curve, u ≠ w); `None` if undecided.
+    fn between(&self, u: &[Ef; 2], z: &[Ef; 2], w: &[Ef; 2]) -> Option<bool> {
+        if self.shape == Sign::Zero {
+            let t = self.tangent(u);
+            let key = |p: &[Ef; 2]| p[0] * t[0] + p[1] * t[1];
+            let (ku, kz, kw) = (key(u), key(z), key(w));
+            return Some(positive(kz - ku)? && positive(kw - kz)?);
+        }
+        let rel = |p: &[Ef; 2]| [p[0] - self.centre[0], p[1] - self.centre[1]];
+        let (cu, cz, cw) = (rel(u), rel(z), rel(w));
+        // A disc is travelled counter-clockwise round its centre, a
+        // complement clockwise.
+        if self.shape == Sign::Negative {
+            ccw_between(&cu, &cz, &cw)
+        } else {
+            ccw_between(&cw, &cz, &cu)
+        }
+    }
+
+    /// Whether the curve certainly misses the closed box: a line with every
+    /// corner strictly on one side; a circle whose centre is farther from
+    /// the box than the radius, or whose disc holds the whole box (the
+    /// farthest point of the box nearer than the radius). Bounds are
+    /// rounded outwards at every step.
+    fn misses(&self, b: &[f64; 4]) -> bool {
+        if self.shape == Sign::Zero {
+            let corners = [[b[0], b[1]], [b[2], b[1]], [b[2], b[3]], [b[0], b[3]]]
+                .map(|[x, y]| self.g.eval(&[Ef::exact(x), Ef::exact(y)]).sign());
+            let same = |s: Sign| corners.iter().all(|c| *c == Some(s));
+            return same(Sign::Positive) || same(Sign::Negative);
+        }
+        let sq_down = |x: f64| (x * x).next_down().max(0.0);
+        let sq_up = |x: f64| (x * x).next_up();
+        let (xl, xh) = (lower(self.centre[0]), upper(self.centre[0]));
+        let (yl, yh) = (lower(self.centre[1]), upper(self.centre[1]));
+        let near = |cl: f64, ch: f64, lo: f64, hi: f64| {
+            if ch < lo {
+                (lo - ch).next_down().max(0.0)
+            } else if cl > hi {
+                (cl - hi).next_down().max(0.0)
+            } else {
+                0.0
+            }
+        };
+        let far = |cl: f64, ch: f64, lo: f64, hi: f64| (ch - lo).max(hi - cl).next_up();
+        let near2 =
+            (sq_down(near(xl, xh, b[0], b[2])) + sq_down(near(yl, yh, b[1], b[3]))).next_down();
+        if near2 > upper(self.r2) {
+            return true;
+        }
+        let far2 = (sq_up(far(xl, xh, b[0], b[2])) + sq_up(far(yl, yh, b[1], b[3]))).next_up();
+        far2 < lower(self.r2)
+    }
+}
+
+fn lower(x: Ef) -> f64 {
+    (x.v - x.radius()).next_down()
+}
+
+fn upper(x: Ef) -> f64 {
+    (x.v + x.radius()).next_up()
+}
+
+fn positive(x: Ef) -> Option<bool> {
+    match x.sign()? {
+        Sign::Positive => Some(true),
+        Sign::Negative => Some(false),
+        Sign::Zero => None,
+    }
+}
+
+fn cross(a: &[Ef; 2], b: &[Ef; 2]) -> Ef {
+    a[0] * b[1] - a[1] * b[0]
+}
+
+fn dot(a: &[Ef; 2], b: &[Ef; 2]) -> Ef {
+    a[0] * b[0] + a[1] * b[1]
+}
+
+/// Whether direction z lies strictly inside the open counter-clockwise
+/// sector from direction a to direction b; `None` if undecided or if a and
+/// b point the same way.
+fn ccw_between(a: &[Ef; 2], z: &[Ef; 2], b: &[Ef; 2]) -> Option<bool> {
+    let (az, zb) = (positive(cross(a, z))?, positive(cross(z, b))?);
+    match cross(a, b).sign()? {
+        Sign::Positive => Some(az && zb),
+        Sign::Negative => Some(az || zb),
+        // Opposite directions: the sector is the half-plane left of a.
+        Sign::Zero => positive(-dot(a, b))
+            .filter(|&opposite| opposite)
+            .map(|_| az),
+    }
+}
+
+/// Whether two enclosed points are certainly different.
+fn apart(z: &[Ef; 2], k: &[Ef; 2]) -> bool {
+    (z[0] - k[0]).sign().is_some_and(|s| s != Sign::Zero)
+        || (z[1] - k[1]).sign().is_some_and(|s| s != Sign::Zero)
+}
+
+/// What a vertex is, exactly.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VertexKey {
+    /// An input point.
+    Known(u32),
+    /// Root `root` of `ApproxCircle::meet(curves[first], curves[second])`
+    /// (and of `GCircle::intersect` in the same order).
+    Meet { first: u32, second: u32, root: u8 },
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct ClipVertex {
+    pub key: VertexKey,
+    /// Enclosed coordinates, relative to the reference point.
+    pub z: [Ef; 2],
+}
+
+/// An open arc of `curve` from vertex `from` to vertex `to`, travelled
+/// with the region on its left.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClipPiece {
+    pub curve: u32,
+    pub from: u32,
+    pub to: u32,
+    /// A certified box around the arc (of the arc it was cut from).
+    pub bbox: [f64; 4],
+}
+
+/// What the caller knows exactly about its input points.
+pub trait KnownPoints {
+    /// Input point `id` relative to the reference point, enclosed.
+    fn point(&self, id: u32) -> [Ef; 2];
+    /// The exact sign of curve `c` at input point `id`.
+    fn sign(&self, c: usize, id: u32) -> Sign;
+}
+
+/// The result: every boundary cycle, counter-clockwise round its
+/// component when the region has no holes.
+#[derive(Clone, Debug)]
+pub struct ClipRegion {
+    pub vertices: Vec<ClipVertex>,
+    pub cycles: Vec<Vec<ClipPiece>>,
+}
+
+struct Clipper<'a, K: KnownPoints> {
+    curves: &'a [ClipCurve],
+    known: &'a K,
+    vertices: Vec<ClipVertex>,
+    pieces: Vec<ClipPiece>,
+    /// Per vertex: the piece arriving and the piece leaving.
+    inc: Vec<u32>,
+    out: Vec<u32>,
+    bbox: [f64; 4],
+    applied: Vec<u32>,
+    /// Scratch: signs of the clipping curve at the vertices, its events,
+    /// the pieces kept.
+    signs: Vec<Option<Sign>>,
+    events: Vec<Event>,
+    kept: Vec<ClipPiece>,
+}
+
+const NONE: u32 = u32::MAX;
+
+/// Up to two crossings of a curve with a piece: vertex key and point.
+struct Crossings {
+    at: [(VertexKey, [Ef; 2]); 2],
+    n: usize,
+}
+
+impl Default for Crossings {
+    fn default() -> Crossings {
+        let none = (VertexKey::Known(u32::MAX), [Ef::exact(0.0); 2]);
+        Crossings {
+            at: [none; 2],
+            n: 0,
+        }
+    }
+}
+
+/// One event of the clipping curve: a boundary vertex on it, or a crossing.
+struct Event {
+    vertex: u32,
+    inside_before: bool,
+    inside_after: bool,
+}
+
+/// The region {g_i > 0 for every i in `order`}, starting from the disc
+/// `order[0]` (three known points, `Negative` shape); every curve must be
+/// certainly positive at the origin (the caller checks). `None` when the
+/// fast path cannot decide (see the module documentation).
+pub fn clip_region<K: KnownPoints>(
+    curves: &[ClipCurve],
+    order: &[usize],
+    known: &K,
+) -> Option<ClipRegion> {
+    let (&first, rest) = order.split_first()?;
+    let mut c = Clipper {
+        curves,
+        known,
+        vertices: Vec::with_capacity(32),
+        pieces: Vec::with_capacity(32),
+        inc: Vec::with_capacity(32),
+        out: Vec::with_capacity(32),
+        bbox: [0.0; 4],
+        applied: Vec::with_capacity(order.len()),
+        signs: Vec::with_capacity(32),
+        events: Vec::with_capacity(16),
+        kept: Vec::with_capacity(32),
+    };
+    c.start(first)?;
+    for &g in rest {
+        c.clip(g)?;
+    }
+    c.finish()
+}
+
+impl<K: KnownPoints> Clipper<'_, K> {
+    fn add_vertex(&mut self, key: VertexKey, z: [Ef; 2]) -> u32 {
+        self.vertices.push(ClipVertex { key, z });
+        self.inc.push(NONE);
+        self.out.push(NONE);
+        (self.vertices.len() - 1) as u32
+    }
+
+    /// The disc of curve `i`, cut at its three known points in travel order.
+    fn start(&mut self, i: usize) -> Option<()> {
+        let cur = &self.curves[i];
+        if cur.shape != Sign::Negative || cur.nknown != 3 {
+            return None;
+        }
+        let ids = cur.known;
+        let pts = ids.map(|id| self.known.point(id));
+        let order = if cur.between(&pts[0], &pts[1], &pts[2])? {
+            [0, 1, 2]
+        } else {
+            [0, 2, 1]
+        };
+        let vs = order.map(|k| self.add_vertex(VertexKey::Known(ids[k]), pts[k]));
+        for k in 0..3 {
+            let (from, to) = (vs[k], vs[(k + 1) % 3]);
+            let bbox = self.arc_box(i, from, to)?;
+            self.pieces.push(ClipPiece {
+                curve: i as u32,
+                from,
+                to,
+                bbox,
+            });
+        }
+        self.applied.push(i as u32);
+        self.relink()?;
+        self.bbox = self.boundary_box();
+        Some(())
+    }
+
+    /// Rebuilds the incoming / outgoing maps; `None` when some vertex has
+    /// two of either (a pinch) or a piece dangles.
+    fn relink(&mut self) -> Option<()> {
+        self.inc.iter_mut().for_each(|x| *x = NONE);
+        self.out.iter_mut().for_each(|x| *x = NONE);
+        for (k, p) in self.pieces.iter().enumerate() {
+            let (f, t) = (p.from as usize, p.to as usize);
+            if self.out[f] != NONE || self.inc[t] != NONE {
+                return None;
+            }
+            self.out[f] = k as u32;
+            self.inc[t] = k as u32;
+        }
+        for p in &self.pieces {
+            if self.inc[p.from as usize] == NONE || self.out[p.to as usize] == NONE {
+                return None;
+            }
+        }
+        Some(())
+    }
+
+    /// The sign of curve g at vertex v: zero for a known point the curve
+    /// passes through, else non-zero (a zero elsewhere is degenerate).
+    fn vertex_sign(&self, g: usize, v: u32) -> Option<Sign> {
+        let vx = &self.vertices[v as usize];
+        let cur = &self.curves[g];
+        if let VertexKey::Known(id) = vx.key {
+            if cur.knows(id) {
+                return Some(Sign::Zero);
+            }
+            let s = cur
+                .g
+                .eval(&vx.z)
+                .sign()
+                .unwrap_or_else(|| self.known.sign(g, id));
+            return (s != Sign::Zero).then_some(s);
+        }
+        cur.g.eval(&vx.z).sign().filter(|&s| s != Sign::Zero)
+    }
+
+    /// sign(∇g · t_c) at vertex v of a piece on curve c.
+    fn dir_sign(&self, g: usize, c: usize, v: u32) -> Option<Sign> {
+        let z = &self.vertices[v as usize].z;
+        let s = dot(&self.curves[g].gradient(z), &self.curves[c].tangent(z)).sign()?;
+        (s != Sign::Zero).then_some(s)
+    }
+
+    /// The interior crossings of curve g with piece p (at most two), in
+    /// travel order.
+    fn crossings(&self, g: usize, p: &ClipPiece) -> Option<Crossings> {
+        let c = p.curve as usize;
+        let (gc, cc) = (&self.curves[g], &self.curves[c]);
+        let mut out = Crossings::default();
+        if gc.misses(&p.bbox) {
+            return Some(out);
+        }
+        let (pts, n) = match gc.g.meet(&cc.g) {
+            ApproxMeet::Disjoint => return Some(out),
+            ApproxMeet::Unknown => return None,
+            ApproxMeet::Points(pts, n) => (pts, n),
+        };
+        let mut keys: [(VertexKey, [Ef; 2]); 2] = [0, 1].map(|r| {
+            (
+                VertexKey::Meet {
+                    first: g as u32,
+                    second: c as u32,
+                    root: r as u8,
+                },
+                pts[r],
+            )
+        });
+        // A shared known point is one root: the only one it cannot be
+        // told apart from.
+        for &id in gc.known_ids().iter().filter(|&&id| cc.knows(id)) {
+            let k = self.known.point(id);
+            let mut near = (0..n).filter(|&r| !apart(&keys[r].1, &k));
+            let (Some(r), None) = (near.next(), near.next()) else {
+                return None;
+            };
+            if matches!(keys[r].0, VertexKey::Known(_)) {
+                return None;
+            }
+            keys[r] = (VertexKey::Known(id), k);
+        }
+        let (u, w) = (
+            &self.vertices[p.from as usize],
+            &self.vertices[p.to as usize],
+        );
+        for &(key, z) in &keys[..n] {
+            if key == u.key || key == w.key {
+                continue; // an end of the piece, on g: seen as a vertex event
+            }
+            if !apart(&z, &u.z) || !apart(&z, &w.z) {
+                return None;
+            }
+            if cc.between(&u.z, &z, &w.z)? {
+                out.at[out.n] = (key, z);
+                out.n += 1;
+            }
+        }
+        if out.n == 2 && !cc.between(&u.z, &out.at[0].1, &out.at[1].1)? {
+            out.at.swap(0, 1);
+        }
+        Some(out)
+    }
+
+    /// Whether the tangent of g at boundary vertex v (on g) points into the
+    /// region, forwards (`after`) or backwards.
+    fn points_inside(&self, g: usize, v: u32, after: bool) -> Option<bool> {
+        let z = &self.vertices[v as usize].z;
+        let (pin, pout) = (
+            &self.pieces[self.inc[v as usize] as usize],
+            &self.pieces[self.out[v as usize] as usize],
+        );
+        let d_out = self.curves[pout.curve as usize].tangent(z);
+        let d_in = self.curves[pin.curve as usize].tangent(z);
+        let back = [-d_in[0], -d_in[1]];
+        let t = self.curves[g].tangent(z);
+        let t = if after { t } else { [-t[0], -t[1]] };
+        if pin.curve == pout.curve {
+            // A vertex inside one curve's run: the half-plane left of it.
+            return positive(cross(&d_out, &t));
+        }
+        ccw_between(&d_out, &t, &back)
+    }
+
+    fn clip(&mut self, g: usize) -> Option<()> {
+        let cur = self.curves[g];
+        if cur.misses(&self.bbox) {
+            return Some(()); // positive on the whole box
+        }
+        // Signs of g at the boundary vertices (each starts one piece).
+        let mut signs = std::mem::take(&mut self.signs);
+        signs.clear();
+        signs.resize(self.vertices.len(), None);
+        for p in &self.pieces {
+            signs[p.from as usize] = Some(self.vertex_sign(g, p.from)?);
+        }
+        let mut events = std::mem::take(&mut self.events);
+        events.clear();
+        // Boundary vertices on g.
+        for p in &self.pieces {
+            if signs[p.from as usize] == Some(Sign::Zero) {
+                events.push(Event {
+                    vertex: p.from,
+                    inside_before: self.points_inside(g, p.from, false)?,
+                    inside_after: self.points_inside(g, p.from, true)?,
+                });
+            }
+        }
+        let old = std::mem::take(&mut self.pieces);
+        let mut kept = std::mem::take(&mut self.kept);
+        kept.clear();
+        for p in &old {
+            let c = p.curve as usize;
+            let (su, sw) = (signs[p.from as usize]?, signs[p.to as usize]?);
+            let xs = self.crossings(g, p)?;
+            let mut s = if su == Sign::Zero {
+                self.dir_sign(g, c, p.from)?
+            } else {
+                su
+            };
+            let end = if sw == Sign::Zero {
+                self.dir_sign(g, c, p.to)?.negate()
+            } else {
+                sw
+            };
+            if (xs.n % 2 == 1) != (s != end) {
+                return None;
+            }
+            let mut at = p.from;
+            for &(key, z) in &xs.at[..xs.n] {
+                let x = self.add_vertex(key, z);
+                if s == Sign::Positive {
+                    kept.push(ClipPiece {
+                        curve: p.curve,
+                        from: at,
+                        to: x,
+                        bbox: p.bbox,
+                    });
+                }
+                // g beyond the crossing points into the region iff moving
+                // along c decreases g there (then g > 0 lies left of t_c).
+                let inside_after = s == Sign::Positive;
+                events.push(Event {
+                    vertex: x,
+                    inside_before: !inside_after,
+                    inside_after,
+                });
+                s = s.negate();
+                at = x;
+            }
+            if s == Sign::Positive {
+                kept.push(ClipPiece {
+                    curve: p.curve,
+                    from: at,
+                    to: p.to,
+                    bbox: p.bbox,
+                });
+            }
+        }
+        if events.is_empty() && !self.outside(g) {
+            return None;
+        }
+        self.sort_along(g, &mut events)?;
+        let m = events.len();
+        if cur.shape == Sign::Zero
+            && m > 0
+            && (events[0].inside_before || events[m - 1].inside_after)
+        {
+            return None; // the region is bounded
+        }
+        let links = if cur.shape == Sign::Zero {
+            m.saturating_sub(1)
+        } else {
+            m
+        };
+        if m == 1 && events[0].inside_after {
+            return None;
+        }
+        for i in 0..links {
+            let (e, f) = (&events[i], &events[(i + 1) % m]);
+            if e.inside_after != f.inside_before {
+                return None;
+            }
+            if e.inside_after {
+                let bbox = self.arc_box(g, e.vertex, f.vertex)?;
+                kept.push(ClipPiece {
+                    curve: g as u32,
+                    from: e.vertex,
+                    to: f.vertex,
+                    bbox,
+                });
+            }
+        }
+        if kept.is_empty() {
+            return None; // the origin is inside, so the region is not empty
+        }
+        self.pieces = kept;
+        self.kept = old;
+        self.signs = signs;
+        self.events = events;
+        self.applied.push(g as u32);
+        self.relink()?;
+        self.bbox = self.boundary_box();
+        Some(())
+    }
+
+    /// Whether curve g, which meets the boundary nowhere, certainly has a
+    /// point outside the region (then it has none inside: it is connected):
+    /// a known point of it outside the box, or where an applied constraint
+    /// fails (on its curve, by definition or by an exact sign).
+    fn outside(&self, g: usize) -> bool {
+        let cur = &self.curves[g];
+        let excluded = |id: u32, h: usize, k: &[Ef; 2]| {
+            let hc = &self.curves[h];
+            hc.knows(id)
+                || hc
+                    .g
+                    .eval(k)
+                    .sign()
+                    .unwrap_or_else(|| self.known.sign(h, id))
+                    != Sign::Positive
+        };
+        cur.known_ids().iter().any(|&id| {
+            let k = self.known.point(id);
+            let b = &self.bbox;
+            upper(k[0]) < b[0]
+                || lower(k[0]) > b[2]
+                || upper(k[1]) < b[1]
+                || lower(k[1]) > b[3]
+                || self.applied.iter().any(|&h| excluded(id, h as usize, &k))
+        })
+    }
+
+    /// Sorts events along g (cyclically from the first for a circle).
+    fn sort_along(&self, g: usize, events: &mut [Event]) -> Option<()> {
+        let cur = &self.curves[g];
+        let z = |e: &Event| self.vertices[e.vertex as usize].z;
+        if events.len() < 2 {
+            return Some(());
+        }
+        if cur.shape == Sign::Zero {
+            let t = cur.tangent(&z(&events[0]));
+            let key = |e: &Event| dot(&z(e), &t);
+            for i in 1..events.len() {
+                let mut j = i;
+                while j > 0 && !positive(key(&events[j]) - key(&events[j - 1]))? {
+                    events.swap(j, j - 1);
+                    j -= 1;
+                }
+            }
+            return Some(());
+        }
+        let origin = z(&events[0]);
+        for i in 2..events.len() {
+            let mut j = i;
+            while j > 1 && cur.between(&origin, &z(&events[j]), &z(&events[j - 1]))? {
+                events.swap(j, j - 1);
+                j -= 1;
+            }
+        }
+        // Distinct events: every adjacent pair must be told apart.
+        for i in 1..events.len() {
+            if !apart(&z(&events[i]), &z(&events[i - 1])) {
+                return None;
+            }
+        }
+        Some(())
+    }
+
+    /// A certified box around the arc of curve c from vertex u to vertex
+    /// w: the box of its ends grown to every extreme point of the circle
+    /// (centre ± r along an axis) that the arc may pass (an undecided test
+    /// counts as a pass).
+    fn arc_box(&self, c: usize, u: u32, w: u32) -> Option<[f64; 4]> {
+        let cur = &self.curves[c];
+        let mut b = [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        for v in [u, w] {
+            let z = &self.vertices[v as usize].z;
+            b[0] = b[0].min(lower(z[0]));
+            b[1] = b[1].min(lower(z[1]));
+            b[2] = b[2].max(upper(z[0]));
+            b[3] = b[3].max(upper(z[1]));
+        }
+        if cur.shape == Sign::Zero {
+            return Some(b);
+        }
+        let rel = |v: u32| {
+            let z = &self.vertices[v as usize].z;
+            [z[0] - cur.centre[0], z[1] - cur.centre[1]]
+        };
+        // Counter-clockwise round the centre from s to e.
+        let (s, e) = if cur.shape == Sign::Negative {
+            (rel(u), rel(w))
+        } else {
+            (rel(w), rel(u))
+        };
+        let r = cur.r2.sqrt()?;
+        let axes = [[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]]
+            .map(|[x, y]| [Ef::exact(x), Ef::exact(y)]);
+        for (k, axis) in axes.iter().enumerate() {
+            if ccw_between(&s, axis, &e) != Some(false) {
+                let c = cur.centre[k % 2];
+                match k {
+                    0 => b[2] = b[2].max(upper(c + r)),
+                    1 => b[3] = b[3].max(upper(c + r)),
+                    2 => b[0] = b[0].min(lower(c - r)),
+                    _ => b[1] = b[1].min(lower(c - r)),
+                }
+            }
+        }
+        b.iter().all(|x| x.is_finite()).then_some(b)
+    }
+
+    /// The union of the pieces' boxes.
+    fn boundary_box(&self) -> [f64; 4] {
+        self.pieces.iter().fold(
+            [
+                f64::INFINITY,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::NEG_INFINITY,
+            ],
+            |b, p| {
+                [
+                    b[0].min(p.bbox[0]),
+                    b[1].min(p.bbox[1]),
+                    b[2].max(p.bbox[2]),
+                    b[3].max(p.bbox[3]),
+                ]
+            },
+        )
+    }
+
+    /// The cycles of the final boundary, and a check that its used vertices
+    /// are pairwise distinct.
+    fn finish(self) -> Option<ClipRegion> {
+        let used: Vec<u32> = self.pieces.iter().map(|p| p.from).collect();
+        for (i, &a) in used.iter().enumerate() {
+            for &b in &used[i + 1..] {
+                if !apart(&self.vertices[a as usize].z, &self.vertices[b as usize].z) {
+                    return None;
+                }
+            }
+        }
+        let mut done = vec![false; self.pieces.len()];
+        let mut cycles = Vec::new();
+        for s in 0..self.pieces.len() {
+            if done[s] {
+                continue;
+            }
+            let mut cyc = Vec::new();
+            let mut k = s;
+            while !done[k] {
+                done[k] = true;
+                cyc.push(self.pieces[k]);
+                k = self.out[self.pieces[k].to as usize] as usize;
+            }
+            if k != s {
+                return None;
+            }
+            cycles.push(cyc);
+        }
+        Some(ClipRegion {
+            vertices: self.vertices,
+            cycles,
+        })
+    }
+}
+
+impl ClipRegion {
+    /// The cycle around the origin, by the parity of the crossings of the
+    /// ray from the origin along +x; `None` if undecided.
+    pub fn cycle_around_origin(&self, curves: &[ClipCurve]) -> Option<usize> {
+        if self.cycles.len() == 1 {
+            return Some(0);
+        }
+        let ray = ApproxCircle {
+            a: Ef::exact(0.0),
+            bx: Ef::exact(0.0),
+            by: Ef::exact(1.0),
+            c: Ef::exact(0.0),
+        };
+        let mut found = None;
+        for (k, cyc) in self.cycles.iter().enumerate() {
+            let mut odd = false;
+            for p in cyc {
+                let (u, w) = (
+                    &self.vertices[p.from as usize].z,
+                    &self.vertices[p.to as usize].z,
+                );
+                // The ray must avoid the vertices.
+                if u[1].sign()? == Sign::Zero {
+                    return None;
+                }
+                let cur = &curves[p.curve as usize];
+                let pts = match cur.g.meet(&ray) {
+                    ApproxMeet::Disjoint => continue,
+                    ApproxMeet::Unknown => return None,
+                    ApproxMeet::Points(pts, n) => pts[..n].to_vec(),
+                };
+                if pts.len() < 2 && cur.shape != Sign::Zero {
+                    return None; // tangent
+                }
+                for z in &pts {
+                    if positive(z[0])? && cur.between(u, z, w)? {
+                        odd = !odd;
+                    }
+                }
+            }
+            if odd {
+                if found.is_some() {
+                    return None;
+                }
+                found = Some(k);
+            }
+        }
+        found
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(p: [f64; 2]) -> [Ef; 2] {
+        [Ef::exact(p[0]), Ef::exact(p[1])]
+    }
+
+    #[test]
+    fn sectors_are_decided_strictly() {
+        let (e, n, nw, sw) = (
+            at([1.0, 0.0]),
+            at([0.0, 1.0]),
+            at([-1.0, 1.0]),
+            at([-1.0, -1.0]),
+        );
+        assert_eq!(ccw_between(&e, &n, &nw), Some(true));
+        assert_eq!(ccw_between(&e, &sw, &nw), Some(false));
+        assert_eq!(ccw_between(&n, &sw, &e), Some(true)); // a reflex sector
+        assert_eq!(ccw_between(&nw, &e, &n), Some(true));
+        assert_eq!(ccw_between(&n, &e, &nw), Some(false));
+        // On an edge of the sector: undecided, never a guess.
+        assert_eq!(ccw_between(&e, &e, &n), None);
+    }
+}

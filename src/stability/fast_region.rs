@@ -1,0 +1,281 @@
+//! The float-first free region of a node whose link is closed: its
+//! constraints as f64 curves with certified coefficients (coordinates
+//! relative to P), clipped nearest first by `geom::clip`, vertices kept
+//! symbolic. `None` whenever the fast path cannot decide; then
+//! `free_region` builds the region exactly.
+//!
+//! Why one cycle per component, and no holes: every constraint curve
+//! passes through a link vertex, and so does the closed set {g ≤ 0} it
+//! excludes. R lies in the kernel of the link polygon (the orientation
+//! constraints), so the polygon's boundary and outside are excluded, and
+//! they are connected; each excluded set, connected and touching the
+//! polygon's boundary, joins them. So the complement of R is connected:
+//! R is bounded and each component is simply connected, with one outer
+//! boundary cycle (a pinch, where that cycle touches itself, is left to
+//! the exact construction). `proofs/free-region.md`.
+
+use super::constraints::ConstraintType;
+use crate::exact::{Ef, Sign};
+use crate::geom::clip::{clip_region, ClipCurve, ClipRegion, KnownPoints};
+use crate::geom::gcircle::ApproxCircle;
+use crate::mesh::Triangulation;
+
+/// A constraint's source, compactly: its type and the input points its
+/// curve passes through (as in `constraints::Source`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Src {
+    pub ty: ConstraintType,
+    pub ids: [u32; 3],
+    pub n: u8,
+}
+
+impl Src {
+    pub fn through(&self) -> &[u32] {
+        &self.ids[..self.n as usize]
+    }
+}
+
+/// P's free region, built in f64 with certified decisions.
+#[derive(Clone, Debug)]
+pub struct FastRegion {
+    /// The distinct constraints in the order of `constraints::sources`.
+    pub sources: Vec<Src>,
+    pub curves: Vec<ClipCurve>,
+    pub region: ClipRegion,
+    /// P's cycle in `region`.
+    pub cycle: usize,
+}
+
+/// Exact knowledge of the input points, relative to P.
+struct Star<'a> {
+    t: &'a Triangulation,
+    sources: &'a [Src],
+    origin: [Ef; 2],
+}
+
+impl KnownPoints for Star<'_> {
+    fn point(&self, id: u32) -> [Ef; 2] {
+        let q = self.t.points().ef(id);
+        [q[0] - self.origin[0], q[1] - self.origin[1]]
+    }
+
+    fn sign(&self, c: usize, id: u32) -> Sign {
+        let pts = self.t.points();
+        let src = &self.sources[c];
+        match (src.ty, src.through()) {
+            (ConstraintType::Radial, &[a, b, d]) => pts.incircle(a, b, d, id).negate(),
+            (_, &[a, b, d]) => pts.incircle(a, b, d, id),
+            (_, &[a, b]) => pts.orient(a, b, id),
+            _ => Sign::Zero,
+        }
+    }
+}
+
+/// The most neighbours the fast path takes (more: the exact path).
+const MAX_DEGREE: usize = 32;
+
+/// The sources of a node with a closed link, in the order of
+/// `constraints::sources`, from one walk round the star (no allocation):
+/// lateral (x_{j-1}, x_j, x_{j+1}); radial (x_{j+1}, x_j, w_j) across the
+/// limit edge x_j x_{j+1} (w_j: dest of next of the twin of the edge), or
+/// hull edge (x_j, x_{j+1}) when w_j is the ghost; orientation (x_j, x_{j+1}).
+fn star_sources(t: &Triangulation, v: u32, out: &mut Vec<Src>) -> Option<()> {
+    use crate::mesh::dcel::{next, GHOST};
+    if !t.is_vertex(v) {
+        return None;
+    }
+    let d = t.dcel();
+    let mut link = [0u32; MAX_DEGREE];
+    let mut far = [0u32; MAX_DEGREE];
+    let mut k = 0;
+    for e in d.outgoing(v) {
+        if k == MAX_DEGREE {
+            return None;
+        }
+        let x = d.dest(e);
+        if x == GHOST {
+            return None; // a hull node
+        }
+        link[k] = x;
+        far[k] = d.dest(next(d.twin(next(e))));
+        k += 1;
+    }
+    let src = |ty, ids: [u32; 3], n| Src { ty, ids, n };
+    for j in 0..k {
+        let ids = [link[(j + k - 1) % k], link[j], link[(j + 1) % k]];
+        out.push(src(ConstraintType::Lateral, ids, 3));
+    }
+    for j in 0..k {
+        let (x, xn, w) = (link[j], link[(j + 1) % k], far[j]);
+        out.push(if w == GHOST {
+            src(ConstraintType::HullEdge, [x, xn, 0], 2)
+        } else {
+            src(ConstraintType::Radial, [xn, x, w], 3)
+        });
+    }
+    for j in 0..k {
+        out.push(src(
+            ConstraintType::Orientation,
+            [link[j], link[(j + 1) % k], 0],
+            2,
+        ));
+    }
+    Some(())
+}
+
+/// g(q) = incircle(p1, p2, p3, q) in coordinates relative to P, from the
+/// points relative to p1 (d2, d3) and p1 relative to P (d1). With p1 at
+/// the origin the lifted 4×4 determinant (rows x, y, x²+y², 1; expanded
+/// along q's row as in `GCircle::incircle_of`) has a = -(d2 × d3),
+/// bx = l2·d3y - d2y·l3, by = d2x·l3 - l2·d3x and c = 0 (l = |d|²); then
+/// q'' = q - d1 gives b - 2a·d1 and c = a|d1|² - b·d1.
+fn circle_through(d1: [Ef; 2], d2: [Ef; 2], d3: [Ef; 2]) -> ApproxCircle {
+    let (l2, l3) = (
+        d2[0].square() + d2[1].square(),
+        d3[0].square() + d3[1].square(),
+    );
+    let a = -(d2[0] * d3[1] - d2[1] * d3[0]);
+    let bx = l2 * d3[1] - d2[1] * l3;
+    let by = d2[0] * l3 - l2 * d3[0];
+    let two_a = Ef::exact(2.0) * a;
+    ApproxCircle {
+        a,
+        bx: bx - two_a * d1[0],
+        by: by - two_a * d1[1],
+        c: a * (d1[0].square() + d1[1].square()) - (bx * d1[0] + by * d1[1]),
+    }
+}
+
+/// g(q) = orient(p1, p2, q) = (p2 - p1) × (q - p1), relative to P.
+fn line_through(d1: [Ef; 2], dir: [Ef; 2]) -> ApproxCircle {
+    ApproxCircle {
+        a: Ef::exact(0.0),
+        bx: -dir[1],
+        by: dir[0],
+        c: dir[1] * d1[0] - dir[0] * d1[1],
+    }
+}
+
+fn negated(g: ApproxCircle) -> ApproxCircle {
+    ApproxCircle {
+        a: -g.a,
+        bx: -g.bx,
+        by: -g.by,
+        c: -g.c,
+    }
+}
+
+/// The sources with repeated constraints dropped (the first kept, as in
+/// `constraints::constraints`): a circle source is σ·incircle(a, b, c, q)
+/// with σ = -1 for a radial one, and permuting the points multiplies it
+/// by the sign of the permutation; so two sources through the same three
+/// points are the same constraint when σ·sign(perm) agrees, and opposite
+/// ones (no interior: `None`) when it does not. A radial triangle whose far
+/// vertex is a link vertex repeats a lateral constraint this way.
+fn distinct(srcs: &mut Vec<Src>) -> Option<()> {
+    let key = |s: &Src| -> ([u32; 3], i32) {
+        let mut ids = s.ids;
+        let n = s.n as usize;
+        let mut parity = 1;
+        for i in 0..n {
+            for j in 0..n - 1 - i {
+                if ids[j] > ids[j + 1] {
+                    ids.swap(j, j + 1);
+                    parity = -parity;
+                }
+            }
+        }
+        let sigma = if s.ty == ConstraintType::Radial {
+            -1
+        } else {
+            1
+        };
+        (ids, sigma * parity)
+    };
+    let mut keys: Vec<([u32; 3], i32)> = Vec::with_capacity(srcs.len());
+    let mut fail = false;
+    srcs.retain(|s| {
+        let k = key(s);
+        match keys.iter().find(|o| o.0 == k.0) {
+            Some(o) => {
+                fail |= o.1 != k.1;
+                false
+            }
+            None => {
+                keys.push(k);
+                true
+            }
+        }
+    });
+    (!fail).then_some(())
+}
+
+/// The fast free region of node p; `None` for hull nodes, degenerate
+/// neighbourhoods (P on the boundary, collinear lateral triples, repeated
+/// curves) and whatever the filter cannot decide.
+pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
+    let mut srcs = Vec::with_capacity(3 * 8);
+    star_sources(t, p, &mut srcs)?;
+    distinct(&mut srcs)?;
+    let pts = t.points();
+    let star = Star {
+        t,
+        sources: &srcs,
+        origin: pts.ef(p),
+    };
+    let diff = |a: u32, b: u32| {
+        let (pa, pb) = (pts.ef(a), pts.ef(b));
+        [pb[0] - pa[0], pb[1] - pa[1]]
+    };
+    let mut curves = Vec::with_capacity(srcs.len());
+    for (i, src) in srcs.iter().enumerate() {
+        let th = src.through();
+        let curve = match (src.ty, th) {
+            (ty, &[a, b, c]) => {
+                let g = circle_through(star.point(a), diff(a, b), diff(a, c));
+                // a = -orient(a, b, c): the filter's sign, else exact.
+                let turn =
+                    g.a.sign()
+                        .map(Sign::negate)
+                        .unwrap_or_else(|| pts.orient(a, b, c));
+                if turn == Sign::Zero {
+                    return None; // a lateral half-plane: left to the exact path
+                }
+                // A disc when the triple turns left.
+                if ty == ConstraintType::Radial {
+                    ClipCurve::new(negated(g), turn, th)?
+                } else {
+                    ClipCurve::new(g, turn.negate(), th)?
+                }
+            }
+            (_, &[a, b]) => {
+                ClipCurve::new(line_through(star.point(a), diff(a, b)), Sign::Zero, th)?
+            }
+            _ => return None,
+        };
+        // Strictly positive at P (the origin), else P is on the boundary.
+        let at_p = curve.g.c.sign().unwrap_or_else(|| star.sign(i, p));
+        if at_p != Sign::Positive {
+            return None;
+        }
+        curves.push(curve);
+    }
+    // Nearest first (|g(P)| / |∇g(P)|, a first-order distance: an order
+    // only, never a decision), starting from the nearest disc.
+    let dist = |c: &ClipCurve| c.g.c.v * c.g.c.v / (c.g.bx.v * c.g.bx.v + c.g.by.v * c.g.by.v);
+    let mut keyed: Vec<(f64, usize)> = curves.iter().map(dist).zip(0..).collect();
+    keyed.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    let mut order: Vec<usize> = keyed.into_iter().map(|(_, i)| i).collect();
+    let first = order
+        .iter()
+        .position(|&i| curves[i].shape == Sign::Negative && curves[i].nknown == 3)?;
+    order[..=first].rotate_right(1);
+    let region = clip_region(&curves, &order, &star)?;
+    let cycle = region.cycle_around_origin(&curves)?;
+    Some(FastRegion {
+        sources: srcs,
+        curves,
+        region,
+        cycle,
+    })
+}
