@@ -20,7 +20,7 @@ pub struct Args {
 pub enum What {
     /// Delaunay triangulation of N uniform random points in the unit square (the triangulation alone is timed).
     Delaunay(SizeArgs),
-    /// The exact free region (ordered boundary) of every node of the Delaunay triangulation of N uniform points, and the stability radius alone (the triangulation is not timed).
+    /// The free region of every node of the Delaunay triangulation of N uniform points as an ordered boundary with exact symbolic vertices (float-first, exact where it steps aside), and the stability radius alone (the triangulation is not timed); `--full` adds the full region as `free-region --json` prints it.
     FreeRegion(FreeRegionBench),
     /// Certified relocation (with its certificate) of every interior node of N uniform points, then the checker on each certificate.
     Relocate(RelocateBench),

@@ -264,7 +264,7 @@ fn markdown(
 ) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# Free-region cost\n");
-    let _ = writeln!(s, "`sadr study cost --sizes {} --seed {} --threads {}`: the exact free region (ordered boundary, certified area and stability radius) of every node of the Delaunay triangulation of N uniform random points; the triangulation is not timed.\n", c.sizes.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(","), c.seed, c.threads);
+    let _ = writeln!(s, "`sadr study cost --sizes {} --seed {} --threads {}`: the free region of every node as an ordered boundary with exact symbolic vertices (`free_region_boundary`: the float-first construction, the exact one where it steps aside), as `sadr bench free-region` measures it of the Delaunay triangulation of N uniform random points; the triangulation is not timed.\n", c.sizes.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(","), c.seed, c.threads);
     let _ = writeln!(
         s,
         "| N | nodes | wall s | mean µs per node |\n|---|---|---|---|"
@@ -283,7 +283,7 @@ fn markdown(
     }
     let _ = writeln!(
         s,
-        "\nThe thesis states O(n²) per node (n the number of nodes). Measured: the cost of a node depends on its degree k, not on N (exponent {node_exp:.3} against N), so the total is linear in N (exponent {n_exp:.3}). Per node the work is polynomial in k only: O(k²) curve pairs, each checked against O(k) constraints by a filter."
+        "\nThe thesis states O(n²) per node (n the number of nodes). Measured: the cost of a node depends on its degree k, not on N (exponent {node_exp:.3} against N), so the total is linear in N (exponent {n_exp:.3}). Per node the work depends on k only: the float-first construction clips the region by its 3k curves, nearest first, each against the current boundary (O(k) pieces), most curves skipped in O(1) by a certified bounding box; the exact construction (hull nodes, the rare nodes the filter cannot decide: the slow tail at high degree, where hull nodes dominate) checks O(k²) curve pairs against O(k) constraints."
     );
     s
 }
