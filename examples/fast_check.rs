@@ -19,7 +19,11 @@ fn main() {
     let t = Triangulation::new(PointSet::from_f64(&pts).unwrap()).unwrap();
     let (mut fast_ok, mut closed, mut bad) = (0, 0, 0);
     let mut tf = f64::INFINITY;
-    for _ in 0..3 {
+    let passes: usize = std::env::var("PASSES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(3);
+    for _ in 0..passes {
         let s = Instant::now();
         for p in 0..n as u32 {
             let _ = fast_free_region(&t, p);

@@ -5,7 +5,7 @@ use crate::geom::PointSet;
 use crate::mesh::order::SplitMix64;
 use crate::mesh::Triangulation;
 use crate::stability::free_region::{free_region_boundary, Boundary};
-use crate::stability::radius::stability_radius_of;
+use crate::stability::radius::stability_radius_bounds;
 use crate::stability::{free_region, RegionKind};
 use clap::{Args as ClapArgs, Subcommand};
 use std::time::Instant;
@@ -140,15 +140,14 @@ pub fn peak_rss_mb() -> Option<f64> {
 }
 
 /// `f` applied to every vertex of `t` on `threads` worker threads; the
-/// results in vertex order and the wall time.
+/// results in the order of `vertices_by_locality` and the wall time.
 fn over_vertices<T: Send>(
     t: &Triangulation,
     threads: usize,
     f: impl Fn(u32) -> T + Sync,
 ) -> Result<(Vec<T>, f64), CliError> {
-    let nodes: Vec<u32> = (0..t.num_points() as u32)
-        .filter(|&v| t.is_vertex(v))
-        .collect();
+    // Neighbouring stars one after the other (the insertion order).
+    let nodes = t.vertices_by_locality();
     over_nodes(&nodes, threads, f)
 }
 
@@ -200,7 +199,7 @@ pub fn time_full_free_regions(t: &Triangulation, threads: usize) -> Result<f64, 
 /// Wall time of the stability radius of every node.
 pub fn time_stability_radii(t: &Triangulation, threads: usize) -> Result<f64, CliError> {
     over_vertices(t, threads, |v| {
-        stability_radius_of(t, v).is_some_and(|r| r.1)
+        stability_radius_bounds(t, v).is_some_and(|r| r.1)
     })
     .map(|r| r.1)
 }
@@ -263,7 +262,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
             if s.n < 3 {
                 return Err(CliError::new("--n must be at least 3"));
             }
-            let t = Triangulation::new(PointSet::from_f64(&uniform_points(s.n, s.seed))?)?;
+            let pts = PointSet::from_f64(&uniform_points(s.n, s.seed))?;
+            let start = Instant::now();
+            let t = Triangulation::new(pts)?;
+            let tri_seconds = start.elapsed().as_secs_f64();
             let (per, seconds) = time_free_regions(&t, b.threads)?;
             let nodes = per.len();
             let fast = per.iter().filter(|p| p.2).count() as f64 / nodes.max(1) as f64;
@@ -284,19 +286,21 @@ pub fn run(a: Args) -> Result<(), CliError> {
                     })
                     .unwrap_or_default();
                 println!(
-                    "{{\"n\": {}, \"nodes\": {nodes}, \"threads\": {}, \"seconds\": {seconds:.6}, \"per_node_us\": {:.3}, \"float_first_share\": {fast:.6}, \"stability_radius\": {{\"seconds\": {rho_seconds:.6}, \"per_node_us\": {:.3}}}{full}}}",
+                    "{{\"n\": {}, \"nodes\": {nodes}, \"threads\": {}, \"seconds\": {seconds:.6}, \"per_node_us\": {:.3}, \"float_first_share\": {fast:.6}, \"stability_radius\": {{\"seconds\": {rho_seconds:.6}, \"per_node_us\": {:.3}}}, \"triangulation\": {{\"seconds\": {tri_seconds:.6}, \"per_node_us\": {:.3}}}{full}}}",
                     s.n,
                     b.threads,
                     us(seconds),
-                    us(rho_seconds)
+                    us(rho_seconds),
+                    us(tri_seconds)
                 );
             } else {
                 println!(
-                    "free regions: {nodes} nodes in {seconds:.3} s ({:.1} us per node, {} thread(s), {:.2} % by the float-first path); stability radii alone: {rho_seconds:.3} s ({:.2} us per node)",
+                    "free regions: {nodes} nodes in {seconds:.3} s ({:.1} us per node, {} thread(s), {:.2} % by the float-first path); stability radii alone: {rho_seconds:.3} s ({:.2} us per node); the triangulation (single-threaded): {tri_seconds:.3} s ({:.2} us per node)",
                     us(seconds),
                     b.threads,
                     100.0 * fast,
-                    us(rho_seconds)
+                    us(rho_seconds),
+                    us(tri_seconds)
                 );
                 if let Some(f) = full {
                     println!("full free regions (exact coefficients, vertices, MPFR area): {f:.3} s ({:.1} us per node)", us(f));

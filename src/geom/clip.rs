@@ -34,6 +34,7 @@
 //! case. `proofs/free-region.md`, section "Float-first construction".
 
 use super::gcircle::{ApproxCircle, ApproxMeet};
+use crate::exact::filter::U;
 use crate::exact::{Ef, Sign};
 
 /// A curve for clipping, in coordinates where the reference point (the
@@ -125,41 +126,59 @@ impl ClipCurve {
     /// rounded outwards at every step.
     fn misses(&self, b: &[f64; 4]) -> bool {
         if self.shape == Sign::Zero {
-            let corners = [[b[0], b[1]], [b[2], b[1]], [b[2], b[3]], [b[0], b[3]]]
-                .map(|[x, y]| self.g.eval(&[Ef::exact(x), Ef::exact(y)]).sign());
-            let same = |s: Sign| corners.iter().all(|c| *c == Some(s));
+            let (bx, by, c) = (self.g.bx, self.g.by, self.g.c);
+            let at = |x: f64, y: f64| (bx * Ef::exact(x) + by * Ef::exact(y) + c).sign();
+            let first = at(b[0], b[1]);
+            let same = |s: Sign| {
+                first == Some(s)
+                    && at(b[2], b[1]) == Some(s)
+                    && at(b[2], b[3]) == Some(s)
+                    && at(b[0], b[3]) == Some(s)
+            };
             return same(Sign::Positive) || same(Sign::Negative);
         }
-        let sq_down = |x: f64| (x * x).next_down().max(0.0);
-        let sq_up = |x: f64| (x * x).next_up();
+        // Every quantity below is a sum of non-negative terms, each one
+        // rounding of an exact difference of f64 numbers squared: within a
+        // relative 4u of its value, so a factor (1 ∓ 2^-40) bounds it.
         let (xl, xh) = (lower(self.centre[0]), upper(self.centre[0]));
         let (yl, yh) = (lower(self.centre[1]), upper(self.centre[1]));
         let near = |cl: f64, ch: f64, lo: f64, hi: f64| {
             if ch < lo {
-                (lo - ch).next_down().max(0.0)
+                lo - ch
             } else if cl > hi {
-                (cl - hi).next_down().max(0.0)
+                cl - hi
             } else {
                 0.0
             }
         };
-        let far = |cl: f64, ch: f64, lo: f64, hi: f64| (ch - lo).max(hi - cl).next_up();
-        let near2 =
-            (sq_down(near(xl, xh, b[0], b[2])) + sq_down(near(yl, yh, b[1], b[3]))).next_down();
+        let far = |cl: f64, ch: f64, lo: f64, hi: f64| (ch - lo).max(hi - cl);
+        let (nx, ny) = (near(xl, xh, b[0], b[2]), near(yl, yh, b[1], b[3]));
+        let near2 = (nx * nx + ny * ny) * (1.0 - SLACK);
         if near2 > upper(self.r2) {
             return true;
         }
-        let far2 = (sq_up(far(xl, xh, b[0], b[2])) + sq_up(far(yl, yh, b[1], b[3]))).next_up();
+        let (fx, fy) = (far(xl, xh, b[0], b[2]), far(yl, yh, b[1], b[3]));
+        let far2 = (fx * fx + fy * fy) * (1.0 + SLACK) + ETA_BOX;
         far2 < lower(self.r2)
     }
 }
 
+/// Relative slack of the box tests (far above their few roundings).
+const SLACK: f64 = 1.0 / (1u64 << 40) as f64;
+/// Absolute slack for underflowing squares.
+const ETA_BOX: f64 = 1e-300;
+
+/// A certified lower bound of x: v - radius, minus a relative 4u for the
+/// rounding of that subtraction (and of this one).
 fn lower(x: Ef) -> f64 {
-    (x.v - x.radius()).next_down()
+    let t = x.v - x.radius();
+    t - t.abs() * (4.0 * U) - ETA_BOX
 }
 
+/// A certified upper bound of x.
 fn upper(x: Ef) -> f64 {
-    (x.v + x.radius()).next_up()
+    let t = x.v + x.radius();
+    t + t.abs() * (4.0 * U) + ETA_BOX
 }
 
 fn positive(x: Ef) -> Option<bool> {
@@ -414,16 +433,12 @@ impl<K: KnownPoints> Clipper<'_, K> {
             ApproxMeet::Unknown => return None,
             ApproxMeet::Points(pts, n) => (pts, n),
         };
-        let mut keys: [(VertexKey, [Ef; 2]); 2] = [0, 1].map(|r| {
-            (
-                VertexKey::Meet {
-                    first: g as u32,
-                    second: c as u32,
-                    root: r as u8,
-                },
-                pts[r],
-            )
-        });
+        let meet = |r: u8| VertexKey::Meet {
+            first: g as u32,
+            second: c as u32,
+            root: r,
+        };
+        let mut keys = [(meet(0), pts[0]), (meet(1), pts[1])];
         // A shared known point is one root: the only one it cannot be
         // told apart from.
         for &id in gc.known_ids().iter().filter(|&&id| cc.knows(id)) {
@@ -697,18 +712,30 @@ impl<K: KnownPoints> Clipper<'_, K> {
             (rel(w), rel(u))
         };
         let r = cur.r2.sqrt()?;
-        let axes = [[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]]
-            .map(|[x, y]| [Ef::exact(x), Ef::exact(y)]);
-        for (k, axis) in axes.iter().enumerate() {
-            if ccw_between(&s, axis, &e) != Some(false) {
-                let c = cur.centre[k % 2];
-                match k {
-                    0 => b[2] = b[2].max(upper(c + r)),
-                    1 => b[3] = b[3].max(upper(c + r)),
-                    2 => b[0] = b[0].min(lower(c - r)),
-                    _ => b[1] = b[1].min(lower(c - r)),
-                }
-            }
+        // The extreme point in direction ±x or ±y is on the arc iff that
+        // axis lies in the counter-clockwise sector from s to e; with an
+        // axis for z, the crosses of `ccw_between` are coordinates:
+        // s × (1, 0) = -s_y, (1, 0) × e = e_y, s × (0, 1) = s_x, ...
+        let sg = |x: Ef| positive(x);
+        let (sx, sy, ex, ey) = (sg(s[0]), sg(s[1]), sg(e[0]), sg(e[1]));
+        let turn = cross(&s, &e).sign();
+        let passes = |az: Option<bool>, zb: Option<bool>| match (az, zb, turn) {
+            (Some(az), Some(zb), Some(Sign::Positive)) => az && zb,
+            (Some(az), Some(zb), Some(Sign::Negative)) => az || zb,
+            _ => true, // undecided: count it as a pass
+        };
+        let not = |x: Option<bool>| x.map(|v| !v);
+        if passes(not(sy), ey) {
+            b[2] = b[2].max(upper(cur.centre[0] + r)); // +x
+        }
+        if passes(sx, not(ex)) {
+            b[3] = b[3].max(upper(cur.centre[1] + r)); // +y
+        }
+        if passes(sy, not(ey)) {
+            b[0] = b[0].min(lower(cur.centre[0] - r)); // -x
+        }
+        if passes(not(sx), ex) {
+            b[1] = b[1].min(lower(cur.centre[1] - r)); // -y
         }
         b.iter().all(|x| x.is_finite()).then_some(b)
     }

@@ -189,6 +189,20 @@ impl Triangulation {
         &self.duplicates
     }
 
+    /// The vertices in the memory order of their outgoing half-edges: the
+    /// insertion order (BRIO-Hilbert), so that a walk over the vertices in
+    /// this order touches neighbouring stars one after the other.
+    pub fn vertices_by_locality(&self) -> Vec<u32> {
+        let mut v: Vec<(u32, u32)> = (0..self.points.len() as u32)
+            .filter_map(|i| {
+                let e = self.dcel.out_edge(i);
+                (e != NONE).then_some((e, i))
+            })
+            .collect();
+        v.sort_unstable();
+        v.into_iter().map(|(_, i)| i).collect()
+    }
+
     /// Whether point v is a vertex of the mesh (false for dropped duplicates).
     pub fn is_vertex(&self, v: u32) -> bool {
         (v as usize) < self.points.len() && self.dcel.out_edge(v) != NONE

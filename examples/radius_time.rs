@@ -1,0 +1,35 @@
+//! Times the certified stability radius of every node against the
+//! triangulation, in one process: `radius_time N [ROUNDS]`.
+use sadr::geom::PointSet;
+use sadr::mesh::order::SplitMix64;
+use sadr::mesh::Triangulation;
+use sadr::stability::radius::stability_radius_bounds;
+use std::time::Instant;
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let n: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(100_000);
+    let rounds: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(3);
+    let mut rng = SplitMix64(1);
+    let pts: Vec<[f64; 2]> = (0..n).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
+    let (mut tri, mut rad) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..rounds {
+        let s = Instant::now();
+        let t =
+            Triangulation::new(PointSet::from_f64(&pts).expect("points")).expect("triangulation");
+        tri = tri.min(s.elapsed().as_secs_f64());
+        let s = Instant::now();
+        let order = t.vertices_by_locality();
+        let on = order
+            .iter()
+            .filter(|&&v| stability_radius_bounds(&t, v).is_some_and(|r| r.1))
+            .count();
+        rad = rad.min(s.elapsed().as_secs_f64());
+        assert_eq!(on, 0);
+    }
+    println!(
+        "n {n}: triangulation {:.3} us/node, stability radii {:.3} us/node (best of {rounds})",
+        tri / n as f64 * 1e6,
+        rad / n as f64 * 1e6
+    );
+}
