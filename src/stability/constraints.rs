@@ -157,6 +157,44 @@ impl Neighbourhood {
     }
 }
 
+/// The most neighbours [`closed_star`] takes.
+pub const MAX_STAR: usize = 32;
+
+/// A node's closed link from one walk round its star, without allocation:
+/// the link x_0..x_{k-1} counter-clockwise (as [`neighbourhood`] lists
+/// it) and, across each limit edge x_j x_{j+1}, the far vertex w_j (dest
+/// of next of the twin of the edge; the ghost next to the hull).
+pub struct ClosedStar {
+    pub k: usize,
+    pub link: [u32; MAX_STAR],
+    pub far: [u32; MAX_STAR],
+}
+
+/// The closed star of `v`; `None` for hull nodes, non-vertices and degree
+/// above [`MAX_STAR`].
+pub fn closed_star(t: &Triangulation, v: u32) -> Option<ClosedStar> {
+    use crate::mesh::dcel::next;
+    if !t.is_vertex(v) {
+        return None;
+    }
+    let d = t.dcel();
+    let mut s = ClosedStar {
+        k: 0,
+        link: [0; MAX_STAR],
+        far: [0; MAX_STAR],
+    };
+    for e in d.outgoing(v) {
+        let x = d.dest(e);
+        if s.k == MAX_STAR || x == GHOST {
+            return None;
+        }
+        s.link[s.k] = x;
+        s.far[s.k] = d.dest(next(d.twin(next(e))));
+        s.k += 1;
+    }
+    Some(s)
+}
+
 /// Radial triangles (thesis def. 3.2): across each limit edge v_j v_{j+1},
 /// the triangle (v_{j+1}, v_j, w_j) away from P (hull edges have none).
 pub fn radial_triangles(t: &Triangulation, nb: &Neighbourhood) -> Vec<[u32; 3]> {

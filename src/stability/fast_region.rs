@@ -14,7 +14,7 @@
 //! boundary cycle (a pinch, where that cycle touches itself, is left to
 //! the exact construction). `proofs/free-region.md`.
 
-use super::constraints::ConstraintType;
+use super::constraints::{closed_star, ClosedStar, ConstraintType};
 use crate::exact::{Ef, Sign};
 use crate::geom::clip::{clip_region, ClipCurve, ClipRegion, KnownPoints};
 use crate::geom::gcircle::ApproxCircle;
@@ -71,35 +71,14 @@ impl KnownPoints for Star<'_> {
     }
 }
 
-/// The most neighbours the fast path takes (more: the exact path).
-const MAX_DEGREE: usize = 32;
-
 /// The sources of a node with a closed link, in the order of
-/// `constraints::sources`, from one walk round the star (no allocation):
+/// `constraints::sources`, from one walk round the star (`closed_star`):
 /// lateral (x_{j-1}, x_j, x_{j+1}); radial (x_{j+1}, x_j, w_j) across the
 /// limit edge x_j x_{j+1} (w_j: dest of next of the twin of the edge), or
 /// hull edge (x_j, x_{j+1}) when w_j is the ghost; orientation (x_j, x_{j+1}).
 fn star_sources(t: &Triangulation, v: u32, out: &mut Vec<Src>) -> Option<()> {
-    use crate::mesh::dcel::{next, GHOST};
-    if !t.is_vertex(v) {
-        return None;
-    }
-    let d = t.dcel();
-    let mut link = [0u32; MAX_DEGREE];
-    let mut far = [0u32; MAX_DEGREE];
-    let mut k = 0;
-    for e in d.outgoing(v) {
-        if k == MAX_DEGREE {
-            return None;
-        }
-        let x = d.dest(e);
-        if x == GHOST {
-            return None; // a hull node
-        }
-        link[k] = x;
-        far[k] = d.dest(next(d.twin(next(e))));
-        k += 1;
-    }
+    use crate::mesh::dcel::GHOST;
+    let ClosedStar { k, link, far } = closed_star(t, v)?;
     let src = |ty, ids: [u32; 3], n| Src { ty, ids, n };
     for j in 0..k {
         let ids = [link[(j + k - 1) % k], link[j], link[(j + 1) % k]];

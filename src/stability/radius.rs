@@ -11,7 +11,9 @@
 //! s = |P - c|², t = r², evaluated as |s - t| / (√s + √t), which has no
 //! cancellation. Distance to a line: |g(P)| / |∇g|.
 
-use super::constraints::{constraints, neighbourhood, sources, Constraint, ConstraintType};
+use super::constraints::{
+    closed_star, constraints, neighbourhood, sources, ClosedStar, Constraint, ConstraintType,
+};
 use crate::exact::interval::PREC;
 use crate::exact::Ef;
 use crate::exact::{Interval, Sign};
@@ -121,26 +123,8 @@ pub fn stability_radius_fast(t: &Triangulation, v: u32) -> Option<([f64; 2], boo
 /// radial (x_{j+1}, x_j, w_j) or hull edge (x_j, x_{j+1}) when w_j is the
 /// ghost, and orientation (x_j, x_{j+1}).
 fn star_radius(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
-    use crate::mesh::dcel::{next, GHOST};
-    if !t.is_vertex(v) {
-        return None;
-    }
-    let d = t.dcel();
-    let mut link = [0u32; 32];
-    let mut far = [0u32; 32];
-    let mut k = 0;
-    for e in d.outgoing(v) {
-        if k == 32 {
-            return None;
-        }
-        let x = d.dest(e);
-        if x == GHOST {
-            return None; // a hull node
-        }
-        link[k] = x;
-        far[k] = d.dest(next(d.twin(next(e))));
-        k += 1;
-    }
+    use crate::mesh::dcel::GHOST;
+    let ClosedStar { k, link, far } = closed_star(t, v)?;
     let pts = t.points();
     if !pts.is_f64(v) {
         return None;
