@@ -77,6 +77,22 @@ impl ClipCurve {
         })
     }
 
+    /// An estimate of the distance from the origin to the curve (an order
+    /// only, never a decision): |√(|m|²) - r| for a circle, |g(0)|/|∇g| for
+    /// a line.
+    pub fn distance_estimate(&self) -> f64 {
+        if self.shape == Sign::Zero {
+            return self.g.c.v.abs() / self.g.bx.v.hypot(self.g.by.v);
+        }
+        let m2 = self.centre[0].v * self.centre[0].v + self.centre[1].v * self.centre[1].v;
+        (m2.sqrt() - self.r2.v.max(0.0).sqrt()).abs()
+    }
+
+    /// The approximate squared radius (an order only).
+    pub fn radius2(&self) -> f64 {
+        self.r2.v
+    }
+
     pub fn knows(&self, id: u32) -> bool {
         self.known[..self.nknown as usize].contains(&id)
     }
@@ -242,7 +258,7 @@ pub struct ClipPiece {
     pub curve: u32,
     pub from: u32,
     pub to: u32,
-    /// A certified box around the arc (of the arc it was cut from).
+    /// A certified box around the arc.
     pub bbox: [f64; 4],
 }
 
@@ -542,11 +558,13 @@ impl<K: KnownPoints> Clipper<'_, K> {
             for &(key, z) in &xs.at[..xs.n] {
                 let x = self.add_vertex(key, z);
                 if s == Sign::Positive {
+                    // A cut piece gets its own (tighter) box.
+                    let bbox = self.arc_box(c, at, x)?;
                     kept.push(ClipPiece {
                         curve: p.curve,
                         from: at,
                         to: x,
-                        bbox: p.bbox,
+                        bbox,
                     });
                 }
                 // g beyond the crossing points into the region iff moving
@@ -561,11 +579,16 @@ impl<K: KnownPoints> Clipper<'_, K> {
                 at = x;
             }
             if s == Sign::Positive {
+                let bbox = if at == p.from {
+                    p.bbox
+                } else {
+                    self.arc_box(c, at, p.to)?
+                };
                 kept.push(ClipPiece {
                     curve: p.curve,
                     from: at,
                     to: p.to,
-                    bbox: p.bbox,
+                    bbox,
                 });
             }
         }

@@ -382,10 +382,8 @@ impl ApproxCircle {
                 else {
                     return ApproxMeet::Unknown;
                 };
-                let pts = [Ef::exact(1.0), Ef::exact(-1.0)].map(|s| {
-                    let t = (-big_b + s * root) * inv;
-                    [q0x + t * dx, q0y + t * dy]
-                });
+                let at = |t: Ef| [q0x + t * dx, q0y + t * dy];
+                let pts = [at((-big_b + root) * inv), at((-big_b - root) * inv)];
                 ApproxMeet::Points(pts, 2)
             }
             _ => ApproxMeet::Unknown,

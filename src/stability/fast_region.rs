@@ -14,7 +14,7 @@
 //! boundary cycle (a pinch, where that cycle touches itself, is left to
 //! the exact construction). `proofs/free-region.md`.
 
-use super::constraints::{closed_star, ClosedStar, ConstraintType};
+use super::constraints::{closed_star, ClosedStar, ConstraintType, MAX_STAR};
 use crate::exact::{Ef, Sign};
 use crate::geom::clip::{clip_region, ClipCurve, ClipRegion, KnownPoints};
 use crate::geom::gcircle::ApproxCircle;
@@ -171,17 +171,19 @@ fn distinct(srcs: &mut Vec<Src>) -> Option<()> {
         };
         (ids, sigma * parity)
     };
-    let mut keys: Vec<([u32; 3], i32)> = Vec::with_capacity(srcs.len());
+    let mut keys = [([0u32; 3], 0i32); 3 * MAX_STAR];
+    let mut n = 0;
     let mut fail = false;
     srcs.retain(|s| {
         let k = key(s);
-        match keys.iter().find(|o| o.0 == k.0) {
+        match keys[..n].iter().find(|o| o.0 == k.0) {
             Some(o) => {
                 fail |= o.1 != k.1;
                 false
             }
             None => {
-                keys.push(k);
+                keys[n] = k;
+                n += 1;
                 true
             }
         }
@@ -239,15 +241,22 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
         }
         curves.push(curve);
     }
-    // Nearest first (|g(P)| / |∇g(P)|, a first-order distance: an order
-    // only, never a decision), starting from the nearest disc.
-    let dist = |c: &ClipCurve| c.g.c.v * c.g.c.v / (c.g.bx.v * c.g.bx.v + c.g.by.v * c.g.by.v);
-    let mut keyed: Vec<(f64, usize)> = curves.iter().map(dist).zip(0..).collect();
+    // Nearest first (an estimate of the distance: an order only, never a
+    // decision), starting from the smallest disc (the tightest first box).
+    let mut keyed: Vec<(f64, usize)> = curves
+        .iter()
+        .map(ClipCurve::distance_estimate)
+        .zip(0..)
+        .collect();
     keyed.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
     let mut order: Vec<usize> = keyed.into_iter().map(|(_, i)| i).collect();
-    let first = order
-        .iter()
-        .position(|&i| curves[i].shape == Sign::Negative && curves[i].nknown == 3)?;
+    let first = (0..order.len())
+        .filter(|&k| curves[order[k]].shape == Sign::Negative && curves[order[k]].nknown == 3)
+        .min_by(|&a, &b| {
+            curves[order[a]]
+                .radius2()
+                .total_cmp(&curves[order[b]].radius2())
+        })?;
     order[..=first].rotate_right(1);
     let region = clip_region(&curves, &order, &star)?;
     let cycle = region.cycle_around_origin(&curves)?;
