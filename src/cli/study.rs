@@ -264,7 +264,7 @@ fn markdown(
 ) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# Free-region cost\n");
-    let _ = writeln!(s, "`sadr study cost --sizes {} --seed {} --threads {}`: the free region of every node as an ordered boundary with exact symbolic vertices (`free_region_boundary`: the float-first construction, the exact one where it steps aside), as `sadr bench free-region` measures it of the Delaunay triangulation of N uniform random points; the triangulation is not timed.\n", c.sizes.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(","), c.seed, c.threads);
+    let _ = writeln!(s, "`sadr study cost --sizes {} --seed {} --threads {}`: the free region, as an ordered boundary with exact symbolic vertices (`free_region_boundary`: the float-first construction, the exact one where it steps aside; what `sadr bench free-region` measures), of every node of the Delaunay triangulation of N uniform random points; the triangulation is not timed.\n", c.sizes.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(","), c.seed, c.threads);
     let _ = writeln!(
         s,
         "| N | nodes | wall s | mean µs per node |\n|---|---|---|---|"
