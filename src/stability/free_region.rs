@@ -116,24 +116,6 @@ pub enum Boundary {
     Exact(Box<FreeRegion>),
 }
 
-impl Boundary {
-    /// Open components of the feasible set.
-    pub fn components(&self) -> usize {
-        match self {
-            Boundary::Fast(f) => f.region.cycles.len(),
-            Boundary::Exact(fr) => fr.components,
-        }
-    }
-
-    /// Pieces of P's cycle (before merging runs on one curve).
-    pub fn pieces(&self) -> usize {
-        match self {
-            Boundary::Fast(f) => f.region.cycles[f.cycle].len(),
-            Boundary::Exact(fr) => fr.boundary.len(),
-        }
-    }
-}
-
 /// The ordered boundary of P's free region; `None` if p is not a vertex.
 pub fn free_region_boundary(t: &Triangulation, p: u32) -> Option<Boundary> {
     match fast_free_region(t, p) {
