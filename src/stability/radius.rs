@@ -17,6 +17,8 @@ use super::constraints::{
 use crate::exact::interval::PREC;
 use crate::exact::Ef;
 use crate::exact::{Interval, Sign};
+use crate::geom::approx::ef_point;
+use crate::geom::gcircle::ApproxCircle;
 use crate::geom::Point;
 use crate::mesh::Triangulation;
 use rug::{Integer, Rational};
@@ -42,6 +44,10 @@ pub fn distance_to_curve(g: &crate::geom::gcircle::GCircle, p: &Point) -> Interv
 /// ρ(P) and whether P is on the boundary of its free region (some
 /// constraint vanishes at P; then ρ = [0, 0] exactly).
 pub fn stability_radius(constraints: &[Constraint], p: &Point) -> (Interval, bool) {
+    if let Some([lo, hi]) = filtered_radius(constraints, p) {
+        let f = |x: f64| rug::Float::with_val(PREC, x);
+        return (Interval { lo: f(lo), hi: f(hi) }, false);
+    }
     if constraints.iter().any(|c| c.g.sign_at(p) != Sign::Positive) {
         return (Interval::zero(), true);
     }
@@ -51,6 +57,38 @@ pub fn stability_radius(constraints: &[Constraint], p: &Point) -> (Interval, boo
         .reduce(|a, b| a.min(&b))
         .unwrap_or_else(|| Interval::infinite(PREC));
     (rho, false)
+}
+
+/// ρ at a rational point by the running-error filter on the constraints'
+/// coefficients (each scaled by a power of two: the same curve), `None`
+/// when any sign or bound is beyond it. For a circle g = a(|q - m|² - r²):
+/// s - t = g(p)/a with s = |p - m|², t = r² = |m|² - c/a, and the distance
+/// is |s - t|/(√s + √t); for a line |g(p)|/|b|.
+fn filtered_radius(constraints: &[Constraint], p: &Point) -> Option<[f64; 2]> {
+    let q = ef_point(p);
+    let (mut lo, mut hi) = (f64::INFINITY, f64::INFINITY);
+    for c in constraints {
+        let g = ApproxCircle::of(&c.g);
+        let v = g.eval(&q);
+        if v.sign()? != Sign::Positive {
+            return None;
+        }
+        let dist = if c.g.is_line() {
+            v.div((g.bx.square() + g.by.square()).sqrt()?)?
+        } else {
+            let two_a = Ef::exact(2.0) * g.a;
+            let m = [(-g.bx).div(two_a)?, (-g.by).div(two_a)?];
+            let s = (q[0] - m[0]).square() + (q[1] - m[1]).square();
+            let t = m[0].square() + m[1].square() - g.c.div(g.a)?;
+            let diff = v.div(g.a)?;
+            let diff = if diff.v < 0.0 { -diff } else { diff };
+            diff.div(s.sqrt()? + t.sqrt()?)?
+        };
+        let margin = dist.radius();
+        lo = lo.min((dist.v - margin).max(0.0).next_down().max(0.0));
+        hi = hi.min((dist.v + margin).next_up());
+    }
+    Some([lo, hi])
 }
 
 /// The certified distance, in f64, from the origin to the curve of a
@@ -401,6 +439,42 @@ pub fn stability_radius_of(t: &Triangulation, v: u32) -> Option<(Interval, bool)
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn filtered_radius_encloses_the_exact_one() {
+        use crate::geom::PointSet;
+        use crate::mesh::order::SplitMix64;
+        let mut rng = SplitMix64(3);
+        let pts: Vec<[f64; 2]> = (0..200).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
+        let t = Triangulation::new(PointSet::from_f64(&pts).unwrap()).unwrap();
+        let mut decided = 0;
+        for v in 0..200u32 {
+            let nb = neighbourhood(&t, v).unwrap();
+            let cs = constraints(&t, &nb);
+            // P itself, and a rational point near it (not an f64).
+            let p = t.points().point(v);
+            let near = Point::new(
+                Rational::from(&p.x + Rational::from((1, 3_000_007))),
+                p.y.clone(),
+            );
+            for q in [p, near] {
+                let exact = cs
+                    .iter()
+                    .map(|c| distance_to_curve(&c.g, &q))
+                    .reduce(|a, b| a.min(&b))
+                    .unwrap();
+                let holds = cs.iter().all(|c| c.g.sign_at(&q) == Sign::Positive);
+                if let Some([lo, hi]) = filtered_radius(&cs, &q) {
+                    decided += 1;
+                    assert!(holds, "node {v}");
+                    assert!(exact.lo <= hi && lo <= exact.hi, "node {v}: [{lo}, {hi}]");
+                    // Absolute coordinates cost digits on short distances.
+                    assert!(hi - lo <= 1e-8 * hi, "node {v}: [{lo}, {hi}]");
+                }
+            }
+        }
+        assert!(decided >= 390, "{decided}");
+    }
 
     #[test]
     fn screen_bounds_the_distance_to_a_circle() {
