@@ -31,7 +31,7 @@ fn main() {
                 fr.bounded,
                 fr.boundary.len(),
                 fr.vertices.len(),
-                fr.area.to_f64_pair(),
+                fr.area().to_f64_pair(),
                 fr.stability_radius.to_f64_pair()
             );
             for b in &fr.boundary {

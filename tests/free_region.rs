@@ -113,7 +113,7 @@ fn check_node(points: &[Point], t: &Triangulation, node: u32) -> usize {
         );
     }
     if fr.bounded {
-        let area = fr.area.to_f64_pair();
+        let area = fr.area().to_f64_pair();
         let disc = std::f64::consts::PI * rho[0] * rho[0];
         assert!(
             area[1] >= disc * (1.0 - 1e-9),
@@ -330,7 +330,7 @@ fn float_first_equals_exact() {
             for (x, y) in a.vertices.iter().zip(&b.vertices) {
                 assert!(x.same(y), "node {p}: {x:?} vs {y:?}");
             }
-            assert!(a.area.lo <= b.area.hi && b.area.lo <= a.area.hi, "node {p}");
+            assert!(a.area().lo <= b.area().hi && b.area().lo <= a.area().hi, "node {p}");
             assert!(!a.p_on_boundary && a.bounded);
         }
         closed += (0..points.len() as u32)

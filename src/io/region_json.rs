@@ -71,7 +71,7 @@ pub fn free_region_json(t: &Triangulation, fr: &FreeRegion) -> Value {
         "constraints": constraints,
         "boundary": boundary,
         "vertices": vertices,
-        "area": if fr.bounded || fr.boundary.is_empty() { interval(&fr.area) } else { Value::Null },
+        "area": if fr.bounded || fr.boundary.is_empty() { interval(fr.area()) } else { Value::Null },
         "stability_radius": interval(&fr.stability_radius),
         "radial_triangles": nb.as_ref().map(|nb| radial_triangles(t, nb)).unwrap_or_default(),
         "lateral_triangles": nb.as_ref().map(lateral_triangles).unwrap_or_default(),

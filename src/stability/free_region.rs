@@ -19,6 +19,7 @@ use crate::geom::region::{Curve, Cycle, CycleKind, Located, Piece, Region, Verte
 use crate::geom::region_area::cycle_area;
 use crate::geom::Point;
 use crate::mesh::Triangulation;
+use std::sync::OnceLock;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum RegionKind {
@@ -78,8 +79,21 @@ pub struct FreeRegion {
     /// P's component, counter-clockwise, consecutive pieces on one curve merged.
     pub boundary: Vec<BoundaryPiece>,
     pub vertices: Vec<RootPoint>,
-    pub area: Interval,
+    /// The area of P's component (see [`FreeRegion::area`]).
+    area: OnceLock<Interval>,
     pub stability_radius: Interval,
+}
+
+impl FreeRegion {
+    /// The area of P's component (or of the one whose closure has P),
+    /// certified: infinite when unbounded, zero when there is none;
+    /// computed (Green's theorem in MPFR) on first use.
+    pub fn area(&self) -> &Interval {
+        self.area.get_or_init(|| match self.cycle {
+            Some(k) => cycle_area(&self.curves, &self.region.vertices, &self.region.cycles[k].pieces),
+            None => Interval::zero(),
+        })
+    }
 }
 
 /// The free region (or one of its parts) of vertex `p`; `None` if p is not
@@ -174,7 +188,7 @@ fn exact_free_region_within(
         bounded: false,
         boundary: Vec::new(),
         vertices: Vec::new(),
-        area: Interval::zero(),
+        area: OnceLock::new(),
         stability_radius: rho,
         region,
     };
@@ -183,16 +197,20 @@ fn exact_free_region_within(
             fr.cycle = Some(k);
             let cyc = &fr.region.cycles[k];
             fr.bounded = cyc.kind != CycleKind::Unbounded;
-            fr.area = cyc.area.clone().unwrap_or_else(|| Interval::infinite(PREC));
+            let _ = fr
+                .area
+                .set(cyc.area.clone().unwrap_or_else(|| Interval::infinite(PREC)));
             let (pieces, verts) = describe(&fr.region, &cyc.pieces, &used);
             fr.boundary = pieces;
             fr.vertices = verts;
         }
         Located::Plane => {
             fr.bounded = false;
-            fr.area = Interval::infinite(PREC);
+            let _ = fr.area.set(Interval::infinite(PREC));
         }
-        Located::Outside => {}
+        Located::Outside => {
+            let _ = fr.area.set(Interval::zero());
+        }
     }
     fr.curves = cur;
     Some(fr)
@@ -264,20 +282,17 @@ fn from_fast(t: &Triangulation, p: u32, fast: &FastRegion) -> Option<FreeRegion>
                     to: Some(index[pc.to as usize]),
                 })
                 .collect();
-            let area = cycle_area(&cur, &vertices, &pieces);
+            // Outer, as the float-first construction proves; the area of
+            // P's cycle is computed when asked for.
             Cycle {
                 pieces,
                 kind: CycleKind::Outer,
-                area: Some(area),
+                area: None,
             }
         })
         .collect();
     let (rho, on_boundary) = super::radius::stability_radius_of(t, p)?;
-    if on_boundary
-        || cycles
-            .iter()
-            .any(|c| c.area.as_ref().is_some_and(|a| a.lo <= 0))
-    {
+    if on_boundary {
         return None;
     }
     let region = Region {
@@ -301,7 +316,7 @@ fn from_fast(t: &Triangulation, p: u32, fast: &FastRegion) -> Option<FreeRegion>
         bounded: true,
         boundary,
         vertices: verts,
-        area: region.cycles[k].area.clone().unwrap_or_else(Interval::zero),
+        area: OnceLock::new(),
         stability_radius: rho,
         region,
     })
