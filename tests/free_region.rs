@@ -330,7 +330,10 @@ fn float_first_equals_exact() {
             for (x, y) in a.vertices.iter().zip(&b.vertices) {
                 assert!(x.same(y), "node {p}: {x:?} vs {y:?}");
             }
-            assert!(a.area().lo <= b.area().hi && b.area().lo <= a.area().hi, "node {p}");
+            assert!(
+                a.area().lo <= b.area().hi && b.area().lo <= a.area().hi,
+                "node {p}"
+            );
             assert!(!a.p_on_boundary && a.bounded);
         }
         closed += (0..points.len() as u32)

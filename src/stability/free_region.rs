@@ -90,7 +90,11 @@ impl FreeRegion {
     /// computed (Green's theorem in MPFR) on first use.
     pub fn area(&self) -> &Interval {
         self.area.get_or_init(|| match self.cycle {
-            Some(k) => cycle_area(&self.curves, &self.region.vertices, &self.region.cycles[k].pieces),
+            Some(k) => cycle_area(
+                &self.curves,
+                &self.region.vertices,
+                &self.region.cycles[k].pieces,
+            ),
             None => Interval::zero(),
         })
     }

@@ -46,7 +46,13 @@ pub fn distance_to_curve(g: &crate::geom::gcircle::GCircle, p: &Point) -> Interv
 pub fn stability_radius(constraints: &[Constraint], p: &Point) -> (Interval, bool) {
     if let Some([lo, hi]) = filtered_radius(constraints, p) {
         let f = |x: f64| rug::Float::with_val(PREC, x);
-        return (Interval { lo: f(lo), hi: f(hi) }, false);
+        return (
+            Interval {
+                lo: f(lo),
+                hi: f(hi),
+            },
+            false,
+        );
     }
     if constraints.iter().any(|c| c.g.sign_at(p) != Sign::Positive) {
         return (Interval::zero(), true);
@@ -453,10 +459,7 @@ mod tests {
             let cs = constraints(&t, &nb);
             // P itself, and a rational point near it (not an f64).
             let p = t.points().point(v);
-            let near = Point::new(
-                Rational::from(&p.x + Rational::from((1, 3_000_007))),
-                p.y.clone(),
-            );
+            let near = Point::new(&p.x + Rational::from((1, 3_000_007)), p.y.clone());
             for q in [p, near] {
                 let exact = cs
                     .iter()
