@@ -8,8 +8,8 @@ use sadr::geom::PointSet;
 use sadr::mesh::order::SplitMix64;
 use sadr::mesh::Triangulation;
 use sadr::stability::fast_region::fast_free_region;
-use sadr::stability::free_region::free_region_exact;
-use sadr::stability::{free_region, neighbourhood, RegionKind};
+use sadr::stability::free_region::{free_region_exact, free_region_float_first};
+use sadr::stability::{neighbourhood, RegionKind};
 use std::time::Instant;
 
 fn main() {
@@ -47,7 +47,11 @@ fn main() {
             continue;
         }
         fast += 1;
-        let a = free_region(&t, p, RegionKind::Free).expect("vertex");
+        let Some(a) = free_region_float_first(&t, p) else {
+            bad += 1;
+            println!("node {p}: built float-first, but its constraints differ from the exact list");
+            continue;
+        };
         let b = free_region_exact(&t, p, RegionKind::Free).expect("vertex");
         let same = a.components == b.components
             && a.boundary == b.boundary

@@ -321,7 +321,8 @@ fn float_first_equals_exact() {
                 continue;
             };
             fast += 1;
-            let a = free_region(&t, p, RegionKind::Free).expect("vertex");
+            let a = sadr::stability::free_region::free_region_float_first(&t, p)
+                .expect("a float-first region matches the exact constraint list");
             let b = free_region_exact(&t, p, RegionKind::Free).expect("vertex");
             assert_eq!(a.components, b.components, "node {p}");
             assert_eq!(a.components, f.region.cycles.len(), "node {p}");

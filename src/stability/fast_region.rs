@@ -76,7 +76,7 @@ impl KnownPoints for Star<'_> {
 /// lateral (x_{j-1}, x_j, x_{j+1}); radial (x_{j+1}, x_j, w_j) across the
 /// limit edge x_j x_{j+1} (w_j: dest of next of the twin of the edge), or
 /// hull edge (x_j, x_{j+1}) when w_j is the ghost; orientation (x_j, x_{j+1}).
-fn star_sources(t: &Triangulation, v: u32, out: &mut Vec<Src>) -> Option<()> {
+fn star_sources(t: &Triangulation, v: u32, out: &mut Vec<Src>) -> Option<usize> {
     use crate::mesh::dcel::GHOST;
     let ClosedStar { k, link, far } = closed_star(t, v)?;
     let src = |ty, ids: [u32; 3], n| Src { ty, ids, n };
@@ -86,6 +86,14 @@ fn star_sources(t: &Triangulation, v: u32, out: &mut Vec<Src>) -> Option<()> {
     }
     for j in 0..k {
         let (x, xn, w) = (link[j], link[(j + 1) % k], far[j]);
+        // Past three neighbours, a radial source repeats a lateral one
+        // exactly when its far vertex is the link vertex before x_j or
+        // after x_{j+1} (the same three points, the same side: `distinct`);
+        // a hull edge repeats the orientation of its limit edge; no other
+        // two sources share three points or two.
+        if k > 3 && (w == link[(j + k - 1) % k] || w == link[(j + 2) % k]) {
+            continue;
+        }
         out.push(if w == GHOST {
             src(ConstraintType::HullEdge, [x, xn, 0], 2)
         } else {
@@ -93,13 +101,16 @@ fn star_sources(t: &Triangulation, v: u32, out: &mut Vec<Src>) -> Option<()> {
         });
     }
     for j in 0..k {
-        out.push(src(
-            ConstraintType::Orientation,
-            [link[j], link[(j + 1) % k], 0],
-            2,
-        ));
+        // A hull limit edge's orientation is its hull-edge half-plane.
+        if far[j] != GHOST {
+            out.push(src(
+                ConstraintType::Orientation,
+                [link[j], link[(j + 1) % k], 0],
+                2,
+            ));
+        }
     }
-    Some(())
+    Some(k)
 }
 
 /// g(q) = incircle(p1, p2, p3, q) in coordinates relative to P, from the
@@ -196,8 +207,10 @@ fn distinct(srcs: &mut Vec<Src>) -> Option<()> {
 /// curves) and whatever the filter cannot decide.
 pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
     let mut srcs = Vec::with_capacity(3 * 8);
-    star_sources(t, p, &mut srcs)?;
-    distinct(&mut srcs)?;
+    let k = star_sources(t, p, &mut srcs)?;
+    if k == 3 {
+        distinct(&mut srcs)?;
+    }
     let pts = t.points();
     let star = Star {
         t,

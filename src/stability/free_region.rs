@@ -116,7 +116,7 @@ pub fn free_region_within(
     clip: Vec<Curve>,
 ) -> Option<FreeRegion> {
     if which == RegionKind::Free && clip.is_empty() {
-        if let Some(fr) = fast_free_region(t, p).and_then(|f| from_fast(t, p, &f)) {
+        if let Some(fr) = free_region_float_first(t, p) {
             return Some(fr);
         }
     }
@@ -144,6 +144,12 @@ pub fn free_region_boundary(t: &Triangulation, p: u32) -> Option<Boundary> {
             RegionKind::Free,
         )?))),
     }
+}
+
+/// The free region built by the float-first construction alone; `None`
+/// where it steps aside.
+pub fn free_region_float_first(t: &Triangulation, p: u32) -> Option<FreeRegion> {
+    fast_free_region(t, p).and_then(|f| from_fast(t, p, &f))
 }
 
 /// The free region (or one of its parts) built by the exact construction
