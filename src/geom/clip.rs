@@ -48,9 +48,13 @@ pub struct ClipCurve {
     /// Input points the curve passes through (by definition, not by test).
     pub known: [u32; 3],
     pub nknown: u8,
-    /// Centre and squared radius of a circle, enclosed.
+    /// Centre, squared radius and radius of a circle, enclosed; the
+    /// centre's box [x_lo, x_hi, y_lo, y_hi] and r²'s bounds for box tests.
     centre: [Ef; 2],
     r2: Ef,
+    r: Ef,
+    cbox: [f64; 4],
+    r2b: [f64; 2],
 }
 
 impl ClipCurve {
@@ -58,14 +62,15 @@ impl ClipCurve {
     pub fn new(g: ApproxCircle, shape: Sign, known: &[u32]) -> Option<ClipCurve> {
         let mut ids = [u32::MAX; 3];
         ids[..known.len()].copy_from_slice(known);
-        let (centre, r2) = if shape == Sign::Zero {
-            ([Ef::exact(0.0); 2], Ef::exact(0.0))
+        let zero = Ef::exact(0.0);
+        let (centre, r2, r) = if shape == Sign::Zero {
+            ([zero; 2], zero, zero)
         } else {
             // g = a|q - m|² - a r²: m = -b/(2a), r² = |m|² - c/a.
             let two_a = Ef::exact(2.0) * g.a;
             let m = [(-g.bx).div(two_a)?, (-g.by).div(two_a)?];
             let r2 = m[0].square() + m[1].square() - g.c.div(g.a)?;
-            (m, r2)
+            (m, r2, r2.sqrt()?)
         };
         Some(ClipCurve {
             g,
@@ -74,6 +79,14 @@ impl ClipCurve {
             nknown: known.len() as u8,
             centre,
             r2,
+            r,
+            cbox: [
+                lower(centre[0]),
+                upper(centre[0]),
+                lower(centre[1]),
+                upper(centre[1]),
+            ],
+            r2b: [lower(r2), upper(r2)],
         })
     }
 
@@ -156,8 +169,7 @@ impl ClipCurve {
         // Every quantity below is a sum of non-negative terms, each one
         // rounding of an exact difference of f64 numbers squared: within a
         // relative 4u of its value, so a factor (1 ∓ 2^-40) bounds it.
-        let (xl, xh) = (lower(self.centre[0]), upper(self.centre[0]));
-        let (yl, yh) = (lower(self.centre[1]), upper(self.centre[1]));
+        let [xl, xh, yl, yh] = self.cbox;
         let near = |cl: f64, ch: f64, lo: f64, hi: f64| {
             if ch < lo {
                 lo - ch
@@ -170,12 +182,12 @@ impl ClipCurve {
         let far = |cl: f64, ch: f64, lo: f64, hi: f64| (ch - lo).max(hi - cl);
         let (nx, ny) = (near(xl, xh, b[0], b[2]), near(yl, yh, b[1], b[3]));
         let near2 = (nx * nx + ny * ny) * (1.0 - SLACK);
-        if near2 > upper(self.r2) {
+        if near2 > self.r2b[1] {
             return true;
         }
         let (fx, fy) = (far(xl, xh, b[0], b[2]), far(yl, yh, b[1], b[3]));
         let far2 = (fx * fx + fy * fy) * (1.0 + SLACK) + ETA_BOX;
-        far2 < lower(self.r2)
+        far2 < self.r2b[0]
     }
 }
 
@@ -734,7 +746,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
         } else {
             (rel(w), rel(u))
         };
-        let r = cur.r2.sqrt()?;
+        let r = cur.r;
         // The extreme point in direction ±x or ±y is on the arc iff that
         // axis lies in the counter-clockwise sector from s to e; with an
         // axis for z, the crosses of `ccw_between` are coordinates:
