@@ -196,9 +196,10 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
 
     let mut want: Vec<GCircle> = constraints(t, &nb).into_iter().map(|c| c.g).collect();
     let mut have: Vec<GCircle> = cert.constraints.iter().map(|c| c.g.clone()).collect();
-    let key = |g: &GCircle| (g.a.clone(), g.bx.clone(), g.by.clone(), g.c.clone());
-    want.sort_by_key(key);
-    have.sort_by_key(key);
+    let order =
+        |g: &GCircle, h: &GCircle| (&g.a, &g.bx, &g.by, &g.c).cmp(&(&h.a, &h.bx, &h.by, &h.c));
+    want.sort_by(order);
+    have.sort_by(order);
     let missing = want.iter().filter(|g| !have.contains(g)).count();
     let extra = have.iter().filter(|g| !want.contains(g)).count();
     report.push(
