@@ -6,7 +6,7 @@
 
 use super::gcircle::ApproxCircle;
 use super::Point;
-use crate::exact::Ef;
+use crate::exact::{Ef, Sign};
 
 /// The circumcentre m of (a, b, c) and the squared radius |m - a|²:
 /// with u = b - a, v = c - a and D = 2 u × v,
@@ -74,4 +74,11 @@ pub fn ef_point(p: &Point) -> [Ef; 2] {
         }
     };
     [exact(x, &p.x), exact(y, &p.y)]
+}
+
+/// Whether two enclosed points are certainly different (some coordinate
+/// certainly differs).
+pub fn apart(z: &[Ef; 2], k: &[Ef; 2]) -> bool {
+    (z[0] - k[0]).sign().is_some_and(|s| s != Sign::Zero)
+        || (z[1] - k[1]).sign().is_some_and(|s| s != Sign::Zero)
 }

@@ -33,6 +33,7 @@
 //! skipped in O(1), which with curves applied nearest first is the common
 //! case. `proofs/free-region.md`, section "Float-first construction".
 
+use super::approx::apart;
 use super::gcircle::{ApproxCircle, ApproxMeet};
 use crate::exact::filter::U;
 use crate::exact::{Ef, Sign};
@@ -238,12 +239,6 @@ fn ccw_between(a: &[Ef; 2], z: &[Ef; 2], b: &[Ef; 2]) -> Option<bool> {
             .filter(|&opposite| opposite)
             .map(|_| az),
     }
-}
-
-/// Whether two enclosed points are certainly different.
-fn apart(z: &[Ef; 2], k: &[Ef; 2]) -> bool {
-    (z[0] - k[0]).sign().is_some_and(|s| s != Sign::Zero)
-        || (z[1] - k[1]).sign().is_some_and(|s| s != Sign::Zero)
 }
 
 /// What a vertex is, exactly.

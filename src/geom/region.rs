@@ -20,7 +20,7 @@
 //! 4. components: bounded cycles with positive area are outer boundaries,
 //!    with negative area holes; a point is located by ray parity.
 
-use super::approx::ef_point;
+use super::approx::{apart, ef_point};
 use super::curve_order::{
     curvature_cmp, direction_cmp, line_direction, sample_point, strictly_between, travel_cmp,
     travel_curvature,
@@ -196,12 +196,6 @@ fn approx_strictly_between(
 fn vertex_cmp(g: &GCircle, ag: &ApproxCircle, a: &Vertex, b: &Vertex) -> Ordering {
     approx_travel_cmp(g, ag, &a.approx, &b.approx)
         .unwrap_or_else(|| travel_cmp(g, a.point(), b.point()))
-}
-
-/// Whether two approximate points are certainly different.
-fn apart(z: &[Ef; 2], k: &[Ef; 2]) -> bool {
-    (z[0] - k[0]).sign().is_some_and(|s| s != Sign::Zero)
-        || (z[1] - k[1]).sign().is_some_and(|s| s != Sign::Zero)
 }
 
 /// A rational point strictly inside a piece, found with filtered decisions
@@ -561,10 +555,6 @@ fn filter_pair(
         ApproxMeet::Points(pts, n) => pts[..n].to_vec(),
     };
     let known: Vec<[Ef; 2]> = shared(curves, i, j).map(ef_point).collect();
-    let apart = |z: &[Ef; 2], k: &[Ef; 2]| {
-        (z[0] - k[0]).sign().is_some_and(|s| s != Sign::Zero)
-            || (z[1] - k[1]).sign().is_some_and(|s| s != Sign::Zero)
-    };
     let near: Vec<bool> = pts
         .iter()
         .map(|z| known.iter().any(|k| !apart(z, k)))
