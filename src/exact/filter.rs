@@ -72,6 +72,16 @@ impl Ef {
         }
     }
 
+    /// |self|: the same bound encloses the absolute value (|·| is
+    /// 1-Lipschitz), whichever sign the approximation has.
+    #[inline]
+    pub fn abs(self) -> Ef {
+        Ef {
+            v: self.v.abs(),
+            e: self.e,
+        }
+    }
+
     #[inline]
     pub fn square(self) -> Ef {
         self * self

@@ -86,15 +86,20 @@ fn filtered_radius(constraints: &[Constraint], p: &Point) -> Option<[f64; 2]> {
             let m = [(-g.bx).div(two_a)?, (-g.by).div(two_a)?];
             let s = (q[0] - m[0]).square() + (q[1] - m[1]).square();
             let t = m[0].square() + m[1].square() - g.c.div(g.a)?;
-            let diff = v.div(g.a)?;
-            let diff = if diff.v < 0.0 { -diff } else { diff };
-            diff.div(s.sqrt()? + t.sqrt()?)?
+            v.div(g.a)?.abs().div(s.sqrt()? + t.sqrt()?)?
         };
-        let margin = dist.radius();
-        lo = lo.min((dist.v - margin).max(0.0).next_down().max(0.0));
-        hi = hi.min((dist.v + margin).next_up());
+        let [l, h] = enclosure(dist);
+        lo = lo.min(l);
+        hi = hi.min(h);
     }
     Some([lo, hi])
+}
+
+/// Certified f64 bounds [lo, hi] of a non-negative enclosed quantity (the
+/// radius covers the rounding of the bound itself; lo is clamped at 0).
+fn enclosure(d: Ef) -> [f64; 2] {
+    let r = d.radius();
+    [(d.v - r).max(0.0).next_down().max(0.0), (d.v + r).next_up()]
 }
 
 /// The certified distance, in f64, from the origin to the curve of a
@@ -360,11 +365,7 @@ fn screened_radius(
         if !holds {
             return None;
         }
-        let margin = dist.e * (1.0 + 1.0 / (1u64 << 20) as f64);
-        Some([
-            (dist.v - margin).max(0.0).next_down().max(0.0),
-            (dist.v + margin).next_up(),
-        ])
+        Some(enclosure(dist))
     };
     let [mut lo, mut hi] = enclose(best.1)?;
     let floor = lo;
@@ -383,15 +384,7 @@ fn screened_radius(
 fn general_radius(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
     let nb = neighbourhood(t, v)?;
     let pts = t.points();
-    let ef = |i: u32| {
-        let [x, y] = pts.approx(i);
-        if pts.is_f64(i) {
-            [Ef::exact(x), Ef::exact(y)]
-        } else {
-            [Ef::rounded(x), Ef::rounded(y)]
-        }
-    };
-    let pv = ef(v);
+    let pv = pts.ef(v);
     let mut lo = f64::INFINITY;
     let mut hi = f64::INFINITY;
     for src in sources(t, &nb) {
@@ -399,7 +392,7 @@ fn general_radius(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
             .through
             .iter()
             .map(|&i| {
-                let q = ef(i);
+                let q = pts.ef(i);
                 [q[0] - pv[0], q[1] - pv[1]]
             })
             .collect();
@@ -407,9 +400,9 @@ fn general_radius(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
         if !holds {
             return None;
         }
-        let margin = d.e * (1.0 + 1.0 / (1u64 << 20) as f64);
-        lo = lo.min((d.v - margin).max(0.0).next_down().max(0.0));
-        hi = hi.min((d.v + margin).next_up());
+        let [l, h] = enclosure(d);
+        lo = lo.min(l);
+        hi = hi.min(h);
     }
     Some(([lo, hi], false))
 }
