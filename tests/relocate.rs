@@ -15,7 +15,10 @@ use sadr::geom::{Point, PointSet};
 use sadr::io::relocate_json::{certificate_json, parse_certificate};
 use sadr::mesh::Triangulation;
 use sadr::stability::certificate::{check, check_local, Certificate};
-use sadr::stability::relocate::{in_component, neighbour_changes, relocate, Method, Options};
+use sadr::stability::relocate::{
+    in_component, neighbour_changes, relocate, relocate_cg_float_first, relocate_exact, Method,
+    Options,
+};
 use sadr::stability::{free_region, RegionKind};
 
 fn pt(x: &str, y: &str) -> Point {
@@ -181,6 +184,52 @@ fn centroid_boxes_are_narrow_and_decided_exactly() {
     }
     assert!(inside > 100, "{inside} inside");
     let _ = outside;
+}
+
+/// Both certified, so they must overlap.
+fn overlap(a: &Interval, b: &Interval) -> bool {
+    a.lo <= b.hi && b.lo <= a.hi
+}
+
+#[test]
+fn float_first_cg_agrees_with_the_exact_path() {
+    let opts = Options::default();
+    let mut fast = 0;
+    for (n, seed) in [(400, 3), (300, 8), (250, 21)] {
+        let t = random_set(n, seed);
+        for v in 0..n as u32 {
+            let Some(f) = relocate_cg_float_first(&t, v, &opts) else {
+                continue;
+            };
+            fast += 1;
+            let e = relocate_exact(&t, v, Method::Cg, &opts).expect("vertex");
+            let ([fx, fy], [ex, ey]) = (f.centroid.clone().unwrap(), e.centroid.clone().unwrap());
+            assert!(
+                overlap(&fx, &ex) && overlap(&fy, &ey),
+                "node {v}: centroid boxes"
+            );
+            assert!(fx.width() <= 2f64.powi(-39) && fy.width() <= 2f64.powi(-39));
+            assert!(overlap(&f.rho_before, &e.rho_before), "node {v}");
+            assert_eq!(f.constraints.len(), e.constraints.len());
+            let fr = free_region(&t, v, RegionKind::Free).expect("vertex");
+            let q = f.proposed.as_ref().expect("proposed");
+            assert!(contains(&fx, &q.x) && contains(&fy, &q.y));
+            // Its own exact decision, by the exact region.
+            assert_eq!(f.inside, in_component(&fr, q), "node {v}");
+            if f.inside {
+                let (rho, _) = sadr::stability::stability_radius(&fr.constraints, q);
+                assert!(overlap(f.rho_after.as_ref().unwrap(), &rho), "node {v}");
+                assert_eq!(f.target.as_ref(), Some(q));
+                assert_eq!(
+                    f.improves,
+                    f.rho_before.below(f.rho_after.as_ref().unwrap())
+                );
+            } else {
+                assert!(f.target.is_none() && f.reason.is_some());
+            }
+        }
+    }
+    assert!(fast > 800, "{fast} float-first relocations");
 }
 
 #[test]

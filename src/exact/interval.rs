@@ -160,6 +160,14 @@ impl Interval {
     }
 
     /// The enclosure [v - r, v + r] of a filtered value (r its radius).
+    /// [lo, hi] from certified f64 bounds (exact at `PREC` bits).
+    pub fn of_f64_bounds(lo: f64, hi: f64) -> Interval {
+        Interval {
+            lo: Float::with_val(PREC, lo),
+            hi: Float::with_val(PREC, hi),
+        }
+    }
+
     pub fn of_ef(x: super::Ef, prec: u32) -> Interval {
         let (v, r) = (
             Float::with_val(prec, x.v),

@@ -2,11 +2,14 @@
 //!
 //! - [`rational`]: exact parsing and printing of rationals (`rug::Rational`),
 //!   the nearest-f64 approximation that travels beside every exact value.
+//! - [`dyadic`]: f64 values as exact integers on a common power-of-two
+//!   scale (cheap exact constructions from f64 inputs).
 //! - [`filter`]: an f64 value with a proven bound on its distance to the
 //!   exact value it approximates; it decides a sign when the bound allows,
 //!   and says "undecided" otherwise (then exact arithmetic decides).
 //! - [`Sign`]: the result type of every predicate.
 
+pub mod dyadic;
 pub mod filter;
 pub mod interval;
 pub mod oneroot;

@@ -102,6 +102,11 @@ impl ClipCurve {
         (m2.sqrt() - self.r2.v.max(0.0).sqrt()).abs()
     }
 
+    /// The enclosed centre and squared radius of a circle (`None` for a line).
+    pub fn circle(&self) -> Option<([Ef; 2], Ef)> {
+        (self.shape != Sign::Zero).then_some((self.centre, self.r2))
+    }
+
     /// The approximate squared radius (an order only).
     pub fn radius2(&self) -> f64 {
         self.r2.v
@@ -111,7 +116,7 @@ impl ClipCurve {
         self.known[..self.nknown as usize].contains(&id)
     }
 
-    fn known_ids(&self) -> &[u32] {
+    pub fn known_ids(&self) -> &[u32] {
         &self.known[..self.nknown as usize]
     }
 
@@ -830,14 +835,22 @@ impl ClipRegion {
     /// The cycle around the origin, by the parity of the crossings of the
     /// ray from the origin along +x; `None` if undecided.
     pub fn cycle_around_origin(&self, curves: &[ClipCurve]) -> Option<usize> {
+        self.cycle_around(curves, &[Ef::exact(0.0); 2])
+    }
+
+    /// The cycle around point z (not on any curve), by the parity of the
+    /// crossings of the ray from z along +x; `None` if undecided or if z
+    /// is in no cycle.
+    pub fn cycle_around(&self, curves: &[ClipCurve], z: &[Ef; 2]) -> Option<usize> {
         if self.cycles.len() == 1 {
             return Some(0);
         }
+        // The line y = z_y: g = y - z_y.
         let ray = ApproxCircle {
             a: Ef::exact(0.0),
             bx: Ef::exact(0.0),
             by: Ef::exact(1.0),
-            c: Ef::exact(0.0),
+            c: -z[1],
         };
         let mut found = None;
         for (k, cyc) in self.cycles.iter().enumerate() {
@@ -848,7 +861,7 @@ impl ClipRegion {
                     &self.vertices[p.to as usize].z,
                 );
                 // The ray must avoid the vertices.
-                if u[1].sign()? == Sign::Zero {
+                if (u[1] - z[1]).sign()? == Sign::Zero {
                     return None;
                 }
                 let cur = &curves[p.curve as usize];
@@ -860,8 +873,8 @@ impl ClipRegion {
                 if pts.len() < 2 && cur.shape != Sign::Zero {
                     return None; // tangent
                 }
-                for z in &pts {
-                    if positive(z[0])? && cur.between(u, z, w)? {
+                for q in &pts {
+                    if positive(q[0] - z[0])? && cur.between(u, q, w)? {
                         odd = !odd;
                     }
                 }

@@ -9,6 +9,7 @@
 
 use super::point::Homogeneous;
 use super::Point;
+use crate::exact::dyadic::common_scale;
 use crate::exact::oneroot::{sign_one, OneRoot, RootPoint};
 use crate::exact::{Ef, Sign};
 use rug::{Integer, Rational};
@@ -51,18 +52,71 @@ fn det3(m: [[&Integer; 3]; 3]) -> Integer {
 
 impl GCircle {
     /// The constraint with these coefficients made primitive; `None` when
-    /// all are zero (no curve).
+    /// all are zero (no curve). The common power of two goes by a shift;
+    /// the odd part of the gcd starts from the shortest coefficient and
+    /// stops at 1 (usual for constraints through random points).
     pub fn new(a: Integer, bx: Integer, by: Integer, c: Integer) -> Option<GCircle> {
-        let g = Integer::from(a.gcd_ref(&bx)).gcd(&by).gcd(&c);
-        if g == 0 {
-            return None;
+        let mut v = [a, bx, by, c];
+        let tz = v.iter().filter_map(|x| x.find_one(0)).min()?;
+        if tz > 0 {
+            for x in &mut v {
+                *x >>= tz;
+            }
         }
-        Some(GCircle {
-            a: a / &g,
-            bx: bx / &g,
-            by: by / &g,
-            c: c / &g,
-        })
+        let mut order = [0usize, 1, 2, 3];
+        order.sort_by_key(|&k| v[k].significant_bits());
+        let mut g = Integer::from(v[order[0]].abs_ref());
+        for &k in &order[1..] {
+            if g == 1 {
+                break;
+            }
+            g.gcd_mut(&v[k]);
+        }
+        if g != 1 {
+            for x in &mut v {
+                x.div_exact_mut(&g);
+            }
+        }
+        let [a, bx, by, c] = v;
+        Some(GCircle { a, bx, by, c })
+    }
+
+    /// `incircle_of` for f64 points, on their common integer scale 2^s
+    /// (`exact::dyadic`): rows (X, Y, L = X² + Y², 1). The minors without
+    /// the x or y column scale as 2^-3s, the one without the lift as 2^-2s,
+    /// the one without 1 as 2^-4s; times 2^4s (positive) the coefficients
+    /// are (a' 2^2s, bx' 2^s, by' 2^s, c') with the primed minors in
+    /// scaled coordinates. Each 3×3 minor with a column of ones is a 2×2
+    /// determinant of differences.
+    pub fn incircle_of_f64(p: [[f64; 2]; 3]) -> Option<GCircle> {
+        let ([x1, y1, x2, y2, x3, y3], s) =
+            common_scale([p[0][0], p[0][1], p[1][0], p[1][1], p[2][0], p[2][1]])?;
+        let lift = |x: &Integer, y: &Integer| Integer::from(x.square_ref()) + y.square_ref();
+        let (l1, l2, l3) = (lift(&x1, &y1), lift(&x2, &y2), lift(&x3, &y3));
+        let d = |u: &Integer, v: &Integer| Integer::from(u - v);
+        let (dx2, dx3, dy2, dy3) = (d(&x2, &x1), d(&x3, &x1), d(&y2, &y1), d(&y3, &y1));
+        let (dl2, dl3) = (d(&l2, &l1), d(&l3, &l1));
+        let cross = |a: &Integer, b: &Integer, c: &Integer, e: &Integer| {
+            Integer::from(a * b) - Integer::from(c * e)
+        };
+        let m0 = cross(&dy2, &dl3, &dy3, &dl2); // det[Y L 1]
+        let m1 = cross(&dx2, &dl3, &dx3, &dl2); // det[X L 1]
+        let m2 = cross(&dx2, &dy3, &dx3, &dy2); // det[X Y 1]
+                                                // det[X Y L] along the lift column.
+        let m3 = Integer::from(&l1 * &cross(&x2, &y3, &x3, &y2))
+            - Integer::from(&l2 * &cross(&x1, &y3, &x3, &y1))
+            + Integer::from(&l3 * &cross(&x1, &y2, &x2, &y1));
+        GCircle::new(-(m2 << (2 * s)), -(m0 << s), m1 << s, m3)
+    }
+
+    /// `orient_of` for f64 points on their common scale 2^s: bx = Y1 - Y2,
+    /// by = X2 - X1 (scale 2^-s) and c = X1 Y2 - Y1 X2 (2^-2s), times 2^2s.
+    pub fn orient_of_f64(p: [[f64; 2]; 2]) -> Option<GCircle> {
+        let ([x1, y1, x2, y2], s) = common_scale([p[0][0], p[0][1], p[1][0], p[1][1]])?;
+        let bx = Integer::from(&y1 - &y2) << s;
+        let by = Integer::from(&x2 - &x1) << s;
+        let c = Integer::from(&x1 * &y2) - Integer::from(&y1 * &x2);
+        GCircle::new(Integer::new(), bx, by, c)
     }
 
     /// The constraint from rational coefficients (scaled to integers).
@@ -324,6 +378,29 @@ impl ApproxCircle {
         }
     }
 
+    /// g(P + z) as a function of z, for an f64 point P, from the exact
+    /// coefficients: with P = (X, Y)/2^s on its integer scale (`dyadic`),
+    /// 2^2s g(P + z) = A|z|² + B·z + C with A = 2^2s a,
+    /// B = 2^s (2a(X, Y) + 2^s b) and C = a(X² + Y²) + 2^s (b·(X, Y)) + 2^2s c,
+    /// computed exactly and rounded once (each within 2u relative): far
+    /// tighter than translating the curve in f64.
+    pub fn translated(g: &GCircle, p: [f64; 2]) -> Option<ApproxCircle> {
+        let ([x, y], s) = common_scale(p)?;
+        let two_a = Integer::from(&g.a << 1);
+        let big_a = Integer::from(&g.a << (2 * s));
+        let bx = (Integer::from(&two_a * &x) + Integer::from(&g.bx << s)) << s;
+        let by = (Integer::from(&two_a * &y) + Integer::from(&g.by << s)) << s;
+        let lift = Integer::from(x.square_ref()) + Integer::from(y.square_ref());
+        let lin = Integer::from(&g.bx * &x) + Integer::from(&g.by * &y);
+        let c = Integer::from(&g.a * &lift) + (lin << s) + Integer::from(&g.c << (2 * s));
+        Some(ApproxCircle::of(&GCircle {
+            a: big_a,
+            bx,
+            by,
+            c,
+        }))
+    }
+
     /// g at an approximate point.
     #[inline]
     pub fn eval(&self, p: &[Ef; 2]) -> Ef {
@@ -458,6 +535,38 @@ mod tests {
 
     fn h(x: i64, y: i64) -> Homogeneous {
         Homogeneous::of(&p(x, y))
+    }
+
+    #[test]
+    fn f64_constructions_equal_the_homogeneous_ones() {
+        let pts = [
+            [0.1, 0.7],
+            [-3.5, 2.25],
+            [1e-9, 4e7],
+            [0.0, 0.0],
+            [5e-324, -1.0],
+            [0.3333333333333333, 0.5],
+            [-2.0, -2.0],
+        ];
+        let hf = |q: [f64; 2]| Homogeneous::of(&Point::from_f64(q[0], q[1]).unwrap());
+        for a in pts {
+            for b in pts {
+                assert_eq!(
+                    GCircle::orient_of_f64([a, b]),
+                    GCircle::orient_of(&hf(a), &hf(b))
+                );
+                for c in pts {
+                    assert_eq!(
+                        GCircle::incircle_of_f64([a, b, c]),
+                        GCircle::incircle_of(&hf(a), &hf(b), &hf(c)),
+                        "{a:?} {b:?} {c:?}"
+                    );
+                }
+            }
+        }
+        // Primitive: the unit circle through f64 points.
+        let g = GCircle::incircle_of_f64([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0]]).unwrap();
+        assert_eq!((g.a, g.c), (Integer::from(-1), Integer::from(1)));
     }
 
     #[test]

@@ -278,16 +278,22 @@ pub fn constraints(t: &Triangulation, nb: &Neighbourhood) -> Vec<Constraint> {
     let h = |v: u32| pts.homogeneous(v);
     let mut out: Vec<Constraint> = Vec::new();
     for src in sources(t, nb) {
-        let g = match src.through.as_slice() {
+        let f64s = src.through.iter().all(|&v| pts.is_f64(v));
+        let g = match *src.through.as_slice() {
             [a, b, c] => {
-                let g = GCircle::incircle_of(&h(*a), &h(*b), &h(*c));
+                let g = if f64s {
+                    GCircle::incircle_of_f64([pts.approx(a), pts.approx(b), pts.approx(c)])
+                } else {
+                    GCircle::incircle_of(&h(a), &h(b), &h(c))
+                };
                 if src.ty == ConstraintType::Radial {
                     g.map(|g| g.negated())
                 } else {
                     g
                 }
             }
-            [a, b] => GCircle::orient_of(&h(*a), &h(*b)),
+            [a, b] if f64s => GCircle::orient_of_f64([pts.approx(a), pts.approx(b)]),
+            [a, b] => GCircle::orient_of(&h(a), &h(b)),
             _ => None,
         };
         let Some(g) = g else { continue };

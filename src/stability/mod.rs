@@ -8,6 +8,7 @@
 //! - [`radius`]: the certified stability radius, O(k) per node.
 
 pub mod constraints;
+pub mod fast_cg;
 pub mod fast_region;
 pub mod free_region;
 pub mod radius;

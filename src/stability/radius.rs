@@ -14,6 +14,7 @@
 use super::constraints::{
     closed_star, constraints, neighbourhood, sources, ClosedStar, Constraint, ConstraintType,
 };
+use super::fast_region::Src;
 use crate::exact::interval::PREC;
 use crate::exact::Ef;
 use crate::exact::{Interval, Sign};
@@ -155,6 +156,33 @@ fn source_distance(ty: ConstraintType, p: &[[Ef; 2]]) -> Option<(Ef, bool)> {
         }
         _ => None,
     }
+}
+
+/// The stability radius a node would have at the f64 point q (its
+/// constraints do not depend on its position): certified f64 bounds of
+/// the least distance from q to the sources' curves, and whether every
+/// constraint certainly holds strictly at q; `None` when the filter cannot
+/// tell (then the exact constraints decide).
+pub fn radius_at(t: &Triangulation, sources: &[Src], q: [f64; 2]) -> Option<([f64; 2], bool)> {
+    let pts = t.points();
+    let q = [Ef::exact(q[0]), Ef::exact(q[1])];
+    let rel = |id: u32| {
+        let a = pts.ef(id);
+        [a[0] - q[0], a[1] - q[1]]
+    };
+    let (mut lo, mut hi, mut all) = (f64::INFINITY, f64::INFINITY, true);
+    for s in sources {
+        let mut p = [[Ef::exact(0.0); 2]; 3];
+        for (k, &id) in s.through().iter().enumerate() {
+            p[k] = rel(id);
+        }
+        let (d, holds) = source_distance(s.ty, &p[..s.through().len()])?;
+        let [l, h] = enclosure(d);
+        lo = lo.min(l);
+        hi = hi.min(h);
+        all &= holds;
+    }
+    Some(([lo, hi], all))
 }
 
 /// ρ(P) in f64 with certified bounds, straight from the coordinates (no

@@ -3,7 +3,7 @@
 //!
 //! - `Cg`: the centroid of the exact curvilinear region as an interval box
 //!   (Green's theorem, `geom::region_area::cycle_moments`), then the
-//!   simplest rational point of the box, then an exact decision whether it
+//!   shortest dyadic point of the box, then an exact decision whether it
 //!   is in R (P's component). The centroid of a non-convex region can lie
 //!   outside it: then no target.
 //! - `CgPolygon`: the thesis's method: the polygon Q of rational points
@@ -17,9 +17,12 @@
 //! bounding box grown by its size on every side), and the result says so.
 //! `proofs/centroid-enclosure.md`, `proofs/largest-empty-circle.md`.
 
-use super::constraints::{Constraint, NodeKind};
+use super::constraints::{constraints, neighbourhood, Constraint, NodeKind};
+use super::fast_cg::fast_cg;
+use super::fast_region::fast_free_region;
 use super::free_region::{free_region, free_region_within, FreeRegion, RegionKind};
-use super::radius::{stability_radius, stability_radius_of};
+use super::radius::{stability_radius, stability_radius_bounds, stability_radius_of};
+use crate::exact::dyadic::shortest_dyadic_between;
 use crate::exact::interval::PREC;
 use crate::exact::{simplest_between, to_f64_nearest, Ef, Interval, Sign};
 use crate::geom::approx as approx_geom;
@@ -114,6 +117,54 @@ pub struct Relocation {
 
 /// Relocates node p by `method`; `None` when p is not a vertex.
 pub fn relocate(t: &Triangulation, p: u32, method: Method, opts: &Options) -> Option<Relocation> {
+    if method == Method::Cg {
+        if let Some(r) = relocate_cg_float_first(t, p, opts) {
+            return Some(r);
+        }
+    }
+    relocate_exact(t, p, method, opts)
+}
+
+/// The CG relocation by the float-first region and centroid
+/// (`fast_cg`); `None` where it steps aside.
+pub fn relocate_cg_float_first(t: &Triangulation, p: u32, opts: &Options) -> Option<Relocation> {
+    let fr = fast_free_region(t, p)?;
+    let nb = neighbourhood(t, p)?;
+    let constraints = constraints(t, &nb);
+    let cg = fast_cg(t, p, &fr, &constraints, opts.precision)?;
+    let (rho_before, on_boundary) = stability_radius_bounds(t, p)?;
+    if on_boundary {
+        return None;
+    }
+    let [x, y] = cg.centroid.map(|[lo, hi]| Interval::of_f64_bounds(lo, hi));
+    let mut r = Relocation {
+        node: p,
+        method: Method::Cg,
+        kind: nb.kind,
+        constraints,
+        clip_box: None,
+        centroid: Some([x, y]),
+        proposed: Point::from_f64(cg.target[0], cg.target[1]),
+        inside: cg.inside,
+        target: None,
+        reason: None,
+        rho_before: Interval::of_f64_bounds(rho_before[0], rho_before[1]),
+        rho_after: None,
+        improves: false,
+        lec: None,
+    };
+    let rho = cg.rho_after.map(|[lo, hi]| Interval::of_f64_bounds(lo, hi));
+    judge(&mut r, rho);
+    Some(r)
+}
+
+/// Relocation through the exact free region (every method).
+pub fn relocate_exact(
+    t: &Triangulation,
+    p: u32,
+    method: Method,
+    opts: &Options,
+) -> Option<Relocation> {
     let mut fr = free_region(t, p, RegionKind::Free)?;
     let mut clip_box = None;
     if !fr.bounded && fr.components > 0 && !fr.region.opposed {
@@ -147,7 +198,9 @@ pub fn relocate(t: &Triangulation, p: u32, method: Method, opts: &Options) -> Op
         Method::Cg => {
             r.centroid = centroid_box(&fr, &origin, opts.precision);
             match &r.centroid {
-                Some([x, y]) => r.proposed = Some(Point::new(simplest(x), simplest(y))),
+                Some([x, y]) => {
+                    r.proposed = shortest(x).zip(shortest(y)).map(|(x, y)| Point::new(x, y))
+                }
                 None => r.reason = Some("the centroid could not be enclosed".into()),
             }
         }
@@ -172,8 +225,18 @@ pub fn relocate(t: &Triangulation, p: u32, method: Method, opts: &Options) -> Op
     }
     if let Some(q) = &r.proposed {
         r.inside = in_component(&fr, q);
-        if r.inside {
-            let rho = stability_radius(&fr.constraints, q).0;
+        let rho = r.inside.then(|| stability_radius(&fr.constraints, q).0);
+        judge(&mut r, rho);
+    }
+    Some(r)
+}
+
+/// Target, improvement and reason from the exact decision `r.inside` and
+/// the target's certified radius (`Some` when inside).
+fn judge(r: &mut Relocation, rho: Option<Interval>) {
+    let Some(q) = &r.proposed else { return };
+    match rho {
+        Some(rho) if r.inside => {
             r.improves = r.rho_before.below(&rho);
             if !r.improves {
                 r.reason = Some(if rho.below(&r.rho_before) {
@@ -184,18 +247,20 @@ pub fn relocate(t: &Triangulation, p: u32, method: Method, opts: &Options) -> Op
             }
             r.rho_after = Some(rho);
             r.target = Some(q.clone());
-        } else if r.reason.is_none() {
-            r.reason = Some(format!(
-                "the {} lies outside the free region",
-                if method == Method::Lec {
-                    "centre"
-                } else {
-                    "centroid"
-                }
-            ));
+        }
+        _ => {
+            if r.reason.is_none() {
+                r.reason = Some(format!(
+                    "the {} lies outside the free region",
+                    if r.method == Method::Lec {
+                        "centre"
+                    } else {
+                        "centroid"
+                    }
+                ));
+            }
         }
     }
-    Some(r)
 }
 
 /// Whether q lies in the free region's component of P: every constraint
@@ -281,10 +346,10 @@ fn component_cycles(fr: &FreeRegion) -> Vec<usize> {
     v
 }
 
-fn simplest(i: &Interval) -> Rational {
-    let lo = i.lo.to_rational().unwrap_or_default();
-    let hi = i.hi.to_rational().unwrap_or_default();
-    simplest_between(&lo, &hi)
+/// The shortest dyadic point of a certified interval (its bounds are
+/// dyadic, so there is one).
+fn shortest(i: &Interval) -> Option<Rational> {
+    shortest_dyadic_between(&i.lo.to_rational()?, &i.hi.to_rational()?)
 }
 
 /// The centroid of P's component as an interval box at most

@@ -1,0 +1,374 @@
+//! The float-first centre-of-gravity relocation: the centroid of P's
+//! component of the float-first free region (`fast_region`), enclosed in
+//! running-error f64 arithmetic (`Ef`) with the one transcendental, each
+//! arc's angle, from MPFR's correctly rounded atan2; the target is the
+//! shortest dyadic point of that box (an f64), so whether it is in R and
+//! its stability radius are decided by the filter on the input points.
+//! Anything undecided, or a box wider than asked: `None`, and `relocate`
+//! takes the exact path (MPFR moments of the exact region).
+//! `proofs/centroid-enclosure.md`, section "Float-first centroid".
+
+use super::constraints::Constraint;
+use super::fast_region::FastRegion;
+use super::radius::radius_at;
+use crate::exact::dyadic::shortest_dyadic;
+use crate::exact::filter::U;
+use crate::exact::{Ef, Sign};
+use crate::geom::clip::{ClipCurve, VertexKey};
+use crate::geom::gcircle::ApproxCircle;
+use crate::mesh::Triangulation;
+use rug::{Assign, Float};
+use std::f64::consts::PI;
+
+/// What the float-first CG found for P.
+#[derive(Clone, Copy, Debug)]
+pub struct FastCg {
+    /// The centroid's certified box, absolute: [[x_lo, x_hi], [y_lo, y_hi]].
+    pub centroid: [[f64; 2]; 2],
+    /// The shortest dyadic point of the box.
+    pub target: [f64; 2],
+    /// Whether every constraint holds strictly at the target and it is in
+    /// P's component, decided exactly.
+    pub inside: bool,
+    /// ρ at the target, certified, when inside.
+    pub rho_after: Option<[f64; 2]>,
+}
+
+/// The float-first CG of node p with a box at most 2^-bits × the
+/// region's diameter wide; `None` where it steps aside.
+///
+/// `constraints` are the node's exact constraints, aligned with the fast
+/// region's sources: the curves of P's cycle are re-rounded from them
+/// (`ApproxCircle::translated`), so their centres, radii and meets are
+/// enclosed to a few units in the last place; the clip's own curves carry
+/// the error of their construction in f64, some hundred times more.
+pub fn fast_cg(
+    t: &Triangulation,
+    p: u32,
+    fr: &FastRegion,
+    constraints: &[Constraint],
+    bits: u32,
+) -> Option<FastCg> {
+    let pts = t.points();
+    if !pts.is_f64(p) || constraints.len() != fr.curves.len() {
+        return None;
+    }
+    let origin = pts.approx(p);
+    let mut precise: Vec<Option<ClipCurve>> = vec![None; fr.curves.len()];
+    for pc in &fr.region.cycles[fr.cycle] {
+        let i = pc.curve as usize;
+        if precise[i].is_none() {
+            let (c, src) = (&fr.curves[i], &fr.sources[i]);
+            if constraints[i].through != src.through() {
+                return None;
+            }
+            let g = ApproxCircle::translated(&constraints[i].g, origin)?;
+            precise[i] = Some(ClipCurve::new(g, c.shape, c.known_ids())?);
+        }
+    }
+    let curve = |i: u32| precise[i as usize].as_ref();
+    let [a, mx, my] = moments(fr, &curve)?;
+    let c = [mx.div(a)?, my.div(a)?];
+    let tol = diameter_lower(fr) * 0.5f64.powi(bits as i32);
+    let mut centroid = [[0.0; 2]; 2];
+    let mut target = [0.0; 2];
+    for k in 0..2 {
+        // P + c with its rounding error; the bounds rounded outwards.
+        let abs = Ef::exact(origin[k]) + c[k];
+        let r = abs.radius();
+        let (lo, hi) = ((abs.v - r).next_down(), (abs.v + r).next_up());
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
+        if !(hi - lo <= tol) {
+            return None;
+        }
+        centroid[k] = [lo, hi];
+        target[k] = shortest_dyadic(lo, hi)?;
+    }
+    let (rho, holds) = radius_at(t, &fr.sources, target)?;
+    let inside = holds && {
+        let z = [
+            Ef::exact(target[0]) - Ef::exact(origin[0]),
+            Ef::exact(target[1]) - Ef::exact(origin[1]),
+        ];
+        fr.region.cycle_around(&fr.curves, &z)? == fr.cycle
+    };
+    Some(FastCg {
+        centroid,
+        target,
+        inside,
+        rho_after: inside.then_some(rho),
+    })
+}
+
+/// A lower bound of the diameter of P's cycle: the extent of its vertices
+/// (or a whole circle's diameter), from their approximations minus errors.
+fn diameter_lower(fr: &FastRegion) -> f64 {
+    let cyc = &fr.region.cycles[fr.cycle];
+    let mut lo = [f64::INFINITY; 2];
+    let mut hi = [f64::NEG_INFINITY; 2];
+    let mut diam: f64 = 0.0;
+    for pc in cyc {
+        let z = &fr.region.vertices[pc.from as usize].z;
+        for k in 0..2 {
+            lo[k] = lo[k].min(z[k].v + z[k].radius());
+            hi[k] = hi[k].max(z[k].v - z[k].radius());
+        }
+        if pc.from == pc.to {
+            if let Some((_, r2)) = fr.curves[pc.curve as usize].circle() {
+                diam = diam.max(2.0 * (r2.v - r2.radius()).max(0.0).sqrt() * (1.0 - 4.0 * U));
+            }
+        }
+    }
+    diam.max(hi[0] - lo[0]).max(hi[1] - lo[1]).max(0.0) * (1.0 - 4.0 * U)
+}
+
+/// Area and first moments [A, Mx, My] of P's cycle about P (the origin of
+/// the fast region's coordinates), by Green's theorem piece by piece. A
+/// segment u → w gives A = ½(u × w), Mx = (wy - uy)(ux² + ux wx + wx²)/6,
+/// My = -(wx - ux)(uy² + uy wy + wy²)/6. An arc is its chord (a segment)
+/// plus the circular segment between chord and arc, added for a disc
+/// (counter-clockwise arc), subtracted for a complement (clockwise: the
+/// counter-clockwise arc from w to u). A circular segment of sweep θ on a
+/// circle of centre c and radius r, chord d from its start to its end,
+/// has area ½ r² (θ - sin θ) and first moment area·c + (|d|²/12)(dy, -dx)
+/// (its centroid is 4 r sin³(θ/2) / (3(θ - sin θ)) from c towards the
+/// arc's middle, on the right of d, and r sin(θ/2) = |d|/2). Unlike the
+/// expansion about the centre (`geom::region_area`), nothing here is large
+/// and cancels: θ - sin θ is a short series in θ, and the error of θ
+/// enters through 1 - cos θ only.
+fn moments<'a>(fr: &FastRegion, curve: &impl Fn(u32) -> Option<&'a ClipCurve>) -> Option<[Ef; 3]> {
+    let zero = Ef::exact(0.0);
+    let (half, sixth, twelfth) = (
+        Ef::exact(0.5),
+        Ef::rounded(1.0 / 6.0),
+        Ef::rounded(1.0 / 12.0),
+    );
+    let (mut a, mut mx, mut my) = (zero, zero, zero);
+    let mut atan = Atan2::new();
+    for pc in &fr.region.cycles[fr.cycle] {
+        let here = curve(pc.curve)?;
+        let (u, w) = (vertex(fr, pc.from, curve), vertex(fr, pc.to, curve));
+        let ([ux, uy], [wx, wy]) = (u, w);
+        a = a + half * (ux * wy - uy * wx);
+        let qx = ux * ux + ux * wx + wx * wx;
+        let qy = uy * uy + uy * wy + wy * wy;
+        mx = mx + sixth * ((wy - uy) * qx);
+        my = my - sixth * ((wx - ux) * qy);
+        let Some((c, r2)) = here.circle() else {
+            continue;
+        };
+        let disc = here.shape == Sign::Negative;
+        let (s, e) = if disc { (u, w) } else { (w, u) };
+        let theta = ccw_angle(&c, pc.from == pc.to, &s, &e, &mut atan)?;
+        let seg = half * r2 * x_minus_sin(theta)?;
+        let d = [e[0] - s[0], e[1] - s[1]];
+        let l2 = twelfth * (d[0] * d[0] + d[1] * d[1]);
+        let (sx, sy) = (seg * c[0] + l2 * d[1], seg * c[1] - l2 * d[0]);
+        if disc {
+            (a, mx, my) = (a + seg, mx + sx, my + sy);
+        } else {
+            (a, mx, my) = (a - seg, mx - sx, my - sy);
+        }
+    }
+    Some([a, mx, my])
+}
+
+/// θ - sin θ for θ in (0, 2π], enclosed: the alternating series
+/// Σ_{k≥1} (-1)^(k+1) θ^(2k+1)/(2k+1)! at the approximation (its terms
+/// decrease from k = 3 on for θ ≤ 2π, so the remainder is below the last
+/// term), plus the input's uncertainty times the slope 1 - cos θ ≤
+/// min(2, θ²/2).
+fn x_minus_sin(x: Ef) -> Option<Ef> {
+    let v = x.v;
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
+    if !(v > 0.0 && v <= 6.3) {
+        return None;
+    }
+    let (xv, v2) = (Ef::exact(v), Ef::exact(v) * Ef::exact(v));
+    let mut term = xv * v2 * Ef::rounded(1.0 / 6.0);
+    let mut sum = term;
+    let mut k = 1;
+    loop {
+        k += 1;
+        let n = (2 * k * (2 * k + 1)) as f64;
+        term = -(term * v2 * Ef::rounded(1.0 / n));
+        sum = sum + term;
+        if k >= 3 && term.v.abs() + term.e < 1e-18 * sum.v.abs() {
+            break;
+        }
+        if k > 40 {
+            return None;
+        }
+    }
+    let top = v + x.radius();
+    let slope = (top * top / 2.0).min(2.0);
+    Some(Ef {
+        v: sum.v,
+        e: (sum.e + term.v.abs() + term.e + slope * x.radius()) * (1.0 + 4.0 * U),
+    })
+}
+
+/// A vertex of the cycle, enclosed tightly: an input point exactly; the
+/// meet of two curves by one Krawczyk step from the clip's enclosure E
+/// (`krawczyk`), or E itself when the step does not contract.
+fn vertex<'a>(fr: &FastRegion, v: u32, curve: &impl Fn(u32) -> Option<&'a ClipCurve>) -> [Ef; 2] {
+    let cv = &fr.region.vertices[v as usize];
+    match cv.key {
+        VertexKey::Meet { first, second, .. } => curve(first)
+            .zip(curve(second))
+            .and_then(|(c1, c2)| krawczyk(&c1.g, &c2.g, &cv.z))
+            .unwrap_or(cv.z),
+        VertexKey::Known(_) => cv.z,
+    }
+}
+
+/// The Krawczyk operator on the box B = E (centre ẑ = E's values, radii
+/// ε = E's error bounds), which holds a common zero of g1 and g2:
+/// K = ẑ - Y g(ẑ) + (I - Y J(B))(B - ẑ), with Y ≈ J(ẑ)⁻¹ in plain f64
+/// (any Y is valid) and J(B) the Jacobian over B: row i is ∇g_i(ẑ) =
+/// 2a_i ẑ + b_i, widened by 2|a_i| ε. The coefficients' error bounds are
+/// carried, so the statement covers the true curves. If K lies inside B,
+/// B holds exactly one common zero (Krawczyk), which is therefore E's
+/// vertex, and it lies in K: the centre ẑ - Y g(ẑ) (a Newton step) with
+/// radius |Y g(ẑ)|'s error + |I - Y J(B)| ε, about the coefficients'
+/// uncertainty over |∇g| instead of the general intersection's bound.
+fn krawczyk(g1: &ApproxCircle, g2: &ApproxCircle, e: &[Ef; 2]) -> Option<[Ef; 2]> {
+    let zhat = [Ef::exact(e[0].v), Ef::exact(e[1].v)];
+    let eps = [e[0].radius(), e[1].radius()];
+    let two = Ef::exact(2.0);
+    let row = |g: &ApproxCircle| {
+        let spread = 2.0 * (g.a.v.abs() + g.a.radius()) * (1.0 + 4.0 * U);
+        let at = |k: usize, b: Ef| {
+            let d = two * g.a * zhat[k] + b;
+            Ef {
+                v: d.v,
+                e: d.e + spread * eps[k],
+            }
+        };
+        [at(0, g.bx), at(1, g.by)]
+    };
+    let jac = [row(g1), row(g2)];
+    let res = [g1.eval(&zhat), g2.eval(&zhat)];
+    let det = jac[0][0].v * jac[1][1].v - jac[0][1].v * jac[1][0].v;
+    if !det.is_finite() || det == 0.0 {
+        return None;
+    }
+    let y = [
+        [jac[1][1].v / det, -jac[0][1].v / det],
+        [-jac[1][0].v / det, jac[0][0].v / det],
+    ];
+    let mut out = [Ef::exact(0.0); 2];
+    for k in 0..2 {
+        let (yk0, yk1) = (Ef::exact(y[k][0]), Ef::exact(y[k][1]));
+        let step = yk0 * res[0] + yk1 * res[1];
+        let mut spread = 0.0;
+        for j in 0..2 {
+            let id = Ef::exact(if j == k { 1.0 } else { 0.0 });
+            let m = id - (yk0 * jac[0][j] + yk1 * jac[1][j]);
+            spread += (m.v.abs() + m.radius()) * eps[j];
+        }
+        let centre = e[k].v - step.v;
+        let radius =
+            (step.radius() + spread * (1.0 + 4.0 * U) + U * centre.abs()) * (1.0 + 4.0 * U);
+        // K_k inside B_k: |centre - ẑ_k| + radius < ε_k.
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
+        if !((centre - e[k].v).abs() * (1.0 + 4.0 * U) + radius < eps[k]) {
+            return None;
+        }
+        out[k] = Ef {
+            v: centre,
+            e: radius,
+        };
+    }
+    Some(out)
+}
+
+/// The counter-clockwise angle from s to e about c, in (0, 2π]: 2π for
+/// a whole circle; atan2 of (cross, dot) when the cross product is
+/// certainly positive, 2π more when certainly negative.
+fn ccw_angle(c: &[Ef; 2], whole: bool, s: &[Ef; 2], e: &[Ef; 2], atan: &mut Atan2) -> Option<Ef> {
+    let two_pi = Ef::rounded(2.0 * PI);
+    if whole {
+        return Some(two_pi);
+    }
+    let (sx, sy, ex, ey) = (s[0] - c[0], s[1] - c[1], e[0] - c[0], e[1] - c[1]);
+    let cross = sx * ey - sy * ex;
+    let dot = sx * ex + sy * ey;
+    let theta = atan.enclose(cross, dot)?;
+    match cross.sign()? {
+        Sign::Positive => Some(theta),
+        Sign::Negative => Some(theta + two_pi),
+        Sign::Zero => None,
+    }
+}
+
+/// atan2 of enclosed (y, x) off the branch line y = 0, enclosed: MPFR's
+/// correctly rounded atan2 at the approximations (error ≤ ½ ulp ≤ u|θ|),
+/// plus the motion of the true point, at most δ = |(e_y, e_x)| away from
+/// it: |∇ atan2| = 1/|(x, y)| ≤ 1/(ρ - δ) on that disc (ρ = |(y, x)|),
+/// so the angle moves at most δ/(ρ - δ).
+struct Atan2 {
+    y: Float,
+    x: Float,
+}
+
+impl Atan2 {
+    fn new() -> Atan2 {
+        Atan2 {
+            y: Float::new(53),
+            x: Float::new(53),
+        }
+    }
+
+    fn enclose(&mut self, y: Ef, x: Ef) -> Option<Ef> {
+        let delta = y.radius().hypot(x.radius()) * (1.0 + 4.0 * U);
+        let rho = y.v.hypot(x.v) * (1.0 - 4.0 * U);
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
+        if !(rho > 2.0 * delta) || y.sign()? == Sign::Zero {
+            return None;
+        }
+        self.y.assign(y.v);
+        self.x.assign(x.v);
+        self.y.atan2_mut(&self.x);
+        let v = self.y.to_f64();
+        let motion = delta / (rho - delta) * (1.0 + 4.0 * U);
+        Some(Ef {
+            v,
+            e: motion + 2.0 * U * v.abs(),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn x_minus_sin_is_enclosed() {
+        for x in [1e-3, 0.1, 0.5, 1.0, 2.0, PI, 5.0, 2.0 * PI] {
+            let h = x_minus_sin(Ef::exact(x)).unwrap();
+            let want = x - x.sin();
+            assert!((h.v - want).abs() <= h.radius() + 4.0 * U * want, "{x}");
+            assert!(h.radius() <= 1e-14 * want, "{x}: {h:?}");
+        }
+        // θ³/6 for small θ, to full relative precision.
+        let h = x_minus_sin(Ef::exact(1e-3)).unwrap();
+        assert!((h.v / (1e-9 / 6.0) - 1.0).abs() < 1e-6);
+        assert!(x_minus_sin(Ef::exact(0.0)).is_none());
+    }
+
+    #[test]
+    fn atan2_enclosures_contain_the_angle() {
+        let mut a = Atan2::new();
+        let th = a.enclose(Ef::exact(1.0), Ef::exact(1.0)).unwrap();
+        let q = std::f64::consts::FRAC_PI_4;
+        assert!((th.v - q).abs() <= th.radius() && th.radius() < 1e-15);
+        // An uncertain point near the branch line is refused.
+        assert!(a
+            .enclose(Ef { v: 1e-20, e: 1e-19 }, Ef::exact(-1.0))
+            .is_none());
+        // The enclosure grows with the inputs' uncertainty.
+        let wide = a.enclose(Ef { v: 1.0, e: 1e-6 }, Ef::exact(0.0)).unwrap();
+        assert!((wide.v - std::f64::consts::FRAC_PI_2).abs() < 1e-15 && wide.e > 1e-6);
+    }
+}
