@@ -120,7 +120,7 @@ pub fn shortest_dyadic_between(lo: &Rational, hi: &Rational) -> Option<Rational>
             Rational::from(1) >> (-e) as u32
         };
         let k = Rational::from(lo / &step).ceil();
-        let x = Rational::from(k * &step);
+        let x = k * &step;
         if x <= *hi {
             return Some(x);
         }
@@ -136,7 +136,7 @@ mod tests {
     fn decomposition_is_exact_and_odd() {
         for x in [1.0, -0.75, 0.1, 3.0e300, -5e-324, 2f64.powi(-1022), 6.0] {
             let d = Dyadic::of(x).unwrap();
-            assert_eq!(d.m % 2 != 0, true, "{x}");
+            assert!(d.m % 2 != 0, "{x}");
             let v = if d.e >= 0 {
                 Rational::from(d.m) << d.e as u32
             } else {

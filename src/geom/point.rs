@@ -69,6 +69,18 @@ pub struct Homogeneous {
 }
 
 impl Homogeneous {
+    /// The homogeneous form of an f64 point without rationals: W = 2^s
+    /// with the least s making both coordinates integers (`exact::dyadic`),
+    /// the same triple as [`Homogeneous::of`] gives.
+    pub fn of_f64(p: [f64; 2]) -> Option<Homogeneous> {
+        let ([x, y], s) = crate::exact::dyadic::common_scale(p)?;
+        Some(Homogeneous {
+            x,
+            y,
+            w: Integer::from(1) << s,
+        })
+    }
+
     pub fn of(p: &Point) -> Homogeneous {
         let w = Integer::from(p.x.denom().lcm_ref(p.y.denom()));
         let x = Integer::from(&w / p.x.denom()) * p.x.numer();
@@ -296,7 +308,7 @@ impl PointSet {
     pub fn homogeneous(&self, i: u32) -> Homogeneous {
         match self.exact.get(i as usize).and_then(|e| e.as_ref()) {
             Some(e) => e.hom.clone(),
-            None => Homogeneous::of(&self.point(i)),
+            None => Homogeneous::of_f64(self.approx(i)).expect("stored f64 coordinates are finite"),
         }
     }
 

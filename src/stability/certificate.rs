@@ -6,29 +6,32 @@
 //! constraint set, and the target's distance to the constraint curves (its
 //! stability radius after the move) lies in `clearance`.
 //!
-//! The checker uses exact rational arithmetic only (no filter, no float):
+//! The checker uses exact arithmetic only (rationals and integers; no
+//! filter, no float):
 //! 1. `node`: the node is a vertex of the Delaunay triangulation of the points;
 //! 2. `constraints`: the listed constraints are exactly the node's
 //!    constraints recomputed from that triangulation (none dropped, none added);
 //! 3. `strict`: every constraint is strictly positive at the target;
 //! 4. `star`: with the node moved, its triangles are counter-clockwise, every
 //!    edge of its star is strictly locally Delaunay and, for a hull node,
-//!    the hull stays strictly convex there (plain rational determinants,
-//!    `orient_rational` / `incircle_rational`, independent of the filtered
-//!    predicates);
+//!    the hull stays strictly convex there (integer determinants on
+//!    homogeneous coordinates, `orient_exact` / `incircle_exact`: no
+//!    filter, no float);
 //! 5. `retriangulation` (full check only): the Delaunay triangulation of the
 //!    moved set has the same triangles;
-//! 6. `clearance`: lo ≤ ρ(target) ≤ hi, decided exactly by squaring (no
-//!    square root is evaluated).
+//! 6. `clearance`: lo ≤ ρ(target) ≤ hi, decided exactly by squaring, in
+//!    integers (no square root, no division).
 
 use super::constraints::{constraints, neighbourhood, Constraint};
 use super::relocate::Relocation;
+use crate::exact::Sign;
 use crate::geom::gcircle::GCircle;
-use crate::geom::predicates::{incircle_rational, orient_rational};
+use crate::geom::point::Homogeneous;
+use crate::geom::predicates::{incircle_exact, orient_exact};
 use crate::geom::{Point, PointSet};
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
-use rug::Rational;
+use rug::{Integer, Rational};
 use std::cmp::Ordering;
 
 #[derive(Clone, Debug, PartialEq)]
@@ -212,8 +215,11 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
         },
     );
 
-    let q = &cert.target;
-    let failing = cert.constraints.iter().position(|c| value_at(&c.g, q) <= 0);
+    let q = &Homogeneous::of(&cert.target);
+    let failing = cert
+        .constraints
+        .iter()
+        .position(|c| value_hom(&c.g, q) <= 0);
     report.push(
         "strict",
         failing.is_none(),
@@ -258,48 +264,60 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
     report
 }
 
-/// g(q) exactly.
-fn value_at(g: &GCircle, q: &Point) -> Rational {
-    let r2 = Rational::from(q.x.square_ref()) + Rational::from(q.y.square_ref());
-    r2 * &g.a + Rational::from(&q.x * &g.bx) + Rational::from(&q.y * &g.by) + &g.c
-}
-
-/// Compares the distance from q to the curve g = 0 with r ≥ 0, exactly.
-/// Line: d² = g(q)² / |β|². Circle with centre m = -β/(2α), t = r_c² =
-/// |m|² - γ/α and s = |q - m|²: d = √big - √small with {big, small} =
-/// {s, t}, and d ≥ r ⟺ big - small - r² ≥ 2r√small ⟺ L := big - small -
-/// r² ≥ 0 and L² ≥ 4r²·small.
-pub fn distance_cmp(g: &GCircle, q: &Point, r: &Rational) -> Ordering {
-    let r2 = Rational::from(r.square_ref());
+/// Compares the distance from q = (X, Y)/W to the curve g = 0 with
+/// r = n/d ≥ 0, exactly, in integers. Line: d² = g(q)²/|β|², and
+/// G = W² g(q) is an integer: compare G² d² with n² |β|² W⁴. Circle with
+/// centre m = -β/(2α), t = r_c² = |m|² - γ/α and s = |q - m|²: times
+/// 4α²W² (positive), S = |2αX + βW|², T = (|β|² - 4αγ) W², and r²
+/// becomes R = 4α²W² r². Then d = √s - √t up to sign, with {big, small} =
+/// {S, T}: d ≥ r ⟺ L := big - small - R ≥ 0 and L² ≥ 4R·small (times d²
+/// throughout to stay in integers).
+pub fn distance_cmp(g: &GCircle, q: &Homogeneous, r: &Rational) -> Ordering {
+    let (n2, d2) = (
+        Integer::from(r.numer().square_ref()),
+        Integer::from(r.denom().square_ref()),
+    );
+    let w2 = Integer::from(q.w.square_ref());
     if g.a == 0 {
-        let v = value_at(g, q);
-        let n2 = Rational::from(g.bx.square_ref()) + Rational::from(g.by.square_ref());
-        return Rational::from(v.square_ref()).cmp(&(r2 * n2));
+        let v = value_hom(g, q);
+        let b2 = Integer::from(g.bx.square_ref()) + Integer::from(g.by.square_ref());
+        let lhs = Integer::from(v.square_ref()) * &d2;
+        let rhs = n2 * b2 * Integer::from(w2.square_ref());
+        return lhs.cmp(&rhs);
     }
-    let a = Rational::from(&g.a);
-    let mx = Rational::from(-&g.bx) / Rational::from(&a * 2u32);
-    let my = Rational::from(-&g.by) / Rational::from(&a * 2u32);
-    let t = Rational::from(mx.square_ref()) + Rational::from(my.square_ref())
-        - Rational::from(&g.c) / &a;
-    let s = Rational::from(&q.x - &mx).square() + Rational::from(&q.y - &my).square();
+    let two_a = Integer::from(&g.a << 1);
+    let ex = Integer::from(&two_a * &q.x) + Integer::from(&g.bx * &q.w);
+    let ey = Integer::from(&two_a * &q.y) + Integer::from(&g.by * &q.w);
+    let s = (Integer::from(ex.square_ref()) + Integer::from(ey.square_ref())) * &d2;
+    let disc = Integer::from(g.bx.square_ref()) + Integer::from(g.by.square_ref())
+        - Integer::from(&g.a * &g.c) * 4u32;
+    let t = disc * &w2 * &d2;
+    let rr = Integer::from(two_a.square_ref()) * &w2 * n2;
     let (big, small) = if s >= t { (s, t) } else { (t, s) };
-    let l = Rational::from(&big - &small) - &r2;
+    let l = Integer::from(&big - &small) - &rr;
     if l < 0 {
         return Ordering::Less;
     }
-    let lhs = Rational::from(l.square_ref());
-    let rhs = r2 * small * 4u32;
+    let lhs = Integer::from(l.square_ref());
+    let rhs = rr * small * 4u32;
     lhs.cmp(&rhs)
+}
+
+/// W² g(q) for q = (X, Y)/W: an integer with the sign of g(q).
+fn value_hom(g: &GCircle, q: &Homogeneous) -> Integer {
+    let lift = Integer::from(q.x.square_ref()) + Integer::from(q.y.square_ref());
+    let lin = Integer::from(&g.bx * &q.x) + Integer::from(&g.by * &q.y);
+    Integer::from(&g.a * &lift) + lin * &q.w + Integer::from(&g.c * &q.w) * &q.w
 }
 
 /// The star of v with v moved to q: triangles counter-clockwise, star
 /// edges strictly locally Delaunay, hull strictly convex at v.
-fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
+fn star_check(t: &Triangulation, v: u32, q: &Homogeneous) -> Result<(), String> {
     let pt = |u: u32| {
         if u == v {
             q.clone()
         } else {
-            t.points().point(u)
+            t.points().homogeneous(u)
         }
     };
     let link = t.neighbours(v);
@@ -310,7 +328,7 @@ fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
         if a == GHOST || b == GHOST {
             continue;
         }
-        if orient_rational(q, &pt(a), &pt(b)) <= 0 {
+        if orient_exact(q, &pt(a), &pt(b)) != Sign::Positive {
             return Err(format!(
                 "triangle ({v}, {a}, {b}) is not counter-clockwise after the move"
             ));
@@ -321,7 +339,7 @@ fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
             if w == GHOST {
                 continue;
             }
-            if incircle_rational(&pt(x), &pt(y), &pt(z), &pt(w)) >= 0 {
+            if incircle_exact(&pt(x), &pt(y), &pt(z), &pt(w)) != Sign::Negative {
                 return Err(format!(
                     "edge ({x}, {y}) is not strictly locally Delaunay after the move"
                 ));
@@ -337,7 +355,7 @@ fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
                 hull[(i + d + 1) % n],
                 hull[(i + d + 2) % n],
             );
-            if orient_rational(&pt(a), &pt(b), &pt(c)) <= 0 {
+            if orient_exact(&pt(a), &pt(b), &pt(c)) != Sign::Positive {
                 return Err(format!(
                     "the hull is not strictly convex at {b} after the move"
                 ));
