@@ -15,8 +15,8 @@
 //! 4. `star`: with the node moved, its triangles are counter-clockwise, every
 //!    edge of its star is strictly locally Delaunay and, for a hull node,
 //!    the hull stays strictly convex there (integer determinants on
-//!    homogeneous coordinates, `orient_exact` / `incircle_exact`: no
-//!    filter, no float);
+//!    homogeneous coordinates, `orient_exact` and `incircle_sign` written
+//!    out below: no filter, no float);
 //! 5. `retriangulation` (full check only): the Delaunay triangulation of the
 //!    moved set has the same triangles;
 //! 6. `clearance`: lo ≤ ρ(target) ≤ hi, decided exactly by squaring, in
@@ -27,7 +27,7 @@ use super::relocate::Relocation;
 use crate::exact::Sign;
 use crate::geom::gcircle::GCircle;
 use crate::geom::point::Homogeneous;
-use crate::geom::predicates::{incircle_exact, orient_exact};
+use crate::geom::predicates::orient_exact;
 use crate::geom::{Point, PointSet};
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
@@ -198,17 +198,24 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
     );
 
     let mut want: Vec<GCircle> = constraints(t, &nb).into_iter().map(|c| c.g).collect();
-    let mut have: Vec<GCircle> = cert.constraints.iter().map(|c| c.g.clone()).collect();
+    let mut have: Vec<&GCircle> = cert.constraints.iter().map(|c| &c.g).collect();
     let order =
         |g: &GCircle, h: &GCircle| (&g.a, &g.bx, &g.by, &g.c).cmp(&(&h.a, &h.bx, &h.by, &h.c));
     want.sort_by(order);
-    have.sort_by(order);
-    let missing = want.iter().filter(|g| !have.contains(g)).count();
-    let extra = have.iter().filter(|g| !want.contains(g)).count();
+    have.sort_by(|g, h| order(g, h));
+    let same = want.len() == have.len() && want.iter().zip(&have).all(|(g, h)| g == *h);
+    let (missing, extra) = if same {
+        (0, 0)
+    } else {
+        (
+            want.iter().filter(|g| !have.contains(g)).count(),
+            have.iter().filter(|g| !want.contains(&***g)).count(),
+        )
+    };
     report.push(
         "constraints",
-        want == have,
-        if want == have {
+        same,
+        if same {
             format!("the {} constraints are the node's", want.len())
         } else {
             format!("{missing} of the node's constraints missing, {extra} not the node's (of {} listed)", have.len())
@@ -310,15 +317,55 @@ fn value_hom(g: &GCircle, q: &Homogeneous) -> Integer {
     Integer::from(&g.a * &lift) + lin * &q.w + Integer::from(&g.c * &q.w) * &q.w
 }
 
+/// incircle(a, b, c, d) in integers, written out here for the checker:
+/// the points on one denominator W = lcm of theirs (X' = X·W/W_i), d
+/// translated to the origin, then the 3×3 determinant of rows
+/// (x, y, x² + y²) of a - d, b - d, c - d (positive when d is inside the
+/// circle of the counter-clockwise a, b, c; scaling by W > 0 keeps the
+/// sign).
+fn incircle_sign(a: &Homogeneous, b: &Homogeneous, c: &Homogeneous, d: &Homogeneous) -> Sign {
+    let mut w = a.w.clone();
+    for p in [b, c, d] {
+        if p.w != w {
+            w.lcm_mut(&p.w);
+        }
+    }
+    let on_w = |p: &Homogeneous| {
+        if p.w == w {
+            [p.x.clone(), p.y.clone()]
+        } else {
+            let f = Integer::from(w.div_exact_ref(&p.w));
+            [Integer::from(&p.x * &f), Integer::from(&p.y * &f)]
+        }
+    };
+    let dd = on_w(d);
+    let row = |p: &Homogeneous| {
+        let [x, y] = on_w(p);
+        let (x, y) = (x - &dd[0], y - &dd[1]);
+        let l = Integer::from(x.square_ref()) + Integer::from(y.square_ref());
+        [x, y, l]
+    };
+    let [r0, r1, r2] = [row(a), row(b), row(c)];
+    let minor =
+        |i: usize, j: usize| Integer::from(&r1[i] * &r2[j]) - Integer::from(&r1[j] * &r2[i]);
+    let det = Integer::from(&r0[0] * &minor(1, 2)) - Integer::from(&r0[1] * &minor(0, 2))
+        + Integer::from(&r0[2] * &minor(0, 1));
+    Sign::of_ordering(det.cmp0())
+}
+
 /// The star of v with v moved to q: triangles counter-clockwise, star
 /// edges strictly locally Delaunay, hull strictly convex at v.
 fn star_check(t: &Triangulation, v: u32, q: &Homogeneous) -> Result<(), String> {
+    // Each point's homogeneous form once (the star's points recur).
+    let cache = std::cell::RefCell::new(vec![(v, q.clone())]);
     let pt = |u: u32| {
-        if u == v {
-            q.clone()
-        } else {
-            t.points().homogeneous(u)
+        let mut c = cache.borrow_mut();
+        if let Some((_, h)) = c.iter().find(|(id, _)| *id == u) {
+            return h.clone();
         }
+        let h = t.points().homogeneous(u);
+        c.push((u, h.clone()));
+        h
     };
     let link = t.neighbours(v);
     let k = link.len();
@@ -333,13 +380,16 @@ fn star_check(t: &Triangulation, v: u32, q: &Homogeneous) -> Result<(), String> 
                 "triangle ({v}, {a}, {b}) is not counter-clockwise after the move"
             ));
         }
-        // Edges of the triangle (v, a, b): each with the apex across it.
-        for (x, y, z) in [(v, a, b), (a, b, v), (b, v, a)] {
+        // The spoke (v, a) and the limit edge (a, b) of the triangle
+        // (v, a, b), each with the apex across it; the spoke (b, v) is
+        // the next triangle's (v, b), and local Delaunayhood of an edge is
+        // the same test from either side.
+        for (x, y, z) in [(v, a, b), (a, b, v)] {
             let Some(w) = apex(y, x) else { continue };
             if w == GHOST {
                 continue;
             }
-            if incircle_exact(&pt(x), &pt(y), &pt(z), &pt(w)) != Sign::Negative {
+            if incircle_sign(&pt(x), &pt(y), &pt(z), &pt(w)) != Sign::Negative {
                 return Err(format!(
                     "edge ({x}, {y}) is not strictly locally Delaunay after the move"
                 ));
