@@ -8,6 +8,7 @@ use common::*;
 use proptest::prelude::*;
 use rug::Rational;
 use sadr::exact::Sign;
+use sadr::geom::predicates::{incircle_dyadic, orient_dyadic};
 use sadr::geom::{Point, PointSet};
 
 /// orient and incircle straight from the definitions, in rug rationals.
@@ -38,6 +39,12 @@ fn incircle_rat(a: &Point, b: &Point, c: &Point, d: &Point) -> Sign {
 fn check_all(points: &[Point]) {
     let set = PointSet::from_points(points.to_vec()).expect("valid");
     let n = points.len() as u32;
+    // The fixed-width integer predicates, where the points are f64s.
+    let f = |i: u32| {
+        let p = &points[i as usize];
+        let a = p.approx();
+        (Point::from_f64(a[0], a[1]).as_ref() == Some(p)).then_some(a)
+    };
     for a in 0..n {
         for b in 0..n {
             for c in 0..n {
@@ -52,6 +59,11 @@ fn check_all(points: &[Point]) {
                     "orient {a} {b} {c} of {points:?}"
                 );
                 assert_eq!(set.orient_reference(a, b, c), expected);
+                if let (Some(x), Some(y), Some(z)) = (f(a), f(b), f(c)) {
+                    if let Some(sign) = orient_dyadic(x, y, z) {
+                        assert_eq!(sign, expected, "orient_dyadic {a} {b} {c}");
+                    }
+                }
                 for d in 0..n {
                     let expected = incircle_rat(
                         &points[a as usize],
@@ -65,6 +77,11 @@ fn check_all(points: &[Point]) {
                         "incircle {a} {b} {c} {d} of {points:?}"
                     );
                     assert_eq!(set.incircle_reference(a, b, c, d), expected);
+                    if let (Some(x), Some(y), Some(z), Some(w)) = (f(a), f(b), f(c), f(d)) {
+                        if let Some(sign) = incircle_dyadic(x, y, z, w) {
+                            assert_eq!(sign, expected, "incircle_dyadic {a} {b} {c} {d}");
+                        }
+                    }
                 }
             }
         }
@@ -183,4 +200,32 @@ proptest! {
         pts.extend(xs[3..].iter().map(|&x| Point::new(Rational::from((x, 3)), Rational::from((x * x, 9)))));
         check_all(&pts);
     }
+}
+
+#[test]
+fn dyadic_predicates_decide_near_degenerate_inputs() {
+    let p = |x: f64, y: f64| Point::from_f64(x, y).expect("finite");
+    // c one ulp above, on, and below the line through a and b.
+    let (a, b) = ([0.1, 0.1], [0.7, 0.7]);
+    for (c, want) in [
+        ([0.3, 0.3f64.next_up()], Sign::Positive),
+        ([0.3, 0.3], Sign::Zero),
+        ([0.3, 0.3f64.next_down()], Sign::Negative),
+    ] {
+        let expected = orient_rat(&p(a[0], a[1]), &p(b[0], b[1]), &p(c[0], c[1]));
+        assert_eq!(expected, want);
+        assert_eq!(orient_dyadic(a, b, c), Some(want));
+    }
+    // The unit circle through three of its points, and a fourth on it,
+    // just inside and just outside.
+    let (a, b, c) = ([1.0, 0.0], [0.0, 1.0], [-1.0, 0.0]);
+    for (d, want) in [
+        ([0.0, -1.0], Sign::Zero),
+        ([0.0, 1f64.next_down()], Sign::Positive),
+        ([0.0, -(1f64.next_up())], Sign::Negative),
+    ] {
+        assert_eq!(incircle_dyadic(a, b, c, d), Some(want));
+    }
+    // Beyond 512 bits: left to the caller's other path.
+    assert_eq!(incircle_dyadic([1e-300, 0.0], b, c, [1e300, 0.0]), None);
 }

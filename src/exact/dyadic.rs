@@ -4,6 +4,7 @@
 //! coefficients) are integer arithmetic with no rational, no gcd and no
 //! division. This is how exact results for f64 inputs are built cheaply.
 
+use super::wide::Wide;
 use rug::{Integer, Rational};
 
 /// x = m·2^e with m odd, or m = 0 (then e is irrelevant).
@@ -50,11 +51,33 @@ impl Dyadic {
         }
     }
 
+    /// x·2^s in N fixed-width limbs (`exact::wide`; exact when it fits).
+    pub fn wide<const N: usize>(self, s: u32) -> Wide<N> {
+        Wide::of_scaled(self.m, (self.e + s as i32) as u32)
+    }
+
     /// x·2^s as an integer; s must be at least [`Dyadic::scale`].
     pub fn scaled(self, s: u32) -> Integer {
         let shift = (self.e + s as i32) as u32;
         Integer::from(self.m) << shift
     }
+}
+
+/// The values as dyadics with their common scale s (the least s ≥ 0 with
+/// every x_i·2^s an integer) and a bound B with |x_i·2^s| < 2^B.
+pub fn on_common_scale<const N: usize>(xs: [f64; N]) -> Option<([Dyadic; N], u32, u32)> {
+    let mut d = [Dyadic { m: 0, e: 0 }; N];
+    for (k, &x) in xs.iter().enumerate() {
+        d[k] = Dyadic::of(x)?;
+    }
+    let s = d.iter().map(|v| v.scale()).max().unwrap_or(0);
+    let bits = d
+        .iter()
+        .filter(|v| v.m != 0)
+        .map(|v| (64 - v.m.unsigned_abs().leading_zeros()) as i64 + v.e as i64 + s as i64)
+        .max()
+        .unwrap_or(0);
+    Some((d, s, bits.max(0) as u32))
 }
 
 /// The values on their common scale: (x_i·2^s, s) with the least s ≥ 0

@@ -3,7 +3,8 @@
 //! - [`rational`]: exact parsing and printing of rationals (`rug::Rational`),
 //!   the nearest-f64 approximation that travels beside every exact value.
 //! - [`dyadic`]: f64 values as exact integers on a common power-of-two
-//!   scale (cheap exact constructions from f64 inputs).
+//!   scale (cheap exact constructions from f64 inputs); [`wide`]: fixed-width
+//!   stack integers for the short polynomials over them.
 //! - [`filter`]: an f64 value with a proven bound on its distance to the
 //!   exact value it approximates; it decides a sign when the bound allows,
 //!   and says "undecided" otherwise (then exact arithmetic decides).
@@ -14,6 +15,7 @@ pub mod filter;
 pub mod interval;
 pub mod oneroot;
 pub mod rational;
+pub mod wide;
 
 pub use filter::Ef;
 pub use interval::Interval;

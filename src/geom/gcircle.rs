@@ -9,10 +9,12 @@
 
 use super::point::Homogeneous;
 use super::Point;
-use crate::exact::dyadic::common_scale;
+use crate::exact::dyadic::{common_scale, on_common_scale};
 use crate::exact::oneroot::{sign_one, OneRoot, RootPoint};
+use crate::exact::wide::Wide;
 use crate::exact::{Ef, Sign};
 use rug::{Integer, Rational};
+use std::ops::{Add, Mul, Neg, Shl, Sub};
 
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct GCircle {
@@ -48,6 +50,54 @@ fn det3(m: [[&Integer; 3]; 3]) -> Integer {
     };
     Integer::from(m[0][0] * &minor(1, 2, 1, 2)) - Integer::from(m[0][1] * &minor(1, 2, 0, 2))
         + Integer::from(m[0][2] * &minor(1, 2, 0, 1))
+}
+
+/// Integers for the coefficient formulas: rug's, or fixed-width ones.
+trait Ring:
+    Clone
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Shl<u32, Output = Self>
+    + Neg<Output = Self>
+{
+}
+impl<T> Ring for T where
+    T: Clone
+        + Add<Output = T>
+        + Sub<Output = T>
+        + Mul<Output = T>
+        + Shl<u32, Output = T>
+        + Neg<Output = T>
+{
+}
+
+/// (a, bx, by, c) of incircle(p1, p2, p3, q) from the points' scaled
+/// integer coordinates [X1, Y1, X2, Y2, X3, Y3] (see
+/// `GCircle::incircle_of_f64`): a = -det[X Y 1] 2^2s, bx = -det[Y L 1] 2^s,
+/// by = det[X L 1] 2^s, c = det[X Y L].
+fn incircle_coefficients<T: Ring>(v: [T; 6], s: u32) -> [T; 4] {
+    let [x1, y1, x2, y2, x3, y3] = v;
+    let lift = |x: &T, y: &T| x.clone() * x.clone() + y.clone() * y.clone();
+    let (l1, l2, l3) = (lift(&x1, &y1), lift(&x2, &y2), lift(&x3, &y3));
+    let d = |u: &T, w: &T| u.clone() - w.clone();
+    let (dx2, dx3, dy2, dy3) = (d(&x2, &x1), d(&x3, &x1), d(&y2, &y1), d(&y3, &y1));
+    let (dl2, dl3) = (d(&l2, &l1), d(&l3, &l1));
+    let cross = |a: &T, b: &T, c: &T, e: &T| a.clone() * b.clone() - c.clone() * e.clone();
+    let m0 = cross(&dy2, &dl3, &dy3, &dl2); // det[Y L 1]
+    let m1 = cross(&dx2, &dl3, &dx3, &dl2); // det[X L 1]
+    let m2 = cross(&dx2, &dy3, &dx3, &dy2); // det[X Y 1]
+                                            // det[X Y L] along the lift column.
+    let m3 = l1 * cross(&x2, &y3, &x3, &y2) - l2 * cross(&x1, &y3, &x3, &y1)
+        + l3 * cross(&x1, &y2, &x2, &y1);
+    [-(m2 << (2 * s)), -(m0 << s), m1 << s, m3]
+}
+
+/// (bx, by, c) of orient(p1, p2, q) from scaled [X1, Y1, X2, Y2].
+fn orient_coefficients<T: Ring>(v: [T; 4], s: u32) -> [T; 3] {
+    let [x1, y1, x2, y2] = v;
+    let c = x1.clone() * y2.clone() - y1.clone() * x2.clone();
+    [(y1 - y2) << s, (x2 - x1) << s, c]
 }
 
 impl GCircle {
@@ -88,34 +138,36 @@ impl GCircle {
     /// are (a' 2^2s, bx' 2^s, by' 2^s, c') with the primed minors in
     /// scaled coordinates. Each 3×3 minor with a column of ones is a 2×2
     /// determinant of differences.
+    ///
+    /// With |X|, |Y| < 2^B the coefficients are below 2^(2B+3+2s) (a),
+    /// 2^(3B+4+s) (b) and 2^(4B+4) (c): when that fits, the arithmetic is
+    /// done in fixed-width integers on the stack (`exact::wide`, exact
+    /// modulo 2^(64N), so exact for results of known size), else in rug.
     pub fn incircle_of_f64(p: [[f64; 2]; 3]) -> Option<GCircle> {
-        let ([x1, y1, x2, y2, x3, y3], s) =
-            common_scale([p[0][0], p[0][1], p[1][0], p[1][1], p[2][0], p[2][1]])?;
-        let lift = |x: &Integer, y: &Integer| Integer::from(x.square_ref()) + y.square_ref();
-        let (l1, l2, l3) = (lift(&x1, &y1), lift(&x2, &y2), lift(&x3, &y3));
-        let d = |u: &Integer, v: &Integer| Integer::from(u - v);
-        let (dx2, dx3, dy2, dy3) = (d(&x2, &x1), d(&x3, &x1), d(&y2, &y1), d(&y3, &y1));
-        let (dl2, dl3) = (d(&l2, &l1), d(&l3, &l1));
-        let cross = |a: &Integer, b: &Integer, c: &Integer, e: &Integer| {
-            Integer::from(a * b) - Integer::from(c * e)
+        let (d, s, b) = on_common_scale([p[0][0], p[0][1], p[1][0], p[1][1], p[2][0], p[2][1]])?;
+        let need = (2 * b + 3 + 2 * s).max(3 * b + 4 + s).max(4 * b + 4) + 1;
+        let [a, bx, by, c] = if need <= 320 {
+            incircle_coefficients(d.map(|v| v.wide::<5>(s)), s).map(Wide::to_integer)
+        } else if need <= 512 {
+            incircle_coefficients(d.map(|v| v.wide::<8>(s)), s).map(Wide::to_integer)
+        } else {
+            incircle_coefficients(d.map(|v| v.scaled(s)), s)
         };
-        let m0 = cross(&dy2, &dl3, &dy3, &dl2); // det[Y L 1]
-        let m1 = cross(&dx2, &dl3, &dx3, &dl2); // det[X L 1]
-        let m2 = cross(&dx2, &dy3, &dx3, &dy2); // det[X Y 1]
-                                                // det[X Y L] along the lift column.
-        let m3 = Integer::from(&l1 * &cross(&x2, &y3, &x3, &y2))
-            - Integer::from(&l2 * &cross(&x1, &y3, &x3, &y1))
-            + Integer::from(&l3 * &cross(&x1, &y2, &x2, &y1));
-        GCircle::new(-(m2 << (2 * s)), -(m0 << s), m1 << s, m3)
+        GCircle::new(a, bx, by, c)
     }
 
     /// `orient_of` for f64 points on their common scale 2^s: bx = Y1 - Y2,
-    /// by = X2 - X1 (scale 2^-s) and c = X1 Y2 - Y1 X2 (2^-2s), times 2^2s.
+    /// by = X2 - X1 (scale 2^-s) and c = X1 Y2 - Y1 X2 (2^-2s), times 2^2s;
+    /// below 2^(B+1+s) and 2^(2B+1) for |X|, |Y| < 2^B (fixed width when
+    /// that fits, as in `incircle_of_f64`).
     pub fn orient_of_f64(p: [[f64; 2]; 2]) -> Option<GCircle> {
-        let ([x1, y1, x2, y2], s) = common_scale([p[0][0], p[0][1], p[1][0], p[1][1]])?;
-        let bx = Integer::from(&y1 - &y2) << s;
-        let by = Integer::from(&x2 - &x1) << s;
-        let c = Integer::from(&x1 * &y2) - Integer::from(&y1 * &x2);
+        let (d, s, b) = on_common_scale([p[0][0], p[0][1], p[1][0], p[1][1]])?;
+        let need = (b + 1 + s).max(2 * b + 1) + 1;
+        let [bx, by, c] = if need <= 256 {
+            orient_coefficients(d.map(|v| v.wide::<4>(s)), s).map(Wide::to_integer)
+        } else {
+            orient_coefficients(d.map(|v| v.scaled(s)), s)
+        };
         GCircle::new(Integer::new(), bx, by, c)
     }
 
@@ -547,6 +599,10 @@ mod tests {
             [5e-324, -1.0],
             [0.3333333333333333, 0.5],
             [-2.0, -2.0],
+            [0.123456789, 0.987654321],
+            [0.30001, -0.7],
+            [1e-12, 3e-3],
+            [0.5000000000000001, 0.25],
         ];
         let hf = |q: [f64; 2]| Homogeneous::of(&Point::from_f64(q[0], q[1]).unwrap());
         for a in pts {

@@ -17,6 +17,8 @@
 //!   through a, b, c taken counter-clockwise.
 
 use super::point::{Homogeneous, Point, PointSet};
+use crate::exact::dyadic::on_common_scale;
+use crate::exact::wide::Wide;
 use crate::exact::{Ef, Sign};
 use robust::Coord;
 use rug::{Integer, Rational};
@@ -204,4 +206,45 @@ pub fn incircle_rational(a: &Point, b: &Point, c: &Point, d: &Point) -> Rational
     // Expansion along the first row.
     Rational::from(&r0[0] * &minor(1, 2)) - Rational::from(&r0[1] * &minor(0, 2))
         + Rational::from(&r0[2] * &minor(0, 1))
+}
+
+/// orient(a, b, c) = (b - a) × (c - a) of f64 points, exactly, in
+/// fixed-width integers on their common scale (`exact::dyadic`, `wide`):
+/// no filter, no float decides. Below 2^(2B+3) for |X|, |Y| < 2^B; `None`
+/// when that does not fit 256 bits.
+pub fn orient_dyadic(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> Option<Sign> {
+    let (d, s, bits) = on_common_scale([a[0], a[1], b[0], b[1], c[0], c[1]])?;
+    if 2 * bits + 4 > 256 {
+        return None;
+    }
+    let [ax, ay, bx, by, cx, cy] = d.map(|v| v.wide::<4>(s));
+    Some(((bx - ax) * (cy - ay) - (by - ay) * (cx - ax)).sign())
+}
+
+/// incircle(a, b, c, d) of f64 points, exactly, in fixed-width integers:
+/// d translated to the origin, then the 3×3 determinant of rows
+/// (x, y, x² + y²) of a - d, b - d, c - d (positive when d is inside the
+/// circle of the counter-clockwise a, b, c). Translated coordinates are
+/// below 2^(B+1), lifts below 2^(2B+3), the determinant below 2^(4B+8);
+/// `None` when that does not fit 512 bits.
+pub fn incircle_dyadic(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> Option<Sign> {
+    let (v, s, bits) = on_common_scale([a[0], a[1], b[0], b[1], c[0], c[1], d[0], d[1]])?;
+    let need = 4 * bits + 9;
+    if need <= 320 {
+        Some(incircle_rows(v.map(|x| x.wide::<5>(s))).sign())
+    } else if need <= 512 {
+        Some(incircle_rows(v.map(|x| x.wide::<8>(s))).sign())
+    } else {
+        None
+    }
+}
+
+fn incircle_rows<const N: usize>(v: [Wide<N>; 8]) -> Wide<N> {
+    let [ax, ay, bx, by, cx, cy, dx, dy] = v;
+    let row = |x: Wide<N>, y: Wide<N>| {
+        let (x, y) = (x - dx, y - dy);
+        [x, y, x * x + y * y]
+    };
+    let ([a0, a1, a2], [b0, b1, b2], [c0, c1, c2]) = (row(ax, ay), row(bx, by), row(cx, cy));
+    a0 * (b1 * c2 - b2 * c1) - a1 * (b0 * c2 - b2 * c0) + a2 * (b0 * c1 - b1 * c0)
 }

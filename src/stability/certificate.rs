@@ -27,7 +27,7 @@ use super::relocate::Relocation;
 use crate::exact::Sign;
 use crate::geom::gcircle::GCircle;
 use crate::geom::point::Homogeneous;
-use crate::geom::predicates::orient_exact;
+use crate::geom::predicates::{incircle_dyadic, orient_dyadic, orient_exact};
 use crate::geom::{Point, PointSet};
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
@@ -239,7 +239,7 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
         },
     );
 
-    let star = star_check(t, v, q);
+    let star = star_check(t, v, &cert.target);
     report.push(
         "star",
         star.is_ok(),
@@ -355,17 +355,44 @@ fn incircle_sign(a: &Homogeneous, b: &Homogeneous, c: &Homogeneous, d: &Homogene
 
 /// The star of v with v moved to q: triangles counter-clockwise, star
 /// edges strictly locally Delaunay, hull strictly convex at v.
-fn star_check(t: &Triangulation, v: u32, q: &Homogeneous) -> Result<(), String> {
+fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
+    let pts = t.points();
     // Each point's homogeneous form once (the star's points recur).
-    let cache = std::cell::RefCell::new(vec![(v, q.clone())]);
+    let cache = std::cell::RefCell::new(vec![(v, Homogeneous::of(q))]);
     let pt = |u: u32| {
         let mut c = cache.borrow_mut();
         if let Some((_, h)) = c.iter().find(|(id, _)| *id == u) {
             return h.clone();
         }
-        let h = t.points().homogeneous(u);
+        let h = pts.homogeneous(u);
         c.push((u, h.clone()));
         h
+    };
+    // f64 points (the target too, when it is one) go to the fixed-width
+    // integer determinants; the rest, or what is too wide, to the
+    // homogeneous ones. Both exact.
+    let qf = q.approx();
+    let qf = (Point::from_f64(qf[0], qf[1]).as_ref() == Some(q)).then_some(qf);
+    let f = |u: u32| {
+        if u == v {
+            qf
+        } else {
+            pts.is_f64(u).then(|| pts.approx(u))
+        }
+    };
+    let orient = |a: u32, b: u32, c: u32| {
+        let quick = match (f(a), f(b), f(c)) {
+            (Some(x), Some(y), Some(z)) => orient_dyadic(x, y, z),
+            _ => None,
+        };
+        quick.unwrap_or_else(|| orient_exact(&pt(a), &pt(b), &pt(c)))
+    };
+    let incircle = |a: u32, b: u32, c: u32, d: u32| {
+        let quick = match (f(a), f(b), f(c), f(d)) {
+            (Some(x), Some(y), Some(z), Some(w)) => incircle_dyadic(x, y, z, w),
+            _ => None,
+        };
+        quick.unwrap_or_else(|| incircle_sign(&pt(a), &pt(b), &pt(c), &pt(d)))
     };
     let link = t.neighbours(v);
     let k = link.len();
@@ -375,7 +402,7 @@ fn star_check(t: &Triangulation, v: u32, q: &Homogeneous) -> Result<(), String> 
         if a == GHOST || b == GHOST {
             continue;
         }
-        if orient_exact(q, &pt(a), &pt(b)) != Sign::Positive {
+        if orient(v, a, b) != Sign::Positive {
             return Err(format!(
                 "triangle ({v}, {a}, {b}) is not counter-clockwise after the move"
             ));
@@ -389,12 +416,15 @@ fn star_check(t: &Triangulation, v: u32, q: &Homogeneous) -> Result<(), String> 
             if w == GHOST {
                 continue;
             }
-            if incircle_sign(&pt(x), &pt(y), &pt(z), &pt(w)) != Sign::Negative {
+            if incircle(x, y, z, w) != Sign::Negative {
                 return Err(format!(
                     "edge ({x}, {y}) is not strictly locally Delaunay after the move"
                 ));
             }
         }
+    }
+    if !link.contains(&GHOST) {
+        return Ok(()); // not a hull vertex
     }
     let hull = t.hull();
     if let Some(i) = hull.iter().position(|&h| h == v) {
@@ -405,7 +435,7 @@ fn star_check(t: &Triangulation, v: u32, q: &Homogeneous) -> Result<(), String> 
                 hull[(i + d + 1) % n],
                 hull[(i + d + 2) % n],
             );
-            if orient_exact(&pt(a), &pt(b), &pt(c)) != Sign::Positive {
+            if orient(a, b, c) != Sign::Positive {
                 return Err(format!(
                     "the hull is not strictly convex at {b} after the move"
                 ));

@@ -17,8 +17,7 @@ use crate::exact::{Ef, Sign};
 use crate::geom::clip::{ClipCurve, VertexKey};
 use crate::geom::gcircle::ApproxCircle;
 use crate::mesh::Triangulation;
-use rug::{Assign, Float};
-use std::f64::consts::PI;
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 /// What the float-first CG found for P.
 #[derive(Clone, Copy, Debug)]
@@ -144,7 +143,6 @@ fn moments<'a>(fr: &FastRegion, curve: &impl Fn(u32) -> Option<&'a ClipCurve>) -
         Ef::rounded(1.0 / 12.0),
     );
     let (mut a, mut mx, mut my) = (zero, zero, zero);
-    let mut atan = Atan2::new();
     for pc in &fr.region.cycles[fr.cycle] {
         let here = curve(pc.curve)?;
         let (u, w) = (vertex(fr, pc.from, curve), vertex(fr, pc.to, curve));
@@ -159,7 +157,7 @@ fn moments<'a>(fr: &FastRegion, curve: &impl Fn(u32) -> Option<&'a ClipCurve>) -
         };
         let disc = here.shape == Sign::Negative;
         let (s, e) = if disc { (u, w) } else { (w, u) };
-        let theta = ccw_angle(&c, pc.from == pc.to, &s, &e, &mut atan)?;
+        let theta = ccw_angle(&c, pc.from == pc.to, &s, &e)?;
         let seg = half * r2 * x_minus_sin(theta)?;
         let d = [e[0] - s[0], e[1] - s[1]];
         let l2 = twelfth * (d[0] * d[0] + d[1] * d[1]);
@@ -286,7 +284,7 @@ fn krawczyk(g1: &ApproxCircle, g2: &ApproxCircle, e: &[Ef; 2]) -> Option<[Ef; 2]
 /// The counter-clockwise angle from s to e about c, in (0, 2π]: 2π for
 /// a whole circle; atan2 of (cross, dot) when the cross product is
 /// certainly positive, 2π more when certainly negative.
-fn ccw_angle(c: &[Ef; 2], whole: bool, s: &[Ef; 2], e: &[Ef; 2], atan: &mut Atan2) -> Option<Ef> {
+fn ccw_angle(c: &[Ef; 2], whole: bool, s: &[Ef; 2], e: &[Ef; 2]) -> Option<Ef> {
     let two_pi = Ef::rounded(2.0 * PI);
     if whole {
         return Some(two_pi);
@@ -294,7 +292,7 @@ fn ccw_angle(c: &[Ef; 2], whole: bool, s: &[Ef; 2], e: &[Ef; 2], atan: &mut Atan
     let (sx, sy, ex, ey) = (s[0] - c[0], s[1] - c[1], e[0] - c[0], e[1] - c[1]);
     let cross = sx * ey - sy * ex;
     let dot = sx * ex + sy * ey;
-    let theta = atan.enclose(cross, dot)?;
+    let theta = atan2_ef(cross, dot)?;
     match cross.sign()? {
         Sign::Positive => Some(theta),
         Sign::Negative => Some(theta + two_pi),
@@ -302,46 +300,84 @@ fn ccw_angle(c: &[Ef; 2], whole: bool, s: &[Ef; 2], e: &[Ef; 2], atan: &mut Atan
     }
 }
 
-/// atan2 of enclosed (y, x) off the branch line y = 0, enclosed: MPFR's
-/// correctly rounded atan2 at the approximations (error ≤ ½ ulp ≤ u|θ|),
-/// plus the motion of the true point, at most δ = |(e_y, e_x)| away from
-/// it: |∇ atan2| = 1/|(x, y)| ≤ 1/(ρ - δ) on that disc (ρ = |(y, x)|),
-/// so the angle moves at most δ/(ρ - δ).
-struct Atan2 {
-    y: Float,
-    x: Float,
+/// atan2(y, x) for enclosed y certainly non-zero, enclosed, in `Ef` alone:
+/// atan(y/x) (+ π sign(y) for x < 0) when x's sign is certain and |x| is
+/// the larger, else sign(y) π/2 - atan(x/y) (valid for every x when y ≠ 0).
+/// Which identity is used is chosen on the approximations; each holds for
+/// the true values, and `Ef` carries the inputs' uncertainty through the
+/// division. The quotient t is then at most about 1 in size (`atan_small`).
+fn atan2_ef(y: Ef, x: Ef) -> Option<Ef> {
+    let ys = match y.sign()? {
+        Sign::Zero => return None,
+        s => s,
+    };
+    let sy = if ys == Sign::Positive { 1.0 } else { -1.0 };
+    match x.sign() {
+        Some(xs) if xs != Sign::Zero && x.v.abs() > y.v.abs() => {
+            let base = atan_small(y.div(x)?)?;
+            Some(if xs == Sign::Negative {
+                base + Ef::exact(sy) * Ef::rounded(PI)
+            } else {
+                base
+            })
+        }
+        _ => Some(Ef::exact(sy) * Ef::rounded(FRAC_PI_2) - atan_small(x.div(y)?)?),
+    }
 }
 
-impl Atan2 {
-    fn new() -> Atan2 {
-        Atan2 {
-            y: Float::new(53),
-            x: Float::new(53),
-        }
+/// atan t for |t| below 3, enclosed: past tan(π/8) ≈ 0.4142 reduced by
+/// atan t = sign(t)(π/4 + atan((|t| - 1)/(|t| + 1))), the argument then
+/// below ½ in size, for the series.
+fn atan_small(t: Ef) -> Option<Ef> {
+    if t.v.abs() <= 0.4142 {
+        return atan_series(t);
     }
+    if t.radius() >= 0.1 {
+        return None; // t's sign must be certain
+    }
+    let a = t.abs();
+    let one = Ef::exact(1.0);
+    let r = Ef::rounded(FRAC_PI_4) + atan_series((a - one).div(a + one)?)?;
+    Some(if t.v < 0.0 { -r } else { r })
+}
 
-    fn enclose(&mut self, y: Ef, x: Ef) -> Option<Ef> {
-        let delta = y.radius().hypot(x.radius()) * (1.0 + 4.0 * U);
-        let rho = y.v.hypot(x.v) * (1.0 - 4.0 * U);
-        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
-        if !(rho > 2.0 * delta) || y.sign()? == Sign::Zero {
+/// atan u = Σ_k (-1)^k u^(2k+1)/(2k+1) for |u| < ½ (bound b = |u| plus its
+/// error): the terms alternate and decrease, so the remainder after the
+/// last term taken is below b^(2K+3)/(2K+3); summed until that is below
+/// 2^-60 of the sum, and added to the bound.
+fn atan_series(u: Ef) -> Option<Ef> {
+    let b = u.v.abs() + u.radius();
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
+    if !(b < 0.5) {
+        return None;
+    }
+    let u2 = u * u;
+    let (mut power, mut sum) = (u, u);
+    let mut bound = b; // b^(2k+1)
+    let mut k = 0;
+    loop {
+        k += 1;
+        power = power * u2;
+        bound *= b * b;
+        let term = power * Ef::rounded(1.0 / (2 * k + 1) as f64);
+        sum = if k % 2 == 1 { sum - term } else { sum + term };
+        let rest = bound * b * b / (2 * k + 3) as f64;
+        if rest <= sum.v.abs() * 2f64.powi(-60) || rest < 1e-300 {
+            return Some(Ef {
+                v: sum.v,
+                e: (sum.e + rest) * (1.0 + 4.0 * U),
+            });
+        }
+        if k > 60 {
             return None;
         }
-        self.y.assign(y.v);
-        self.x.assign(x.v);
-        self.y.atan2_mut(&self.x);
-        let v = self.y.to_f64();
-        let motion = delta / (rho - delta) * (1.0 + 4.0 * U);
-        Some(Ef {
-            v,
-            e: motion + 2.0 * U * v.abs(),
-        })
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rug::Float;
 
     #[test]
     fn x_minus_sin_is_enclosed() {
@@ -361,16 +397,24 @@ mod tests {
 
     #[test]
     fn atan2_enclosures_contain_the_angle() {
-        let mut a = Atan2::new();
-        let th = a.enclose(Ef::exact(1.0), Ef::exact(1.0)).unwrap();
-        let q = std::f64::consts::FRAC_PI_4;
-        assert!((th.v - q).abs() <= th.radius() && th.radius() < 1e-15);
+        // Every octant and the axes' neighbourhoods, against 256-bit MPFR.
+        for k in 0..64 {
+            let phi = -PI + (k as f64 + 0.37) * (2.0 * PI / 64.0);
+            let (y, x) = (phi.sin() * 3.0, phi.cos() * 3.0);
+            let th = atan2_ef(Ef::exact(y), Ef::exact(x)).unwrap();
+            let want = Float::with_val(256, y).atan2(&Float::with_val(256, x));
+            let d = Float::with_val(256, &want - th.v).to_f64().abs();
+            assert!(d <= th.radius(), "{phi}: {th:?} vs {want}");
+            assert!(
+                th.radius() <= 16.0 * U * th.v.abs().max(1.0),
+                "{phi}: {th:?}"
+            );
+        }
         // An uncertain point near the branch line is refused.
-        assert!(a
-            .enclose(Ef { v: 1e-20, e: 1e-19 }, Ef::exact(-1.0))
-            .is_none());
+        assert!(atan2_ef(Ef { v: 1e-20, e: 1e-19 }, Ef::exact(-1.0)).is_none());
         // The enclosure grows with the inputs' uncertainty.
-        let wide = a.enclose(Ef { v: 1.0, e: 1e-6 }, Ef::exact(0.0)).unwrap();
-        assert!((wide.v - std::f64::consts::FRAC_PI_2).abs() < 1e-15 && wide.e > 1e-6);
+        let wide = atan2_ef(Ef::exact(1.0), Ef { v: 0.0, e: 1e-6 }).unwrap();
+        let q = std::f64::consts::FRAC_PI_2;
+        assert!((wide.v - q).abs() < 1e-15 && wide.e >= 1e-6);
     }
 }

@@ -1,0 +1,199 @@
+//! Fixed-width two's-complement integers of N 64-bit limbs, on the stack,
+//! for short exact polynomial evaluations (the constraint coefficients of
+//! f64 points). +, - and × are exact modulo 2^(64N): the map from the
+//! integers to Z/2^(64N) is a ring homomorphism, so a polynomial whose
+//! value is known in advance to lie in (-2^(64N-1), 2^(64N-1)) is computed
+//! exactly, whatever its intermediate values were. The caller proves that
+//! bound from the sizes of the inputs (`GCircle::incircle_of_f64`).
+
+use rug::integer::Order;
+use rug::Integer;
+use std::ops::{Add, Mul, Neg, Shl, Sub};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Wide<const N: usize>([u64; N]);
+
+impl<const N: usize> Wide<N> {
+    pub const ZERO: Wide<N> = Wide([0; N]);
+
+    /// m·2^shift (reduced modulo 2^(64N)).
+    pub fn of_scaled(m: i64, shift: u32) -> Wide<N> {
+        let mut r = [0u64; N];
+        let (limb, bit) = ((shift / 64) as usize, shift % 64);
+        let wide = (m.unsigned_abs() as u128) << bit;
+        for (k, part) in [wide as u64, (wide >> 64) as u64].into_iter().enumerate() {
+            if limb + k < N {
+                r[limb + k] = part;
+            }
+        }
+        let v = Wide(r);
+        if m < 0 {
+            -v
+        } else {
+            v
+        }
+    }
+
+    /// The sign of the signed value.
+    pub fn sign(&self) -> crate::exact::Sign {
+        use crate::exact::Sign;
+        if self.is_negative() {
+            Sign::Negative
+        } else if self.0.iter().all(|&l| l == 0) {
+            Sign::Zero
+        } else {
+            Sign::Positive
+        }
+    }
+
+    fn is_negative(&self) -> bool {
+        self.0[N - 1] >> 63 == 1
+    }
+
+    fn abs(self) -> Wide<N> {
+        if self.is_negative() {
+            -self
+        } else {
+            self
+        }
+    }
+
+    /// The integer this represents, read as signed (in (-2^(64N-1), 2^(64N-1))).
+    pub fn to_integer(self) -> Integer {
+        let neg = self.is_negative();
+        let mag = Integer::from_digits(&self.abs().0, Order::Lsf);
+        if neg {
+            -mag
+        } else {
+            mag
+        }
+    }
+}
+
+impl<const N: usize> Neg for Wide<N> {
+    type Output = Wide<N>;
+    /// Two's complement: !x + 1.
+    fn neg(self) -> Wide<N> {
+        let mut r = [0u64; N];
+        let mut carry = 1u64;
+        for k in 0..N {
+            let (v, c) = (!self.0[k]).overflowing_add(carry);
+            r[k] = v;
+            carry = c as u64;
+        }
+        Wide(r)
+    }
+}
+
+impl<const N: usize> Add for Wide<N> {
+    type Output = Wide<N>;
+    fn add(self, o: Wide<N>) -> Wide<N> {
+        let mut r = [0u64; N];
+        let mut carry = false;
+        for k in 0..N {
+            let (v, c1) = self.0[k].overflowing_add(o.0[k]);
+            let (v, c2) = v.overflowing_add(carry as u64);
+            r[k] = v;
+            carry = c1 || c2;
+        }
+        Wide(r)
+    }
+}
+
+impl<const N: usize> Sub for Wide<N> {
+    type Output = Wide<N>;
+    fn sub(self, o: Wide<N>) -> Wide<N> {
+        self + (-o)
+    }
+}
+
+impl<const N: usize> Mul for Wide<N> {
+    type Output = Wide<N>;
+    /// Schoolbook on the magnitudes, limbs above the product's length and
+    /// above 2^(64N) skipped, then the sign.
+    fn mul(self, o: Wide<N>) -> Wide<N> {
+        let neg = self.is_negative() != o.is_negative();
+        let (a, b) = (self.abs().0, o.abs().0);
+        let len = |x: &[u64; N]| x.iter().rposition(|&l| l != 0).map_or(0, |p| p + 1);
+        let (la, lb) = (len(&a), len(&b));
+        let mut r = [0u64; N];
+        for i in 0..la {
+            let mut carry = 0u128;
+            for j in 0..lb.min(N - i) {
+                let t = a[i] as u128 * b[j] as u128 + r[i + j] as u128 + carry;
+                r[i + j] = t as u64;
+                carry = t >> 64;
+            }
+            if i + lb < N {
+                r[i + lb] = carry as u64;
+            }
+        }
+        let v = Wide(r);
+        if neg {
+            -v
+        } else {
+            v
+        }
+    }
+}
+
+impl<const N: usize> Shl<u32> for Wide<N> {
+    type Output = Wide<N>;
+    fn shl(self, s: u32) -> Wide<N> {
+        let (limbs, bits) = ((s / 64) as usize, s % 64);
+        let mut r = [0u64; N];
+        for k in (limbs..N).rev() {
+            let src = k - limbs;
+            let mut v = self.0[src] << bits;
+            if bits > 0 && src > 0 {
+                v |= self.0[src - 1] >> (64 - bits);
+            }
+            r[k] = v;
+        }
+        Wide(r)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    type W = Wide<8>;
+
+    fn int(w: W) -> Integer {
+        w.to_integer()
+    }
+
+    #[test]
+    fn ring_operations_agree_with_rug() {
+        let vals: [(i64, u32); 6] = [
+            (3, 0),
+            (-7, 5),
+            ((1 << 53) - 1, 70),
+            (-(1 << 52) - 3, 100),
+            (1, 63),
+            (0, 9),
+        ];
+        for &(m, s) in &vals {
+            let a = W::of_scaled(m, s);
+            assert_eq!(int(a), Integer::from(m) << s);
+            for &(n, t) in &vals {
+                let b = W::of_scaled(n, t);
+                let (x, y) = (Integer::from(m) << s, Integer::from(n) << t);
+                assert_eq!(int(a + b), Integer::from(&x + &y));
+                assert_eq!(int(a - b), Integer::from(&x - &y));
+                assert_eq!(int(a * b), Integer::from(&x * &y));
+                assert_eq!(int(-a), Integer::from(-&x));
+                assert_eq!(int(a << 17), Integer::from(&x << 17));
+            }
+        }
+    }
+
+    #[test]
+    fn overflowing_intermediates_still_give_the_exact_result() {
+        // (2^300)² - (2^300)² + 5: the square overflows 512 bits.
+        let big = W::of_scaled(3, 300);
+        let five = W::of_scaled(5, 0);
+        assert_eq!(int(big * big - big * big + five), Integer::from(5));
+    }
+}
