@@ -76,9 +76,9 @@ impl<const N: usize> Neg for Wide<N> {
     fn neg(self) -> Wide<N> {
         let mut r = [0u64; N];
         let mut carry = 1u64;
-        for k in 0..N {
-            let (v, c) = (!self.0[k]).overflowing_add(carry);
-            r[k] = v;
+        for (out, &l) in r.iter_mut().zip(&self.0) {
+            let (v, c) = (!l).overflowing_add(carry);
+            *out = v;
             carry = c as u64;
         }
         Wide(r)
@@ -90,10 +90,10 @@ impl<const N: usize> Add for Wide<N> {
     fn add(self, o: Wide<N>) -> Wide<N> {
         let mut r = [0u64; N];
         let mut carry = false;
-        for k in 0..N {
-            let (v, c1) = self.0[k].overflowing_add(o.0[k]);
+        for (out, (&a, &b)) in r.iter_mut().zip(self.0.iter().zip(&o.0)) {
+            let (v, c1) = a.overflowing_add(b);
             let (v, c2) = v.overflowing_add(carry as u64);
-            r[k] = v;
+            *out = v;
             carry = c1 || c2;
         }
         Wide(r)

@@ -14,9 +14,10 @@
 //! 3. `strict`: every constraint is strictly positive at the target;
 //! 4. `star`: with the node moved, its triangles are counter-clockwise, every
 //!    edge of its star is strictly locally Delaunay and, for a hull node,
-//!    the hull stays strictly convex there (integer determinants on
-//!    homogeneous coordinates, `orient_exact` and `incircle_sign` written
-//!    out below: no filter, no float);
+//!    the hull stays strictly convex there (integer determinants: in
+//!    fixed-width integers for f64 points, `orient_dyadic` /
+//!    `incircle_dyadic`, else on homogeneous coordinates, `orient_exact`
+//!    and `incircle_sign` below; no filter, no float decides);
 //! 5. `retriangulation` (full check only): the Delaunay triangulation of the
 //!    moved set has the same triangles;
 //! 6. `clearance`: lo ≤ ρ(target) ≤ hi, decided exactly by squaring, in

@@ -1,9 +1,10 @@
 //! The float-first centre-of-gravity relocation: the centroid of P's
 //! component of the float-first free region (`fast_region`), enclosed in
-//! running-error f64 arithmetic (`Ef`) with the one transcendental, each
-//! arc's angle, from MPFR's correctly rounded atan2; the target is the
-//! shortest dyadic point of that box (an f64), so whether it is in R and
-//! its stability radius are decided by the filter on the input points.
+//! running-error f64 arithmetic (`Ef`), the arcs' angles and θ - sin θ
+//! included (reduction and alternating series with their remainders).
+//! The target is the shortest dyadic point of that box (an f64), so
+//! whether it is in R and its stability radius are decided by the filter
+//! on the input points.
 //! Anything undecided, or a box wider than asked: `None`, and `relocate`
 //! takes the exact path (MPFR moments of the exact region).
 //! `proofs/centroid-enclosure.md`, section "Float-first centroid".
