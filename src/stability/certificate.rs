@@ -224,10 +224,12 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
     );
 
     let q = &Homogeneous::of(&cert.target);
-    let failing = cert
+    let values: Vec<Integer> = cert
         .constraints
         .iter()
-        .position(|c| value_hom(&c.g, q) <= 0);
+        .map(|c| value_hom(&c.g, q))
+        .collect();
+    let failing = values.iter().position(|v| *v <= 0);
     report.push(
         "strict",
         failing.is_none(),
@@ -249,14 +251,14 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
     );
 
     let [lo, hi] = &cert.clearance;
-    let below = cert
+    let forms: Vec<DistanceForm> = cert
         .constraints
         .iter()
-        .position(|c| distance_cmp(&c.g, q, lo) == Ordering::Less);
-    let reached = cert
-        .constraints
-        .iter()
-        .any(|c| distance_cmp(&c.g, q, hi) != Ordering::Greater);
+        .zip(&values)
+        .map(|(c, v)| DistanceForm::new(&c.g, q, v))
+        .collect();
+    let below = forms.iter().position(|f| f.cmp(lo) == Ordering::Less);
+    let reached = forms.iter().any(|f| f.cmp(hi) != Ordering::Greater);
     let ok = *lo >= 0 && lo <= hi && below.is_none() && reached;
     report.push(
         "clearance",
@@ -272,50 +274,99 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
     report
 }
 
-/// Compares the distance from q = (X, Y)/W to the curve g = 0 with
-/// r = n/d ≥ 0, exactly, in integers. Line: d² = g(q)²/|β|², and
-/// G = W² g(q) is an integer: compare G² d² with n² |β|² W⁴. Circle with
+/// The comparison of the distance from q = (X, Y)/W to the curve g = 0
+/// with radii r = n/d ≥ 0, exactly, in integers, given C = W² g(q)
+/// (`value_hom`); what does not depend on r is computed once.
+///
+/// Line: dist² = g(q)²/|β|²: compare C² d² with n² |β|² W⁴. Circle with
 /// centre m = -β/(2α), t = r_c² = |m|² - γ/α and s = |q - m|²: times
-/// 4α²W² (positive), S = |2αX + βW|², T = (|β|² - 4αγ) W², and r²
-/// becomes R = 4α²W² r². Then d = √s - √t up to sign, with {big, small} =
-/// {S, T}: d ≥ r ⟺ L := big - small - R ≥ 0 and L² ≥ 4R·small (times d²
-/// throughout to stay in integers).
-pub fn distance_cmp(g: &GCircle, q: &Homogeneous, r: &Rational) -> Ordering {
-    let (n2, d2) = (
-        Integer::from(r.numer().square_ref()),
-        Integer::from(r.denom().square_ref()),
-    );
-    let w2 = Integer::from(q.w.square_ref());
-    if g.a == 0 {
-        let v = value_hom(g, q);
-        let b2 = Integer::from(g.bx.square_ref()) + Integer::from(g.by.square_ref());
-        let lhs = Integer::from(v.square_ref()) * &d2;
-        let rhs = n2 * b2 * Integer::from(w2.square_ref());
-        return lhs.cmp(&rhs);
+/// 4α²W²d² (positive), S = |2αX + βW|² d², T = (|β|² - 4αγ) W² d², and r²
+/// becomes R = 4α²W²n². Expanding, S - T = 4αC d², so |S - T| needs no
+/// subtraction of the large terms, and S > T iff αC > 0. dist = |√s - √t|
+/// ≥ r ⟺ L := |S - T| - R ≥ 0 and L² ≥ 4R·min(S, T); with L = 4L',
+/// L' = |αC| d² - α²W²n², the second is L'² ≥ α²W²n²·min(S, T) (kept as
+/// min(S, T)/d², its factor d² applied at the comparison: a shift for an
+/// f64 radius).
+pub enum DistanceForm {
+    Line {
+        c2: Integer,
+        b2w4: Integer,
+    },
+    Circle {
+        ac: Integer,
+        a2w2: Integer,
+        small: Integer,
+    },
+}
+
+impl DistanceForm {
+    pub fn new(g: &GCircle, q: &Homogeneous, c_val: &Integer) -> DistanceForm {
+        let w = |x: Integer| times(x, &q.w);
+        if g.a == 0 {
+            let b2 = Integer::from(g.bx.square_ref()) + Integer::from(g.by.square_ref());
+            return DistanceForm::Line {
+                c2: Integer::from(c_val.square_ref()),
+                b2w4: w(w(w(w(b2)))),
+            };
+        }
+        let ac = Integer::from(&g.a * c_val);
+        let small = if ac > 0 {
+            let disc = Integer::from(g.bx.square_ref()) + Integer::from(g.by.square_ref())
+                - Integer::from(&g.a * &g.c) * 4u32;
+            w(w(disc))
+        } else {
+            let two_a = Integer::from(&g.a << 1);
+            let ex = Integer::from(&two_a * &q.x) + w(g.bx.clone());
+            let ey = Integer::from(&two_a * &q.y) + w(g.by.clone());
+            Integer::from(ex.square_ref()) + Integer::from(ey.square_ref())
+        };
+        DistanceForm::Circle {
+            ac: ac.abs(),
+            a2w2: w(w(Integer::from(g.a.square_ref()))),
+            small,
+        }
     }
-    let two_a = Integer::from(&g.a << 1);
-    let ex = Integer::from(&two_a * &q.x) + Integer::from(&g.bx * &q.w);
-    let ey = Integer::from(&two_a * &q.y) + Integer::from(&g.by * &q.w);
-    let s = (Integer::from(ex.square_ref()) + Integer::from(ey.square_ref())) * &d2;
-    let disc = Integer::from(g.bx.square_ref()) + Integer::from(g.by.square_ref())
-        - Integer::from(&g.a * &g.c) * 4u32;
-    let t = disc * &w2 * &d2;
-    let rr = Integer::from(two_a.square_ref()) * &w2 * n2;
-    let (big, small) = if s >= t { (s, t) } else { (t, s) };
-    let l = Integer::from(&big - &small) - &rr;
-    if l < 0 {
-        return Ordering::Less;
+
+    /// The distance against r (Less: nearer than r).
+    pub fn cmp(&self, r: &Rational) -> Ordering {
+        let n2 = Integer::from(r.numer().square_ref());
+        // x d²: a shift when d is a power of two (an f64 bound).
+        let d = r.denom();
+        let times_d2 = |x: &Integer| -> Integer {
+            if d.is_power_of_two() {
+                Integer::from(x << (2 * (d.significant_bits() - 1)))
+            } else {
+                Integer::from(x * d) * d
+            }
+        };
+        match self {
+            DistanceForm::Line { c2, b2w4 } => times_d2(c2).cmp(&(n2 * b2w4)),
+            DistanceForm::Circle { ac, a2w2, small } => {
+                let rr = n2 * a2w2; // α²W²n² = R/4
+                let l = times_d2(ac) - &rr;
+                if l < 0 {
+                    return Ordering::Less;
+                }
+                Integer::from(l.square_ref()).cmp(&times_d2(&(rr * small)))
+            }
+        }
     }
-    let lhs = Integer::from(l.square_ref());
-    let rhs = rr * small * 4u32;
-    lhs.cmp(&rhs)
 }
 
 /// W² g(q) for q = (X, Y)/W: an integer with the sign of g(q).
 fn value_hom(g: &GCircle, q: &Homogeneous) -> Integer {
     let lift = Integer::from(q.x.square_ref()) + Integer::from(q.y.square_ref());
     let lin = Integer::from(&g.bx * &q.x) + Integer::from(&g.by * &q.y);
-    Integer::from(&g.a * &lift) + lin * &q.w + Integer::from(&g.c * &q.w) * &q.w
+    Integer::from(&g.a * &lift) + times(lin + times(g.c.clone(), &q.w), &q.w)
+}
+
+/// x·w: a shift when w is a power of two (the target is usually an f64).
+fn times(x: Integer, w: &Integer) -> Integer {
+    if w.is_power_of_two() {
+        x << (w.significant_bits() - 1)
+    } else {
+        x * w
+    }
 }
 
 /// incircle(a, b, c, d) in integers, written out here for the checker:
@@ -444,4 +495,70 @@ fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rug::Float;
+
+    /// The distance from q to g = 0 in 512-bit MPFR.
+    fn distance(g: &GCircle, q: [f64; 2]) -> Float {
+        let f = |i: &Integer| Float::with_val(512, i);
+        let (qx, qy) = (Float::with_val(512, q[0]), Float::with_val(512, q[1]));
+        if g.a == 0 {
+            let v = f(&g.bx) * &qx + f(&g.by) * &qy + f(&g.c);
+            let n = (f(&g.bx).square() + f(&g.by).square()).sqrt();
+            return (v / n).abs();
+        }
+        let two_a = f(&g.a) * 2u32;
+        let (mx, my) = (-f(&g.bx) / &two_a, -f(&g.by) / &two_a);
+        let r = (Float::with_val(512, mx.clone().square() + my.clone().square())
+            - f(&g.c) / f(&g.a))
+        .sqrt();
+        let s = (Float::with_val(512, &qx - &mx).square()
+            + Float::with_val(512, &qy - &my).square())
+        .sqrt();
+        (s - r).abs()
+    }
+
+    #[test]
+    fn distances_are_compared_exactly() {
+        let pts = [
+            [0.1, 0.2],
+            [0.7, 0.25],
+            [0.4, 0.9],
+            [0.35, 0.4],
+            [-0.2, 0.6],
+        ];
+        let mut checked = 0;
+        for (i, j, k) in [(0, 1, 2), (1, 2, 4), (0, 2, 4), (2, 1, 0)] {
+            let circle = GCircle::incircle_of_f64([pts[i], pts[j], pts[k]]).unwrap();
+            let line = GCircle::orient_of_f64([pts[i], pts[j]]).unwrap();
+            for g in [circle, line] {
+                for q in [[0.3, 0.4], [0.5, 0.5000001], [1.5, -0.25], pts[3]] {
+                    let h = Homogeneous::of_f64(q).unwrap();
+                    let f = DistanceForm::new(&g, &h, &value_hom(&g, &h));
+                    let d = distance(&g, q).to_f64();
+                    // f64 neighbours of the true distance bracket it.
+                    let (lo, hi) = (d.next_down().max(0.0), d.next_up());
+                    let r = |x: f64| Rational::from_f64(x).unwrap();
+                    assert_eq!(f.cmp(&r(lo)), Ordering::Greater);
+                    assert_eq!(f.cmp(&r(hi)), Ordering::Less);
+                    assert_eq!(f.cmp(&r(d * 2.0 + 1.0)), Ordering::Less);
+                    // A non-dyadic radius just below and above.
+                    let third = Rational::from((1, 3));
+                    let want = distance(&g, q).partial_cmp(&third);
+                    assert_eq!(Some(f.cmp(&third)), want);
+                    checked += 1;
+                }
+            }
+        }
+        assert_eq!(checked, 32);
+        // A point on the curve: distance 0.
+        let g = GCircle::incircle_of_f64([pts[0], pts[1], pts[2]]).unwrap();
+        let h = Homogeneous::of_f64(pts[0]).unwrap();
+        let f = DistanceForm::new(&g, &h, &value_hom(&g, &h));
+        assert_eq!(f.cmp(&Rational::new()), Ordering::Equal);
+    }
 }
