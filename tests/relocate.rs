@@ -405,3 +405,42 @@ fn neighbours_keep_the_connectivity_and_report_their_radii() {
         assert_eq!(after.to_f64_pair(), c.after.to_f64_pair());
     }
 }
+
+#[test]
+fn the_checker_takes_any_order_and_rejects_lookalikes() {
+    use sadr::mesh::order::SplitMix64;
+    use sadr::stability::certificate::Claim;
+    let mut rng = SplitMix64(5);
+    let pts: Vec<[f64; 2]> = (0..400).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
+    let t = Triangulation::new(PointSet::from_f64(&pts).expect("points")).expect("triangulation");
+    let opts = Options::default();
+    let mut checked = 0;
+    for v in (0..400u32).step_by(37) {
+        let r = relocate(&t, v, Method::Cg, &opts).expect("vertex");
+        let Some(claim) = Claim::of(&r) else { continue };
+        let failed = |c: &Claim| {
+            let rep = check_local(&t, c);
+            rep.checks.iter().find(|k| !k.holds).map(|k| k.name)
+        };
+        // As written (in the order of the sources), and in any other order.
+        assert_eq!(failed(&claim), None, "node {v}");
+        let mut reversed = claim.clone();
+        reversed.constraints.reverse();
+        assert_eq!(failed(&reversed), None, "node {v}");
+        // One constraint listed twice in place of another.
+        let mut twice = claim.clone();
+        twice.constraints[1] = twice.constraints[0].clone();
+        assert_eq!(failed(&twice), Some("constraints"), "node {v}");
+        // One constraint's other side.
+        let mut flipped = claim.clone();
+        flipped.constraints[2].g = flipped.constraints[2].g.negated();
+        assert_eq!(failed(&flipped), Some("constraints"), "node {v}");
+        // The clearance above the truth: the quick path refuses,
+        // the exact comparison on the listed constraints names it.
+        let mut above = claim.clone();
+        above.clearance[0] = Rational::from(&claim.clearance[1] * 2u32);
+        assert_eq!(failed(&above), Some("clearance"), "node {v}");
+        checked += 1;
+    }
+    assert!(checked >= 8, "{checked}");
+}

@@ -220,7 +220,7 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
     let method = b.method.method();
     let opts = Options::default();
     let (claims, seconds) = over_nodes(&interior, b.threads, |v| {
-        relocate(&t, v, method, &opts).and_then(|r| Claim::of(&r))
+        relocate(&t, v, method, &opts).and_then(Claim::from_relocation)
     })?;
     let claims: Vec<Claim> = claims.into_iter().flatten().collect();
     let (held, check_seconds) = over_nodes(

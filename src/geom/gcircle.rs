@@ -53,7 +53,7 @@ fn det3(m: [[&Integer; 3]; 3]) -> Integer {
 }
 
 /// Integers for the coefficient formulas: rug's, or fixed-width ones.
-trait Ring:
+pub trait Ring:
     Clone
     + Add<Output = Self>
     + Sub<Output = Self>
@@ -76,7 +76,7 @@ impl<T> Ring for T where
 /// integer coordinates [X1, Y1, X2, Y2, X3, Y3] (see
 /// `GCircle::incircle_of_f64`): a = -det[X Y 1] 2^2s, bx = -det[Y L 1] 2^s,
 /// by = det[X L 1] 2^s, c = det[X Y L].
-fn incircle_coefficients<T: Ring>(v: [T; 6], s: u32) -> [T; 4] {
+pub fn incircle_coefficients<T: Ring>(v: [T; 6], s: u32) -> [T; 4] {
     let [x1, y1, x2, y2, x3, y3] = v;
     let lift = |x: &T, y: &T| x.clone() * x.clone() + y.clone() * y.clone();
     let (l1, l2, l3) = (lift(&x1, &y1), lift(&x2, &y2), lift(&x3, &y3));
@@ -94,7 +94,7 @@ fn incircle_coefficients<T: Ring>(v: [T; 6], s: u32) -> [T; 4] {
 }
 
 /// (bx, by, c) of orient(p1, p2, q) from scaled [X1, Y1, X2, Y2].
-fn orient_coefficients<T: Ring>(v: [T; 4], s: u32) -> [T; 3] {
+pub fn orient_coefficients<T: Ring>(v: [T; 4], s: u32) -> [T; 3] {
     let [x1, y1, x2, y2] = v;
     let c = x1.clone() * y2.clone() - y1.clone() * x2.clone();
     [(y1 - y2) << s, (x2 - x1) << s, c]
@@ -113,10 +113,11 @@ impl GCircle {
                 *x >>= tz;
             }
         }
-        let mut order = [0usize, 1, 2, 3];
-        order.sort_by_key(|&k| v[k].significant_bits());
-        let mut g = Integer::from(v[order[0]].abs_ref());
-        for &k in &order[1..] {
+        let first = (0..4)
+            .filter(|&k| v[k] != 0)
+            .min_by_key(|&k| v[k].significant_bits())?;
+        let mut g = Integer::from(v[first].abs_ref());
+        for k in (0..4).filter(|&k| k != first) {
             if g == 1 {
                 break;
             }
@@ -144,16 +145,22 @@ impl GCircle {
     /// done in fixed-width integers on the stack (`exact::wide`, exact
     /// modulo 2^(64N), so exact for results of known size), else in rug.
     pub fn incircle_of_f64(p: [[f64; 2]; 3]) -> Option<GCircle> {
+        let [a, bx, by, c] = GCircle::incircle_raw_f64(p)?;
+        GCircle::new(a, bx, by, c)
+    }
+
+    /// The coefficients of `incircle_of_f64` before they are made
+    /// primitive (a positive multiple of them).
+    pub fn incircle_raw_f64(p: [[f64; 2]; 3]) -> Option<[Integer; 4]> {
         let (d, s, b) = on_common_scale([p[0][0], p[0][1], p[1][0], p[1][1], p[2][0], p[2][1]])?;
         let need = (2 * b + 3 + 2 * s).max(3 * b + 4 + s).max(4 * b + 4) + 1;
-        let [a, bx, by, c] = if need <= 320 {
+        Some(if need <= 320 {
             incircle_coefficients(d.map(|v| v.wide::<5>(s)), s).map(Wide::to_integer)
         } else if need <= 512 {
             incircle_coefficients(d.map(|v| v.wide::<8>(s)), s).map(Wide::to_integer)
         } else {
             incircle_coefficients(d.map(|v| v.scaled(s)), s)
-        };
-        GCircle::new(a, bx, by, c)
+        })
     }
 
     /// `orient_of` for f64 points on their common scale 2^s: bx = Y1 - Y2,
@@ -161,6 +168,12 @@ impl GCircle {
     /// below 2^(B+1+s) and 2^(2B+1) for |X|, |Y| < 2^B (fixed width when
     /// that fits, as in `incircle_of_f64`).
     pub fn orient_of_f64(p: [[f64; 2]; 2]) -> Option<GCircle> {
+        let [a, bx, by, c] = GCircle::orient_raw_f64(p)?;
+        GCircle::new(a, bx, by, c)
+    }
+
+    /// The coefficients of `orient_of_f64` before they are made primitive.
+    pub fn orient_raw_f64(p: [[f64; 2]; 2]) -> Option<[Integer; 4]> {
         let (d, s, b) = on_common_scale([p[0][0], p[0][1], p[1][0], p[1][1]])?;
         let need = (b + 1 + s).max(2 * b + 1) + 1;
         let [bx, by, c] = if need <= 256 {
@@ -168,7 +181,22 @@ impl GCircle {
         } else {
             orient_coefficients(d.map(|v| v.scaled(s)), s)
         };
-        GCircle::new(Integer::new(), bx, by, c)
+        Some([Integer::new(), bx, by, c])
+    }
+
+    /// Whether h is a positive multiple of self (h = λ self, λ > 0): with
+    /// self primitive and k a non-zero coefficient of it, sign(h_k) =
+    /// sign(self_k) and h_i self_k = h_k self_i for every i (then
+    /// λ = h_k / self_k).
+    pub fn is_positive_multiple(&self, h: &[Integer; 4]) -> bool {
+        let g = [&self.a, &self.bx, &self.by, &self.c];
+        let Some(k) = (0..4).find(|&k| *g[k] != 0) else {
+            return false;
+        };
+        h[k].cmp0() == g[k].cmp0()
+            && (0..4)
+                .filter(|&i| i != k)
+                .all(|i| Integer::from(&h[i] * g[k]) == Integer::from(&h[k] * g[i]))
     }
 
     /// The constraint from rational coefficients (scaled to integers).

@@ -140,7 +140,7 @@ pub fn parse_certificate(text: &str) -> Result<Certificate, String> {
                 })
                 .collect::<Result<Vec<_>, _>>()?;
             Ok(CertConstraint {
-                ty: c["type"].as_str().unwrap_or("").to_string(),
+                ty: c["type"].as_str().unwrap_or("").to_string().into(),
                 through,
                 g,
             })

@@ -10,8 +10,15 @@
 //! filter, no float):
 //! 1. `node`: the node is a vertex of the Delaunay triangulation of the points;
 //! 2. `constraints`: the listed constraints are exactly the node's
-//!    constraints recomputed from that triangulation (none dropped, none added);
-//! 3. `strict`: every constraint is strictly positive at the target;
+//!    constraints recomputed from that triangulation (none dropped, none
+//!    added): when listed as `relocate` writes them (in the order of the
+//!    node's sources, f64 points), each is checked to be a positive multiple
+//!    of its source's coefficients, and no two alike (`listed_as_computed`,
+//!    no gcd); otherwise the recomputed primitive constraints are compared
+//!    with the listed ones as multisets;
+//! 3. `strict`: every constraint is strictly positive at the target (for
+//!    an f64 target, on each curve seen from the target, `seen_from`: the
+//!    points translated to it exactly, smaller numbers; else W² g(q));
 //! 4. `star`: with the node moved, its triangles are counter-clockwise, every
 //!    edge of its star is strictly locally Delaunay and, for a hull node,
 //!    the hull stays strictly convex there (integer determinants: in
@@ -21,23 +28,30 @@
 //! 5. `retriangulation` (full check only): the Delaunay triangulation of the
 //!    moved set has the same triangles;
 //! 6. `clearance`: lo ≤ ρ(target) ≤ hi, decided exactly by squaring, in
-//!    integers (no square root, no division).
+//!    integers (no square root, no division; `DistanceForm`), on the same
+//!    curves as 3. Where the quick form of 3 and 6 fails, both are redone
+//!    on the listed constraints as given, which names the one that fails.
 
-use super::constraints::{constraints, neighbourhood, Constraint};
+use super::constraints::{
+    constraints, neighbourhood, sources, Constraint, ConstraintType, Neighbourhood,
+};
 use super::relocate::Relocation;
+use crate::exact::dyadic::on_common_scale;
+use crate::exact::wide::Wide;
 use crate::exact::Sign;
-use crate::geom::gcircle::GCircle;
+use crate::geom::gcircle::{incircle_coefficients, orient_coefficients, GCircle};
 use crate::geom::point::Homogeneous;
 use crate::geom::predicates::{incircle_dyadic, orient_dyadic, orient_exact};
 use crate::geom::{Point, PointSet};
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
 use rug::{Integer, Rational};
+use std::borrow::Cow;
 use std::cmp::Ordering;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct CertConstraint {
-    pub ty: String,
+    pub ty: Cow<'static, str>,
     pub through: Vec<u32>,
     pub g: GCircle,
 }
@@ -71,6 +85,25 @@ impl Claim {
             clearance: [Rational::from_f64(lo)?, Rational::from_f64(hi)?],
         })
     }
+
+    /// [`Claim::of`], taking the relocation apart instead of copying it.
+    pub fn from_relocation(r: Relocation) -> Option<Claim> {
+        let [lo, hi] = r.rho_after.as_ref()?.to_f64_pair();
+        Some(Claim {
+            node: r.node,
+            target: r.target?,
+            constraints: r
+                .constraints
+                .into_iter()
+                .map(|c| CertConstraint {
+                    ty: Cow::Borrowed(c.ty.name()),
+                    through: c.through,
+                    g: c.g,
+                })
+                .collect(),
+            clearance: [Rational::from_f64(lo)?, Rational::from_f64(hi)?],
+        })
+    }
 }
 
 impl Certificate {
@@ -88,7 +121,7 @@ impl Certificate {
 impl CertConstraint {
     pub fn of(c: &Constraint) -> CertConstraint {
         CertConstraint {
-            ty: c.ty.name().to_string(),
+            ty: Cow::Borrowed(c.ty.name()),
             through: c.through.clone(),
             g: c.g.clone(),
         }
@@ -198,37 +231,48 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
         format!("{v} is a vertex ({})", nb.kind.name()),
     );
 
-    let mut want: Vec<GCircle> = constraints(t, &nb).into_iter().map(|c| c.g).collect();
-    let mut have: Vec<&GCircle> = cert.constraints.iter().map(|c| &c.g).collect();
-    let order =
-        |g: &GCircle, h: &GCircle| (&g.a, &g.bx, &g.by, &g.c).cmp(&(&h.a, &h.bx, &h.by, &h.c));
-    want.sort_by(order);
-    have.sort_by(|g, h| order(g, h));
-    let same = want.len() == have.len() && want.iter().zip(&have).all(|(g, h)| g == *h);
-    let (missing, extra) = if same {
-        (0, 0)
+    // Listed as `relocate` writes them: in the order of the sources, each a
+    // positive multiple of its source's coefficients (no gcd needed), and
+    // no two alike. Otherwise: recomputed, made primitive, compared as
+    // multisets.
+    let aligned = listed_as_computed(t, &nb, &cert.constraints);
+    let (same, missing, extra, recomputed) = if aligned {
+        (true, 0, 0, cert.constraints.len())
     } else {
-        (
-            want.iter().filter(|g| !have.contains(g)).count(),
-            have.iter().filter(|g| !want.contains(&***g)).count(),
-        )
+        let recomputed = constraints(t, &nb);
+        let mut want: Vec<&GCircle> = recomputed.iter().map(|c| &c.g).collect();
+        let mut have: Vec<&GCircle> = cert.constraints.iter().map(|c| &c.g).collect();
+        want.sort_by(|g, h| order(g, h));
+        have.sort_by(|g, h| order(g, h));
+        let same = want.len() == have.len() && want.iter().zip(&have).all(|(g, h)| g == h);
+        let missing = want.iter().filter(|g| !have.contains(g)).count();
+        let extra = have.iter().filter(|g| !want.contains(g)).count();
+        (same, missing, extra, want.len())
     };
     report.push(
         "constraints",
         same,
         if same {
-            format!("the {} constraints are the node's", want.len())
+            format!("the {recomputed} constraints are the node's")
         } else {
-            format!("{missing} of the node's constraints missing, {extra} not the node's (of {} listed)", have.len())
+            format!("{missing} of the node's constraints missing, {extra} not the node's (of {} listed)", cert.constraints.len())
         },
     );
 
+    // The listed constraints are the node's: the same curves seen from the
+    // target, with smaller numbers (`seen_from`), decide when they can.
+    let quick = same
+        .then(|| quick_strict_clearance(t, &cert.constraints, &cert.target, &cert.clearance))
+        .flatten();
     let q = &Homogeneous::of(&cert.target);
-    let values: Vec<Integer> = cert
-        .constraints
-        .iter()
-        .map(|c| value_hom(&c.g, q))
-        .collect();
+    let values: Vec<Integer> = match quick {
+        Some(_) => Vec::new(),
+        None => cert
+            .constraints
+            .iter()
+            .map(|c| value_hom(&c.g, q))
+            .collect(),
+    };
     let failing = values.iter().position(|v| *v <= 0);
     report.push(
         "strict",
@@ -251,14 +295,20 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
     );
 
     let [lo, hi] = &cert.clearance;
-    let forms: Vec<DistanceForm> = cert
-        .constraints
-        .iter()
-        .zip(&values)
-        .map(|(c, v)| DistanceForm::new(&c.g, q, v))
-        .collect();
-    let below = forms.iter().position(|f| f.cmp(lo) == Ordering::Less);
-    let reached = forms.iter().any(|f| f.cmp(hi) != Ordering::Greater);
+    let (below, reached) = if quick.is_some() {
+        (None, true)
+    } else {
+        let forms: Vec<DistanceForm> = cert
+            .constraints
+            .iter()
+            .zip(&values)
+            .map(|(c, v)| DistanceForm::new(&c.g, q, v))
+            .collect();
+        (
+            forms.iter().position(|f| f.against(lo) == Ordering::Less),
+            forms.iter().any(|f| f.against(hi) != Ordering::Greater),
+        )
+    };
     let ok = *lo >= 0 && lo <= hi && below.is_none() && reached;
     report.push(
         "clearance",
@@ -272,6 +322,148 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
         },
     );
     report
+}
+
+/// Orders constraints by their coefficients (for multiset comparison).
+fn order(g: &GCircle, h: &GCircle) -> Ordering {
+    (&g.a, &g.bx, &g.by, &g.c).cmp(&(&h.a, &h.bx, &h.by, &h.c))
+}
+
+/// Whether the listed constraints are the node's in the order of its
+/// sources (`constraints::sources`, f64 points): same type and points,
+/// coefficients a positive multiple of the source's (exact, without the
+/// gcd that makes them primitive), and no two listed alike (else two
+/// sources share a curve and the node's list merges them). A `false` here
+/// decides nothing: the multiset comparison then runs.
+fn listed_as_computed(t: &Triangulation, nb: &Neighbourhood, listed: &[CertConstraint]) -> bool {
+    let pts = t.points();
+    let srcs = sources(t, nb);
+    if srcs.len() != listed.len() {
+        return false;
+    }
+    let aligned = srcs.iter().zip(listed).all(|(s, c)| {
+        if s.ty.name() != c.ty
+            || s.through != c.through
+            || !s.through.iter().all(|&v| pts.is_f64(v))
+        {
+            return false;
+        }
+        let p = |k: usize| pts.approx(s.through[k]);
+        let raw = match s.through.len() {
+            3 => GCircle::incircle_raw_f64([p(0), p(1), p(2)]).map(|h| {
+                if s.ty == ConstraintType::Radial {
+                    h.map(|x| -x)
+                } else {
+                    h
+                }
+            }),
+            2 => GCircle::orient_raw_f64([p(0), p(1)]),
+            _ => None,
+        };
+        raw.is_some_and(|h| c.g.is_positive_multiple(&h))
+    });
+    if !aligned {
+        return false;
+    }
+    let mut gs: Vec<&GCircle> = listed.iter().map(|c| &c.g).collect();
+    gs.sort_by(|g, h| order(g, h));
+    gs.windows(2).all(|w| w[0] != w[1])
+}
+
+/// Checks 3 and 6 (strict at the target, clearance) on the recomputed
+/// constraints seen from an f64 target; `Some(())` only when both hold,
+/// `None` when they fail or this path cannot run (then the listed
+/// constraints are checked as given, which also names the one that fails).
+fn quick_strict_clearance(
+    t: &Triangulation,
+    cs: &[CertConstraint],
+    target: &Point,
+    clearance: &[Rational; 2],
+) -> Option<()> {
+    let qf = target.approx();
+    if Point::from_f64(qf[0], qf[1]).as_ref() != Some(target) {
+        return None;
+    }
+    let origin = Homogeneous {
+        x: Integer::new(),
+        y: Integer::new(),
+        w: Integer::from(1),
+    };
+    let [lo, hi] = clearance;
+    let mut reached = false;
+    for c in cs {
+        let (g, s) = seen_from(t, c, qf)?;
+        // g(q) > 0: the constant term; distances scale by 2^s.
+        if g.c <= 0 {
+            return None;
+        }
+        let form = DistanceForm::new(&g, &origin, &g.c);
+        if form.against(&Rational::from(lo << s)) == Ordering::Less {
+            return None;
+        }
+        reached = reached || form.against(&Rational::from(hi << s)) != Ordering::Greater;
+    }
+    reached.then_some(())
+}
+
+/// A constraint seen from the f64 point q: its points and q on their
+/// common integer scale 2^s (`exact::dyadic`), translated so that q is the
+/// origin, and the coefficients of g(q + z/2^s) up to a positive factor,
+/// in the scaled coordinates (the unshifted minors of
+/// `GCircle::incircle_of_f64`, negated for a radial constraint; a line's
+/// orient coefficients). Not primitive: only signs and distances are read.
+/// Exact in fixed-width integers; `None` when too wide or not f64.
+fn seen_from(t: &Triangulation, c: &CertConstraint, q: [f64; 2]) -> Option<(GCircle, u32)> {
+    let pts = t.points();
+    if !c.through.iter().all(|&v| pts.is_f64(v)) {
+        return None;
+    }
+    let p = |k: usize| pts.approx(c.through[k]);
+    let (coef, s) = match c.through.len() {
+        3 => {
+            let (a, b, d) = (p(0), p(1), p(2));
+            let (v, s, bits) = on_common_scale([a[0], a[1], b[0], b[1], d[0], d[1], q[0], q[1]])?;
+            // Translated coordinates are below 2^(bits+1): the minors below
+            // 2^(4(bits+1)+4), as in `incircle_of_f64`.
+            let need = 4 * (bits + 1) + 5;
+            let coef = if need <= 320 {
+                relative_circle(v.map(|x| x.wide::<5>(s))).map(Wide::to_integer)
+            } else if need <= 512 {
+                relative_circle(v.map(|x| x.wide::<8>(s))).map(Wide::to_integer)
+            } else {
+                return None;
+            };
+            let radial = c.ty == ConstraintType::Radial.name();
+            (coef.map(|x| if radial { -x } else { x }), s)
+        }
+        2 => {
+            let (a, b) = (p(0), p(1));
+            let (v, s, bits) = on_common_scale([a[0], a[1], b[0], b[1], q[0], q[1]])?;
+            if 2 * (bits + 1) + 4 > 512 {
+                return None;
+            }
+            let w = v.map(|x| x.wide::<8>(s));
+            let rel = [w[0] - w[4], w[1] - w[5], w[2] - w[4], w[3] - w[5]];
+            let [bx, by, c0] = orient_coefficients(rel, 0);
+            ([Wide::ZERO, bx, by, c0].map(Wide::to_integer), s)
+        }
+        _ => return None,
+    };
+    let [a, bx, by, c0] = coef;
+    Some((GCircle { a, bx, by, c: c0 }, s))
+}
+
+/// The incircle minors of three points relative to the fourth (scaled).
+fn relative_circle<const N: usize>(w: [Wide<N>; 8]) -> [Wide<N>; 4] {
+    let rel = [
+        w[0] - w[6],
+        w[1] - w[7],
+        w[2] - w[6],
+        w[3] - w[7],
+        w[4] - w[6],
+        w[5] - w[7],
+    ];
+    incircle_coefficients(rel, 0)
 }
 
 /// The comparison of the distance from q = (X, Y)/W to the curve g = 0
@@ -328,7 +520,7 @@ impl DistanceForm {
     }
 
     /// The distance against r (Less: nearer than r).
-    pub fn cmp(&self, r: &Rational) -> Ordering {
+    pub fn against(&self, r: &Rational) -> Ordering {
         let n2 = Integer::from(r.numer().square_ref());
         // x d²: a shift when d is a power of two (an f64 bound).
         let d = r.denom();
@@ -543,13 +735,13 @@ mod tests {
                     // f64 neighbours of the true distance bracket it.
                     let (lo, hi) = (d.next_down().max(0.0), d.next_up());
                     let r = |x: f64| Rational::from_f64(x).unwrap();
-                    assert_eq!(f.cmp(&r(lo)), Ordering::Greater);
-                    assert_eq!(f.cmp(&r(hi)), Ordering::Less);
-                    assert_eq!(f.cmp(&r(d * 2.0 + 1.0)), Ordering::Less);
+                    assert_eq!(f.against(&r(lo)), Ordering::Greater);
+                    assert_eq!(f.against(&r(hi)), Ordering::Less);
+                    assert_eq!(f.against(&r(d * 2.0 + 1.0)), Ordering::Less);
                     // A non-dyadic radius just below and above.
                     let third = Rational::from((1, 3));
                     let want = distance(&g, q).partial_cmp(&third);
-                    assert_eq!(Some(f.cmp(&third)), want);
+                    assert_eq!(Some(f.against(&third)), want);
                     checked += 1;
                 }
             }
@@ -559,6 +751,6 @@ mod tests {
         let g = GCircle::incircle_of_f64([pts[0], pts[1], pts[2]]).unwrap();
         let h = Homogeneous::of_f64(pts[0]).unwrap();
         let f = DistanceForm::new(&g, &h, &value_hom(&g, &h));
-        assert_eq!(f.cmp(&Rational::new()), Ordering::Equal);
+        assert_eq!(f.against(&Rational::new()), Ordering::Equal);
     }
 }
