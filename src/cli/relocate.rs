@@ -15,7 +15,7 @@ use serde_json::json;
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
 pub enum MethodArg {
-    /// Centroid of the exact region (certified box, simplest rational inside it).
+    /// Centroid of the exact region (certified box, shortest dyadic inside it).
     Cg,
     /// The thesis's centroid of the polygon of boundary samples (exact).
     CgPolygon,
