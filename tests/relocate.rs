@@ -195,8 +195,18 @@ fn overlap(a: &Interval, b: &Interval) -> bool {
 fn float_first_cg_agrees_with_the_exact_path() {
     let opts = Options::default();
     let mut fast = 0;
-    for (n, seed) in [(400, 3), (300, 8), (250, 21)] {
-        let t = random_set(n, seed);
+    // The unit square; far from the origin at a small scale, where an f64
+    // box cannot be 2^-40 of the region wide (ulp(10³) ≫ 10⁻¹⁶): every node
+    // takes the exact path; and a large scale (wider integers).
+    for (n, seed, scale, offset) in [
+        (400, 3, 1.0, 0.0),
+        (300, 8, 1.0, 0.0),
+        (250, 21, 1.0, 0.0),
+        (200, 4, 1e-3, 1e3),
+        (200, 6, 1e6, -5e5),
+    ] {
+        let t = tri(uniform(n, seed, scale, offset));
+        let before = fast;
         for v in 0..n as u32 {
             let Some(f) = relocate_cg_float_first(&t, v, &opts) else {
                 continue;
@@ -208,7 +218,8 @@ fn float_first_cg_agrees_with_the_exact_path() {
                 overlap(&fx, &ex) && overlap(&fy, &ey),
                 "node {v}: centroid boxes"
             );
-            assert!(fx.width() <= 2f64.powi(-39) && fy.width() <= 2f64.powi(-39));
+            let tol = 2f64.powi(-39) * scale;
+            assert!(fx.width() <= tol && fy.width() <= tol, "node {v}");
             assert!(overlap(&f.rho_before, &e.rho_before), "node {v}");
             assert_eq!(f.constraints.len(), e.constraints.len());
             let fr = free_region(&t, v, RegionKind::Free).expect("vertex");
@@ -228,8 +239,22 @@ fn float_first_cg_agrees_with_the_exact_path() {
                 assert!(f.target.is_none() && f.reason.is_some());
             }
         }
+        let share = (fast - before) as f64 / n as f64;
+        if offset == 0.0 || scale > 1.0 {
+            assert!(share > 0.85, "set {seed}: {share} float-first");
+        } else {
+            assert_eq!(share, 0.0, "set {seed}");
+        }
+        // Whichever path runs, the box is as narrow as asked.
+        for v in (0..n as u32).step_by(7) {
+            let r = relocate(&t, v, Method::Cg, &opts).expect("vertex");
+            if let Some([x, y]) = &r.centroid {
+                let tol = 2f64.powi(-39) * scale;
+                assert!(x.width() <= tol && y.width() <= tol, "set {seed} node {v}");
+            }
+        }
     }
-    assert!(fast > 800, "{fast} float-first relocations");
+    assert!(fast > 1000, "{fast} float-first relocations");
 }
 
 #[test]
