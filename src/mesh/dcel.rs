@@ -3,7 +3,8 @@
 //! Faces are triangles, stored three half-edges each: half-edge `e` lies in
 //! face `e / 3`, and its successor around the face is the next slot
 //! (`3f, 3f+1, 3f+2, 3f, ...`), so `next`, `prev` and `face` are arithmetic
-//! and only `origin` and `twin` are stored (8 bytes per half-edge).
+//! and only `origin` and `twin` are stored, side by side (8 bytes per
+//! half-edge).
 //!
 //! The plane's triangulation is closed into a sphere by one vertex at
 //! infinity, [`GHOST`]: every convex-hull edge has a *ghost* face on its
@@ -44,8 +45,9 @@ pub fn face(e: u32) -> u32 {
 
 #[derive(Clone, Debug, Default)]
 pub struct Dcel {
-    origin: Vec<u32>,
-    twin: Vec<u32>,
+    /// Per half-edge [origin, twin], side by side: a walk round a vertex
+    /// reads both for each half-edge, so one cache line serves a face.
+    he: Vec<[u32; 2]>,
     /// One half-edge leaving each vertex (`NONE` if the vertex is not used).
     out: Vec<u32>,
     ghost_out: u32,
@@ -56,8 +58,7 @@ impl Dcel {
     /// Topology for `vertices` vertices and room for `faces` faces.
     pub fn with_capacity(vertices: usize, faces: usize) -> Dcel {
         Dcel {
-            origin: Vec::with_capacity(3 * faces),
-            twin: Vec::with_capacity(3 * faces),
+            he: Vec::with_capacity(3 * faces),
             out: vec![NONE; vertices],
             ghost_out: NONE,
             free: Vec::new(),
@@ -66,22 +67,22 @@ impl Dcel {
 
     #[inline]
     pub fn origin(&self, e: u32) -> u32 {
-        self.origin[e as usize]
+        self.he[e as usize][0]
     }
 
     #[inline]
     pub fn dest(&self, e: u32) -> u32 {
-        self.origin[next(e) as usize]
+        self.he[next(e) as usize][0]
     }
 
     #[inline]
     pub fn twin(&self, e: u32) -> u32 {
-        self.twin[e as usize]
+        self.he[e as usize][1]
     }
 
     /// Number of face slots, including free ones.
     pub fn face_slots(&self) -> u32 {
-        (self.origin.len() / 3) as u32
+        (self.he.len() / 3) as u32
     }
 
     pub fn vertex_slots(&self) -> u32 {
@@ -91,20 +92,20 @@ impl Dcel {
     /// Whether face slot `f` holds a face (not on the free list).
     #[inline]
     pub fn is_live(&self, f: u32) -> bool {
-        self.origin[3 * f as usize] != NONE
+        self.he[3 * f as usize][0] != NONE
     }
 
     #[inline]
     pub fn is_ghost_face(&self, f: u32) -> bool {
         let b = 3 * f as usize;
-        self.origin[b] == GHOST || self.origin[b + 1] == GHOST || self.origin[b + 2] == GHOST
+        self.he[b][0] == GHOST || self.he[b + 1][0] == GHOST || self.he[b + 2][0] == GHOST
     }
 
     /// The three vertices of face `f`, in counter-clockwise order.
     #[inline]
     pub fn face_vertices(&self, f: u32) -> [u32; 3] {
         let b = 3 * f as usize;
-        [self.origin[b], self.origin[b + 1], self.origin[b + 2]]
+        [self.he[b][0], self.he[b + 1][0], self.he[b + 2][0]]
     }
 
     /// One half-edge leaving `v`, or `NONE`.
@@ -135,10 +136,9 @@ impl Dcel {
 
     #[inline]
     fn set(&mut self, e: u32, origin: u32, twin: u32) {
-        self.origin[e as usize] = origin;
-        self.twin[e as usize] = twin;
+        self.he[e as usize] = [origin, twin];
         if twin != NONE {
-            self.twin[twin as usize] = e;
+            self.he[twin as usize][1] = e;
         }
         self.set_out(origin, e);
     }
@@ -149,9 +149,8 @@ impl Dcel {
         let e = match self.free.pop() {
             Some(f) => 3 * f,
             None => {
-                let e = self.origin.len() as u32;
-                self.origin.extend([NONE; 3]);
-                self.twin.extend([NONE; 3]);
+                let e = self.he.len() as u32;
+                self.he.extend([[NONE; 2]; 3]);
                 e
             }
         };
@@ -165,8 +164,7 @@ impl Dcel {
     pub fn remove_face(&mut self, f: u32) {
         let b = 3 * f as usize;
         for k in 0..3 {
-            self.origin[b + k] = NONE;
-            self.twin[b + k] = NONE;
+            self.he[b + k] = [NONE; 2];
         }
         self.free.push(f);
     }
@@ -174,8 +172,8 @@ impl Dcel {
     /// Makes `a` and `b` twins.
     #[inline]
     pub fn link(&mut self, a: u32, b: u32) {
-        self.twin[a as usize] = b;
-        self.twin[b as usize] = a;
+        self.he[a as usize][1] = b;
+        self.he[b as usize][1] = a;
     }
 
     /// Flips the edge of `e`. Before: e = a→b in (a, b, c), its twin b→a in
@@ -307,7 +305,7 @@ impl Dcel {
     pub fn rename_vertex(&mut self, from: u32, to: u32) {
         let edges: Vec<u32> = self.outgoing(from).collect();
         for &e in &edges {
-            self.origin[e as usize] = to;
+            self.he[e as usize][0] = to;
         }
         self.set_out(to, self.out_edge(from));
         self.set_out(from, NONE);
@@ -339,7 +337,7 @@ impl Dcel {
         let mut boundary: std::collections::HashMap<u32, u32> = Default::default();
         for (&(a, b), &e) in &edges {
             match edges.get(&(b, a)) {
-                Some(&t) => d.twin[e as usize] = t,
+                Some(&t) => d.he[e as usize][1] = t,
                 None => {
                     if boundary.insert(a, e).is_some() {
                         return Err(format!(
@@ -379,7 +377,7 @@ impl Dcel {
 
     /// Renames every vertex v to `map[v]` (a permutation of 0..n).
     pub fn relabel_vertices(&mut self, map: &[u32]) {
-        for o in &mut self.origin {
+        for [o, _] in &mut self.he {
             if *o != GHOST && *o != NONE {
                 *o = map[*o as usize];
             }
@@ -394,12 +392,12 @@ impl Dcel {
     /// Checks the structural invariants; returns a description of the first
     /// violation. Used by tests and by the DCEL reader.
     pub fn validate(&self) -> Result<(), String> {
-        for e in 0..self.origin.len() as u32 {
+        for e in 0..self.he.len() as u32 {
             if !self.is_live(face(e)) {
                 continue;
             }
             let t = self.twin(e);
-            if t == NONE || t as usize >= self.twin.len() {
+            if t == NONE || t as usize >= self.he.len() {
                 return Err(format!("half-edge {e} has no twin"));
             }
             if self.twin(t) != e {
