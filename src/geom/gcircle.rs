@@ -100,6 +100,19 @@ pub fn orient_coefficients<T: Ring>(v: [T; 4], s: u32) -> [T; 3] {
     [(y1 - y2) << s, (x2 - x1) << s, c]
 }
 
+/// The incircle minors of three points relative to the fourth (scaled).
+fn relative_circle<const N: usize>(w: [Wide<N>; 8]) -> [Wide<N>; 4] {
+    let rel = [
+        w[0] - w[6],
+        w[1] - w[7],
+        w[2] - w[6],
+        w[3] - w[7],
+        w[4] - w[6],
+        w[5] - w[7],
+    ];
+    incircle_coefficients(rel, 0)
+}
+
 impl GCircle {
     /// The constraint with these coefficients made primitive; `None` when
     /// all are zero (no curve). The common power of two goes by a shift;
@@ -182,6 +195,44 @@ impl GCircle {
             orient_coefficients(d.map(|v| v.scaled(s)), s)
         };
         Some([Integer::new(), bx, by, c])
+    }
+
+    /// The curve through f64 points (three: incircle, two: orient) seen
+    /// from the f64 point q: points and q on their common scale 2^s
+    /// (`exact::dyadic`), translated so that q is the origin, and the exact
+    /// coefficients of G(Z) = (positive multiple of) g(q + Z/2^s) in the
+    /// scaled coordinates Z: the unshifted minors of `incircle_of_f64`, or
+    /// a line's orient coefficients. Translated coordinates are below
+    /// 2^(B+1), so the minors are below 2^(4(B+1)+4): fixed-width integers,
+    /// `None` beyond 512 bits. The numbers are small when the points are
+    /// near q, as a node's constraints are near the node.
+    pub fn seen_from_f64(points: &[[f64; 2]], q: [f64; 2]) -> Option<([Integer; 4], u32)> {
+        match *points {
+            [a, b, d] => {
+                let (v, s, bits) =
+                    on_common_scale([a[0], a[1], b[0], b[1], d[0], d[1], q[0], q[1]])?;
+                let need = 4 * (bits + 1) + 5;
+                let coef = if need <= 320 {
+                    relative_circle(v.map(|x| x.wide::<5>(s))).map(Wide::to_integer)
+                } else if need <= 512 {
+                    relative_circle(v.map(|x| x.wide::<8>(s))).map(Wide::to_integer)
+                } else {
+                    return None;
+                };
+                Some((coef, s))
+            }
+            [a, b] => {
+                let (v, s, bits) = on_common_scale([a[0], a[1], b[0], b[1], q[0], q[1]])?;
+                if 2 * (bits + 1) + 4 > 256 {
+                    return None;
+                }
+                let w = v.map(|x| x.wide::<4>(s));
+                let rel = [w[0] - w[4], w[1] - w[5], w[2] - w[4], w[3] - w[5]];
+                let [bx, by, c] = orient_coefficients(rel, 0);
+                Some(([Wide::ZERO, bx, by, c].map(Wide::to_integer), s))
+            }
+            _ => None,
+        }
     }
 
     /// Whether h is a positive multiple of self (h = λ self, λ > 0): with

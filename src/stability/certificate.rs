@@ -36,10 +36,8 @@ use super::constraints::{
     constraints, neighbourhood, sources, Constraint, ConstraintType, Neighbourhood,
 };
 use super::relocate::Relocation;
-use crate::exact::dyadic::on_common_scale;
-use crate::exact::wide::Wide;
 use crate::exact::Sign;
-use crate::geom::gcircle::{incircle_coefficients, orient_coefficients, GCircle};
+use crate::geom::gcircle::GCircle;
 use crate::geom::point::Homogeneous;
 use crate::geom::predicates::{incircle_dyadic, orient_dyadic, orient_exact};
 use crate::geom::{Point, PointSet};
@@ -406,64 +404,19 @@ fn quick_strict_clearance(
     reached.then_some(())
 }
 
-/// A constraint seen from the f64 point q: its points and q on their
-/// common integer scale 2^s (`exact::dyadic`), translated so that q is the
-/// origin, and the coefficients of g(q + z/2^s) up to a positive factor,
-/// in the scaled coordinates (the unshifted minors of
-/// `GCircle::incircle_of_f64`, negated for a radial constraint; a line's
-/// orient coefficients). Not primitive: only signs and distances are read.
-/// Exact in fixed-width integers; `None` when too wide or not f64.
+/// A listed constraint seen from the f64 point q (`GCircle::seen_from_f64`:
+/// exact coefficients of g(q + z/2^s), not primitive), negated for a
+/// radial one; `None` when its points are not f64 or too wide.
 fn seen_from(t: &Triangulation, c: &CertConstraint, q: [f64; 2]) -> Option<(GCircle, u32)> {
     let pts = t.points();
     if !c.through.iter().all(|&v| pts.is_f64(v)) {
         return None;
     }
-    let p = |k: usize| pts.approx(c.through[k]);
-    let (coef, s) = match c.through.len() {
-        3 => {
-            let (a, b, d) = (p(0), p(1), p(2));
-            let (v, s, bits) = on_common_scale([a[0], a[1], b[0], b[1], d[0], d[1], q[0], q[1]])?;
-            // Translated coordinates are below 2^(bits+1): the minors below
-            // 2^(4(bits+1)+4), as in `incircle_of_f64`.
-            let need = 4 * (bits + 1) + 5;
-            let coef = if need <= 320 {
-                relative_circle(v.map(|x| x.wide::<5>(s))).map(Wide::to_integer)
-            } else if need <= 512 {
-                relative_circle(v.map(|x| x.wide::<8>(s))).map(Wide::to_integer)
-            } else {
-                return None;
-            };
-            let radial = c.ty == ConstraintType::Radial.name();
-            (coef.map(|x| if radial { -x } else { x }), s)
-        }
-        2 => {
-            let (a, b) = (p(0), p(1));
-            let (v, s, bits) = on_common_scale([a[0], a[1], b[0], b[1], q[0], q[1]])?;
-            if 2 * (bits + 1) + 4 > 512 {
-                return None;
-            }
-            let w = v.map(|x| x.wide::<8>(s));
-            let rel = [w[0] - w[4], w[1] - w[5], w[2] - w[4], w[3] - w[5]];
-            let [bx, by, c0] = orient_coefficients(rel, 0);
-            ([Wide::ZERO, bx, by, c0].map(Wide::to_integer), s)
-        }
-        _ => return None,
-    };
-    let [a, bx, by, c0] = coef;
+    let p: Vec<[f64; 2]> = c.through.iter().map(|&v| pts.approx(v)).collect();
+    let (coef, s) = GCircle::seen_from_f64(&p, q)?;
+    let radial = c.ty == ConstraintType::Radial.name();
+    let [a, bx, by, c0] = coef.map(|x| if radial { -x } else { x });
     Some((GCircle { a, bx, by, c: c0 }, s))
-}
-
-/// The incircle minors of three points relative to the fourth (scaled).
-fn relative_circle<const N: usize>(w: [Wide<N>; 8]) -> [Wide<N>; 4] {
-    let rel = [
-        w[0] - w[6],
-        w[1] - w[7],
-        w[2] - w[6],
-        w[3] - w[7],
-        w[4] - w[6],
-        w[5] - w[7],
-    ];
-    incircle_coefficients(rel, 0)
 }
 
 /// The comparison of the distance from q = (X, Y)/W to the curve g = 0
