@@ -705,6 +705,42 @@ mod tests {
     }
 
     #[test]
+    fn seen_from_a_point_is_the_same_curve_translated() {
+        let pts = [[0.1, 0.7], [0.35, 0.2], [0.9, 0.55], [0.5, 0.5], [0.3, 0.4]];
+        let q = [0.45, 0.5000000000000001];
+        let qp = Point::from_f64(q[0], q[1]).unwrap();
+        for (i, j, k) in [(0, 1, 2), (2, 1, 0), (1, 3, 4), (0, 2, 4)] {
+            let (a, b, d) = (pts[i], pts[j], pts[k]);
+            let g = GCircle::incircle_of_f64([a, b, d]).unwrap();
+            let (c, s) = GCircle::seen_from_f64(&[a, b, d], q).unwrap();
+            // G(0) has the sign of g(q); G vanishes at the points, moved.
+            assert_eq!(Sign::of_ordering(c[3].cmp0()), g.sign_at(&qp));
+            assert_eq!(
+                Sign::of_ordering(c[0].cmp0()),
+                Sign::of_ordering(g.a.cmp0())
+            );
+            for p in [a, b, d] {
+                // (p - q) 2^s, exactly: an integer on the common scale.
+                let scaled = |x: f64, y: f64| {
+                    let r = (Rational::from_f64(x).unwrap() - Rational::from_f64(y).unwrap()) << s;
+                    assert_eq!(*r.denom(), 1);
+                    r.numer().clone()
+                };
+                let (zx, zy) = (scaled(p[0], q[0]), scaled(p[1], q[1]));
+                let v = Integer::from(&c[0] * (Integer::from(zx.square_ref()) + zy.square_ref()))
+                    + Integer::from(&c[1] * &zx)
+                    + Integer::from(&c[2] * &zy)
+                    + &c[3];
+                assert_eq!(v, 0, "{p:?}");
+            }
+        }
+        let (l, _) = GCircle::seen_from_f64(&[pts[0], pts[1]], q).unwrap();
+        let line = GCircle::orient_of_f64([pts[0], pts[1]]).unwrap();
+        assert_eq!(Sign::of_ordering(l[3].cmp0()), line.sign_at(&qp));
+        assert_eq!(l[0], 0);
+    }
+
+    #[test]
     fn incircle_coefficients() {
         // Unit circle through (1,0), (0,1), (-1,0), ccw: g > 0 inside.
         let g = GCircle::incircle_of(&h(1, 0), &h(0, 1), &h(-1, 0)).unwrap();
