@@ -727,7 +727,7 @@ mod tests {
                     r.numer().clone()
                 };
                 let (zx, zy) = (scaled(p[0], q[0]), scaled(p[1], q[1]));
-                let v = Integer::from(&c[0] * (Integer::from(zx.square_ref()) + zy.square_ref()))
+                let v = (&c[0] * (Integer::from(zx.square_ref()) + zy.square_ref()))
                     + Integer::from(&c[1] * &zx)
                     + Integer::from(&c[2] * &zy)
                     + &c[3];
