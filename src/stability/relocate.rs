@@ -420,7 +420,22 @@ pub fn centroid_box(fr: &FreeRegion, origin: &Point, bits: u32) -> Option<[Inter
             break;
         }
     }
-    last
+    // Bounds rounded outwards to f64 when the box stays narrow enough: then
+    // its shortest dyadic is an f64, as on the float-first path, and the
+    // moved point set stays an f64 point set.
+    last.map(|b| {
+        let f = b.clone().map(|i| {
+            Interval::of_f64_bounds(
+                i.lo.to_f64_round(rug::float::Round::Down),
+                i.hi.to_f64_round(rug::float::Round::Up),
+            )
+        });
+        if f.iter().all(|i| i.width() <= tol) {
+            f
+        } else {
+            b
+        }
+    })
 }
 
 /// The samples of P's component per cycle (its boundary, then its holes),
