@@ -452,6 +452,15 @@ fn the_checker_takes_any_order_and_rejects_lookalikes() {
         let mut reversed = claim.clone();
         reversed.constraints.reverse();
         assert_eq!(failed(&reversed), None, "node {v}");
+        // Listed out of order, a constraint's points are not trusted to
+        // name its curve (and may not even be points): the coefficients as
+        // given decide, without reading them.
+        let mut misnamed = reversed.clone();
+        misnamed.constraints[0].through = vec![u32::MAX, 7];
+        assert_eq!(failed(&misnamed), None, "node {v}");
+        let mut inflated = misnamed.clone();
+        inflated.clearance[0] = Rational::from(&claim.clearance[1] * 2u32);
+        assert_eq!(failed(&inflated), Some("clearance"), "node {v}");
         // One constraint listed twice in place of another.
         let mut twice = claim.clone();
         twice.constraints[1] = twice.constraints[0].clone();

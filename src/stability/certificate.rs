@@ -17,14 +17,15 @@
 //!    no gcd); otherwise the recomputed primitive constraints are compared
 //!    with the listed ones as multisets;
 //! 3. `strict`: every constraint is strictly positive at the target (for
-//!    an f64 target, on each curve seen from the target, `seen_from`: the
-//!    points translated to it exactly, smaller numbers; else W² g(q));
+//!    constraints listed as computed and an f64 target, on each curve seen
+//!    from the target, `seen_from`: the points translated to it exactly,
+//!    smaller numbers; else W² g(q) from the listed coefficients);
 //! 4. `star`: with the node moved, its triangles are counter-clockwise, every
 //!    edge of its star is strictly locally Delaunay and, for a hull node,
 //!    the hull stays strictly convex there (integer determinants: in
 //!    fixed-width integers for f64 points, `orient_dyadic` /
 //!    `incircle_dyadic`, else on homogeneous coordinates, `orient_exact`
-//!    and `incircle_sign` below; no filter, no float decides);
+//!    and `incircle_exact`; no filter, no float decides);
 //! 5. `retriangulation` (full check only): the Delaunay triangulation of the
 //!    moved set has the same triangles;
 //! 6. `clearance`: lo ≤ ρ(target) ≤ hi, decided exactly by squaring, in
@@ -39,7 +40,7 @@ use super::relocate::Relocation;
 use crate::exact::Sign;
 use crate::geom::gcircle::GCircle;
 use crate::geom::point::Homogeneous;
-use crate::geom::predicates::{incircle_dyadic, orient_dyadic, orient_exact};
+use crate::geom::predicates::{incircle_dyadic, incircle_exact, orient_dyadic, orient_exact};
 use crate::geom::{Point, PointSet};
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
@@ -257,21 +258,17 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
         },
     );
 
-    // The listed constraints are the node's: the same curves seen from the
-    // target, with smaller numbers (`seen_from`), decide when they can.
-    let quick = same
+    // Listed as computed, so each listed `through` names its curve: the
+    // curves seen from the target, with smaller numbers (`seen_from`),
+    // decide when they can; otherwise (or when that fails, to name the
+    // failing constraint) the listed coefficients as given.
+    let quick = aligned
         .then(|| quick_strict_clearance(t, &cert.constraints, &cert.target, &cert.clearance))
         .flatten();
-    let q = &Homogeneous::of(&cert.target);
-    let values: Vec<Integer> = match quick {
-        Some(_) => Vec::new(),
-        None => cert
-            .constraints
-            .iter()
-            .map(|c| value_hom(&c.g, q))
-            .collect(),
+    let (failing, below, reached) = match quick {
+        Some(()) => (None, None, true),
+        None => strict_clearance(cert),
     };
-    let failing = values.iter().position(|v| *v <= 0);
     report.push(
         "strict",
         failing.is_none(),
@@ -293,20 +290,6 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
     );
 
     let [lo, hi] = &cert.clearance;
-    let (below, reached) = if quick.is_some() {
-        (None, true)
-    } else {
-        let forms: Vec<DistanceForm> = cert
-            .constraints
-            .iter()
-            .zip(&values)
-            .map(|(c, v)| DistanceForm::new(&c.g, q, v))
-            .collect();
-        (
-            forms.iter().position(|f| f.against(lo) == Ordering::Less),
-            forms.iter().any(|f| f.against(hi) != Ordering::Greater),
-        )
-    };
     let ok = *lo >= 0 && lo <= hi && below.is_none() && reached;
     report.push(
         "clearance",
@@ -320,6 +303,32 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
         },
     );
     report
+}
+
+/// Checks 3 and 6 on the listed coefficients as given, at q = (X, Y)/W:
+/// the first constraint not strictly positive at the target, the first
+/// nearer than the claimed lower bound, and whether some constraint is
+/// within the claimed upper bound.
+fn strict_clearance(cert: &Claim) -> (Option<usize>, Option<usize>, bool) {
+    let q = &Homogeneous::of(&cert.target);
+    let values: Vec<Integer> = cert
+        .constraints
+        .iter()
+        .map(|c| value_hom(&c.g, q))
+        .collect();
+    let failing = values.iter().position(|v| *v <= 0);
+    let [lo, hi] = &cert.clearance;
+    let forms: Vec<DistanceForm> = cert
+        .constraints
+        .iter()
+        .zip(&values)
+        .map(|(c, v)| DistanceForm::new(&c.g, q, v))
+        .collect();
+    (
+        failing,
+        forms.iter().position(|f| f.against(lo) == Ordering::Less),
+        forms.iter().any(|f| f.against(hi) != Ordering::Greater),
+    )
 }
 
 /// Orders constraints by their coefficients (for multiset comparison).
@@ -368,10 +377,11 @@ fn listed_as_computed(t: &Triangulation, nb: &Neighbourhood, listed: &[CertConst
     gs.windows(2).all(|w| w[0] != w[1])
 }
 
-/// Checks 3 and 6 (strict at the target, clearance) on the recomputed
-/// constraints seen from an f64 target; `Some(())` only when both hold,
-/// `None` when they fail or this path cannot run (then the listed
-/// constraints are checked as given, which also names the one that fails).
+/// Checks 3 and 6 (strict at the target, clearance) on listed constraints
+/// already matched to the node's sources (`listed_as_computed`: their
+/// types and points are the node's), each seen from an f64 target;
+/// `Some(())` only when both hold, `None` when they fail or this path
+/// cannot run (then [`strict_clearance`] decides and names the failure).
 fn quick_strict_clearance(
     t: &Triangulation,
     cs: &[CertConstraint],
@@ -514,42 +524,6 @@ fn times(x: Integer, w: &Integer) -> Integer {
     }
 }
 
-/// incircle(a, b, c, d) in integers, written out here for the checker:
-/// the points on one denominator W = lcm of theirs (X' = X·W/W_i), d
-/// translated to the origin, then the 3×3 determinant of rows
-/// (x, y, x² + y²) of a - d, b - d, c - d (positive when d is inside the
-/// circle of the counter-clockwise a, b, c; scaling by W > 0 keeps the
-/// sign).
-fn incircle_sign(a: &Homogeneous, b: &Homogeneous, c: &Homogeneous, d: &Homogeneous) -> Sign {
-    let mut w = a.w.clone();
-    for p in [b, c, d] {
-        if p.w != w {
-            w.lcm_mut(&p.w);
-        }
-    }
-    let on_w = |p: &Homogeneous| {
-        if p.w == w {
-            [p.x.clone(), p.y.clone()]
-        } else {
-            let f = Integer::from(w.div_exact_ref(&p.w));
-            [Integer::from(&p.x * &f), Integer::from(&p.y * &f)]
-        }
-    };
-    let dd = on_w(d);
-    let row = |p: &Homogeneous| {
-        let [x, y] = on_w(p);
-        let (x, y) = (x - &dd[0], y - &dd[1]);
-        let l = Integer::from(x.square_ref()) + Integer::from(y.square_ref());
-        [x, y, l]
-    };
-    let [r0, r1, r2] = [row(a), row(b), row(c)];
-    let minor =
-        |i: usize, j: usize| Integer::from(&r1[i] * &r2[j]) - Integer::from(&r1[j] * &r2[i]);
-    let det = Integer::from(&r0[0] * &minor(1, 2)) - Integer::from(&r0[1] * &minor(0, 2))
-        + Integer::from(&r0[2] * &minor(0, 1));
-    Sign::of_ordering(det.cmp0())
-}
-
 /// The star of v with v moved to q: triangles counter-clockwise, star
 /// edges strictly locally Delaunay, hull strictly convex at v.
 fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
@@ -589,7 +563,7 @@ fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
             (Some(x), Some(y), Some(z), Some(w)) => incircle_dyadic(x, y, z, w),
             _ => None,
         };
-        quick.unwrap_or_else(|| incircle_sign(&pt(a), &pt(b), &pt(c), &pt(d)))
+        quick.unwrap_or_else(|| incircle_exact(&pt(a), &pt(b), &pt(c), &pt(d)))
     };
     let link = t.neighbours(v);
     let k = link.len();
