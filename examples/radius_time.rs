@@ -1,7 +1,7 @@
 //! Times the certified stability radius of every node against the
 //! triangulation, in one process: `radius_time N [ROUNDS]`.
+use sadr::cli::bench::uniform_points;
 use sadr::geom::PointSet;
-use sadr::mesh::order::SplitMix64;
 use sadr::mesh::Triangulation;
 use sadr::stability::radius::stability_radius_bounds;
 use std::time::Instant;
@@ -10,8 +10,7 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let n: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(100_000);
     let rounds: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(3);
-    let mut rng = SplitMix64(1);
-    let pts: Vec<[f64; 2]> = (0..n).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
+    let pts = uniform_points(n, 1);
     let (mut tri, mut rad) = (f64::INFINITY, f64::INFINITY);
     for _ in 0..rounds {
         let s = Instant::now();

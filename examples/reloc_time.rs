@@ -1,7 +1,7 @@
 //! Times a certified CG relocation (with its claim) against the checker,
 //! in one process, best of ROUNDS: `reloc_time N [ROUNDS]`.
+use sadr::cli::bench::uniform_points;
 use sadr::geom::PointSet;
-use sadr::mesh::order::SplitMix64;
 use sadr::mesh::Triangulation;
 use sadr::stability::certificate::{check_local, Claim};
 use sadr::stability::relocate::{relocate, Method, Options};
@@ -12,8 +12,7 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let n: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(20_000);
     let rounds: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(3);
-    let mut rng = SplitMix64(1);
-    let pts: Vec<[f64; 2]> = (0..n).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
+    let pts = uniform_points(n, 1);
     let t = Triangulation::new(PointSet::from_f64(&pts).expect("points")).expect("triangulation");
     let nodes: Vec<u32> = t
         .vertices_by_locality()

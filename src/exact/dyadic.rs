@@ -83,11 +83,7 @@ pub fn on_common_scale<const N: usize>(xs: [f64; N]) -> Option<([Dyadic; N], u32
 /// The values on their common scale: (x_i·2^s, s) with the least s ≥ 0
 /// that makes every one an integer; `None` if one is not finite.
 pub fn common_scale<const N: usize>(xs: [f64; N]) -> Option<([Integer; N], u32)> {
-    let mut d = [Dyadic { m: 0, e: 0 }; N];
-    for (k, &x) in xs.iter().enumerate() {
-        d[k] = Dyadic::of(x)?;
-    }
-    let s = d.iter().map(|v| v.scale()).max().unwrap_or(0);
+    let (d, s, _) = on_common_scale(xs)?;
     Some((d.map(|v| v.scaled(s)), s))
 }
 
@@ -134,14 +130,16 @@ pub fn shortest_dyadic_between(lo: &Rational, hi: &Rational) -> Option<Rational>
     if *hi < 0 {
         return shortest_dyadic_between(&Rational::from(-hi), &Rational::from(-lo)).map(|x| -x);
     }
-    // Start above hi (2^e > hi: only 0 on that grid below it), then halve.
-    let mut e = hi.to_f64().log2().ceil() as i32 + 2;
+    // Start above hi: hi < 2^(bits(numer) - bits(denom) + 1), exactly; on
+    // that grid only 0 lies below hi. Then halve.
+    let mut e = hi.numer().significant_bits() as i64 - hi.denom().significant_bits() as i64 + 1;
     loop {
         let step = if e >= 0 {
             Rational::from(1) << e as u32
         } else {
             Rational::from(1) >> (-e) as u32
         };
+        // lo > 0 and lo < hi: the grid reaches [lo, hi] once 2^e ≤ hi - lo.
         let k = Rational::from(lo / &step).ceil();
         let x = k * &step;
         if x <= *hi {

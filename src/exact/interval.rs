@@ -159,7 +159,6 @@ impl Interval {
         self.lo <= 0 && self.hi >= 0
     }
 
-    /// The enclosure [v - r, v + r] of a filtered value (r its radius).
     /// [lo, hi] from certified f64 bounds (exact at `PREC` bits).
     pub fn of_f64_bounds(lo: f64, hi: f64) -> Interval {
         Interval {
@@ -168,6 +167,7 @@ impl Interval {
         }
     }
 
+    /// The enclosure [v - r, v + r] of a filtered value (r its radius).
     pub fn of_ef(x: super::Ef, prec: u32) -> Interval {
         let (v, r) = (
             Float::with_val(prec, x.v),

@@ -87,7 +87,8 @@ pub fn incircle_coefficients<T: Ring>(v: [T; 6], s: u32) -> [T; 4] {
     let m0 = cross(&dy2, &dl3, &dy3, &dl2); // det[Y L 1]
     let m1 = cross(&dx2, &dl3, &dx3, &dl2); // det[X L 1]
     let m2 = cross(&dx2, &dy3, &dx3, &dy2); // det[X Y 1]
-                                            // det[X Y L] along the lift column.
+
+    // det[X Y L] along the lift column.
     let m3 = l1 * cross(&x2, &y3, &x3, &y2) - l2 * cross(&x1, &y3, &x3, &y1)
         + l3 * cross(&x1, &y2, &x2, &y1);
     [-(m2 << (2 * s)), -(m0 << s), m1 << s, m3]

@@ -37,8 +37,8 @@ pub struct FastCg {
 /// The float-first CG of node p with a box at most 2^-bits × the
 /// region's diameter wide; `None` where it steps aside.
 ///
-/// `constraints` are the node's exact constraints, aligned with the fast
-/// region's sources: the curves of P's cycle are re-rounded from them
+/// `constraints` are the node's exact constraints, which must be the fast
+/// region's sources one for one (same type and points): the curves of P's cycle are re-rounded from them
 /// (`ApproxCircle::translated`), so their centres, radii and meets are
 /// enclosed to a few units in the last place; the clip's own curves carry
 /// the error of their construction in f64, some hundred times more.
@@ -50,7 +50,12 @@ pub fn fast_cg(
     bits: u32,
 ) -> Option<FastCg> {
     let pts = t.points();
-    if !pts.is_f64(p) || constraints.len() != fr.curves.len() {
+    let aligned = constraints.len() == fr.sources.len()
+        && constraints
+            .iter()
+            .zip(&fr.sources)
+            .all(|(c, s)| c.ty == s.ty && c.through == s.through());
+    if !pts.is_f64(p) || !aligned {
         return None;
     }
     let origin = pts.approx(p);
@@ -58,10 +63,7 @@ pub fn fast_cg(
     for pc in &fr.region.cycles[fr.cycle] {
         let i = pc.curve as usize;
         if precise[i].is_none() {
-            let (c, src) = (&fr.curves[i], &fr.sources[i]);
-            if constraints[i].through != src.through() {
-                return None;
-            }
+            let c = &fr.curves[i];
             let g = ApproxCircle::translated(&constraints[i].g, origin)?;
             precise[i] = Some(ClipCurve::new(g, c.shape, c.known_ids())?);
         }
