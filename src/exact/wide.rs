@@ -70,6 +70,32 @@ impl<const N: usize> Wide<N> {
     }
 }
 
+impl Wide<4> {
+    /// a as a 256-bit integer.
+    pub fn of_i128(a: i128) -> Wide<4> {
+        let hi = if a < 0 { u64::MAX } else { 0 };
+        Wide([a as u64, (a >> 64) as u64, hi, hi])
+    }
+
+    /// a·b exactly: |a|, |b| ≤ 2^127 so |ab| ≤ 2^254 fits. Four 64×64
+    /// products of the magnitudes' halves, then the sign.
+    pub fn product(a: i128, b: i128) -> Wide<4> {
+        let (x, y) = (a.unsigned_abs(), b.unsigned_abs());
+        let (x0, x1, y0, y1) = (x as u64 as u128, x >> 64, y as u64 as u128, y >> 64);
+        let (ll, lh, hl, hh) = (x0 * y0, x0 * y1, x1 * y0, x1 * y1);
+        // ll + (lh + hl)·2^64 + hh·2^128, carries by hand.
+        let (mid, mid_carry) = lh.overflowing_add(hl);
+        let (lo, c0) = ll.overflowing_add(mid << 64);
+        let hi = hh + (mid >> 64) + ((mid_carry as u128) << 64) + c0 as u128;
+        let v = Wide([lo as u64, (lo >> 64) as u64, hi as u64, (hi >> 64) as u64]);
+        if (a < 0) != (b < 0) {
+            -v
+        } else {
+            v
+        }
+    }
+}
+
 impl<const N: usize> Neg for Wide<N> {
     type Output = Wide<N>;
     /// Two's complement: !x + 1.
@@ -185,6 +211,26 @@ mod tests {
                 assert_eq!(int(a * b), Integer::from(&x * &y));
                 assert_eq!(int(-a), Integer::from(-&x));
                 assert_eq!(int(a << 17), Integer::from(&x << 17));
+            }
+        }
+    }
+
+    #[test]
+    fn products_of_i128_are_exact() {
+        let vals: [i128; 7] = [
+            0,
+            1,
+            -1,
+            i128::MAX,
+            i128::MIN + 1,
+            (1 << 100) + 12345,
+            -((1 << 126) - 987_654_321),
+        ];
+        for &a in &vals {
+            assert_eq!(Wide::<4>::of_i128(a).to_integer(), Integer::from(a));
+            for &b in &vals {
+                let want = Integer::from(a) * Integer::from(b);
+                assert_eq!(Wide::<4>::product(a, b).to_integer(), want, "{a} * {b}");
             }
         }
     }

@@ -9,7 +9,7 @@
 
 use super::point::Homogeneous;
 use super::Point;
-use crate::exact::dyadic::{common_scale, on_common_scale};
+use crate::exact::dyadic::{common_scale, on_common_scale, Dyadic};
 use crate::exact::oneroot::{sign_one, OneRoot, RootPoint};
 use crate::exact::wide::Wide;
 use crate::exact::{Ef, Sign};
@@ -94,6 +94,31 @@ pub fn incircle_coefficients<T: Ring>(v: [T; 6], s: u32) -> [T; 4] {
     [-(m2 << (2 * s)), -(m0 << s), m1 << s, m3]
 }
 
+/// The minors of [`incircle_coefficients`] (det[X Y 1], det[Y L 1],
+/// det[X L 1], det[X Y L], unshifted) in machine integers, for scaled
+/// coordinates of magnitude below 2^62: differences are below 2^63 (i64),
+/// lifts and their differences below 2^125 and the 2×2 determinants of
+/// coordinates below 2^127 (i128); the products of those with lifts are
+/// below 2^252, each exact in 256 bits (`Wide::product`).
+pub fn small_incircle_minors(v: [i64; 6]) -> (i128, Wide<4>, Wide<4>, Wide<4>) {
+    let w = v.map(|x| x as i128);
+    let [x1, y1, x2, y2, x3, y3] = w;
+    let (l1, l2, l3) = (x1 * x1 + y1 * y1, x2 * x2 + y2 * y2, x3 * x3 + y3 * y3);
+    let (dx2, dx3, dy2, dy3) = (x2 - x1, x3 - x1, y2 - y1, y3 - y1);
+    let (dl2, dl3) = (l2 - l1, l3 - l1);
+    let p = Wide::<4>::product;
+    let m2 = dx2 * dy3 - dx3 * dy2;
+    let m0 = p(dy2, dl3) - p(dy3, dl2);
+    let m1 = p(dx2, dl3) - p(dx3, dl2);
+    let m3 = p(l1, x2 * y3 - x3 * y2) - p(l2, x1 * y3 - x3 * y1) + p(l3, x1 * y2 - x2 * y1);
+    (m2, m0, m1, m3)
+}
+
+/// Scaled coordinates as i64 when every one is below 2^62 in magnitude.
+fn small_coordinates<const N: usize>(d: &[Dyadic; N], s: u32, bits: u32) -> Option<[i64; N]> {
+    (bits <= 62).then(|| d.map(|v| if v.m == 0 { 0 } else { v.m << (v.e + s as i32) }))
+}
+
 /// (bx, by, c) of orient(p1, p2, q) from scaled [X1, Y1, X2, Y2].
 pub fn orient_coefficients<T: Ring>(v: [T; 4], s: u32) -> [T; 3] {
     let [x1, y1, x2, y2] = v;
@@ -167,6 +192,15 @@ impl GCircle {
     /// primitive (a positive multiple of them).
     pub fn incircle_raw_f64(p: [[f64; 2]; 3]) -> Option<[Integer; 4]> {
         let (d, s, b) = on_common_scale([p[0][0], p[0][1], p[1][0], p[1][1], p[2][0], p[2][1]])?;
+        if let Some(v) = small_coordinates(&d, s, b) {
+            let (m2, m0, m1, m3) = small_incircle_minors(v);
+            return Some([
+                -(Integer::from(m2) << (2 * s)),
+                -(m0.to_integer() << s),
+                m1.to_integer() << s,
+                m3.to_integer(),
+            ]);
+        }
         let need = (2 * b + 3 + 2 * s).max(3 * b + 4 + s).max(4 * b + 4) + 1;
         Some(if need <= 320 {
             incircle_coefficients(d.map(|v| v.wide::<5>(s)), s).map(Wide::to_integer)
@@ -213,7 +247,12 @@ impl GCircle {
                 let (v, s, bits) =
                     on_common_scale([a[0], a[1], b[0], b[1], d[0], d[1], q[0], q[1]])?;
                 let need = 4 * (bits + 1) + 5;
-                let coef = if need <= 320 {
+                let coef = if let Some(z) = small_coordinates(&v, s, bits + 1) {
+                    // Relative to q: below 2^(bits + 1) in magnitude.
+                    let rel = |k: usize| z[k] - z[6 + k % 2];
+                    let (m2, m0, m1, m3) = small_incircle_minors([0, 1, 2, 3, 4, 5].map(rel));
+                    [Integer::from(-m2), -m0.to_integer(), m1.to_integer(), m3.to_integer()]
+                } else if need <= 320 {
                     relative_circle(v.map(|x| x.wide::<5>(s))).map(Wide::to_integer)
                 } else if need <= 512 {
                     relative_circle(v.map(|x| x.wide::<8>(s))).map(Wide::to_integer)
@@ -703,6 +742,28 @@ mod tests {
         // Primitive: the unit circle through f64 points.
         let g = GCircle::incircle_of_f64([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0]]).unwrap();
         assert_eq!((g.a, g.c), (Integer::from(-1), Integer::from(1)));
+    }
+
+    #[test]
+    fn small_minors_equal_the_big_integer_ones() {
+        // Extremes of the range (|X| < 2^62) and mixed signs: each minor
+        // against incircle_coefficients in rug.
+        let m = (1i64 << 62) - 1;
+        let sets: [[i64; 6]; 5] = [
+            [m, m, -m, m, m, -m],
+            [-m, -m, m, m, -m, m],
+            [m, -m, 0, 0, -m, m],
+            [123_456_789, -987, 1 << 40, -(1 << 61), m, 3],
+            [1, 2, 3, 5, 8, 13],
+        ];
+        for v in sets {
+            let (m2, m0, m1, m3) = small_incircle_minors(v);
+            let [a, bx, by, c] = super::incircle_coefficients(v.map(Integer::from), 0);
+            assert_eq!(-Integer::from(m2), a, "{v:?}");
+            assert_eq!(-m0.to_integer(), bx, "{v:?}");
+            assert_eq!(m1.to_integer(), by, "{v:?}");
+            assert_eq!(m3.to_integer(), c, "{v:?}");
+        }
     }
 
     #[test]
