@@ -214,7 +214,10 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
         return Err(CliError::new("--n must be at least 3"));
     }
     let t = Triangulation::new(PointSet::from_f64(&uniform_points(s.n, s.seed))?)?;
-    let interior: Vec<u32> = (0..t.num_points() as u32)
+    // In the triangulation's memory order, as the free-region bench.
+    let interior: Vec<u32> = t
+        .vertices_by_locality()
+        .into_iter()
         .filter(|&v| neighbourhood(&t, v).is_some_and(|nb| nb.kind == NodeKind::Interior))
         .collect();
     let method = b.method.method();

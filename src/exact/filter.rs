@@ -123,6 +123,20 @@ impl Ef {
         self.e * MARGIN + FLOOR
     }
 
+    /// m·2^k (|m| ≤ 1, m within 2u of its exact value or exact) as an
+    /// approximation, rounded once even far below the normal range: below
+    /// 2^-1100 the value is smaller than the eta term itself.
+    pub fn of_scaled(m: f64, k: i32) -> Ef {
+        if k < -1100 {
+            Ef { v: 0.0, e: ETA }
+        } else if k < -900 {
+            // m·2^(k+300) is normal (exact), one rounding by 2^-300.
+            Ef::rounded(m * 2f64.powi(k + 300) * 2f64.powi(-300))
+        } else {
+            Ef::rounded(m * 2f64.powi(k))
+        }
+    }
+
     /// The approximation of an exact integer (to_f64 truncates or rounds:
     /// either way within 2u relative).
     pub fn of_integer(i: &rug::Integer) -> Ef {

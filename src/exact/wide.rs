@@ -58,6 +58,56 @@ impl<const N: usize> Wide<N> {
         }
     }
 
+    /// The exponent of the largest power of two dividing it (`None` for 0);
+    /// two's complement keeps the low zeros of the magnitude.
+    pub fn trailing_zeros(&self) -> Option<u32> {
+        let k = self.0.iter().position(|&l| l != 0)?;
+        Some(64 * k as u32 + self.0[k].trailing_zeros())
+    }
+
+    /// The signed value times 2^shift, a negative shift only by at most
+    /// [`Wide::trailing_zeros`] (exact): one allocation of the final size,
+    /// no reallocation by the shift.
+    pub fn to_integer_scaled(self, shift: i32) -> Integer {
+        let neg = self.is_negative();
+        let mag = self.abs();
+        let bits = 64 * N as i64 - mag.0.iter().rev().take_while(|&&l| l == 0).count() as i64 * 64;
+        let mut x = Integer::with_capacity((bits + shift.max(0) as i64).max(64) as usize);
+        x.assign_digits(&mag.0, Order::Lsf);
+        if shift > 0 {
+            x <<= shift as u32;
+        } else if shift < 0 {
+            x >>= shift.unsigned_abs();
+        }
+        if neg {
+            x = -x;
+        }
+        x
+    }
+
+    /// (m, e) with the signed value = m·2^e up to rounding m to the nearest
+    /// f64 (|m| in [1/2, 1), or (0, 0)): the top 128 bits of the magnitude
+    /// with a sticky bit for the rest, so the one rounding of the u128 to
+    /// f64 is the correct rounding of the whole value.
+    pub fn to_f64_exp(self) -> (f64, i32) {
+        let neg = self.is_negative();
+        let mag = self.abs().0;
+        let Some(i) = mag.iter().rposition(|&l| l != 0) else {
+            return (0.0, 0);
+        };
+        let limb = |k: isize| if k >= 0 { mag[k as usize] as u128 } else { 0 };
+        let lz = mag[i].leading_zeros();
+        let i = i as isize;
+        let window = (limb(i) << 64 | limb(i - 1)) << lz | (limb(i - 2) << lz) >> 64;
+        let below = (limb(i - 2) << lz) as u64 != 0 || (0..i - 2).any(|k| limb(k) != 0);
+        let m = (window | below as u128) as f64 * 2f64.powi(-128);
+        // window has its top bit at 127: value = window·2^(64(i-1) - lz).
+        let e = 64 * (i as i32 - 1) - lz as i32 + 128;
+        // Rounding may carry into 2^0: the same value as 1/2·2^(e+1).
+        let (m, e) = if m == 1.0 { (0.5, e + 1) } else { (m, e) };
+        (if neg { -m } else { m }, e)
+    }
+
     /// The integer this represents, read as signed (in (-2^(64N-1), 2^(64N-1))).
     pub fn to_integer(self) -> Integer {
         let neg = self.is_negative();
@@ -233,6 +283,32 @@ mod tests {
                 assert_eq!(Wide::<4>::product(a, b).to_integer(), want, "{a} * {b}");
             }
         }
+    }
+
+    #[test]
+    fn rounding_to_f64_is_correct() {
+        let cases: [(i64, u32); 6] = [
+            (1, 0),
+            (-3, 7),
+            ((1 << 53) + 1, 100),
+            (-((1 << 62) + 12345), 190),
+            (987_654_321, 0),
+            ((1 << 54) - 1, 64),
+        ];
+        for &(m, s) in &cases {
+            // m·2^s plus a low bit far below: the sticky bit must round up.
+            for low in [false, true] {
+                let mut v = Wide::<8>::of_scaled(m, s);
+                if low {
+                    v = v + Wide::<8>::of_scaled(if m < 0 { -1 } else { 1 }, 0);
+                }
+                let (f, e) = v.to_f64_exp();
+                let want = rug::Float::with_val(53, v.to_integer());
+                let (wm, we) = want.to_f64_exp();
+                assert_eq!((f, e), (wm, we), "{m}·2^{s} + {low}");
+            }
+        }
+        assert_eq!(W::ZERO.to_f64_exp(), (0.0, 0));
     }
 
     #[test]

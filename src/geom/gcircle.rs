@@ -114,6 +114,41 @@ pub fn small_incircle_minors(v: [i64; 6]) -> (i128, Wide<4>, Wide<4>, Wide<4>) {
     (m2, m0, m1, m3)
 }
 
+/// The integers v_i·2^(k_i) divided by the largest power of two dividing
+/// all of them (a positive multiple of the primitive form), each built at
+/// its final size (zeros for all zero).
+fn without_common_twos(parts: [(Wide<4>, u32); 4]) -> [Integer; 4] {
+    let tz = parts
+        .iter()
+        .filter_map(|(v, k)| v.trailing_zeros().map(|z| z as i64 + *k as i64))
+        .min()
+        .unwrap_or(0);
+    parts.map(|(v, k)| v.to_integer_scaled((k as i64 - tz) as i32))
+}
+
+/// The coefficients of [`GCircle::seen_from_f64`] in machine integers,
+/// when the points and q on their common scale are below 2^61 (so their
+/// differences are below 2^62): G(Z) in the scaled coordinates Z, and s.
+fn small_seen_from(points: &[[f64; 2]], q: [f64; 2]) -> Option<([Wide<4>; 4], u32)> {
+    match *points {
+        [a, b, d] => {
+            let (v, s, bits) = on_common_scale([a[0], a[1], b[0], b[1], d[0], d[1], q[0], q[1]])?;
+            let z = small_coordinates(&v, s, bits + 1)?;
+            let rel = |k: usize| z[k] - z[6 + k % 2];
+            let (m2, m0, m1, m3) = small_incircle_minors([0, 1, 2, 3, 4, 5].map(rel));
+            Some(([Wide::of_i128(-m2), -m0, m1, m3], s))
+        }
+        [a, b] => {
+            let (v, s, bits) = on_common_scale([a[0], a[1], b[0], b[1], q[0], q[1]])?;
+            let z = small_coordinates(&v, s, bits + 1)?;
+            let [x1, y1, x2, y2] = [0, 1, 2, 3].map(|k| (z[k] - z[4 + k % 2]) as i128);
+            let c = x1 * y2 - y1 * x2;
+            Some(([0, y1 - y2, x2 - x1, c].map(Wide::of_i128), s))
+        }
+        _ => None,
+    }
+}
+
 /// Scaled coordinates as i64 when every one is below 2^62 in magnitude.
 fn small_coordinates<const N: usize>(d: &[Dyadic; N], s: u32, bits: u32) -> Option<[i64; N]> {
     (bits <= 62).then(|| d.map(|v| if v.m == 0 { 0 } else { v.m << (v.e + s as i32) }))
@@ -142,8 +177,7 @@ fn relative_circle<const N: usize>(w: [Wide<N>; 8]) -> [Wide<N>; 4] {
 impl GCircle {
     /// The constraint with these coefficients made primitive; `None` when
     /// all are zero (no curve). The common power of two goes by a shift;
-    /// the odd part of the gcd starts from the shortest coefficient and
-    /// stops at 1 (usual for constraints through random points).
+    /// the odd gcd starts from the shortest odd part and stops at 1.
     pub fn new(a: Integer, bx: Integer, by: Integer, c: Integer) -> Option<GCircle> {
         let mut v = [a, bx, by, c];
         let tz = v.iter().filter_map(|x| x.find_one(0)).min()?;
@@ -152,11 +186,16 @@ impl GCircle {
                 *x >>= tz;
             }
         }
+        // The gcd is odd now, so it divides each odd part: start from the
+        // shortest odd part (for a circle the |q|² coefficient's, ~2^2s
+        // shorter than the coefficient itself).
+        let odd_bits = |x: &Integer| x.significant_bits() - x.find_one(0).unwrap_or(0);
         let first = (0..4)
             .filter(|&k| v[k] != 0)
-            .min_by_key(|&k| v[k].significant_bits())?;
-        let mut g = Integer::from(v[first].abs_ref());
-        for k in (0..4).filter(|&k| k != first) {
+            .min_by_key(|&k| odd_bits(&v[k]))?;
+        let mut g = Integer::from(&v[first] >> v[first].find_one(0).unwrap_or(0));
+        g.abs_mut();
+        for k in (0..4).filter(|&k| k != first && v[k] != 0) {
             if g == 1 {
                 break;
             }
@@ -194,12 +233,12 @@ impl GCircle {
         let (d, s, b) = on_common_scale([p[0][0], p[0][1], p[1][0], p[1][1], p[2][0], p[2][1]])?;
         if let Some(v) = small_coordinates(&d, s, b) {
             let (m2, m0, m1, m3) = small_incircle_minors(v);
-            return Some([
-                -(Integer::from(m2) << (2 * s)),
-                -(m0.to_integer() << s),
-                m1.to_integer() << s,
-                m3.to_integer(),
-            ]);
+            return Some(without_common_twos([
+                (Wide::of_i128(-m2), 2 * s),
+                (-m0, s),
+                (m1, s),
+                (m3, 0),
+            ]));
         }
         let need = (2 * b + 3 + 2 * s).max(3 * b + 4 + s).max(4 * b + 4) + 1;
         Some(if need <= 320 {
@@ -247,11 +286,8 @@ impl GCircle {
                 let (v, s, bits) =
                     on_common_scale([a[0], a[1], b[0], b[1], d[0], d[1], q[0], q[1]])?;
                 let need = 4 * (bits + 1) + 5;
-                let coef = if let Some(z) = small_coordinates(&v, s, bits + 1) {
-                    // Relative to q: below 2^(bits + 1) in magnitude.
-                    let rel = |k: usize| z[k] - z[6 + k % 2];
-                    let (m2, m0, m1, m3) = small_incircle_minors([0, 1, 2, 3, 4, 5].map(rel));
-                    [Integer::from(-m2), -m0.to_integer(), m1.to_integer(), m3.to_integer()]
+                let coef = if let Some((parts, _)) = small_seen_from(points, q) {
+                    parts.map(Wide::to_integer)
                 } else if need <= 320 {
                     relative_circle(v.map(|x| x.wide::<5>(s))).map(Wide::to_integer)
                 } else if need <= 512 {
@@ -570,6 +606,33 @@ impl ApproxCircle {
             by,
             c,
         }))
+    }
+
+    /// The curve through f64 points (three: incircle, two: orient; as
+    /// [`GCircle::seen_from_f64`]) in coordinates z relative to the f64
+    /// point q, times a positive power of two: the exact minors of the
+    /// points moved to q, each rounded once. `None` beyond machine
+    /// integers (then [`ApproxCircle::translated`] from exact coefficients).
+    pub fn seen_from(points: &[[f64; 2]], q: [f64; 2]) -> Option<ApproxCircle> {
+        // G(Z) with Z = 2^s z: the z-coefficients are (α 2^2s, β 2^s, γ).
+        let ([a, bx, by, c], s) = small_seen_from(points, q)?;
+        let parts = [(a, 2 * s), (bx, s), (by, s), (c, 0)].map(|(v, k)| {
+            let (m, e) = v.to_f64_exp();
+            (m, e + k as i32)
+        });
+        let top = parts.iter().filter(|p| p.0 != 0.0).map(|p| p.1).max()?;
+        let [a, bx, by, c] = parts.map(|(m, e)| Ef::of_scaled(m, e - top));
+        Some(ApproxCircle { a, bx, by, c })
+    }
+
+    /// The same curve with the other side: -g.
+    pub fn negated(self) -> ApproxCircle {
+        ApproxCircle {
+            a: -self.a,
+            bx: -self.bx,
+            by: -self.by,
+            c: -self.c,
+        }
     }
 
     /// g at an approximate point.

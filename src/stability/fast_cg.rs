@@ -9,7 +9,7 @@
 //! takes the exact path (MPFR moments of the exact region).
 //! `proofs/centroid-enclosure.md`, section "Float-first centroid".
 
-use super::constraints::Constraint;
+use super::constraints::{Constraint, ConstraintType};
 use super::fast_region::FastRegion;
 use super::radius::radius_at;
 use crate::exact::dyadic::shortest_dyadic;
@@ -64,7 +64,22 @@ pub fn fast_cg(
         let i = pc.curve as usize;
         if precise[i].is_none() {
             let c = &fr.curves[i];
-            let g = ApproxCircle::translated(&constraints[i].g, origin)?;
+            // From the source points moved to P in integers; the exact
+            // coefficients translated where those exceed machine integers.
+            let through = fr.sources[i].through();
+            let mut th = [[0.0; 2]; 3];
+            for (q, &v) in th.iter_mut().zip(through) {
+                *q = pts.approx(v);
+            }
+            let all_f64 = through.iter().all(|&v| pts.is_f64(v));
+            let seen = all_f64
+                .then(|| ApproxCircle::seen_from(&th[..through.len()], origin))
+                .flatten();
+            let g = match seen {
+                Some(g) if fr.sources[i].ty == ConstraintType::Radial => g.negated(),
+                Some(g) => g,
+                None => ApproxCircle::translated(&constraints[i].g, origin)?,
+            };
             precise[i] = Some(ClipCurve::new(g, c.shape, c.known_ids())?);
         }
     }

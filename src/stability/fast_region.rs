@@ -146,15 +146,6 @@ fn line_through(d1: [Ef; 2], dir: [Ef; 2]) -> ApproxCircle {
     }
 }
 
-fn negated(g: ApproxCircle) -> ApproxCircle {
-    ApproxCircle {
-        a: -g.a,
-        bx: -g.bx,
-        by: -g.by,
-        c: -g.c,
-    }
-}
-
 /// The sources with repeated constraints dropped (the first kept, as in
 /// `constraints::constraints`): a circle source is σ·incircle(a, b, c, q)
 /// with σ = -1 for a radial one, and permuting the points multiplies it
@@ -237,7 +228,7 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
                 }
                 // A disc when the triple turns left.
                 if ty == ConstraintType::Radial {
-                    ClipCurve::new(negated(g), turn, th)?
+                    ClipCurve::new(g.negated(), turn, th)?
                 } else {
                     ClipCurve::new(g, turn.negate(), th)?
                 }
