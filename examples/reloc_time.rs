@@ -8,7 +8,14 @@ use sadr::stability::relocate::{relocate, Method, Options};
 use sadr::stability::{neighbourhood, NodeKind};
 use std::time::Instant;
 
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn main() {
+    // SAFETY: before any big number exists.
+    if std::env::var_os("SADR_SYSTEM_ALLOC").is_none() {
+        unsafe { sadr::exact::alloc::use_mimalloc_for_gmp() };
+    }
     let mut args = std::env::args().skip(1);
     let n: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(20_000);
     let rounds: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(3);

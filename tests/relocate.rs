@@ -221,7 +221,15 @@ fn float_first_cg_agrees_with_the_exact_path() {
             let tol = 2f64.powi(-39) * scale;
             assert!(fx.width() <= tol && fy.width() <= tol, "node {v}");
             assert!(overlap(&f.rho_before, &e.rho_before), "node {v}");
+            // The same constraints, one for one: positive multiples of the
+            // exact path's primitive ones, equal once made primitive.
             assert_eq!(f.constraints.len(), e.constraints.len());
+            for (a, b) in f.constraints.iter().zip(&e.constraints) {
+                assert_eq!((a.ty, &a.through), (b.ty, &b.through), "node {v}");
+                assert_eq!(a.g.primitive(), b.g, "node {v}");
+                let raw = [a.g.a.clone(), a.g.bx.clone(), a.g.by.clone(), a.g.c.clone()];
+                assert!(b.g.is_positive_multiple(&raw), "node {v}");
+            }
             let fr = free_region(&t, v, RegionKind::Free).expect("vertex");
             let q = f.proposed.as_ref().expect("proposed");
             assert!(contains(&fx, &q.x) && contains(&fy, &q.y));

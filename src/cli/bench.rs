@@ -148,23 +148,26 @@ fn over_vertices<T: Send>(
 ) -> Result<(Vec<T>, f64), CliError> {
     // Neighbouring stars one after the other (the insertion order).
     let nodes = t.vertices_by_locality();
-    over_nodes(&nodes, threads, f)
+    Ok(over(&thread_pool(threads)?, &nodes, |&v| f(v)))
 }
 
-/// `f` applied to `nodes` on `threads` worker threads; results and wall time.
-fn over_nodes<T: Send>(
-    nodes: &[u32],
-    threads: usize,
-    f: impl Fn(u32) -> T + Sync,
-) -> Result<(Vec<T>, f64), CliError> {
-    use rayon::prelude::*;
-    let pool = rayon::ThreadPoolBuilder::new()
+fn thread_pool(threads: usize) -> Result<rayon::ThreadPool, CliError> {
+    rayon::ThreadPoolBuilder::new()
         .num_threads(threads.max(1))
         .build()
-        .map_err(|e| CliError::new(e.to_string()))?;
+        .map_err(|e| CliError::new(e.to_string()))
+}
+
+/// `f` applied to each item on the pool's threads; results and wall time.
+fn over<I: Sync, T: Send>(
+    pool: &rayon::ThreadPool,
+    items: &[I],
+    f: impl Fn(&I) -> T + Sync,
+) -> (Vec<T>, f64) {
+    use rayon::prelude::*;
     let start = Instant::now();
-    let out = pool.install(|| nodes.par_iter().map(|&v| f(v)).collect());
-    Ok((out, start.elapsed().as_secs_f64()))
+    let out = pool.install(|| items.par_iter().map(&f).collect());
+    (out, start.elapsed().as_secs_f64())
 }
 
 /// One node's timing: degree, microseconds, built by the float-first path.
@@ -205,6 +208,9 @@ pub fn time_stability_radii(t: &Triangulation, threads: usize) -> Result<f64, Cl
 }
 
 /// Relocation with its claim for every interior node, then the checker.
+/// Nodes per batch of `bench relocate`.
+const BATCH: usize = 4096;
+
 fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
     use crate::stability::certificate::{check_local, Claim};
     use crate::stability::relocate::{relocate, Options};
@@ -222,16 +228,22 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
         .collect();
     let method = b.method.method();
     let opts = Options::default();
-    let (claims, seconds) = over_nodes(&interior, b.threads, |v| {
-        relocate(&t, v, method, &opts).and_then(Claim::from_relocation)
-    })?;
-    let claims: Vec<Claim> = claims.into_iter().flatten().collect();
-    let (held, check_seconds) = over_nodes(
-        &(0..claims.len() as u32).collect::<Vec<_>>(),
-        b.threads,
-        |k| check_local(&t, &claims[k as usize]).holds(),
-    )?;
-    let held = held.iter().filter(|&&h| h).count();
+    // In batches, each batch's certificates checked before the next batch
+    // is made (as a run that writes them out would): memory stays that of
+    // one batch, not of every certificate at once (~6 KB each).
+    let pool = thread_pool(b.threads)?;
+    let (mut seconds, mut check_seconds, mut targets, mut held) = (0.0, 0.0, 0, 0);
+    for batch in interior.chunks(BATCH) {
+        let (claims, s) = over(&pool, batch, |&v| {
+            relocate(&t, v, method, &opts).and_then(Claim::from_relocation)
+        });
+        let claims: Vec<Claim> = claims.into_iter().flatten().collect();
+        let (h, c) = over(&pool, &claims, |claim| check_local(&t, claim).holds());
+        seconds += s;
+        check_seconds += c;
+        targets += claims.len();
+        held += h.iter().filter(|&&h| h).count();
+    }
     let nodes = interior.len();
     let us = |sec: f64, m: usize| sec * 1e6 / m.max(1) as f64;
     if s.json {
@@ -241,16 +253,16 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
             method.name(),
             b.threads,
             us(seconds, nodes),
-            claims.len(),
-            us(check_seconds, claims.len())
+            targets,
+            us(check_seconds, targets)
         );
     } else {
         println!(
             "relocate ({}): {nodes} interior nodes in {seconds:.3} s ({:.1} us per node), {} targets; checker {check_seconds:.3} s ({:.1} us per certificate), {held} hold",
             method.name(),
             us(seconds, nodes),
-            claims.len(),
-            us(check_seconds, claims.len())
+            targets,
+            us(check_seconds, targets)
         );
     }
     Ok(())

@@ -8,8 +8,10 @@
 //! - [`filter`]: an f64 value with a proven bound on its distance to the
 //!   exact value it approximates; it decides a sign when the bound allows,
 //!   and says "undecided" otherwise (then exact arithmetic decides).
+//! - [`alloc`]: where big numbers' limbs live (mimalloc for the binary).
 //! - [`Sign`]: the result type of every predicate.
 
+pub mod alloc;
 pub mod dyadic;
 pub mod filter;
 pub mod interval;

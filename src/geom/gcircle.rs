@@ -6,6 +6,9 @@
 //! Coefficients are kept primitive (gcd 1), so two constraints are the same
 //! curve with the same side iff their coefficient vectors are equal, and the
 //! same curve with opposite sides iff they are negatives of each other.
+//! One exception: a float-first relocation's constraints are a positive
+//! multiple (`FastRegion::raw_constraints`; nothing compares them there),
+//! and [`GCircle::primitive`] gives the primitive form for output.
 
 use super::point::Homogeneous;
 use super::Point;
@@ -208,6 +211,13 @@ impl GCircle {
         }
         let [a, bx, by, c] = v;
         Some(GCircle { a, bx, by, c })
+    }
+
+    /// The primitive form of these coefficients (a positive multiple of
+    /// it, as a float-first relocation lists them, gives the same).
+    pub fn primitive(&self) -> GCircle {
+        GCircle::new(self.a.clone(), self.bx.clone(), self.by.clone(), self.c.clone())
+            .unwrap_or_else(|| self.clone())
     }
 
     /// `incircle_of` for f64 points, on their common integer scale 2^s

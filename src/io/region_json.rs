@@ -26,6 +26,7 @@ pub fn oneroot(v: &OneRoot) -> Value {
 /// A constraint g > 0: its type, the input points its curve passes through,
 /// its exact integer coefficients and its shape.
 pub fn constraint_json(ty: &str, through: &[u32], g: &GCircle) -> Value {
+    let g = &g.primitive();
     json!({
         "type": ty,
         "through": through,

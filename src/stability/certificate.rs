@@ -240,7 +240,8 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
     } else {
         let recomputed = constraints(t, &nb);
         let mut want: Vec<&GCircle> = recomputed.iter().map(|c| &c.g).collect();
-        let mut have: Vec<&GCircle> = cert.constraints.iter().map(|c| &c.g).collect();
+        let listed: Vec<GCircle> = cert.constraints.iter().map(|c| c.g.primitive()).collect();
+        let mut have: Vec<&GCircle> = listed.iter().collect();
         want.sort_by(|g, h| order(g, h));
         have.sort_by(|g, h| order(g, h));
         let same = want.len() == have.len() && want.iter().zip(&have).all(|(g, h)| g == h);

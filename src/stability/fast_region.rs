@@ -14,10 +14,10 @@
 //! boundary cycle (a pinch, where that cycle touches itself, is left to
 //! the exact construction). `proofs/free-region.md`.
 
-use super::constraints::{closed_star, ClosedStar, ConstraintType, MAX_STAR};
+use super::constraints::{closed_star, ClosedStar, Constraint, ConstraintType, MAX_STAR};
 use crate::exact::{Ef, Sign};
 use crate::geom::clip::{clip_region, ClipCurve, ClipRegion, KnownPoints};
-use crate::geom::gcircle::ApproxCircle;
+use crate::geom::gcircle::{ApproxCircle, GCircle};
 use crate::mesh::Triangulation;
 
 /// A constraint's source, compactly: its type and the input points its
@@ -191,6 +191,53 @@ fn distinct(srcs: &mut Vec<Src>) -> Option<()> {
         }
     });
     (!fail).then_some(())
+}
+
+impl FastRegion {
+    /// The node's constraints from these sources, for an interior node
+    /// none of whose sources was dropped as a repeat (so nothing is merged
+    /// and they are `constraints::constraints` one for one) and whose
+    /// points are all f64: coefficients a positive multiple of the
+    /// primitive ones, free of common powers of two but not of odd
+    /// factors (the odd gcd is a fifth of a relocation's cost, and nothing
+    /// downstream compares curves: the checker takes positive multiples,
+    /// output makes them primitive). `None` otherwise.
+    pub fn raw_constraints(&self, t: &Triangulation, degree: usize) -> Option<Vec<Constraint>> {
+        let pts = t.points();
+        if self.sources.len() != 3 * degree {
+            return None;
+        }
+        self.sources
+            .iter()
+            .map(|src| {
+                let th = src.through();
+                if !th.iter().all(|&v| pts.is_f64(v)) {
+                    return None;
+                }
+                let [a, bx, by, c] = match *th {
+                    [p, q, r] => {
+                        let h = GCircle::incircle_raw_f64([pts.approx(p), pts.approx(q), pts.approx(r)])?;
+                        if src.ty == ConstraintType::Radial {
+                            h.map(|x| -x)
+                        } else {
+                            h
+                        }
+                    }
+                    [p, q] => GCircle::orient_raw_f64([pts.approx(p), pts.approx(q)])?,
+                    _ => return None,
+                };
+                if [&a, &bx, &by, &c].iter().all(|x| x.is_zero()) {
+                    return None;
+                }
+                Some(Constraint {
+                    ty: src.ty,
+                    through: th.to_vec(),
+                    g: GCircle { a, bx, by, c },
+                    merged: Vec::new(),
+                })
+            })
+            .collect()
+    }
 }
 
 /// The fast free region of node p; `None` for hull nodes, degenerate

@@ -130,7 +130,9 @@ pub fn relocate(t: &Triangulation, p: u32, method: Method, opts: &Options) -> Op
 pub fn relocate_cg_float_first(t: &Triangulation, p: u32, opts: &Options) -> Option<Relocation> {
     let fr = fast_free_region(t, p)?;
     let nb = neighbourhood(t, p)?;
-    let constraints = constraints(t, &nb);
+    let constraints = fr
+        .raw_constraints(t, nb.link.len())
+        .unwrap_or_else(|| constraints(t, &nb));
     let cg = fast_cg(t, p, &fr, &constraints, opts.precision)?;
     let (rho_before, on_boundary) = stability_radius_bounds(t, p)?;
     if on_boundary {
