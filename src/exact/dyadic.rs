@@ -80,6 +80,12 @@ pub fn on_common_scale<const N: usize>(xs: [f64; N]) -> Option<([Dyadic; N], u32
     Some((d, s, bits.max(0) as u32))
 }
 
+/// The values x_i·2^s as machine integers when B ≤ 62 (every one below
+/// 2^62 in magnitude, so differences fit i64 and products of two i128).
+pub fn small_integers<const N: usize>(d: &[Dyadic; N], s: u32, bits: u32) -> Option<[i64; N]> {
+    (bits <= 62).then(|| d.map(|v| if v.m == 0 { 0 } else { v.m << (v.e + s as i32) }))
+}
+
 /// The values on their common scale: (x_i·2^s, s) with the least s ≥ 0
 /// that makes every one an integer; `None` if one is not finite.
 pub fn common_scale<const N: usize>(xs: [f64; N]) -> Option<([Integer; N], u32)> {

@@ -120,6 +120,16 @@ impl<const N: usize> Wide<N> {
     }
 }
 
+impl<const N: usize> Wide<N> {
+    /// The same value in M ≥ N limbs (sign-extended).
+    pub fn widen<const M: usize>(self) -> Wide<M> {
+        let fill = if self.is_negative() { u64::MAX } else { 0 };
+        let mut r = [fill; M];
+        r[..N].copy_from_slice(&self.0);
+        Wide(r)
+    }
+}
+
 impl Wide<4> {
     /// a as a 256-bit integer.
     pub fn of_i128(a: i128) -> Wide<4> {
@@ -309,6 +319,14 @@ mod tests {
             }
         }
         assert_eq!(W::ZERO.to_f64_exp(), (0.0, 0));
+    }
+
+    #[test]
+    fn widening_keeps_the_value() {
+        for a in [0i128, 5, -5, i128::MAX, i128::MIN + 1] {
+            let w = Wide::<4>::of_i128(a).widen::<8>();
+            assert_eq!(w.to_integer(), Integer::from(a));
+        }
     }
 
     #[test]

@@ -11,8 +11,9 @@
 //! and [`GCircle::primitive`] gives the primitive form for output.
 
 use super::point::Homogeneous;
+use super::predicates::small_lifted_det;
 use super::Point;
-use crate::exact::dyadic::{common_scale, on_common_scale, Dyadic};
+use crate::exact::dyadic::{common_scale, on_common_scale, small_integers};
 use crate::exact::oneroot::{sign_one, OneRoot, RootPoint};
 use crate::exact::wide::Wide;
 use crate::exact::{Ef, Sign};
@@ -106,55 +107,55 @@ pub fn incircle_coefficients<T: Ring>(v: [T; 6], s: u32) -> [T; 4] {
 pub fn small_incircle_minors(v: [i64; 6]) -> (i128, Wide<4>, Wide<4>, Wide<4>) {
     let w = v.map(|x| x as i128);
     let [x1, y1, x2, y2, x3, y3] = w;
-    let (l1, l2, l3) = (x1 * x1 + y1 * y1, x2 * x2 + y2 * y2, x3 * x3 + y3 * y3);
+    let lift = |x: i128, y: i128| x * x + y * y;
+    let (l1, l2, l3) = (lift(x1, y1), lift(x2, y2), lift(x3, y3));
     let (dx2, dx3, dy2, dy3) = (x2 - x1, x3 - x1, y2 - y1, y3 - y1);
     let (dl2, dl3) = (l2 - l1, l3 - l1);
     let p = Wide::<4>::product;
     let m2 = dx2 * dy3 - dx3 * dy2;
     let m0 = p(dy2, dl3) - p(dy3, dl2);
     let m1 = p(dx2, dl3) - p(dx3, dl2);
-    let m3 = p(l1, x2 * y3 - x3 * y2) - p(l2, x1 * y3 - x3 * y1) + p(l3, x1 * y2 - x2 * y1);
-    (m2, m0, m1, m3)
+    (m2, m0, m1, small_lifted_det(v))
 }
 
 /// The integers v_i·2^(k_i) divided by the largest power of two dividing
 /// all of them (a positive multiple of the primitive form), each built at
 /// its final size (zeros for all zero).
 fn without_common_twos(parts: [(Wide<4>, u32); 4]) -> [Integer; 4] {
-    let tz = parts
+    let tz = common_twos(&parts);
+    parts.map(|(v, k)| v.to_integer_scaled((k as i64 - tz) as i32))
+}
+
+/// The exponent of the largest power of two dividing every v_i·2^(k_i).
+fn common_twos(parts: &[(Wide<4>, u32); 4]) -> i64 {
+    parts
         .iter()
         .filter_map(|(v, k)| v.trailing_zeros().map(|z| z as i64 + *k as i64))
         .min()
-        .unwrap_or(0);
-    parts.map(|(v, k)| v.to_integer_scaled((k as i64 - tz) as i32))
+        .unwrap_or(0)
 }
 
 /// The coefficients of [`GCircle::seen_from_f64`] in machine integers,
 /// when the points and q on their common scale are below 2^61 (so their
 /// differences are below 2^62): G(Z) in the scaled coordinates Z, and s.
-fn small_seen_from(points: &[[f64; 2]], q: [f64; 2]) -> Option<([Wide<4>; 4], u32)> {
+pub fn small_seen_from(points: &[[f64; 2]], q: [f64; 2]) -> Option<([Wide<4>; 4], u32)> {
     match *points {
         [a, b, d] => {
             let (v, s, bits) = on_common_scale([a[0], a[1], b[0], b[1], d[0], d[1], q[0], q[1]])?;
-            let z = small_coordinates(&v, s, bits + 1)?;
+            let z = small_integers(&v, s, bits + 1)?;
             let rel = |k: usize| z[k] - z[6 + k % 2];
             let (m2, m0, m1, m3) = small_incircle_minors([0, 1, 2, 3, 4, 5].map(rel));
             Some(([Wide::of_i128(-m2), -m0, m1, m3], s))
         }
         [a, b] => {
             let (v, s, bits) = on_common_scale([a[0], a[1], b[0], b[1], q[0], q[1]])?;
-            let z = small_coordinates(&v, s, bits + 1)?;
+            let z = small_integers(&v, s, bits + 1)?;
             let [x1, y1, x2, y2] = [0, 1, 2, 3].map(|k| (z[k] - z[4 + k % 2]) as i128);
             let c = x1 * y2 - y1 * x2;
             Some(([0, y1 - y2, x2 - x1, c].map(Wide::of_i128), s))
         }
         _ => None,
     }
-}
-
-/// Scaled coordinates as i64 when every one is below 2^62 in magnitude.
-fn small_coordinates<const N: usize>(d: &[Dyadic; N], s: u32, bits: u32) -> Option<[i64; N]> {
-    (bits <= 62).then(|| d.map(|v| if v.m == 0 { 0 } else { v.m << (v.e + s as i32) }))
 }
 
 /// (bx, by, c) of orient(p1, p2, q) from scaled [X1, Y1, X2, Y2].
@@ -216,8 +217,13 @@ impl GCircle {
     /// The primitive form of these coefficients (a positive multiple of
     /// it, as a float-first relocation lists them, gives the same).
     pub fn primitive(&self) -> GCircle {
-        GCircle::new(self.a.clone(), self.bx.clone(), self.by.clone(), self.c.clone())
-            .unwrap_or_else(|| self.clone())
+        GCircle::new(
+            self.a.clone(),
+            self.bx.clone(),
+            self.by.clone(),
+            self.c.clone(),
+        )
+        .unwrap_or_else(|| self.clone())
     }
 
     /// `incircle_of` for f64 points, on their common integer scale 2^s
@@ -241,7 +247,7 @@ impl GCircle {
     /// primitive (a positive multiple of them).
     pub fn incircle_raw_f64(p: [[f64; 2]; 3]) -> Option<[Integer; 4]> {
         let (d, s, b) = on_common_scale([p[0][0], p[0][1], p[1][0], p[1][1], p[2][0], p[2][1]])?;
-        if let Some(v) = small_coordinates(&d, s, b) {
+        if let Some(v) = small_integers(&d, s, b) {
             let (m2, m0, m1, m3) = small_incircle_minors(v);
             return Some(without_common_twos([
                 (Wide::of_i128(-m2), 2 * s),
@@ -322,11 +328,15 @@ impl GCircle {
     }
 
     /// Whether h is a positive multiple of self (h = λ self, λ > 0): with
-    /// self primitive and k a non-zero coefficient of it, sign(h_k) =
+    /// k a non-zero coefficient of self, sign(h_k) =
     /// sign(self_k) and h_i self_k = h_k self_i for every i (then
     /// λ = h_k / self_k).
     pub fn is_positive_multiple(&self, h: &[Integer; 4]) -> bool {
         let g = [&self.a, &self.bx, &self.by, &self.c];
+        // λ = 1 (a float-first relocation lists what recomputing gives).
+        if (0..4).all(|i| *g[i] == h[i]) {
+            return g.iter().any(|x| !x.is_zero());
+        }
         let Some(k) = (0..4).find(|&k| *g[k] != 0) else {
             return false;
         };

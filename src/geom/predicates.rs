@@ -17,7 +17,7 @@
 //!   through a, b, c taken counter-clockwise.
 
 use super::point::{Homogeneous, Point, PointSet};
-use crate::exact::dyadic::on_common_scale;
+use crate::exact::dyadic::{on_common_scale, small_integers};
 use crate::exact::wide::Wide;
 use crate::exact::{Ef, Sign};
 use robust::Coord;
@@ -214,6 +214,12 @@ pub fn incircle_rational(a: &Point, b: &Point, c: &Point, d: &Point) -> Rational
 /// when that does not fit 256 bits.
 pub fn orient_dyadic(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> Option<Sign> {
     let (d, s, bits) = on_common_scale([a[0], a[1], b[0], b[1], c[0], c[1]])?;
+    if let Some([ax, ay, bx, by, cx, cy]) = small_integers(&d, s, bits) {
+        // Differences below 2^63, products below 2^126: i128.
+        let w = |u: i64, v: i64| (u - v) as i128;
+        let det = w(bx, ax) * w(cy, ay) - w(by, ay) * w(cx, ax);
+        return Some(Sign::of_ordering(det.cmp(&0)));
+    }
     if 2 * bits + 4 > 256 {
         return None;
     }
@@ -229,6 +235,11 @@ pub fn orient_dyadic(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> Option<Sign> {
 /// `None` when that does not fit 512 bits.
 pub fn incircle_dyadic(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> Option<Sign> {
     let (v, s, bits) = on_common_scale([a[0], a[1], b[0], b[1], c[0], c[1], d[0], d[1]])?;
+    if let Some(z) = small_integers(&v, s, bits + 1) {
+        // Relative to d: below 2^(bits + 1) ≤ 2^62.
+        let rel = |k: usize| z[k] - z[6 + k % 2];
+        return Some(small_lifted_det([0, 1, 2, 3, 4, 5].map(rel)).sign());
+    }
     let need = 4 * bits + 9;
     if need <= 320 {
         Some(incircle_rows(v.map(|x| x.wide::<5>(s))).sign())
@@ -237,6 +248,17 @@ pub fn incircle_dyadic(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> Op
     } else {
         None
     }
+}
+
+/// det[[x1, y1, x1² + y1²], [x2, y2, ..], [x3, y3, ..]] (along the lift
+/// column) for |x_i|, |y_i| < 2^62: lifts below 2^125 and 2×2 minors of
+/// coordinates below 2^125 (i128), products below 2^250, sum below 2^252.
+pub fn small_lifted_det(v: [i64; 6]) -> Wide<4> {
+    let [x1, y1, x2, y2, x3, y3] = v.map(|x| x as i128);
+    let lift = |x: i128, y: i128| x * x + y * y;
+    let p = Wide::<4>::product;
+    p(lift(x1, y1), x2 * y3 - x3 * y2) - p(lift(x2, y2), x1 * y3 - x3 * y1)
+        + p(lift(x3, y3), x1 * y2 - x2 * y1)
 }
 
 fn incircle_rows<const N: usize>(v: [Wide<N>; 8]) -> Wide<N> {

@@ -37,8 +37,9 @@ use super::constraints::{
     constraints, neighbourhood, sources, Constraint, ConstraintType, Neighbourhood,
 };
 use super::relocate::Relocation;
+use crate::exact::wide::Wide;
 use crate::exact::Sign;
-use crate::geom::gcircle::GCircle;
+use crate::geom::gcircle::{small_seen_from, GCircle};
 use crate::geom::point::Homogeneous;
 use crate::geom::predicates::{incircle_dyadic, incircle_exact, orient_dyadic, orient_exact};
 use crate::geom::{Point, PointSet};
@@ -399,20 +400,52 @@ fn quick_strict_clearance(
         w: Integer::from(1),
     };
     let [lo, hi] = clearance;
-    let mut reached = false;
+    // Every curve at least lo away; then some curve at most hi away, tried
+    // from the one the lo test found nearest (an f64 ratio that only
+    // orders the exact tests: usually one suffices).
+    let mut near: Vec<(f64, DistanceForm, u32)> = Vec::with_capacity(cs.len());
     for c in cs {
-        let (g, s) = seen_from(t, c, qf)?;
         // g(q) > 0: the constant term; distances scale by 2^s.
-        if g.c <= 0 {
+        let (form, s) = match small_seen_from_target(t, c, qf) {
+            Some((coef, s)) => (DistanceForm::at_origin(&coef)?, s),
+            None => {
+                let (g, s) = seen_from(t, c, qf)?;
+                if g.c <= 0 {
+                    return None;
+                }
+                (DistanceForm::new(&g, &origin, &g.c), s)
+            }
+        };
+        let (o, ratio) = form.against_scored(&Rational::from(lo << s));
+        if o == Ordering::Less {
             return None;
         }
-        let form = DistanceForm::new(&g, &origin, &g.c);
-        if form.against(&Rational::from(lo << s)) == Ordering::Less {
-            return None;
-        }
-        reached = reached || form.against(&Rational::from(hi << s)) != Ordering::Greater;
+        near.push((ratio, form, s));
     }
-    reached.then_some(())
+    near.sort_by(|a, b| a.0.total_cmp(&b.0));
+    near.iter()
+        .any(|(_, form, s)| form.against(&Rational::from(hi << *s)) != Ordering::Greater)
+        .then_some(())
+}
+
+/// `seen_from` in machine integers (`gcircle::small_seen_from`), when the
+/// points are f64 and near enough q.
+fn small_seen_from_target(
+    t: &Triangulation,
+    c: &CertConstraint,
+    q: [f64; 2],
+) -> Option<([Wide<4>; 4], u32)> {
+    let pts = t.points();
+    let mut p = [[0.0; 2]; 3];
+    if c.through.len() > 3 || !c.through.iter().all(|&v| pts.is_f64(v)) {
+        return None;
+    }
+    for (x, &v) in p.iter_mut().zip(&c.through) {
+        *x = pts.approx(v);
+    }
+    let (coef, s) = small_seen_from(&p[..c.through.len()], q)?;
+    let radial = c.ty == ConstraintType::Radial.name();
+    Some((if radial { coef.map(|x| -x) } else { coef }, s))
 }
 
 /// A listed constraint seen from the f64 point q (`GCircle::seen_from_f64`:
@@ -483,8 +516,41 @@ impl DistanceForm {
         }
     }
 
+    /// `new` for q at the origin (X = Y = 0, W = 1, C = γ) from
+    /// coefficients in 256-bit integers (`gcircle::small_seen_from`: α
+    /// below 2^127, β below 2^189, γ below 2^252), the products in 512
+    /// bits (below 2^382); `None` unless γ = g(0) > 0.
+    pub fn at_origin(g: &[Wide<4>; 4]) -> Option<DistanceForm> {
+        let [a, bx, by, c] = g.map(|x| x.widen::<8>());
+        if c.sign() != Sign::Positive {
+            return None;
+        }
+        let b2 = bx * bx + by * by;
+        if a.sign() == Sign::Zero {
+            return Some(DistanceForm::Line {
+                c2: (c * c).to_integer(),
+                b2w4: b2.to_integer(),
+            });
+        }
+        let ac = a * c;
+        let positive = ac.sign() == Sign::Positive;
+        let small = if positive { b2 - (ac << 2) } else { b2 };
+        Some(DistanceForm::Circle {
+            ac: (if positive { ac } else { -ac }).to_integer(),
+            a2w2: (a * a).to_integer(),
+            small: small.to_integer(),
+        })
+    }
+
     /// The distance against r (Less: nearer than r).
     pub fn against(&self, r: &Rational) -> Ordering {
+        self.against_scored(r).0
+    }
+
+    /// `against` with the ratio of the two sides compared, in f64 (≈ 1
+    /// when the distance is near r; +inf when decided before): an order
+    /// for trying curves, never a decision.
+    pub fn against_scored(&self, r: &Rational) -> (Ordering, f64) {
         let n2 = Integer::from(r.numer().square_ref());
         // x d²: a shift when d is a power of two (an f64 bound).
         let d = r.denom();
@@ -495,15 +561,16 @@ impl DistanceForm {
                 Integer::from(x * d) * d
             }
         };
+        let scored = |x: Integer, y: Integer| (x.cmp(&y), x.to_f64() / y.to_f64());
         match self {
-            DistanceForm::Line { c2, b2w4 } => times_d2(c2).cmp(&(n2 * b2w4)),
+            DistanceForm::Line { c2, b2w4 } => scored(times_d2(c2), n2 * b2w4),
             DistanceForm::Circle { ac, a2w2, small } => {
                 let rr = n2 * a2w2; // α²W²n² = R/4
                 let l = times_d2(ac) - &rr;
                 if l < 0 {
-                    return Ordering::Less;
+                    return (Ordering::Less, 0.0);
                 }
-                Integer::from(l.square_ref()).cmp(&times_d2(&(rr * small)))
+                scored(Integer::from(l.square_ref()), times_d2(&(rr * small)))
             }
         }
     }

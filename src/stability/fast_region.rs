@@ -216,7 +216,11 @@ impl FastRegion {
                 }
                 let [a, bx, by, c] = match *th {
                     [p, q, r] => {
-                        let h = GCircle::incircle_raw_f64([pts.approx(p), pts.approx(q), pts.approx(r)])?;
+                        let h = GCircle::incircle_raw_f64([
+                            pts.approx(p),
+                            pts.approx(q),
+                            pts.approx(r),
+                        ])?;
                         if src.ty == ConstraintType::Radial {
                             h.map(|x| -x)
                         } else {
