@@ -207,10 +207,10 @@ pub fn time_stability_radii(t: &Triangulation, threads: usize) -> Result<f64, Cl
     .map(|r| r.1)
 }
 
-/// Relocation with its claim for every interior node, then the checker.
 /// Nodes per batch of `bench relocate`.
 const BATCH: usize = 4096;
 
+/// Relocation with its claim for every interior node, then the checker.
 fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
     use crate::stability::certificate::{check_local, Claim};
     use crate::stability::relocate::{relocate, Options};
