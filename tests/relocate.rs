@@ -195,9 +195,10 @@ fn overlap(a: &Interval, b: &Interval) -> bool {
 fn float_first_cg_agrees_with_the_exact_path() {
     let opts = Options::default();
     let mut fast = 0;
-    // The unit square; far from the origin at a small scale, where an f64
-    // box cannot be 2^-40 of the region wide (ulp(10³) ≫ 10⁻¹⁶): every node
-    // takes the exact path; and a large scale (wider integers).
+    // The unit square; far from the origin at a small scale, where no f64
+    // box can be 2^-40 of the region wide (ulp(10³) ≫ 10⁻¹⁶), so the box is
+    // kept about P and the target is P plus a short offset (not an f64);
+    // and a large scale (wider integers).
     for (n, seed, scale, offset) in [
         (400, 3, 1.0, 0.0),
         (300, 8, 1.0, 0.0),
@@ -206,11 +207,15 @@ fn float_first_cg_agrees_with_the_exact_path() {
         (200, 6, 1e6, -5e5),
     ] {
         let t = tri(uniform(n, seed, scale, offset));
-        let before = fast;
+        let (before, mut wide_targets) = (fast, 0);
         for v in 0..n as u32 {
             let Some(f) = relocate_cg_float_first(&t, v, &opts) else {
                 continue;
             };
+            let q = f.proposed.as_ref().expect("proposed");
+            if Point::from_f64(q.approx()[0], q.approx()[1]).as_ref() != Some(q) {
+                wide_targets += 1;
+            }
             fast += 1;
             let e = relocate_exact(&t, v, Method::Cg, &opts).expect("vertex");
             let ([fx, fy], [ex, ey]) = (f.centroid.clone().unwrap(), e.centroid.clone().unwrap());
@@ -236,6 +241,9 @@ fn float_first_cg_agrees_with_the_exact_path() {
             // Its own exact decision, by the exact region.
             assert_eq!(f.inside, in_component(&fr, q), "node {v}");
             if f.inside {
+                // Its certificate holds, f64 target or not.
+                let claim = sadr::stability::certificate::Claim::of(&f).expect("claim");
+                assert!(check_local(&t, &claim).holds(), "set {seed} node {v}");
                 let (rho, _) = sadr::stability::stability_radius(&fr.constraints, q);
                 assert!(overlap(f.rho_after.as_ref().unwrap(), &rho), "node {v}");
                 assert_eq!(f.target.as_ref(), Some(q));
@@ -248,10 +256,14 @@ fn float_first_cg_agrees_with_the_exact_path() {
             }
         }
         let share = (fast - before) as f64 / n as f64;
+        assert!(share > 0.85, "set {seed}: {share} float-first");
         if offset == 0.0 || scale > 1.0 {
-            assert!(share > 0.85, "set {seed}: {share} float-first");
+            assert!(
+                wide_targets * 20 < fast - before,
+                "set {seed}: {wide_targets}"
+            );
         } else {
-            assert_eq!(share, 0.0, "set {seed}");
+            assert_eq!(wide_targets, fast - before, "set {seed}");
         }
         // Whichever path runs, the box is as narrow as asked.
         for v in (0..n as u32).step_by(7) {

@@ -160,6 +160,23 @@ impl Interval {
     }
 
     /// [lo, hi] from certified f64 bounds (exact at `PREC` bits).
+    /// [base + lo, base + hi] rounded outwards (the sums are exact
+    /// rationals; their f64 rounding could be too coarse).
+    pub fn of_offset_bounds(base: f64, [lo, hi]: [f64; 2]) -> Interval {
+        let sum = |x: f64| {
+            Rational::from_f64(base)
+                .zip(Rational::from_f64(x))
+                .map(|(a, b)| a + b)
+        };
+        match (sum(lo), sum(hi)) {
+            (Some(l), Some(h)) => Interval {
+                lo: Float::with_val_round(PREC, &l, Round::Down).0,
+                hi: Float::with_val_round(PREC, &h, Round::Up).0,
+            },
+            _ => Interval::of_f64_bounds(f64::NEG_INFINITY, f64::INFINITY),
+        }
+    }
+
     pub fn of_f64_bounds(lo: f64, hi: f64) -> Interval {
         Interval {
             lo: Float::with_val(PREC, lo),

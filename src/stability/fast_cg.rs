@@ -14,19 +14,23 @@ use super::fast_region::FastRegion;
 use super::radius::radius_at;
 use crate::exact::dyadic::shortest_dyadic;
 use crate::exact::filter::U;
-use crate::exact::{Ef, Sign};
+use crate::exact::{Ef, Interval, Sign};
 use crate::geom::clip::{ClipCurve, VertexKey};
 use crate::geom::gcircle::ApproxCircle;
+use crate::geom::Point;
 use crate::mesh::Triangulation;
+use rug::Rational;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 /// What the float-first CG found for P.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct FastCg {
-    /// The centroid's certified box, absolute: [[x_lo, x_hi], [y_lo, y_hi]].
-    pub centroid: [[f64; 2]; 2],
-    /// The shortest dyadic point of the box.
-    pub target: [f64; 2],
+    /// The centroid's certified box, absolute.
+    pub centroid: [Interval; 2],
+    /// The shortest dyadic point of the box (an f64 point when the box's
+    /// f64 bounds are narrow enough), or P plus the shortest dyadic of the
+    /// box about P.
+    pub target: Point,
     /// Whether every constraint holds strictly at the target and it is in
     /// P's component, decided exactly.
     pub inside: bool,
@@ -87,28 +91,51 @@ pub fn fast_cg(
     let [a, mx, my] = moments(fr, &curve)?;
     let c = [mx.div(a)?, my.div(a)?];
     let tol = diameter_lower(fr) * 0.5f64.powi(bits as i32);
-    let mut centroid = [[0.0; 2]; 2];
-    let mut target = [0.0; 2];
-    for k in 0..2 {
-        // P + c with its rounding error; the bounds rounded outwards.
-        let abs = Ef::exact(origin[k]) + c[k];
-        let r = abs.radius();
-        let (lo, hi) = ((abs.v - r).next_down(), (abs.v + r).next_up());
-        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
-        if !(hi - lo <= tol) {
-            return None;
-        }
-        centroid[k] = [lo, hi];
-        target[k] = shortest_dyadic(lo, hi)?;
+    // The box about P, c's bounds rounded outwards: its width is c's error,
+    // tiny next to |P| far from the origin.
+    let outward = |x: Ef| [(x.v - x.radius()).next_down(), (x.v + x.radius()).next_up()];
+    let rel = c.map(outward);
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
+    if !rel.iter().all(|b| b[1] - b[0] <= tol) {
+        return None;
     }
-    let (rho, holds) = radius_at(t, &fr.sources, target)?;
-    let inside = holds && {
-        let z = [
-            Ef::exact(target[0]) - Ef::exact(origin[0]),
-            Ef::exact(target[1]) - Ef::exact(origin[1]),
+    // Absolute f64 bounds when they are narrow enough: then the target is
+    // the box's shortest dyadic, an f64 (the moved set stays f64). Else
+    // (the f64 spacing at P is too coarse) P + the shortest dyadic of the
+    // offset box, exactly, with more bits than an f64.
+    let abs = [0, 1].map(|k| outward(Ef::exact(origin[k]) + c[k]));
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    let (base, offset, centroid) = if abs.iter().all(|b| b[1] - b[0] <= tol) {
+        let q = [
+            shortest_dyadic(abs[0][0], abs[0][1])?,
+            shortest_dyadic(abs[1][0], abs[1][1])?,
         ];
+        (
+            q,
+            [0.0; 2],
+            abs.map(|[lo, hi]| Interval::of_f64_bounds(lo, hi)),
+        )
+    } else {
+        let z = [
+            shortest_dyadic(rel[0][0], rel[0][1])?,
+            shortest_dyadic(rel[1][0], rel[1][1])?,
+        ];
+        (
+            origin,
+            z,
+            [0, 1].map(|k| Interval::of_offset_bounds(origin[k], rel[k])),
+        )
+    };
+    let (rho, holds) = radius_at(t, &fr.sources, base, offset)?;
+    let inside = holds && {
+        // The target relative to P (exact when base is P).
+        let z = [0, 1].map(|k| Ef::exact(base[k]) - Ef::exact(origin[k]) + Ef::exact(offset[k]));
         fr.region.cycle_around(&fr.curves, &z)? == fr.cycle
     };
+    let target = Point::new(
+        Rational::from_f64(base[0])? + Rational::from_f64(offset[0])?,
+        Rational::from_f64(base[1])? + Rational::from_f64(offset[1])?,
+    );
     Some(FastCg {
         centroid,
         target,

@@ -158,17 +158,31 @@ fn source_distance(ty: ConstraintType, p: &[[Ef; 2]]) -> Option<(Ef, bool)> {
     }
 }
 
-/// The stability radius a node would have at the f64 point q (its
+/// The stability radius a node would have at the point q = base + offset
+/// (two f64s; an f64 point when offset is 0) (its
 /// constraints do not depend on its position): certified f64 bounds of
 /// the least distance from q to the sources' curves, and whether every
 /// constraint certainly holds strictly at q; `None` when the filter cannot
 /// tell (then the exact constraints decide).
-pub fn radius_at(t: &Triangulation, sources: &[Src], q: [f64; 2]) -> Option<([f64; 2], bool)> {
+pub fn radius_at(
+    t: &Triangulation,
+    sources: &[Src],
+    base: [f64; 2],
+    offset: [f64; 2],
+) -> Option<([f64; 2], bool)> {
     let pts = t.points();
-    let q = [Ef::exact(q[0]), Ef::exact(q[1])];
+    // q = base + offset: each point minus base (one rounding), then minus
+    // the offset (a second; none when it is 0).
+    let (q, z) = (base.map(Ef::exact), offset.map(Ef::exact));
+    let shifted = offset != [0.0; 2];
     let rel = |id: u32| {
         let a = pts.ef(id);
-        [a[0] - q[0], a[1] - q[1]]
+        let d = [a[0] - q[0], a[1] - q[1]];
+        if shifted {
+            [d[0] - z[0], d[1] - z[1]]
+        } else {
+            d
+        }
     };
     let (mut lo, mut hi, mut all) = (f64::INFINITY, f64::INFINITY, true);
     for s in sources {

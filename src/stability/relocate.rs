@@ -138,15 +138,14 @@ pub fn relocate_cg_float_first(t: &Triangulation, p: u32, opts: &Options) -> Opt
     if on_boundary {
         return None;
     }
-    let [x, y] = cg.centroid.map(|[lo, hi]| Interval::of_f64_bounds(lo, hi));
     let mut r = Relocation {
         node: p,
         method: Method::Cg,
         kind: nb.kind,
         constraints,
         clip_box: None,
-        centroid: Some([x, y]),
-        proposed: Point::from_f64(cg.target[0], cg.target[1]),
+        centroid: Some(cg.centroid),
+        proposed: Some(cg.target),
         inside: cg.inside,
         target: None,
         reason: None,
