@@ -205,8 +205,16 @@ fn moments<'a>(fr: &FastRegion, curve: &impl Fn(u32) -> Option<&'a ClipCurve>) -
         let theta = ccw_angle(&c, pc.from == pc.to, &s, &e)?;
         let seg = half * r2 * x_minus_sin(theta)?;
         let d = [e[0] - s[0], e[1] - s[1]];
-        let l2 = twelfth * (d[0] * d[0] + d[1] * d[1]);
-        let (sx, sy) = (seg * c[0] + l2 * d[1], seg * c[1] - l2 * d[0]);
+        let (sx, sy) = if theta.v <= 1.0 {
+            // A flat arc (r ≫ |d|): about the chord's middle, so that no
+            // two terms of size seg·r cancel (`flat_offset`).
+            let k = r2 * flat_offset(theta)?;
+            let mid = [half * (s[0] + e[0]), half * (s[1] + e[1])];
+            (seg * mid[0] + k * d[1], seg * mid[1] - k * d[0])
+        } else {
+            let l2 = twelfth * (d[0] * d[0] + d[1] * d[1]);
+            (seg * c[0] + l2 * d[1], seg * c[1] - l2 * d[0])
+        };
         if disc {
             (a, mx, my) = (a + seg, mx + sx, my + sy);
         } else {
@@ -214,6 +222,53 @@ fn moments<'a>(fr: &FastRegion, curve: &impl Fn(u32) -> Option<&'a ClipCurve>) -
         }
     }
     Some([a, mx, my])
+}
+
+/// F(θ) with the first moment of a circular segment of sweep θ ≤ 1 about
+/// its chord's middle m equal to seg·m + r² F(θ) (d_y, -d_x): its centroid
+/// lies 4r sin³h / (3(θ - sin θ)) - r cos h (h = θ/2) beyond m along the
+/// unit normal (d_y, -d_x)/|d|, |d| = 2r sin h, and seg = ½r²(θ - sin θ),
+/// so F = f/(4 sin h) with f = (4/3) sin³h - (θ - sin θ) cos h
+/// = (3/2) sin h + (1/6) sin 3h - 2h cos h = Σ_{k≥2} (-1)^k c_k
+/// h^(2k+1)/(2k+1)!, c_k = 3/2 + 3^(2k+1)/6 - 2(2k+1) (the h and h³ terms
+/// vanish: no cancellation). For h ≤ 1 (θ ≤ 1 and its uncertainty at
+/// most 1) the terms decrease from k = 2 (ratio below 11h²/42), so the
+/// remainder is below the last term, and so do those of df/dθ (ratio below
+/// 11h²/30), so |df/dθ| ≤ (2/3) h⁴ carries θ's uncertainty;
+/// sin h = h - (h - sin h).
+fn flat_offset(theta: Ef) -> Option<Ef> {
+    let v = theta.v;
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
+    if !(v > 0.0 && v <= 1.0 && theta.radius() <= 1.0) {
+        return None;
+    }
+    let hv = v / 2.0; // exact
+    let (h, h2) = (Ef::exact(hv), Ef::exact(hv) * Ef::exact(hv));
+    // t_k = (-1)^k c_k h^(2k+1)/(2k+1)!, from p_k = h^(2k+1)/(2k+1)!.
+    let mut p = h * h2 * h2 * Ef::rounded(1.0 / 120.0);
+    let mut sum = Ef::exact(0.0);
+    let mut last = Ef::exact(0.0);
+    for k in 2..14u32 {
+        let c = 1.5 + 3f64.powi(2 * k as i32 + 1) / 6.0 - 2.0 * (2 * k + 1) as f64;
+        let c = Ef::rounded(c); // 3^(2k+1)/6 is exact below 2^53; rounded for safety
+        let term = c * p;
+        last = if k % 2 == 0 { term } else { -term };
+        sum = sum + last;
+        if last.v.abs() + last.e < 1e-18 * sum.v.abs() {
+            break;
+        }
+        let n = ((2 * k + 2) * (2 * k + 3)) as f64;
+        p = p * h2 * Ef::rounded(1.0 / n);
+    }
+    let top = (v + theta.radius()) / 2.0;
+    let slope = 2.0 / 3.0 * top.powi(4) * (1.0 + 4.0 * U);
+    let f = Ef {
+        v: sum.v,
+        e: (sum.e + last.v.abs() + last.e + slope * theta.radius()) * (1.0 + 4.0 * U),
+    };
+    let half_theta = Ef::exact(0.5) * theta;
+    let sin_h = half_theta - x_minus_sin(half_theta)?;
+    f.div(Ef::exact(4.0) * sin_h)
 }
 
 /// θ - sin θ for θ in (0, 2π], enclosed: the alternating series
@@ -438,6 +493,35 @@ mod tests {
         let h = x_minus_sin(Ef::exact(1e-3)).unwrap();
         assert!((h.v / (1e-9 / 6.0) - 1.0).abs() < 1e-6);
         assert!(x_minus_sin(Ef::exact(0.0)).is_none());
+    }
+
+    #[test]
+    fn flat_segment_offset_is_enclosed() {
+        // F(θ) = ((4/3) sin³h - (θ - sin θ) cos h) / (4 sin h), h = θ/2, in
+        // 256-bit MPFR (it cancels to O(θ⁴) in f64), for exact θ and for θ
+        // known to within 1e-12 (the reference at either end).
+        let reference = |x: f64| {
+            let t = Float::with_val(256, x);
+            let h = Float::with_val(256, &t / 2u32);
+            let (s, c) = (h.clone().sin(), h.clone().cos());
+            let tms = Float::with_val(256, &t - t.clone().sin());
+            let f = Float::with_val(256, s.clone().square() * &s) * 4u32 / 3u32 - tms * c;
+            (f / (s * 4u32)).to_f64()
+        };
+        for x in [1e-3, 0.05, 0.1, 0.5, 0.99, 1.0] {
+            let f = flat_offset(Ef::exact(x)).unwrap();
+            let want = reference(x);
+            assert!((f.v - want).abs() <= f.radius() + 4.0 * U * want, "{x}");
+            assert!(f.radius() <= 1e-12 * want, "{x}: {f:?}");
+            let fuzzy = flat_offset(Ef { v: x, e: 1e-12 }).unwrap();
+            for end in [x - 1e-12, x + 1e-12] {
+                assert!((fuzzy.v - reference(end)).abs() <= fuzzy.radius(), "{x}");
+            }
+        }
+        // θ⁴/96 for small θ: f ≈ (4/15)h⁵, sin h ≈ h.
+        let f = flat_offset(Ef::exact(1e-3)).unwrap();
+        assert!((f.v / (1e-12 / 240.0) - 1.0).abs() < 1e-6, "{f:?}");
+        assert!(flat_offset(Ef::exact(1.5)).is_none() && flat_offset(Ef::exact(0.0)).is_none());
     }
 
     #[test]
