@@ -341,9 +341,12 @@ fn order(g: &GCircle, h: &GCircle) -> Ordering {
 /// Whether the listed constraints are the node's in the order of its
 /// sources (`constraints::sources`, f64 points): same type and points,
 /// coefficients a positive multiple of the source's (exact, without the
-/// gcd that makes them primitive), and no two listed alike (else two
-/// sources share a curve and the node's list merges them). A `false` here
-/// decides nothing: the multiset comparison then runs.
+/// gcd that makes them primitive), and no two listed vectors equal (a
+/// repeated entry). Two sources on one curve (cocircular points) listed
+/// with different multiples pass: the node's list would merge them, but
+/// every curve of the node is still listed and checked, so the verdict is
+/// the same. A `false` here decides nothing: the multiset comparison then
+/// runs.
 fn listed_as_computed(t: &Triangulation, nb: &Neighbourhood, listed: &[CertConstraint]) -> bool {
     let pts = t.points();
     let srcs = sources(t, nb);
@@ -548,8 +551,9 @@ impl DistanceForm {
     }
 
     /// `against` with the ratio of the two sides compared, in f64 (≈ 1
-    /// when the distance is near r; +inf when decided before): an order
-    /// for trying curves, never a decision.
+    /// when the distance is near r; 0 when it is decided nearer early; NaN
+    /// when a side is beyond f64): an order for trying curves, never a
+    /// decision.
     pub fn against_scored(&self, r: &Rational) -> (Ordering, f64) {
         let n2 = Integer::from(r.numer().square_ref());
         // x d²: a shift when d is a power of two (an f64 bound).
