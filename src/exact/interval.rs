@@ -159,7 +159,6 @@ impl Interval {
         self.lo <= 0 && self.hi >= 0
     }
 
-    /// [lo, hi] from certified f64 bounds (exact at `PREC` bits).
     /// [base + lo, base + hi] rounded outwards (the sums are exact
     /// rationals; their f64 rounding could be too coarse).
     pub fn of_offset_bounds(base: f64, [lo, hi]: [f64; 2]) -> Interval {
@@ -177,6 +176,7 @@ impl Interval {
         }
     }
 
+    /// [lo, hi] from certified f64 bounds (exact at `PREC` bits).
     pub fn of_f64_bounds(lo: f64, hi: f64) -> Interval {
         Interval {
             lo: Float::with_val(PREC, lo),
