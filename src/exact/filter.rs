@@ -194,6 +194,20 @@ mod tests {
     use super::*;
 
     #[test]
+    fn scaled_values_enclose_the_exact_ones_below_the_normal_range() {
+        use rug::{Float, Rational};
+        for m in [0.5, -0.75, 0.999_999_999_999_9] {
+            for k in [0, -500, -1000, -1030, -1074, -1080, -1100, -1200, -5000] {
+                let x = Ef::of_scaled(m, k);
+                // m·2^k exactly, against the enclosure [v - e, v + e].
+                let exact = Rational::from_f64(m).unwrap() * Rational::from((1, 1)) >> (-k) as u32;
+                let err = Float::with_val(64, &exact - Rational::from_f64(x.v).unwrap()).abs();
+                assert!(err <= x.e, "{m}·2^{k}: {x:?}");
+            }
+        }
+    }
+
+    #[test]
     fn exact_zero_is_decided_only_when_exact() {
         assert_eq!((Ef::exact(1.0) - Ef::exact(1.0)).sign(), Some(Sign::Zero));
         assert_eq!((Ef::rounded(0.1) - Ef::rounded(0.1)).sign(), None);

@@ -593,9 +593,7 @@ impl ApproxCircle {
                 return Ef::exact(0.0);
             }
             let (m, e) = v.to_f64_exp();
-            let k = e as i32 - top;
-            let x = if k < -1000 { 0.0 } else { m * 2f64.powi(k) };
-            Ef::rounded(x)
+            Ef::of_scaled(m, e as i32 - top)
         };
         ApproxCircle {
             a: scaled(&g.a),
