@@ -200,7 +200,7 @@ mod tests {
             for k in [0, -500, -1000, -1030, -1074, -1080, -1100, -1200, -5000] {
                 let x = Ef::of_scaled(m, k);
                 // m·2^k exactly, against the enclosure [v - e, v + e].
-                let exact = Rational::from_f64(m).unwrap() * Rational::from((1, 1)) >> (-k) as u32;
+                let exact = Rational::from_f64(m).unwrap() >> (-k) as u32;
                 let err = Float::with_val(64, &exact - Rational::from_f64(x.v).unwrap()).abs();
                 assert!(err <= x.e, "{m}·2^{k}: {x:?}");
             }
