@@ -1,5 +1,6 @@
 //! Times a certified CG relocation (with its claim) against the checker,
-//! in one process, best of ROUNDS: `reloc_time N [ROUNDS]`.
+//! in one process, best of ROUNDS: `reloc_time N [ROUNDS]`. GMP's limbs go
+//! to mimalloc as in the `sadr` binary; `SADR_SYSTEM_ALLOC=1` keeps glibc's.
 use sadr::cli::bench::uniform_points;
 use sadr::geom::PointSet;
 use sadr::mesh::Triangulation;

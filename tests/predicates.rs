@@ -229,3 +229,46 @@ fn dyadic_predicates_decide_near_degenerate_inputs() {
     // Beyond 512 bits: left to the caller's other path.
     assert_eq!(incircle_dyadic([1e-300, 0.0], b, c, [1e300, 0.0]), None);
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// The machine-integer constraint minors (i128, 256-bit products) equal
+    /// the big-integer ones over the whole range |X|, |Y| < 2^62.
+    #[test]
+    fn machine_integer_minors_equal_big_integer_ones(
+        v in proptest::array::uniform6(-(1i64 << 62) + 1..(1i64 << 62)),
+        small in proptest::array::uniform6(-1000i64..1000),
+        mix in any::<bool>(),
+    ) {
+        use rug::Integer;
+        use sadr::geom::gcircle::{incircle_coefficients, small_incircle_minors};
+        use sadr::geom::predicates::small_lifted_det;
+        // Large coordinates, or nearly coincident ones (differences small).
+        let v = if mix { std::array::from_fn(|k| v[k % 2] / 2 + small[k]) } else { v };
+        let (m2, m0, m1, m3) = small_incircle_minors(v);
+        let [a, bx, by, c] = incircle_coefficients(v.map(Integer::from), 0);
+        prop_assert_eq!(-Integer::from(m2), a);
+        prop_assert_eq!(-m0.to_integer(), bx);
+        prop_assert_eq!(m1.to_integer(), by);
+        prop_assert_eq!(small_lifted_det(v).to_integer(), c);
+        prop_assert_eq!(m3.to_integer(), small_lifted_det(v).to_integer());
+    }
+
+    /// 256-bit integers round to the nearest f64 (ties to even), as MPFR does.
+    #[test]
+    fn wide_integers_round_correctly_to_f64(a in any::<i128>(), b in any::<i128>()) {
+        use sadr::exact::wide::Wide;
+        let (a, b) = (a.max(i128::MIN + 1), b.max(i128::MIN + 1));
+        let w = Wide::<4>::product(a, b);
+        let exact = rug::Integer::from(a) * rug::Integer::from(b);
+        prop_assert_eq!(w.to_integer(), exact.clone());
+        let (m, e) = w.to_f64_exp();
+        let want = rug::Float::with_val(53, &exact).to_f64_exp();
+        if exact == 0 {
+            prop_assert_eq!((m, e), (0.0, 0));
+        } else {
+            prop_assert_eq!((m, e), (want.0, want.1));
+        }
+    }
+}
