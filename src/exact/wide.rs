@@ -110,17 +110,9 @@ impl<const N: usize> Wide<N> {
 
     /// The integer this represents, read as signed (in (-2^(64N-1), 2^(64N-1))).
     pub fn to_integer(self) -> Integer {
-        let neg = self.is_negative();
-        let mag = Integer::from_digits(&self.abs().0, Order::Lsf);
-        if neg {
-            -mag
-        } else {
-            mag
-        }
+        self.to_integer_scaled(0)
     }
-}
 
-impl<const N: usize> Wide<N> {
     /// The same value in M ≥ N limbs (sign-extended).
     pub fn widen<const M: usize>(self) -> Wide<M> {
         let fill = if self.is_negative() { u64::MAX } else { 0 };

@@ -122,17 +122,12 @@ pub fn small_incircle_minors(v: [i64; 6]) -> (i128, Wide<4>, Wide<4>, Wide<4>) {
 /// all of them (a positive multiple of the primitive form), each built at
 /// its final size (zeros for all zero).
 fn without_common_twos(parts: [(Wide<4>, u32); 4]) -> [Integer; 4] {
-    let tz = common_twos(&parts);
-    parts.map(|(v, k)| v.to_integer_scaled((k as i64 - tz) as i32))
-}
-
-/// The exponent of the largest power of two dividing every v_i·2^(k_i).
-fn common_twos(parts: &[(Wide<4>, u32); 4]) -> i64 {
-    parts
+    let tz = parts
         .iter()
         .filter_map(|(v, k)| v.trailing_zeros().map(|z| z as i64 + *k as i64))
         .min()
-        .unwrap_or(0)
+        .unwrap_or(0);
+    parts.map(|(v, k)| v.to_integer_scaled((k as i64 - tz) as i32))
 }
 
 /// The coefficients of [`GCircle::seen_from_f64`] in machine integers,

@@ -431,6 +431,20 @@ fn quick_strict_clearance(
         .then_some(())
 }
 
+/// A listed constraint's points when they are f64 (at most three) and the
+/// sign σ its curve takes (-1 for a radial one: g = -incircle).
+fn f64_points(t: &Triangulation, c: &CertConstraint) -> Option<([[f64; 2]; 3], usize, bool)> {
+    let pts = t.points();
+    if c.through.len() > 3 || !c.through.iter().all(|&v| pts.is_f64(v)) {
+        return None;
+    }
+    let mut p = [[0.0; 2]; 3];
+    for (x, &v) in p.iter_mut().zip(&c.through) {
+        *x = pts.approx(v);
+    }
+    Some((p, c.through.len(), c.ty == ConstraintType::Radial.name()))
+}
+
 /// `seen_from` in machine integers (`gcircle::small_seen_from`), when the
 /// points are f64 and near enough q.
 fn small_seen_from_target(
@@ -438,16 +452,8 @@ fn small_seen_from_target(
     c: &CertConstraint,
     q: [f64; 2],
 ) -> Option<([Wide<4>; 4], u32)> {
-    let pts = t.points();
-    let mut p = [[0.0; 2]; 3];
-    if c.through.len() > 3 || !c.through.iter().all(|&v| pts.is_f64(v)) {
-        return None;
-    }
-    for (x, &v) in p.iter_mut().zip(&c.through) {
-        *x = pts.approx(v);
-    }
-    let (coef, s) = small_seen_from(&p[..c.through.len()], q)?;
-    let radial = c.ty == ConstraintType::Radial.name();
+    let (p, n, radial) = f64_points(t, c)?;
+    let (coef, s) = small_seen_from(&p[..n], q)?;
     Some((if radial { coef.map(|x| -x) } else { coef }, s))
 }
 
@@ -455,13 +461,8 @@ fn small_seen_from_target(
 /// exact coefficients of g(q + z/2^s), not primitive), negated for a
 /// radial one; `None` when its points are not f64 or too wide.
 fn seen_from(t: &Triangulation, c: &CertConstraint, q: [f64; 2]) -> Option<(GCircle, u32)> {
-    let pts = t.points();
-    if !c.through.iter().all(|&v| pts.is_f64(v)) {
-        return None;
-    }
-    let p: Vec<[f64; 2]> = c.through.iter().map(|&v| pts.approx(v)).collect();
-    let (coef, s) = GCircle::seen_from_f64(&p, q)?;
-    let radial = c.ty == ConstraintType::Radial.name();
+    let (p, n, radial) = f64_points(t, c)?;
+    let (coef, s) = GCircle::seen_from_f64(&p[..n], q)?;
     let [a, bx, by, c0] = coef.map(|x| if radial { -x } else { x });
     Some((GCircle { a, bx, by, c: c0 }, s))
 }
