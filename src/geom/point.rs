@@ -293,6 +293,19 @@ impl PointSet {
         self.class[i as usize] != Class::Rounded
     }
 
+    /// The points `ids` (at most three: a constraint's) as the f64s they
+    /// exactly are, with their count; `None` if one is not an f64.
+    pub fn f64_points(&self, ids: &[u32]) -> Option<([[f64; 2]; 3], usize)> {
+        if ids.len() > 3 || !ids.iter().all(|&v| self.is_f64(v)) {
+            return None;
+        }
+        let mut p = [[0.0; 2]; 3];
+        for (x, &v) in p.iter_mut().zip(ids) {
+            *x = self.approx(v);
+        }
+        Some((p, ids.len()))
+    }
+
     /// The exact point `i`.
     pub fn point(&self, i: u32) -> Point {
         match self.exact.get(i as usize).and_then(|e| e.as_ref()) {

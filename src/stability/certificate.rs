@@ -34,7 +34,8 @@
 //!    on the listed constraints as given, which names the one that fails.
 
 use super::constraints::{
-    constraints, neighbourhood, sources, Constraint, ConstraintType, Neighbourhood,
+    constraints, neighbourhood, raw_coefficients, sources, Constraint, ConstraintType,
+    Neighbourhood,
 };
 use super::relocate::Relocation;
 use crate::exact::wide::Wide;
@@ -354,25 +355,12 @@ fn listed_as_computed(t: &Triangulation, nb: &Neighbourhood, listed: &[CertConst
         return false;
     }
     let aligned = srcs.iter().zip(listed).all(|(s, c)| {
-        if s.ty.name() != c.ty
-            || s.through != c.through
-            || !s.through.iter().all(|&v| pts.is_f64(v))
-        {
+        if s.ty.name() != c.ty || s.through != c.through {
             return false;
         }
-        let p = |k: usize| pts.approx(s.through[k]);
-        let raw = match s.through.len() {
-            3 => GCircle::incircle_raw_f64([p(0), p(1), p(2)]).map(|h| {
-                if s.ty == ConstraintType::Radial {
-                    h.map(|x| -x)
-                } else {
-                    h
-                }
-            }),
-            2 => GCircle::orient_raw_f64([p(0), p(1)]),
-            _ => None,
-        };
-        raw.is_some_and(|h| c.g.is_positive_multiple(&h))
+        pts.f64_points(&s.through)
+            .and_then(|(p, n)| raw_coefficients(s.ty, &p[..n]))
+            .is_some_and(|h| c.g.is_positive_multiple(&h))
     });
     if !aligned {
         return false;
@@ -434,15 +422,8 @@ fn quick_strict_clearance(
 /// A listed constraint's points when they are f64 (at most three) and the
 /// sign σ its curve takes (-1 for a radial one: g = -incircle).
 fn f64_points(t: &Triangulation, c: &CertConstraint) -> Option<([[f64; 2]; 3], usize, bool)> {
-    let pts = t.points();
-    if c.through.len() > 3 || !c.through.iter().all(|&v| pts.is_f64(v)) {
-        return None;
-    }
-    let mut p = [[0.0; 2]; 3];
-    for (x, &v) in p.iter_mut().zip(&c.through) {
-        *x = pts.approx(v);
-    }
-    Some((p, c.through.len(), c.ty == ConstraintType::Radial.name()))
+    let (p, n) = t.points().f64_points(&c.through)?;
+    Some((p, n, c.ty == ConstraintType::Radial.name()))
 }
 
 /// `seen_from` in machine integers (`gcircle::small_seen_from`), when the

@@ -25,6 +25,7 @@ use crate::geom::gcircle::{GCircle, Shape};
 use crate::geom::region::Curve;
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
+use rug::Integer;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum NodeKind {
@@ -220,6 +221,24 @@ pub fn lateral_triangles(nb: &Neighbourhood) -> Vec<[u32; 3]> {
 pub struct Source {
     pub ty: ConstraintType,
     pub through: Vec<u32>,
+}
+
+/// A source's coefficients from its f64 points, exactly: incircle (negated
+/// for a radial constraint) or orient, a positive multiple of the
+/// primitive form (`GCircle::incircle_raw_f64`, `orient_raw_f64`).
+pub fn raw_coefficients(ty: ConstraintType, p: &[[f64; 2]]) -> Option<[Integer; 4]> {
+    match *p {
+        [a, b, c] => {
+            let h = GCircle::incircle_raw_f64([a, b, c])?;
+            Some(if ty == ConstraintType::Radial {
+                h.map(|x| -x)
+            } else {
+                h
+            })
+        }
+        [a, b] => GCircle::orient_raw_f64([a, b]),
+        _ => None,
+    }
 }
 
 /// The constraints of a node, before their coefficients are computed (in

@@ -70,15 +70,9 @@ pub fn fast_cg(
             let c = &fr.curves[i];
             // From the source points moved to P in integers; the exact
             // coefficients translated where those exceed machine integers.
-            let through = fr.sources[i].through();
-            let mut th = [[0.0; 2]; 3];
-            for (q, &v) in th.iter_mut().zip(through) {
-                *q = pts.approx(v);
-            }
-            let all_f64 = through.iter().all(|&v| pts.is_f64(v));
-            let seen = all_f64
-                .then(|| ApproxCircle::seen_from(&th[..through.len()], origin))
-                .flatten();
+            let seen = pts
+                .f64_points(fr.sources[i].through())
+                .and_then(|(th, n)| ApproxCircle::seen_from(&th[..n], origin));
             let g = match seen {
                 Some(g) if fr.sources[i].ty == ConstraintType::Radial => g.negated(),
                 Some(g) => g,

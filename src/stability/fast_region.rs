@@ -14,7 +14,9 @@
 //! boundary cycle (a pinch, where that cycle touches itself, is left to
 //! the exact construction). `proofs/free-region.md`.
 
-use super::constraints::{closed_star, ClosedStar, Constraint, ConstraintType, MAX_STAR};
+use super::constraints::{
+    closed_star, raw_coefficients, ClosedStar, Constraint, ConstraintType, MAX_STAR,
+};
 use crate::exact::{Ef, Sign};
 use crate::geom::clip::{clip_region, ClipCurve, ClipRegion, KnownPoints};
 use crate::geom::gcircle::{ApproxCircle, GCircle};
@@ -211,25 +213,8 @@ impl FastRegion {
             .iter()
             .map(|src| {
                 let th = src.through();
-                if !th.iter().all(|&v| pts.is_f64(v)) {
-                    return None;
-                }
-                let [a, bx, by, c] = match *th {
-                    [p, q, r] => {
-                        let h = GCircle::incircle_raw_f64([
-                            pts.approx(p),
-                            pts.approx(q),
-                            pts.approx(r),
-                        ])?;
-                        if src.ty == ConstraintType::Radial {
-                            h.map(|x| -x)
-                        } else {
-                            h
-                        }
-                    }
-                    [p, q] => GCircle::orient_raw_f64([pts.approx(p), pts.approx(q)])?,
-                    _ => return None,
-                };
+                let (p, n) = pts.f64_points(th)?;
+                let [a, bx, by, c] = raw_coefficients(src.ty, &p[..n])?;
                 if [&a, &bx, &by, &c].iter().all(|x| x.is_zero()) {
                     return None;
                 }
