@@ -1,5 +1,5 @@
-//! Times a certified CG relocation (with its claim) against the checker,
-//! in one process, best of ROUNDS: `reloc_time N [ROUNDS]`. GMP's limbs go
+//! Times a certified relocation (with its claim) against the checker, in
+//! one process, best of ROUNDS: `reloc_time N [ROUNDS] [cg|lec]`. GMP's limbs go
 //! to mimalloc as in the `sadr` binary; `SADR_SYSTEM_ALLOC=1` keeps glibc's.
 use sadr::cli::bench::uniform_points;
 use sadr::geom::PointSet;
@@ -20,6 +20,10 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let n: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(20_000);
     let rounds: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(3);
+    let method = match args.next().as_deref() {
+        Some("lec") => Method::Lec,
+        _ => Method::Cg,
+    };
     let pts = uniform_points(n, 1);
     let t = Triangulation::new(PointSet::from_f64(&pts).expect("points")).expect("triangulation");
     let nodes: Vec<u32> = t
@@ -34,7 +38,7 @@ fn main() {
         let s = Instant::now();
         claims = nodes
             .iter()
-            .filter_map(|&v| relocate(&t, v, Method::Cg, &opts).and_then(Claim::from_relocation))
+            .filter_map(|&v| relocate(&t, v, method, &opts).and_then(Claim::from_relocation))
             .collect::<Vec<Claim>>();
         reloc = reloc.min(s.elapsed().as_secs_f64() / nodes.len() as f64);
         let s = Instant::now();

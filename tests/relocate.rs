@@ -16,7 +16,7 @@ use sadr::io::relocate_json::{certificate_json, parse_certificate};
 use sadr::mesh::Triangulation;
 use sadr::stability::certificate::{check, check_local, Certificate};
 use sadr::stability::relocate::{
-    in_component, neighbour_changes, relocate, relocate_cg_float_first, relocate_exact, Method,
+    in_component, neighbour_changes, relocate, relocate_exact, relocate_float_first, Method,
     Options,
 };
 use sadr::stability::{free_region, RegionKind};
@@ -209,7 +209,7 @@ fn float_first_cg_agrees_with_the_exact_path() {
         let t = tri(uniform(n, seed, scale, offset));
         let (before, mut wide_targets) = (fast, 0);
         for v in 0..n as u32 {
-            let Some(f) = relocate_cg_float_first(&t, v, &opts) else {
+            let Some(f) = relocate_float_first(&t, v, Method::Cg, &opts) else {
                 continue;
             };
             let q = f.proposed.as_ref().expect("proposed");
@@ -275,6 +275,94 @@ fn float_first_cg_agrees_with_the_exact_path() {
         }
     }
     assert!(fast > 1000, "{fast} float-first relocations");
+}
+
+#[test]
+fn float_first_lec_agrees_with_the_exact_path() {
+    use sadr::stability::fast_lec::fast_lec;
+    use sadr::stability::fast_region::fast_free_region;
+    let opts = Options::default();
+    let (mut fast, mut ratio, mut sampled, mut closed) = (0, (0.0, 0), 0, 0);
+    for (n, seed, scale, offset) in [
+        (300, 3, 1.0, 0.0),
+        (200, 8, 1.0, 0.0),
+        (150, 4, 1e-3, 1e3),
+        (150, 6, 1e6, -5e5),
+    ] {
+        let t = tri(uniform(n, seed, scale, offset));
+        let (before, closed_before) = (fast, closed);
+        for v in 0..n as u32 {
+            closed += fast_free_region(&t, v).is_some() as usize;
+            let Some(f) = relocate_float_first(&t, v, Method::Lec, &opts) else {
+                continue;
+            };
+            fast += 1;
+            let e = relocate_exact(&t, v, Method::Lec, &opts).expect("vertex");
+            let fr = free_region(&t, v, RegionKind::Free).expect("vertex");
+            // Inside by construction, decided exactly by the exact region.
+            let q = f.target.as_ref().expect("target");
+            assert!(f.inside && in_component(&fr, q), "set {seed} node {v}");
+            let (rho, _) = sadr::stability::stability_radius(&fr.constraints, q);
+            let (fa, ea) = (f.rho_after.as_ref().unwrap(), e.rho_after.as_ref().unwrap());
+            assert!(overlap(fa, &rho), "node {v}");
+            // Both bound the same optimum.
+            let (fl, el) = (f.lec.as_ref().unwrap(), e.lec.as_ref().unwrap());
+            let (fu, eu) = (
+                fl.optimum_upper.as_ref().unwrap(),
+                el.optimum_upper.as_ref().unwrap(),
+            );
+            assert!(fa.lo <= eu.hi && ea.lo <= fu.hi, "set {seed} node {v}");
+            if offset == 0.0 {
+                // Unit square (far from the origin the exact path's f64
+                // circumcentres, absolute, lose digits the relative ones keep).
+                ratio.0 += fa.to_f64_pair()[0] / ea.to_f64_pair()[0];
+                ratio.1 += 1;
+            }
+            let claim = sadr::stability::certificate::Claim::of(&f).expect("claim");
+            assert!(check_local(&t, &claim).holds(), "set {seed} node {v}");
+            if v % 5 != 0 {
+                continue;
+            }
+            // Every sample within e of a constraint curve (exactly), every
+            // vertex of the exact region within the spacing bound of one.
+            let ffr = fast_free_region(&t, v).expect("fast region");
+            let l = fast_lec(&t, v, &ffr, &f.constraints, opts.samples).expect("fast lec");
+            let p = t.points().point(v);
+            let abs: Vec<Point> = l
+                .samples
+                .iter()
+                .map(|s| {
+                    let d = Point::from_f64(s[0], s[1]).expect("f64");
+                    Point::new(Rational::from(&p.x + &d.x), Rational::from(&p.y + &d.y))
+                })
+                .collect();
+            for s in &abs {
+                let (d, _) = sadr::stability::stability_radius(&fr.constraints, s);
+                assert!(d.lo <= l.sample_error, "set {seed} node {v}: {:?}", d);
+            }
+            let h = l.detail.spacing.as_ref().unwrap().to_f64_pair()[1];
+            for z in &fr.vertices {
+                let [x, y] = z.approx();
+                let dmin = abs
+                    .iter()
+                    .map(|s| (s.approx()[0] - x).hypot(s.approx()[1] - y))
+                    .fold(f64::INFINITY, f64::min);
+                assert!(dmin <= h * (1.0 + 1e-9), "node {v}: {dmin} > {h}");
+            }
+            assert_eq!(l.decided.target, *q);
+            sampled += 1;
+        }
+        // Every node with a float-first region, but for the odd undecided sign.
+        let share = (fast - before) as f64 / (closed - closed_before) as f64;
+        assert!(share > 0.97, "set {seed}: {share} float-first");
+    }
+    // The same search on samples of the same arcs: about the same circles.
+    let mean = ratio.0 / ratio.1 as f64;
+    assert!((0.97..1.03).contains(&mean), "mean clearance ratio {mean}");
+    assert!(
+        fast > 600 && sampled > 100,
+        "{fast} float-first, {sampled} sampled"
+    );
 }
 
 #[test]
@@ -380,8 +468,14 @@ fn certificates_hold_and_tampering_fails() {
         assert!(report.holds(), "{:?}", report.checks);
         assert_eq!(report.checks.len(), 6);
         // JSON round trip is exact.
+        // JSON round trip is exact (constraints printed primitive: the
+        // float-first relocation lists positive multiples).
         let back = parse_certificate(&certificate_json(&cert).to_string()).expect("parses");
-        assert_eq!(back, cert);
+        let mut primitive = cert.clone();
+        for k in &mut primitive.claim.constraints {
+            k.g = k.g.primitive();
+        }
+        assert_eq!(back, primitive);
         let fails = |c: &Certificate, name: &str| {
             let rep = check(c);
             assert!(!rep.holds());

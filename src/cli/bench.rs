@@ -94,6 +94,9 @@ pub struct RelocateBench {
     pub size: SizeArgs,
     #[arg(long, value_enum, default_value = "cg")]
     pub method: super::relocate::MethodArg,
+    /// Sample points per boundary piece (lec).
+    #[arg(long, default_value_t = crate::stability::relocate::Options::default().samples)]
+    pub samples: usize,
     /// Worker threads (1 = single-threaded).
     #[arg(long, default_value_t = 1)]
     pub threads: usize,
@@ -227,17 +230,33 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
         .filter(|&v| neighbourhood(&t, v).is_some_and(|nb| nb.kind == NodeKind::Interior))
         .collect();
     let method = b.method.method();
-    let opts = Options::default();
+    if b.samples == 0 {
+        return Err(CliError::new("--samples must be at least 1"));
+    }
+    let opts = Options {
+        samples: b.samples,
+        ..Options::default()
+    };
     // In batches, each batch's certificates checked before the next batch
     // is made (as a run that writes them out would): memory stays that of
     // one batch, not of every certificate at once (~6 KB each).
     let pool = thread_pool(b.threads)?;
     let (mut seconds, mut check_seconds, mut targets, mut held) = (0.0, 0.0, 0, 0);
+    let mut sample_points = 0;
     for batch in interior.chunks(BATCH) {
         let (claims, s) = over(&pool, batch, |&v| {
-            relocate(&t, v, method, &opts).and_then(Claim::from_relocation)
+            let r = relocate(&t, v, method, &opts)?;
+            let points = r.lec.as_ref().map_or(0, |l| l.samples);
+            Some((Claim::from_relocation(r), points))
         });
-        let claims: Vec<Claim> = claims.into_iter().flatten().collect();
+        let claims: Vec<Claim> = claims
+            .into_iter()
+            .flatten()
+            .filter_map(|(c, points)| {
+                sample_points += points;
+                c
+            })
+            .collect();
         let (h, c) = over(&pool, &claims, |claim| check_local(&t, claim).holds());
         seconds += s;
         check_seconds += c;
@@ -248,9 +267,11 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
     let us = |sec: f64, m: usize| sec * 1e6 / m.max(1) as f64;
     if s.json {
         println!(
-            "{{\"n\": {}, \"nodes\": {nodes}, \"method\": \"{}\", \"threads\": {}, \"seconds\": {seconds:.6}, \"per_node_us\": {:.3}, \"targets\": {}, \"check\": {{\"seconds\": {check_seconds:.6}, \"per_node_us\": {:.3}, \"holds\": {held}}}}}",
+            "{{\"n\": {}, \"nodes\": {nodes}, \"method\": \"{}\", \"samples\": {}, \"sample_points_per_node\": {:.2}, \"threads\": {}, \"seconds\": {seconds:.6}, \"per_node_us\": {:.3}, \"targets\": {}, \"check\": {{\"seconds\": {check_seconds:.6}, \"per_node_us\": {:.3}, \"holds\": {held}}}}}",
             s.n,
             method.name(),
+            b.samples,
+            sample_points as f64 / nodes.max(1) as f64,
             b.threads,
             us(seconds, nodes),
             targets,

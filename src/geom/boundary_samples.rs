@@ -227,6 +227,20 @@ pub fn spacing_bound(
             steps.push((sub_arc_bound(g, &pair[0].0, &pair[1].0)?, pair[1].1));
         }
     }
+    let worst = worst_run(&steps)?;
+    let h = rug::Float::with_val(crate::exact::interval::PREC, worst);
+    Some(Interval {
+        lo: h.clone(),
+        hi: h,
+    })
+}
+
+/// Over a closed cycle cut into sub-arcs (each: its bound, and whether the
+/// node it ends at is a sample), the largest sum of bounds from one
+/// sample to the next: every point between them is within it of the
+/// first (triangle inequality through the vertices between). `None`
+/// without a sample.
+pub fn worst_run(steps: &[(f64, bool)]) -> Option<f64> {
     let first = steps.iter().position(|s| s.1)?;
     let n = steps.len();
     let mut worst = 0.0f64;
@@ -239,36 +253,37 @@ pub fn spacing_bound(
             run = 0.0;
         }
     }
-    let h = rug::Float::with_val(crate::exact::interval::PREC, worst);
-    Some(Interval {
-        lo: h.clone(),
-        hi: h,
-    })
+    Some(worst)
 }
 
 /// An upper bound on the distance from any point of the sub-arc (p, q) of
-/// g to p: the chord |p - q| if the sweep is certainly below π, else 2r.
+/// g to p (`arc_step_bound`).
 fn sub_arc_bound(g: &GCircle, p: &[Ef; 2], q: &[Ef; 2]) -> Option<f64> {
+    let circle = g.center().map(|c| {
+        let r2 = crate::exact::to_f64_nearest(&g.radius2().unwrap_or_default());
+        (ef_point(&c), Ef::rounded(r2))
+    });
+    // Travel is counter-clockwise on a disc's circle (a < 0).
+    Some(arc_step_bound(circle, g.a < 0, p, q))
+}
+
+/// An upper bound on the distance from any point of the sub-arc from p to
+/// q (both enclosed, on the curve) to p: the chord |p - q| on a line or if
+/// the sweep is certainly below π (the chord grows with the sweep up to
+/// π), else the diameter 2r. `circle`: the enclosed centre and r² (`None`
+/// for a line); travel counter-clockwise when `ccw`, where the sweep is
+/// below π iff (p - c) × (q - c) > 0, clockwise otherwise.
+pub fn arc_step_bound(circle: Option<([Ef; 2], Ef)>, ccw: bool, p: &[Ef; 2], q: &[Ef; 2]) -> f64 {
     let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
     let chord = sqrt_upper(dx.square() + dy.square());
-    let Some(c) = g.center() else {
-        return Some(chord);
+    let Some((c, r2)) = circle else {
+        return chord;
     };
-    let c = ef_point(&c);
     let (ux, uy, wx, wy) = (p[0] - c[0], p[1] - c[1], q[0] - c[0], q[1] - c[1]);
-    // Travel is counter-clockwise on a disc's circle (a < 0): the sweep
-    // is below π iff the cross product is positive; clockwise otherwise.
-    let want = if g.a < 0 {
-        Sign::Positive
-    } else {
-        Sign::Negative
-    };
+    let want = if ccw { Sign::Positive } else { Sign::Negative };
     if (ux * wy - uy * wx).sign() == Some(want) {
-        Some(chord)
+        chord
     } else {
-        let r2 = Ef::rounded(crate::exact::to_f64_nearest(
-            &g.radius2().unwrap_or_default(),
-        ));
-        Some((2.0 * sqrt_upper(r2)).next_up())
+        (2.0 * sqrt_upper(r2)).next_up()
     }
 }

@@ -60,7 +60,11 @@ pub struct ClipCurve {
 
 impl ClipCurve {
     /// `None` when the filter cannot place the centre of a circle.
-    pub fn new(g: ApproxCircle, shape: Sign, known: &[u32]) -> Option<ClipCurve> {
+    pub fn new(mut g: ApproxCircle, shape: Sign, known: &[u32]) -> Option<ClipCurve> {
+        if shape == Sign::Zero {
+            // The exact sign of α is 0: α is 0, whatever its enclosure says.
+            g.a = Ef::exact(0.0);
+        }
         let mut ids = [u32::MAX; 3];
         ids[..known.len()].copy_from_slice(known);
         let zero = Ef::exact(0.0);

@@ -51,7 +51,8 @@ pub fn relocation_json(r: &Relocation, neighbours: &[NeighbourChange]) -> Value 
     if let Some(l) = &r.lec {
         v["lec"] = json!({
             "samples": l.samples,
-            "voronoi_vertices_inside": l.candidates,
+            "voronoi_vertices": l.voronoi_vertices,
+            "candidates_examined": l.candidates,
             "sample_clearance": interval(&l.sample_clearance),
             "clearance": r.rho_after.as_ref().map(interval),
             "sample_spacing": l.spacing.as_ref().map(|h| interval(h)[1].clone()),

@@ -78,13 +78,38 @@ impl Triangulation {
     /// The Delaunay triangulation of `points`; duplicates are merged into
     /// the smallest index of each group.
     pub fn new(points: PointSet) -> Result<Triangulation, TriangulationError> {
-        let n = points.len();
         let order = brio_hilbert(points.approx_all(), 0);
+        Triangulation::build(points, Some(order), &[])
+    }
+
+    /// The Delaunay triangulation with the points inserted in their given
+    /// order, point k located by a walk from point `near[k]` (an earlier
+    /// one; `u32::MAX`: from the last one touched), for small sets whose
+    /// structure gives a better order than a space-filling curve (samples
+    /// along a curve).
+    pub fn in_given_order(
+        points: PointSet,
+        near: &[u32],
+    ) -> Result<Triangulation, TriangulationError> {
+        Triangulation::build(points, None, near)
+    }
+
+    /// Inserts the points in `order` (`None`: as given, the k-th from a
+    /// face at `near[k]` when given).
+    fn build(
+        points: PointSet,
+        order: Option<Vec<u32>>,
+        near: &[u32],
+    ) -> Result<Triangulation, TriangulationError> {
+        let n = points.len();
         // Build on a copy of the points stored in insertion order, so that
         // consecutive insertions touch neighbouring memory (random access
         // into the input order costs a third of the time at 1e6 points);
         // then relabel the vertices back to input indices.
-        let local = points.permuted(&order);
+        let (local, original) = match &order {
+            Some(o) => (points.permuted(o), Some(points)),
+            None => (points, None),
+        };
         let mut t = Triangulation {
             dcel: Dcel::with_capacity(n, 2 * n.max(2)),
             points: local,
@@ -98,14 +123,22 @@ impl Triangulation {
         let first = t.seed_triangle(n as u32)?;
         for v in 0..n as u32 {
             if !first.contains(&v) {
+                if let Some(&w) = near.get(v as usize).filter(|&&w| w != u32::MAX) {
+                    let e = t.dcel.out_edge(w);
+                    if e != NONE && t.dcel.is_live(face(e)) {
+                        t.hint = face(e);
+                    }
+                }
                 t.insert_vertex(v);
             }
         }
-        t.dcel.relabel_vertices(&order);
-        for pair in &mut t.duplicates {
-            *pair = (order[pair.0 as usize], order[pair.1 as usize]);
+        if let (Some(order), Some(points)) = (order, original) {
+            t.dcel.relabel_vertices(&order);
+            for pair in &mut t.duplicates {
+                *pair = (order[pair.0 as usize], order[pair.1 as usize]);
+            }
+            t.points = points;
         }
-        t.points = points;
         t.settle_duplicates();
         Ok(t)
     }

@@ -9,17 +9,12 @@
 //! takes the exact path (MPFR moments of the exact region).
 //! `proofs/centroid-enclosure.md`, section "Float-first centroid".
 
-use super::constraints::{Constraint, ConstraintType};
+use super::constraints::Constraint;
+use super::fast_cycle::{decide, propose, Decided, PreciseCycle};
 use super::fast_region::FastRegion;
-use super::radius::radius_at;
-use crate::exact::dyadic::shortest_dyadic;
 use crate::exact::filter::U;
 use crate::exact::{Ef, Interval, Sign};
-use crate::geom::clip::{ClipCurve, VertexKey};
-use crate::geom::gcircle::ApproxCircle;
-use crate::geom::Point;
 use crate::mesh::Triangulation;
-use rug::Rational;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 /// What the float-first CG found for P.
@@ -27,25 +22,16 @@ use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 pub struct FastCg {
     /// The centroid's certified box, absolute.
     pub centroid: [Interval; 2],
-    /// The shortest dyadic point of the box (an f64 point when the box's
-    /// f64 bounds are narrow enough), or P plus the shortest dyadic of the
-    /// box about P.
-    pub target: Point,
-    /// Whether every constraint holds strictly at the target and it is in
-    /// P's component, decided exactly.
-    pub inside: bool,
-    /// ρ at the target, certified, when inside.
-    pub rho_after: Option<[f64; 2]>,
+    /// The shortest dyadic point of the box (`fast_cycle::propose`) and
+    /// what the filter decided there.
+    pub decided: Decided,
 }
 
 /// The float-first CG of node p with a box at most 2^-bits × the
 /// region's diameter wide; `None` where it steps aside.
 ///
 /// `constraints` are the node's exact constraints, which must be the fast
-/// region's sources one for one (same type and points): the curves of P's cycle are re-rounded from them
-/// (`ApproxCircle::translated`), so their centres, radii and meets are
-/// enclosed to a few units in the last place; the clip's own curves carry
-/// the error of their construction in f64, some hundred times more.
+/// region's sources one for one (`PreciseCycle::new`).
 pub fn fast_cg(
     t: &Triangulation,
     p: u32,
@@ -53,88 +39,16 @@ pub fn fast_cg(
     constraints: &[Constraint],
     bits: u32,
 ) -> Option<FastCg> {
-    let pts = t.points();
-    let aligned = constraints.len() == fr.sources.len()
-        && constraints
-            .iter()
-            .zip(&fr.sources)
-            .all(|(c, s)| c.ty == s.ty && c.through == s.through());
-    if !pts.is_f64(p) || !aligned {
-        return None;
-    }
-    let origin = pts.approx(p);
-    let mut precise: Vec<Option<ClipCurve>> = vec![None; fr.curves.len()];
-    for pc in &fr.region.cycles[fr.cycle] {
-        let i = pc.curve as usize;
-        if precise[i].is_none() {
-            let c = &fr.curves[i];
-            // From the source points moved to P in integers; the exact
-            // coefficients translated where those exceed machine integers.
-            let seen = pts
-                .f64_points(fr.sources[i].through())
-                .and_then(|(th, n)| ApproxCircle::seen_from(&th[..n], origin));
-            let g = match seen {
-                Some(g) if fr.sources[i].ty == ConstraintType::Radial => g.negated(),
-                Some(g) => g,
-                None => ApproxCircle::translated(&constraints[i].g, origin)?,
-            };
-            precise[i] = Some(ClipCurve::new(g, c.shape, c.known_ids())?);
-        }
-    }
-    let curve = |i: u32| precise[i as usize].as_ref();
-    let [a, mx, my] = moments(fr, &curve)?;
+    let cyc = PreciseCycle::new(t, p, fr, constraints)?;
+    let origin = t.points().approx(p);
+    let [a, mx, my] = moments(&cyc)?;
     let c = [mx.div(a)?, my.div(a)?];
     let tol = diameter_lower(fr) * 0.5f64.powi(bits as i32);
-    // The box about P, c's bounds rounded outwards: its width is c's error,
-    // tiny next to |P| far from the origin.
-    let outward = |x: Ef| [(x.v - x.radius()).next_down(), (x.v + x.radius()).next_up()];
-    let rel = c.map(outward);
-    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
-    if !rel.iter().all(|b| b[1] - b[0] <= tol) {
-        return None;
-    }
-    // Absolute f64 bounds when they are narrow enough: then the target is
-    // the box's shortest dyadic, an f64 (the moved set stays f64). Else
-    // (the f64 spacing at P is too coarse) P + the shortest dyadic of the
-    // offset box, exactly, with more bits than an f64.
-    let abs = [0, 1].map(|k| outward(Ef::exact(origin[k]) + c[k]));
-    #[allow(clippy::neg_cmp_op_on_partial_ord)]
-    let (base, offset, centroid) = if abs.iter().all(|b| b[1] - b[0] <= tol) {
-        let q = [
-            shortest_dyadic(abs[0][0], abs[0][1])?,
-            shortest_dyadic(abs[1][0], abs[1][1])?,
-        ];
-        (
-            q,
-            [0.0; 2],
-            abs.map(|[lo, hi]| Interval::of_f64_bounds(lo, hi)),
-        )
-    } else {
-        let z = [
-            shortest_dyadic(rel[0][0], rel[0][1])?,
-            shortest_dyadic(rel[1][0], rel[1][1])?,
-        ];
-        (
-            origin,
-            z,
-            [0, 1].map(|k| Interval::of_offset_bounds(origin[k], rel[k])),
-        )
-    };
-    let (rho, holds) = radius_at(t, &fr.sources, base, offset)?;
-    let inside = holds && {
-        // The target relative to P (exact when base is P).
-        let z = [0, 1].map(|k| Ef::exact(base[k]) - Ef::exact(origin[k]) + Ef::exact(offset[k]));
-        fr.region.cycle_around(&fr.curves, &z)? == fr.cycle
-    };
-    let target = Point::new(
-        Rational::from_f64(base[0])? + Rational::from_f64(offset[0])?,
-        Rational::from_f64(base[1])? + Rational::from_f64(offset[1])?,
-    );
+    let q = propose(origin, c, tol)?;
+    let decided = decide(t, fr, origin, &q)?;
     Some(FastCg {
-        centroid,
-        target,
-        inside,
-        rho_after: inside.then_some(rho),
+        centroid: q.boxed,
+        decided,
     })
 }
 
@@ -174,7 +88,7 @@ fn diameter_lower(fr: &FastRegion) -> f64 {
 /// expansion about the centre (`geom::region_area`), nothing here is large
 /// and cancels: θ - sin θ is a short series in θ, and the error of θ
 /// enters through 1 - cos θ only.
-fn moments<'a>(fr: &FastRegion, curve: &impl Fn(u32) -> Option<&'a ClipCurve>) -> Option<[Ef; 3]> {
+fn moments(cyc: &PreciseCycle) -> Option<[Ef; 3]> {
     let zero = Ef::exact(0.0);
     let (half, sixth, twelfth) = (
         Ef::exact(0.5),
@@ -182,9 +96,9 @@ fn moments<'a>(fr: &FastRegion, curve: &impl Fn(u32) -> Option<&'a ClipCurve>) -
         Ef::rounded(1.0 / 12.0),
     );
     let (mut a, mut mx, mut my) = (zero, zero, zero);
-    for pc in &fr.region.cycles[fr.cycle] {
-        let here = curve(pc.curve)?;
-        let (u, w) = (vertex(fr, pc.from, curve), vertex(fr, pc.to, curve));
+    for pc in cyc.pieces() {
+        let here = cyc.curve(pc.curve)?;
+        let (u, w) = (cyc.vertex(pc.from), cyc.vertex(pc.to));
         let ([ux, uy], [wx, wy]) = (u, w);
         a = a + half * (ux * wy - uy * wx);
         let qx = ux * ux + ux * wx + wx * wx;
@@ -298,81 +212,6 @@ fn x_minus_sin(x: Ef) -> Option<Ef> {
         v: sum.v,
         e: (sum.e + term.v.abs() + term.e + slope * x.radius()) * (1.0 + 4.0 * U),
     })
-}
-
-/// A vertex of the cycle, enclosed tightly: an input point exactly; the
-/// meet of two curves by one Krawczyk step from the clip's enclosure E
-/// (`krawczyk`), or E itself when the step does not contract.
-fn vertex<'a>(fr: &FastRegion, v: u32, curve: &impl Fn(u32) -> Option<&'a ClipCurve>) -> [Ef; 2] {
-    let cv = &fr.region.vertices[v as usize];
-    match cv.key {
-        VertexKey::Meet { first, second, .. } => curve(first)
-            .zip(curve(second))
-            .and_then(|(c1, c2)| krawczyk(&c1.g, &c2.g, &cv.z))
-            .unwrap_or(cv.z),
-        VertexKey::Known(_) => cv.z,
-    }
-}
-
-/// The Krawczyk operator on the box B = E (centre ẑ = E's values, radii
-/// ε = E's error bounds), which holds a common zero of g1 and g2:
-/// K = ẑ - Y g(ẑ) + (I - Y J(B))(B - ẑ), with Y ≈ J(ẑ)⁻¹ in plain f64
-/// (any Y is valid) and J(B) the Jacobian over B: row i is ∇g_i(ẑ) =
-/// 2a_i ẑ + b_i, widened by 2|a_i| ε. The coefficients' error bounds are
-/// carried, so the statement covers the true curves. If K lies inside B,
-/// B holds exactly one common zero (Krawczyk), which is therefore E's
-/// vertex, and it lies in K: the centre ẑ - Y g(ẑ) (a Newton step) with
-/// radius |Y g(ẑ)|'s error + |I - Y J(B)| ε, about the coefficients'
-/// uncertainty over |∇g| instead of the general intersection's bound.
-fn krawczyk(g1: &ApproxCircle, g2: &ApproxCircle, e: &[Ef; 2]) -> Option<[Ef; 2]> {
-    let zhat = [Ef::exact(e[0].v), Ef::exact(e[1].v)];
-    let eps = [e[0].radius(), e[1].radius()];
-    let two = Ef::exact(2.0);
-    let row = |g: &ApproxCircle| {
-        let spread = 2.0 * (g.a.v.abs() + g.a.radius()) * (1.0 + 4.0 * U);
-        let at = |k: usize, b: Ef| {
-            let d = two * g.a * zhat[k] + b;
-            Ef {
-                v: d.v,
-                e: d.e + spread * eps[k],
-            }
-        };
-        [at(0, g.bx), at(1, g.by)]
-    };
-    let jac = [row(g1), row(g2)];
-    let res = [g1.eval(&zhat), g2.eval(&zhat)];
-    let det = jac[0][0].v * jac[1][1].v - jac[0][1].v * jac[1][0].v;
-    if !det.is_finite() || det == 0.0 {
-        return None;
-    }
-    let y = [
-        [jac[1][1].v / det, -jac[0][1].v / det],
-        [-jac[1][0].v / det, jac[0][0].v / det],
-    ];
-    let mut out = [Ef::exact(0.0); 2];
-    for k in 0..2 {
-        let (yk0, yk1) = (Ef::exact(y[k][0]), Ef::exact(y[k][1]));
-        let step = yk0 * res[0] + yk1 * res[1];
-        let mut spread = 0.0;
-        for j in 0..2 {
-            let id = Ef::exact(if j == k { 1.0 } else { 0.0 });
-            let m = id - (yk0 * jac[0][j] + yk1 * jac[1][j]);
-            spread += (m.v.abs() + m.radius()) * eps[j];
-        }
-        let centre = e[k].v - step.v;
-        let radius =
-            (step.radius() + spread * (1.0 + 4.0 * U) + U * centre.abs()) * (1.0 + 4.0 * U);
-        // K_k inside B_k: |centre - ẑ_k| + radius < ε_k.
-        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
-        if !((centre - e[k].v).abs() * (1.0 + 4.0 * U) + radius < eps[k]) {
-            return None;
-        }
-        out[k] = Ef {
-            v: centre,
-            e: radius,
-        };
-    }
-    Some(out)
 }
 
 /// The counter-clockwise angle from s to e about c, in (0, 2π]: 2π for

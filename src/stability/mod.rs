@@ -9,8 +9,11 @@
 
 pub mod constraints;
 pub mod fast_cg;
+pub mod fast_cycle;
+pub mod fast_lec;
 pub mod fast_region;
 pub mod free_region;
+mod lec;
 pub mod radius;
 
 pub use constraints::{neighbourhood, Constraint, ConstraintType, Neighbourhood, NodeKind};

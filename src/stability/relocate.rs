@@ -19,19 +19,18 @@
 
 use super::constraints::{constraints, neighbourhood, Constraint, NodeKind};
 use super::fast_cg::fast_cg;
+use super::fast_lec::fast_lec;
 use super::fast_region::fast_free_region;
 use super::free_region::{free_region, free_region_within, FreeRegion, RegionKind};
+use super::lec::largest_empty_circle;
 use super::radius::{stability_radius, stability_radius_bounds, stability_radius_of};
 use crate::exact::dyadic::shortest_dyadic_between;
-use crate::exact::interval::PREC;
-use crate::exact::{simplest_between, to_f64_nearest, Ef, Interval, Sign};
-use crate::geom::approx as approx_geom;
-use crate::geom::boundary_samples::{cycle_samples, spacing_bound};
-use crate::geom::construct::circumcircle;
-use crate::geom::gcircle::{ApproxCircle, GCircle};
+use crate::exact::{to_f64_nearest, Interval, Sign};
+use crate::geom::boundary_samples::cycle_samples;
+use crate::geom::gcircle::GCircle;
 use crate::geom::region::{Curve, Located};
 use crate::geom::region_area::cycle_moments;
-use crate::geom::{Point, PointSet};
+use crate::geom::Point;
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
 use rug::{Float, Rational};
@@ -75,7 +74,11 @@ impl Default for Options {
 pub struct LecDetail {
     /// Number of rational boundary samples.
     pub samples: usize,
-    /// Voronoi vertices of the samples inside R.
+    /// Voronoi vertices of the samples (circumcentres of their Delaunay
+    /// triangles).
+    pub voronoi_vertices: usize,
+    /// Those examined and found inside K, largest first, until no later
+    /// one could win.
     pub candidates: usize,
     /// The chosen centre's distance to the nearest sample (Toussaint's
     /// measure; can overstate the true clearance).
@@ -117,44 +120,54 @@ pub struct Relocation {
 
 /// Relocates node p by `method`; `None` when p is not a vertex.
 pub fn relocate(t: &Triangulation, p: u32, method: Method, opts: &Options) -> Option<Relocation> {
-    if method == Method::Cg {
-        if let Some(r) = relocate_cg_float_first(t, p, opts) {
-            return Some(r);
-        }
-    }
-    relocate_exact(t, p, method, opts)
+    relocate_float_first(t, p, method, opts).or_else(|| relocate_exact(t, p, method, opts))
 }
 
-/// The CG relocation by the float-first region and centroid
-/// (`fast_cg`); `None` where it steps aside.
-pub fn relocate_cg_float_first(t: &Triangulation, p: u32, opts: &Options) -> Option<Relocation> {
+/// The CG or LEC relocation from the float-first region (`fast_cg`,
+/// `fast_lec`); `None` where it steps aside (and for `CgPolygon`, whose
+/// polygon is rational by definition).
+pub fn relocate_float_first(
+    t: &Triangulation,
+    p: u32,
+    method: Method,
+    opts: &Options,
+) -> Option<Relocation> {
+    if method == Method::CgPolygon {
+        return None;
+    }
     let fr = fast_free_region(t, p)?;
     let nb = neighbourhood(t, p)?;
     let constraints = fr
         .raw_constraints(t, nb.link.len())
         .unwrap_or_else(|| constraints(t, &nb));
-    let cg = fast_cg(t, p, &fr, &constraints, opts.precision)?;
+    let (centroid, decided, lec) = if method == Method::Cg {
+        let cg = fast_cg(t, p, &fr, &constraints, opts.precision)?;
+        (Some(cg.centroid), cg.decided, None)
+    } else {
+        let l = fast_lec(t, p, &fr, &constraints, opts.samples)?;
+        (None, l.decided, Some(l.detail))
+    };
     let (rho_before, on_boundary) = stability_radius_bounds(t, p)?;
     if on_boundary {
         return None;
     }
     let mut r = Relocation {
         node: p,
-        method: Method::Cg,
+        method,
         kind: nb.kind,
         constraints,
         clip_box: None,
-        centroid: Some(cg.centroid),
-        proposed: Some(cg.target),
-        inside: cg.inside,
+        centroid,
+        proposed: Some(decided.target),
+        inside: decided.inside,
         target: None,
         reason: None,
         rho_before: Interval::of_f64_bounds(rho_before[0], rho_before[1]),
         rho_after: None,
         improves: false,
-        lec: None,
+        lec,
     };
-    let rho = cg.rho_after.map(|[lo, hi]| Interval::of_f64_bounds(lo, hi));
+    let rho = decided.rho.map(|[lo, hi]| Interval::of_f64_bounds(lo, hi));
     judge(&mut r, rho);
     Some(r)
 }
@@ -275,14 +288,14 @@ pub fn in_component(fr: &FreeRegion, q: &Point) -> bool {
 
 /// One feasible component and no clip box: every point where all
 /// constraints hold is in P's component.
-fn single_component(fr: &FreeRegion) -> bool {
+pub(super) fn single_component(fr: &FreeRegion) -> bool {
     fr.components == 1 && fr.curves.len() == fr.used.len()
 }
 
 /// For q where every constraint holds strictly: whether it is in P's
 /// component. With one component and no clip box, always; else by ray
 /// parity (which also checks the clip box's sides).
-fn feasible_in_component(fr: &FreeRegion, q: &Point) -> bool {
+pub(super) fn feasible_in_component(fr: &FreeRegion, q: &Point) -> bool {
     match fr.cycle {
         Some(_) if single_component(fr) => true,
         Some(k) => fr.region.locate(&fr.curves, q) == Located::Cycle(k),
@@ -340,7 +353,7 @@ fn clip_box_of(t: &Triangulation, p: u32) -> ([Rational; 4], Vec<Curve>) {
 }
 
 /// The cycles of P's component: its boundary and its holes.
-fn component_cycles(fr: &FreeRegion) -> Vec<usize> {
+pub(super) fn component_cycles(fr: &FreeRegion) -> Vec<usize> {
     let Some(k) = fr.cycle else { return Vec::new() };
     let mut v = vec![k];
     v.extend(fr.region.holes_of(&fr.curves, k));
@@ -441,7 +454,11 @@ pub fn centroid_box(fr: &FreeRegion, origin: &Point, bits: u32) -> Option<[Inter
 
 /// The samples of P's component per cycle (its boundary, then its holes),
 /// per piece, in travel order.
-fn component_piece_samples(fr: &FreeRegion, cycles: &[usize], s: usize) -> Vec<Vec<Vec<Point>>> {
+pub(super) fn component_piece_samples(
+    fr: &FreeRegion,
+    cycles: &[usize],
+    s: usize,
+) -> Vec<Vec<Vec<Point>>> {
     cycles
         .iter()
         .map(|&c| {
@@ -495,261 +512,6 @@ pub fn polygon_centroid(fr: &FreeRegion, s: usize) -> Option<Point> {
     }
     let d = Rational::from(&a2 * 3u32);
     Some(Point::new(sx / &d + &base.x, sy / d + &base.y))
-}
-
-/// Toussaint's largest empty circle of the boundary samples, the centre
-/// chosen by certified clearance to the exact arcs. Returns a short
-/// rational point near the best centre, and the details.
-///
-/// The samples S are exact points of the arcs; the Voronoi diagram is
-/// that of their nearest doubles S' (fast, still exact predicates), each
-/// within e of its sample (e enclosed from the exact difference). Every
-/// bound then carries e: dist(x, ∂K) ≤ dist(x, S) ≤ dist(x, S') + e.
-fn largest_empty_circle(
-    fr: &FreeRegion,
-    s: usize,
-    clipped: bool,
-) -> (Option<Point>, Option<LecDetail>) {
-    let cycles = component_cycles(fr);
-    let per_cycle = component_piece_samples(fr, &cycles, s);
-    let exact: Vec<&Point> = per_cycle.iter().flatten().flatten().collect();
-    let mut e2 = Rational::new();
-    let mut rounded: Vec<[f64; 2]> = Vec::with_capacity(exact.len());
-    for p in &exact {
-        let r = [to_f64_nearest(&p.x), to_f64_nearest(&p.y)];
-        let dx = Rational::from_f64(r[0]).unwrap_or_default() - &p.x;
-        let dy = Rational::from_f64(r[1]).unwrap_or_default() - &p.y;
-        let d2 = dx.square() + dy.square();
-        if d2 > e2 {
-            e2 = d2;
-        }
-        rounded.push(r);
-    }
-    let e = Interval::point(&e2).sqrt();
-    rounded.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
-    rounded.dedup();
-    let n = rounded.len();
-    let Ok(set) = PointSet::from_f64(&rounded) else {
-        return (None, None);
-    };
-    let Ok(dt) = Triangulation::new(set) else {
-        return (None, None);
-    };
-    let spacing = if clipped {
-        None
-    } else {
-        let mut h: Option<Interval> = Some(Interval::zero());
-        for (&c, per) in cycles.iter().zip(&per_cycle) {
-            let pieces = &fr.region.cycles[c].pieces;
-            h = match (
-                h,
-                spacing_bound(&fr.curves, &fr.region.vertices, pieces, per),
-            ) {
-                (Some(a), Some(b)) => Some(a.max(&b)),
-                _ => None,
-            };
-        }
-        h.map(|h| h.add(&e)) // to the rounded samples
-    };
-    let approx: Vec<ApproxCircle> = fr
-        .constraints
-        .iter()
-        .map(|c| ApproxCircle::of(&c.g))
-        .collect();
-    // Voronoi vertices (circumcentres, enclosed in f64): inside K
-    // (candidates) or possibly on its closure (they only raise the bound).
-    let mut inside: Vec<Candidate> = Vec::new();
-    let mut closure_r: f64 = 0.0;
-    for tri in dt.triangles() {
-        let [a, b, c] = tri.map(|v| dt.points().approx(v).map(Ef::exact));
-        let cand = match approx_geom::circumcentre(a, b, c) {
-            Some((m, r2)) => {
-                let lo = approx_geom::bounds(r2)[0];
-                Candidate {
-                    m,
-                    r: [
-                        lo.max(0.0).sqrt().next_down().max(0.0),
-                        approx_geom::sqrt_upper(r2),
-                    ],
-                    exact: None,
-                    tri,
-                }
-            }
-            None => {
-                let [a, b, c] = tri.map(|v| dt.points().point(v));
-                let Some((m, r2)) = circumcircle(&a, &b, &c) else {
-                    continue;
-                };
-                let r = Interval::point(&r2).sqrt().to_f64_pair();
-                Candidate {
-                    m: [
-                        Ef::rounded(to_f64_nearest(&m.x)),
-                        Ef::rounded(to_f64_nearest(&m.y)),
-                    ],
-                    r,
-                    exact: Some(m),
-                    tri,
-                }
-            }
-        };
-        match classify(fr, &approx, &cand, &dt) {
-            Some(true) => inside.push(cand),
-            Some(false) => {}
-            None => closure_r = closure_r.max(cand.r[1]),
-        }
-    }
-    let candidates = inside.len();
-    // Largest circles first: a clearance is at most the distance to the
-    // samples plus e (they are not in R), so once r + e is below the best
-    // clearance's lower end nothing later can win (not for a clipped
-    // region: box samples may be in R).
-    inside.sort_by(|x, y| y.r[1].total_cmp(&x.r[1]));
-    let e_hi = e.to_f64_pair()[1];
-    let mut best: Option<(usize, f64)> = None;
-    for (k, cand) in inside.iter().enumerate() {
-        if !clipped && best.is_some_and(|b| (cand.r[1] + e_hi).next_up() < b.1) {
-            break;
-        }
-        let lo = clearance_lower(fr, &approx, cand);
-        if best.is_none_or(|b| lo > b.1) {
-            best = Some((k, lo));
-        }
-    }
-    let top = inside.first().map(|c| c.r[1]).unwrap_or(0.0).max(closure_r);
-    let optimum_upper = spacing.as_ref().map(|h| {
-        h.max(&Interval::point(
-            &Rational::from_f64(top).unwrap_or_default(),
-        ))
-        .add(&e)
-    });
-    let Some((k, lo)) = best else {
-        return (
-            None,
-            Some(LecDetail {
-                samples: n,
-                candidates,
-                sample_clearance: Interval::infinite(PREC),
-                spacing,
-                optimum_upper,
-            }),
-        );
-    };
-    let cand = &inside[k];
-    let f = |x: f64| rug::Float::with_val(PREC, x);
-    let detail = LecDetail {
-        samples: n,
-        candidates,
-        sample_clearance: Interval {
-            lo: f(cand.r[0]),
-            hi: f(cand.r[1]),
-        },
-        spacing,
-        optimum_upper,
-    };
-    (centre_point(cand, lo, &dt), Some(detail))
-}
-
-/// A Voronoi vertex of the rounded samples: its centre enclosed in f64
-/// (and exact when the filter could not bound it), and an upper bound on
-/// its circumradius.
-struct Candidate {
-    m: [Ef; 2],
-    /// Bounds on the circumradius.
-    r: [f64; 2],
-    exact: Option<Point>,
-    tri: [u32; 3],
-}
-
-/// The exact centre of a candidate (computed when needed).
-fn exact_centre(cand: &Candidate, dt: &Triangulation) -> Option<Point> {
-    if let Some(m) = &cand.exact {
-        return Some(m.clone());
-    }
-    let [a, b, c] = cand.tri.map(|v| dt.points().point(v));
-    circumcircle(&a, &b, &c).map(|x| x.0)
-}
-
-/// Some(true): the centre is in K; Some(false): certainly not in R's
-/// closure; None: otherwise (on the boundary, in another component, or
-/// beyond the filter and on the boundary). Exact where the filter is not.
-fn classify(
-    fr: &FreeRegion,
-    approx: &[ApproxCircle],
-    cand: &Candidate,
-    dt: &Triangulation,
-) -> Option<bool> {
-    let mut exact: Option<Point> = None;
-    let mut all_positive = true;
-    for (k, ag) in approx.iter().enumerate() {
-        let sg = match ag.eval(&cand.m).sign() {
-            Some(s) => s,
-            None => {
-                if exact.is_none() {
-                    exact = exact_centre(cand, dt);
-                }
-                exact.as_ref().map(|m| fr.constraints[k].g.sign_at(m))?
-            }
-        };
-        match sg {
-            Sign::Negative => return Some(false),
-            Sign::Zero => all_positive = false,
-            Sign::Positive => {}
-        }
-    }
-    if !all_positive {
-        return None;
-    }
-    if single_component(fr) {
-        return Some(true);
-    }
-    let m = exact.or_else(|| exact_centre(cand, dt))?;
-    feasible_in_component(fr, &m).then_some(true)
-}
-
-/// A certified lower bound on the clearance of a candidate: the filtered
-/// distances to every constraint curve, else the exact ones.
-fn clearance_lower(fr: &FreeRegion, approx: &[ApproxCircle], cand: &Candidate) -> f64 {
-    let mut lo = f64::INFINITY;
-    for ag in approx {
-        match approx_geom::distance(ag, &cand.m) {
-            Some(d) => lo = lo.min(approx_geom::bounds(d)[0]),
-            None => {
-                let m = Point::new(
-                    Rational::from_f64(cand.m[0].v).unwrap_or_default(),
-                    Rational::from_f64(cand.m[1].v).unwrap_or_default(),
-                );
-                // The distance at the centre's approximation, less the
-                // approximation's error (distance is 1-Lipschitz).
-                let err = cand.m[0].radius().hypot(cand.m[1].radius()) * (1.0 + 1e-15);
-                let exact = stability_radius(&fr.constraints, &m).0.to_f64_pair()[0];
-                return (exact - err).next_down();
-            }
-        }
-    }
-    lo
-}
-
-/// A short rational point within ρ·2^-20 per coordinate of the true centre
-/// (ρ > 0 its clearance's lower bound): still in K, whose disc of radius ρ
-/// about the centre lies in K, and its clearance is at least ρ(1 - 2^-19.5).
-/// (The enclosure of the centre is at most half of the tolerance; otherwise
-/// the exact centre is used, and returned as it is when ρ is not positive.)
-fn centre_point(cand: &Candidate, rho_lo: f64, dt: &Triangulation) -> Option<Point> {
-    let delta = rho_lo * 2f64.powi(-21);
-    let enc = cand.m[0].radius().max(cand.m[1].radius());
-    let (centre, d) = if rho_lo > 0.0 && enc < delta {
-        let mid = |k: usize| Rational::from_f64(cand.m[k].v).unwrap_or_default();
-        (Point::new(mid(0), mid(1)), delta)
-    } else {
-        let m = exact_centre(cand, dt)?;
-        if rho_lo <= 0.0 {
-            return Some(m);
-        }
-        (m, 2.0 * delta)
-    };
-    let d = Rational::from_f64(d).unwrap_or_default();
-    let near = |v: &Rational| simplest_between(&Rational::from(v - &d), &Rational::from(v + &d));
-    Some(Point::new(near(&centre.x), near(&centre.y)))
 }
 
 /// A neighbour whose stability radius changed with the move.
