@@ -86,11 +86,28 @@ pub fn fast_lec(
     let h = (worst_run(&steps)? + e).next_up();
     let (dt, distinct) = sample_triangulation(&rounded)?;
     let cands = voronoi_vertices(&dt);
+    // A certified box around ∂K, so around K: [x_min, y_min, x_max, y_max].
+    let kbox = cyc.pieces().iter().fold(
+        [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ],
+        |b, pc| {
+            [
+                b[0].min(pc.bbox[0]),
+                b[1].min(pc.bbox[1]),
+                b[2].max(pc.bbox[2]),
+                b[3].max(pc.bbox[3]),
+            ]
+        },
+    );
     let found = search(
         &cands,
         e,
         false,
-        |c| classify(fr, c),
+        |c| classify(fr, &kbox, c),
         |c| clearance_lower(&cyc, c),
     );
     let (k, lo) = found.best?;
@@ -195,9 +212,18 @@ fn off_curve(cc: &ClipCurve, circle: Option<([Ef; 2], Ef)>, q: &[f64; 2]) -> Opt
 }
 
 /// Some(true): the centre is certainly in K (every constraint certainly
-/// positive, P's cycle by ray parity); Some(false): some constraint is
-/// certainly negative; None otherwise (counted as possibly in cl K).
-fn classify(fr: &FastRegion, cand: &Candidate) -> Option<bool> {
+/// positive, P's cycle by ray parity); Some(false): certainly outside cl K
+/// (outside K's box, or some constraint certainly negative); None
+/// otherwise (counted as possibly in cl K).
+fn classify(fr: &FastRegion, kbox: &[f64; 4], cand: &Candidate) -> Option<bool> {
+    let [x, y] = cand.m;
+    if x.v + x.radius() < kbox[0]
+        || y.v + y.radius() < kbox[1]
+        || x.v - x.radius() > kbox[2]
+        || y.v - y.radius() > kbox[3]
+    {
+        return Some(false);
+    }
     let mut all_positive = true;
     for c in &fr.curves {
         match c.g.eval(&cand.m).sign() {
