@@ -282,3 +282,51 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn the_copy_in_memory_order_is_the_same_triangulation() {
+    // Duplicates included: they come last and keep their pairing.
+    let mut pts = uniform(300, 17, 1.0, 0.0);
+    pts.push(pts[5].clone());
+    pts.push(pts[40].clone());
+    let t = Triangulation::new(PointSet::from_points(pts).expect("points")).expect("t");
+    let (local, order) = t.in_memory_order();
+    assert_eq!(order.len(), t.num_points());
+    let mut seen = order.clone();
+    seen.sort_unstable();
+    assert_eq!(seen, (0..t.num_points() as u32).collect::<Vec<_>>());
+    for (k, &v) in order.iter().enumerate() {
+        assert_eq!(local.points().point(k as u32), t.points().point(v));
+        assert_eq!(local.is_vertex(k as u32), t.is_vertex(v));
+    }
+    // The last two are the dropped duplicates.
+    assert!(!local.is_vertex(300) && !local.is_vertex(301));
+    let back: Vec<[u32; 3]> = {
+        let mut v: Vec<[u32; 3]> = local
+            .triangles()
+            .map(|f| sadr::mesh::delaunay::rotate_min_first(f.map(|x| order[x as usize])))
+            .collect();
+        v.sort_unstable();
+        v
+    };
+    assert_eq!(back, t.canonical_triangles());
+    local.check_delaunay().expect("still Delaunay");
+    let dup: Vec<(u32, u32)> = local
+        .duplicates()
+        .iter()
+        .map(|&(a, b)| (order[a as usize], order[b as usize]))
+        .collect();
+    assert_eq!(dup, t.duplicates());
+    // Memory order: scanning the half-edges, new vertices appear as 0, 1, 2, ...
+    let d = local.dcel();
+    let mut next = 0u32;
+    for e in 0..3 * d.face_slots() {
+        let v = d.origin(e);
+        if v == sadr::mesh::dcel::GHOST || v == sadr::mesh::dcel::NONE {
+            continue;
+        }
+        assert!(v <= next, "vertex {v} before {next}");
+        next = next.max(v + 1);
+    }
+    assert_eq!(next, 300);
+}

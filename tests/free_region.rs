@@ -363,3 +363,18 @@ fn float_first_steps_aside_on_degenerate_neighbourhoods() {
         }
     }
 }
+
+#[test]
+fn all_radii_in_memory_order_are_each_nodes_radius() {
+    use sadr::stability::radius::{stability_radii, stability_radius_bounds};
+    let t = Triangulation::new(PointSet::from_points(uniform(400, 29, 1.0, 0.0)).expect("p"))
+        .expect("t");
+    let all = stability_radii(&t);
+    assert_eq!(all.len(), 400);
+    let mut some = 0;
+    for v in 0..400u32 {
+        assert_eq!(all[v as usize], stability_radius_bounds(&t, v), "node {v}");
+        some += all[v as usize].is_some() as usize;
+    }
+    assert_eq!(some, 400);
+}

@@ -5,7 +5,7 @@ use crate::geom::PointSet;
 use crate::mesh::order::SplitMix64;
 use crate::mesh::Triangulation;
 use crate::stability::free_region::{free_region_boundary, Boundary};
-use crate::stability::radius::stability_radius_bounds;
+use crate::stability::radius::stability_radii;
 use crate::stability::{free_region, RegionKind};
 use clap::{Args as ClapArgs, Subcommand};
 use std::time::Instant;
@@ -202,12 +202,15 @@ pub fn time_full_free_regions(t: &Triangulation, threads: usize) -> Result<f64, 
     .map(|r| r.1)
 }
 
-/// Wall time of the stability radius of every node.
+/// Wall time of the stability radius of every node (`stability_radii`,
+/// its copy of the triangulation in memory order included).
 pub fn time_stability_radii(t: &Triangulation, threads: usize) -> Result<f64, CliError> {
-    over_vertices(t, threads, |v| {
-        stability_radius_bounds(t, v).is_some_and(|r| r.1)
-    })
-    .map(|r| r.1)
+    let pool = thread_pool(threads)?;
+    let start = Instant::now();
+    let radii = pool.install(|| stability_radii(t));
+    let seconds = start.elapsed().as_secs_f64();
+    std::hint::black_box(radii);
+    Ok(seconds)
 }
 
 /// Nodes per batch of `bench relocate`.
@@ -302,10 +305,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
             let start = Instant::now();
             let t = Triangulation::new(pts)?;
             let tri_seconds = start.elapsed().as_secs_f64();
+            // The radii first, as the triangulation: in a process whose
+            // memory the free regions have not churned yet.
+            let rho_seconds = time_stability_radii(&t, b.threads)?;
             let (per, seconds) = time_free_regions(&t, b.threads)?;
             let nodes = per.len();
             let fast = per.iter().filter(|p| p.2).count() as f64 / nodes.max(1) as f64;
-            let rho_seconds = time_stability_radii(&t, b.threads)?;
             let full = if b.full {
                 Some(time_full_free_regions(&t, b.threads)?)
             } else {

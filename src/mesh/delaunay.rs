@@ -236,6 +236,50 @@ impl Triangulation {
         v.into_iter().map(|(_, i)| i).collect()
     }
 
+    /// A copy with the vertices renumbered in the memory order of their
+    /// first half-edge (the insertion order: neighbouring stars next to
+    /// each other), the points stored in that order, and `order` (new id →
+    /// old id) to map results back; points that are no vertex (dropped
+    /// duplicates) come last, their pairs renamed (the kept one need not
+    /// have the smaller new index). For sweeps over every vertex that read their
+    /// neighbours' coordinates: by input index those reads are random.
+    pub fn in_memory_order(&self) -> (Triangulation, Vec<u32>) {
+        let n = self.points.len();
+        let mut new_id = vec![NONE; n];
+        let mut order: Vec<u32> = Vec::with_capacity(n);
+        for e in 0..3 * self.dcel.face_slots() {
+            let v = self.dcel.origin(e);
+            if v != GHOST && v != NONE && new_id[v as usize] == NONE {
+                new_id[v as usize] = order.len() as u32;
+                order.push(v);
+            }
+        }
+        for v in 0..n as u32 {
+            if new_id[v as usize] == NONE {
+                new_id[v as usize] = order.len() as u32;
+                order.push(v);
+            }
+        }
+        let mut dcel = self.dcel.clone();
+        dcel.relabel_vertices(&new_id);
+        let key = |a: u32, b: u32| cdt::key(new_id[a as usize], new_id[b as usize]);
+        let t = Triangulation {
+            points: self.points.permuted(&order),
+            dcel,
+            duplicates: self
+                .duplicates
+                .iter()
+                .map(|&(k, d)| (new_id[k as usize], new_id[d as usize]))
+                .collect(),
+            hint: 0,
+            rng: SplitMix64(0x5ad2),
+            flip_stack: Vec::new(),
+            constrained: self.constrained.iter().map(|&(a, b)| key(a, b)).collect(),
+            inside: self.inside.clone(),
+        };
+        (t, order)
+    }
+
     /// Whether point v is a vertex of the mesh (false for dropped duplicates).
     pub fn is_vertex(&self, v: u32) -> bool {
         (v as usize) < self.points.len() && self.dcel.out_edge(v) != NONE

@@ -461,6 +461,31 @@ pub fn stability_radius_bounds(t: &Triangulation, v: u32) -> Option<([f64; 2], b
     Some(([lo, hi], on))
 }
 
+/// ρ of every point as certified f64 bounds (and whether P is on the
+/// boundary), by input index; `None` for a point that is no vertex. Over
+/// a copy of the triangulation in memory order
+/// (`Triangulation::in_memory_order`), so that each star's points are
+/// read from memory near the previous star's, on the current rayon pool.
+pub fn stability_radii(t: &Triangulation) -> Vec<Option<([f64; 2], bool)>> {
+    use rayon::prelude::*;
+    let (local, order) = t.in_memory_order();
+    let local_radii: Vec<Option<([f64; 2], bool)>> = (0..order.len() as u32)
+        .into_par_iter()
+        .map(|k| {
+            if local.is_vertex(k) {
+                stability_radius_bounds(&local, k)
+            } else {
+                None
+            }
+        })
+        .collect();
+    let mut out = vec![None; order.len()];
+    for (r, &v) in local_radii.into_iter().zip(&order) {
+        out[v as usize] = r;
+    }
+    out
+}
+
 /// ρ(P) for vertex v: the fast certified path, else exact.
 pub fn stability_radius_of(t: &Triangulation, v: u32) -> Option<(Interval, bool)> {
     if let Some(([lo, hi], on)) = stability_radius_fast(t, v) {
