@@ -85,7 +85,7 @@ pub fn fast_lec(
     // Every point of ∂K is within h of a projection, h + e of a sample.
     let h = (worst_run(&steps)? + e).next_up();
     let (dt, distinct) = sample_triangulation(&rounded)?;
-    let cands = voronoi_vertices(&dt);
+    let mut cands = voronoi_vertices(&dt);
     // A certified box around ∂K, so around K: [x_min, y_min, x_max, y_max].
     let kbox = cyc.pieces().iter().fold(
         [
@@ -104,7 +104,8 @@ pub fn fast_lec(
         },
     );
     let found = search(
-        &cands,
+        &mut cands,
+        dt.points(),
         e,
         false,
         |c| classify(fr, &kbox, c),

@@ -23,14 +23,41 @@ use crate::geom::{Point, PointSet};
 use crate::mesh::Triangulation;
 use rug::Rational;
 
-/// A Voronoi vertex of the rounded samples: its centre enclosed in f64
-/// (rounded from the exact centre where the filter could not bound it),
-/// and bounds on its circumradius.
+/// A Voronoi vertex of the rounded samples: bounds on its circumradius,
+/// and its centre enclosed in f64 (rounded from the exact centre where
+/// the filter could not bound it) once `search` takes it (`place`).
 pub(super) struct Candidate {
     pub m: [Ef; 2],
     /// Bounds on the circumradius.
     pub r: [f64; 2],
     pub tri: [u32; 3],
+    /// Whether `m` is set.
+    placed: bool,
+}
+
+impl Candidate {
+    /// Encloses the centre: m = a + (v_y|u|² - u_y|v|², u_x|v|² - v_x|u|²)
+    /// / (2 u × v) by the filter (`approx::circumcentre`), else the exact
+    /// circumcentre rounded. `None` if the triangle is degenerate.
+    fn place(&mut self, pts: &PointSet) -> Option<()> {
+        if self.placed {
+            return Some(());
+        }
+        let [a, b, c] = self.tri.map(|v| pts.approx(v).map(Ef::exact));
+        self.m = match approx_geom::circumcentre(a, b, c) {
+            Some((m, _)) => m,
+            None => {
+                let [a, b, c] = self.tri.map(|v| pts.point(v));
+                let (m, _) = circumcircle(&a, &b, &c)?;
+                [
+                    Ef::rounded(to_f64_nearest(&m.x)),
+                    Ef::rounded(to_f64_nearest(&m.y)),
+                ]
+            }
+        };
+        self.placed = true;
+        Some(())
+    }
 }
 
 /// The exact Delaunay triangulation of the rounded samples (a repeat is
@@ -71,35 +98,47 @@ pub(super) fn sample_triangulation(rounded: &[[f64; 2]]) -> Option<(Triangulatio
 }
 
 /// The Voronoi vertices of the samples (the circumcentres of `dt`'s
-/// triangles), in no order (`search` takes them largest first).
+/// triangles) with their circumradii, centres not yet placed, in no order
+/// (`search` takes them largest first).
+///
+/// The radius without the centre: r = |u||v||w| / (2|u × v|) for the sides
+/// u = b - a, v = c - a, w = c - b (abc / 4·area), enclosed by the filter
+/// from the exact doubles; exact where it cannot bound u × v away from 0.
 pub(super) fn voronoi_vertices(dt: &Triangulation) -> Vec<Candidate> {
     let pts = dt.points();
     let mut out: Vec<Candidate> = Vec::with_capacity(2 * pts.len());
     for tri in dt.triangles() {
         let [a, b, c] = tri.map(|v| pts.approx(v).map(Ef::exact));
-        if let Some((m, r2)) = approx_geom::circumcentre(a, b, c) {
-            let lo = approx_geom::bounds(r2)[0];
-            out.push(Candidate {
-                m,
-                r: [
+        let (u, v, w) = (
+            [b[0] - a[0], b[1] - a[1]],
+            [c[0] - a[0], c[1] - a[1]],
+            [c[0] - b[0], c[1] - b[1]],
+        );
+        let norm2 = |d: [Ef; 2]| d[0].square() + d[1].square();
+        let cross = u[0] * v[1] - u[1] * v[0];
+        let four = Ef::exact(4.0);
+        let r = match (norm2(u) * norm2(v) * norm2(w)).div(four * cross.square()) {
+            Some(r2) => {
+                let lo = approx_geom::bounds(r2)[0];
+                [
                     lo.max(0.0).sqrt().next_down().max(0.0),
                     approx_geom::sqrt_upper(r2),
-                ],
-                tri,
-            });
-        } else {
-            let [a, b, c] = tri.map(|v| pts.point(v));
-            if let Some((m, r2)) = circumcircle(&a, &b, &c) {
-                out.push(Candidate {
-                    m: [
-                        Ef::rounded(to_f64_nearest(&m.x)),
-                        Ef::rounded(to_f64_nearest(&m.y)),
-                    ],
-                    r: Interval::point(&r2).sqrt().to_f64_pair(),
-                    tri,
-                });
+                ]
             }
-        }
+            None => {
+                let [a, b, c] = tri.map(|v| pts.point(v));
+                let Some((_, r2)) = circumcircle(&a, &b, &c) else {
+                    continue;
+                };
+                Interval::point(&r2).sqrt().to_f64_pair()
+            }
+        };
+        out.push(Candidate {
+            m: [Ef::exact(0.0); 2],
+            r,
+            tri,
+            placed: false,
+        });
     }
     out
 }
@@ -125,7 +164,8 @@ pub(super) struct Found {
 /// certainly outside cl K already gave `top` (not for a clipped region:
 /// box samples may be in R; every centre is examined).
 pub(super) fn search(
-    cands: &[Candidate],
+    cands: &mut [Candidate],
+    pts: &PointSet,
     e_hi: f64,
     clipped: bool,
     mut classify: impl FnMut(&Candidate) -> Option<bool>,
@@ -144,7 +184,7 @@ pub(super) fn search(
         .map(|(k, c)| (c.r[1].to_bits(), k as u32))
         .collect();
     while let Some((_, k)) = heap.pop() {
-        let (k, cand) = (k as usize, &cands[k as usize]);
+        let (k, cand) = (k as usize, &mut cands[k as usize]);
         if !clipped
             && found
                 .best
@@ -152,6 +192,10 @@ pub(super) fn search(
         {
             break;
         }
+        if cand.place(pts).is_none() {
+            continue; // degenerate: no Voronoi vertex
+        }
+        let cand = &*cand;
         let inside = match classify(cand) {
             Some(false) => continue,
             Some(true) => true,
@@ -259,9 +303,10 @@ pub(super) fn largest_empty_circle(
         .iter()
         .map(|c| ApproxCircle::of(&c.g))
         .collect();
-    let cands = voronoi_vertices(&dt);
+    let mut cands = voronoi_vertices(&dt);
     let found = search(
-        &cands,
+        &mut cands,
+        dt.points(),
         e.to_f64_pair()[1],
         clipped,
         |c| classify(fr, &approx, c, &dt),
