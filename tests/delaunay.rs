@@ -290,7 +290,11 @@ fn the_copy_in_memory_order_is_the_same_triangulation() {
     pts.push(pts[5].clone());
     pts.push(pts[40].clone());
     let t = Triangulation::new(PointSet::from_points(pts).expect("points")).expect("t");
-    let (local, order) = t.in_memory_order();
+    let (local, ren) = t.in_memory_order();
+    let order = ren.order.clone();
+    for (k, &v) in order.iter().enumerate() {
+        assert_eq!(ren.new_id[v as usize], k as u32);
+    }
     assert_eq!(order.len(), t.num_points());
     let mut seen = order.clone();
     seen.sort_unstable();

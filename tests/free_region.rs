@@ -373,8 +373,9 @@ fn all_radii_in_memory_order_are_each_nodes_radius() {
     assert_eq!(all.len(), 400);
     let mut some = 0;
     for v in 0..400u32 {
-        assert_eq!(all[v as usize], stability_radius_bounds(&t, v), "node {v}");
-        some += all[v as usize].is_some() as usize;
+        assert_eq!(all.of(v), stability_radius_bounds(&t, v), "node {v}");
+        some += all.of(v).is_some() as usize;
     }
+    assert_eq!(all.of(400), None);
     assert_eq!(some, 400);
 }

@@ -51,6 +51,15 @@ pub enum Location {
     Vertex(u32),
 }
 
+/// A renumbering of a triangulation's points (`in_memory_order`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Renumbering {
+    /// New id → old id.
+    pub order: Vec<u32>,
+    /// Old id → new id.
+    pub new_id: Vec<u32>,
+}
+
 /// A Delaunay triangulation of a point set. Vertex ids are point indices.
 #[derive(Clone, Debug)]
 pub struct Triangulation {
@@ -238,12 +247,11 @@ impl Triangulation {
 
     /// A copy with the vertices renumbered in the memory order of their
     /// first half-edge (the insertion order: neighbouring stars next to
-    /// each other), the points stored in that order, and `order` (new id →
-    /// old id) to map results back; points that are no vertex (dropped
-    /// duplicates) come last, their pairs renamed (the kept one need not
-    /// have the smaller new index). For sweeps over every vertex that read their
+    /// each other), the points stored in that order, and the renumbering;
+    /// points that are no vertex (dropped duplicates) come last, their
+    /// pairs renamed (the kept one need not have the smaller new index). For sweeps over every vertex that read their
     /// neighbours' coordinates: by input index those reads are random.
-    pub fn in_memory_order(&self) -> (Triangulation, Vec<u32>) {
+    pub fn in_memory_order(&self) -> (Triangulation, Renumbering) {
         let n = self.points.len();
         let mut new_id = vec![NONE; n];
         let mut order: Vec<u32> = Vec::with_capacity(n);
@@ -277,7 +285,7 @@ impl Triangulation {
             constrained: self.constrained.iter().map(|&(a, b)| key(a, b)).collect(),
             inside: self.inside.clone(),
         };
-        (t, order)
+        (t, Renumbering { order, new_id })
     }
 
     /// Whether point v is a vertex of the mesh (false for dropped duplicates).

@@ -5,4 +5,4 @@ pub mod dcel;
 pub mod delaunay;
 pub mod order;
 
-pub use delaunay::{Location, Triangulation, TriangulationError};
+pub use delaunay::{Location, Renumbering, Triangulation, TriangulationError};

@@ -462,14 +462,14 @@ pub fn stability_radius_bounds(t: &Triangulation, v: u32) -> Option<([f64; 2], b
 }
 
 /// ρ of every point as certified f64 bounds (and whether P is on the
-/// boundary), by input index; `None` for a point that is no vertex. Over
-/// a copy of the triangulation in memory order
-/// (`Triangulation::in_memory_order`), so that each star's points are
-/// read from memory near the previous star's, on the current rayon pool.
-pub fn stability_radii(t: &Triangulation) -> Vec<Option<([f64; 2], bool)>> {
+/// boundary), looked up by input index (`Radii::of`). Over a copy of the
+/// triangulation in memory order (`Triangulation::in_memory_order`), so
+/// that each star's points are read from memory near the previous
+/// star's, on the current rayon pool.
+pub fn stability_radii(t: &Triangulation) -> Radii {
     use rayon::prelude::*;
-    let (local, order) = t.in_memory_order();
-    let local_radii: Vec<Option<([f64; 2], bool)>> = (0..order.len() as u32)
+    let (local, renumbering) = t.in_memory_order();
+    let values = (0..renumbering.order.len() as u32)
         .into_par_iter()
         .map(|k| {
             if local.is_vertex(k) {
@@ -479,11 +479,35 @@ pub fn stability_radii(t: &Triangulation) -> Vec<Option<([f64; 2], bool)>> {
             }
         })
         .collect();
-    let mut out = vec![None; order.len()];
-    for (r, &v) in local_radii.into_iter().zip(&order) {
-        out[v as usize] = r;
+    Radii {
+        values,
+        new_id: renumbering.new_id,
     }
-    out
+}
+
+/// The stability radius of every point, stored in the memory order they
+/// were computed in (writing them back by input index would be a random
+/// write per point, a tenth of the cost at 10⁶ points).
+pub struct Radii {
+    values: Vec<Option<([f64; 2], bool)>>,
+    new_id: Vec<u32>,
+}
+
+impl Radii {
+    /// Point v's (by input index): certified bounds and whether P is on
+    /// the boundary; `None` for a point that is no vertex.
+    pub fn of(&self, v: u32) -> Option<([f64; 2], bool)> {
+        let k = *self.new_id.get(v as usize)?;
+        self.values[k as usize]
+    }
+
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
 }
 
 /// ρ(P) for vertex v: the fast certified path, else exact.
