@@ -278,6 +278,28 @@ pub struct ClipPiece {
     pub bbox: [f64; 4],
 }
 
+/// The union of the pieces' certified boxes, [x_min, y_min, x_max, y_max]:
+/// a box around the curve they make up (and around the region a cycle of
+/// them bounds).
+pub fn pieces_box(pieces: &[ClipPiece]) -> [f64; 4] {
+    pieces.iter().fold(
+        [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ],
+        |b, p| {
+            [
+                b[0].min(p.bbox[0]),
+                b[1].min(p.bbox[1]),
+                b[2].max(p.bbox[2]),
+                b[3].max(p.bbox[3]),
+            ]
+        },
+    )
+}
+
 /// What the caller knows exactly about its input points.
 pub trait KnownPoints {
     /// Input point `id` relative to the reference point, enclosed.
@@ -781,22 +803,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
 
     /// The union of the pieces' boxes.
     fn boundary_box(&self) -> [f64; 4] {
-        self.pieces.iter().fold(
-            [
-                f64::INFINITY,
-                f64::INFINITY,
-                f64::NEG_INFINITY,
-                f64::NEG_INFINITY,
-            ],
-            |b, p| {
-                [
-                    b[0].min(p.bbox[0]),
-                    b[1].min(p.bbox[1]),
-                    b[2].max(p.bbox[2]),
-                    b[3].max(p.bbox[3]),
-                ]
-            },
-        )
+        pieces_box(&self.pieces)
     }
 
     /// The cycles of the final boundary, and a check that its used vertices

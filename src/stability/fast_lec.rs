@@ -30,7 +30,7 @@ use super::relocate::LecDetail;
 use crate::exact::{Ef, Interval, Sign};
 use crate::geom::approx::{bounds, distance};
 use crate::geom::boundary_samples::{arc_step_bound, worst_run};
-use crate::geom::clip::ClipCurve;
+use crate::geom::clip::{pieces_box, ClipCurve};
 use crate::mesh::Triangulation;
 use rug::Rational;
 use std::f64::consts::TAU;
@@ -86,23 +86,8 @@ pub fn fast_lec(
     let h = (worst_run(&steps)? + e).next_up();
     let (dt, distinct) = sample_triangulation(&rounded)?;
     let mut cands = voronoi_vertices(&dt);
-    // A certified box around ∂K, so around K: [x_min, y_min, x_max, y_max].
-    let kbox = cyc.pieces().iter().fold(
-        [
-            f64::INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NEG_INFINITY,
-        ],
-        |b, pc| {
-            [
-                b[0].min(pc.bbox[0]),
-                b[1].min(pc.bbox[1]),
-                b[2].max(pc.bbox[2]),
-                b[3].max(pc.bbox[3]),
-            ]
-        },
-    );
+    // A certified box around ∂K, so around K.
+    let kbox = pieces_box(cyc.pieces());
     let found = search(
         &mut cands,
         dt.points(),

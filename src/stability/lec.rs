@@ -157,7 +157,7 @@ pub(super) struct Found {
 /// Toussaint's choice over `cands`, taken largest circumradius first (from
 /// a heap: the search usually stops after a few): `classify` says
 /// Some(true) for a centre in K, Some(false) for one certainly outside
-/// cl R, None otherwise; `clearance` gives a certified lower bound on an
+/// cl K, None otherwise; `clearance` gives a certified lower bound on an
 /// inside centre's clearance. A clearance is at most the distance to the
 /// samples plus e (they are not in R), so once r + e is below the best
 /// clearance's lower end nothing later can win, and the first centre not
