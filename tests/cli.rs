@@ -439,6 +439,43 @@ fn bench_free_region_json() {
 }
 
 #[test]
+fn bench_relocate_json() {
+    for (method, samples) in [("cg", "16"), ("lec", "4")] {
+        let args = [
+            "bench",
+            "relocate",
+            "--n",
+            "300",
+            "--method",
+            method,
+            "--samples",
+            samples,
+            "--json",
+        ];
+        let o = sadr(&args, None);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+        assert_eq!(v["n"], 300);
+        assert_eq!(v["method"], method);
+        let nodes = v["nodes"].as_u64().expect("nodes");
+        assert!(nodes > 200 && nodes < 300, "{nodes} interior nodes");
+        // Every certificate made holds.
+        assert_eq!(v["targets"], v["check"]["holds"]);
+        assert!(v["targets"].as_u64().expect("targets") * 10 > nodes * 9);
+        let points = v["sample_points_per_node"].as_f64().expect("points");
+        if method == "lec" {
+            // 4 per piece, a piece or two fewer than the degree.
+            assert!((12.0..30.0).contains(&points), "{points}");
+        } else {
+            assert_eq!(points, 0.0);
+        }
+    }
+    let o = sadr(&["bench", "relocate", "--n", "300", "--samples", "0"], None);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("--samples"), "{}", stderr(&o));
+}
+
+#[test]
 fn relocate_and_check_contracts() {
     let dir = tmp("relocate");
     let input = write(&dir, "sq.txt", "0 0\n2 0\n2 2\n0 2\n1 1\n3 1\n");
