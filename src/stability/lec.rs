@@ -102,29 +102,16 @@ pub(super) fn sample_triangulation(rounded: &[[f64; 2]]) -> Option<(Triangulatio
 /// (`search` takes them largest first).
 ///
 /// The radius without the centre: r = |u||v||w| / (2|u × v|) for the sides
-/// u = b - a, v = c - a, w = c - b (abc / 4·area), enclosed by the filter
-/// from the exact doubles; exact where it cannot bound u × v away from 0.
+/// u = b - a, v = c - a, w = c - b (abc / 4·area), bounded in f64 with a
+/// static error bound from the exact doubles (`approx::circumradius`);
+/// exact where that declines.
 pub(super) fn voronoi_vertices(dt: &Triangulation) -> Vec<Candidate> {
     let pts = dt.points();
     let mut out: Vec<Candidate> = Vec::with_capacity(2 * pts.len());
     for tri in dt.triangles() {
-        let [a, b, c] = tri.map(|v| pts.approx(v).map(Ef::exact));
-        let (u, v, w) = (
-            [b[0] - a[0], b[1] - a[1]],
-            [c[0] - a[0], c[1] - a[1]],
-            [c[0] - b[0], c[1] - b[1]],
-        );
-        let norm2 = |d: [Ef; 2]| d[0].square() + d[1].square();
-        let cross = u[0] * v[1] - u[1] * v[0];
-        let four = Ef::exact(4.0);
-        let r = match (norm2(u) * norm2(v) * norm2(w)).div(four * cross.square()) {
-            Some(r2) => {
-                let lo = approx_geom::bounds(r2)[0];
-                [
-                    lo.max(0.0).sqrt().next_down().max(0.0),
-                    approx_geom::sqrt_upper(r2),
-                ]
-            }
+        let [a, b, c] = tri.map(|v| pts.approx(v));
+        let r = match approx_geom::circumradius(a, b, c) {
+            Some(r) => r,
             None => {
                 let [a, b, c] = tri.map(|v| pts.point(v));
                 let Some((_, r2)) = circumcircle(&a, &b, &c) else {
