@@ -52,7 +52,7 @@ pub fn circumradius(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> Option<[f64; 2]> {
     let (u, v, w) = (d(a, b), d(a, c), d(b, c));
     let fits = |x: f64| {
         let m = x.abs();
-        m == 0.0 || (m >= SMALL && m <= BIG)
+        m == 0.0 || (SMALL..=BIG).contains(&m)
     };
     if !(fits(u[0]) && fits(u[1]) && fits(v[0]) && fits(v[1]) && fits(w[0]) && fits(w[1])) {
         return None;
