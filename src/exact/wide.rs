@@ -71,9 +71,13 @@ impl<const N: usize> Wide<N> {
     pub fn to_integer_scaled(self, shift: i32) -> Integer {
         let neg = self.is_negative();
         let mag = self.abs();
-        let bits = 64 * N as i64 - mag.0.iter().rev().take_while(|&&l| l == 0).count() as i64 * 64;
-        let mut x = Integer::with_capacity((bits + shift.max(0) as i64).max(64) as usize);
-        x.assign_digits(&mag.0, Order::Lsf);
+        let used = N - mag.0.iter().rev().take_while(|&&l| l == 0).count();
+        let bits = 64 * used as i64;
+        // One limb spare: the shift may carry into it.
+        let mut x = Integer::with_capacity((bits + shift.max(0) as i64 + 64) as usize);
+        // Only the limbs in use: importing all N would grow the block to N
+        // limbs first (a realloc per number).
+        x.assign_digits(&mag.0[..used], Order::Lsf);
         if shift > 0 {
             x <<= shift as u32;
         } else if shift < 0 {
