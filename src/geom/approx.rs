@@ -61,21 +61,42 @@ pub fn circumradius(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> Option<[f64; 2]> {
     let nn = n2(u) * n2(v) * n2(w);
     let (x, y) = (u[0] * v[1], u[1] * v[0]);
     let (cross, perm) = ((x - y).abs(), x.abs() + y.abs());
-    let lo = (cross - 6.0 * U * perm).next_down();
-    let hi = (cross + 6.0 * U * perm).next_up();
+    let lo = down(cross - 6.0 * U * perm);
+    let hi = up(cross + 6.0 * U * perm);
     // L² stays normal.
     #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
     if !(lo > FLOOR) {
         return None;
     }
-    let r2_hi = (nn / (4.0 * lo * lo) * (1.0 + 32.0 * U)).next_up();
-    let r2_lo = (nn / (4.0 * hi * hi) * (1.0 - 32.0 * U)).next_down();
+    let r2_hi = up(nn / (4.0 * lo * lo) * (1.0 + 32.0 * U));
+    let r2_lo = down(nn / (4.0 * hi * hi) * (1.0 - 32.0 * U));
     if !r2_hi.is_finite() {
         return None;
     }
     // Below the normal range the relative bound fails: 0 is a lower bound.
     let r2_lo = if r2_lo < ZERO_BELOW { 0.0 } else { r2_lo };
-    Some([r2_lo.sqrt().next_down().max(0.0), r2_hi.sqrt().next_up()])
+    Some([down(r2_lo.sqrt()).max(0.0), up(r2_hi.sqrt())])
+}
+
+/// The next double up from x ≥ +0 (one more in the bits' order), else
+/// `next_up`.
+#[inline]
+fn up(x: f64) -> f64 {
+    if x.is_sign_positive() && x < f64::INFINITY {
+        f64::from_bits(x.to_bits() + 1)
+    } else {
+        x.next_up()
+    }
+}
+
+/// The next double down from x > 0, else `next_down`.
+#[inline]
+fn down(x: f64) -> f64 {
+    if x > 0.0 && x <= f64::MAX {
+        f64::from_bits(x.to_bits() - 1)
+    } else {
+        x.next_down()
+    }
 }
 
 /// |x| of an enclosure: |v| with the same bound (|·| is 1-Lipschitz).
