@@ -166,6 +166,15 @@ mod tests {
     use crate::geom::construct::circumcircle;
     use crate::mesh::order::SplitMix64;
 
+    #[test]
+    fn next_doubles_by_bits() {
+        for x in [0.0, -0.0, 1.0, 0.1, 5e-324, f64::MAX, -1.0, f64::INFINITY] {
+            assert_eq!(up(x).to_bits(), x.next_up().to_bits(), "{x}");
+            assert_eq!(down(x).to_bits(), x.next_down().to_bits(), "{x}");
+        }
+        assert!(up(f64::NAN).is_nan() && down(f64::NAN).is_nan());
+    }
+
     /// Exact r² against the static bounds, for random triangles and for
     /// slivers (the third point nearly on the line of the first two).
     #[test]
