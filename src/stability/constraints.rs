@@ -97,7 +97,8 @@ pub struct Neighbourhood {
 }
 
 fn on_hull(t: &Triangulation, v: u32) -> bool {
-    t.neighbours(v).contains(&GHOST)
+    let d = t.dcel();
+    d.outgoing(v).any(|e| d.dest(e) == GHOST)
 }
 
 /// The neighbourhood of vertex `p`; `None` if p is not a vertex.
