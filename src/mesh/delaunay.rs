@@ -111,10 +111,10 @@ impl Triangulation {
         near: &[u32],
     ) -> Result<Triangulation, TriangulationError> {
         let n = points.len();
-        // Build on a copy of the points stored in insertion order, so that
-        // consecutive insertions touch neighbouring memory (random access
-        // into the input order costs a third of the time at 1e6 points);
-        // then relabel the vertices back to input indices.
+        // With an order: build on a copy of the points stored in insertion
+        // order, so that consecutive insertions touch neighbouring memory
+        // (random access into the input order costs a third of the time at
+        // 1e6 points); then relabel the vertices back to input indices.
         let (local, original) = match &order {
             Some(o) => (points.permuted(o), Some(points)),
             None => (points, None),
@@ -249,8 +249,9 @@ impl Triangulation {
     /// first half-edge (the insertion order: neighbouring stars next to
     /// each other), the points stored in that order, and the renumbering;
     /// points that are no vertex (dropped duplicates) come last, their
-    /// pairs renamed (the kept one need not have the smaller new index). For sweeps over every vertex that read their
-    /// neighbours' coordinates: by input index those reads are random.
+    /// pairs renamed (the kept one need not have the smaller new index).
+    /// For sweeps over every vertex that read their neighbours'
+    /// coordinates: by input index those reads are random.
     pub fn in_memory_order(&self) -> (Triangulation, Renumbering) {
         let n = self.points.len();
         let mut new_id = vec![NONE; n];

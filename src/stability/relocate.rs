@@ -11,7 +11,12 @@
 //! - `Lec`: Toussaint's largest empty circle of the samples: the exact
 //!   Delaunay triangulation of the samples, its circumcentres (the Voronoi
 //!   vertices) inside R ranked by their certified clearance to the exact
-//!   arcs, and an upper bound on the best clearance of any point of R.
+//!   arcs, and an upper bound on the best clearance of any point of R
+//!   (`lec`).
+//!
+//! CG and LEC first try the float-first region (`fast_cg`, `fast_lec`:
+//! every decision certified in f64, no exact region); where that steps
+//! aside, the exact one (`relocate_exact`).
 //!
 //! An unbounded R is cut by a clip box (the node's neighbourhood's
 //! bounding box grown by its size on every side), and the result says so.
@@ -72,7 +77,9 @@ impl Default for Options {
 /// What the largest-empty-circle method found.
 #[derive(Clone, Debug)]
 pub struct LecDetail {
-    /// Number of rational boundary samples.
+    /// Number of distinct boundary samples (rational points of the arcs on
+    /// the exact path; doubles within a certified distance of them on the
+    /// float-first one).
     pub samples: usize,
     /// Voronoi vertices of the samples (circumcentres of their Delaunay
     /// triangles).
