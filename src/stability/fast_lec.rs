@@ -202,12 +202,9 @@ fn off_curve(cc: &ClipCurve, circle: Option<([Ef; 2], Ef)>, q: &[f64; 2]) -> Opt
 /// (outside K's box, or some constraint certainly negative); None
 /// otherwise (counted as possibly in cl K).
 fn classify(fr: &FastRegion, kbox: &[f64; 4], cand: &Candidate) -> Option<bool> {
-    let [x, y] = cand.m;
-    if x.v + x.radius() < kbox[0]
-        || y.v + y.radius() < kbox[1]
-        || x.v - x.radius() > kbox[2]
-        || y.v - y.radius() > kbox[3]
-    {
+    // The centre's box, rounded outwards.
+    let ([x_lo, x_hi], [y_lo, y_hi]) = (bounds(cand.m[0]), bounds(cand.m[1]));
+    if x_hi < kbox[0] || y_hi < kbox[1] || x_lo > kbox[2] || y_lo > kbox[3] {
         return Some(false);
     }
     let mut all_positive = true;
