@@ -95,8 +95,8 @@ pub struct RelocateBench {
     #[arg(long, value_enum, default_value = "cg")]
     pub method: super::relocate::MethodArg,
     /// Sample points per boundary piece (lec).
-    #[arg(long, default_value_t = crate::stability::relocate::Options::default().samples)]
-    pub samples: usize,
+    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub samples: u32,
     /// Worker threads (1 = single-threaded).
     #[arg(long, default_value_t = 1)]
     pub threads: usize,
@@ -233,11 +233,8 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
         .filter(|&v| neighbourhood(&t, v).is_some_and(|nb| nb.kind == NodeKind::Interior))
         .collect();
     let method = b.method.method();
-    if b.samples == 0 {
-        return Err(CliError::new("--samples must be at least 1"));
-    }
     let opts = Options {
-        samples: b.samples,
+        samples: b.samples as usize,
         ..Options::default()
     };
     // In batches, each batch's certificates checked before the next batch

@@ -27,8 +27,8 @@ pub struct StabilityArgs {
     #[command(flatten)]
     pub set: super::study::SetsArgs,
     /// Sample points per boundary piece for the largest empty circle.
-    #[arg(long, default_value_t = 16)]
-    pub samples: usize,
+    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub samples: u32,
     #[arg(long)]
     pub json: bool,
 }
@@ -207,7 +207,7 @@ pub fn run(a: StabilityArgs) -> Result<(), CliError> {
         .map(|set| {
             let pts = uniform_points(a.set.points, a.set.seed.wrapping_add(set as u64));
             let t = Triangulation::new(PointSet::from_f64(&pts)?)?;
-            let g = study_set(&t, a.samples);
+            let g = study_set(&t, a.samples as usize);
             let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
             eprintln!("study stability: set {k}/{} done", a.set.sets);
             Ok(g)
