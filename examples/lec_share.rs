@@ -1,10 +1,9 @@
 //! Share of interior nodes whose LEC takes the float-first path, and the
 //! time of each path: `lec_share N`.
-use sadr::cli::bench::uniform_points;
+use sadr::cli::bench::{interior_nodes, uniform_points};
 use sadr::geom::PointSet;
 use sadr::mesh::Triangulation;
 use sadr::stability::relocate::{relocate_exact, relocate_float_first, Method, Options};
-use sadr::stability::{neighbourhood, NodeKind};
 use std::time::Instant;
 
 fn main() {
@@ -13,11 +12,7 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(20_000);
     let t = Triangulation::new(PointSet::from_f64(&uniform_points(n, 1)).expect("p")).expect("t");
-    let nodes: Vec<u32> = t
-        .vertices_by_locality()
-        .into_iter()
-        .filter(|&v| neighbourhood(&t, v).is_some_and(|nb| nb.kind == NodeKind::Interior))
-        .collect();
+    let nodes = interior_nodes(&t);
     let opts = Options::default();
     let (mut fast, mut tf, mut slow, mut ts) = (0, 0.0, 0, 0.0);
     for &v in &nodes {

@@ -1,12 +1,11 @@
 //! Times a certified relocation (with its claim) against the checker, in
 //! one process, best of ROUNDS: `reloc_time N [ROUNDS] [cg|lec]`. GMP's limbs go
 //! to mimalloc as in the `sadr` binary; `SADR_SYSTEM_ALLOC=1` keeps glibc's.
-use sadr::cli::bench::uniform_points;
+use sadr::cli::bench::{interior_nodes, uniform_points};
 use sadr::geom::PointSet;
 use sadr::mesh::Triangulation;
 use sadr::stability::certificate::{check_local, Claim};
 use sadr::stability::relocate::{relocate, Method, Options};
-use sadr::stability::{neighbourhood, NodeKind};
 use std::time::Instant;
 
 #[global_allocator]
@@ -26,11 +25,7 @@ fn main() {
     };
     let pts = uniform_points(n, 1);
     let t = Triangulation::new(PointSet::from_f64(&pts).expect("points")).expect("triangulation");
-    let nodes: Vec<u32> = t
-        .vertices_by_locality()
-        .into_iter()
-        .filter(|&v| neighbourhood(&t, v).is_some_and(|nb| nb.kind == NodeKind::Interior))
-        .collect();
+    let nodes = interior_nodes(&t);
     let opts = Options::default();
     let (mut reloc, mut check) = (f64::INFINITY, f64::INFINITY);
     let mut claims = Vec::new();

@@ -213,6 +213,16 @@ pub fn time_stability_radii(t: &Triangulation, threads: usize) -> Result<f64, Cl
     Ok(seconds)
 }
 
+/// The interior nodes (the thesis's internal ones) in the triangulation's
+/// memory order, as `bench relocate` takes them.
+pub fn interior_nodes(t: &Triangulation) -> Vec<u32> {
+    use crate::stability::{neighbourhood, NodeKind};
+    t.vertices_by_locality()
+        .into_iter()
+        .filter(|&v| neighbourhood(t, v).is_some_and(|nb| nb.kind == NodeKind::Interior))
+        .collect()
+}
+
 /// Nodes per batch of `bench relocate`.
 const BATCH: usize = 4096;
 
@@ -220,18 +230,13 @@ const BATCH: usize = 4096;
 fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
     use crate::stability::certificate::{check_local, Claim};
     use crate::stability::relocate::{relocate, Options};
-    use crate::stability::{neighbourhood, NodeKind};
     let s = b.size;
     if s.n < 3 {
         return Err(CliError::new("--n must be at least 3"));
     }
     let t = Triangulation::new(PointSet::from_f64(&uniform_points(s.n, s.seed))?)?;
     // In the triangulation's memory order, as the free-region bench.
-    let interior: Vec<u32> = t
-        .vertices_by_locality()
-        .into_iter()
-        .filter(|&v| neighbourhood(&t, v).is_some_and(|nb| nb.kind == NodeKind::Interior))
-        .collect();
+    let interior = interior_nodes(&t);
     let method = b.method.method();
     let opts = Options {
         samples: b.samples as usize,
