@@ -67,7 +67,8 @@ pub fn fast_lec(
         let ccw = cc.shape == Sign::Negative;
         let first = rounded.len();
         piece_points(cc, &u, &w, pc.from == pc.to, s, &mut rounded);
-        let radius = match cc.circle() {
+        let circle = cc.circle();
+        let radius = match circle {
             Some((c, r2)) => Some((c, r2.sqrt()?)),
             None => None,
         };
@@ -77,10 +78,10 @@ pub fn fast_lec(
             e = e.max(ek);
             // The projection, enclosed.
             let node = q.map(|v| Ef { v, e: ek });
-            steps.push((arc_step_bound(cc.circle(), ccw, &prev, &node), true));
+            steps.push((arc_step_bound(circle, ccw, &prev, &node), true));
             prev = node;
         }
-        steps.push((arc_step_bound(cc.circle(), ccw, &prev, &w), false));
+        steps.push((arc_step_bound(circle, ccw, &prev, &w), false));
     }
     // Every point of ∂K is within h of a projection, h + e of a sample.
     let h = (worst_run(&steps)? + e).next_up();
