@@ -15,10 +15,10 @@ use sadr::geom::{Point, PointSet};
 use sadr::mesh::Triangulation;
 use sadr::stability::{free_region, FreeRegion, RegionKind};
 
-fn moved_triangles(points: &[Point], node: u32, to: &Point) -> Option<Vec<[u32; 3]>> {
-    let mut p = points.to_vec();
-    p[node as usize] = to.clone();
-    Triangulation::new(PointSet::from_points(p).ok()?)
+/// The triangles after moving `node` (and its duplicates, the same vertex)
+/// to `to`, recomputed from scratch.
+fn moved_triangles(t: &Triangulation, node: u32, to: &Point) -> Option<Vec<[u32; 3]>> {
+    Triangulation::new(PointSet::from_points(t.moved_input(node, to)).ok()?)
         .ok()
         .map(|t| t.canonical_triangles())
 }
@@ -75,7 +75,7 @@ fn probes(t: &Triangulation, fr: &FreeRegion) -> Vec<(Point, Point)> {
     out
 }
 
-fn check_node(points: &[Point], t: &Triangulation, node: u32) -> usize {
+fn check_node(t: &Triangulation, node: u32) -> usize {
     let fr = free_region(t, node, RegionKind::Free).expect("vertex");
     let base = t.canonical_triangles();
     if fr.p_on_boundary {
@@ -90,12 +90,12 @@ fn check_node(points: &[Point], t: &Triangulation, node: u32) -> usize {
     let pr = probes(t, &fr);
     for (qi, qo) in &pr {
         assert_eq!(
-            moved_triangles(points, node, qi).as_ref(),
+            moved_triangles(t, node, qi).as_ref(),
             Some(&base),
             "node {node}: moving inside changed the triangulation"
         );
         assert_ne!(
-            moved_triangles(points, node, qo).as_ref(),
+            moved_triangles(t, node, qo).as_ref(),
             Some(&base),
             "node {node}: moving outside kept the triangulation"
         );
@@ -128,7 +128,7 @@ fn check_set(points: Vec<Point>, nodes: usize) -> usize {
     let mut probes = 0;
     for node in (0..points.len() as u32).take(nodes) {
         if t.is_vertex(node) {
-            probes += check_node(&points, &t, node);
+            probes += check_node(&t, node);
         }
     }
     probes
@@ -138,6 +138,20 @@ fn check_set(points: Vec<Point>, nodes: usize) -> usize {
 fn uniform_points_every_node() {
     let n = check_set(uniform(40, 11, 1.0, 0.0), 40);
     assert!(n > 100, "{n} probes");
+}
+
+/// Points 1 and 10 of this set are both (4, 7/3): one vertex. Its free
+/// region is where the vertex, both copies, can go (moving point 1 alone
+/// would leave point 10 behind as a new vertex). Found by the proptest below.
+#[test]
+fn a_node_with_a_duplicate_moves_with_its_copy() {
+    let points = rationals(16, 798280, 50);
+    assert_eq!(points[1], points[10]);
+    let t = Triangulation::new(point_set(&points)).expect("triangulation");
+    assert_eq!(t.duplicates(), &[(1, 10)]);
+    let moved = t.moved_input(1, &Point::new(Rational::from((7, 2)), Rational::from(2)));
+    assert_eq!(moved[1], moved[10]);
+    assert_eq!(check_node(&t, 1), 7, "seven boundary pieces, each probed");
 }
 
 #[test]

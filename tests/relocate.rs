@@ -160,10 +160,8 @@ fn centroid_boxes_are_narrow_and_decided_exactly() {
         if r.inside {
             inside += 1;
             // The target keeps the triangulation: recompute it.
-            let mut pts: Vec<Point> = (0..120).map(|i| t.points().point(i)).collect();
-            pts[v as usize] = p.clone();
             assert_eq!(
-                tri(pts).canonical_triangles(),
+                tri(t.moved_input(v, p)).canonical_triangles(),
                 t.canonical_triangles(),
                 "node {v}"
             );
@@ -521,6 +519,32 @@ fn certificates_hold_and_tampering_fails() {
         checked += 1;
     }
     assert_eq!(checked, 3);
+}
+
+/// A node with a duplicate (points 1 and 10 are one vertex): its copy moves
+/// with it, in the relocation and in the checker's re-triangulation.
+#[test]
+fn a_node_with_a_duplicate_is_relocated_with_its_copy() {
+    let points = common::rationals(16, 798280, 50);
+    let t = tri(points.clone());
+    assert_eq!(t.duplicates(), &[(1, 10)]);
+    for method in [Method::Cg, Method::Lec] {
+        let r = relocate(&t, 1, method, &Options::default()).expect("vertex");
+        let q = r.target.clone().expect("a target");
+        let cert = Certificate::of(&t, &r).expect("target");
+        let report = check(&cert);
+        assert!(report.holds(), "{:?}", report.checks);
+        assert_eq!(report.checks.len(), 6);
+        // Moving point 1 alone would leave a vertex behind at its old place.
+        let mut alone = points.clone();
+        alone[1] = q.clone();
+        assert_ne!(tri(alone).canonical_triangles(), t.canonical_triangles());
+        let moved = t.with_moved_point(1, q.clone()).expect("point");
+        assert_eq!(
+            (moved.points().point(1), moved.points().point(10)),
+            (q.clone(), q)
+        );
+    }
 }
 
 #[test]

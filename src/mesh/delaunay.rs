@@ -209,8 +209,36 @@ impl Triangulation {
     /// Moves vertex v to q in place, keeping the connectivity: the caller
     /// certifies that q is in v's free region (then the triangulation stays
     /// the (constrained) Delaunay triangulation; `check_delaunay` tells).
+    /// The input points merged into v (its duplicates) are the same vertex
+    /// and move with it.
     pub fn move_point(&mut self, v: u32, q: Point) -> Result<(), crate::geom::PointError> {
+        let copies: Vec<u32> = self.copies_of(v).collect();
+        for d in copies {
+            self.points.set(d, q.clone())?;
+        }
         self.points.set(v, q)
+    }
+
+    /// The input points with vertex v moved to q, together with its
+    /// duplicates: the point set whose Delaunay triangulation a relocation
+    /// of v must keep. (Moving v alone would leave a copy behind at v's old
+    /// position, a new vertex.)
+    pub fn moved_input(&self, v: u32, q: &Point) -> Vec<Point> {
+        let mut out: Vec<Point> = (0..self.num_points() as u32)
+            .map(|i| self.points.point(i))
+            .collect();
+        for d in self.copies_of(v).chain([v]) {
+            out[d as usize] = q.clone();
+        }
+        out
+    }
+
+    /// The dropped duplicates of vertex v.
+    fn copies_of(&self, v: u32) -> impl Iterator<Item = u32> + '_ {
+        self.duplicates
+            .iter()
+            .filter(move |d| d.0 == v)
+            .map(|d| d.1)
     }
 
     pub fn points(&self) -> &PointSet {

@@ -182,8 +182,8 @@ pub fn check(cert: &Certificate) -> CheckReport {
     if !report.holds() {
         return report;
     }
-    let mut moved = cert.points.clone();
-    moved[cert.claim.node as usize] = cert.claim.target.clone();
+    // The node's duplicates are the same vertex: they move with it.
+    let moved = t.moved_input(cert.claim.node, &cert.claim.target);
     let same = PointSet::from_points(moved)
         .ok()
         .and_then(|s| Triangulation::new(s).ok())
