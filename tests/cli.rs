@@ -440,7 +440,8 @@ fn bench_free_region_json() {
 
 #[test]
 fn bench_relocate_json() {
-    for (method, samples) in [("cg", "16"), ("lec", "4")] {
+    let mut lec_points = Vec::new();
+    for (method, samples) in [("cg", "16"), ("lec", "4"), ("lec", "16")] {
         let args = [
             "bench",
             "relocate",
@@ -464,12 +465,17 @@ fn bench_relocate_json() {
         assert!(v["targets"].as_u64().expect("targets") * 10 > nodes * 9);
         let points = v["sample_points_per_node"].as_f64().expect("points");
         if method == "lec" {
-            // 4 per piece, a piece or two fewer than the degree.
-            assert!((12.0..30.0).contains(&points), "{points}");
+            assert_eq!(v["samples"], samples.parse::<u64>().expect("count"));
+            lec_points.push(points);
         } else {
             assert_eq!(points, 0.0);
         }
     }
+    // S on the longest piece, fewer on the others: at least S per node, and
+    // fewer points from a smaller S, though the thin regions get four
+    // times as many until U ≤ 2 ρ.
+    assert!(4.0 <= lec_points[0] && lec_points[0] < lec_points[1], "{lec_points:?}");
+    assert!(lec_points[1] < 16.0 * 8.0, "{lec_points:?}");
     let o = sadr(&["bench", "relocate", "--n", "300", "--samples", "0"], None);
     assert!(!o.status.success());
     assert!(stderr(&o).contains("--samples"), "{}", stderr(&o));

@@ -334,3 +334,113 @@ fn the_copy_in_memory_order_is_the_same_triangulation() {
     }
     assert_eq!(next, 300);
 }
+
+/// `small_delaunay` (the boundary samples' triangulator) against the
+/// general one: the same triangles on points in general position; on
+/// nearly cocircular samples and on integer grids, either a declined
+/// degeneracy or a triangulation with the general one's triangle count
+/// whose every circumcircle is empty (exact `robust` predicates, by brute
+/// force).
+mod small {
+    use super::*;
+    use sadr::mesh::small_delaunay::small_delaunay;
+
+    fn coord(p: [f64; 2]) -> robust::Coord<f64> {
+        robust::Coord { x: p[0], y: p[1] }
+    }
+
+    fn canonical(mut t: Vec<[u32; 3]>) -> Vec<[u32; 3]> {
+        for tri in &mut t {
+            let k = (0..3).min_by_key(|&k| tri[k]).unwrap_or(0);
+            *tri = [tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]];
+        }
+        t.sort_unstable();
+        t
+    }
+
+    fn general(p: &[[f64; 2]]) -> Triangulation {
+        Triangulation::new(PointSet::from_f64(p).expect("points")).expect("triangulation")
+    }
+
+    /// Counter-clockwise, empty circumcircles, as many as the general one.
+    fn valid(p: &[[f64; 2]], tris: &[[u32; 3]]) {
+        assert_eq!(tris.len(), general(p).triangles().count());
+        for t in tris {
+            let [a, b, c] = t.map(|v| coord(p[v as usize]));
+            assert!(
+                robust::orient2d(a, b, c) > 0.0,
+                "{t:?} not counter-clockwise"
+            );
+            for (k, &q) in p.iter().enumerate() {
+                if !t.contains(&(k as u32)) {
+                    assert!(
+                        robust::incircle(a, b, c, coord(q)) <= 0.0,
+                        "{k} inside {t:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn same_triangles_as_the_general_triangulator() {
+        for (n, seed) in [(3usize, 1u64), (4, 2), (10, 3), (50, 4), (300, 5)] {
+            let p: Vec<[f64; 2]> = uniform(n, seed, 1.0, 0.0)
+                .iter()
+                .map(|q| q.approx())
+                .collect();
+            // Walks from the previous point, from a far one, from none.
+            for near in [
+                (0..n as u32)
+                    .map(|k| k.saturating_sub(1))
+                    .collect::<Vec<_>>(),
+                vec![0; n],
+                Vec::new(),
+            ] {
+                let tris = small_delaunay(&p, &near).expect("general position");
+                assert_eq!(canonical(tris), general(&p).canonical_triangles(), "n {n}");
+            }
+        }
+    }
+
+    #[test]
+    fn nearly_cocircular_samples() {
+        // Three arcs of circles, 2^-24 off them: the samples' shape.
+        let mut p = Vec::new();
+        for (c, r, n) in [
+            ([0.0, 0.0], 1.0, 40),
+            ([1.5, 0.0], 1.2, 30),
+            ([0.5, 2.0], 2.0, 25),
+        ] {
+            for k in 0..n {
+                let phi = 0.1 + 2.5 * k as f64 / n as f64 + c[0];
+                let j = 1.0 + 2f64.powi(-24) * ((k as f64 * 0.618_034).fract() - 0.5);
+                p.push([c[0] + r * j * phi.cos(), c[1] + r * j * phi.sin()]);
+            }
+        }
+        let tris = small_delaunay(&p, &[]).expect("no exact degeneracy");
+        valid(&p, &tris);
+        // Exactly on a circle (no jitter): cocircular ties, still Delaunay.
+        let q: Vec<[f64; 2]> = (0..64)
+            .map(|k| {
+                let phi = k as f64 * std::f64::consts::TAU / 64.0;
+                [phi.cos(), phi.sin()]
+            })
+            .collect();
+        if let Some(tris) = small_delaunay(&q, &[]) {
+            valid(&q, &tris);
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(200))]
+
+        #[test]
+        fn integer_grids(v in proptest::collection::vec((0i32..8, 0i32..8), 3..40)) {
+            let p: Vec<[f64; 2]> = v.iter().map(|&(x, y)| [x as f64, y as f64]).collect();
+            if let Some(tris) = small_delaunay(&p, &[]) {
+                valid(&p, &tris);
+            }
+        }
+    }
+}

@@ -7,7 +7,9 @@ mod common;
 use common::{q, uniform};
 use rug::Rational;
 use sadr::exact::Interval;
-use sadr::geom::boundary_samples::{cycle_samples, spacing_bound};
+use sadr::geom::boundary_samples::{
+    arc_length, cycle_samples, piece_lengths, samples_per_piece, spacing_bound,
+};
 use sadr::geom::gcircle::GCircle;
 use sadr::geom::region::{Curve, Region};
 use sadr::geom::region_area::cycle_moments;
@@ -363,6 +365,53 @@ fn float_first_lec_agrees_with_the_exact_path() {
     );
 }
 
+/// Every LEC target's bound U on the optimum is within twice its certified
+/// clearance: where 4 samples on the longest piece leave it wider, the
+/// schedule takes four times as many.
+#[test]
+fn thin_regions_get_more_samples_until_u_is_within_twice_the_clearance() {
+    let t = random_set(200, 41);
+    let opts = Options {
+        samples: 4,
+        ..Options::default()
+    };
+    let (mut checked, mut retried) = (0, 0);
+    for v in 0..200u32 {
+        let r = relocate(&t, v, Method::Lec, &opts).expect("vertex");
+        let (Some(c), Some(l)) = (&r.rho_after, &r.lec) else {
+            continue;
+        };
+        let Some(u) = &l.optimum_upper else { continue };
+        let (lo, hi) = (c.to_f64_pair()[0], u.to_f64_pair()[1]);
+        assert!(hi <= 2.0 * lo * (1.0 + 1e-5), "node {v}: U {hi}, clearance {lo}");
+        checked += 1;
+        // A first attempt has at most 4 per piece (one more on a circle).
+        let pieces = free_region(&t, v, RegionKind::Free).expect("vertex").boundary.len();
+        retried += usize::from(l.samples > 4 * pieces + 1);
+    }
+    assert!(checked > 100 && retried > 0, "{checked} nodes, {retried} retried");
+}
+
+#[test]
+fn samples_spread_evenly_by_length() {
+    // s on the longest piece, ⌈(s + 1) L / L_max⌉ - 1 on the others.
+    assert_eq!(
+        samples_per_piece(&[1.0, 0.5, 0.01, 0.0, 0.999], 1.0, 16),
+        vec![16, 8, 0, 0, 16]
+    );
+    // Lengths from the component: a longest piece elsewhere (a hole's).
+    assert_eq!(samples_per_piece(&[1.0, 2.0], 4.0, 7), vec![1, 3]);
+    // No length known: every piece gets s.
+    assert_eq!(samples_per_piece(&[0.0, 0.0], 0.0, 5), vec![5, 5]);
+    // Arc lengths: a quarter circle of radius 2 either way round.
+    let c = Some(([1.0, 1.0], 2.0));
+    let (u, w) = ([3.0, 1.0], [1.0, 3.0]);
+    let quarter = std::f64::consts::FRAC_PI_2 * 2.0;
+    assert!((arc_length(c, true, u, w, false) - quarter).abs() < 1e-12);
+    assert!((arc_length(c, false, u, w, false) - 3.0 * quarter).abs() < 1e-12);
+    assert_eq!(arc_length(None, true, u, w, false), 8f64.sqrt());
+}
+
 #[test]
 fn polygon_centroid_converges_to_the_certified_one() {
     let t = random_set(60, 5);
@@ -422,7 +471,15 @@ fn lec_clearance_is_bracketed_and_exact() {
         // arc point, is within the spacing bound of a sample.
         if let (Some(k), true) = (fr.cycle, fr.bounded) {
             let pieces = &fr.region.cycles[k].pieces;
-            let smp = cycle_samples(&fr.curves, &fr.region.vertices, pieces, 12);
+            let lengths = piece_lengths(&fr.curves, &fr.region.vertices, pieces);
+            let longest = lengths.iter().copied().fold(0.0, f64::max);
+            let counts = samples_per_piece(&lengths, longest, 12);
+            assert_eq!(
+                counts.iter().max(),
+                Some(&12),
+                "node {v}: the longest piece has 12"
+            );
+            let smp = cycle_samples(&fr.curves, &fr.region.vertices, pieces, &counts);
             let h = spacing_bound(&fr.curves, &fr.region.vertices, pieces, &smp)
                 .expect("bounded")
                 .to_f64_pair()[1];

@@ -94,7 +94,7 @@ pub struct RelocateBench {
     pub size: SizeArgs,
     #[arg(long, value_enum, default_value = "cg")]
     pub method: super::relocate::MethodArg,
-    /// Sample points per boundary piece (lec).
+    /// Sample points on the longest boundary piece, the others at the same spacing (lec).
     #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub samples: u32,
     /// Worker threads (1 = single-threaded).

@@ -42,7 +42,8 @@ pub struct RelocateArgs {
     pub node: u64,
     #[arg(long, value_enum, default_value = "cg")]
     pub method: MethodArg,
-    /// Sample points per boundary piece (cg-polygon, lec).
+    /// Sample points per boundary piece (cg-polygon); on the longest piece, the others at
+    /// the same spacing (lec: quadrupled, up to 4096, while no Voronoi vertex is inside).
     #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub samples: u32,
     /// Centroid box width at most 2^-BITS times the region's diameter.

@@ -26,7 +26,8 @@ use std::fmt::Write as _;
 pub struct StabilityArgs {
     #[command(flatten)]
     pub set: super::study::SetsArgs,
-    /// Sample points per boundary piece for the largest empty circle.
+    /// Sample points on the longest boundary piece for the largest empty circle (the
+    /// others at the same spacing).
     #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub samples: u32,
     #[arg(long)]

@@ -4,8 +4,12 @@
 //! points (its centre of gravity) and takes the largest empty circle of
 //! them (Toussaint); both need points that are exactly on the arcs.
 //!
-//! The rule (deterministic): `s` points strictly inside each piece, at
-//! equal steps of the piece's parameter; a whole circle gets `s + 1`.
+//! The rule (deterministic): `s` points strictly inside each piece
+//! (`Spread::EveryPiece`, the thesis's polygon) or inside the component's
+//! longest piece with the others at about the same spacing
+//! (`Spread::EvenSpacing`, by approximate length: the largest empty
+//! circle), each at equal steps of the piece's parameter; a whole circle
+//! gets one more.
 //! - On a line the parameter is t in z = A + t d (A the anchor, d the
 //!   line's direction): t_k = t_u + k (t_w - t_u) / (s + 1), rounded to a
 //!   double, then kept only if exactly strictly between t_u and t_w.
@@ -172,21 +176,76 @@ fn arc_samples(g: &GCircle, o: &Point, ds: Dir, de: Dir, s: usize) -> Vec<Point>
     out
 }
 
-/// The samples of every piece of a cycle, per piece.
+/// The samples of every piece of a cycle, per piece: `counts[i]` inside
+/// piece i (`samples_per_piece`).
 pub fn cycle_samples(
     curves: &[Curve],
     vertices: &[Vertex],
     pieces: &[Piece],
-    s: usize,
+    counts: &[usize],
 ) -> Vec<Vec<Point>> {
     pieces
         .iter()
-        .map(|pc| {
+        .zip(counts)
+        .map(|(pc, &s)| {
             pc.curve
                 .map(|i| piece_samples(&curves[i], vertices, pc, s))
                 .unwrap_or_default()
         })
         .collect()
+}
+
+/// The approximate length of every piece of a cycle (weights for
+/// `samples_per_piece`): 0 for a piece that runs to infinity.
+pub fn piece_lengths(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece]) -> Vec<f64> {
+    let at = |v: Option<usize>| v.map(|v| vertices[v].approx.map(|x| x.v));
+    pieces
+        .iter()
+        .map(|pc| {
+            let Some(curve) = pc.curve.map(|i| &curves[i]) else {
+                return 0.0;
+            };
+            let circle = curve.g.center().map(|c| {
+                let r2 = curve.g.radius2().unwrap_or_default();
+                ([c.x.to_f64(), c.y.to_f64()], r2.to_f64().max(0.0).sqrt())
+            });
+            let l = match (at(pc.from), at(pc.to)) {
+                (Some(u), Some(w)) => arc_length(circle, curve.g.a < 0, u, w, false),
+                (None, None) if circle.is_some() => {
+                    arc_length(circle, true, [0.0; 2], [0.0; 2], true)
+                }
+                _ => 0.0,
+            };
+            if l.is_finite() {
+                l
+            } else {
+                0.0
+            }
+        })
+        .collect()
+}
+
+/// The approximate length from u to w (not certified): on a circle (centre,
+/// radius) the sweep, counter-clockwise or not, times the radius (2πr for
+/// the whole circle); on a line |w - u|.
+pub fn arc_length(
+    circle: Option<([f64; 2], f64)>,
+    ccw: bool,
+    u: [f64; 2],
+    w: [f64; 2],
+    whole: bool,
+) -> f64 {
+    let Some((c, r)) = circle else {
+        return (w[0] - u[0]).hypot(w[1] - u[1]);
+    };
+    if whole {
+        return std::f64::consts::TAU * r;
+    }
+    let (a0, a1) = (
+        (u[1] - c[1]).atan2(u[0] - c[0]),
+        (w[1] - c[1]).atan2(w[0] - c[0]),
+    );
+    (if ccw { a1 - a0 } else { a0 - a1 }).rem_euclid(std::f64::consts::TAU) * r
 }
 
 /// An interval whose upper end h bounds the distance from any point of the cycle
@@ -233,6 +292,41 @@ pub fn spacing_bound(
         lo: h.clone(),
         hi: h,
     })
+}
+
+/// How the samples are spread over the pieces of a component.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Spread {
+    /// `s` inside every piece: the thesis's polygon of points on each arc
+    /// (`cg-polygon`).
+    EveryPiece,
+    /// `s` inside the longest piece, the others at about the same spacing
+    /// (`samples_per_piece`): the largest empty circle, whose accuracy is
+    /// the worst spacing, at about half the points of `EveryPiece`.
+    EvenSpacing,
+}
+
+/// How many samples each piece gets: `s` on the longest (length
+/// `longest`), the others at about the same spacing, ⌈(s + 1) L_i /
+/// L_max⌉ - 1 (none on a piece shorter than the step: the runs across it
+/// still count in the spacing bound). The lengths are approximate weights
+/// (`piece_lengths`, `arc_length`); whatever the counts, the spacing bound
+/// is certified.
+pub fn samples_per_piece(lengths: &[f64], longest: f64, s: usize) -> Vec<usize> {
+    lengths
+        .iter()
+        .map(|&l| {
+            if l >= longest {
+                return s;
+            }
+            let k = ((s + 1) as f64 * (l / longest)).ceil();
+            if k.is_finite() && k >= 1.0 {
+                (k as usize - 1).min(s)
+            } else {
+                0
+            }
+        })
+        .collect()
 }
 
 /// Over a closed cycle cut into sub-arcs (each: its bound, and whether the

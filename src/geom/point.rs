@@ -123,7 +123,7 @@ pub struct PointSet {
 const SAFE_MIN: f64 = f64::from_bits((1023 - 180) << 52); // 2^-180
 const SAFE_MAX: f64 = f64::from_bits((1023 + 180) << 52); // 2^180
 
-fn fast_coordinate(c: f64) -> bool {
+pub(crate) fn fast_coordinate(c: f64) -> bool {
     c == 0.0 || (c.abs() >= SAFE_MIN && c.abs() <= SAFE_MAX)
 }
 

@@ -1,8 +1,10 @@
 //! Meshes: half-edge topology (no positions), spatial order, and the
-//! Delaunay triangulation that joins topology to the exact predicates.
+//! Delaunay triangulation that joins topology to the exact predicates;
+//! a lean exact Delaunay of a few hundred doubles for the boundary samples.
 
 pub mod dcel;
 pub mod delaunay;
 pub mod order;
+pub mod small_delaunay;
 
 pub use delaunay::{Location, Renumbering, Triangulation, TriangulationError};

@@ -2,10 +2,12 @@
 //! (`lec`) over f64 samples of P's cycle of the float-first free region,
 //! with no rational sample and no exact region.
 //!
-//! - Samples: `s` points strictly inside each piece of the precise cycle
-//!   (`fast_cycle`) at equal steps of its parameter (angle about the
-//!   centre, or along the segment), `s + 1` on a whole circle, computed
-//!   in plain f64; each is then within a certified e_k of its projection
+//! - Samples: `s` points strictly inside the longest piece of the precise
+//!   cycle (`fast_cycle`), the others at about the same spacing
+//!   (`boundary_samples::samples_per_piece`; four times as many while no
+//!   Voronoi vertex is inside K, `lec::sample_schedule`), each at equal
+//!   steps of its parameter (angle about the centre, or along the
+//!   segment), one more on a whole circle, computed in plain f64; each is then within a certified e_k of its projection
 //!   onto its curve (the filtered distance to the curve), and that
 //!   projection lies on a constraint curve, so not in R. e = max e_k.
 //! - Spacing: the cycle cut at its vertices and at the projections; each
@@ -24,12 +26,13 @@ use super::constraints::Constraint;
 use super::fast_cycle::{decide, propose, Decided, PreciseCycle};
 use super::fast_region::FastRegion;
 use super::lec::{
-    detail, optimum_upper, sample_triangulation, search, voronoi_vertices, Candidate,
+    detail, optimum_upper, sample_schedule, sample_triangulation, search, settled,
+    voronoi_vertices, Candidate,
 };
 use super::relocate::LecDetail;
 use crate::exact::{Ef, Interval, Sign};
 use crate::geom::approx::{bounds, distance};
-use crate::geom::boundary_samples::{arc_step_bound, worst_run};
+use crate::geom::boundary_samples::{arc_length, arc_step_bound, samples_per_piece, worst_run};
 use crate::geom::clip::{pieces_box, ClipCurve};
 use crate::mesh::Triangulation;
 use rug::Rational;
@@ -46,8 +49,9 @@ pub struct FastLec {
     pub sample_error: f64,
 }
 
-/// The float-first LEC of node p with `s` samples per piece; `None` where
-/// it steps aside. `constraints` as for `PreciseCycle::new`.
+/// The float-first LEC of node p with `s` samples on the longest piece
+/// (more where no Voronoi vertex is inside K: `sample_schedule`); `None`
+/// where it steps aside. `constraints` as for `PreciseCycle::new`.
 pub fn fast_lec(
     t: &Triangulation,
     p: u32,
@@ -56,17 +60,55 @@ pub fn fast_lec(
     s: usize,
 ) -> Option<FastLec> {
     let cyc = PreciseCycle::new(t, p, fr, constraints)?;
+    let mut best: Option<Box<FastLec>> = None;
+    for s in sample_schedule(s) {
+        match attempt(t, p, fr, &cyc, s) {
+            Some(Attempt::Found(l, true)) => return Some(*l),
+            Some(Attempt::Found(l, false)) => best = Some(l),
+            Some(Attempt::NothingInside) => {}
+            None => break,
+        }
+    }
+    best.map(|l| *l)
+}
+
+enum Attempt {
+    /// A target, and whether it is `settled`.
+    Found(Box<FastLec>, bool),
+    /// No Voronoi vertex of the samples is certainly inside K.
+    NothingInside,
+}
+
+/// The float-first LEC with `s` samples on the longest piece.
+fn attempt(
+    t: &Triangulation,
+    p: u32,
+    fr: &FastRegion,
+    cyc: &PreciseCycle,
+    s: usize,
+) -> Option<Attempt> {
     let origin = t.points().approx(p);
     let mut rounded: Vec<[f64; 2]> = Vec::with_capacity(cyc.pieces().len() * (s + 1));
     // The cycle as sub-arcs: (bound, ends at a sample).
     let mut steps: Vec<(f64, bool)> = Vec::with_capacity(rounded.capacity() + cyc.pieces().len());
     let mut e: f64 = 0.0;
-    for pc in cyc.pieces() {
+    let lengths: Vec<f64> = cyc
+        .pieces()
+        .iter()
+        .map(|pc| {
+            let cc = cyc.curve(pc.curve)?;
+            let (u, w) = (cyc.vertex(pc.from), cyc.vertex(pc.to));
+            Some(piece_length(cc, &u, &w, pc.from == pc.to))
+        })
+        .collect::<Option<_>>()?;
+    let longest = lengths.iter().copied().fold(0.0, f64::max);
+    let counts = samples_per_piece(&lengths, longest, s);
+    for (pc, &n) in cyc.pieces().iter().zip(&counts) {
         let cc = cyc.curve(pc.curve)?;
         let (u, w) = (cyc.vertex(pc.from), cyc.vertex(pc.to));
         let ccw = cc.shape == Sign::Negative;
         let first = rounded.len();
-        piece_points(cc, &u, &w, pc.from == pc.to, s, &mut rounded);
+        piece_points(cc, &u, &w, pc.from == pc.to, n, &mut rounded);
         let circle = cc.circle();
         let radius = match circle {
             Some((c, r2)) => Some((c, r2.sqrt()?)),
@@ -85,19 +127,21 @@ pub fn fast_lec(
     }
     // Every point of ∂K is within h of a projection, h + e of a sample.
     let h = (worst_run(&steps)? + e).next_up();
-    let (dt, distinct) = sample_triangulation(&rounded)?;
-    let mut cands = voronoi_vertices(&dt);
+    let mesh = sample_triangulation(&rounded)?;
+    let mut cands = voronoi_vertices(&mesh);
     // A certified box around ∂K, so around K.
     let kbox = pieces_box(cyc.pieces());
     let found = search(
         &mut cands,
-        dt.points(),
+        &mesh,
         e,
         false,
         |c| classify(fr, &kbox, c),
-        |c| clearance_lower(&cyc, c),
+        |c| clearance_lower(cyc, c),
     );
-    let (k, lo) = found.best?;
+    let Some((k, lo)) = found.best else {
+        return Some(Attempt::NothingInside);
+    };
     let cand = &cands[k];
     // δ = ρ 2^-21 (ρ the winner's clearance lower bound): the target lies
     // in a box at most 4δ wide about the centre's approximation (`propose`
@@ -115,12 +159,16 @@ pub fn fast_lec(
     let up = |x: f64| Interval::point(&Rational::from_f64(x).unwrap_or_default());
     let (hi, ei) = (up(h), up(e));
     let upper = optimum_upper(&hi, found.top, &ei);
-    Some(FastLec {
-        decided,
-        detail: detail(distinct, &cands, &found, Some(hi), Some(upper)),
-        samples: rounded,
-        sample_error: e,
-    })
+    let done = settled(lo, Some(&upper));
+    Some(Attempt::Found(
+        Box::new(FastLec {
+            decided,
+            detail: detail(mesh.distinct, &cands, &found, Some(hi), Some(upper)),
+            samples: rounded,
+            sample_error: e,
+        }),
+        done,
+    ))
 }
 
 /// The sample points of a piece from u to w, in travel order, in plain
@@ -170,6 +218,25 @@ fn piece_points(
         d = [cs * d[0] - sn * d[1], sn * d[0] + cs * d[1]];
         let rk = r * (1.0 + jitter(out.len()));
         out.push([c[0] + rk * d[0], c[1] + rk * d[1]]);
+    }
+}
+
+/// The approximate length of a piece from u to w (`arc_length`).
+fn piece_length(cc: &ClipCurve, u: &[Ef; 2], w: &[Ef; 2], whole: bool) -> f64 {
+    let circle = cc
+        .circle()
+        .map(|(c, r2)| ([c[0].v, c[1].v], r2.v.max(0.0).sqrt()));
+    let l = arc_length(
+        circle,
+        cc.shape == Sign::Negative,
+        u.map(|x| x.v),
+        w.map(|x| x.v),
+        whole,
+    );
+    if l.is_finite() {
+        l
+    } else {
+        0.0
     }
 }
 

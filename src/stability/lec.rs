@@ -16,12 +16,38 @@ use super::relocate::{
 use crate::exact::interval::PREC;
 use crate::exact::{simplest_between, to_f64_nearest, Ef, Interval, Sign};
 use crate::geom::approx as approx_geom;
-use crate::geom::boundary_samples::spacing_bound;
+use crate::geom::boundary_samples::{spacing_bound, Spread};
 use crate::geom::construct::circumcircle;
 use crate::geom::gcircle::ApproxCircle;
 use crate::geom::{Point, PointSet};
+use crate::mesh::small_delaunay::small_delaunay;
 use crate::mesh::Triangulation;
 use rug::Rational;
+
+/// The most samples on the longest piece (`--samples` allows as many).
+pub const MAX_SAMPLES: usize = 4096;
+
+/// The sample counts to try, `s` first: when no Voronoi vertex of the
+/// samples lies inside K, or the best is not `settled` (a region thin for
+/// its length: triangles across it have their circumcentres outside or
+/// near its ends), four times as many, up to `MAX_SAMPLES`.
+pub fn sample_schedule(s: usize) -> impl Iterator<Item = usize> {
+    std::iter::successors(Some(s.max(1)), |&k| {
+        (k < MAX_SAMPLES).then(|| (4 * k).min(MAX_SAMPLES))
+    })
+}
+
+/// How far above the clearance found the bound U on the optimum may be
+/// before `sample_schedule` tries more samples.
+pub const GAP: f64 = 2.0;
+
+/// Whether a search with certified clearance `lo` and bound `upper` on
+/// the optimum (`None`: a clipped region, no bound) is close enough:
+/// U ≤ GAP·lo. A choice of effort, not a decision: every result is
+/// certified, this only says whether a denser sampling is worth its cost.
+pub fn settled(lo: f64, upper: Option<&Interval>) -> bool {
+    upper.is_none_or(|u| u.to_f64_pair()[1] <= GAP * lo)
+}
 
 /// A Voronoi vertex of the rounded samples: bounds on its circumradius,
 /// and its centre enclosed in f64 (rounded from the exact centre where
@@ -39,16 +65,15 @@ impl Candidate {
     /// Encloses the centre: m = a + (v_y|u|² - u_y|v|², u_x|v|² - v_x|u|²)
     /// / (2 u × v) by the filter (`approx::circumcentre`), else the exact
     /// circumcentre rounded. `None` if the triangle is degenerate.
-    fn place(&mut self, pts: &PointSet) -> Option<()> {
+    fn place(&mut self, mesh: &SampleMesh) -> Option<()> {
         if self.placed {
             return Some(());
         }
-        let [a, b, c] = self.tri.map(|v| pts.approx(v).map(Ef::exact));
+        let [a, b, c] = self.tri.map(|v| mesh.approx(v).map(Ef::exact));
         self.m = match approx_geom::circumcentre(a, b, c) {
             Some((m, _)) => m,
             None => {
-                let [a, b, c] = self.tri.map(|v| pts.point(v));
-                let (m, _) = circumcircle(&a, &b, &c)?;
+                let (m, _) = mesh.circumcircle(self.tri)?;
                 [
                     Ef::rounded(to_f64_nearest(&m.x)),
                     Ef::rounded(to_f64_nearest(&m.y)),
@@ -60,10 +85,32 @@ impl Candidate {
     }
 }
 
-/// The exact Delaunay triangulation of the rounded samples (a repeat is
-/// merged into its first copy), and the number of distinct samples; `None`
-/// when they do not span a triangle. Its vertices are the samples in
-/// insertion order, not in the order given.
+/// The exact Delaunay triangulation of the rounded samples: its vertices
+/// are the samples in insertion order (not the order given), and its
+/// triangles; a repeat is merged into its first copy.
+pub(super) struct SampleMesh {
+    pub points: Vec<[f64; 2]>,
+    pub triangles: Vec<[u32; 3]>,
+    /// The number of distinct samples.
+    pub distinct: usize,
+}
+
+impl SampleMesh {
+    fn approx(&self, v: u32) -> [f64; 2] {
+        self.points[v as usize]
+    }
+
+    /// The exact circumcircle (centre, squared radius) of a triangle.
+    fn circumcircle(&self, tri: [u32; 3]) -> Option<(Point, Rational)> {
+        let [a, b, c] = tri.map(|v| {
+            let [x, y] = self.points[v as usize];
+            Point::from_f64(x, y)
+        });
+        circumcircle(&a?, &b?, &c?)
+    }
+}
+
+/// The samples' `SampleMesh`; `None` when they do not span a triangle.
 ///
 /// The samples come in travel order, nearly on a few circles. Inserted in
 /// that order, each new one is cocircular enough with the last arc's to
@@ -71,8 +118,10 @@ impl Candidate {
 /// order each one halves a gap between earlier ones and conflicts with
 /// the few triangles at that gap, as a random order would, deterministically;
 /// the walk to sample i starts at i with its lowest bit cleared, an earlier
-/// and nearby one.
-pub(super) fn sample_triangulation(rounded: &[[f64; 2]]) -> Option<(Triangulation, usize)> {
+/// and nearby one. `small_delaunay` triangulates them (a third of the
+/// general triangulator's instructions), the general one where it declines
+/// a degeneracy (a repeat, a sample on an edge).
+pub(super) fn sample_triangulation(rounded: &[[f64; 2]]) -> Option<SampleMesh> {
     let n = rounded.len();
     let bits = usize::BITS - n.saturating_sub(1).leading_zeros();
     let order: Vec<usize> = (0..1usize << bits)
@@ -87,14 +136,24 @@ pub(super) fn sample_triangulation(rounded: &[[f64; 2]]) -> Option<(Triangulatio
     for (k, &i) in order.iter().enumerate() {
         at[i] = k as u32;
     }
-    let ordered: Vec<[f64; 2]> = order.iter().map(|&i| rounded[i]).collect();
+    let points: Vec<[f64; 2]> = order.iter().map(|&i| rounded[i]).collect();
     let near: Vec<u32> = order
         .iter()
         .map(|&i| if i == 0 { u32::MAX } else { at[i & (i - 1)] })
         .collect();
-    let dt = Triangulation::in_given_order(PointSet::from_f64(&ordered).ok()?, &near).ok()?;
-    let distinct = n - dt.duplicates().len();
-    Some((dt, distinct))
+    if let Some(triangles) = small_delaunay(&points, &near) {
+        return Some(SampleMesh {
+            points,
+            triangles,
+            distinct: n,
+        });
+    }
+    let dt = Triangulation::in_given_order(PointSet::from_f64(&points).ok()?, &near).ok()?;
+    Some(SampleMesh {
+        triangles: dt.triangles().collect(),
+        distinct: n - dt.duplicates().len(),
+        points,
+    })
 }
 
 /// The Voronoi vertices of the samples (the circumcentres of `dt`'s
@@ -105,16 +164,14 @@ pub(super) fn sample_triangulation(rounded: &[[f64; 2]]) -> Option<(Triangulatio
 /// u = b - a, v = c - a, w = c - b (abc / 4·area), bounded in f64 with a
 /// static error bound from the exact doubles (`approx::circumradius`);
 /// exact where that declines.
-pub(super) fn voronoi_vertices(dt: &Triangulation) -> Vec<Candidate> {
-    let pts = dt.points();
-    let mut out: Vec<Candidate> = Vec::with_capacity(2 * pts.len());
-    for tri in dt.triangles() {
-        let [a, b, c] = tri.map(|v| pts.approx(v));
+pub(super) fn voronoi_vertices(mesh: &SampleMesh) -> Vec<Candidate> {
+    let mut out: Vec<Candidate> = Vec::with_capacity(mesh.triangles.len());
+    for &tri in &mesh.triangles {
+        let [a, b, c] = tri.map(|v| mesh.approx(v));
         let r = match approx_geom::circumradius(a, b, c) {
             Some(r) => r,
             None => {
-                let [a, b, c] = tri.map(|v| pts.point(v));
-                let Some((_, r2)) = circumcircle(&a, &b, &c) else {
+                let Some((_, r2)) = mesh.circumcircle(tri) else {
                     continue;
                 };
                 Interval::point(&r2).sqrt().to_f64_pair()
@@ -152,7 +209,7 @@ pub(super) struct Found {
 /// box samples may be in R; every centre is examined).
 pub(super) fn search(
     cands: &mut [Candidate],
-    pts: &PointSet,
+    mesh: &SampleMesh,
     e_hi: f64,
     clipped: bool,
     mut classify: impl FnMut(&Candidate) -> Option<bool>,
@@ -179,7 +236,7 @@ pub(super) fn search(
         {
             break;
         }
-        if cand.place(pts).is_none() {
+        if cand.place(mesh).is_none() {
             continue; // degenerate: no Voronoi vertex
         }
         let cand = &*cand;
@@ -251,7 +308,14 @@ pub(super) fn largest_empty_circle(
     clipped: bool,
 ) -> (Option<Point>, Option<LecDetail>) {
     let cycles = component_cycles(fr);
-    let per_cycle = component_piece_samples(fr, &cycles, s);
+    // A clip box's sides are long and no constraint: spread evenly, they
+    // would take the samples from the arcs.
+    let spread = if clipped {
+        Spread::EveryPiece
+    } else {
+        Spread::EvenSpacing
+    };
+    let per_cycle = component_piece_samples(fr, &cycles, s, spread);
     let exact: Vec<&Point> = per_cycle.iter().flatten().flatten().collect();
     let mut e2 = Rational::new();
     let mut rounded: Vec<[f64; 2]> = Vec::with_capacity(exact.len());
@@ -266,7 +330,7 @@ pub(super) fn largest_empty_circle(
         rounded.push(r);
     }
     let e = Interval::point(&e2).sqrt();
-    let Some((dt, distinct)) = sample_triangulation(&rounded) else {
+    let Some(mesh) = sample_triangulation(&rounded) else {
         return (None, None);
     };
     let spacing = if clipped {
@@ -290,27 +354,26 @@ pub(super) fn largest_empty_circle(
         .iter()
         .map(|c| ApproxCircle::of(&c.g))
         .collect();
-    let mut cands = voronoi_vertices(&dt);
+    let mut cands = voronoi_vertices(&mesh);
     let found = search(
         &mut cands,
-        dt.points(),
+        &mesh,
         e.to_f64_pair()[1],
         clipped,
-        |c| classify(fr, &approx, c, &dt),
+        |c| classify(fr, &approx, c, &mesh),
         |c| clearance_lower(fr, &approx, c),
     );
     let optimum_upper = spacing.as_ref().map(|h| optimum_upper(h, found.top, &e));
-    let out = detail(distinct, &cands, &found, spacing, optimum_upper);
+    let out = detail(mesh.distinct, &cands, &found, spacing, optimum_upper);
     let target = found
         .best
-        .and_then(|(k, lo)| centre_point(&cands[k], lo, &dt));
+        .and_then(|(k, lo)| centre_point(&cands[k], lo, &mesh));
     (target, Some(out))
 }
 
 /// The exact centre of a candidate (computed when needed).
-fn exact_centre(cand: &Candidate, dt: &Triangulation) -> Option<Point> {
-    let [a, b, c] = cand.tri.map(|v| dt.points().point(v));
-    circumcircle(&a, &b, &c).map(|x| x.0)
+fn exact_centre(cand: &Candidate, mesh: &SampleMesh) -> Option<Point> {
+    mesh.circumcircle(cand.tri).map(|x| x.0)
 }
 
 /// Some(true): the centre is in K; Some(false): certainly not in R's
@@ -320,7 +383,7 @@ fn classify(
     fr: &FreeRegion,
     approx: &[ApproxCircle],
     cand: &Candidate,
-    dt: &Triangulation,
+    mesh: &SampleMesh,
 ) -> Option<bool> {
     let mut exact: Option<Point> = None;
     let mut all_positive = true;
@@ -329,7 +392,7 @@ fn classify(
             Some(s) => s,
             None => {
                 if exact.is_none() {
-                    exact = exact_centre(cand, dt);
+                    exact = exact_centre(cand, mesh);
                 }
                 exact.as_ref().map(|m| fr.constraints[k].g.sign_at(m))?
             }
@@ -346,7 +409,7 @@ fn classify(
     if single_component(fr) {
         return Some(true);
     }
-    let m = exact.or_else(|| exact_centre(cand, dt))?;
+    let m = exact.or_else(|| exact_centre(cand, mesh))?;
     feasible_in_component(fr, &m).then_some(true)
 }
 
@@ -378,14 +441,14 @@ fn clearance_lower(fr: &FreeRegion, approx: &[ApproxCircle], cand: &Candidate) -
 /// about the centre lies in K, and its clearance is at least ρ(1 - 2^-19.5).
 /// (The enclosure of the centre is at most half of the tolerance; otherwise
 /// the exact centre is used, and returned as it is when ρ is not positive.)
-fn centre_point(cand: &Candidate, rho_lo: f64, dt: &Triangulation) -> Option<Point> {
+fn centre_point(cand: &Candidate, rho_lo: f64, mesh: &SampleMesh) -> Option<Point> {
     let delta = rho_lo * 2f64.powi(-21);
     let enc = cand.m[0].radius().max(cand.m[1].radius());
     let (centre, d) = if rho_lo > 0.0 && enc < delta {
         let mid = |k: usize| Rational::from_f64(cand.m[k].v).unwrap_or_default();
         (Point::new(mid(0), mid(1)), delta)
     } else {
-        let m = exact_centre(cand, dt)?;
+        let m = exact_centre(cand, mesh)?;
         if rho_lo <= 0.0 {
             return Some(m);
         }
@@ -394,4 +457,26 @@ fn centre_point(cand: &Candidate, rho_lo: f64, dt: &Triangulation) -> Option<Poi
     let d = Rational::from_f64(d).unwrap_or_default();
     let near = |v: &Rational| simplest_between(&Rational::from(v - &d), &Rational::from(v + &d));
     Some(Point::new(near(&centre.x), near(&centre.y)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_schedule_quadruples_up_to_the_limit() {
+        let s: Vec<usize> = sample_schedule(16).collect();
+        assert_eq!(s, vec![16, 64, 256, 1024, 4096]);
+        assert_eq!(sample_schedule(3000).collect::<Vec<_>>(), vec![3000, 4096]);
+        assert_eq!(sample_schedule(4096).collect::<Vec<_>>(), vec![4096]);
+        assert_eq!(sample_schedule(0).next(), Some(1));
+    }
+
+    #[test]
+    fn settled_within_a_factor_two() {
+        let u = |x: f64| Interval::point(&Rational::from_f64(x).unwrap_or_default());
+        assert!(settled(0.5, Some(&u(1.0))));
+        assert!(!settled(0.49, Some(&u(1.0))));
+        assert!(settled(0.0, None), "a clipped region has no bound to meet");
+    }
 }

@@ -27,11 +27,11 @@ use super::fast_cg::fast_cg;
 use super::fast_lec::fast_lec;
 use super::fast_region::fast_free_region;
 use super::free_region::{free_region, free_region_within, FreeRegion, RegionKind};
-use super::lec::largest_empty_circle;
+use super::lec::{largest_empty_circle, sample_schedule, settled};
 use super::radius::{stability_radius, stability_radius_bounds, stability_radius_of};
 use crate::exact::dyadic::shortest_dyadic_between;
 use crate::exact::{to_f64_nearest, Interval, Sign};
-use crate::geom::boundary_samples::cycle_samples;
+use crate::geom::boundary_samples::{cycle_samples, piece_lengths, samples_per_piece, Spread};
 use crate::geom::gcircle::GCircle;
 use crate::geom::region::{Curve, Located};
 use crate::geom::region_area::cycle_moments;
@@ -233,15 +233,30 @@ pub fn relocate_exact(
             None => r.reason = Some("the sampled polygon has no area".into()),
         },
         Method::Lec => {
-            let (best, detail) = largest_empty_circle(&fr, opts.samples, clip_box.is_some());
-            r.lec = detail;
-            match best {
-                Some(m) => r.proposed = Some(m),
-                None => {
-                    r.reason =
-                        Some("no Voronoi vertex of the samples lies inside the free region".into())
+            // The first settled attempt, else the last with a target.
+            let mut best: Option<(Point, Option<LecDetail>, Option<Interval>)> = None;
+            for s in sample_schedule(opts.samples) {
+                let (Some(q), detail) = largest_empty_circle(&fr, s, clip_box.is_some()) else {
+                    continue;
+                };
+                let rho = in_component(&fr, &q).then(|| stability_radius(&fr.constraints, &q).0);
+                let upper = detail.as_ref().and_then(|d| d.optimum_upper.as_ref());
+                let done = rho
+                    .as_ref()
+                    .is_some_and(|c| settled(c.to_f64_pair()[0], upper));
+                best = Some((q, detail, rho));
+                if done {
+                    break;
                 }
             }
+            let Some((q, detail, rho)) = best else {
+                r.reason =
+                    Some("no Voronoi vertex of the samples lies inside the free region".into());
+                return Some(r);
+            };
+            (r.proposed, r.lec, r.inside) = (Some(q), detail, rho.is_some());
+            judge(&mut r, rho);
+            return Some(r);
         }
     }
     if let Some(q) = &r.proposed {
@@ -460,29 +475,40 @@ pub fn centroid_box(fr: &FreeRegion, origin: &Point, bits: u32) -> Option<[Inter
 }
 
 /// The samples of P's component per cycle (its boundary, then its holes),
-/// per piece, in travel order.
+/// per piece, in travel order, `s` spread over the pieces by `spread`.
 pub(super) fn component_piece_samples(
     fr: &FreeRegion,
     cycles: &[usize],
     s: usize,
+    spread: Spread,
 ) -> Vec<Vec<Vec<Point>>> {
+    let (curves, vertices) = (&fr.curves, &fr.region.vertices);
+    let pieces = |c: usize| &fr.region.cycles[c].pieces[..];
+    let counts: Vec<Vec<usize>> = match spread {
+        Spread::EveryPiece => cycles.iter().map(|&c| vec![s; pieces(c).len()]).collect(),
+        Spread::EvenSpacing => {
+            let lengths: Vec<Vec<f64>> = cycles
+                .iter()
+                .map(|&c| piece_lengths(curves, vertices, pieces(c)))
+                .collect();
+            let longest = lengths.iter().flatten().copied().fold(0.0, f64::max);
+            lengths
+                .iter()
+                .map(|l| samples_per_piece(l, longest, s))
+                .collect()
+        }
+    };
     cycles
         .iter()
-        .map(|&c| {
-            cycle_samples(
-                &fr.curves,
-                &fr.region.vertices,
-                &fr.region.cycles[c].pieces,
-                s,
-            )
-        })
+        .zip(&counts)
+        .map(|(&c, k)| cycle_samples(curves, vertices, pieces(c), k))
         .collect()
 }
 
 /// The samples of P's component, one closed polygon per cycle (the outer
 /// one counter-clockwise, holes clockwise).
 fn component_samples(fr: &FreeRegion, s: usize) -> Vec<Vec<Point>> {
-    component_piece_samples(fr, &component_cycles(fr), s)
+    component_piece_samples(fr, &component_cycles(fr), s, Spread::EveryPiece)
         .into_iter()
         .map(|per| per.into_iter().flatten().collect())
         .collect()
