@@ -12,8 +12,13 @@ deps-cgal:
 demo: deps
 	$(CARGO) run --release --quiet -- demo
 
+# Property tests draw from a fixed seed: a run is reproducible, and a failure
+# names inputs anyone can replay. PROPTEST_RNG_SEED=<n> picks another seed,
+# PROPTEST_RNG_SEED=random a fresh one (proptest warns and draws at random).
+PROPTEST_RNG_SEED ?= 20261215
+
 test: deps
-	$(CARGO) test --release
+	PROPTEST_RNG_SEED=$(PROPTEST_RNG_SEED) $(CARGO) test --release
 
 bench: deps
 	$(CARGO) bench --bench delaunay
