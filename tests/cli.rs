@@ -474,7 +474,10 @@ fn bench_relocate_json() {
     // S on the longest piece, fewer on the others: at least S per node, and
     // fewer points from a smaller S, though the thin regions get four
     // times as many until U ≤ 2 ρ.
-    assert!(4.0 <= lec_points[0] && lec_points[0] < lec_points[1], "{lec_points:?}");
+    assert!(
+        4.0 <= lec_points[0] && lec_points[0] < lec_points[1],
+        "{lec_points:?}"
+    );
     assert!(lec_points[1] < 16.0 * 8.0, "{lec_points:?}");
     let o = sadr(&["bench", "relocate", "--n", "300", "--samples", "0"], None);
     assert!(!o.status.success());

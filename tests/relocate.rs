@@ -383,13 +383,22 @@ fn thin_regions_get_more_samples_until_u_is_within_twice_the_clearance() {
         };
         let Some(u) = &l.optimum_upper else { continue };
         let (lo, hi) = (c.to_f64_pair()[0], u.to_f64_pair()[1]);
-        assert!(hi <= 2.0 * lo * (1.0 + 1e-5), "node {v}: U {hi}, clearance {lo}");
+        assert!(
+            hi <= 2.0 * lo * (1.0 + 1e-5),
+            "node {v}: U {hi}, clearance {lo}"
+        );
         checked += 1;
         // A first attempt has at most 4 per piece (one more on a circle).
-        let pieces = free_region(&t, v, RegionKind::Free).expect("vertex").boundary.len();
+        let pieces = free_region(&t, v, RegionKind::Free)
+            .expect("vertex")
+            .boundary
+            .len();
         retried += usize::from(l.samples > 4 * pieces + 1);
     }
-    assert!(checked > 100 && retried > 0, "{checked} nodes, {retried} retried");
+    assert!(
+        checked > 100 && retried > 0,
+        "{checked} nodes, {retried} retried"
+    );
 }
 
 #[test]

@@ -7,9 +7,10 @@
 //!   (`boundary_samples::samples_per_piece`; four times as many while no
 //!   Voronoi vertex is inside K, `lec::sample_schedule`), each at equal
 //!   steps of its parameter (angle about the centre, or along the
-//!   segment), one more on a whole circle, computed in plain f64; each is then within a certified e_k of its projection
-//!   onto its curve (the filtered distance to the curve), and that
-//!   projection lies on a constraint curve, so not in R. e = max e_k.
+//!   segment), one more on a whole circle, computed in plain f64; each is
+//!   then within a certified e_k of its projection onto its curve (the
+//!   filtered distance to the curve), and that projection lies on a
+//!   constraint curve, so not in R. e = max e_k.
 //! - Spacing: the cycle cut at its vertices and at the projections; each
 //!   sub-arc bounded by its chord (sweep certainly below π) or the
 //!   diameter, from the enclosures (`boundary_samples::arc_step_bound`),
@@ -50,8 +51,8 @@ pub struct FastLec {
 }
 
 /// The float-first LEC of node p with `s` samples on the longest piece
-/// (more where no Voronoi vertex is inside K: `sample_schedule`); `None`
-/// where it steps aside. `constraints` as for `PreciseCycle::new`.
+/// (more where no Voronoi vertex is inside K or U is above twice the
+/// clearance: `sample_schedule`); `None` where it steps aside. `constraints` as for `PreciseCycle::new`.
 pub fn fast_lec(
     t: &Triangulation,
     p: u32,

@@ -118,7 +118,7 @@ impl SampleMesh {
 /// order each one halves a gap between earlier ones and conflicts with
 /// the few triangles at that gap, as a random order would, deterministically;
 /// the walk to sample i starts at i with its lowest bit cleared, an earlier
-/// and nearby one. `small_delaunay` triangulates them (a third of the
+/// and nearby one. `small_delaunay` triangulates them (two thirds of the
 /// general triangulator's instructions), the general one where it declines
 /// a degeneracy (a repeat, a sample on an edge).
 pub(super) fn sample_triangulation(rounded: &[[f64; 2]]) -> Option<SampleMesh> {

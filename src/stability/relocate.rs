@@ -236,7 +236,9 @@ pub fn relocate_exact(
             // The first settled attempt, else the last with a target.
             let mut best: Option<(Point, Option<LecDetail>, Option<Interval>)> = None;
             for s in sample_schedule(opts.samples) {
-                let (Some(q), detail) = largest_empty_circle(&fr, s, clip_box.is_some()) else {
+                let (q, detail) = largest_empty_circle(&fr, s, clip_box.is_some());
+                let Some(q) = q else {
+                    r.lec = detail; // what the last attempt without a target saw
                     continue;
                 };
                 let rho = in_component(&fr, &q).then(|| stability_radius(&fr.constraints, &q).0);
