@@ -6,7 +6,7 @@
 //! exactly, whatever its intermediate values were. The caller proves that
 //! bound from the sizes of the inputs (`GCircle::incircle_of_f64`).
 
-use rug::integer::Order;
+use gmp_mpfr_sys::gmp;
 use rug::Integer;
 use std::ops::{Add, Mul, Neg, Shl, Sub};
 
@@ -66,25 +66,60 @@ impl<const N: usize> Wide<N> {
     }
 
     /// The signed value times 2^shift, a negative shift only by at most
-    /// [`Wide::trailing_zeros`] (exact): one allocation of the final size,
-    /// no reallocation by the shift.
+    /// [`Wide::trailing_zeros`] (exact): the shifted limbs written straight
+    /// into the integer's own block (`mpz_limbs_write`: one allocation of
+    /// the final size, no import, no GMP shift; these conversions were
+    /// three quarters of a constraint's exact coefficients).
     pub fn to_integer_scaled(self, shift: i32) -> Integer {
+        const _: () = assert!(std::mem::size_of::<gmp::limb_t>() == 8);
         let neg = self.is_negative();
-        let mag = self.abs();
-        let used = N - mag.0.iter().rev().take_while(|&&l| l == 0).count();
-        let bits = 64 * used as i64;
-        // One limb spare: the shift may carry into it.
-        let mut x = Integer::with_capacity((bits + shift.max(0) as i64 + 64) as usize);
-        // Only the limbs in use: importing all N would grow the block to N
-        // limbs first (a realloc per number).
-        x.assign_digits(&mag.0[..used], Order::Lsf);
-        if shift > 0 {
-            x <<= shift as u32;
-        } else if shift < 0 {
-            x >>= shift.unsigned_abs();
+        let mag = self.abs().0;
+        let used = N - mag.iter().rev().take_while(|&&l| l == 0).count();
+        let mut x = Integer::new();
+        if used == 0 {
+            return x;
         }
-        if neg {
-            x = -x;
+        let (q, r) = (
+            (shift.unsigned_abs() / 64) as usize,
+            shift.unsigned_abs() % 64,
+        );
+        // Left: limb i goes to i + q and its top r bits to i + q + 1.
+        // Right (by at most the trailing zeros, so nothing is lost): limb
+        // i + q goes to i, and the low r bits of limb i + q + 1 above it.
+        let n = if shift >= 0 {
+            used + q + 1
+        } else {
+            used.saturating_sub(q)
+        };
+        if n == 0 {
+            return x;
+        }
+        // SAFETY: mpz_limbs_write returns a block of at least n writable
+        // limbs of x; every one of the n is written below before
+        // mpz_limbs_finish sets x's size to n limbs (it strips high zero
+        // limbs itself) and its sign from the sign of the size.
+        unsafe {
+            let p = gmp::mpz_limbs_write(x.as_raw_mut(), n as gmp::size_t);
+            let out = std::slice::from_raw_parts_mut(p, n);
+            out.fill(0);
+            let mag = &mag[..used];
+            if shift >= 0 {
+                for (i, &l) in mag.iter().enumerate() {
+                    out[q + i] |= l << r;
+                    if r > 0 {
+                        out[q + i + 1] |= l >> (64 - r);
+                    }
+                }
+            } else {
+                for (k, o) in out.iter_mut().enumerate() {
+                    *o = mag[k + q] >> r;
+                    if r > 0 && k + q + 1 < used {
+                        *o |= mag[k + q + 1] << (64 - r);
+                    }
+                }
+            }
+            let size = n as gmp::size_t;
+            gmp::mpz_limbs_finish(x.as_raw_mut(), if neg { -size } else { size });
         }
         x
     }
@@ -289,6 +324,47 @@ mod tests {
                 assert_eq!(Wide::<4>::product(a, b).to_integer(), want, "{a} * {b}");
             }
         }
+    }
+
+    #[test]
+    fn scaled_conversion_shifts_exactly() {
+        let vals: [i128; 6] = [
+            1,
+            -1,
+            i128::MAX,
+            i128::MIN + 1,
+            (1 << 100) + (1 << 64) + 3,
+            -((1i128 << 90) * 5),
+        ];
+        for &a in &vals {
+            let w = Wide::<4>::of_i128(a);
+            let v = Integer::from(a);
+            for shift in [0i32, 1, 13, 63, 64, 65, 127, 128, 200, 1000] {
+                assert_eq!(
+                    w.to_integer_scaled(shift),
+                    Integer::from(&v << shift as u32),
+                    "{a} << {shift}"
+                );
+            }
+            // Right shifts only by the trailing zeros: exact.
+            let tz = w.trailing_zeros().expect("non-zero") as i32;
+            for shift in [0, 1, tz / 2, tz - 1, tz]
+                .into_iter()
+                .filter(|&k| k >= 0 && k <= tz)
+            {
+                assert_eq!(
+                    w.to_integer_scaled(-shift),
+                    Integer::from(&v >> shift as u32),
+                    "{a} >> {shift}"
+                );
+            }
+        }
+        // Wider values, negative ones with every limb in use.
+        let big = -(Wide::<8>::of_scaled(i64::MAX, 300) + Wide::<8>::of_scaled(7, 0));
+        let want = -((Integer::from(i64::MAX) << 300u32) + 7u32);
+        assert_eq!(big.to_integer(), want);
+        assert_eq!(big.to_integer_scaled(70), Integer::from(&want << 70u32));
+        assert_eq!(W::ZERO.to_integer_scaled(40), Integer::new());
     }
 
     #[test]
