@@ -613,6 +613,151 @@ fn a_node_with_a_duplicate_is_relocated_with_its_copy() {
     }
 }
 
+fn grid_points(xy: &[(i32, i32)]) -> Vec<Point> {
+    xy.iter()
+        .map(|&(x, y)| common::f64_point(x as f64, y as f64))
+        .collect()
+}
+
+/// Integer points with the cocircular rectangle (1,4), (4,4), (4,5), (1,5)
+/// far from node 2: its diagonal is a tie, and the moved set's fresh
+/// triangulation breaks it the other way. The kept triangles are still a
+/// Delaunay triangulation of the moved set, and the checker says so
+/// (found by a randomised run of 28,598 certificates).
+#[test]
+fn a_tie_elsewhere_does_not_fail_the_retriangulation() {
+    let t = tri(grid_points(&[
+        (3, 2),
+        (2, 2),
+        (6, 2),
+        (4, 5),
+        (6, 0),
+        (0, 2),
+        (4, 0),
+        (0, 2),
+        (4, 1),
+        (3, 1),
+        (6, 0),
+        (0, 3),
+        (1, 4),
+        (1, 5),
+        (3, 2),
+        (6, 2),
+        (3, 0),
+        (1, 0),
+        (6, 0),
+        (5, 2),
+        (5, 0),
+        (5, 3),
+        (1, 1),
+        (0, 4),
+        (0, 0),
+        (2, 1),
+        (4, 4),
+        (5, 4),
+        (6, 5),
+        (1, 5),
+        (3, 1),
+        (4, 1),
+        (3, 2),
+    ]));
+    let r = relocate(&t, 2, Method::Cg, &Options::default()).expect("vertex");
+    let cert = Certificate::of(&t, &r).expect("a target");
+    let moved = tri(t.moved_input(2, &cert.claim.target));
+    assert_ne!(
+        moved.canonical_triangles(),
+        t.canonical_triangles(),
+        "the tie breaks the other way"
+    );
+    let report = check(&cert);
+    assert!(report.holds(), "{:?}", report.checks);
+    let re = report
+        .checks
+        .iter()
+        .find(|c| c.name == "retriangulation")
+        .expect("check 5");
+    assert!(re.detail.contains("not unique"), "{}", re.detail);
+    // A target that breaks P's own star still fails it.
+    let mut far = cert.clone();
+    far.claim.target = common::f64_point(0.5, 4.5);
+    assert!(!check(&far).holds());
+}
+
+/// Cocircular points give two sources on one curve, the same side: the
+/// relocation lists the constraint twice, the checker's recomputation
+/// merges them, and the two lists are the same set.
+#[test]
+fn a_constraint_listed_twice_is_one_constraint() {
+    let t = tri(grid_points(&[
+        (2, 4),
+        (1, 6),
+        (1, 2),
+        (2, 3),
+        (4, 2),
+        (1, 6),
+        (0, 3),
+        (4, 5),
+        (5, 5),
+        (5, 3),
+        (2, 5),
+        (0, 5),
+        (4, 1),
+        (0, 4),
+        (1, 3),
+        (4, 1),
+        (3, 6),
+        (1, 2),
+        (5, 0),
+        (0, 6),
+        (1, 2),
+        (2, 2),
+        (1, 2),
+        (6, 2),
+        (1, 1),
+        (3, 0),
+        (3, 3),
+        (5, 0),
+        (1, 0),
+        (5, 4),
+        (1, 1),
+        (4, 0),
+        (1, 1),
+        (1, 1),
+        (2, 4),
+    ]));
+    let r = relocate(&t, 4, Method::Cg, &Options::default()).expect("vertex");
+    let cert = Certificate::of(&t, &r).expect("a target");
+    let mut listed: Vec<GCircle> = cert
+        .claim
+        .constraints
+        .iter()
+        .map(|c| c.g.primitive())
+        .collect();
+    let n = listed.len();
+    listed.sort_by_key(|g| format!("{g:?}"));
+    listed.dedup();
+    assert!(listed.len() < n, "some constraint is listed twice");
+    let report = check(&cert);
+    assert!(report.holds(), "{:?}", report.checks);
+    // Dropping one copy keeps the set; dropping both loses a constraint.
+    let twice = cert.claim.constraints.iter().position(|c| {
+        cert.claim
+            .constraints
+            .iter()
+            .filter(|d| d.g.primitive() == c.g.primitive())
+            .count()
+            > 1
+    });
+    let k = twice.expect("a repeated constraint");
+    let mut one = cert.clone();
+    one.claim.constraints.remove(k);
+    assert!(check(&one).holds());
+    let g = cert.claim.constraints[k].g.primitive();
+    let mut none = cert.clone();
+    none.claim.constraints.retain(|c| c.g.primitive() != g);
+    assert!(!check(&none).holds());
+}
+
 #[test]
 fn neighbours_keep_the_connectivity_and_report_their_radii() {
     let t = random_set(70, 31);

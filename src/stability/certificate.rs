@@ -15,7 +15,8 @@
 //!    node's sources, f64 points), each is checked to be a positive multiple
 //!    of its source's coefficients, and no two alike (`listed_as_computed`,
 //!    no gcd); otherwise the recomputed primitive constraints are compared
-//!    with the listed ones as multisets;
+//!    with the listed ones as sets (a constraint listed twice, from two
+//!    sources on one curve, is one constraint);
 //! 3. `strict`: every constraint is strictly positive at the target (for
 //!    constraints listed as computed and an f64 target, on each curve seen
 //!    from the target, `seen_from`: the points translated to it exactly,
@@ -27,7 +28,10 @@
 //!    `incircle_dyadic`, else on homogeneous coordinates, `orient_exact`
 //!    and `incircle_exact`; no filter, no float decides);
 //! 5. `retriangulation` (full check only): the Delaunay triangulation of the
-//!    moved set has the same triangles;
+//!    moved set has the same triangles, or, where cocircular points make it
+//!    not unique and a fresh one breaks a tie the other way, the kept
+//!    triangles with the node moved are one of them (`check_delaunay`:
+//!    every edge locally Delaunay, the hull convex);
 //! 6. `clearance`: lo ≤ ρ(target) ≤ hi, decided exactly by squaring, in
 //!    integers (no square root, no division; `DistanceForm`), on the same
 //!    curves as 3. Where the quick form of 3 and 6 fails, both are redone
@@ -184,27 +188,37 @@ pub fn check(cert: &Certificate) -> CheckReport {
     }
     // The node's duplicates are the same vertex: they move with it.
     let moved = t.moved_input(cert.claim.node, &cert.claim.target);
-    let same = PointSet::from_points(moved)
+    let fresh = PointSet::from_points(moved)
         .ok()
-        .and_then(|s| Triangulation::new(s).ok())
-        .map(|m| m.canonical_triangles() == t.canonical_triangles());
-    match same {
-        Some(true) => report.push(
-            "retriangulation",
+        .and_then(|s| Triangulation::new(s).ok());
+    let (holds, detail) = match fresh {
+        None => (false, "the moved set cannot be triangulated".to_string()),
+        Some(m) if m.canonical_triangles() == t.canonical_triangles() => (
             true,
-            "the Delaunay triangulation of the moved set has the same triangles",
+            "the Delaunay triangulation of the moved set has the same triangles".to_string(),
         ),
-        Some(false) => report.push(
-            "retriangulation",
-            false,
-            "the Delaunay triangulation of the moved set differs",
-        ),
-        None => report.push(
-            "retriangulation",
-            false,
-            "the moved set cannot be triangulated",
-        ),
-    }
+        // Cocircular points elsewhere make the Delaunay triangulation not
+        // unique, and a fresh one may break the tie the other way: then the
+        // kept connectivity must be one of them (every edge locally
+        // Delaunay and the hull convex, the Delaunay lemma).
+        Some(_) => match t
+            .with_moved_point(cert.claim.node, cert.claim.target.clone())
+            .map_err(|e| e.to_string())
+            .and_then(|k| k.check_delaunay())
+        {
+            Ok(()) => (
+                true,
+                "the moved set's Delaunay triangulation is not unique (cocircular points); \
+                 the kept triangles are one of them: every edge locally Delaunay, the hull convex"
+                    .to_string(),
+            ),
+            Err(e) => (
+                false,
+                format!("the Delaunay triangulation of the moved set differs: {e}"),
+            ),
+        },
+    };
+    report.push("retriangulation", holds, detail);
     report
 }
 
@@ -235,7 +249,7 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
     // Listed as `relocate` writes them: in the order of the sources, each a
     // positive multiple of its source's coefficients (no gcd needed), and
     // no two alike. Otherwise: recomputed, made primitive, compared as
-    // multisets.
+    // sets.
     let aligned = listed_as_computed(t, &nb, &cert.constraints);
     let (same, missing, extra, recomputed) = if aligned {
         (true, 0, 0, cert.constraints.len())
@@ -246,6 +260,10 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
         let mut have: Vec<&GCircle> = listed.iter().collect();
         want.sort_by(|g, h| order(g, h));
         have.sort_by(|g, h| order(g, h));
+        // A constraint listed twice (two sources on one curve, same side:
+        // cocircular points) is still one constraint; the recomputed ones
+        // are merged.
+        have.dedup();
         let same = want.len() == have.len() && want.iter().zip(&have).all(|(g, h)| g == h);
         let missing = want.iter().filter(|g| !have.contains(g)).count();
         let extra = have.iter().filter(|g| !want.contains(g)).count();
@@ -334,7 +352,7 @@ fn strict_clearance(cert: &Claim) -> (Option<usize>, Option<usize>, bool) {
     )
 }
 
-/// Orders constraints by their coefficients (for multiset comparison).
+/// Orders constraints by their coefficients (for the set comparison).
 fn order(g: &GCircle, h: &GCircle) -> Ordering {
     (&g.a, &g.bx, &g.by, &g.c).cmp(&(&h.a, &h.bx, &h.by, &h.c))
 }
@@ -346,7 +364,7 @@ fn order(g: &GCircle, h: &GCircle) -> Ordering {
 /// repeated entry). Two sources on one curve (cocircular points) listed
 /// with different multiples pass: the node's list would merge them, but
 /// every curve of the node is still listed and checked, so the verdict is
-/// the same. A `false` here decides nothing: the multiset comparison then
+/// the same. A `false` here decides nothing: the set comparison then
 /// runs.
 fn listed_as_computed(t: &Triangulation, nb: &Neighbourhood, listed: &[CertConstraint]) -> bool {
     let pts = t.points();
