@@ -827,3 +827,37 @@ fn the_checker_takes_any_order_and_rejects_lookalikes() {
     }
     assert!(checked >= 8, "{checked}");
 }
+
+mod randomised {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(150))]
+
+        /// Integer points (cocircular quadruples, collinear runs and
+        /// repeats galore): every certificate CG and LEC make holds under
+        /// the full check (re-triangulation included).
+        #[test]
+        fn every_certificate_of_a_degenerate_set_holds(
+            v in proptest::collection::vec((0i32..7, 0i32..7), 6..30)
+        ) {
+            let pts: Vec<Point> = v.iter().map(|&(x, y)| common::f64_point(x as f64, y as f64)).collect();
+            let Ok(t) = Triangulation::new(PointSet::from_points(pts.clone()).expect("points")) else {
+                return Ok(()); // all collinear
+            };
+            for node in 0..pts.len() as u32 {
+                if !t.is_vertex(node) {
+                    continue;
+                }
+                for method in [Method::Cg, Method::Lec] {
+                    let r = relocate(&t, node, method, &Options::default()).expect("vertex");
+                    if let Some(cert) = Certificate::of(&t, &r) {
+                        let report = check(&cert);
+                        prop_assert!(report.holds(), "node {} {:?}: {:?}", node, method, report.checks);
+                    }
+                }
+            }
+        }
+    }
+}
