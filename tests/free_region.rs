@@ -15,12 +15,22 @@ use sadr::geom::{Point, PointSet};
 use sadr::mesh::Triangulation;
 use sadr::stability::{free_region, FreeRegion, RegionKind};
 
-/// The triangles after moving `node` (and its duplicates, the same vertex)
-/// to `to`, recomputed from scratch.
-fn moved_triangles(t: &Triangulation, node: u32, to: &Point) -> Option<Vec<[u32; 3]>> {
-    Triangulation::new(PointSet::from_points(t.moved_input(node, to)).ok()?)
+/// Whether moving `node` (and its duplicates, the same vertex) to `to`
+/// keeps the triangulation: recomputed from scratch it has the same
+/// triangles, or, where cocircular points elsewhere leave a tie that the
+/// fresh one breaks the other way, the kept triangles with the node moved
+/// are still Delaunay (every edge locally Delaunay, the hull convex).
+fn keeps(t: &Triangulation, node: u32, to: &Point) -> bool {
+    let fresh = PointSet::from_points(t.moved_input(node, to))
         .ok()
-        .map(|t| t.canonical_triangles())
+        .and_then(|s| Triangulation::new(s).ok());
+    match fresh {
+        None => false,
+        Some(m) if m.canonical_triangles() == t.canonical_triangles() => true,
+        Some(_) => t
+            .with_moved_point(node, to.clone())
+            .is_ok_and(|k| k.check_delaunay().is_ok()),
+    }
 }
 
 /// For every finite boundary piece of P's component: a rational point z
@@ -77,7 +87,6 @@ fn probes(t: &Triangulation, fr: &FreeRegion) -> Vec<(Point, Point)> {
 
 fn check_node(t: &Triangulation, node: u32) -> usize {
     let fr = free_region(t, node, RegionKind::Free).expect("vertex");
-    let base = t.canonical_triangles();
     if fr.p_on_boundary {
         assert_eq!(fr.stability_radius.to_f64_pair(), [0.0, 0.0]);
         return 0;
@@ -89,14 +98,12 @@ fn check_node(t: &Triangulation, node: u32) -> usize {
     assert!(fr.components >= 1);
     let pr = probes(t, &fr);
     for (qi, qo) in &pr {
-        assert_eq!(
-            moved_triangles(t, node, qi).as_ref(),
-            Some(&base),
+        assert!(
+            keeps(t, node, qi),
             "node {node}: moving inside changed the triangulation"
         );
-        assert_ne!(
-            moved_triangles(t, node, qo).as_ref(),
-            Some(&base),
+        assert!(
+            !keeps(t, node, qo),
             "node {node}: moving outside kept the triangulation"
         );
     }
