@@ -9,7 +9,7 @@ mod common;
 use common::*;
 use proptest::prelude::*;
 use rug::Rational;
-use sadr::exact::Sign;
+use sadr::exact::{RootPoint, Sign};
 use sadr::geom::curve_order::sample_point;
 use sadr::geom::{Point, PointSet};
 use sadr::mesh::Triangulation;
@@ -44,7 +44,21 @@ fn probes(t: &Triangulation, fr: &FreeRegion) -> Vec<(Point, Point)> {
         let c = &fr.constraints[ci];
         let anchor = t.points().point(c.through[0]);
         let at = |v: Option<usize>| v.map(|v| &fr.vertices[v]);
-        let z = sample_point(&c.g, &anchor, at(piece.from), at(piece.to)).expect("sample point");
+        let mut z =
+            sample_point(&c.g, &anchor, at(piece.from), at(piece.to)).expect("sample point");
+        // Another curve may touch the piece there (a tangent line or circle
+        // of a degenerate input): then no probe pair exists at z; halve the
+        // piece towards its start until no other curve passes through z.
+        for _ in 0..60 {
+            let touched = fr.used.iter().any(|&k| {
+                fr.constraints[k].g != c.g && fr.constraints[k].g.sign_at(&z) == Sign::Zero
+            });
+            if !touched {
+                break;
+            }
+            let end = RootPoint::rational(z.x.clone(), z.y.clone());
+            z = sample_point(&c.g, &anchor, at(piece.from), Some(&end)).expect("sample point");
+        }
         assert_eq!(c.g.sign_at(&z), Sign::Zero);
         let two_a = Rational::from(&c.g.a * 2u32);
         let n = [
@@ -272,6 +286,15 @@ proptest! {
     #[test]
     fn random_small_sets(seed in 0u64..1_000_000, n in 8usize..30) {
         check_set(uniform(n, seed, 1.0, 0.0), 6);
+    }
+
+    /// Small integer points: cocircular and collinear subsets, repeats.
+    #[test]
+    fn integer_grid_sets(v in proptest::collection::vec((0i32..7, 0i32..7), 6..30)) {
+        let pts: Vec<Point> = v.iter().map(|&(x, y)| f64_point(x as f64, y as f64)).collect();
+        if Triangulation::new(point_set(&pts)).is_ok() {
+            check_set(pts.clone(), pts.len());
+        }
     }
 
     #[test]
