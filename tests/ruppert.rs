@@ -198,6 +198,39 @@ fn a_small_input_angle_terminates_and_is_reported() {
     );
 }
 
+/// Two segments from an apex at 14° inside a square, at 28° and 30°: the
+/// concentric shells about the apex alone did not stop the cascade (no end
+/// after 20 s), with seditious edges exempt (Shewchuk's rule) it ends in a
+/// few dozen Steiner points and only the input's angle stays below.
+#[test]
+fn a_small_angle_between_free_segments_terminates() {
+    let pts = ["0 0", "10 0", "10 10", "0 10", "5 5", "9 5", "9 6"]
+        .iter()
+        .map(|s| {
+            let (x, y) = s.split_once(' ').expect("pair");
+            pt(x, y)
+        })
+        .collect::<Vec<_>>();
+    let segs = vec![(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (4, 6)];
+    for degrees in [28.0, 30.0] {
+        let bound = AngleBound::new(degrees).expect("bound");
+        let opts = options(&bound, None, Steiner::Rounded, 20_000, false);
+        let r = ruppert(pts.clone(), &segs, &[], opts, |_, _| {}).expect("refine");
+        check(&r, &segs, &bound, None);
+        assert!(
+            !r.budget_reached && r.steiner_points < 500,
+            "{} Steiner points",
+            r.steiner_points
+        );
+        assert!(r.below_bound >= 1);
+        assert_eq!(
+            r.below_bound_reasons.keys().copied().collect::<Vec<&str>>(),
+            vec!["small input angle"],
+            "{degrees}°"
+        );
+    }
+}
+
 #[test]
 fn the_budget_ends_the_run() {
     let (pts, segs, holes) = square_with_hole();

@@ -13,8 +13,11 @@
 //!    are split instead and the triangle waits; else c is inserted.
 //! 3. Exemptions: a triangle whose every angle below the bound lies between
 //!    two subsegments at one vertex (a small input angle cannot be
-//!    improved); a circumcentre that rounds onto an existing vertex. A
-//!    Steiner budget ends the run. Both are reported.
+//!    improved) or faces a seditious edge (Shewchuk: its ends on two input
+//!    segments meeting at less than 60°, on one concentric shell about
+//!    their apex; splitting it only starts the cascade one shell further
+//!    in; `small_angle_exempt`); a circumcentre that rounds onto an
+//!    existing vertex. A Steiner budget ends the run. All are reported.
 //!
 //! Subsegments with one input-vertex end are split on concentric shells
 //! (powers of two from that vertex). Not yet: Chew's second algorithm.
@@ -87,6 +90,9 @@ struct State {
     twice_max: Option<(Rational, Ef)>,
     /// Points below this index are the input's.
     n_input: usize,
+    /// For a Steiner point on a segment, the input segment (its two input
+    /// ends) it lies on.
+    on_segment: BTreeMap<u32, (u32, u32)>,
 }
 
 impl State {
@@ -159,14 +165,64 @@ impl State {
         let mut skinny = false;
         for k in self.min_angle_candidates(tri) {
             let (w, x, y) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
-            if self.angle_below(tri, k) {
-                let corner = self.t.is_constrained_pair(w, x) && self.t.is_constrained_pair(w, y);
-                if !corner {
-                    skinny = true;
-                }
+            if self.angle_below(tri, k) && !self.small_angle_exempt(w, x, y) {
+                skinny = true;
             }
         }
         skinny.then_some(true)
+    }
+
+    /// A skinny corner w of (w, x, y) that refinement cannot improve: it
+    /// lies between two subsegments (a small input angle at w), or its
+    /// opposite edge x–y is seditious (Shewchuk): x and y lie on two input
+    /// segments that meet at an apex z at less than 60°, on one concentric
+    /// shell about z (|x - z|² / |y - z|² within 1 ± 1/500, exactly, as
+    /// Triangle's 0.1 % on lengths). Splitting such a triangle puts a point
+    /// nearer z that starts the same cascade one shell further in.
+    fn small_angle_exempt(&self, w: u32, x: u32, y: u32) -> bool {
+        if self.t.is_constrained_pair(w, x) && self.t.is_constrained_pair(w, y) {
+            return true;
+        }
+        let (Some(sx), Some(sy)) = (self.on_input_segment(x), self.on_input_segment(y)) else {
+            return false;
+        };
+        if sx == sy {
+            return false;
+        }
+        let apex = [sx.0, sx.1].into_iter().find(|&z| z == sy.0 || z == sy.1);
+        let Some(z) = apex else { return false };
+        if x == z || y == z {
+            return false;
+        }
+        let (pz, px, py) = (self.pt(z), self.pt(x), self.pt(y));
+        let d = |p: &Point, q: &Point| [Rational::from(&p.x - &q.x), Rational::from(&p.y - &q.y)];
+        let (u, v) = (d(&px, &pz), d(&py, &pz));
+        let dot = Rational::from(&u[0] * &v[0]) + Rational::from(&u[1] * &v[1]);
+        let (uu, vv) = (
+            Rational::from(u[0].square_ref()) + Rational::from(u[1].square_ref()),
+            Rational::from(v[0].square_ref()) + Rational::from(v[1].square_ref()),
+        );
+        // Below 60° at z: u·v > 0 and (u·v)² > |u|²|v|²/4.
+        let narrow = dot > 0 && Rational::from(dot.square_ref()) * 4u32 > Rational::from(&uu * &vv);
+        let ratio = Rational::from(&uu / &vv);
+        narrow && ratio > Rational::from((499, 500)) && ratio < Rational::from((501, 500))
+    }
+
+    /// The input segment (its two input ends) that vertex v lies on as a
+    /// segment vertex: its own record for a Steiner point; `None` for an
+    /// input vertex (an end, not a point inside) or a free point.
+    fn on_input_segment(&self, v: u32) -> Option<(u32, u32)> {
+        self.on_segment.get(&v).copied()
+    }
+
+    /// The input segment that the subsegment a–b is part of.
+    fn input_segment(&self, a: u32, b: u32) -> Option<(u32, u32)> {
+        let input = |v: u32| (v as usize) < self.n_input;
+        match (input(a), input(b)) {
+            (true, true) => Some((a.min(b), a.max(b))),
+            (false, _) => self.on_input_segment(a),
+            (_, false) => self.on_input_segment(b),
+        }
     }
 
     /// Pushes the Steiner point of a bad triangle: its exact circumcentre,
@@ -237,6 +293,9 @@ impl State {
             Rational::from(&pb.y - &pa.y) * &t + &pa.y,
         );
         let v = self.t.push_point(m)?;
+        if let Some(seg) = self.input_segment(a, b) {
+            self.on_segment.insert(v, seg);
+        }
         // The hint: near the segment's end a.
         let near = self.t.faces_around(a).first().copied().unwrap_or(0);
         match self.t.insert_point_near(v, near) {
@@ -385,6 +444,7 @@ pub fn ruppert(
         opts,
         t,
         n_input,
+        on_segment: BTreeMap::new(),
     };
     s.segs.extend(
         s.t.constrained_edges()
