@@ -209,25 +209,20 @@ pub fn piece_lengths(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece]) ->
                 let r2 = curve.g.radius2().unwrap_or_default();
                 ([c.x.to_f64(), c.y.to_f64()], r2.to_f64().max(0.0).sqrt())
             });
-            let l = match (at(pc.from), at(pc.to)) {
+            match (at(pc.from), at(pc.to)) {
                 (Some(u), Some(w)) => arc_length(circle, curve.g.a < 0, u, w, false),
                 (None, None) if circle.is_some() => {
                     arc_length(circle, true, [0.0; 2], [0.0; 2], true)
                 }
                 _ => 0.0,
-            };
-            if l.is_finite() {
-                l
-            } else {
-                0.0
             }
         })
         .collect()
 }
 
-/// The approximate length from u to w (not certified): on a circle (centre,
-/// radius) the sweep, counter-clockwise or not, times the radius (2πr for
-/// the whole circle); on a line |w - u|.
+/// The approximate length from u to w (not certified; 0 if not finite): on
+/// a circle (centre, radius) the sweep times the radius (2πr for the whole
+/// circle); on a line |w - u|.
 pub fn arc_length(
     circle: Option<([f64; 2], f64)>,
     ccw: bool,
@@ -235,17 +230,26 @@ pub fn arc_length(
     w: [f64; 2],
     whole: bool,
 ) -> f64 {
-    let Some((c, r)) = circle else {
-        return (w[0] - u[0]).hypot(w[1] - u[1]);
+    let l = match circle {
+        None => (w[0] - u[0]).hypot(w[1] - u[1]),
+        Some((_, r)) if whole => std::f64::consts::TAU * r,
+        Some((c, r)) => sweep(c, ccw, u, w).1 * r,
     };
-    if whole {
-        return std::f64::consts::TAU * r;
+    if l.is_finite() {
+        l
+    } else {
+        0.0
     }
-    let (a0, a1) = (
-        (u[1] - c[1]).atan2(u[0] - c[0]),
-        (w[1] - c[1]).atan2(w[0] - c[0]),
-    );
-    (if ccw { a1 - a0 } else { a0 - a1 }).rem_euclid(std::f64::consts::TAU) * r
+}
+
+/// The direction angle of u about c, and the sweep in [0, 2π) from u to w
+/// about c, counter-clockwise when `ccw`, else clockwise (plain f64: where
+/// samples go, never a decision).
+pub fn sweep(c: [f64; 2], ccw: bool, u: [f64; 2], w: [f64; 2]) -> (f64, f64) {
+    let a0 = (u[1] - c[1]).atan2(u[0] - c[0]);
+    let a1 = (w[1] - c[1]).atan2(w[0] - c[0]);
+    let s = if ccw { a1 - a0 } else { a0 - a1 };
+    (a0, s.rem_euclid(std::f64::consts::TAU))
 }
 
 /// An interval whose upper end h bounds the distance from any point of the cycle

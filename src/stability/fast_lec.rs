@@ -33,7 +33,9 @@ use super::lec::{
 use super::relocate::LecDetail;
 use crate::exact::{Ef, Interval, Sign};
 use crate::geom::approx::{bounds, distance};
-use crate::geom::boundary_samples::{arc_length, arc_step_bound, samples_per_piece, worst_run};
+use crate::geom::boundary_samples::{
+    arc_length, arc_step_bound, samples_per_piece, sweep, worst_run,
+};
 use crate::geom::clip::{pieces_box, ClipCurve};
 use crate::mesh::Triangulation;
 use rug::Rational;
@@ -205,14 +207,9 @@ fn piece_points(
     };
     let (c, r) = ([c[0].v, c[1].v], r2.v.max(0.0).sqrt());
     let ccw = cc.shape == Sign::Negative;
-    let a0 = (u[1] - c[1]).atan2(u[0] - c[0]);
-    let (sweep, steps) = if whole {
-        (TAU, s + 2)
-    } else {
-        let a1 = (w[1] - c[1]).atan2(w[0] - c[0]);
-        ((if ccw { a1 - a0 } else { a0 - a1 }).rem_euclid(TAU), s + 1)
-    };
-    let step = if ccw { sweep } else { -sweep } / steps as f64;
+    let (a0, sw) = sweep(c, ccw, u, w);
+    let (span, steps) = if whole { (TAU, s + 2) } else { (sw, s + 1) };
+    let step = if ccw { span } else { -span } / steps as f64;
     let (sn, cs) = step.sin_cos();
     let mut d = [a0.cos(), a0.sin()];
     for _ in 1..steps {
@@ -227,18 +224,13 @@ fn piece_length(cc: &ClipCurve, u: &[Ef; 2], w: &[Ef; 2], whole: bool) -> f64 {
     let circle = cc
         .circle()
         .map(|(c, r2)| ([c[0].v, c[1].v], r2.v.max(0.0).sqrt()));
-    let l = arc_length(
+    arc_length(
         circle,
         cc.shape == Sign::Negative,
         u.map(|x| x.v),
         w.map(|x| x.v),
         whole,
-    );
-    if l.is_finite() {
-        l
-    } else {
-        0.0
-    }
+    )
 }
 
 /// The relative move of sample k off its curve.
