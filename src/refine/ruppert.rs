@@ -91,7 +91,8 @@ struct State {
     /// Points below this index are the input's.
     n_input: usize,
     /// For a Steiner point on a segment, the input segment (its two input
-    /// ends) it lies on.
+    /// ends) it lies on; input vertices (segment ends) and free points have
+    /// none.
     on_segment: BTreeMap<u32, (u32, u32)>,
 }
 
@@ -183,7 +184,7 @@ impl State {
         if self.t.is_constrained_pair(w, x) && self.t.is_constrained_pair(w, y) {
             return true;
         }
-        let (Some(sx), Some(sy)) = (self.on_input_segment(x), self.on_input_segment(y)) else {
+        let (Some(sx), Some(sy)) = (self.on_segment.get(&x), self.on_segment.get(&y)) else {
             return false;
         };
         if sx == sy {
@@ -208,20 +209,13 @@ impl State {
         narrow && ratio > Rational::from((499, 500)) && ratio < Rational::from((501, 500))
     }
 
-    /// The input segment (its two input ends) that vertex v lies on as a
-    /// segment vertex: its own record for a Steiner point; `None` for an
-    /// input vertex (an end, not a point inside) or a free point.
-    fn on_input_segment(&self, v: u32) -> Option<(u32, u32)> {
-        self.on_segment.get(&v).copied()
-    }
-
     /// The input segment that the subsegment a–b is part of.
     fn input_segment(&self, a: u32, b: u32) -> Option<(u32, u32)> {
         let input = |v: u32| (v as usize) < self.n_input;
         match (input(a), input(b)) {
             (true, true) => Some((a.min(b), a.max(b))),
-            (false, _) => self.on_input_segment(a),
-            (_, false) => self.on_input_segment(b),
+            (false, _) => self.on_segment.get(&a).copied(),
+            (_, false) => self.on_segment.get(&b).copied(),
         }
     }
 
