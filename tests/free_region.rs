@@ -340,6 +340,59 @@ fn fast_stability_radius_agrees_with_the_exact_one() {
     }
 }
 
+/// The static-bound star path near degeneracy: an integer grid (every
+/// interior node on the boundary of its region, cocircular squares) and the
+/// same grid jittered by multiples of 2^-40 (nearly cocircular). Wherever
+/// the fast path answers, it encloses the exact ρ; where P is on the
+/// boundary it declines.
+#[test]
+fn fast_stability_radius_near_cocircular_points() {
+    use sadr::mesh::order::SplitMix64;
+    use sadr::stability::constraints::{constraints, neighbourhood};
+    use sadr::stability::radius::{stability_radius, stability_radius_fast};
+    let mut rng = SplitMix64(41);
+    for jitter in [0.0, 1.0 / (1u64 << 40) as f64] {
+        let mut points = Vec::new();
+        for i in 0..12 {
+            for j in 0..12 {
+                let (dx, dy) = (rng.next_f64() - 0.5, rng.next_f64() - 0.5);
+                points.push(
+                    Point::from_f64(
+                        i as f64 + jitter * (dx * 64.0).round(),
+                        j as f64 + jitter * (dy * 64.0).round(),
+                    )
+                    .unwrap(),
+                );
+            }
+        }
+        let t = Triangulation::new(point_set(&points)).expect("triangulation");
+        let (mut answered, mut on_boundary) = (0, 0);
+        for v in 0..points.len() as u32 {
+            let nb = neighbourhood(&t, v).expect("vertex");
+            let (exact, on) = stability_radius(&constraints(&t, &nb), &t.points().point(v));
+            let [elo, ehi] = exact.to_f64_pair();
+            on_boundary += on as usize;
+            if let Some(([lo, hi], fon)) = stability_radius_fast(&t, v) {
+                answered += 1;
+                assert!(!on && !fon, "node {v}: on the boundary, yet answered");
+                assert!(
+                    lo <= ehi && elo <= hi,
+                    "node {v}: [{lo}, {hi}] vs [{elo}, {ehi}]"
+                );
+            }
+        }
+        if jitter == 0.0 {
+            // Every node of a grid has a cocircular neighbourhood.
+            assert_eq!((answered, on_boundary), (0, 144));
+        } else {
+            assert!(
+                answered > 0 && on_boundary < 144,
+                "{answered} {on_boundary}"
+            );
+        }
+    }
+}
+
 /// The float-first construction (`geom::clip`) and the exact one
 /// (`geom::region`) give the same region: same component count, the same
 /// boundary pieces in the same order, the same vertices as exact one-root

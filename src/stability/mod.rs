@@ -15,6 +15,7 @@ pub mod fast_region;
 pub mod free_region;
 mod lec;
 pub mod radius;
+mod star_radius;
 
 pub use constraints::{neighbourhood, Constraint, ConstraintType, Neighbourhood, NodeKind};
 pub use free_region::{free_region, FreeRegion, RegionKind};

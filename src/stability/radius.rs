@@ -15,6 +15,7 @@ use super::constraints::{
     closed_star, constraints, neighbourhood, sources, ClosedStar, Constraint, ConstraintType,
 };
 use super::fast_region::Src;
+use super::star_radius::{self, extent, Bounds, NARROW};
 use crate::exact::interval::PREC;
 use crate::exact::Ef;
 use crate::exact::{Interval, Sign};
@@ -212,7 +213,9 @@ pub fn stability_radius_fast(t: &Triangulation, v: u32) -> Option<([f64; 2], boo
 /// vertex w_j (dest of next of the twin of the edge). The sources are
 /// those of `constraints::sources`: lateral (x_{j-1}, x_j, x_{j+1}),
 /// radial (x_{j+1}, x_j, w_j) or hull edge (x_j, x_{j+1}) when w_j is the
-/// ghost, and orientation (x_j, x_{j+1}).
+/// ghost, and orientation (x_j, x_{j+1}). Each is decided and enclosed by
+/// the star's static bounds (`star_radius`), or else by the running-error
+/// filter; the minimum of enclosures [l_i, h_i] is in [min l_i, min h_i].
 fn star_radius(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
     use crate::mesh::dcel::GHOST;
     let ClosedStar { k, link, far } = closed_star(t, v)?;
@@ -220,7 +223,7 @@ fn star_radius(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
     if !pts.is_f64(v) {
         return None;
     }
-    let mut lx = [[0.0f64; 2]; 32];
+    let mut lx = [[0.0f64; 2]; 33];
     let mut fx = [[0.0f64; 2]; 32];
     for j in 0..k {
         let (x, w) = (link[j], far[j]);
@@ -230,194 +233,52 @@ fn star_radius(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
         lx[j] = pts.approx(x);
         fx[j] = pts.approx(w);
     }
+    lx[k] = lx[0];
+    let p = pts.approx(v);
+    let bounds = Bounds::of(extent(p, &lx[..k]).max(extent(p, &fx[..k])))?;
     let pv = pts.ef(v);
-    screened_radius(pts.approx(v), k, &lx, &fx, |j| {
+    // The running-error filter for source r of spoke j (0 lateral, 1
+    // radial, 2 orientation), where the static bounds do not decide.
+    let filtered = |j: usize, r: usize| -> Option<[f64; 2]> {
         let rel = |i: u32| {
             let q = pts.ef(i);
             [q[0] - pv[0], q[1] - pv[1]]
         };
-        let (xp, x, xn, w) = (
-            link[(j / 3 + k - 1) % k],
-            link[j / 3],
-            link[(j / 3 + 1) % k],
-            far[j / 3],
-        );
-        match j % 3 {
+        let (xp, x, xn, w) = (link[(j + k - 1) % k], link[j], link[(j + 1) % k], far[j]);
+        let (dist, holds) = match r {
             0 => source_distance(ConstraintType::Lateral, &[rel(xp), rel(x), rel(xn)]),
             1 => source_distance(ConstraintType::Radial, &[rel(xn), rel(x), rel(w)]),
             _ => source_distance(ConstraintType::Orientation, &[rel(x), rel(xn)]),
-        }
-    })
-}
-
-/// The screen's certification threshold: a computed polynomial F whose
-/// permanent (the same formula on absolute values) is P has |F̂ - F| ≤
-/// γ_n P with γ_n = nu/(1 - nu) for an evaluation of depth n (Higham,
-/// *Accuracy and Stability*, §3.1; the inputs, differences of exact f64
-/// coordinates, count as one level). Every formula here has depth below 30,
-/// so γ_n < 2^-48; requiring |F̂| > 2^-40 P̂ leaves a factor 256 for the
-/// rounding of P̂ itself. P̂ must also stay clear of underflow.
-const SCREEN: f64 = 1.0 / (1u64 << 40) as f64;
-const SCREEN_FLOOR: f64 = 1e-250;
-
-fn certain_sign(f: f64, perm: f64) -> Option<Sign> {
-    if !(perm.is_finite() && perm > SCREEN_FLOOR) {
-        return None;
-    }
-    if f > SCREEN * perm {
-        Some(Sign::Positive)
-    } else if -f > SCREEN * perm {
-        Some(Sign::Negative)
-    } else {
-        None
-    }
-}
-
-/// One constraint of the star in plain f64: its sign at P (the origin)
-/// certified by the screen, and the quantities of its distance test.
-///
-/// Every input is a difference of two exact f64 coordinates (one
-/// rounding): a = A - P, u = B - A, w = C - A from the absolute points, so
-/// the absolute values of the computed differences bound their permanents.
-///
-/// Circle through a, b, c: with u = b - a, w = c - a, D = 2 u×w and
-/// N = (w_y|u|² - u_y|w|², u_x|w|² - w_x|u|²) the centre is m = a + N/D;
-/// with s = |m|² and t = r² = |N|²/D², let H = D(s - t) = D|a|² + 2a·N and
-/// S = D²(s + t) = |aD + N|² + |N|². incircle(a, b, c, P) has the sign of
-/// orient(a, b, c)·(t - s), that is of -H, so a lateral constraint holds
-/// iff H < 0 and a radial one iff H > 0. Since s + t ≤ (√s + √t)² ≤
-/// 2(s + t), the distance d = |s - t|/(√s + √t) has H²/(2S) ≤ d² ≤ H²/S,
-/// so d ≥ h whenever F = H² - 2h²S > 0. Line through a, b: orient(a, b,
-/// P) = a×b, and d ≥ h iff (a×b)² - h²|b - a|² > 0.
-#[derive(Clone, Copy)]
-enum Quick {
-    Circle { h: f64, ph: f64, s: f64, ps: f64 },
-    Line { g: f64, pg: f64, l2: f64, pl2: f64 },
-}
-
-impl Quick {
-    fn circle(p: [f64; 2], pa: [f64; 2], pb: [f64; 2], pc: [f64; 2]) -> Quick {
-        let a = [pa[0] - p[0], pa[1] - p[1]];
-        let u = [pb[0] - pa[0], pb[1] - pa[1]];
-        let w = [pc[0] - pa[0], pc[1] - pa[1]];
-        let (u2, w2) = (u[0] * u[0] + u[1] * u[1], w[0] * w[0] + w[1] * w[1]);
-        let dd = 2.0 * (u[0] * w[1] - u[1] * w[0]);
-        let pd = 2.0 * ((u[0] * w[1]).abs() + (u[1] * w[0]).abs());
-        let n = [w[1] * u2 - u[1] * w2, u[0] * w2 - w[0] * u2];
-        let pn = [
-            w[1].abs() * u2 + u[1].abs() * w2,
-            u[0].abs() * w2 + w[0].abs() * u2,
-        ];
-        let a2 = a[0] * a[0] + a[1] * a[1];
-        let h = dd * a2 + 2.0 * (a[0] * n[0] + a[1] * n[1]);
-        let ph = pd * a2 + 2.0 * (a[0].abs() * pn[0] + a[1].abs() * pn[1]);
-        let (ex, ey) = (a[0] * dd + n[0], a[1] * dd + n[1]);
-        let s = ex * ex + ey * ey + n[0] * n[0] + n[1] * n[1];
-        let (qx, qy) = (a[0].abs() * pd + pn[0], a[1].abs() * pd + pn[1]);
-        let ps = qx * qx + qy * qy + pn[0] * pn[0] + pn[1] * pn[1];
-        Quick::Circle { h, ph, s, ps }
-    }
-
-    fn line(p: [f64; 2], pa: [f64; 2], pb: [f64; 2]) -> Quick {
-        let (a, b) = ([pa[0] - p[0], pa[1] - p[1]], [pb[0] - p[0], pb[1] - p[1]]);
-        let g = a[0] * b[1] - a[1] * b[0];
-        let pg = (a[0] * b[1]).abs() + (a[1] * b[0]).abs();
-        let (dx, dy) = (pb[0] - pa[0], pb[1] - pa[1]);
-        let l2 = dx * dx + dy * dy;
-        Quick::Line { g, pg, l2, pl2: l2 }
-    }
-
-    /// Whether the constraint certainly holds at P (`radial`: g = -incircle).
-    fn holds(&self, radial: bool) -> Option<bool> {
-        match *self {
-            Quick::Circle { h, ph, .. } => {
-                let want = if radial {
-                    Sign::Positive
-                } else {
-                    Sign::Negative
-                };
-                Some(certain_sign(h, ph)? == want)
-            }
-            Quick::Line { g, pg, .. } => Some(certain_sign(g, pg)? == Sign::Positive),
-        }
-    }
-
-    /// An estimate of d², within a factor 2 (an order only).
-    fn estimate(&self) -> f64 {
-        match *self {
-            Quick::Circle { h, s, .. } => h * h / s,
-            Quick::Line { g, l2, .. } => g * g / l2,
-        }
-    }
-
-    /// Whether the distance is certainly at least `lo` (≥ 0).
-    fn at_least(&self, lo: f64) -> bool {
-        let l2 = lo * lo;
-        match *self {
-            Quick::Circle { h, ph, s, ps } => {
-                certain_sign(h * h - 2.0 * l2 * s, ph * ph + 2.0 * l2 * ps) == Some(Sign::Positive)
-            }
-            Quick::Line { g, pg, l2: n2, pl2 } => {
-                certain_sign(g * g - l2 * n2, pg * pg + l2 * pl2) == Some(Sign::Positive)
-            }
-        }
-    }
-}
-
-/// ρ(P) from the star's exact f64 coordinates (node p, link x_j, far
-/// vertices w_j): every constraint's sign at P and a distance estimate by the
-/// screen, the nearest one (by estimate) enclosed tightly by `exact_of`
-/// (the running-error filter), and every other one shown to be at least
-/// that far by the screen, or enclosed by `exact_of` too. Sources are
-/// numbered 3j (lateral), 3j + 1 (radial), 3j + 2 (orientation).
-fn screened_radius(
-    p: [f64; 2],
-    k: usize,
-    link: &[[f64; 2]; 32],
-    far: &[[f64; 2]; 32],
-    exact_of: impl Fn(usize) -> Option<(Ef, bool)>,
-) -> Option<([f64; 2], bool)> {
-    let mut quick = [Quick::Line {
-        g: 0.0,
-        pg: 0.0,
-        l2: 0.0,
-        pl2: 0.0,
-    }; 96];
-    let mut best = (f64::INFINITY, usize::MAX);
-    for j in 0..k {
-        let (xp, x, xn, w) = (link[(j + k - 1) % k], link[j], link[(j + 1) % k], far[j]);
-        let q = [
-            Quick::circle(p, xp, x, xn),
-            Quick::circle(p, xn, x, w),
-            Quick::line(p, x, xn),
-        ];
-        for (r, qr) in q.iter().enumerate() {
-            if !qr.holds(r == 1)? {
-                return None; // P on the boundary, or beyond the screen
-            }
-            let e = qr.estimate();
-            if e < best.0 {
-                best = (e, 3 * j + r);
-            }
-        }
-        quick[3 * j..3 * j + 3].copy_from_slice(&q);
-    }
-    let enclose = |i: usize| -> Option<[f64; 2]> {
-        let (dist, holds) = exact_of(i)?;
-        if !holds {
-            return None;
-        }
-        Some(enclosure(dist))
+        }?;
+        holds.then(|| enclosure(dist))
     };
-    let [mut lo, mut hi] = enclose(best.1)?;
-    let floor = lo;
-    for (i, q) in quick[..3 * k].iter().enumerate() {
-        if i == best.1 || q.at_least(floor) {
-            continue;
+    // One pass with the static bounds; a second, narrowing every
+    // enclosure that reaches below the least upper bound (filtered), when
+    // the first leaves ρ's enclosure wide.
+    let pass = |reach: f64| -> Option<[f64; 2]> {
+        let (mut lo, mut hi) = (f64::INFINITY, f64::INFINITY);
+        let mut xp = lx[k - 1];
+        for j in 0..k {
+            let (x, xn, w) = (lx[j], lx[j + 1], fx[j]);
+            let [lateral, radial] =
+                star_radius::circles(&bounds, p, [[xp, x, xn], [xn, x, w]], [false, true]);
+            let screened = [lateral, radial, star_radius::line(&bounds, p, x, xn)];
+            xp = x;
+            for (r, s) in screened.into_iter().enumerate() {
+                let [l, h] = match s {
+                    Some(Some([l, h])) if l >= reach => [l, h],
+                    Some(None) => return None, // P on the boundary (the exact path says so)
+                    _ => filtered(j, r)?,
+                };
+                lo = lo.min(l);
+                hi = hi.min(h);
+            }
         }
-        let [l, h] = enclose(i)?;
-        lo = lo.min(l);
-        hi = hi.min(h);
+        Some([lo, hi])
+    };
+    let [mut lo, mut hi] = pass(0.0)?;
+    if hi - lo > NARROW * hi {
+        [lo, hi] = pass(hi)?;
     }
     Some(([lo, hi], false))
 }
@@ -561,23 +422,5 @@ mod tests {
             }
         }
         assert!(decided >= 390, "{decided}");
-    }
-
-    #[test]
-    fn screen_bounds_the_distance_to_a_circle() {
-        // The unit circle through (1, 0), (0, 1), (-1, 0), seen from
-        // P = (1/2, 0): d = 1/2, and the screen proves d ≥ h for h up to
-        // √(H²/2S) = √(0.5625 / 2.5) ≈ 0.474, never beyond 1/2.
-        let q = Quick::circle([0.5, 0.0], [1.0, 0.0], [0.0, 1.0], [-1.0, 0.0]);
-        assert_eq!(q.holds(false), Some(true)); // P inside the disc
-        assert_eq!(q.holds(true), Some(false));
-        assert!(q.at_least(0.0) && q.at_least(0.47));
-        assert!(!q.at_least(0.48) && !q.at_least(0.5) && !q.at_least(0.6));
-        let e = q.estimate().sqrt();
-        assert!((0.5..=0.5 * 2f64.sqrt()).contains(&e), "{e}");
-        // The line through (1, 1) and (-1, 1), 1 above P = (0, 0).
-        let l = Quick::line([0.0, 0.0], [1.0, 1.0], [-1.0, 1.0]);
-        assert_eq!(l.holds(false), Some(true));
-        assert!(l.at_least(0.999) && !l.at_least(1.0));
     }
 }
