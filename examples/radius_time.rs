@@ -40,13 +40,17 @@ fn main() {
             .count();
         rad_local = rad_local.min(s.elapsed().as_secs_f64());
         assert_eq!(on, 0);
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .expect("pool");
         let s = Instant::now();
-        let all = sadr::stability::radius::stability_radii(&t);
+        let all = pool.install(|| sadr::stability::radius::stability_radii(&t));
         whole = whole.min(s.elapsed().as_secs_f64());
         assert_eq!(all.len(), n);
     }
     println!(
-        "n {n}: triangulation {:.3} us/node, stability radii {:.3} us/node; copy in memory order {:.3}, radii over it {:.3}; stability_radii {:.3} (best of {rounds})",
+        "n {n}: triangulation {:.3} us/node, stability radii {:.3} us/node; copy in memory order {:.3}, radii over it {:.3}; stability_radii on one thread {:.3} (best of {rounds})",
         tri / n as f64 * 1e6,
         rad / n as f64 * 1e6,
         copy / n as f64 * 1e6,

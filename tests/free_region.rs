@@ -393,6 +393,53 @@ fn fast_stability_radius_near_cocircular_points() {
     }
 }
 
+/// ρ of every node at once (`stability_radii`: the edge pass, the per-node
+/// path where it declines) against each node's exact ρ: uniform points,
+/// small rationals (not f64: per node), an integer grid (every node on its
+/// boundary) and a set with repeated points.
+#[test]
+fn all_radii_at_once_agree_with_each_node() {
+    use sadr::stability::constraints::{constraints, neighbourhood};
+    use sadr::stability::radius::{stability_radii, stability_radius};
+    let grid: Vec<Point> = (0..64)
+        .map(|k| Point::from_f64((k % 8) as f64, (k / 8) as f64).unwrap())
+        .collect();
+    let mut repeated = uniform(120, 52, 1.0, 0.0);
+    repeated.extend(repeated[..10].to_vec());
+    for (name, points) in [
+        ("uniform", uniform(500, 51, 1.0, 0.0)),
+        ("rationals", rationals(150, 53, 1000)),
+        ("grid", grid),
+        ("repeated", repeated),
+    ] {
+        let t = Triangulation::new(point_set(&points)).expect("triangulation");
+        let radii = stability_radii(&t);
+        let mut on_boundary = 0;
+        for v in 0..points.len() as u32 {
+            if !t.is_vertex(v) {
+                assert_eq!(radii.of(v), None, "{name}: {v} is no vertex");
+                continue;
+            }
+            let nb = neighbourhood(&t, v).expect("vertex");
+            let (exact, on) = stability_radius(&constraints(&t, &nb), &t.points().point(v));
+            let [elo, ehi] = exact.to_f64_pair();
+            let ([lo, hi], fon) = radii.of(v).expect("a radius");
+            assert_eq!(on, fon, "{name} node {v}");
+            on_boundary += on as usize;
+            assert!(
+                lo <= ehi && elo <= hi,
+                "{name} node {v}: [{lo}, {hi}] vs [{elo}, {ehi}]"
+            );
+            assert!(hi - lo <= 1e-6 * hi, "{name} node {v}: [{lo}, {hi}]");
+        }
+        assert_eq!(
+            on_boundary == points.len(),
+            name == "grid",
+            "{name}: {on_boundary}"
+        );
+    }
+}
+
 /// The float-first construction (`geom::clip`) and the exact one
 /// (`geom::region`) give the same region: same component count, the same
 /// boundary pieces in the same order, the same vertices as exact one-root
@@ -470,7 +517,13 @@ fn all_radii_in_memory_order_are_each_nodes_radius() {
     assert_eq!(all.len(), 400);
     let mut some = 0;
     for v in 0..400u32 {
-        assert_eq!(all.of(v), stability_radius_bounds(&t, v), "node {v}");
+        // Two computations (edge pass, per node) of one number.
+        let (([lo, hi], on), ([l, h], o)) =
+            (all.of(v).unwrap(), stability_radius_bounds(&t, v).unwrap());
+        assert!(
+            on == o && lo <= h && l <= hi,
+            "node {v}: [{lo}, {hi}] vs [{l}, {h}]"
+        );
         some += all.of(v).is_some() as usize;
     }
     assert_eq!(all.of(400), None);

@@ -304,12 +304,19 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 return Err(CliError::new("--n must be at least 3"));
             }
             let pts = PointSet::from_f64(&uniform_points(s.n, s.seed))?;
-            let start = Instant::now();
-            let t = Triangulation::new(pts)?;
-            let tri_seconds = start.elapsed().as_secs_f64();
-            // The radii first, as the triangulation: in a process whose
-            // memory the free regions have not churned yet.
-            let rho_seconds = time_stability_radii(&t, b.threads)?;
+            // The triangulation and the radii, each the best of three runs
+            // taken in turn (the host is shared), before the free regions
+            // churn the process's memory.
+            let (mut tri_seconds, mut rho_seconds) = (f64::INFINITY, f64::INFINITY);
+            let mut t = None;
+            for _ in 0..3 {
+                let start = Instant::now();
+                let tri = Triangulation::new(pts.clone())?;
+                tri_seconds = tri_seconds.min(start.elapsed().as_secs_f64());
+                rho_seconds = rho_seconds.min(time_stability_radii(&tri, b.threads)?);
+                t = Some(tri);
+            }
+            let t = t.expect("three runs");
             let (per, seconds) = time_free_regions(&t, b.threads)?;
             let nodes = per.len();
             let fast = per.iter().filter(|p| p.2).count() as f64 / nodes.max(1) as f64;

@@ -74,3 +74,17 @@ impl Sign {
         }
     }
 }
+
+/// A hint that `x` will be read soon (a cache prefetch on x86-64, nothing
+/// elsewhere): for loops whose next reads are known but far in memory.
+#[inline]
+pub fn prefetch<T>(x: &T) {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: a prefetch never faults and has no effect on memory.
+    unsafe {
+        use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+        _mm_prefetch(x as *const T as *const i8, _MM_HINT_T0);
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = x;
+}

@@ -8,6 +8,7 @@
 //! - [`radius`]: the certified stability radius, O(k) per node.
 
 pub mod constraints;
+mod edge_radii;
 pub mod fast_cg;
 pub mod fast_cycle;
 pub mod fast_lec;

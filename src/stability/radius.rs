@@ -15,7 +15,7 @@ use super::constraints::{
     closed_star, constraints, neighbourhood, sources, ClosedStar, Constraint, ConstraintType,
 };
 use super::fast_region::Src;
-use super::star_radius::{self, extent, Bounds, NARROW};
+use super::star_radius::{self, extent, Bounds, Triple, NARROW};
 use crate::exact::interval::PREC;
 use crate::exact::Ef;
 use crate::exact::{Interval, Sign};
@@ -260,9 +260,11 @@ fn star_radius(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
         let mut xp = lx[k - 1];
         for j in 0..k {
             let (x, xn, w) = (lx[j], lx[j + 1], fx[j]);
-            let [lateral, radial] =
-                star_radius::circles(&bounds, p, [[xp, x, xn], [xn, x, w]], [false, true]);
-            let screened = [lateral, radial, star_radius::line(&bounds, p, x, xn)];
+            let screened = [
+                star_radius::circle(&bounds, p, &Triple::of(xp, x, xn), false),
+                star_radius::circle(&bounds, p, &Triple::of(xn, x, w), true),
+                star_radius::line(&bounds, p, x, xn),
+            ];
             xp = x;
             for (r, s) in screened.into_iter().enumerate() {
                 let [l, h] = match s {
@@ -323,25 +325,14 @@ pub fn stability_radius_bounds(t: &Triangulation, v: u32) -> Option<([f64; 2], b
 }
 
 /// ρ of every point as certified f64 bounds (and whether P is on the
-/// boundary), looked up by input index (`Radii::of`). Over a copy of the
-/// triangulation in memory order (`Triangulation::in_memory_order`), so
-/// that each star's points are read from memory near the previous
-/// star's, on the current rayon pool.
+/// boundary), looked up by input index (`Radii::of`): one pass over the
+/// edges (`edge_radii`), on a copy of the triangulation in memory order
+/// (`Triangulation::in_memory_order`), so that a face's points are read
+/// from memory near the previous face's, on the current rayon pool.
 pub fn stability_radii(t: &Triangulation) -> Radii {
-    use rayon::prelude::*;
     let (local, renumbering) = t.in_memory_order();
-    let values = (0..renumbering.order.len() as u32)
-        .into_par_iter()
-        .map(|k| {
-            if local.is_vertex(k) {
-                stability_radius_bounds(&local, k)
-            } else {
-                None
-            }
-        })
-        .collect();
     Radii {
-        values,
+        values: super::edge_radii::edge_radii(&local),
         new_id: renumbering.new_id,
     }
 }

@@ -25,38 +25,47 @@ const MAX_REL: f64 = 0.25;
 /// running-error filter on the constraints that could be the nearest.
 pub const NARROW: f64 = 1.0 / (1u64 << 24) as f64;
 
-/// The static error bounds of one star, from M = the largest coordinate
-/// of a star point relative to P (max norm of the computed differences;
-/// the exact ones are within 1 + u of it, inside [`GAMMA`]'s slack).
+/// Static error bounds for circles through points A, B, C seen from P
+/// with |a_i| ≤ α (a = A - P) and |u_i|, |w_i| ≤ μ (u = B - A, w = C - A),
+/// as computed differences (the exact ones are within 1 + u of them,
+/// inside [`GAMMA`]'s slack), and for lines through two points within α of
+/// P.
 ///
-/// For a circle through A, B, C of the star (notation of [`circles`]):
-/// |a_i| ≤ M and |u_i|, |w_i| ≤ 2M, so perm(D) ≤ 2(4M² + 4M²) = 16M²,
-/// perm(N_i) ≤ 2M·8M² + 2M·8M² = 32M³, perm(H) ≤ 16M²·2M² + 2·2·M·32M³
-/// = 160M⁴, perm(E_i) ≤ M·16M² + 32M³ = 48M³; |Ê| + |N̂| is within √2 γ
-/// (48 + 32)M³ of |E| + |N|, plus 4u of itself. For a line through A, B:
-/// perm(a×b) ≤ 2M².
+/// Permanents (notation of [`Triple`]): perm(D) ≤ 2·2μ² = 4μ², perm(N_i) ≤
+/// μ·2μ² + μ·2μ² = 4μ³, perm(H) ≤ 4μ²·2α² + 2·2α·4μ³ = 8α²μ² + 16αμ³,
+/// perm(E_i) ≤ 4αμ² + 4μ³; |Ê| + |N̂| is within √2 γ (perm(E) + perm(N)) of
+/// |E| + |N|, plus 4u of itself. Line through A, B: perm(a×b) ≤ 2α².
+/// For a star, with M the largest coordinate of a star point relative to
+/// P: α = M, μ = 2M (perm(H) ≤ 160M⁴).
 #[derive(Clone, Copy, Debug)]
 pub struct Bounds {
-    h: f64,
+    /// |Ĥ - H| ≤ h for every circle of the star.
+    pub h: f64,
     den: f64,
     g: f64,
 }
 
 impl Bounds {
-    /// `None` outside [2^-100, 2^100]: there every term of degree ≤ 6 in
-    /// M is far from overflow, and an underflow (absolute error ≤ 2^-1074,
-    /// carried through at most degree 3, so below 2^-700) is far below
-    /// every bound (≥ 2^-46 · 2^-400).
+    /// The bounds of a star whose points lie within m of P.
     pub fn of(m: f64) -> Option<Bounds> {
+        Bounds::new(m, 2.0 * m)
+    }
+
+    /// `None` unless α and μ lie in [2^-100, 2^100]: there every term of
+    /// degree ≤ 6 in them is far from overflow, and an underflow (absolute
+    /// error ≤ 2^-1074, carried through at most degree 3, so below 2^-700)
+    /// is far below every bound (≥ 2^-46 · 2^-400).
+    pub fn new(alpha: f64, mu: f64) -> Option<Bounds> {
         const LO: f64 = 1.0 / (1u128 << 100) as f64;
-        if !(LO..=1.0 / LO).contains(&m) {
+        let range = LO..=1.0 / LO;
+        if !(range.contains(&alpha) && range.contains(&mu)) {
             return None;
         }
-        let m2 = m * m;
+        let mu2 = mu * mu;
         Some(Bounds {
-            h: GAMMA * 160.0 * m2 * m2,
-            den: GAMMA * 1.5 * (48.0 + 32.0) * m2 * m,
-            g: GAMMA * 2.0 * m2,
+            h: GAMMA * (8.0 * alpha * alpha * mu2 + 16.0 * alpha * mu2 * mu),
+            den: GAMMA * 1.5 * (4.0 * alpha * mu2 + 8.0 * mu2 * mu),
+            g: GAMMA * 2.0 * alpha * alpha,
         })
     }
 }
@@ -85,71 +94,95 @@ fn enclose(x: f64, e_x: f64, y: f64, e_y: f64) -> Option<[f64; 2]> {
     Some([(d - r).max(0.0), d + r])
 }
 
-/// Two lanes of one formula (written so that the compiler can pack them
-/// into one SIMD register).
-#[inline(always)]
-fn lanes(f: impl Fn(usize) -> f64) -> [f64; 2] {
-    [f(0), f(1)]
+/// The circle through three points Y1, Y2, Y3 (absolute coordinates) by
+/// the parts that do not depend on the point it is seen from: with u =
+/// Y2 - Y1, w = Y3 - Y1, D = 2 u×w and N = (w_y|u|² - u_y|w|², u_x|w|² -
+/// w_x|u|²), its centre is Y1 + N/D and its radius |N|/|D|.
+///
+/// Seen from X, with a = Y1 - X: H = D|a|² + 2a·N = D(s - t) for s = |m|²,
+/// t = r² (m the centre relative to X), and E = aD + N = Dm.
+/// incircle(Y1, Y2, Y3, X) has the sign of -H (X inside a ccw circle makes
+/// it positive and s < t), so a lateral constraint (incircle > 0) holds
+/// iff H < 0 and a radial one (its negation) iff H > 0. The distance from
+/// X to the circle, |s - t|/(√s + √t), is |H|/(|E| + |N|); |H| is
+/// 2|incircle| whatever the order of the four points, and |E| + |N| =
+/// |D|(|m| + r) does not depend on the order of the three.
+#[derive(Clone, Copy, Debug)]
+pub struct Triple {
+    y1: [f64; 2],
+    dd: f64,
+    n: [f64; 2],
+    n_len: f64,
 }
 
-/// Two circle constraints, through A_i, B_i, C_i (absolute coordinates,
-/// `triples[i]`), seen from P, computed side by side: for each,
+impl Triple {
+    pub fn of(y1: [f64; 2], y2: [f64; 2], y3: [f64; 2]) -> Triple {
+        let u = [y2[0] - y1[0], y2[1] - y1[1]];
+        let w = [y3[0] - y1[0], y3[1] - y1[1]];
+        let (u2, w2) = (u[0] * u[0] + u[1] * u[1], w[0] * w[0] + w[1] * w[1]);
+        let n = [w[1] * u2 - u[1] * w2, u[0] * w2 - w[0] * u2];
+        Triple {
+            y1,
+            dd: 2.0 * (u[0] * w[1] - u[1] * w[0]),
+            n,
+            n_len: (n[0] * n[0] + n[1] * n[1]).sqrt(),
+        }
+    }
+
+    /// H and |E| + |N| seen from x.
+    #[inline]
+    pub fn at(&self, x: [f64; 2]) -> (f64, f64) {
+        let a = [self.y1[0] - x[0], self.y1[1] - x[1]];
+        let h = self.dd * (a[0] * a[0] + a[1] * a[1]) + 2.0 * (a[0] * self.n[0] + a[1] * self.n[1]);
+        (h, self.den_at(a))
+    }
+
+    /// |E| + |N| seen from x.
+    #[inline]
+    pub fn den(&self, x: [f64; 2]) -> f64 {
+        self.den_at([self.y1[0] - x[0], self.y1[1] - x[1]])
+    }
+
+    fn den_at(&self, a: [f64; 2]) -> f64 {
+        let e = [a[0] * self.dd + self.n[0], a[1] * self.dd + self.n[1]];
+        (e[0] * e[0] + e[1] * e[1]).sqrt() + self.n_len
+    }
+}
+
+/// The distance enclosure |H|/(|E| + |N|) of a circle constraint whose
+/// sign is already certified, from H and |E| + |N| computed with errors
+/// within the [`Bounds`] (|Ê| and |N̂| within 2u of the computed vectors'
+/// norms, those within √2 × the componentwise errors).
+#[inline]
+pub fn circle_distance(bounds: &Bounds, h: f64, den: f64) -> Option<[f64; 2]> {
+    enclose(h, bounds.h, den, bounds.den + 4.0 * U * den)
+}
+
+/// The constraint of the circle through `triple` seen from P:
 /// `Some(None)` when it certainly does not hold strictly, `Some(Some(d))`
 /// when it holds and its distance is in d, `None` when the static bounds
-/// decide neither (sign or a narrow enclosure). `radial[i]`: the
-/// constraint is the negated incircle.
-///
-/// With a = A - P, u = B - A, w = C - A: D = 2 u×w, N = (w_y|u|² -
-/// u_y|w|², u_x|w|² - w_x|u|²), the centre is m = a + N/D, so with s =
-/// |m|², t = r² = |N|²/D²: H = D|a|² + 2a·N = D(s - t) and E = aD + N = Dm.
-/// incircle(A, B, C, P) has the sign of -H (P inside a ccw circle makes it
-/// positive and s < t), so a lateral constraint (incircle > 0) holds iff
-/// H < 0 and a radial one (its negation) iff H > 0. The distance |s -
-/// t|/(√s + √t) is |H|/(|E| + |N|).
-///
-/// The errors of H and of |E| + |N| are bounded by the star's [`Bounds`].
-pub fn circles(
+/// decide neither (sign or a narrow enclosure). `radial`: the constraint
+/// is the negated incircle. The errors of H and of |E| + |N| are bounded by
+/// the star's [`Bounds`].
+pub fn circle(
     bounds: &Bounds,
     p: [f64; 2],
-    triples: [[[f64; 2]; 3]; 2],
-    radial: [bool; 2],
-) -> [Option<Option<[f64; 2]>>; 2] {
-    let c = |i: usize, k: usize, x: usize| triples[i][k][x];
-    let (ax, ay) = (lanes(|i| c(i, 0, 0) - p[0]), lanes(|i| c(i, 0, 1) - p[1]));
-    let (ux, uy) = (
-        lanes(|i| c(i, 1, 0) - c(i, 0, 0)),
-        lanes(|i| c(i, 1, 1) - c(i, 0, 1)),
-    );
-    let (wx, wy) = (
-        lanes(|i| c(i, 2, 0) - c(i, 0, 0)),
-        lanes(|i| c(i, 2, 1) - c(i, 0, 1)),
-    );
-    let u2 = lanes(|i| ux[i] * ux[i] + uy[i] * uy[i]);
-    let w2 = lanes(|i| wx[i] * wx[i] + wy[i] * wy[i]);
-    let dd = lanes(|i| 2.0 * (ux[i] * wy[i] - uy[i] * wx[i]));
-    let nx = lanes(|i| wy[i] * u2[i] - uy[i] * w2[i]);
-    let ny = lanes(|i| ux[i] * w2[i] - wx[i] * u2[i]);
-    let h =
-        lanes(|i| dd[i] * (ax[i] * ax[i] + ay[i] * ay[i]) + 2.0 * (ax[i] * nx[i] + ay[i] * ny[i]));
-    let ex = lanes(|i| ax[i] * dd[i] + nx[i]);
-    let ey = lanes(|i| ay[i] * dd[i] + ny[i]);
-    let den =
-        lanes(|i| (ex[i] * ex[i] + ey[i] * ey[i]).sqrt() + (nx[i] * nx[i] + ny[i] * ny[i]).sqrt());
-    let one = |i: usize| {
-        let certain = h[i].abs() > bounds.h; // false for NaN too
-        if !certain {
-            return None;
-        }
-        if (h[i] > 0.0) != radial[i] {
-            return Some(None);
-        }
-        enclose(h[i], bounds.h, den[i], bounds.den + 4.0 * U * den[i]).map(Some)
-    };
-    [one(0), one(1)]
+    triple: &Triple,
+    radial: bool,
+) -> Option<Option<[f64; 2]>> {
+    let (h, den) = triple.at(p);
+    let certain = h.abs() > bounds.h; // false for NaN too
+    if !certain {
+        return None;
+    }
+    if (h > 0.0) != radial {
+        return Some(None);
+    }
+    circle_distance(bounds, h, den).map(Some)
 }
 
 /// The constraint of the line through A, B (P must stay on its left:
-/// orient(A, B, P) = a×b > 0), as [`circles`]; the distance is |a×b| /
+/// orient(A, B, P) = a×b > 0), as [`circle`]; the distance is |a×b| /
 /// |B - A|, the norm within 4u (one rounding per component, the sum and
 /// the root).
 pub fn line(bounds: &Bounds, p: [f64; 2], pa: [f64; 2], pb: [f64; 2]) -> Option<Option<[f64; 2]>> {
@@ -179,14 +212,14 @@ mod tests {
         // static bound on H, 2^-46·160·1.5⁴ ≈ 1.2e-11, over 6 on each side.
         let p = [0.5, 0.0];
         let b = Bounds::of(1.5).unwrap();
-        let ccw = [[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0]];
-        let [lat, rad] = circles(&b, p, [ccw, ccw], [false, true]);
+        let ccw = Triple::of([1.0, 0.0], [0.0, 1.0], [-1.0, 0.0]);
+        let (lat, rad) = (circle(&b, p, &ccw, false), circle(&b, p, &ccw, true));
         let [lo, hi] = lat.unwrap().unwrap();
         assert!(lo <= 0.5 && 0.5 <= hi && hi - lo < 1e-11, "[{lo}, {hi}]");
         assert_eq!(rad, Some(None));
         // A clockwise triple is the complement: the same circle, the other side.
-        let cw = [[-1.0, 0.0], [0.0, 1.0], [1.0, 0.0]];
-        let [lo, hi] = circles(&b, p, [cw, cw], [true, true])[0].unwrap().unwrap();
+        let cw = Triple::of([-1.0, 0.0], [0.0, 1.0], [1.0, 0.0]);
+        let [lo, hi] = circle(&b, p, &cw, true).unwrap().unwrap();
         assert!(lo <= 0.5 && 0.5 <= hi);
         let b = Bounds::of(1.0).unwrap();
         // The line y = 1 from the left (A = (1, 1) to B = (-1, 1)): distance 1.
@@ -201,11 +234,9 @@ mod tests {
     fn a_point_on_the_curve_is_left_undecided() {
         // P = (0, -1) is on the unit circle: H = 0 exactly, below any bound.
         let b = Bounds::of(2.0).unwrap();
-        let ccw = [[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0]];
-        assert_eq!(
-            circles(&b, [0.0, -1.0], [ccw, ccw], [false, true]),
-            [None, None]
-        );
+        let ccw = Triple::of([1.0, 0.0], [0.0, 1.0], [-1.0, 0.0]);
+        assert_eq!(circle(&b, [0.0, -1.0], &ccw, false), None);
+        assert_eq!(circle(&b, [0.0, -1.0], &ccw, true), None);
         // On the line.
         assert_eq!(line(&b, [0.5, 1.0], [1.0, 1.0], [-1.0, 1.0]), None);
         // Out of the model's range.

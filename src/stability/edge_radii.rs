@@ -1,0 +1,270 @@
+//! ρ of every node in one pass over the edges and faces, each curve
+//! computed once where the per-node path computes it up to three times.
+//!
+//! An interior edge AB with faces (A, B, C) and (B, A, D), both
+//! counter-clockwise, carries four constraints, one per vertex of the
+//! quadrilateral, all saying "AB stays locally Delaunay": the radial
+//! constraints of C (circle through B, A, D) and of D (circle through A, B,
+//! C), and the lateral constraints of A at spoke AB (circle through D, B,
+//! C: B's neighbours in A's link) and of B (through C, A, D). They are one
+//! incircle determinant Δ of the four points (alternating, so one |Δ| for
+//! every order): one certified sign, H = 2|Δ| shared, and each vertex's
+//! distance |H|/(|E| + |N|) from its own circle (`star_radius::Triple`).
+//! A face (a, b, c) carries each vertex's orientation constraint, the line
+//! of the opposite edge. That is every constraint of every interior node
+//! (`constraints::sources`); a node on the hull, next to it (a hull edge
+//! constraint), or with any decision beyond the static bounds is computed
+//! by the per-node path instead (`radius::stability_radius_bounds`), as is
+//! a node whose enclosure is wider than `star_radius::NARROW`.
+//!
+//! Error bounds: every difference of quadrilateral points is within 2m,
+//! m the largest coordinate of B, C, D relative to A, so `Bounds::new(2m,
+//! 2m)` covers the four circles; for a face, with m over b - a, c - a,
+//! `Bounds::new(2m, 2m)` covers its three lines (each vertex's two others
+//! within 2m of it).
+
+use super::radius::stability_radius_bounds;
+use super::star_radius::{circle_distance, extent, line, Bounds, Triple, NARROW};
+use crate::mesh::dcel::{next, prev, GHOST};
+use crate::mesh::Triangulation;
+
+/// Per vertex: the least lower and upper bounds offered so far, and
+/// whether the per-node path must decide instead.
+struct Acc {
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    per_node: Vec<bool>,
+}
+
+impl Acc {
+    fn new(n: usize) -> Acc {
+        Acc {
+            lo: vec![f64::INFINITY; n],
+            hi: vec![f64::INFINITY; n],
+            per_node: vec![false; n],
+        }
+    }
+
+    #[inline]
+    fn offer(&mut self, v: u32, d: Option<[f64; 2]>) {
+        let v = v as usize;
+        match d {
+            Some([l, h]) => {
+                self.lo[v] = self.lo[v].min(l);
+                self.hi[v] = self.hi[v].min(h);
+            }
+            None => self.per_node[v] = true,
+        }
+    }
+
+    fn merge(mut self, other: Acc) -> Acc {
+        for v in 0..self.lo.len() {
+            self.lo[v] = self.lo[v].min(other.lo[v]);
+            self.hi[v] = self.hi[v].min(other.hi[v]);
+            self.per_node[v] |= other.per_node[v];
+        }
+        self
+    }
+}
+
+/// How many faces ahead the far reads are asked for.
+const AHEAD: u32 = 8;
+
+/// The constraints carried by faces `faces` and their edges.
+fn accumulate(t: &Triangulation, faces: std::ops::Range<u32>) -> Acc {
+    let (d, pts) = (t.dcel(), t.points());
+    let mut acc = Acc::new(t.num_points());
+    let all_f64 = pts.all_fast();
+    let end = faces.end;
+    for f in faces {
+        // The far reads of an edge are its twin's face and the point across
+        // it: ask for the twins a few faces ahead, and for the points across
+        // a little later, when those twins have arrived.
+        let (g, h) = (f + 2 * AHEAD, f + AHEAD);
+        if g < end && d.is_live(g) {
+            (3 * g..3 * g + 3).for_each(|e| d.prefetch(prev(d.twin(e))));
+        }
+        if h < end && d.is_live(h) {
+            for e in 3 * h..3 * h + 3 {
+                let across = d.origin(prev(d.twin(e)));
+                if across != GHOST {
+                    pts.prefetch(across);
+                }
+            }
+        }
+        if !d.is_live(f) {
+            continue;
+        }
+        if d.is_ghost_face(f) {
+            // Outside hull edge x → y (a slot holds the ghost): x and y are
+            // hull nodes, the vertex across x y in the real face has a
+            // hull-edge constraint.
+            for e in 3 * f..3 * f + 3 {
+                let (x, y) = (d.origin(e), d.dest(e));
+                if x != GHOST && y != GHOST {
+                    let across = d.origin(prev(d.twin(e)));
+                    for v in [x, y, across] {
+                        acc.per_node[v as usize] = true;
+                    }
+                }
+            }
+            continue;
+        }
+        let vs = d.face_vertices(f);
+        if !all_f64 && !vs.iter().all(|&v| pts.is_f64(v)) {
+            vs.iter().for_each(|&v| acc.per_node[v as usize] = true);
+            continue;
+        }
+        let [pa, pb, pc] = vs.map(|v| pts.approx(v));
+        // The orientation constraints: each vertex left of the opposite edge.
+        let m = 2.0 * extent(pa, &[pb, pc]);
+        let bounds = Bounds::new(m, m);
+        for (v, [p, x, y]) in [
+            (vs[0], [pa, pb, pc]),
+            (vs[1], [pb, pc, pa]),
+            (vs[2], [pc, pa, pb]),
+        ] {
+            acc.offer(v, bounds.and_then(|b| line(&b, p, x, y)?));
+        }
+        let face_circle = Triple::of(pa, pb, pc);
+        for e in 3 * f..3 * f + 3 {
+            let tw = d.twin(e);
+            if e > tw {
+                continue; // the twin's face carries it
+            }
+            let dv = d.origin(prev(tw));
+            if dv == GHOST {
+                continue; // a hull edge, marked from its ghost face
+            }
+            let (a, b, c) = (d.origin(e), d.dest(e), d.origin(prev(e)));
+            if !all_f64 && !pts.is_f64(dv) {
+                for v in [a, b, c, dv] {
+                    acc.per_node[v as usize] = true;
+                }
+                continue;
+            }
+            let (pa, pb, pc, pd) = (pts.approx(a), pts.approx(b), pts.approx(c), pts.approx(dv));
+            debug_assert_eq!(d.origin(next(tw)), a);
+            let m = 2.0 * extent(pa, &[pb, pc, pd]);
+            let Some(bounds) = Bounds::new(m, m) else {
+                for v in [a, b, c, dv] {
+                    acc.per_node[v as usize] = true;
+                }
+                continue;
+            };
+            // D strictly outside the circle of (A, B, C): H > 0 (the
+            // radial sign of `Triple`), AB strictly locally Delaunay.
+            // The face's triple starts at slot 0, a rotation of (A, B, C):
+            // the same circle and orientation, so the same exact H.
+            let (h, den_d) = face_circle.at(pd);
+            let certain = h > bounds.h;
+            if !certain {
+                for v in [a, b, c, dv] {
+                    acc.per_node[v as usize] = true;
+                }
+                continue;
+            }
+            let dist = |den: f64| circle_distance(&bounds, h, den);
+            acc.offer(dv, dist(den_d));
+            acc.offer(c, dist(Triple::of(pb, pa, pd).den(pc)));
+            acc.offer(a, dist(Triple::of(pd, pb, pc).den(pa)));
+            acc.offer(b, dist(Triple::of(pc, pa, pd).den(pb)));
+        }
+    }
+    acc
+}
+
+/// ρ of every point of `t` as certified f64 bounds (and whether P is on
+/// the boundary), by vertex id; `None` for a point that is no vertex. Faces
+/// are split into one run per thread of the current rayon pool.
+pub fn edge_radii(t: &Triangulation) -> Vec<Option<([f64; 2], bool)>> {
+    use rayon::prelude::*;
+    let slots = t.dcel().face_slots();
+    let runs = rayon::current_num_threads().max(1) as u32;
+    let step = slots.div_ceil(runs);
+    let acc = (0..runs)
+        .into_par_iter()
+        .map(|r| accumulate(t, r * step..((r + 1) * step).min(slots)))
+        .reduce_with(Acc::merge)
+        .unwrap_or_else(|| Acc::new(t.num_points()));
+    (0..t.num_points() as u32)
+        .into_par_iter()
+        .map(|v| {
+            if !t.is_vertex(v) {
+                return None;
+            }
+            let (lo, hi) = (acc.lo[v as usize], acc.hi[v as usize]);
+            let narrow = hi - lo <= NARROW * hi; // false for ∞ - ∞
+            if acc.per_node[v as usize] || !narrow {
+                stability_radius_bounds(t, v)
+            } else {
+                Some(([lo, hi], false))
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::PointSet;
+    use crate::mesh::order::SplitMix64;
+    use crate::stability::constraints::{constraints, neighbourhood};
+    use crate::stability::radius::stability_radius;
+
+    /// The edge pass alone (no per-node path) on uniform points, points far
+    /// from the origin and a grid jittered by 2^-25: every node it decides
+    /// has an enclosure of the exact ρ; on the first two nearly every one is
+    /// narrow (on the grid ρ is about the jitter, and the static bounds give
+    /// it to about 2^-12 only: those go to the per-node path).
+    #[test]
+    fn the_edge_pass_encloses_the_exact_radii() {
+        let mut rng = SplitMix64(5);
+        let uniform: Vec<[f64; 2]> = (0..300).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
+        let far: Vec<[f64; 2]> = uniform
+            .iter()
+            .map(|p| [1e6 + 1e-3 * p[0], -1e6 + 1e-3 * p[1]])
+            .collect();
+        let jitter = 1.0 / (1u64 << 30) as f64;
+        let grid: Vec<[f64; 2]> = (0..256)
+            .map(|k| {
+                let (dx, dy) = ((rng.next_f64() - 0.5) * 64.0, (rng.next_f64() - 0.5) * 64.0);
+                [
+                    (k % 16) as f64 + jitter * dx.round(),
+                    (k / 16) as f64 + jitter * dy.round(),
+                ]
+            })
+            .collect();
+        for (name, points, share) in [
+            ("uniform", uniform, 0.9),
+            ("far", far, 0.9),
+            ("grid", grid, 0.0),
+        ] {
+            let t = Triangulation::new(PointSet::from_f64(&points).unwrap()).unwrap();
+            let n = t.num_points();
+            let acc = accumulate(&t, 0..t.dcel().face_slots());
+            let (mut decided, mut enclosed) = (0, 0);
+            for v in 0..n as u32 {
+                let nb = neighbourhood(&t, v).unwrap();
+                let (exact, on) = stability_radius(&constraints(&t, &nb), &t.points().point(v));
+                let [elo, ehi] = exact.to_f64_pair();
+                let (lo, hi) = (acc.lo[v as usize], acc.hi[v as usize]);
+                if acc.per_node[v as usize] {
+                    continue;
+                }
+                assert!(!on, "{name} node {v}: on the boundary, yet decided");
+                enclosed += 1;
+                assert!(
+                    lo <= ehi && elo <= hi,
+                    "{name} node {v}: [{lo}, {hi}] vs [{elo}, {ehi}]"
+                );
+                decided += (hi - lo <= NARROW * hi) as usize;
+            }
+            assert!(
+                decided as f64 >= share * n as f64,
+                "{name}: {decided} of {n} narrow"
+            );
+            assert!(enclosed * 2 >= n, "{name}: {enclosed} of {n} enclosed");
+        }
+    }
+}
