@@ -273,6 +273,17 @@ impl GCircle {
     /// The coefficients of `orient_of_f64` before they are made primitive.
     pub fn orient_raw_f64(p: [[f64; 2]; 2]) -> Option<[Integer; 4]> {
         let (d, s, b) = on_common_scale([p[0][0], p[0][1], p[1][0], p[1][1]])?;
+        if let Some([x1, y1, x2, y2]) = small_integers(&d, s, b) {
+            // Below 2^62: the differences fit i64, the products i128.
+            let c = x1 as i128 * y2 as i128 - y1 as i128 * x2 as i128;
+            let (bx, by) = ((y1 - y2) as i128, (x2 - x1) as i128);
+            return Some(without_common_twos([
+                (Wide::of_i128(0), 0),
+                (Wide::of_i128(bx), s),
+                (Wide::of_i128(by), s),
+                (Wide::of_i128(c), 0),
+            ]));
+        }
         let need = (b + 1 + s).max(2 * b + 1) + 1;
         let [bx, by, c] = if need <= 256 {
             orient_coefficients(d.map(|v| v.wide::<4>(s)), s).map(Wide::to_integer)
