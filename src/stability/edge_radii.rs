@@ -1,5 +1,7 @@
-//! ρ of every node in one pass over the edges and faces, each curve
-//! computed once where the per-node path computes it up to three times.
+//! ρ of every node in one pass over the edges and faces: one certified
+//! incircle sign per edge where the per-node path decides the same
+//! determinant four times (once from each vertex of the edge's
+//! quadrilateral), and no walk round any star.
 //!
 //! An interior edge AB with faces (A, B, C) and (B, A, D), both
 //! counter-clockwise, carries four constraints, one per vertex of the
@@ -9,7 +11,9 @@
 //! C: B's neighbours in A's link) and of B (through C, A, D). They are one
 //! incircle determinant Δ of the four points (alternating, so one |Δ| for
 //! every order): one certified sign, H = 2|Δ| shared, and each vertex's
-//! distance |H|/(|E| + |N|) from its own circle (`star_radius::Triple`).
+//! distance |H|/(|E| + |N|) from its own circle (`star_radius::Triple`;
+//! the face's own circle serves its edges, the twin face's is set up again
+//! for the apex across).
 //! A face (a, b, c) carries each vertex's orientation constraint, the line
 //! of the opposite edge. That is every constraint of every interior node
 //! (`constraints::sources`); a node on the hull, next to it (a hull edge
