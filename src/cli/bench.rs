@@ -307,16 +307,18 @@ pub fn run(a: Args) -> Result<(), CliError> {
             // The triangulation and the radii, each the best of three runs
             // taken in turn (the host is shared), before the free regions
             // churn the process's memory.
-            let (mut tri_seconds, mut rho_seconds) = (f64::INFINITY, f64::INFINITY);
-            let mut t = None;
-            for _ in 0..3 {
+            let run = || -> Result<(Triangulation, f64, f64), CliError> {
                 let start = Instant::now();
-                let tri = Triangulation::new(pts.clone())?;
-                tri_seconds = tri_seconds.min(start.elapsed().as_secs_f64());
-                rho_seconds = rho_seconds.min(time_stability_radii(&tri, b.threads)?);
-                t = Some(tri);
+                let t = Triangulation::new(pts.clone())?;
+                let tri = start.elapsed().as_secs_f64();
+                let rho = time_stability_radii(&t, b.threads)?;
+                Ok((t, tri, rho))
+            };
+            let (mut t, mut tri_seconds, mut rho_seconds) = run()?;
+            for _ in 1..3 {
+                let (again, tri, rho) = run()?;
+                (t, tri_seconds, rho_seconds) = (again, tri_seconds.min(tri), rho_seconds.min(rho));
             }
-            let t = t.expect("three runs");
             let (per, seconds) = time_free_regions(&t, b.threads)?;
             let nodes = per.len();
             let fast = per.iter().filter(|p| p.2).count() as f64 / nodes.max(1) as f64;
