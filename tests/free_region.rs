@@ -394,49 +394,73 @@ fn fast_stability_radius_near_cocircular_points() {
 }
 
 /// ρ of every node at once (`stability_radii`: the edge pass, the per-node
-/// path where it declines) against each node's exact ρ: uniform points,
-/// small rationals (not f64: per node), an integer grid (every node on its
-/// boundary) and a set with repeated points.
-#[test]
-fn all_radii_at_once_agree_with_each_node() {
+/// path where it declines) against each node's exact ρ: the same
+/// on-boundary flag, overlapping enclosures, at most 10⁻⁶ wide; `None`
+/// exactly for points that are no vertex. Returns how many nodes are on
+/// their region's boundary.
+fn check_radii_at_once(name: &str, points: &[Point]) -> usize {
     use sadr::stability::constraints::{constraints, neighbourhood};
     use sadr::stability::radius::{stability_radii, stability_radius};
+    let t = Triangulation::new(point_set(points)).expect("triangulation");
+    let radii = stability_radii(&t);
+    let mut on_boundary = 0;
+    for v in 0..points.len() as u32 {
+        if !t.is_vertex(v) {
+            assert_eq!(radii.of(v), None, "{name}: {v} is no vertex");
+            continue;
+        }
+        let nb = neighbourhood(&t, v).expect("vertex");
+        let (exact, on) = stability_radius(&constraints(&t, &nb), &t.points().point(v));
+        let [elo, ehi] = exact.to_f64_pair();
+        let ([lo, hi], fon) = radii.of(v).expect("a radius");
+        assert_eq!(on, fon, "{name} node {v}");
+        on_boundary += on as usize;
+        assert!(
+            lo <= ehi && elo <= hi,
+            "{name} node {v}: [{lo}, {hi}] vs [{elo}, {ehi}]"
+        );
+        assert!(hi - lo <= 1e-6 * hi, "{name} node {v}: [{lo}, {hi}]");
+    }
+    on_boundary
+}
+
+/// Uniform points, small rationals (not f64: per node), an integer grid
+/// (every node on its boundary) and a set with repeated points.
+#[test]
+fn all_radii_at_once_agree_with_each_node() {
     let grid: Vec<Point> = (0..64)
         .map(|k| Point::from_f64((k % 8) as f64, (k / 8) as f64).unwrap())
         .collect();
+    assert_eq!(check_radii_at_once("grid", &grid), 64);
     let mut repeated = uniform(120, 52, 1.0, 0.0);
     repeated.extend(repeated[..10].to_vec());
     for (name, points) in [
         ("uniform", uniform(500, 51, 1.0, 0.0)),
         ("rationals", rationals(150, 53, 1000)),
-        ("grid", grid),
         ("repeated", repeated),
     ] {
-        let t = Triangulation::new(point_set(&points)).expect("triangulation");
-        let radii = stability_radii(&t);
-        let mut on_boundary = 0;
-        for v in 0..points.len() as u32 {
-            if !t.is_vertex(v) {
-                assert_eq!(radii.of(v), None, "{name}: {v} is no vertex");
-                continue;
-            }
-            let nb = neighbourhood(&t, v).expect("vertex");
-            let (exact, on) = stability_radius(&constraints(&t, &nb), &t.points().point(v));
-            let [elo, ehi] = exact.to_f64_pair();
-            let ([lo, hi], fon) = radii.of(v).expect("a radius");
-            assert_eq!(on, fon, "{name} node {v}");
-            on_boundary += on as usize;
-            assert!(
-                lo <= ehi && elo <= hi,
-                "{name} node {v}: [{lo}, {hi}] vs [{elo}, {ehi}]"
-            );
-            assert!(hi - lo <= 1e-6 * hi, "{name} node {v}: [{lo}, {hi}]");
+        assert_eq!(check_radii_at_once(name, &points), 0, "{name}");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Small integer points (cocircular and collinear subsets, repeats)
+    /// and the same jittered by multiples of 2^-30 (nearly so).
+    #[test]
+    fn radii_at_once_on_integer_sets(
+        v in proptest::collection::vec((0i32..9, 0i32..9, -8i32..8, -8i32..8), 8..60),
+        jitter in proptest::bool::ANY,
+    ) {
+        let e = if jitter { 1.0 / (1u64 << 30) as f64 } else { 0.0 };
+        let pts: Vec<Point> = v
+            .iter()
+            .map(|&(x, y, dx, dy)| f64_point(x as f64 + e * dx as f64, y as f64 + e * dy as f64))
+            .collect();
+        if Triangulation::new(point_set(&pts)).is_ok() {
+            check_radii_at_once("integers", &pts);
         }
-        assert_eq!(
-            on_boundary == points.len(),
-            name == "grid",
-            "{name}: {on_boundary}"
-        );
     }
 }
 

@@ -46,7 +46,9 @@ pub fn distance_to_curve(g: &crate::geom::gcircle::GCircle, p: &Point) -> Interv
 /// ρ(P) and whether P is on the boundary of its free region (some
 /// constraint vanishes at P; then ρ = [0, 0] exactly).
 pub fn stability_radius(constraints: &[Constraint], p: &Point) -> (Interval, bool) {
-    if let Some([lo, hi]) = filtered_radius(constraints, p) {
+    // The filter's answer when it is narrow (see `stability_radius_fast`).
+    let filtered = filtered_radius(constraints, p).filter(|[lo, hi]| hi - lo <= NARROW * hi);
+    if let Some([lo, hi]) = filtered {
         let f = |x: f64| rug::Float::with_val(PREC, x);
         return (
             Interval {
@@ -201,10 +203,15 @@ pub fn radius_at(
 }
 
 /// ρ(P) in f64 with certified bounds, straight from the coordinates (no
-/// exact arithmetic): `None` when any decision is beyond the filter
-/// (then [`stability_radius`] on the exact constraints decides).
+/// exact arithmetic): `None` when any decision is beyond the filter, or
+/// when its enclosure is wider than [`NARROW`] relatively (a ρ far below
+/// the size of the star, near a degeneracy: f64 gives it only to a few
+/// ulps of the coordinates); then [`stability_radius`] on the exact
+/// constraints decides, to MPFR's precision.
 pub fn stability_radius_fast(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
-    star_radius(t, v).or_else(|| general_radius(t, v))
+    star_radius(t, v)
+        .or_else(|| general_radius(t, v))
+        .filter(|([lo, hi], _)| hi - lo <= NARROW * hi)
 }
 
 /// The fast path for a node whose link is closed (not on the hull) and of
