@@ -325,7 +325,7 @@ pub fn stability_radius_bounds(t: &Triangulation, v: u32) -> Option<([f64; 2], b
     if let Some(r) = stability_radius_fast(t, v) {
         return Some(r);
     }
-    let (rho, on) = stability_radius_of(t, v)?;
+    let (rho, on) = exact_radius(t, v)?;
     let lo = rho.lo.to_f64_round(rug::float::Round::Down);
     let hi = rho.hi.to_f64_round(rug::float::Round::Up);
     Some(([lo, hi], on))
@@ -381,6 +381,11 @@ pub fn stability_radius_of(t: &Triangulation, v: u32) -> Option<(Interval, bool)
             on,
         ));
     }
+    exact_radius(t, v)
+}
+
+/// ρ(P) for vertex v from its exact constraints (`stability_radius`).
+fn exact_radius(t: &Triangulation, v: u32) -> Option<(Interval, bool)> {
     let nb = neighbourhood(t, v)?;
     Some(stability_radius(&constraints(t, &nb), &t.points().point(v)))
 }
