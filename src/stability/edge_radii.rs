@@ -23,9 +23,11 @@
 //!
 //! Error bounds: every difference of quadrilateral points is within 2m,
 //! m the largest coordinate of B, C, D relative to A, so `Bounds::new(2m,
-//! 2m)` covers the four circles; for a face, with m over b - a, c - a,
-//! `Bounds::new(2m, 2m)` covers its three lines (each vertex's two others
-//! within 2m of it).
+//! 2m)` covers the four circles' denominators; H, computed once from the
+//! face's triple seen from D, has the tighter bound of that computation's
+//! own magnitudes (`Bounds::new(α, μ)`); for a face, with m over b - a,
+//! c - a, `Bounds::new(2m, 2m)` covers its three lines (each vertex's two
+//! others within 2m of it).
 
 use super::radius::stability_radius_bounds;
 use super::star_radius::{circle_distance, extent, line, Bounds, Triple, NARROW};
@@ -120,8 +122,10 @@ fn accumulate(t: &Triangulation, faces: std::ops::Range<u32>) -> Acc {
             continue;
         }
         let [pa, pb, pc] = vs.map(|v| pts.approx(v));
+        let y1 = pa; // the face triple's first point
+        let mu = extent(pa, &[pb, pc]);
         // The orientation constraints: each vertex left of the opposite edge.
-        let m = 2.0 * extent(pa, &[pb, pc]);
+        let m = 2.0 * mu;
         let bounds = Bounds::new(m, m);
         for (v, [p, x, y]) in [
             (vs[0], [pa, pb, pc]),
@@ -160,14 +164,18 @@ fn accumulate(t: &Triangulation, faces: std::ops::Range<u32>) -> Acc {
             // radial sign of `Triple`), AB strictly locally Delaunay.
             // The face's triple starts at slot 0, a rotation of (A, B, C):
             // the same circle and orientation, so the same exact H.
+            // Its error bound from that triple's own magnitudes: |a_i| ≤ α
+            // for a = Y1 - D, |u_i|, |w_i| ≤ μ (tighter than the quadrilateral's).
             let (h, den_d) = face_circle.at(pd);
-            let certain = h > bounds.h;
+            let e_h = Bounds::new(extent(y1, &[pd]), mu).map_or(f64::INFINITY, |b| b.h);
+            let certain = h > e_h;
             if !certain {
                 for v in [a, b, c, dv] {
                     acc.per_node[v as usize] = true;
                 }
                 continue;
             }
+            let bounds = bounds.with_h(e_h);
             let dist = |den: f64| circle_distance(&bounds, h, den);
             acc.offer(dv, dist(den_d));
             acc.offer(c, dist(Triple::of(pb, pa, pd).den(pc)));

@@ -51,6 +51,12 @@ impl Bounds {
         Bounds::new(m, 2.0 * m)
     }
 
+    /// The same bounds with a tighter error bound h for H (of the one
+    /// circle computation it was derived for).
+    pub fn with_h(self, h: f64) -> Bounds {
+        Bounds { h, ..self }
+    }
+
     /// `None` unless α and μ lie in [2^-100, 2^100]: there every term of
     /// degree ≤ 6 in them is far from overflow, and an underflow (absolute
     /// error ≤ 2^-1074, carried through at most degree 3, so below 2^-700)
