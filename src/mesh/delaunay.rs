@@ -273,6 +273,40 @@ impl Triangulation {
         v.into_iter().map(|(_, i)| i).collect()
     }
 
+    /// The vertices renumbered in the memory order of their first
+    /// half-edge, points that are no vertex last (`in_memory_order`).
+    pub fn memory_renumbering(&self) -> Renumbering {
+        self.memory_renumbering_with(|_, _| {})
+    }
+
+    /// [`Triangulation::memory_renumbering`], telling `renamed` each
+    /// half-edge with a real origin and that origin's new number, in
+    /// half-edge order (the same pass: a relabelled copy of the origins
+    /// for free).
+    pub fn memory_renumbering_with(&self, mut renamed: impl FnMut(u32, u32)) -> Renumbering {
+        let n = self.points.len();
+        let mut new_id = vec![NONE; n];
+        let mut order: Vec<u32> = Vec::with_capacity(n);
+        for e in 0..3 * self.dcel.face_slots() {
+            let v = self.dcel.origin(e);
+            if v == GHOST || v == NONE {
+                continue;
+            }
+            if new_id[v as usize] == NONE {
+                new_id[v as usize] = order.len() as u32;
+                order.push(v);
+            }
+            renamed(e, new_id[v as usize]);
+        }
+        for v in 0..n as u32 {
+            if new_id[v as usize] == NONE {
+                new_id[v as usize] = order.len() as u32;
+                order.push(v);
+            }
+        }
+        Renumbering { order, new_id }
+    }
+
     /// A copy with the vertices renumbered in the memory order of their
     /// first half-edge (the insertion order: neighbouring stars next to
     /// each other), the points stored in that order, and the renumbering;
@@ -281,22 +315,7 @@ impl Triangulation {
     /// For sweeps over every vertex that read their neighbours'
     /// coordinates: by input index those reads are random.
     pub fn in_memory_order(&self) -> (Triangulation, Renumbering) {
-        let n = self.points.len();
-        let mut new_id = vec![NONE; n];
-        let mut order: Vec<u32> = Vec::with_capacity(n);
-        for e in 0..3 * self.dcel.face_slots() {
-            let v = self.dcel.origin(e);
-            if v != GHOST && v != NONE && new_id[v as usize] == NONE {
-                new_id[v as usize] = order.len() as u32;
-                order.push(v);
-            }
-        }
-        for v in 0..n as u32 {
-            if new_id[v as usize] == NONE {
-                new_id[v as usize] = order.len() as u32;
-                order.push(v);
-            }
-        }
+        let Renumbering { order, new_id } = self.memory_renumbering();
         let mut dcel = self.dcel.clone();
         dcel.relabel_vertices(&new_id);
         let key = |a: u32, b: u32| cdt::key(new_id[a as usize], new_id[b as usize]);

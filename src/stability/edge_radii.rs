@@ -29,7 +29,7 @@
 //! c - a, `Bounds::new(2m, 2m)` covers its three lines (each vertex's two
 //! others within 2m of it).
 
-use super::radius::stability_radius_bounds;
+use super::radius::{stability_radius_bounds, Radii};
 use super::star_radius::{circle_distance, extent, line, Bounds, Triple, NARROW};
 use crate::mesh::dcel::{next, prev, GHOST};
 use crate::mesh::Triangulation;
@@ -73,14 +73,53 @@ impl Acc {
     }
 }
 
+/// The triangulation as the pass reads it: vertices renumbered in the
+/// memory order of their first half-edge (`Triangulation::
+/// memory_renumbering`), each half-edge's origin under the new numbers,
+/// and the points' f64 values in the new order, so that a face's reads
+/// are near the previous face's (by input index they are random). Twins
+/// and liveness come from the triangulation itself.
+struct Local {
+    origin: Vec<u32>,
+    xy: Vec<[f64; 2]>,
+    /// Whether each point's f64 value is exact (`None`: all are).
+    exact: Option<Vec<bool>>,
+    order: Vec<u32>,
+}
+
+impl Local {
+    /// The view and the renumbering's new ids.
+    fn of(t: &Triangulation) -> (Local, Vec<u32>) {
+        let (d, pts) = (t.dcel(), t.points());
+        // GHOST and NONE stay; the renumbering fills in the rest.
+        let mut origin: Vec<u32> = (0..3 * d.face_slots()).map(|e| d.origin(e)).collect();
+        let r = t.memory_renumbering_with(|e, v| origin[e as usize] = v);
+        let local = Local {
+            origin,
+            xy: r.order.iter().map(|&v| pts.approx(v)).collect(),
+            exact: (!pts.all_fast()).then(|| r.order.iter().map(|&v| pts.is_f64(v)).collect()),
+            order: r.order,
+        };
+        (local, r.new_id)
+    }
+
+    #[inline]
+    fn is_f64(&self, v: u32) -> bool {
+        self.exact.as_ref().is_none_or(|x| x[v as usize])
+    }
+}
+
 /// How many faces ahead the far reads are asked for.
 const AHEAD: u32 = 8;
 
 /// The constraints carried by faces `faces` and their edges.
-fn accumulate(t: &Triangulation, faces: std::ops::Range<u32>) -> Acc {
-    let (d, pts) = (t.dcel(), t.points());
+fn accumulate(t: &Triangulation, local: &Local, faces: std::ops::Range<u32>) -> Acc {
+    let d = t.dcel();
+    let origin = |e: u32| local.origin[e as usize];
+    let dest = |e: u32| origin(next(e));
+    let xy = |v: u32| local.xy[v as usize];
     let mut acc = Acc::new(t.num_points());
-    let all_f64 = pts.all_fast();
+    let all_f64 = local.exact.is_none();
     let end = faces.end;
     for f in faces {
         // The far reads of an edge are its twin's face and the point across
@@ -88,27 +127,32 @@ fn accumulate(t: &Triangulation, faces: std::ops::Range<u32>) -> Acc {
         // a little later, when those twins have arrived.
         let (g, h) = (f + 2 * AHEAD, f + AHEAD);
         if g < end && d.is_live(g) {
-            (3 * g..3 * g + 3).for_each(|e| d.prefetch(prev(d.twin(e))));
+            for e in 3 * g..3 * g + 3 {
+                if let Some(o) = local.origin.get(prev(d.twin(e)) as usize) {
+                    crate::exact::prefetch(o);
+                }
+            }
         }
         if h < end && d.is_live(h) {
             for e in 3 * h..3 * h + 3 {
-                let across = d.origin(prev(d.twin(e)));
+                let across = origin(prev(d.twin(e)));
                 if across != GHOST {
-                    pts.prefetch(across);
+                    crate::exact::prefetch(&local.xy[across as usize]);
                 }
             }
         }
         if !d.is_live(f) {
             continue;
         }
-        if d.is_ghost_face(f) {
+        let vs = [3 * f, 3 * f + 1, 3 * f + 2].map(origin);
+        if vs.contains(&GHOST) {
             // Outside hull edge x → y (a slot holds the ghost): x and y are
             // hull nodes, the vertex across x y in the real face has a
             // hull-edge constraint.
             for e in 3 * f..3 * f + 3 {
-                let (x, y) = (d.origin(e), d.dest(e));
+                let (x, y) = (origin(e), dest(e));
                 if x != GHOST && y != GHOST {
-                    let across = d.origin(prev(d.twin(e)));
+                    let across = origin(prev(d.twin(e)));
                     for v in [x, y, across] {
                         acc.per_node[v as usize] = true;
                     }
@@ -116,12 +160,11 @@ fn accumulate(t: &Triangulation, faces: std::ops::Range<u32>) -> Acc {
             }
             continue;
         }
-        let vs = d.face_vertices(f);
-        if !all_f64 && !vs.iter().all(|&v| pts.is_f64(v)) {
+        if !all_f64 && !vs.iter().all(|&v| local.is_f64(v)) {
             vs.iter().for_each(|&v| acc.per_node[v as usize] = true);
             continue;
         }
-        let [pa, pb, pc] = vs.map(|v| pts.approx(v));
+        let [pa, pb, pc] = vs.map(xy);
         let y1 = pa; // the face triple's first point
         let mu = extent(pa, &[pb, pc]);
         // The orientation constraints: each vertex left of the opposite edge.
@@ -140,19 +183,19 @@ fn accumulate(t: &Triangulation, faces: std::ops::Range<u32>) -> Acc {
             if e > tw {
                 continue; // the twin's face carries it
             }
-            let dv = d.origin(prev(tw));
+            let dv = origin(prev(tw));
             if dv == GHOST {
                 continue; // a hull edge, marked from its ghost face
             }
-            let (a, b, c) = (d.origin(e), d.dest(e), d.origin(prev(e)));
-            if !all_f64 && !pts.is_f64(dv) {
+            let (a, b, c) = (origin(e), dest(e), origin(prev(e)));
+            if !all_f64 && !local.is_f64(dv) {
                 for v in [a, b, c, dv] {
                     acc.per_node[v as usize] = true;
                 }
                 continue;
             }
-            let (pa, pb, pc, pd) = (pts.approx(a), pts.approx(b), pts.approx(c), pts.approx(dv));
-            debug_assert_eq!(d.origin(next(tw)), a);
+            let (pa, pb, pc, pd) = (xy(a), xy(b), xy(c), xy(dv));
+            debug_assert_eq!(origin(next(tw)), a);
             let m = 2.0 * extent(pa, &[pb, pc, pd]);
             let Some(bounds) = Bounds::new(m, m) else {
                 for v in [a, b, c, dv] {
@@ -187,33 +230,38 @@ fn accumulate(t: &Triangulation, faces: std::ops::Range<u32>) -> Acc {
 }
 
 /// ρ of every point of `t` as certified f64 bounds (and whether P is on
-/// the boundary), by vertex id; `None` for a point that is no vertex. Faces
-/// are split into one run per thread of the current rayon pool.
-pub fn edge_radii(t: &Triangulation) -> Vec<Option<([f64; 2], bool)>> {
+/// the boundary), stored by the vertex numbering of
+/// `Triangulation::memory_renumbering` (`Radii::of` looks one up by input
+/// index); `None` for a point that is no vertex. Faces are split into one
+/// run per thread of the current rayon pool.
+pub fn edge_radii(t: &Triangulation) -> Radii {
     use rayon::prelude::*;
+    let (local, new_id) = Local::of(t);
     let slots = t.dcel().face_slots();
     let runs = rayon::current_num_threads().max(1) as u32;
     let step = slots.div_ceil(runs);
     let acc = (0..runs)
         .into_par_iter()
-        .map(|r| accumulate(t, r * step..((r + 1) * step).min(slots)))
+        .map(|r| accumulate(t, &local, r * step..((r + 1) * step).min(slots)))
         .reduce_with(Acc::merge)
         .unwrap_or_else(|| Acc::new(t.num_points()));
-    (0..t.num_points() as u32)
+    let values = (0..t.num_points())
         .into_par_iter()
-        .map(|v| {
+        .map(|k| {
+            let v = local.order[k];
             if !t.is_vertex(v) {
                 return None;
             }
-            let (lo, hi) = (acc.lo[v as usize], acc.hi[v as usize]);
+            let (lo, hi) = (acc.lo[k], acc.hi[k]);
             let narrow = hi - lo <= NARROW * hi; // false for ∞ - ∞
-            if acc.per_node[v as usize] || !narrow {
+            if acc.per_node[k] || !narrow {
                 stability_radius_bounds(t, v)
             } else {
                 Some(([lo, hi], false))
             }
         })
-        .collect()
+        .collect();
+    Radii { values, new_id }
 }
 
 #[cfg(test)]
@@ -254,14 +302,16 @@ mod tests {
         ] {
             let t = Triangulation::new(PointSet::from_f64(&points).unwrap()).unwrap();
             let n = t.num_points();
-            let acc = accumulate(&t, 0..t.dcel().face_slots());
+            let (local, new_id) = Local::of(&t);
+            let acc = accumulate(&t, &local, 0..t.dcel().face_slots());
             let (mut decided, mut enclosed) = (0, 0);
             for v in 0..n as u32 {
                 let nb = neighbourhood(&t, v).unwrap();
                 let (exact, on) = stability_radius(&constraints(&t, &nb), &t.points().point(v));
                 let [elo, ehi] = exact.to_f64_pair();
-                let (lo, hi) = (acc.lo[v as usize], acc.hi[v as usize]);
-                if acc.per_node[v as usize] {
+                let k = new_id[v as usize] as usize;
+                let (lo, hi) = (acc.lo[k], acc.hi[k]);
+                if acc.per_node[k] {
                     continue;
                 }
                 assert!(!on, "{name} node {v}: on the boundary, yet decided");

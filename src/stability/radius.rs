@@ -333,23 +333,20 @@ pub fn stability_radius_bounds(t: &Triangulation, v: u32) -> Option<([f64; 2], b
 
 /// ρ of every point as certified f64 bounds (and whether P is on the
 /// boundary), looked up by input index (`Radii::of`): one pass over the
-/// edges (`edge_radii`), on a copy of the triangulation in memory order
-/// (`Triangulation::in_memory_order`), so that a face's points are read
+/// edges (`edge_radii`) through the vertices renumbered in memory order
+/// (`Triangulation::memory_renumbering`), so that a face's points are read
 /// from memory near the previous face's, on the current rayon pool.
 pub fn stability_radii(t: &Triangulation) -> Radii {
-    let (local, renumbering) = t.in_memory_order();
-    Radii {
-        values: super::edge_radii::edge_radii(&local),
-        new_id: renumbering.new_id,
-    }
+    super::edge_radii::edge_radii(t)
 }
 
 /// The stability radius of every point, stored in the memory order they
 /// were computed in (writing them back by input index would be a random
 /// write per point, a tenth of the cost at 10⁶ points).
 pub struct Radii {
-    values: Vec<Option<([f64; 2], bool)>>,
-    new_id: Vec<u32>,
+    pub(super) values: Vec<Option<([f64; 2], bool)>>,
+    /// Input index → position in `values`.
+    pub(super) new_id: Vec<u32>,
 }
 
 impl Radii {
