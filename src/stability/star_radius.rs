@@ -12,7 +12,9 @@
 //! γ_n < 2^-48; [`GAMMA`] = 2^-46 leaves a factor 4 for the rounding of the
 //! bounds themselves and for the computed magnitudes standing in for the
 //! exact ones (within 1 + u). Underflow and overflow are kept out of the
-//! model by [`Bounds::of`].
+//! model by [`Bounds::new`]. The same pieces serve the edge pass over all
+//! nodes (`edge_radii`), with bounds from each computation's own
+//! magnitudes.
 
 /// Unit roundoff of f64, 2^-53.
 const U: f64 = f64::EPSILON / 2.0;
