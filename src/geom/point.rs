@@ -272,14 +272,6 @@ impl PointSet {
         self.approx[i as usize]
     }
 
-    /// A hint that point i's approximation will be read soon.
-    #[inline]
-    pub fn prefetch(&self, i: u32) {
-        if let Some(p) = self.approx.get(i as usize) {
-            crate::exact::prefetch(p);
-        }
-    }
-
     pub fn approx_all(&self) -> &[[f64; 2]] {
         &self.approx
     }

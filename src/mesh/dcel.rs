@@ -70,15 +70,6 @@ impl Dcel {
         self.he[e as usize][0]
     }
 
-    /// A hint to the processor that half-edge e will be read soon (no
-    /// effect on the result; a no-op off x86-64).
-    #[inline]
-    pub fn prefetch(&self, e: u32) {
-        if let Some(slot) = self.he.get(e as usize) {
-            crate::exact::prefetch(slot);
-        }
-    }
-
     #[inline]
     pub fn dest(&self, e: u32) -> u32 {
         self.he[next(e) as usize][0]
