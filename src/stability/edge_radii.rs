@@ -59,8 +59,14 @@ impl Acc {
                 self.lo[v] = self.lo[v].min(l);
                 self.hi[v] = self.hi[v].min(h);
             }
-            None => self.per_node[v] = true,
+            None => self.per_node[v] = true, // as `defer`
         }
+    }
+
+    /// Leaves these vertices to the per-node path.
+    #[inline]
+    fn defer(&mut self, vs: &[u32]) {
+        vs.iter().for_each(|&v| self.per_node[v as usize] = true);
     }
 
     fn merge(mut self, other: Acc) -> Acc {
@@ -152,16 +158,13 @@ fn accumulate(t: &Triangulation, local: &Local, faces: std::ops::Range<u32>) -> 
             for e in 3 * f..3 * f + 3 {
                 let (x, y) = (origin(e), dest(e));
                 if x != GHOST && y != GHOST {
-                    let across = origin(prev(d.twin(e)));
-                    for v in [x, y, across] {
-                        acc.per_node[v as usize] = true;
-                    }
+                    acc.defer(&[x, y, origin(prev(d.twin(e)))]);
                 }
             }
             continue;
         }
         if !all_f64 && !vs.iter().all(|&v| local.is_f64(v)) {
-            vs.iter().for_each(|&v| acc.per_node[v as usize] = true);
+            acc.defer(&vs);
             continue;
         }
         let [pa, pb, pc] = vs.map(xy);
@@ -189,18 +192,14 @@ fn accumulate(t: &Triangulation, local: &Local, faces: std::ops::Range<u32>) -> 
             }
             let (a, b, c) = (origin(e), dest(e), origin(prev(e)));
             if !all_f64 && !local.is_f64(dv) {
-                for v in [a, b, c, dv] {
-                    acc.per_node[v as usize] = true;
-                }
+                acc.defer(&[a, b, c, dv]);
                 continue;
             }
             let (pa, pb, pc, pd) = (xy(a), xy(b), xy(c), xy(dv));
             debug_assert_eq!(origin(next(tw)), a);
             let m = 2.0 * extent(pa, &[pb, pc, pd]);
             let Some(bounds) = Bounds::new(m, m) else {
-                for v in [a, b, c, dv] {
-                    acc.per_node[v as usize] = true;
-                }
+                acc.defer(&[a, b, c, dv]);
                 continue;
             };
             // D strictly outside the circle of (A, B, C): H > 0 (the
@@ -213,9 +212,7 @@ fn accumulate(t: &Triangulation, local: &Local, faces: std::ops::Range<u32>) -> 
             let e_h = Bounds::new(extent(y1, &[pd]), mu).map_or(f64::INFINITY, |b| b.h);
             let certain = h > e_h;
             if !certain {
-                for v in [a, b, c, dv] {
-                    acc.per_node[v as usize] = true;
-                }
+                acc.defer(&[a, b, c, dv]);
                 continue;
             }
             let bounds = bounds.with_h(e_h);
