@@ -473,6 +473,46 @@ impl<K: KnownPoints> Clipper<'_, K> {
         (s != Sign::Zero).then_some(s)
     }
 
+    /// The common points of curves g and c, with their vertex keys (roots
+    /// numbered as by `meet(g, c)`). A known point on both is one of them
+    /// by definition; two such points are both (two different curves meet
+    /// in at most two points, and cross at each), and one leaves the other
+    /// to `meet_again` (no square root). `None` when undecided.
+    fn common_points(&self, g: usize, c: usize) -> Option<([(VertexKey, [Ef; 2]); 2], usize)> {
+        let (gc, cc) = (&self.curves[g], &self.curves[c]);
+        let meet = |r: u8| VertexKey::Meet {
+            first: g as u32,
+            second: c as u32,
+            root: r,
+        };
+        let (mut shared, mut ns) = ([0u32; 2], 0);
+        for &id in gc.known_ids().iter().filter(|&&id| cc.knows(id)) {
+            *shared.get_mut(ns)? = id;
+            ns += 1;
+        }
+        let known = |id: u32| (VertexKey::Known(id), self.known.point(id));
+        match ns {
+            0 => match gc.g.meet(&cc.g) {
+                ApproxMeet::Disjoint => Some(([(meet(0), [Ef::exact(0.0); 2]); 2], 0)),
+                ApproxMeet::Unknown => None,
+                ApproxMeet::Points(pts, n) => Some(([(meet(0), pts[0]), (meet(1), pts[1])], n)),
+            },
+            1 => {
+                let k = known(shared[0]);
+                if gc.shape == Sign::Zero && cc.shape == Sign::Zero {
+                    // Two different lines through k meet only there.
+                    return gc.g.differs_from(&cc.g).then_some(([k; 2], 1));
+                }
+                let (z, r) = gc.g.meet_again(&cc.g, &k.1)?;
+                Some(([k, (meet(r), z)], 2))
+            }
+            _ => {
+                let (k1, k2) = (known(shared[0]), known(shared[1]));
+                (apart(&k1.1, &k2.1) && gc.g.differs_from(&cc.g)).then_some(([k1, k2], 2))
+            }
+        }
+    }
+
     /// The interior crossings of curve g with piece p (at most two), in
     /// travel order.
     fn crossings(&self, g: usize, p: &ClipPiece) -> Option<Crossings> {
@@ -482,30 +522,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
         if gc.misses(&p.bbox) {
             return Some(out);
         }
-        let (pts, n) = match gc.g.meet(&cc.g) {
-            ApproxMeet::Disjoint => return Some(out),
-            ApproxMeet::Unknown => return None,
-            ApproxMeet::Points(pts, n) => (pts, n),
-        };
-        let meet = |r: u8| VertexKey::Meet {
-            first: g as u32,
-            second: c as u32,
-            root: r,
-        };
-        let mut keys = [(meet(0), pts[0]), (meet(1), pts[1])];
-        // A shared known point is one root: the only one it cannot be
-        // told apart from.
-        for &id in gc.known_ids().iter().filter(|&&id| cc.knows(id)) {
-            let k = self.known.point(id);
-            let mut near = (0..n).filter(|&r| !apart(&keys[r].1, &k));
-            let (Some(r), None) = (near.next(), near.next()) else {
-                return None;
-            };
-            if matches!(keys[r].0, VertexKey::Known(_)) {
-                return None;
-            }
-            keys[r] = (VertexKey::Known(id), k);
-        }
+        let (keys, n) = self.common_points(g, c)?;
         let (u, w) = (
             &self.vertices[p.from as usize],
             &self.vertices[p.to as usize],

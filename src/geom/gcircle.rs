@@ -669,34 +669,87 @@ impl ApproxCircle {
         self.a.v == 0.0 && self.a.e == 0.0
     }
 
-    /// The filtered version of [`GCircle::intersect`] (same formulas).
-    pub fn meet(&self, o: &ApproxCircle) -> ApproxMeet {
-        let (circle, line) = match (self.is_line(), o.is_line()) {
-            (true, true) => {
-                let det = self.bx * o.by - self.by * o.bx;
-                let (Some(x), Some(y)) = (
-                    (o.c * self.by - self.c * o.by).div(det),
-                    (self.c * o.bx - o.c * self.bx).div(det),
-                ) else {
-                    return if det.sign() == Some(Sign::Zero) {
-                        ApproxMeet::Disjoint
-                    } else {
-                        ApproxMeet::Unknown
-                    };
-                };
-                return ApproxMeet::Points([[x, y]; 2], 1);
-            }
-            (false, true) => (self, *o),
-            (true, false) => (o, *self),
-            (false, false) => (
-                self,
+    /// The circle and the line of [`ApproxCircle::meet`]: the common
+    /// points of two curves are those of `circle` with `line` (for two
+    /// circles the radical line o.a·self - self.a·o); `None` for two lines.
+    fn circle_and_line(&self, o: &ApproxCircle) -> Option<(ApproxCircle, ApproxCircle)> {
+        match (self.is_line(), o.is_line()) {
+            (true, true) => None,
+            (false, true) => Some((*self, *o)),
+            (true, false) => Some((*o, *self)),
+            (false, false) => Some((
+                *self,
                 ApproxCircle {
                     a: Ef::exact(0.0),
                     bx: o.a * self.bx - self.a * o.bx,
                     by: o.a * self.by - self.a * o.by,
                     c: o.a * self.c - self.a * o.c,
                 },
-            ),
+            )),
+        }
+    }
+
+    /// The second common point of two curves that both pass through k
+    /// (exactly: a known input point), and its root number in
+    /// [`ApproxCircle::meet`] and `GCircle::intersect`, without a square
+    /// root. `None` for two lines, and where the filter cannot tell the
+    /// curves are not tangent at k (or not the same curve).
+    ///
+    /// Both points lie on `line` (see `circle_and_line`), k + s·dir with
+    /// dir = (-l_y, l_x) the direction `meet` uses. On the circle,
+    /// c(k + s·dir) = c(k) + s ∇c(k)·dir + s² a|dir|², and c(k) = 0: the
+    /// roots are s = 0 (k) and s = -∇c(k)·dir / (a|dir|²) (the other point).
+    /// `meet` numbers its roots by t = (-B ± √D)/(2A), A = a|dir|², root 0
+    /// first: root 0 has the larger t·sign(a), so the other point is root
+    /// 0 iff s·sign(a) > 0, i.e. iff ∇c(k)·dir < 0. A zero ∇c(k)·dir is a
+    /// tangency at k (one double root); a zero dir, the same circle twice.
+    pub fn meet_again(&self, o: &ApproxCircle, k: &[Ef; 2]) -> Option<([Ef; 2], u8)> {
+        let (circle, line) = self.circle_and_line(o)?;
+        let dir = [-line.by, line.bx];
+        let two_a = Ef::exact(2.0) * circle.a;
+        let grad = [two_a * k[0] + circle.bx, two_a * k[1] + circle.by];
+        let slope = grad[0] * dir[0] + grad[1] * dir[1];
+        let root = match slope.sign()? {
+            Sign::Negative => 0,
+            Sign::Positive => 1,
+            Sign::Zero => return None,
+        };
+        let big_a = circle.a * (dir[0].square() + dir[1].square());
+        let s = (-slope).div(big_a)?;
+        Some(([k[0] + s * dir[0], k[1] + s * dir[1]], root))
+    }
+
+    /// Whether two curves with a common point are certainly different
+    /// (not one curve at two scales): for two circles, a radical line with
+    /// a certainly non-zero normal (through a common point, a zero normal
+    /// means the same circle); for two lines, a certainly non-zero
+    /// determinant of their normals. A circle and a line always differ.
+    pub fn differs_from(&self, o: &ApproxCircle) -> bool {
+        let nonzero = |x: Ef| x.sign().is_some_and(|s| s != Sign::Zero);
+        match (self.is_line(), o.is_line()) {
+            (true, true) => nonzero(self.bx * o.by - self.by * o.bx),
+            (false, false) => self
+                .circle_and_line(o)
+                .is_some_and(|(_, l)| nonzero(l.bx) || nonzero(l.by)),
+            _ => true,
+        }
+    }
+
+    /// The filtered version of [`GCircle::intersect`] (same formulas).
+    pub fn meet(&self, o: &ApproxCircle) -> ApproxMeet {
+        let Some((circle, line)) = self.circle_and_line(o) else {
+            let det = self.bx * o.by - self.by * o.bx;
+            let (Some(x), Some(y)) = (
+                (o.c * self.by - self.c * o.by).div(det),
+                (self.c * o.bx - o.c * self.bx).div(det),
+            ) else {
+                return if det.sign() == Some(Sign::Zero) {
+                    ApproxMeet::Disjoint
+                } else {
+                    ApproxMeet::Unknown
+                };
+            };
+            return ApproxMeet::Points([[x, y]; 2], 1);
         };
         let u2 = line.bx.square() + line.by.square();
         let (Some(q0x), Some(q0y)) = ((-(line.c * line.bx)).div(u2), (-(line.c * line.by)).div(u2))
@@ -921,6 +974,71 @@ mod tests {
         assert_eq!(g.sign_at(&p(5, 1)), Sign::Positive);
         assert_eq!(g.sign_at(&p(5, -1)), Sign::Negative);
         assert_eq!(g.sign_at(&p(-3, 0)), Sign::Zero);
+    }
+
+    /// `meet_again` against `intersect`: for curves through a common point
+    /// k (two circles, a circle and a line, either first), the root it names
+    /// is the exact common point other than k, inside its enclosure.
+    #[test]
+    fn the_second_common_point_is_the_named_exact_root() {
+        use crate::geom::approx::bounds;
+        use crate::mesh::order::SplitMix64;
+        let mut rng = SplitMix64(5);
+        let (mut checked, mut undecided) = (0, 0);
+        for n in 0..600 {
+            let mut q = || [rng.next_f64() * 4.0 - 2.0, rng.next_f64() * 4.0 - 2.0];
+            let (k, a, b, c, d) = (q(), q(), q(), q(), q());
+            let circle = |p| GCircle::incircle_of_f64(p);
+            let (Some(g1), Some(g2)) = (
+                circle([k, a, b]),
+                if n % 3 == 2 {
+                    GCircle::orient_of_f64([k, c])
+                } else {
+                    circle([c, k, d])
+                },
+            ) else {
+                continue;
+            };
+            let (g1, g2) = if n % 2 == 0 { (g1, g2) } else { (g2, g1) };
+            let (a1, a2) = (ApproxCircle::of(&g1), ApproxCircle::of(&g2));
+            let kz = [Ef::exact(k[0]), Ef::exact(k[1])];
+            assert!(a1.differs_from(&a2));
+            let Some((z, r)) = a1.meet_again(&a2, &kz) else {
+                undecided += 1;
+                continue;
+            };
+            let kp = RootPoint::rational(
+                Rational::from_f64(k[0]).unwrap(),
+                Rational::from_f64(k[1]).unwrap(),
+            );
+            let roots = g1.intersect(&g2);
+            assert_eq!(roots.len(), 2, "pair {n}");
+            assert!(
+                roots[1 - r as usize].same(&kp),
+                "pair {n}: k is root {}",
+                1 - r
+            );
+            let other = &roots[r as usize];
+            assert!(!other.same(&kp), "pair {n}");
+            for (x, e) in [(&other.x, z[0]), (&other.y, z[1])] {
+                let [lo, hi] = bounds(e);
+                let rat = |v: f64| Rational::from_f64(v).unwrap();
+                assert!(x.cmp_rational(&rat(lo)).is_ge() && x.cmp_rational(&rat(hi)).is_le());
+            }
+            checked += 1;
+        }
+        assert!(checked > 500 && undecided < 5, "{checked} {undecided}");
+        // One circle at two scales is not two curves.
+        let g = GCircle::incircle_of_f64([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]).unwrap();
+        let twice = GCircle {
+            a: Integer::from(&g.a * 2u32),
+            bx: Integer::from(&g.bx * 2u32),
+            by: Integer::from(&g.by * 2u32),
+            c: Integer::from(&g.c * 2u32),
+        };
+        let (a1, a2) = (ApproxCircle::of(&g), ApproxCircle::of(&twice));
+        assert!(!a1.differs_from(&a2));
+        assert_eq!(a1.meet_again(&a2, &[Ef::exact(0.0); 2]), None);
     }
 
     #[test]
