@@ -335,7 +335,8 @@ struct Clipper<'a, K: KnownPoints> {
 
 const NONE: u32 = u32::MAX;
 
-/// Up to two crossings of a curve with a piece: vertex key and point.
+/// Up to two common points of two curves, or crossings of a curve with a
+/// piece: vertex key and point.
 struct Crossings {
     at: [(VertexKey, [Ef; 2]); 2],
     n: usize,
@@ -478,7 +479,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
     /// by definition; two such points are both (two different curves meet
     /// in at most two points, and cross at each), and one leaves the other
     /// to `meet_again` (no square root). `None` when undecided.
-    fn common_points(&self, g: usize, c: usize) -> Option<([(VertexKey, [Ef; 2]); 2], usize)> {
+    fn common_points(&self, g: usize, c: usize) -> Option<Crossings> {
         let (gc, cc) = (&self.curves[g], &self.curves[c]);
         let meet = |r: u8| VertexKey::Meet {
             first: g as u32,
@@ -493,22 +494,32 @@ impl<K: KnownPoints> Clipper<'_, K> {
         let known = |id: u32| (VertexKey::Known(id), self.known.point(id));
         match ns {
             0 => match gc.g.meet(&cc.g) {
-                ApproxMeet::Disjoint => Some(([(meet(0), [Ef::exact(0.0); 2]); 2], 0)),
+                ApproxMeet::Disjoint => Some(Crossings::default()),
                 ApproxMeet::Unknown => None,
-                ApproxMeet::Points(pts, n) => Some(([(meet(0), pts[0]), (meet(1), pts[1])], n)),
+                ApproxMeet::Points(pts, n) => Some(Crossings {
+                    at: [(meet(0), pts[0]), (meet(1), pts[1])],
+                    n,
+                }),
             },
             1 => {
                 let k = known(shared[0]);
                 if gc.shape == Sign::Zero && cc.shape == Sign::Zero {
                     // Two different lines through k meet only there.
-                    return gc.g.differs_from(&cc.g).then_some(([k; 2], 1));
+                    return gc
+                        .g
+                        .differs_from(&cc.g)
+                        .then_some(Crossings { at: [k; 2], n: 1 });
                 }
                 let (z, r) = gc.g.meet_again(&cc.g, &k.1)?;
-                Some(([k, (meet(r), z)], 2))
+                Some(Crossings {
+                    at: [k, (meet(r), z)],
+                    n: 2,
+                })
             }
             _ => {
                 let (k1, k2) = (known(shared[0]), known(shared[1]));
-                (apart(&k1.1, &k2.1) && gc.g.differs_from(&cc.g)).then_some(([k1, k2], 2))
+                (apart(&k1.1, &k2.1) && gc.g.differs_from(&cc.g))
+                    .then_some(Crossings { at: [k1, k2], n: 2 })
             }
         }
     }
@@ -522,12 +533,12 @@ impl<K: KnownPoints> Clipper<'_, K> {
         if gc.misses(&p.bbox) {
             return Some(out);
         }
-        let (keys, n) = self.common_points(g, c)?;
+        let common = self.common_points(g, c)?;
         let (u, w) = (
             &self.vertices[p.from as usize],
             &self.vertices[p.to as usize],
         );
-        for &(key, z) in &keys[..n] {
+        for &(key, z) in &common.at[..common.n] {
             if key == u.key || key == w.key {
                 continue; // an end of the piece, on g: seen as a vertex event
             }
