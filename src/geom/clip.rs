@@ -147,15 +147,19 @@ impl ClipCurve {
             let (ku, kz, kw) = (key(u), key(z), key(w));
             return Some(positive(kz - ku)? && positive(kw - kz)?);
         }
-        let rel = |p: &[Ef; 2]| [p[0] - self.centre[0], p[1] - self.centre[1]];
-        let (cu, cz, cw) = (rel(u), rel(z), rel(w));
-        // A disc is travelled counter-clockwise round its centre, a
-        // complement clockwise.
-        if self.shape == Sign::Negative {
-            ccw_between(&cu, &cz, &cw)
+        // The chord u → w cuts the circle in two arcs: the one travelled
+        // counter-clockwise from u to w lies to the right of the chord, so
+        // for z on the circle (≠ u, w) the test is the sign of
+        // (w - u) × (z - u): negative for a disc (travelled counter-
+        // clockwise), positive for a complement (clockwise). No centre, so
+        // no loss for a nearly straight circle.
+        let turn = cross(&[w[0] - u[0], w[1] - u[1]], &[z[0] - u[0], z[1] - u[1]]);
+        let right = positive(-turn)?;
+        Some(if self.shape == Sign::Negative {
+            right
         } else {
-            ccw_between(&cw, &cz, &cu)
-        }
+            !right
+        })
     }
 
     /// Whether the curve certainly misses the closed box: a line with every
