@@ -184,7 +184,8 @@ impl Mul for Ef {
     #[inline]
     fn mul(self, o: Ef) -> Ef {
         let v = self.v * o.v;
-        let e = self.v.abs() * o.e + o.v.abs() * self.e + self.e * o.e + U * v.abs() + 4.0 * ETA;
+        // |a|eB + |b|eA + eA eB, with one product fewer.
+        let e = (self.v.abs() + self.e) * o.e + o.v.abs() * self.e + U * v.abs() + 4.0 * ETA;
         Ef { v, e }
     }
 }

@@ -162,23 +162,28 @@ impl ClipCurve {
         })
     }
 
-    /// Whether the curve certainly misses the closed box: a line with every
-    /// corner strictly on one side; a circle whose centre is farther from
+    /// Whether the curve certainly misses the closed box: a line with the
+    /// whole box strictly on one side; a circle whose centre is farther from
     /// the box than the radius, or whose disc holds the whole box (the
     /// farthest point of the box nearer than the radius). Bounds are
     /// rounded outwards at every step.
     fn misses(&self, b: &[f64; 4]) -> bool {
         if self.shape == Sign::Zero {
+            // g = β·q + γ varies over the box by at most |β_x|h_x + |β_y|h_y
+            // round any point m of it (h: the largest offsets from m), so
+            // it keeps one sign there when |g(m)| is larger. m is any f64
+            // point (the computed midpoint); each offset is rounded up by
+            // a relative 4u, the sum by 8u, |g(m)|'s lower end down by 2u.
             let (bx, by, c) = (self.g.bx, self.g.by, self.g.c);
-            let at = |x: f64, y: f64| (bx * Ef::exact(x) + by * Ef::exact(y) + c).sign();
-            let first = at(b[0], b[1]);
-            let same = |s: Sign| {
-                first == Some(s)
-                    && at(b[2], b[1]) == Some(s)
-                    && at(b[2], b[3]) == Some(s)
-                    && at(b[0], b[3]) == Some(s)
-            };
-            return same(Sign::Positive) || same(Sign::Negative);
+            let (mx, my) = (0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]));
+            let up = 1.0 + 4.0 * U;
+            let (hx, hy) = (
+                (mx - b[0]).max(b[2] - mx) * up,
+                (my - b[1]).max(b[3] - my) * up,
+            );
+            let at = bx * Ef::exact(mx) + by * Ef::exact(my) + c;
+            let spread = ((bx.v.abs() + bx.e) * hx + (by.v.abs() + by.e) * hy) * (1.0 + 8.0 * U);
+            return (at.v.abs() - at.radius()) * (1.0 - 2.0 * U) > spread + ETA_BOX;
         }
         // Every quantity below is a sum of non-negative terms, each one
         // rounding of an exact difference of f64 numbers squared: within a
@@ -939,6 +944,58 @@ mod tests {
 
     fn at(p: [f64; 2]) -> [Ef; 2] {
         [Ef::exact(p[0]), Ef::exact(p[1])]
+    }
+
+    /// A line said to miss a box has its four corners strictly on one side
+    /// (exact signs); one well clear of a box is said to miss it.
+    #[test]
+    fn a_line_misses_a_box_only_when_every_corner_is_on_one_side() {
+        use crate::geom::gcircle::GCircle;
+        use crate::geom::Point;
+        use crate::mesh::order::SplitMix64;
+        let mut rng = SplitMix64(11);
+        let (mut missed, mut clear) = (0, 0);
+        for n in 0..3000 {
+            let scale = [1e-7, 1.0, 3e4][n % 3];
+            let mut q = || [rng.next_f64() * scale, rng.next_f64() * scale];
+            let (p, r, c1, c2) = (q(), q(), q(), q());
+            let Some(g) = GCircle::orient_of_f64([p, r]) else {
+                continue;
+            };
+            let line = ClipCurve::new(ApproxCircle::of(&g), Sign::Zero, &[]).unwrap();
+            let b = [
+                c1[0].min(c2[0]),
+                c1[1].min(c2[1]),
+                c1[0].max(c2[0]),
+                c1[1].max(c2[1]),
+            ];
+            let sign = |x: f64, y: f64| g.sign_at(&Point::from_f64(x, y).unwrap());
+            let corners = [
+                sign(b[0], b[1]),
+                sign(b[2], b[1]),
+                sign(b[2], b[3]),
+                sign(b[0], b[3]),
+            ];
+            let one_side = corners.iter().all(|&s| s == corners[0] && s != Sign::Zero);
+            if line.misses(&b) {
+                assert!(one_side, "line {n}: {corners:?}");
+                missed += 1;
+            }
+            // Clear of the box by more than a millionth of its size.
+            let gap = |x: f64, y: f64| (r[0] - p[0]) * (y - p[1]) - (r[1] - p[1]) * (x - p[0]);
+            let vals = [
+                gap(b[0], b[1]),
+                gap(b[2], b[1]),
+                gap(b[2], b[3]),
+                gap(b[0], b[3]),
+            ];
+            let tiny = 1e-6 * scale * scale;
+            if vals.iter().all(|&v| v > tiny) || vals.iter().all(|&v| v < -tiny) {
+                assert!(line.misses(&b), "line {n}: {vals:?}");
+                clear += 1;
+            }
+        }
+        assert!(missed > 500 && clear > 500, "{missed} {clear}");
     }
 
     #[test]

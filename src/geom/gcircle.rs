@@ -728,9 +728,10 @@ impl ApproxCircle {
         let nonzero = |x: Ef| x.sign().is_some_and(|s| s != Sign::Zero);
         match (self.is_line(), o.is_line()) {
             (true, true) => nonzero(self.bx * o.by - self.by * o.bx),
-            (false, false) => self
-                .circle_and_line(o)
-                .is_some_and(|(_, l)| nonzero(l.bx) || nonzero(l.by)),
+            // The normal of the radical line, one coordinate at a time.
+            (false, false) => {
+                nonzero(o.a * self.bx - self.a * o.bx) || nonzero(o.a * self.by - self.a * o.by)
+            }
             _ => true,
         }
     }
