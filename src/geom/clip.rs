@@ -244,18 +244,20 @@ fn dot(a: &[Ef; 2], b: &[Ef; 2]) -> Ef {
     a[0] * b[0] + a[1] * b[1]
 }
 
-/// Whether direction z lies strictly inside the open counter-clockwise
-/// sector from direction a to direction b; `None` if undecided or if a and
-/// b point the same way.
-fn ccw_between(a: &[Ef; 2], z: &[Ef; 2], b: &[Ef; 2]) -> Option<bool> {
+/// Whether direction z, and whether direction -z, lies strictly inside the
+/// open counter-clockwise sector from direction a to direction b; `None` if
+/// undecided, if z is along a or b, or if a and b point the same way. For
+/// -z both crosses a × z and z × b change sign: one set of products serves
+/// both.
+fn ccw_between_both(a: &[Ef; 2], z: &[Ef; 2], b: &[Ef; 2]) -> Option<(bool, bool)> {
     let (az, zb) = (positive(cross(a, z))?, positive(cross(z, b))?);
     match cross(a, b).sign()? {
-        Sign::Positive => Some(az && zb),
-        Sign::Negative => Some(az || zb),
+        Sign::Positive => Some((az && zb, !az && !zb)),
+        Sign::Negative => Some((az || zb, !az || !zb)),
         // Opposite directions: the sector is the half-plane left of a.
         Sign::Zero => positive(-dot(a, b))
             .filter(|&opposite| opposite)
-            .map(|_| az),
+            .map(|_| (az, !az)),
     }
 }
 
@@ -566,23 +568,24 @@ impl<K: KnownPoints> Clipper<'_, K> {
     }
 
     /// Whether the tangent of g at boundary vertex v (on g) points into the
-    /// region, forwards (`after`) or backwards.
-    fn points_inside(&self, g: usize, v: u32, after: bool) -> Option<bool> {
+    /// region backwards and forwards: (inside before, inside after).
+    fn points_inside(&self, g: usize, v: u32) -> Option<(bool, bool)> {
         let z = &self.vertices[v as usize].z;
         let (pin, pout) = (
             &self.pieces[self.inc[v as usize] as usize],
             &self.pieces[self.out[v as usize] as usize],
         );
         let d_out = self.curves[pout.curve as usize].tangent(z);
-        let d_in = self.curves[pin.curve as usize].tangent(z);
-        let back = [-d_in[0], -d_in[1]];
         let t = self.curves[g].tangent(z);
-        let t = if after { t } else { [-t[0], -t[1]] };
         if pin.curve == pout.curve {
             // A vertex inside one curve's run: the half-plane left of it.
-            return positive(cross(&d_out, &t));
+            let after = positive(cross(&d_out, &t))?;
+            return Some((!after, after));
         }
-        ccw_between(&d_out, &t, &back)
+        let d_in = self.curves[pin.curve as usize].tangent(z);
+        let back = [-d_in[0], -d_in[1]];
+        let (after, before) = ccw_between_both(&d_out, &t, &back)?;
+        Some((before, after))
     }
 
     fn clip(&mut self, g: usize) -> Option<()> {
@@ -602,10 +605,11 @@ impl<K: KnownPoints> Clipper<'_, K> {
         // Boundary vertices on g.
         for p in &self.pieces {
             if signs[p.from as usize] == Some(Sign::Zero) {
+                let (inside_before, inside_after) = self.points_inside(g, p.from)?;
                 events.push(Event {
                     vertex: p.from,
-                    inside_before: self.points_inside(g, p.from, false)?,
-                    inside_after: self.points_inside(g, p.from, true)?,
+                    inside_before,
+                    inside_after,
                 });
             }
         }
@@ -812,7 +816,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
         let r = cur.r;
         // The extreme point in direction ±x or ±y is on the arc iff that
         // axis lies in the counter-clockwise sector from s to e; with an
-        // axis for z, the crosses of `ccw_between` are coordinates:
+        // axis for z, the crosses of `ccw_between_both` are coordinates:
         // s × (1, 0) = -s_y, (1, 0) × e = e_y, s × (0, 1) = s_x, ...
         let sg = |x: Ef| positive(x);
         let (sx, sy, ex, ey) = (sg(s[0]), sg(s[1]), sg(e[0]), sg(e[1]));
@@ -1006,12 +1010,17 @@ mod tests {
             at([-1.0, 1.0]),
             at([-1.0, -1.0]),
         );
-        assert_eq!(ccw_between(&e, &n, &nw), Some(true));
-        assert_eq!(ccw_between(&e, &sw, &nw), Some(false));
-        assert_eq!(ccw_between(&n, &sw, &e), Some(true)); // a reflex sector
-        assert_eq!(ccw_between(&nw, &e, &n), Some(true));
-        assert_eq!(ccw_between(&n, &e, &nw), Some(false));
+        let neg = |z: [Ef; 2]| [-z[0], -z[1]];
+        let ne = at([1.0, 1.0]);
+        // (z inside, -z inside)
+        assert_eq!(ccw_between_both(&e, &ne, &nw), Some((true, false)));
+        assert_eq!(ccw_between_both(&e, &sw, &nw), Some((false, true)));
+        assert_eq!(ccw_between_both(&e, &neg(nw), &n), Some((false, false)));
+        assert_eq!(ccw_between_both(&n, &sw, &e), Some((true, false))); // a reflex sector
+        assert_eq!(ccw_between_both(&nw, &e, &n), Some((true, true)));
+        assert_eq!(ccw_between_both(&n, &e, &nw), Some((false, false)));
         // On an edge of the sector: undecided, never a guess.
-        assert_eq!(ccw_between(&e, &e, &n), None);
+        assert_eq!(ccw_between_both(&e, &e, &n), None);
+        assert_eq!(ccw_between_both(&e, &ne, &e), None);
     }
 }
