@@ -490,7 +490,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
     /// by definition; two such points are both (two different curves meet
     /// in at most two points, and cross at each), and one leaves the other
     /// to `meet_again` (no square root). `None` when undecided.
-    fn common_points(&self, g: usize, c: usize) -> Option<Crossings> {
+    fn common_points(&self, g: usize, c: usize, out: &mut Crossings) -> Option<()> {
         let (gc, cc) = (&self.curves[g], &self.curves[c]);
         let meet = |r: u8| VertexKey::Meet {
             first: g as u32,
@@ -503,48 +503,58 @@ impl<K: KnownPoints> Clipper<'_, K> {
             ns += 1;
         }
         let known = |id: u32| (VertexKey::Known(id), self.known.point(id));
+        out.n = 0;
         match ns {
             0 => match gc.g.meet(&cc.g) {
-                ApproxMeet::Disjoint => Some(Crossings::default()),
-                ApproxMeet::Unknown => None,
-                ApproxMeet::Points(pts, n) => Some(Crossings {
-                    at: [(meet(0), pts[0]), (meet(1), pts[1])],
-                    n,
-                }),
+                ApproxMeet::Disjoint => {}
+                ApproxMeet::Unknown => return None,
+                ApproxMeet::Points(pts, n) => {
+                    out.at = [(meet(0), pts[0]), (meet(1), pts[1])];
+                    out.n = n;
+                }
             },
             1 => {
                 let k = known(shared[0]);
+                out.at[0] = k;
                 if gc.shape == Sign::Zero && cc.shape == Sign::Zero {
                     // Two different lines through k meet only there.
-                    return gc
-                        .g
-                        .differs_from(&cc.g)
-                        .then_some(Crossings { at: [k; 2], n: 1 });
+                    out.n = 1;
+                    return gc.g.differs_from(&cc.g).then_some(());
                 }
                 let (z, r) = gc.g.meet_again(&cc.g, &k.1)?;
-                Some(Crossings {
-                    at: [k, (meet(r), z)],
-                    n: 2,
-                })
+                out.at[1] = (meet(r), z);
+                out.n = 2;
             }
             _ => {
                 let (k1, k2) = (known(shared[0]), known(shared[1]));
-                (apart(&k1.1, &k2.1) && gc.g.differs_from(&cc.g))
-                    .then_some(Crossings { at: [k1, k2], n: 2 })
+                if !(apart(&k1.1, &k2.1) && gc.g.differs_from(&cc.g)) {
+                    return None;
+                }
+                out.at = [k1, k2];
+                out.n = 2;
             }
         }
+        Some(())
     }
 
     /// The interior crossings of curve g with piece p (at most two), in
-    /// travel order.
-    fn crossings(&self, g: usize, p: &ClipPiece) -> Option<Crossings> {
+    /// travel order, into `out` (filled in place: a struct this size, built
+    /// and returned for every piece, stalls on its own stores); `common`
+    /// is scratch.
+    fn crossings(
+        &self,
+        g: usize,
+        p: &ClipPiece,
+        common: &mut Crossings,
+        out: &mut Crossings,
+    ) -> Option<()> {
         let c = p.curve as usize;
-        let (gc, cc) = (&self.curves[g], &self.curves[c]);
-        let mut out = Crossings::default();
-        if gc.misses(&p.bbox) {
-            return Some(out);
+        out.n = 0;
+        if self.curves[g].misses(&p.bbox) {
+            return Some(());
         }
-        let common = self.common_points(g, c)?;
+        let cc = &self.curves[c];
+        self.common_points(g, c, common)?;
         let (u, w) = (
             &self.vertices[p.from as usize],
             &self.vertices[p.to as usize],
@@ -564,7 +574,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
         if out.n == 2 && !cc.between(&u.z, &out.at[0].1, &out.at[1].1)? {
             out.at.swap(0, 1);
         }
-        Some(out)
+        Some(())
     }
 
     /// Whether the tangent of g at boundary vertex v (on g) points into the
@@ -616,10 +626,11 @@ impl<K: KnownPoints> Clipper<'_, K> {
         let old = std::mem::take(&mut self.pieces);
         let mut kept = std::mem::take(&mut self.kept);
         kept.clear();
+        let (mut common, mut xs) = (Crossings::default(), Crossings::default());
         for p in &old {
             let c = p.curve as usize;
             let (su, sw) = (signs[p.from as usize]?, signs[p.to as usize]?);
-            let xs = self.crossings(g, p)?;
+            self.crossings(g, p, &mut common, &mut xs)?;
             let mut s = if su == Sign::Zero {
                 self.dir_sign(g, c, p.from)?
             } else {
