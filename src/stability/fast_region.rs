@@ -229,6 +229,31 @@ impl FastRegion {
     }
 }
 
+/// Which sources are orientation constraints that P's component of the
+/// others already satisfies: orient(x_j, x_{j+1}, q) > 0 when x_j or x_{j+1}
+/// is a strictly convex link vertex (its lateral curve a disc). Proof
+/// (`proofs/free-region.md`, "Implied orientation constraints"): on a path
+/// from P inside that component the orientation could only fail where q
+/// meets the line x_j x_{j+1}: on the open segment q is inside the radial
+/// disc of the limit edge (a chord is inside its circle), at x_j or x_{j+1}
+/// on every lateral circle through it, and beyond them outside every circle
+/// through both, so outside the convex vertex's lateral disc. They are
+/// still curves of the region (checked at P, listed), only not clipped.
+fn implied_orientations(srcs: &[Src], curves: &[ClipCurve]) -> [bool; 3 * MAX_STAR] {
+    let mut implied = [false; 3 * MAX_STAR];
+    let convex = |v: u32| {
+        srcs.iter().zip(curves).any(|(s, c)| {
+            s.ty == ConstraintType::Lateral && s.ids[1] == v && c.shape == Sign::Negative
+        })
+    };
+    for (i, s) in srcs.iter().enumerate() {
+        if s.ty == ConstraintType::Orientation && (convex(s.ids[0]) || convex(s.ids[1])) {
+            implied[i] = true;
+        }
+    }
+    implied
+}
+
 /// The fast free region of node p; `None` for hull nodes, degenerate
 /// neighbourhoods (P on the boundary, collinear lateral triples, repeated
 /// curves) and whatever the filter cannot decide.
@@ -283,10 +308,12 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
     }
     // Nearest first (an estimate of the distance: an order only, never a
     // decision), starting from the smallest disc (the tightest first box).
+    let implied = implied_orientations(&srcs, &curves);
     let mut keyed: Vec<(f64, usize)> = curves
         .iter()
         .map(ClipCurve::distance_estimate)
         .zip(0..)
+        .filter(|&(_, i)| !implied[i])
         .collect();
     keyed.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
     let mut order: Vec<usize> = keyed.into_iter().map(|(_, i)| i).collect();
