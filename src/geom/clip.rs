@@ -71,10 +71,11 @@ impl ClipCurve {
         let (centre, r2, r) = if shape == Sign::Zero {
             ([zero; 2], zero, zero)
         } else {
-            // g = a|q - m|² - a r²: m = -b/(2a), r² = |m|² - c/a.
-            let two_a = Ef::exact(2.0) * g.a;
-            let m = [(-g.bx).div(two_a)?, (-g.by).div(two_a)?];
-            let r2 = m[0].square() + m[1].square() - g.c.div(g.a)?;
+            // g = a|q - m|² - a r²: m = -b/(2a), r² = |m|² - c/a, with one
+            // division: i = 1/(2a), m = -b i, c/a = 2c i.
+            let inv = Ef::exact(1.0).div(Ef::exact(2.0) * g.a)?;
+            let m = [-(g.bx * inv), -(g.by * inv)];
+            let r2 = m[0].square() + m[1].square() - Ef::exact(2.0) * g.c * inv;
             (m, r2, r2.sqrt()?)
         };
         Some(ClipCurve {
@@ -870,12 +871,12 @@ impl<K: KnownPoints> Clipper<'_, K> {
             }
         }
         let mut done = vec![false; self.pieces.len()];
-        let mut cycles = Vec::new();
+        let mut cycles = Vec::with_capacity(1);
         for s in 0..self.pieces.len() {
             if done[s] {
                 continue;
             }
-            let mut cyc = Vec::new();
+            let mut cyc = Vec::with_capacity(self.pieces.len());
             let mut k = s;
             while !done[k] {
                 done[k] = true;

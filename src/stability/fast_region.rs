@@ -309,14 +309,18 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
     // Nearest first (an estimate of the distance: an order only, never a
     // decision), starting from the smallest disc (the tightest first box).
     let implied = implied_orientations(&srcs, &curves);
-    let mut keyed: Vec<(f64, usize)> = curves
-        .iter()
-        .map(ClipCurve::distance_estimate)
-        .zip(0..)
-        .filter(|&(_, i)| !implied[i])
-        .collect();
-    keyed.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
-    let mut order: Vec<usize> = keyed.into_iter().map(|(_, i)| i).collect();
+    let mut keyed = [(0.0f64, 0usize); 3 * MAX_STAR];
+    let mut m = 0;
+    for (i, c) in curves.iter().enumerate().filter(|&(i, _)| !implied[i]) {
+        keyed[m] = (c.distance_estimate(), i);
+        m += 1;
+    }
+    keyed[..m].sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    let mut order = [0usize; 3 * MAX_STAR];
+    for (o, &(_, i)) in order.iter_mut().zip(&keyed[..m]) {
+        *o = i;
+    }
+    let order = &mut order[..m];
     let first = (0..order.len())
         .filter(|&k| curves[order[k]].shape == Sign::Negative && curves[order[k]].nknown == 3)
         .min_by(|&a, &b| {
@@ -325,7 +329,7 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
                 .total_cmp(&curves[order[b]].radius2())
         })?;
     order[..=first].rotate_right(1);
-    let region = clip_region(&curves, &order, &star)?;
+    let region = clip_region(&curves, order, &star)?;
     let cycle = region.cycle_around_origin(&curves)?;
     Some(FastRegion {
         sources: srcs,
