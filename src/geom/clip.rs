@@ -471,12 +471,11 @@ impl<K: KnownPoints> Clipper<'_, K> {
             }
             let s = cur
                 .g
-                .eval(&vx.z)
-                .sign()
+                .sign_at(&vx.z)
                 .unwrap_or_else(|| self.known.sign(g, id));
             return (s != Sign::Zero).then_some(s);
         }
-        cur.g.eval(&vx.z).sign().filter(|&s| s != Sign::Zero)
+        cur.g.sign_at(&vx.z).filter(|&s| s != Sign::Zero)
     }
 
     /// sign(∇g · t_c) at vertex v of a piece on curve c.
@@ -739,12 +738,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
         let excluded = |id: u32, h: usize, k: &[Ef; 2]| {
             let hc = &self.curves[h];
             hc.knows(id)
-                || hc
-                    .g
-                    .eval(k)
-                    .sign()
-                    .unwrap_or_else(|| self.known.sign(h, id))
-                    != Sign::Positive
+                || hc.g.sign_at(k).unwrap_or_else(|| self.known.sign(h, id)) != Sign::Positive
         };
         cur.known_ids().iter().any(|&id| {
             let k = self.known.point(id);

@@ -665,6 +665,38 @@ impl ApproxCircle {
         self.a * (p[0].square() + p[1].square()) + self.bx * p[0] + self.by * p[1] + self.c
     }
 
+    /// The sign of g at an enclosed point, as `eval(z).sign()` would give
+    /// it, from one plain evaluation and one bound (about a third of the
+    /// work of the running-error products).
+    ///
+    /// With v the computed g(ẑ) at the centres (ĝ, ẑ) of the enclosures,
+    /// g(z) - v splits in three. Rounding: the evaluation has depth 6
+    /// (x², +y², a·, +b_x x, +b_y y, +c), so |v - ĝ(ẑ)| ≤ γ₆ P with P =
+    /// |â|(x̂²+ŷ²) + |b̂_x x̂| + |b̂_y ŷ| + |ĉ|, γ₆ < 7u. Coefficients:
+    /// |g(z) - ĝ(z)| ≤ e_a(X²+Y²) + e_bx X + e_by Y + e_c with X = |x̂| + e_x
+    /// ≥ |x|. Point: |ĝ(z) - ĝ(ẑ)| ≤ |â|((2|x̂| + e_x)e_x + (2|ŷ| + e_y)e_y)
+    /// + |b̂_x| e_x + |b̂_y| e_y (x² - x̂² = (x + x̂)(x - x̂)). The bound's own
+    /// rounding and underflow are the margin and floor of [`Ef::sign`].
+    pub fn sign_at(&self, z: &[Ef; 2]) -> Option<Sign> {
+        let (a, bx, by, c) = (self.a, self.bx, self.by, self.c);
+        let ([x, y], [ex, ey]) = ([z[0].v, z[1].v], [z[0].e, z[1].e]);
+        let s = x * x + y * y;
+        let (t0, t1, t2) = (a.v * s, bx.v * x, by.v * y);
+        let v = t0 + t1 + t2 + c.v;
+        let rounding = 7.0 * crate::exact::filter::U * (t0.abs() + t1.abs() + t2.abs() + c.v.abs());
+        let (big_x, big_y) = (x.abs() + ex, y.abs() + ey);
+        let coefficients =
+            a.e * (big_x * big_x + big_y * big_y) + bx.e * big_x + by.e * big_y + c.e;
+        let point = a.v.abs() * ((2.0 * x.abs() + ex) * ex + (2.0 * y.abs() + ey) * ey)
+            + bx.v.abs() * ex
+            + by.v.abs() * ey;
+        Ef {
+            v,
+            e: rounding + coefficients + point,
+        }
+        .sign()
+    }
+
     fn is_line(&self) -> bool {
         self.a.v == 0.0 && self.a.e == 0.0
     }
@@ -677,16 +709,25 @@ impl ApproxCircle {
             (true, true) => None,
             (false, true) => Some((*self, *o)),
             (true, false) => Some((*o, *self)),
-            (false, false) => Some((
-                *self,
-                ApproxCircle {
-                    a: Ef::exact(0.0),
-                    bx: o.a * self.bx - self.a * o.bx,
-                    by: o.a * self.by - self.a * o.by,
-                    c: o.a * self.c - self.a * o.c,
-                },
-            )),
+            (false, false) => {
+                let [bx, by] = self.radical_normal(o);
+                let c = o.a * self.c - self.a * o.c;
+                Some((
+                    *self,
+                    ApproxCircle {
+                        a: Ef::exact(0.0),
+                        bx,
+                        by,
+                        c,
+                    },
+                ))
+            }
         }
+    }
+
+    /// The normal (β) of the radical line o.a·self - self.a·o of two circles.
+    fn radical_normal(&self, o: &ApproxCircle) -> [Ef; 2] {
+        [o.a * self.bx - self.a * o.bx, o.a * self.by - self.a * o.by]
     }
 
     /// The second common point of two curves that both pass through k
@@ -704,8 +745,14 @@ impl ApproxCircle {
     /// 0 iff s·sign(a) > 0, i.e. iff ∇c(k)·dir < 0. A zero ∇c(k)·dir is a
     /// tangency at k (one double root); a zero dir, the same circle twice.
     pub fn meet_again(&self, o: &ApproxCircle, k: &[Ef; 2]) -> Option<([Ef; 2], u8)> {
-        let (circle, line) = self.circle_and_line(o)?;
-        let dir = [-line.by, line.bx];
+        // The line's normal only (its constant term is not needed).
+        let (circle, normal) = match (self.is_line(), o.is_line()) {
+            (true, true) => return None,
+            (false, true) => (self, [o.bx, o.by]),
+            (true, false) => (o, [self.bx, self.by]),
+            (false, false) => (self, self.radical_normal(o)),
+        };
+        let dir = [-normal[1], normal[0]];
         let two_a = Ef::exact(2.0) * circle.a;
         let grad = [two_a * k[0] + circle.bx, two_a * k[1] + circle.by];
         let slope = grad[0] * dir[0] + grad[1] * dir[1];
@@ -728,10 +775,7 @@ impl ApproxCircle {
         let nonzero = |x: Ef| x.sign().is_some_and(|s| s != Sign::Zero);
         match (self.is_line(), o.is_line()) {
             (true, true) => nonzero(self.bx * o.by - self.by * o.bx),
-            // The normal of the radical line, one coordinate at a time.
-            (false, false) => {
-                nonzero(o.a * self.bx - self.a * o.bx) || nonzero(o.a * self.by - self.a * o.by)
-            }
+            (false, false) => self.radical_normal(o).into_iter().any(nonzero),
             _ => true,
         }
     }
@@ -975,6 +1019,43 @@ mod tests {
         assert_eq!(g.sign_at(&p(5, 1)), Sign::Positive);
         assert_eq!(g.sign_at(&p(5, -1)), Sign::Negative);
         assert_eq!(g.sign_at(&p(-3, 0)), Sign::Zero);
+    }
+
+    /// `sign_at` against exact signs: a decided sign holds at the corners
+    /// and the centre of the point's enclosure, for circles and lines with
+    /// rounded coefficients, and points near and far.
+    #[test]
+    fn signs_at_enclosed_points_are_exact() {
+        use crate::mesh::order::SplitMix64;
+        let mut rng = SplitMix64(21);
+        let (mut decided, mut total) = (0, 0);
+        for n in 0..3000 {
+            let mut q = || [rng.next_f64() * 2.0 - 1.0, rng.next_f64() * 2.0 - 1.0];
+            let (a, b, c, z) = (q(), q(), q(), q());
+            let g = if n % 4 == 3 {
+                GCircle::orient_of_f64([a, b])
+            } else {
+                GCircle::incircle_of_f64([a, b, c])
+            };
+            let Some(g) = g else { continue };
+            let approx = ApproxCircle::of(&g);
+            // An enclosure of half-width e round z: from exact to wide.
+            let e = [0.0, 1e-300, 1e-15, 1e-9, 1e-3][n % 5];
+            let pt = [Ef { v: z[0], e }, Ef { v: z[1], e }];
+            total += 1;
+            let Some(s) = approx.sign_at(&pt) else {
+                continue;
+            };
+            decided += 1;
+            for (dx, dy) in [(0.0, 0.0), (-e, -e), (-e, e), (e, -e), (e, e)] {
+                let p = Point::new(
+                    Rational::from_f64(z[0]).unwrap() + Rational::from_f64(dx).unwrap(),
+                    Rational::from_f64(z[1]).unwrap() + Rational::from_f64(dy).unwrap(),
+                );
+                assert_eq!(g.sign_at(&p), s, "case {n}: {z:?} ± {e}");
+            }
+        }
+        assert!(decided * 10 > total * 9, "{decided} of {total}");
     }
 
     /// `meet_again` against `intersect`: for curves through a common point

@@ -270,7 +270,7 @@ fn classify(fr: &FastRegion, kbox: &[f64; 4], cand: &Candidate) -> Option<bool> 
     }
     let mut all_positive = true;
     for c in &fr.curves {
-        match c.g.eval(&cand.m).sign() {
+        match c.g.sign_at(&cand.m) {
             Some(Sign::Negative) => return Some(false),
             Some(Sign::Positive) => {}
             _ => all_positive = false,

@@ -388,7 +388,7 @@ fn classify(
     let mut exact: Option<Point> = None;
     let mut all_positive = true;
     for (k, ag) in approx.iter().enumerate() {
-        let sg = match ag.eval(&cand.m).sign() {
+        let sg = match ag.sign_at(&cand.m) {
             Some(s) => s,
             None => {
                 if exact.is_none() {
