@@ -666,17 +666,18 @@ impl ApproxCircle {
     }
 
     /// The sign of g at an enclosed point, as `eval(z).sign()` would give
-    /// it, from one plain evaluation and one bound (about a third of the
-    /// work of the running-error products).
+    /// it, from one plain evaluation and one bound instead of running
+    /// errors through every product.
     ///
     /// With v the computed g(ẑ) at the centres (ĝ, ẑ) of the enclosures,
     /// g(z) - v splits in three. Rounding: the evaluation has depth 6
     /// (x², +y², a·, +b_x x, +b_y y, +c), so |v - ĝ(ẑ)| ≤ γ₆ P with P =
     /// |â|(x̂²+ŷ²) + |b̂_x x̂| + |b̂_y ŷ| + |ĉ|, γ₆ < 7u. Coefficients:
     /// |g(z) - ĝ(z)| ≤ e_a(X²+Y²) + e_bx X + e_by Y + e_c with X = |x̂| + e_x
-    /// ≥ |x|. Point: |ĝ(z) - ĝ(ẑ)| ≤ |â|((2|x̂| + e_x)e_x + (2|ŷ| + e_y)e_y)
-    /// + |b̂_x| e_x + |b̂_y| e_y (x² - x̂² = (x + x̂)(x - x̂)). The bound's own
-    /// rounding and underflow are the margin and floor of [`Ef::sign`].
+    /// ≥ |x|. Point: |ĝ(z) - ĝ(ẑ)| is at most |â|((2|x̂| + e_x)e_x +
+    /// (2|ŷ| + e_y)e_y) plus |b̂_x| e_x + |b̂_y| e_y (x² - x̂² = (x + x̂)(x -
+    /// x̂)). The bound's own rounding and underflow are the margin and floor
+    /// of [`Ef::sign`].
     pub fn sign_at(&self, z: &[Ef; 2]) -> Option<Sign> {
         let (a, bx, by, c) = (self.a, self.bx, self.by, self.c);
         let ([x, y], [ex, ey]) = ([z[0].v, z[1].v], [z[0].e, z[1].e]);
