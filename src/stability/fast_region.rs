@@ -138,6 +138,59 @@ fn circle_through(d1: [Ef; 2], d2: [Ef; 2], d3: [Ef; 2]) -> ApproxCircle {
     }
 }
 
+/// `circle_through` for exact f64 points P, p1, p2, p3, in plain f64 with
+/// static error bounds (Higham §3.1, as in `star_radius`): the same
+/// formulas on d1 = p1 - P, d2 = p2 - p1, d3 = p3 - p1 (each one rounding,
+/// the first level), so each coefficient is within γ_n perm of its exact
+/// value, perm the same formula on absolute values with every sign +, at
+/// depth n ≤ 8 (c: d1², a·, b·d1, +, -). [`GAMMA_8`] = 16u, twice γ_8 =
+/// 8u/(1 - 8u): the factor 2 covers the perms computed from the computed
+/// inputs (within 1 + u of the exact ones, to degree 4) and their own
+/// rounding (a few operations). `None` when a coordinate difference lies
+/// outside [2^-100, 2^100] (and is not 0), where under- or overflow could
+/// break the model; then the running-error version serves. Inside that
+/// range every non-zero perm is at least 2^-400 while an underflowing
+/// operation errs by at most 2^-1074: far inside the factor 2.
+const GAMMA_8: f64 = 16.0 * crate::exact::filter::U;
+
+fn circle_through_f64(
+    p: [f64; 2],
+    p1: [f64; 2],
+    p2: [f64; 2],
+    p3: [f64; 2],
+) -> Option<ApproxCircle> {
+    const LO: f64 = 1.0 / (1u128 << 100) as f64;
+    let d = |u: [f64; 2], w: [f64; 2]| [w[0] - u[0], w[1] - u[1]];
+    let (d1, d2, d3) = (d(p, p1), d(p1, p2), d(p1, p3));
+    let fits = |x: f64| x == 0.0 || (LO..=1.0 / LO).contains(&x.abs());
+    if ![d1, d2, d3].iter().flatten().all(|&x| fits(x)) {
+        return None;
+    }
+    let (l2, l3) = (d2[0] * d2[0] + d2[1] * d2[1], d3[0] * d3[0] + d3[1] * d3[1]);
+    let (a0, a1) = (d2[0] * d3[1], d2[1] * d3[0]);
+    let a = -(a0 - a1);
+    let bx = l2 * d3[1] - d2[1] * l3;
+    let by = d2[0] * l3 - l2 * d3[0];
+    let two_a = 2.0 * a;
+    let l1 = d1[0] * d1[0] + d1[1] * d1[1];
+    let c = a * l1 - (bx * d1[0] + by * d1[1]);
+    // The perms.
+    let (x1, y1) = (d1[0].abs(), d1[1].abs());
+    let pa = a0.abs() + a1.abs();
+    let pbx = l2 * d3[1].abs() + d2[1].abs() * l3;
+    let pby = d2[0].abs() * l3 + l2 * d3[0].abs();
+    let ef = |v: f64, perm: f64| Ef {
+        v,
+        e: GAMMA_8 * perm,
+    };
+    Some(ApproxCircle {
+        a: ef(a, pa),
+        bx: ef(bx - two_a * d1[0], pbx + 2.0 * pa * x1),
+        by: ef(by - two_a * d1[1], pby + 2.0 * pa * y1),
+        c: ef(c, pa * l1 + pbx * x1 + pby * y1),
+    })
+}
+
 /// g(q) = orient(p1, p2, q) = (p2 - p1) × (q - p1), relative to P.
 fn line_through(d1: [Ef; 2], dir: [Ef; 2]) -> ApproxCircle {
     ApproxCircle {
@@ -278,7 +331,14 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
         let th = src.through();
         let curve = match (src.ty, th) {
             (ty, &[a, b, c]) => {
-                let g = circle_through(star.point(a), diff(a, b), diff(a, c));
+                let f64s = [p, a, b, c].iter().all(|&i| pts.is_f64(i));
+                let g = f64s
+                    .then(|| {
+                        let q = |i| pts.approx(i);
+                        circle_through_f64(q(p), q(a), q(b), q(c))
+                    })
+                    .flatten()
+                    .unwrap_or_else(|| circle_through(star.point(a), diff(a, b), diff(a, c)));
                 // a = -orient(a, b, c): the filter's sign, else exact.
                 let turn =
                     g.a.sign()
@@ -337,4 +397,63 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
         region,
         cycle,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::order::SplitMix64;
+    use rug::Rational;
+
+    /// The static bounds of `circle_through_f64` enclose the exact
+    /// coefficients (the same formulas in rationals), for well-shaped,
+    /// nearly collinear and far-away triples.
+    #[test]
+    fn static_circle_coefficients_enclose_the_exact_ones() {
+        let mut rng = SplitMix64(3);
+        for n in 0..2000 {
+            let scale = [1e-6, 1.0, 1e6][n % 3];
+            let mut q = || [rng.next_f64() * scale, rng.next_f64() * scale];
+            let (p, p1, p2) = (q(), q(), q());
+            let p3 = if n % 2 == 0 {
+                q()
+            } else {
+                // Nearly on the line p1 p2.
+                let t = 0.37;
+                [
+                    p1[0] + t * (p2[0] - p1[0]),
+                    p1[1] + t * (p2[1] - p1[1]) * (1.0 + 1e-12),
+                ]
+            };
+            let g = circle_through_f64(p, p1, p2, p3).expect("in range");
+            let r = |x: f64| Rational::from_f64(x).unwrap();
+            let d = |u: [f64; 2], w: [f64; 2]| [r(w[0]) - r(u[0]), r(w[1]) - r(u[1])];
+            let (d1, d2, d3) = (d(p, p1), d(p1, p2), d(p1, p3));
+            let sq =
+                |v: &[Rational; 2]| Rational::from(&v[0] * &v[0]) + Rational::from(&v[1] * &v[1]);
+            let (l1, l2, l3) = (sq(&d1), sq(&d2), sq(&d3));
+            let a = -(Rational::from(&d2[0] * &d3[1]) - Rational::from(&d2[1] * &d3[0]));
+            let bx = Rational::from(&l2 * &d3[1]) - Rational::from(&d2[1] * &l3);
+            let by = Rational::from(&d2[0] * &l3) - Rational::from(&l2 * &d3[0]);
+            let c = Rational::from(&a * &l1)
+                - (Rational::from(&bx * &d1[0]) + Rational::from(&by * &d1[1]));
+            let two_a = Rational::from(&a * 2u32);
+            let big_bx = bx - Rational::from(&two_a * &d1[0]);
+            let big_by = by - Rational::from(&two_a * &d1[1]);
+            for (name, approx, exact) in [
+                ("a", g.a, &a),
+                ("bx", g.bx, &big_bx),
+                ("by", g.by, &big_by),
+                ("c", g.c, &c),
+            ] {
+                let err = (r(approx.v) - exact).abs();
+                assert!(
+                    err <= r(approx.e),
+                    "case {n}, {name}: {approx:?} vs {exact}"
+                );
+            }
+        }
+        // Out of the model's range: left to the running-error version.
+        assert!(circle_through_f64([0.0; 2], [1e-200, 0.0], [0.0, 1.0], [1.0, 1.0]).is_none());
+    }
 }
