@@ -282,18 +282,52 @@ impl FastRegion {
     }
 }
 
-/// Which sources are orientation constraints that P's component of the
-/// others already satisfies: orient(x_j, x_{j+1}, q) > 0 when x_j or x_{j+1}
-/// is a strictly convex link vertex (its lateral curve a disc). Proof
-/// (`proofs/free-region.md`, "Implied orientation constraints"): on a path
-/// from P inside that component the orientation could only fail where q
-/// meets the line x_j x_{j+1}: on the open segment q is inside the radial
-/// disc of the limit edge (a chord is inside its circle), at x_j or x_{j+1}
-/// on every lateral circle through it, and beyond them outside every circle
-/// through both, so outside the convex vertex's lateral disc. They are
-/// still curves of the region (checked at P, listed), only not clipped.
-fn implied_orientations(srcs: &[Src], curves: &[ClipCurve]) -> [bool; 3 * MAX_STAR] {
-    let mut implied = [false; 3 * MAX_STAR];
+/// Which sources P's component of the others already satisfies, so that
+/// the clipping leaves them out (they stay in the list and are checked at
+/// P). Proofs: `proofs/free-region.md`, "Redundant constraints of the
+/// float-first construction".
+///
+/// - *Dominated laterals.* At a limit edge x_j x_{j+1} whose ends are both
+///   convex, the two lateral discs through x_j and x_{j+1} have nested
+///   caps on P's side of the edge (their arcs meet only at the ends), and
+///   x_{j-1}, on the first one's arc, lies inside the second disc iff
+///   incircle(x_j, x_{j+1}, x_{j+2}, x_{j-1}) > 0: the disc with the
+///   larger cap holds wherever the other and the edge's half-plane hold.
+///   A lateral is left out when it loses so to one that loses nowhere.
+/// - *Implied orientations.* orient(x_j, x_{j+1}, q) > 0 when x_j or
+///   x_{j+1} is convex: on the line x_j x_{j+1} a point is inside the
+///   radial disc (open segment), on a lateral circle (an end) or outside
+///   every circle through both ends (beyond them).
+fn redundant(
+    srcs: &[Src],
+    curves: &[ClipCurve],
+    pts: &crate::geom::PointSet,
+    k: usize,
+) -> [bool; 3 * MAX_STAR] {
+    let mut out = [false; 3 * MAX_STAR];
+    // Lateral j is source j, through (x_{j-1}, x_j, x_{j+1}), unless a
+    // repeat was dropped (k = 3).
+    if k > 3 && srcs[..k].iter().all(|s| s.ty == ConstraintType::Lateral) {
+        let convex = |j: usize| curves[j].shape == Sign::Negative;
+        // beaten[j]: the laterals j loses to, at its two edges.
+        let mut beaten = [[usize::MAX; 2]; MAX_STAR];
+        for j in 0..k {
+            let jn = (j + 1) % k;
+            if !(convex(j) && convex(jn)) {
+                continue;
+            }
+            let [prev, x, next] = srcs[j].ids;
+            match pts.incircle(x, next, srcs[jn].ids[2], prev) {
+                Sign::Positive => beaten[jn][0] = j,
+                Sign::Negative => beaten[j][1] = jn,
+                Sign::Zero => {}
+            }
+        }
+        let unbeaten = |j: usize| beaten[j] == [usize::MAX; 2];
+        for j in 0..k {
+            out[j] = beaten[j].iter().any(|&w| w != usize::MAX && unbeaten(w));
+        }
+    }
     let convex = |v: u32| {
         srcs.iter().zip(curves).any(|(s, c)| {
             s.ty == ConstraintType::Lateral && s.ids[1] == v && c.shape == Sign::Negative
@@ -301,10 +335,10 @@ fn implied_orientations(srcs: &[Src], curves: &[ClipCurve]) -> [bool; 3 * MAX_ST
     };
     for (i, s) in srcs.iter().enumerate() {
         if s.ty == ConstraintType::Orientation && (convex(s.ids[0]) || convex(s.ids[1])) {
-            implied[i] = true;
+            out[i] = true;
         }
     }
-    implied
+    out
 }
 
 /// The fast free region of node p; `None` for hull nodes, degenerate
@@ -368,7 +402,7 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
     }
     // Nearest first (an estimate of the distance: an order only, never a
     // decision), starting from the smallest disc (the tightest first box).
-    let implied = implied_orientations(&srcs, &curves);
+    let implied = redundant(&srcs, &curves, pts, k);
     let mut keyed = [(0.0f64, 0usize); 3 * MAX_STAR];
     let mut m = 0;
     for (i, c) in curves.iter().enumerate().filter(|&(i, _)| !implied[i]) {
