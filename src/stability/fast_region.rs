@@ -490,4 +490,50 @@ mod tests {
         // Out of the model's range: left to the running-error version.
         assert!(circle_through_f64([0.0; 2], [1e-200, 0.0], [0.0, 1.0], [1.0, 1.0]).is_none());
     }
+
+    /// What `redundant` leaves out of the clipping never bounds the exact
+    /// region (built from every constraint), and both rules fire often.
+    #[test]
+    fn left_out_constraints_never_bound_the_exact_region() {
+        use crate::geom::PointSet;
+        use crate::stability::free_region::free_region_exact;
+        use crate::stability::RegionKind;
+        let mut rng = SplitMix64(8);
+        let pts: Vec<[f64; 2]> = (0..500).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
+        let t = Triangulation::new(PointSet::from_f64(&pts).unwrap()).unwrap();
+        let (mut laterals, mut orientations, mut nodes) = (0, 0, 0);
+        for p in 0..pts.len() as u32 {
+            let Some(f) = fast_free_region(&t, p) else {
+                continue;
+            };
+            let k = t.neighbours(p).len();
+            let left_out = redundant(&f.sources, &f.curves, t.points(), k);
+            let exact = free_region_exact(&t, p, RegionKind::Free).unwrap();
+            for piece in &exact.boundary {
+                let c = &exact.constraints[piece.constraint.expect("a constraint")];
+                let i = f
+                    .sources
+                    .iter()
+                    .position(|s| s.ty == c.ty && s.through() == &c.through[..]);
+                if k > 3 {
+                    let i = i.expect("every constraint has its source");
+                    assert!(
+                        !left_out[i],
+                        "node {p}: {:?} bounds the region",
+                        f.sources[i]
+                    );
+                }
+            }
+            for (s, &out) in f.sources.iter().zip(&left_out) {
+                laterals += usize::from(out && s.ty == ConstraintType::Lateral);
+                orientations += usize::from(out && s.ty == ConstraintType::Orientation);
+            }
+            nodes += 1;
+        }
+        assert!(nodes > 400, "{nodes}");
+        assert!(
+            laterals > nodes && orientations > 5 * nodes,
+            "{laterals} {orientations}"
+        );
+    }
 }
