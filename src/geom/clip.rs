@@ -49,6 +49,8 @@ pub struct ClipCurve {
     /// Input points the curve passes through (by definition, not by test).
     pub known: [u32; 3],
     pub nknown: u8,
+    /// Whether the fields below are set (always for a line).
+    placed: bool,
     /// Centre, squared radius and radius of a circle, enclosed; the
     /// centre's box [x_lo, x_hi, y_lo, y_hi] and r²'s bounds for box tests.
     centre: [Ef; 2],
@@ -60,7 +62,15 @@ pub struct ClipCurve {
 
 impl ClipCurve {
     /// `None` when the filter cannot place the centre of a circle.
-    pub fn new(mut g: ApproxCircle, shape: Sign, known: &[u32]) -> Option<ClipCurve> {
+    pub fn new(g: ApproxCircle, shape: Sign, known: &[u32]) -> Option<ClipCurve> {
+        let mut c = ClipCurve::unplaced(g, shape, known);
+        c.place()?;
+        Some(c)
+    }
+
+    /// The curve without its centre and radius, for a constraint that is
+    /// evaluated but never clipped with (`place` adds them).
+    pub fn unplaced(mut g: ApproxCircle, shape: Sign, known: &[u32]) -> ClipCurve {
         if shape == Sign::Zero {
             // The exact sign of α is 0: α is 0, whatever its enclosure says.
             g.a = Ef::exact(0.0);
@@ -68,38 +78,44 @@ impl ClipCurve {
         let mut ids = [u32::MAX; 3];
         ids[..known.len()].copy_from_slice(known);
         let zero = Ef::exact(0.0);
-        let (centre, r2, r) = if shape == Sign::Zero {
-            ([zero; 2], zero, zero)
-        } else {
-            // g = a|q - m|² - a r²: m = -b/(2a), r² = |m|² - c/a, with one
-            // division: i = 1/(2a), m = -b i, c/a = 2c i.
-            let inv = Ef::exact(1.0).div(Ef::exact(2.0) * g.a)?;
-            let m = [-(g.bx * inv), -(g.by * inv)];
-            let r2 = m[0].square() + m[1].square() - Ef::exact(2.0) * g.c * inv;
-            (m, r2, r2.sqrt()?)
-        };
-        Some(ClipCurve {
+        ClipCurve {
             g,
             shape,
             known: ids,
             nknown: known.len() as u8,
-            centre,
-            r2,
-            r,
-            cbox: [
-                lower(centre[0]),
-                upper(centre[0]),
-                lower(centre[1]),
-                upper(centre[1]),
-            ],
-            r2b: [lower(r2), upper(r2)],
-        })
+            placed: shape == Sign::Zero,
+            centre: [zero; 2],
+            r2: zero,
+            r: zero,
+            cbox: [0.0; 4],
+            r2b: [0.0; 2],
+        }
+    }
+
+    /// Encloses a circle's centre and radius, and their boxes; `None` when
+    /// the filter cannot.
+    pub fn place(&mut self) -> Option<()> {
+        if self.placed {
+            return Some(());
+        }
+        let (centre, r2) = centre_and_radius2(&self.g)?;
+        self.r = r2.sqrt()?;
+        self.cbox = [
+            lower(centre[0]),
+            upper(centre[0]),
+            lower(centre[1]),
+            upper(centre[1]),
+        ];
+        self.r2b = [lower(r2), upper(r2)];
+        (self.centre, self.r2, self.placed) = (centre, r2, true);
+        Some(())
     }
 
     /// An estimate of the distance from the origin to the curve (an order
     /// only, never a decision): |√(|m|²) - r| for a circle, |g(0)|/|∇g| for
     /// a line.
     pub fn distance_estimate(&self) -> f64 {
+        debug_assert!(self.placed);
         if self.shape == Sign::Zero {
             return self.g.c.v.abs() / self.g.bx.v.hypot(self.g.by.v);
         }
@@ -109,7 +125,11 @@ impl ClipCurve {
 
     /// The enclosed centre and squared radius of a circle (`None` for a line).
     pub fn circle(&self) -> Option<([Ef; 2], Ef)> {
-        (self.shape != Sign::Zero).then_some((self.centre, self.r2))
+        match (self.shape, self.placed) {
+            (Sign::Zero, _) => None,
+            (_, true) => Some((self.centre, self.r2)),
+            (_, false) => centre_and_radius2(&self.g),
+        }
     }
 
     /// The approximate squared radius (an order only).
@@ -169,6 +189,7 @@ impl ClipCurve {
     /// farthest point of the box nearer than the radius). Bounds are
     /// rounded outwards at every step.
     fn misses(&self, b: &[f64; 4]) -> bool {
+        debug_assert!(self.placed);
         if self.shape == Sign::Zero {
             // g = β·q + γ varies over the box by at most |β_x|h_x + |β_y|h_y
             // round any point m of it (h: the largest offsets from m), so
@@ -209,6 +230,16 @@ impl ClipCurve {
         let far2 = (fx * fx + fy * fy) * (1.0 + SLACK) + ETA_BOX;
         far2 < self.r2b[0]
     }
+}
+
+/// A circle's centre m = -b/(2a) and squared radius r² = |m|² - c/a
+/// (g = a|q - m|² - a r²), with one division: i = 1/(2a), m = -b i, c/a =
+/// 2c i; `None` when the filter cannot bound a away from 0.
+fn centre_and_radius2(g: &ApproxCircle) -> Option<([Ef; 2], Ef)> {
+    let inv = Ef::exact(1.0).div(Ef::exact(2.0) * g.a)?;
+    let m = [-(g.bx * inv), -(g.by * inv)];
+    let r2 = m[0].square() + m[1].square() - Ef::exact(2.0) * g.c * inv;
+    Some((m, r2))
 }
 
 /// Relative slack of the box tests (far above their few roundings).

@@ -383,13 +383,13 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
                 }
                 // A disc when the triple turns left.
                 if ty == ConstraintType::Radial {
-                    ClipCurve::new(g.negated(), turn, th)?
+                    ClipCurve::unplaced(g.negated(), turn, th)
                 } else {
-                    ClipCurve::new(g, turn.negate(), th)?
+                    ClipCurve::unplaced(g, turn.negate(), th)
                 }
             }
             (_, &[a, b]) => {
-                ClipCurve::new(line_through(star.point(a), diff(a, b)), Sign::Zero, th)?
+                ClipCurve::unplaced(line_through(star.point(a), diff(a, b)), Sign::Zero, th)
             }
             _ => return None,
         };
@@ -400,14 +400,19 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
         }
         curves.push(curve);
     }
-    // Nearest first (an estimate of the distance: an order only, never a
-    // decision), starting from the smallest disc (the tightest first box).
-    let implied = redundant(&srcs, &curves, pts, k);
+    // The constraints left out of the clipping (`redundant`) get no centre
+    // or radius; the others are clipped nearest first (an estimate of the
+    // distance: an order only, never a decision), starting from the
+    // smallest disc (the tightest first box).
+    let left_out = redundant(&srcs, &curves, pts, k);
     let mut keyed = [(0.0f64, 0usize); 3 * MAX_STAR];
     let mut m = 0;
-    for (i, c) in curves.iter().enumerate().filter(|&(i, _)| !implied[i]) {
-        keyed[m] = (c.distance_estimate(), i);
-        m += 1;
+    for (i, c) in curves.iter_mut().enumerate() {
+        if !left_out[i] {
+            c.place()?;
+            keyed[m] = (c.distance_estimate(), i);
+            m += 1;
+        }
     }
     keyed[..m].sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
     let mut order = [0usize; 3 * MAX_STAR];
