@@ -594,6 +594,12 @@ impl<K: KnownPoints> Clipper<'_, K> {
             if key == u.key || key == w.key {
                 continue; // an end of the piece, on g: seen as a vertex event
             }
+            // Outside the piece's box, certainly not on the piece.
+            let b = &p.bbox;
+            if upper(z[0]) < b[0] || upper(z[1]) < b[1] || lower(z[0]) > b[2] || lower(z[1]) > b[3]
+            {
+                continue;
+            }
             if !apart(&z, &u.z) || !apart(&z, &w.z) {
                 return None;
             }
