@@ -893,12 +893,10 @@ impl<K: KnownPoints> Clipper<'_, K> {
     /// The cycles of the final boundary, and a check that its used vertices
     /// are pairwise distinct.
     fn finish(self) -> Option<ClipRegion> {
-        let used: Vec<u32> = self.pieces.iter().map(|p| p.from).collect();
-        for (i, &a) in used.iter().enumerate() {
-            for &b in &used[i + 1..] {
-                if !apart(&self.vertices[a as usize].z, &self.vertices[b as usize].z) {
-                    return None;
-                }
+        let z = |p: &ClipPiece| &self.vertices[p.from as usize].z;
+        for (i, p) in self.pieces.iter().enumerate() {
+            if self.pieces[i + 1..].iter().any(|q| !apart(z(p), z(q))) {
+                return None;
             }
         }
         let mut done = vec![false; self.pieces.len()];
