@@ -636,7 +636,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
     }
 
     fn clip(&mut self, g: usize) -> Option<()> {
-        let cur = self.curves[g];
+        let cur = &self.curves[g];
         if cur.misses(&self.bbox) {
             return Some(()); // positive on the whole box
         }
