@@ -138,6 +138,9 @@ fn circle_through(d1: [Ef; 2], d2: [Ef; 2], d3: [Ef; 2]) -> ApproxCircle {
     }
 }
 
+/// 16u: twice γ_8 = 8u/(1 - 8u), the rounding bound at depth 8.
+const GAMMA_8: f64 = 16.0 * crate::exact::filter::U;
+
 /// `circle_through` for exact f64 points P, p1, p2, p3, in plain f64 with
 /// static error bounds (Higham §3.1, as in `star_radius`): the same
 /// formulas on d1 = p1 - P, d2 = p2 - p1, d3 = p3 - p1 (each one rounding,
@@ -151,8 +154,6 @@ fn circle_through(d1: [Ef; 2], d2: [Ef; 2], d3: [Ef; 2]) -> ApproxCircle {
 /// break the model; then the running-error version serves. Inside that
 /// range every non-zero perm is at least 2^-400 while an underflowing
 /// operation errs by at most 2^-1074: far inside the factor 2.
-const GAMMA_8: f64 = 16.0 * crate::exact::filter::U;
-
 fn circle_through_f64(
     p: [f64; 2],
     p1: [f64; 2],
