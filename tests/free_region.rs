@@ -471,8 +471,6 @@ proptest! {
 /// and on degenerate ones, where the float-first path must step aside.
 #[test]
 fn float_first_equals_exact() {
-    use sadr::stability::fast_region::fast_free_region;
-    use sadr::stability::free_region::free_region_exact;
     let mut sets: Vec<Vec<Point>> = (0..8).map(|s| uniform(300, 100 + s, 1.0, 0.0)).collect();
     sets.push(uniform(300, 7, 1e-3, 12345.0));
     sets.push(rationals(200, 9, 1000));
@@ -480,37 +478,70 @@ fn float_first_equals_exact() {
     sets.push(jittered_grid(12, 3));
     let (mut fast, mut closed) = (0, 0);
     for points in sets {
-        let t = Triangulation::new(point_set(&points)).expect("triangulation");
-        for p in 0..points.len() as u32 {
-            if !t.is_vertex(p) {
-                continue;
-            }
-            let Some(f) = fast_free_region(&t, p) else {
-                continue;
-            };
-            fast += 1;
-            let a = sadr::stability::free_region::free_region_float_first(&t, p)
-                .expect("a float-first region matches the exact constraint list");
-            let b = free_region_exact(&t, p, RegionKind::Free).expect("vertex");
-            assert_eq!(a.components, b.components, "node {p}");
-            assert_eq!(a.components, f.region.cycles.len(), "node {p}");
-            assert_eq!(a.boundary, b.boundary, "node {p}");
-            assert_eq!(a.vertices.len(), b.vertices.len(), "node {p}");
-            for (x, y) in a.vertices.iter().zip(&b.vertices) {
-                assert!(x.same(y), "node {p}: {x:?} vs {y:?}");
-            }
-            assert!(
-                a.area().lo <= b.area().hi && b.area().lo <= a.area().hi,
-                "node {p}"
-            );
-            assert!(!a.p_on_boundary && a.bounded);
-        }
-        closed += (0..points.len() as u32)
-            .filter(|&p| sadr::stability::neighbourhood(&t, p).is_some_and(|nb| nb.closed))
-            .count();
+        let (f, c) = compare_float_first(&points);
+        (fast, closed) = (fast + f, closed + c);
     }
     // The fast path decides nearly every closed-link node of these sets.
     assert!(fast * 100 >= closed * 95, "{fast} of {closed}");
+}
+
+/// Every node the float-first path builds, against the exact construction;
+/// (nodes built float-first, nodes with a closed link).
+fn compare_float_first(points: &[Point]) -> (usize, usize) {
+    use sadr::stability::fast_region::fast_free_region;
+    use sadr::stability::free_region::free_region_exact;
+    let t = Triangulation::new(point_set(points)).expect("triangulation");
+    let mut fast = 0;
+    for p in 0..points.len() as u32 {
+        if !t.is_vertex(p) {
+            continue;
+        }
+        let Some(f) = fast_free_region(&t, p) else {
+            continue;
+        };
+        fast += 1;
+        let a = sadr::stability::free_region::free_region_float_first(&t, p)
+            .expect("a float-first region matches the exact constraint list");
+        let b = free_region_exact(&t, p, RegionKind::Free).expect("vertex");
+        assert_eq!(a.components, b.components, "node {p}");
+        assert_eq!(a.components, f.region.cycles.len(), "node {p}");
+        assert_eq!(a.boundary, b.boundary, "node {p}");
+        assert_eq!(a.vertices.len(), b.vertices.len(), "node {p}");
+        for (x, y) in a.vertices.iter().zip(&b.vertices) {
+            assert!(x.same(y), "node {p}: {x:?} vs {y:?}");
+        }
+        assert!(
+            a.area().lo <= b.area().hi && b.area().lo <= a.area().hi,
+            "node {p}"
+        );
+        assert!(!a.p_on_boundary && a.bounded);
+    }
+    let closed = (0..points.len() as u32)
+        .filter(|&p| sadr::stability::neighbourhood(&t, p).is_some_and(|nb| nb.closed))
+        .count();
+    (fast, closed)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// Near-degenerate sets, where the float-first path's certified bounds
+    /// are tested hardest: small integer points (cocircular and collinear
+    /// subsets) moved by multiples of 2^-k, k from 20 to 50.
+    #[test]
+    fn float_first_equals_exact_near_cocircular_points(
+        v in proptest::collection::vec((0i32..8, 0i32..8, -8i32..8, -8i32..8), 12..50),
+        k in 20i32..50,
+    ) {
+        let e = 2f64.powi(-k);
+        let pts: Vec<Point> = v
+            .iter()
+            .map(|&(x, y, dx, dy)| f64_point(x as f64 + e * dx as f64, y as f64 + e * dy as f64))
+            .collect();
+        if Triangulation::new(point_set(&pts)).is_ok() {
+            compare_float_first(&pts);
+        }
+    }
 }
 
 #[test]
