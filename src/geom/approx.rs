@@ -118,10 +118,7 @@ pub fn distance(g: &ApproxCircle, q: &[Ef; 2]) -> Option<Ef> {
         let n = (g.bx.square() + g.by.square()).sqrt()?;
         return abs(gq).div(n);
     }
-    let two_a = Ef::exact(2.0) * g.a;
-    let mx = (-g.bx).div(two_a)?;
-    let my = (-g.by).div(two_a)?;
-    let t = mx.square() + my.square() - g.c.div(g.a)?;
+    let ([mx, my], t) = g.centre_and_radius2()?;
     let s = (q[0] - mx).square() + (q[1] - my).square();
     abs(gq.div(g.a)?).div(s.sqrt()? + t.sqrt()?)
 }

@@ -98,7 +98,7 @@ impl ClipCurve {
         if self.placed {
             return Some(());
         }
-        let (centre, r2) = centre_and_radius2(&self.g)?;
+        let (centre, r2) = self.g.centre_and_radius2()?;
         self.r = r2.sqrt()?;
         self.cbox = [
             lower(centre[0]),
@@ -128,7 +128,7 @@ impl ClipCurve {
         match (self.shape, self.placed) {
             (Sign::Zero, _) => None,
             (_, true) => Some((self.centre, self.r2)),
-            (_, false) => centre_and_radius2(&self.g),
+            (_, false) => self.g.centre_and_radius2(),
         }
     }
 
@@ -230,16 +230,6 @@ impl ClipCurve {
         let far2 = (fx * fx + fy * fy) * (1.0 + SLACK) + ETA_BOX;
         far2 < self.r2b[0]
     }
-}
-
-/// A circle's centre m = -b/(2a) and squared radius r² = |m|² - c/a
-/// (g = a|q - m|² - a r²), with one division: i = 1/(2a), m = -b i, c/a =
-/// 2c i; `None` when the filter cannot bound a away from 0.
-fn centre_and_radius2(g: &ApproxCircle) -> Option<([Ef; 2], Ef)> {
-    let inv = Ef::exact(1.0).div(Ef::exact(2.0) * g.a)?;
-    let m = [-(g.bx * inv), -(g.by * inv)];
-    let r2 = m[0].square() + m[1].square() - Ef::exact(2.0) * g.c * inv;
-    Some((m, r2))
 }
 
 /// Relative slack of the box tests (far above their few roundings).

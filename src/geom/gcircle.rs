@@ -698,6 +698,16 @@ impl ApproxCircle {
         .sign()
     }
 
+    /// A circle's centre m = -b/(2a) and squared radius r² = |m|² - c/a
+    /// (g = a|q - m|² - a r²), with one division: i = 1/(2a), m = -b i,
+    /// c/a = 2c i; `None` when the filter cannot bound a away from 0.
+    pub fn centre_and_radius2(&self) -> Option<([Ef; 2], Ef)> {
+        let inv = Ef::exact(1.0).div(Ef::exact(2.0) * self.a)?;
+        let m = [-(self.bx * inv), -(self.by * inv)];
+        let r2 = m[0].square() + m[1].square() - Ef::exact(2.0) * self.c * inv;
+        Some((m, r2))
+    }
+
     fn is_line(&self) -> bool {
         self.a.v == 0.0 && self.a.e == 0.0
     }
