@@ -37,6 +37,7 @@ use super::approx::apart;
 use super::gcircle::{ApproxCircle, ApproxMeet};
 use crate::exact::filter::U;
 use crate::exact::{Ef, Sign};
+use arrayvec::ArrayVec;
 
 /// A curve for clipping, in coordinates where the reference point (the
 /// node P) is the origin.
@@ -349,21 +350,29 @@ pub struct ClipRegion {
     pub cycles: Vec<Vec<ClipPiece>>,
 }
 
+/// Capacities of the clipper's working storage, which lives on the stack
+/// (no allocation per node): vertices, boundary pieces, applied curves.
+/// Past them the fast path steps aside (`None`).
+const VMAX: usize = 64;
+const PMAX: usize = 48;
+const AMAX: usize = 96;
+
 struct Clipper<'a, K: KnownPoints> {
     curves: &'a [ClipCurve],
     known: &'a K,
-    vertices: Vec<ClipVertex>,
-    pieces: Vec<ClipPiece>,
+    vertices: ArrayVec<ClipVertex, VMAX>,
+    /// The boundary pieces are `bufs[live]`; a clip fills the other buffer
+    /// and then makes it live (no copy).
+    bufs: [ArrayVec<ClipPiece, PMAX>; 2],
+    live: usize,
     /// Per vertex: the piece arriving and the piece leaving.
-    inc: Vec<u32>,
-    out: Vec<u32>,
+    inc: [u32; VMAX],
+    out: [u32; VMAX],
     bbox: [f64; 4],
-    applied: Vec<u32>,
-    /// Scratch: signs of the clipping curve at the vertices, its events,
-    /// the pieces kept.
-    signs: Vec<Option<Sign>>,
-    events: Vec<Event>,
-    kept: Vec<ClipPiece>,
+    applied: ArrayVec<u32, AMAX>,
+    /// Scratch: signs of the clipping curve at the vertices, its events.
+    signs: [Option<Sign>; VMAX],
+    events: ArrayVec<Event, VMAX>,
 }
 
 const NONE: u32 = u32::MAX;
@@ -386,6 +395,7 @@ impl Default for Crossings {
 }
 
 /// One event of the clipping curve: a boundary vertex on it, or a crossing.
+#[derive(Clone, Copy)]
 struct Event {
     vertex: u32,
     inside_before: bool,
@@ -405,15 +415,15 @@ pub fn clip_region<K: KnownPoints>(
     let mut c = Clipper {
         curves,
         known,
-        vertices: Vec::with_capacity(32),
-        pieces: Vec::with_capacity(32),
-        inc: Vec::with_capacity(32),
-        out: Vec::with_capacity(32),
+        vertices: ArrayVec::new(),
+        bufs: [ArrayVec::new(), ArrayVec::new()],
+        live: 0,
+        inc: [NONE; VMAX],
+        out: [NONE; VMAX],
         bbox: [0.0; 4],
-        applied: Vec::with_capacity(order.len()),
-        signs: Vec::with_capacity(32),
-        events: Vec::with_capacity(16),
-        kept: Vec::with_capacity(32),
+        applied: ArrayVec::new(),
+        signs: [None; VMAX],
+        events: ArrayVec::new(),
     };
     c.start(first)?;
     for &g in rest {
@@ -423,11 +433,15 @@ pub fn clip_region<K: KnownPoints>(
 }
 
 impl<K: KnownPoints> Clipper<'_, K> {
-    fn add_vertex(&mut self, key: VertexKey, z: [Ef; 2]) -> u32 {
-        self.vertices.push(ClipVertex { key, z });
-        self.inc.push(NONE);
-        self.out.push(NONE);
-        (self.vertices.len() - 1) as u32
+    /// `None` past the capacity.
+    fn add_vertex(&mut self, key: VertexKey, z: [Ef; 2]) -> Option<u32> {
+        self.vertices.try_push(ClipVertex { key, z }).ok()?;
+        Some((self.vertices.len() - 1) as u32)
+    }
+
+    /// The boundary pieces.
+    fn pieces(&self) -> &[ClipPiece] {
+        &self.bufs[self.live]
     }
 
     /// The disc of curve `i`, cut at its three known points in travel order.
@@ -443,18 +457,21 @@ impl<K: KnownPoints> Clipper<'_, K> {
         } else {
             [0, 2, 1]
         };
-        let vs = order.map(|k| self.add_vertex(VertexKey::Known(ids[k]), pts[k]));
+        let mut vs = [0u32; 3];
+        for (v, k) in vs.iter_mut().zip(order) {
+            *v = self.add_vertex(VertexKey::Known(ids[k]), pts[k])?;
+        }
         for k in 0..3 {
             let (from, to) = (vs[k], vs[(k + 1) % 3]);
             let bbox = self.arc_box(i, from, to)?;
-            self.pieces.push(ClipPiece {
+            self.bufs[self.live].push(ClipPiece {
                 curve: i as u32,
                 from,
                 to,
                 bbox,
             });
         }
-        self.applied.push(i as u32);
+        self.applied.try_push(i as u32).ok()?;
         self.relink()?;
         self.bbox = self.boundary_box();
         Some(())
@@ -463,9 +480,11 @@ impl<K: KnownPoints> Clipper<'_, K> {
     /// Rebuilds the incoming / outgoing maps; `None` when some vertex has
     /// two of either (a pinch) or a piece dangles.
     fn relink(&mut self) -> Option<()> {
-        self.inc.iter_mut().for_each(|x| *x = NONE);
-        self.out.iter_mut().for_each(|x| *x = NONE);
-        for (k, p) in self.pieces.iter().enumerate() {
+        let n = self.vertices.len();
+        self.inc[..n].fill(NONE);
+        self.out[..n].fill(NONE);
+        let pieces = &self.bufs[self.live];
+        for (k, p) in pieces.iter().enumerate() {
             let (f, t) = (p.from as usize, p.to as usize);
             if self.out[f] != NONE || self.inc[t] != NONE {
                 return None;
@@ -473,7 +492,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
             self.out[f] = k as u32;
             self.inc[t] = k as u32;
         }
-        for p in &self.pieces {
+        for p in pieces {
             if self.inc[p.from as usize] == NONE || self.out[p.to as usize] == NONE {
                 return None;
             }
@@ -609,8 +628,8 @@ impl<K: KnownPoints> Clipper<'_, K> {
     fn points_inside(&self, g: usize, v: u32) -> Option<(bool, bool)> {
         let z = &self.vertices[v as usize].z;
         let (pin, pout) = (
-            &self.pieces[self.inc[v as usize] as usize],
-            &self.pieces[self.out[v as usize] as usize],
+            &self.pieces()[self.inc[v as usize] as usize],
+            &self.pieces()[self.out[v as usize] as usize],
         );
         let d_out = self.curves[pout.curve as usize].tangent(z);
         let t = self.curves[g].tangent(z);
@@ -631,33 +650,33 @@ impl<K: KnownPoints> Clipper<'_, K> {
             return Some(()); // positive on the whole box
         }
         // Signs of g at the boundary vertices (each starts one piece).
-        let mut signs = std::mem::take(&mut self.signs);
-        signs.clear();
-        signs.resize(self.vertices.len(), None);
-        for p in &self.pieces {
-            signs[p.from as usize] = Some(self.vertex_sign(g, p.from)?);
+        let (old, new) = (self.live, 1 - self.live);
+        for k in 0..self.bufs[old].len() {
+            let from = self.bufs[old][k].from;
+            self.signs[from as usize] = Some(self.vertex_sign(g, from)?);
         }
-        let mut events = std::mem::take(&mut self.events);
-        events.clear();
+        self.events.clear();
         // Boundary vertices on g.
-        for p in &self.pieces {
-            if signs[p.from as usize] == Some(Sign::Zero) {
-                let (inside_before, inside_after) = self.points_inside(g, p.from)?;
-                events.push(Event {
-                    vertex: p.from,
-                    inside_before,
-                    inside_after,
-                });
+        for k in 0..self.bufs[old].len() {
+            let from = self.bufs[old][k].from;
+            if self.signs[from as usize] == Some(Sign::Zero) {
+                let (inside_before, inside_after) = self.points_inside(g, from)?;
+                self.events
+                    .try_push(Event {
+                        vertex: from,
+                        inside_before,
+                        inside_after,
+                    })
+                    .ok()?;
             }
         }
-        let old = std::mem::take(&mut self.pieces);
-        let mut kept = std::mem::take(&mut self.kept);
-        kept.clear();
+        self.bufs[new].clear();
         let (mut common, mut xs) = (Crossings::default(), Crossings::default());
-        for p in &old {
+        for k in 0..self.bufs[old].len() {
+            let p = self.bufs[old][k];
             let c = p.curve as usize;
-            let (su, sw) = (signs[p.from as usize]?, signs[p.to as usize]?);
-            self.crossings(g, p, &mut common, &mut xs)?;
+            let (su, sw) = (self.signs[p.from as usize]?, self.signs[p.to as usize]?);
+            self.crossings(g, &p, &mut common, &mut xs)?;
             let mut s = if su == Sign::Zero {
                 self.dir_sign(g, c, p.from)?
             } else {
@@ -673,25 +692,29 @@ impl<K: KnownPoints> Clipper<'_, K> {
             }
             let mut at = p.from;
             for &(key, z) in &xs.at[..xs.n] {
-                let x = self.add_vertex(key, z);
+                let x = self.add_vertex(key, z)?;
                 if s == Sign::Positive {
                     // A cut piece gets its own (tighter) box.
                     let bbox = self.arc_box(c, at, x)?;
-                    kept.push(ClipPiece {
-                        curve: p.curve,
-                        from: at,
-                        to: x,
-                        bbox,
-                    });
+                    self.bufs[new]
+                        .try_push(ClipPiece {
+                            curve: p.curve,
+                            from: at,
+                            to: x,
+                            bbox,
+                        })
+                        .ok()?;
                 }
                 // g beyond the crossing points into the region iff moving
                 // along c decreases g there (then g > 0 lies left of t_c).
                 let inside_after = s == Sign::Positive;
-                events.push(Event {
-                    vertex: x,
-                    inside_before: !inside_after,
-                    inside_after,
-                });
+                self.events
+                    .try_push(Event {
+                        vertex: x,
+                        inside_before: !inside_after,
+                        inside_after,
+                    })
+                    .ok()?;
                 s = s.negate();
                 at = x;
             }
@@ -701,18 +724,21 @@ impl<K: KnownPoints> Clipper<'_, K> {
                 } else {
                     self.arc_box(c, at, p.to)?
                 };
-                kept.push(ClipPiece {
-                    curve: p.curve,
-                    from: at,
-                    to: p.to,
-                    bbox,
-                });
+                self.bufs[new]
+                    .try_push(ClipPiece {
+                        curve: p.curve,
+                        from: at,
+                        to: p.to,
+                        bbox,
+                    })
+                    .ok()?;
             }
         }
-        if events.is_empty() && !self.outside(g) {
+        if self.events.is_empty() && !self.outside(g) {
             return None;
         }
-        self.sort_along(g, &mut events)?;
+        sort_along(&self.curves[g], &self.vertices, &mut self.events)?;
+        let events = &self.events;
         let m = events.len();
         if cur.shape == Sign::Zero
             && m > 0
@@ -729,28 +755,27 @@ impl<K: KnownPoints> Clipper<'_, K> {
             return None;
         }
         for i in 0..links {
-            let (e, f) = (&events[i], &events[(i + 1) % m]);
+            let (e, f) = (self.events[i], self.events[(i + 1) % m]);
             if e.inside_after != f.inside_before {
                 return None;
             }
             if e.inside_after {
                 let bbox = self.arc_box(g, e.vertex, f.vertex)?;
-                kept.push(ClipPiece {
-                    curve: g as u32,
-                    from: e.vertex,
-                    to: f.vertex,
-                    bbox,
-                });
+                self.bufs[new]
+                    .try_push(ClipPiece {
+                        curve: g as u32,
+                        from: e.vertex,
+                        to: f.vertex,
+                        bbox,
+                    })
+                    .ok()?;
             }
         }
-        if kept.is_empty() {
+        if self.bufs[new].is_empty() {
             return None; // the origin is inside, so the region is not empty
         }
-        self.pieces = kept;
-        self.kept = old;
-        self.signs = signs;
-        self.events = events;
-        self.applied.push(g as u32);
+        self.live = new;
+        self.applied.try_push(g as u32).ok()?;
         self.relink()?;
         self.bbox = self.boundary_box();
         Some(())
@@ -776,42 +801,6 @@ impl<K: KnownPoints> Clipper<'_, K> {
                 || lower(k[1]) > b[3]
                 || self.applied.iter().any(|&h| excluded(id, h as usize, &k))
         })
-    }
-
-    /// Sorts events along g (cyclically from the first for a circle).
-    fn sort_along(&self, g: usize, events: &mut [Event]) -> Option<()> {
-        let cur = &self.curves[g];
-        let z = |e: &Event| self.vertices[e.vertex as usize].z;
-        if events.len() < 2 {
-            return Some(());
-        }
-        if cur.shape == Sign::Zero {
-            let t = cur.tangent(&z(&events[0]));
-            let key = |e: &Event| dot(&z(e), &t);
-            for i in 1..events.len() {
-                let mut j = i;
-                while j > 0 && !positive(key(&events[j]) - key(&events[j - 1]))? {
-                    events.swap(j, j - 1);
-                    j -= 1;
-                }
-            }
-            return Some(());
-        }
-        let origin = z(&events[0]);
-        for i in 2..events.len() {
-            let mut j = i;
-            while j > 1 && cur.between(&origin, &z(&events[j]), &z(&events[j - 1]))? {
-                events.swap(j, j - 1);
-                j -= 1;
-            }
-        }
-        // Distinct events: every adjacent pair must be told apart.
-        for i in 1..events.len() {
-            if !apart(&z(&events[i]), &z(&events[i - 1])) {
-                return None;
-            }
-        }
-        Some(())
     }
 
     /// A certified box around the arc of curve c from vertex u to vertex
@@ -877,30 +866,31 @@ impl<K: KnownPoints> Clipper<'_, K> {
 
     /// The union of the pieces' boxes.
     fn boundary_box(&self) -> [f64; 4] {
-        pieces_box(&self.pieces)
+        pieces_box(self.pieces())
     }
 
     /// The cycles of the final boundary, and a check that its used vertices
     /// are pairwise distinct.
-    fn finish(self) -> Option<ClipRegion> {
+    fn finish(&self) -> Option<ClipRegion> {
+        let pieces = self.pieces();
         let z = |p: &ClipPiece| &self.vertices[p.from as usize].z;
-        for (i, p) in self.pieces.iter().enumerate() {
-            if self.pieces[i + 1..].iter().any(|q| !apart(z(p), z(q))) {
+        for (i, p) in pieces.iter().enumerate() {
+            if pieces[i + 1..].iter().any(|q| !apart(z(p), z(q))) {
                 return None;
             }
         }
-        let mut done = vec![false; self.pieces.len()];
+        let mut done = [false; PMAX];
         let mut cycles = Vec::with_capacity(1);
-        for s in 0..self.pieces.len() {
+        for s in 0..pieces.len() {
             if done[s] {
                 continue;
             }
-            let mut cyc = Vec::with_capacity(self.pieces.len());
+            let mut cyc = Vec::with_capacity(pieces.len());
             let mut k = s;
             while !done[k] {
                 done[k] = true;
-                cyc.push(self.pieces[k]);
-                k = self.out[self.pieces[k].to as usize] as usize;
+                cyc.push(pieces[k]);
+                k = self.out[pieces[k].to as usize] as usize;
             }
             if k != s {
                 return None;
@@ -908,10 +898,45 @@ impl<K: KnownPoints> Clipper<'_, K> {
             cycles.push(cyc);
         }
         Some(ClipRegion {
-            vertices: self.vertices,
+            vertices: self.vertices.to_vec(),
             cycles,
         })
     }
+}
+
+/// Sorts events along curve `cur` (cyclically from the first for a circle).
+fn sort_along(cur: &ClipCurve, vertices: &[ClipVertex], events: &mut [Event]) -> Option<()> {
+    let z = |e: &Event| vertices[e.vertex as usize].z;
+    if events.len() < 2 {
+        return Some(());
+    }
+    if cur.shape == Sign::Zero {
+        let t = cur.tangent(&z(&events[0]));
+        let key = |e: &Event| dot(&z(e), &t);
+        for i in 1..events.len() {
+            let mut j = i;
+            while j > 0 && !positive(key(&events[j]) - key(&events[j - 1]))? {
+                events.swap(j, j - 1);
+                j -= 1;
+            }
+        }
+        return Some(());
+    }
+    let origin = z(&events[0]);
+    for i in 2..events.len() {
+        let mut j = i;
+        while j > 1 && cur.between(&origin, &z(&events[j]), &z(&events[j - 1]))? {
+            events.swap(j, j - 1);
+            j -= 1;
+        }
+    }
+    // Distinct events: every adjacent pair must be told apart.
+    for i in 1..events.len() {
+        if !apart(&z(&events[i]), &z(&events[i - 1])) {
+            return None;
+        }
+    }
+    Some(())
 }
 
 impl ClipRegion {

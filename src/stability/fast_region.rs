@@ -81,19 +81,22 @@ impl KnownPoints for Star<'_> {
 fn star_sources(t: &Triangulation, v: u32, out: &mut Vec<Src>) -> Option<usize> {
     use crate::mesh::dcel::GHOST;
     let ClosedStar { k, link, far } = closed_star(t, v)?;
+    // Cyclic neighbours of index j without a division.
+    let after = |j: usize| if j + 1 == k { 0 } else { j + 1 };
+    let before = |j: usize| if j == 0 { k - 1 } else { j - 1 };
     let src = |ty, ids: [u32; 3], n| Src { ty, ids, n };
     for j in 0..k {
-        let ids = [link[(j + k - 1) % k], link[j], link[(j + 1) % k]];
+        let ids = [link[before(j)], link[j], link[after(j)]];
         out.push(src(ConstraintType::Lateral, ids, 3));
     }
     for j in 0..k {
-        let (x, xn, w) = (link[j], link[(j + 1) % k], far[j]);
+        let (x, xn, w) = (link[j], link[after(j)], far[j]);
         // Past three neighbours, a radial source repeats a lateral one
         // exactly when its far vertex is the link vertex before x_j or
         // after x_{j+1} (the same three points, the same side: `distinct`);
         // a hull edge repeats the orientation of its limit edge; no other
         // two sources share three points or two.
-        if k > 3 && (w == link[(j + k - 1) % k] || w == link[(j + 2) % k]) {
+        if k > 3 && (w == link[before(j)] || w == link[after(after(j))]) {
             continue;
         }
         out.push(if w == GHOST {
