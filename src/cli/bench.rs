@@ -193,6 +193,16 @@ pub fn time_free_regions(
     })
 }
 
+/// Wall time of the ordered boundary of every node's free region
+/// (`free_region_boundary`, as `time_free_regions` but without a clock
+/// read per node: two cost 50 ns here), and whether each came from the
+/// float-first path.
+pub fn time_boundaries(t: &Triangulation, threads: usize) -> Result<(Vec<bool>, f64), CliError> {
+    over_vertices(t, threads, |v| {
+        matches!(free_region_boundary(t, v), Some(Boundary::Fast(_)))
+    })
+}
+
 /// Wall time of the full free region (exact coefficients, materialised
 /// vertices, MPFR area) of every node.
 pub fn time_full_free_regions(t: &Triangulation, threads: usize) -> Result<f64, CliError> {
@@ -319,9 +329,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 let (again, tri, rho) = run()?;
                 (t, tri_seconds, rho_seconds) = (again, tri_seconds.min(tri), rho_seconds.min(rho));
             }
-            let (per, seconds) = time_free_regions(&t, b.threads)?;
+            let (per, seconds) = time_boundaries(&t, b.threads)?;
             let nodes = per.len();
-            let fast = per.iter().filter(|p| p.2).count() as f64 / nodes.max(1) as f64;
+            let fast = per.iter().filter(|&&f| f).count() as f64 / nodes.max(1) as f64;
             let full = if b.full {
                 Some(time_full_free_regions(&t, b.threads)?)
             } else {

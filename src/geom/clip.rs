@@ -59,6 +59,9 @@ pub struct ClipCurve {
     r: Ef,
     cbox: [f64; 4],
     r2b: [f64; 2],
+    /// The circle's box [x_lo, y_lo, x_hi, y_hi] (centre ∓ r, rounded
+    /// outwards): the extreme points an arc box may need.
+    ext: [f64; 4],
 }
 
 impl ClipCurve {
@@ -90,6 +93,7 @@ impl ClipCurve {
             r: zero,
             cbox: [0.0; 4],
             r2b: [0.0; 2],
+            ext: [0.0; 4],
         }
     }
 
@@ -108,6 +112,12 @@ impl ClipCurve {
             upper(centre[1]),
         ];
         self.r2b = [lower(r2), upper(r2)];
+        self.ext = [
+            lower(centre[0] - self.r),
+            lower(centre[1] - self.r),
+            upper(centre[0] + self.r),
+            upper(centre[1] + self.r),
+        ];
         (self.centre, self.r2, self.placed) = (centre, r2, true);
         Some(())
     }
@@ -299,6 +309,8 @@ pub struct ClipVertex {
     pub key: VertexKey,
     /// Enclosed coordinates, relative to the reference point.
     pub z: [Ef; 2],
+    /// Its certified box [x_lo, y_lo, x_hi, y_hi].
+    bbox: [f64; 4],
 }
 
 /// An open arc of `curve` from vertex `from` to vertex `to`, travelled
@@ -316,6 +328,12 @@ pub struct ClipPiece {
 /// a box around the curve they make up (and around the region a cycle of
 /// them bounds).
 pub fn pieces_box(pieces: &[ClipPiece]) -> [f64; 4] {
+    // Plain comparisons (the boxes are finite: `arc_box`), not f64::min,
+    // which also handles NaN.
+    let (lo, hi) = (
+        |a: f64, b: f64| if b < a { b } else { a },
+        |a: f64, b: f64| if b > a { b } else { a },
+    );
     pieces.iter().fold(
         [
             f64::INFINITY,
@@ -325,10 +343,10 @@ pub fn pieces_box(pieces: &[ClipPiece]) -> [f64; 4] {
         ],
         |b, p| {
             [
-                b[0].min(p.bbox[0]),
-                b[1].min(p.bbox[1]),
-                b[2].max(p.bbox[2]),
-                b[3].max(p.bbox[3]),
+                lo(b[0], p.bbox[0]),
+                lo(b[1], p.bbox[1]),
+                hi(b[2], p.bbox[2]),
+                hi(b[3], p.bbox[3]),
             ]
         },
     )
@@ -435,7 +453,8 @@ pub fn clip_region<K: KnownPoints>(
 impl<K: KnownPoints> Clipper<'_, K> {
     /// `None` past the capacity.
     fn add_vertex(&mut self, key: VertexKey, z: [Ef; 2]) -> Option<u32> {
-        self.vertices.try_push(ClipVertex { key, z }).ok()?;
+        let bbox = [lower(z[0]), lower(z[1]), upper(z[0]), upper(z[1])];
+        self.vertices.try_push(ClipVertex { key, z, bbox }).ok()?;
         Some((self.vertices.len() - 1) as u32)
     }
 
@@ -809,21 +828,25 @@ impl<K: KnownPoints> Clipper<'_, K> {
     /// counts as a pass).
     fn arc_box(&self, c: usize, u: u32, w: u32) -> Option<[f64; 4]> {
         let cur = &self.curves[c];
+        let (bu, bw) = (
+            &self.vertices[u as usize].bbox,
+            &self.vertices[w as usize].bbox,
+        );
+        // Plain comparisons: a NaN end makes the box fail the final check.
+        let (lo, hi) = (
+            |a: f64, b: f64| if b < a { b } else { a },
+            |a: f64, b: f64| if b > a { b } else { a },
+        );
         let mut b = [
-            f64::INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NEG_INFINITY,
+            lo(bu[0], bw[0]),
+            lo(bu[1], bw[1]),
+            hi(bu[2], bw[2]),
+            hi(bu[3], bw[3]),
         ];
-        for v in [u, w] {
-            let z = &self.vertices[v as usize].z;
-            b[0] = b[0].min(lower(z[0]));
-            b[1] = b[1].min(lower(z[1]));
-            b[2] = b[2].max(upper(z[0]));
-            b[3] = b[3].max(upper(z[1]));
-        }
+        // Finite iff all four are (NaN, ±inf and inf - inf all fail).
+        let finite = |b: &[f64; 4]| ((b[2] - b[0]) + (b[3] - b[1])).is_finite();
         if cur.shape == Sign::Zero {
-            return Some(b);
+            return finite(&b).then_some(b);
         }
         let rel = |v: u32| {
             let z = &self.vertices[v as usize].z;
@@ -835,7 +858,6 @@ impl<K: KnownPoints> Clipper<'_, K> {
         } else {
             (rel(w), rel(u))
         };
-        let r = cur.r;
         // The extreme point in direction ±x or ±y is on the arc iff that
         // axis lies in the counter-clockwise sector from s to e; with an
         // axis for z, the crosses of `ccw_between_both` are coordinates:
@@ -849,19 +871,21 @@ impl<K: KnownPoints> Clipper<'_, K> {
             _ => true, // undecided: count it as a pass
         };
         let not = |x: Option<bool>| x.map(|v| !v);
+        // The exact arc reaches the extreme point, which bounds its ends
+        // too: it replaces that side of the box.
         if passes(not(sy), ey) {
-            b[2] = b[2].max(upper(cur.centre[0] + r)); // +x
+            b[2] = cur.ext[2]; // +x
         }
         if passes(sx, not(ex)) {
-            b[3] = b[3].max(upper(cur.centre[1] + r)); // +y
+            b[3] = cur.ext[3]; // +y
         }
         if passes(sy, not(ey)) {
-            b[0] = b[0].min(lower(cur.centre[0] - r)); // -x
+            b[0] = cur.ext[0]; // -x
         }
         if passes(not(sx), ex) {
-            b[1] = b[1].min(lower(cur.centre[1] - r)); // -y
+            b[1] = cur.ext[1]; // -y
         }
-        b.iter().all(|x| x.is_finite()).then_some(b)
+        finite(&b).then_some(b)
     }
 
     /// The union of the pieces' boxes.
