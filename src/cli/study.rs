@@ -283,7 +283,7 @@ fn markdown(
     }
     let _ = writeln!(
         s,
-        "\nThe thesis states O(n²) per node (n the number of nodes). Measured: the cost of a node depends on its degree k, not on N (exponent {node_exp:.3} against N), so the total is linear in N (exponent {n_exp:.3}). Per node the work depends on k only: the float-first construction clips the region by those of its 3k curves not proved redundant (about half), nearest first, each against the current boundary (O(k) pieces), most of them skipped in O(1) by a certified bounding box, so that up to degree 10 the cost hardly grows with k; the exact construction (hull nodes, the rare nodes the filter cannot decide: the slow tail at high degree, where hull nodes dominate) checks O(k²) curve pairs against O(k) constraints."
+        "\nThe thesis states O(n²) per node (n the number of nodes). Measured: the cost of a node depends on its degree k, not on N (exponent {node_exp:.3} against N), so the total is linear in N (exponent {n_exp:.3}). Per node the work depends on k only: the float-first construction clips the region by those of its 3k curves not proved redundant (about half), discs first and nearest first, each against the current boundary (O(k) pieces), most of them skipped in O(1) by a certified bounding box, so that up to degree 10 the cost hardly grows with k; the exact construction (hull nodes, the rare nodes the filter cannot decide: the slow tail at high degree, where hull nodes dominate) checks O(k²) curve pairs against O(k) constraints."
     );
     s
 }

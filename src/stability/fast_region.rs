@@ -405,27 +405,36 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
         curves.push(curve);
     }
     // The constraints left out of the clipping (`redundant`) get no centre
-    // or radius; the others are clipped nearest first (an estimate of the
-    // distance: an order only, never a decision), starting from the
-    // smallest disc (the tightest first box).
+    // or radius. The others are clipped discs first, then the rest (disc
+    // complements and half-planes), each group nearest first (an estimate
+    // of the distance: an order only, never a decision), starting from the
+    // smallest disc (the tightest first box): the discs' intersection is
+    // convex and the rest carve it (about 4 % fewer instructions than one
+    // nearest-first order, `docs/benchmarks.md`).
     let left_out = redundant(&srcs, &curves, pts, k);
     let mut keyed = [(0.0f64, 0usize); 3 * MAX_STAR];
-    let mut m = 0;
+    let (mut discs, mut m) = (0, 0);
     for (i, c) in curves.iter_mut().enumerate() {
         if !left_out[i] {
             c.place()?;
             keyed[m] = (c.distance_estimate(), i);
+            if c.shape == Sign::Negative {
+                keyed.swap(discs, m);
+                discs += 1;
+            }
             m += 1;
         }
     }
-    keyed[..m].sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    let by_distance = |a: &(f64, usize), b: &(f64, usize)| a.0.total_cmp(&b.0);
+    keyed[..discs].sort_unstable_by(by_distance);
+    keyed[discs..m].sort_unstable_by(by_distance);
     let mut order = [0usize; 3 * MAX_STAR];
     for (o, &(_, i)) in order.iter_mut().zip(&keyed[..m]) {
         *o = i;
     }
     let order = &mut order[..m];
-    let first = (0..order.len())
-        .filter(|&k| curves[order[k]].shape == Sign::Negative && curves[order[k]].nknown == 3)
+    let first = (0..discs)
+        .filter(|&k| curves[order[k]].nknown == 3)
         .min_by(|&a, &b| {
             curves[order[a]]
                 .radius2()
