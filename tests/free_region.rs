@@ -544,6 +544,50 @@ proptest! {
     }
 }
 
+/// Four cocircular link points give two lateral sources with the same
+/// curve and side; the exact list merges them. The float-first path, which clips with only one of them here,
+/// names the boundary as the exact list does (a case proptest found).
+#[test]
+fn float_first_names_merged_constraints_as_the_exact_list() {
+    use sadr::stability::constraints::{constraints, ConstraintType};
+    use sadr::stability::fast_region::fast_free_region;
+    let e = 2f64.powi(-20);
+    let v = [
+        (2, 1, 0, 0),
+        (1, 3, 1, 3),
+        (0, 3, -7, 7),
+        (2, 3, 6, 7),
+        (1, 3, -2, 3),
+        (1, 3, 0, 0),
+        (0, 0, 0, 0),
+        (0, 1, 0, 0),
+        (0, 4, 0, 0),
+    ];
+    let points: Vec<Point> = v
+        .iter()
+        .map(|&(x, y, dx, dy)| f64_point(x as f64 + e * dx as f64, y as f64 + e * dy as f64))
+        .collect();
+    let t = Triangulation::new(point_set(&points)).expect("triangulation");
+    let p = 5;
+    let f = fast_free_region(&t, p).expect("the float-first path builds node 5");
+    let nb = sadr::stability::neighbourhood(&t, p).expect("vertex");
+    let all = constraints(&t, &nb);
+    assert_eq!((f.sources.len(), all.len()), (17, 16));
+    // 3, 1, 4 and 2 are cocircular: the laterals at 1 and at 4 are one
+    // curve and side, merged into the first.
+    assert!(f
+        .sources
+        .iter()
+        .any(|s| s.ty == ConstraintType::Lateral && s.through() == [1, 4, 2]));
+    assert!(all
+        .iter()
+        .all(|c| !(c.ty == ConstraintType::Lateral && c.through == [1, 4, 2])));
+    assert!(all.iter().any(|c| c.ty == ConstraintType::Lateral
+        && c.through == [3, 1, 4]
+        && c.merged == [ConstraintType::Lateral]));
+    compare_float_first(&points);
+}
+
 #[test]
 fn float_first_steps_aside_on_degenerate_neighbourhoods() {
     use sadr::stability::fast_region::fast_free_region;

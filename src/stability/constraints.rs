@@ -294,10 +294,21 @@ pub fn sources(t: &Triangulation, nb: &Neighbourhood) -> Vec<Source> {
 
 /// All constraints of the node, identical ones merged.
 pub fn constraints(t: &Triangulation, nb: &Neighbourhood) -> Vec<Constraint> {
+    constraints_of(t, sources(t, nb)).0
+}
+
+/// The constraints of these sources, identical ones merged, and for each
+/// source the constraint it became or was merged into (`None` for a
+/// source with no curve).
+pub fn constraints_of(
+    t: &Triangulation,
+    srcs: Vec<Source>,
+) -> (Vec<Constraint>, Vec<Option<usize>>) {
     let pts = t.points();
     let h = |v: u32| pts.homogeneous(v);
     let mut out: Vec<Constraint> = Vec::new();
-    for src in sources(t, nb) {
+    let mut of_source = Vec::with_capacity(srcs.len());
+    for src in srcs {
         let f64s = src.through.iter().all(|&v| pts.is_f64(v));
         let g = match *src.through.as_slice() {
             [a, b, c] => {
@@ -316,10 +327,15 @@ pub fn constraints(t: &Triangulation, nb: &Neighbourhood) -> Vec<Constraint> {
             [a, b] => GCircle::orient_of(&h(a), &h(b)),
             _ => None,
         };
-        let Some(g) = g else { continue };
-        if let Some(c) = out.iter_mut().find(|c| c.g == g) {
-            c.merged.push(src.ty);
+        let Some(g) = g else {
+            of_source.push(None);
+            continue;
+        };
+        if let Some(at) = out.iter().position(|c| c.g == g) {
+            out[at].merged.push(src.ty);
+            of_source.push(Some(at));
         } else {
+            of_source.push(Some(out.len()));
             out.push(Constraint {
                 ty: src.ty,
                 through: src.through,
@@ -328,7 +344,7 @@ pub fn constraints(t: &Triangulation, nb: &Neighbourhood) -> Vec<Constraint> {
             });
         }
     }
-    out
+    (out, of_source)
 }
 
 /// The curves of some constraints, with the input points they pass through.

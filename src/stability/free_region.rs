@@ -8,7 +8,8 @@
 //! `geom::region::Region`; this module picks P's component and describes it.
 
 use super::constraints::{
-    constraints, curves, neighbourhood, Constraint, ConstraintType, NodeKind,
+    constraints, constraints_of, curves, neighbourhood, sources, Constraint, ConstraintType,
+    NodeKind,
 };
 use super::fast_region::{fast_free_region, FastRegion};
 use super::radius::stability_radius;
@@ -232,13 +233,28 @@ fn exact_free_region_within(
 /// list differs from the sources (identical constraints merged).
 fn from_fast(t: &Triangulation, p: u32, fast: &FastRegion) -> Option<FreeRegion> {
     let nb = neighbourhood(t, p)?;
-    let all = constraints(t, &nb);
-    let aligned = all.len() == fast.sources.len()
-        && all
-            .iter()
-            .zip(&fast.sources)
-            .all(|(c, s)| c.ty == s.ty && c.through == s.through());
-    if !aligned {
+    let srcs = sources(t, &nb);
+    // The exact sources in order, with the fast path's among them (it
+    // drops repeats of three points at degree 3, which merge anyway).
+    let named: Vec<(ConstraintType, Vec<u32>)> =
+        srcs.iter().map(|s| (s.ty, s.through.clone())).collect();
+    let (all, of_source) = constraints_of(t, srcs);
+    // Fast curve i is exact constraint map[i]: itself, or the one it was
+    // merged into (four cocircular points: the same curve and side through
+    // two triples, which the fast path leaves apart when it never compares
+    // them; the same set either way, named as the exact list names it).
+    let mut map = Vec::with_capacity(fast.sources.len());
+    let mut j = 0;
+    for s in &fast.sources {
+        while j < named.len() && !(named[j].0 == s.ty && named[j].1 == s.through()) {
+            j += 1;
+        }
+        map.push((*of_source.get(j)?)?);
+        j += 1;
+    }
+    let mut hit = vec![false; all.len()];
+    map.iter().for_each(|&m| hit[m] = true);
+    if hit.contains(&false) {
         return None;
     }
     let refs: Vec<&Constraint> = all.iter().collect();
@@ -258,9 +274,12 @@ fn from_fast(t: &Triangulation, p: u32, fast: &FastRegion) -> Option<FreeRegion>
         vertices.push(match fv.key {
             VertexKey::Known(id) => {
                 let q = pts.point(id);
-                let on = (0..fast.curves.len())
+                let mut on: Vec<usize> = (0..fast.curves.len())
                     .filter(|&i| fast.curves[i].knows(id))
+                    .map(|i| map[i])
                     .collect();
+                on.sort_unstable();
+                on.dedup();
                 Vertex::exact(RootPoint::rational(q.x, q.y), on, approx)
             }
             VertexKey::Meet {
@@ -268,7 +287,7 @@ fn from_fast(t: &Triangulation, p: u32, fast: &FastRegion) -> Option<FreeRegion>
                 second,
                 root,
             } => {
-                let (i, j) = (first as usize, second as usize);
+                let (i, j) = (map[first as usize], map[second as usize]);
                 Vertex::lazy(
                     &cur[i].g,
                     &cur[j].g,
@@ -287,7 +306,7 @@ fn from_fast(t: &Triangulation, p: u32, fast: &FastRegion) -> Option<FreeRegion>
             let pieces: Vec<Piece> = cyc
                 .iter()
                 .map(|pc| Piece {
-                    curve: Some(pc.curve as usize),
+                    curve: Some(map[pc.curve as usize]),
                     from: Some(index[pc.from as usize]),
                     to: Some(index[pc.to as usize]),
                 })
