@@ -294,16 +294,13 @@ pub fn sources(t: &Triangulation, nb: &Neighbourhood) -> Vec<Source> {
 
 /// All constraints of the node, identical ones merged.
 pub fn constraints(t: &Triangulation, nb: &Neighbourhood) -> Vec<Constraint> {
-    constraints_of(t, sources(t, nb)).0
+    constraints_of(t, &sources(t, nb)).0
 }
 
 /// The constraints of these sources, identical ones merged, and for each
 /// source the constraint it became or was merged into (`None` for a
 /// source with no curve).
-pub fn constraints_of(
-    t: &Triangulation,
-    srcs: Vec<Source>,
-) -> (Vec<Constraint>, Vec<Option<usize>>) {
+pub fn constraints_of(t: &Triangulation, srcs: &[Source]) -> (Vec<Constraint>, Vec<Option<usize>>) {
     let pts = t.points();
     let h = |v: u32| pts.homogeneous(v);
     let mut out: Vec<Constraint> = Vec::new();
@@ -338,7 +335,7 @@ pub fn constraints_of(
             of_source.push(Some(out.len()));
             out.push(Constraint {
                 ty: src.ty,
-                through: src.through,
+                through: src.through.clone(),
                 g,
                 merged: Vec::new(),
             });

@@ -233,12 +233,10 @@ fn exact_free_region_within(
 /// list differs from the sources (identical constraints merged).
 fn from_fast(t: &Triangulation, p: u32, fast: &FastRegion) -> Option<FreeRegion> {
     let nb = neighbourhood(t, p)?;
-    let srcs = sources(t, &nb);
     // The exact sources in order, with the fast path's among them (it
     // drops repeats of three points at degree 3, which merge anyway).
-    let named: Vec<(ConstraintType, Vec<u32>)> =
-        srcs.iter().map(|s| (s.ty, s.through.clone())).collect();
-    let (all, of_source) = constraints_of(t, srcs);
+    let srcs = sources(t, &nb);
+    let (all, of_source) = constraints_of(t, &srcs);
     // Fast curve i is exact constraint map[i]: itself, or the one it was
     // merged into (four cocircular points: the same curve and side through
     // two triples, which the fast path leaves apart when it never compares
@@ -246,7 +244,7 @@ fn from_fast(t: &Triangulation, p: u32, fast: &FastRegion) -> Option<FreeRegion>
     let mut map = Vec::with_capacity(fast.sources.len());
     let mut j = 0;
     for s in &fast.sources {
-        while j < named.len() && !(named[j].0 == s.ty && named[j].1 == s.through()) {
+        while j < srcs.len() && !(srcs[j].ty == s.ty && srcs[j].through == s.through()) {
             j += 1;
         }
         map.push((*of_source.get(j)?)?);
