@@ -599,11 +599,21 @@ impl<K: KnownPoints> Clipper<'_, K> {
     /// The interior crossings of curve g with piece p (at most two), in
     /// travel order, into `out` (filled in place: a struct this size, built
     /// and returned for every piece, stalls on its own stores); `common`
-    /// is scratch.
+    /// is scratch. `odd`: whether g's sign just after the piece's start
+    /// differs from its sign just before its end (the parity of the
+    /// crossings, which the caller checks against them).
+    ///
+    /// An end of the piece that is an input point on both curves is one of
+    /// their at most two common points (two distinct curves; the same one
+    /// twice has a zero tangent sign there, which the caller has refused):
+    /// so the piece has at most one interior crossing, none when both ends
+    /// are such points, and then the parity alone tells whether it has one
+    /// (no common points computed when it has none).
     fn crossings(
         &self,
         g: usize,
         p: &ClipPiece,
+        odd: bool,
         common: &mut Crossings,
         out: &mut Crossings,
     ) -> Option<()> {
@@ -613,11 +623,18 @@ impl<K: KnownPoints> Clipper<'_, K> {
             return Some(());
         }
         let cc = &self.curves[c];
-        self.common_points(g, c, common)?;
-        let (u, w) = (
+        let (gc, u, w) = (
+            &self.curves[g],
             &self.vertices[p.from as usize],
             &self.vertices[p.to as usize],
         );
+        let shared =
+            |v: &ClipVertex| matches!(v.key, VertexKey::Known(id) if gc.knows(id) && cc.knows(id));
+        let (su, sw) = (shared(u), shared(w));
+        if (su && sw) || ((su || sw) && !odd) {
+            return Some(());
+        }
+        self.common_points(g, c, common)?;
         for &(key, z) in &common.at[..common.n] {
             if key == u.key || key == w.key {
                 continue; // an end of the piece, on g: seen as a vertex event
@@ -695,7 +712,6 @@ impl<K: KnownPoints> Clipper<'_, K> {
             let p = self.bufs[old][k];
             let c = p.curve as usize;
             let (su, sw) = (self.signs[p.from as usize]?, self.signs[p.to as usize]?);
-            self.crossings(g, &p, &mut common, &mut xs)?;
             let mut s = if su == Sign::Zero {
                 self.dir_sign(g, c, p.from)?
             } else {
@@ -706,6 +722,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
             } else {
                 sw
             };
+            self.crossings(g, &p, s != end, &mut common, &mut xs)?;
             if (xs.n % 2 == 1) != (s != end) {
                 return None;
             }
