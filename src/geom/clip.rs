@@ -165,11 +165,6 @@ impl ClipCurve {
         [gy, -gx]
     }
 
-    fn gradient(&self, z: &[Ef; 2]) -> [Ef; 2] {
-        let two_a = Ef::exact(2.0) * self.g.a;
-        [two_a * z[0] + self.g.bx, two_a * z[1] + self.g.by]
-    }
-
     /// Whether z lies strictly between u and w along the direction of
     /// travel (the three points on the curve, u ≠ w); `None` if undecided.
     fn between(&self, u: &[Ef; 2], z: &[Ef; 2], w: &[Ef; 2]) -> Option<bool> {
@@ -278,12 +273,11 @@ fn dot(a: &[Ef; 2], b: &[Ef; 2]) -> Ef {
 }
 
 /// Whether direction z, and whether direction -z, lies strictly inside the
-/// open counter-clockwise sector from direction a to direction b; `None` if
-/// undecided, if z is along a or b, or if a and b point the same way. For
-/// -z both crosses a × z and z × b change sign: one set of products serves
-/// both.
-fn ccw_between_both(a: &[Ef; 2], z: &[Ef; 2], b: &[Ef; 2]) -> Option<(bool, bool)> {
-    let (az, zb) = (positive(cross(a, z))?, positive(cross(z, b))?);
+/// open counter-clockwise sector from direction a to direction b, given
+/// az = [a × z > 0] and zb = [z × b > 0] (both decided non-zero: z along
+/// neither); `None` if undecided or if a and b point the same way. For -z
+/// both crosses change sign: one set of products serves both.
+fn ccw_sector_both(a: &[Ef; 2], b: &[Ef; 2], az: bool, zb: bool) -> Option<(bool, bool)> {
     match cross(a, b).sign()? {
         Sign::Positive => Some((az && zb, !az && !zb)),
         Sign::Negative => Some((az || zb, !az || !zb)),
@@ -388,8 +382,10 @@ struct Clipper<'a, K: KnownPoints> {
     out: [u32; VMAX],
     bbox: [f64; 4],
     applied: ArrayVec<u32, AMAX>,
-    /// Scratch: signs of the clipping curve at the vertices, its events.
+    /// Scratch: signs of the clipping curve at the vertices, its events;
+    /// at a vertex on it, its sign along the arriving and leaving pieces.
     signs: [Option<Sign>; VMAX],
+    along: [[Sign; 2]; VMAX],
     events: ArrayVec<Event, VMAX>,
 }
 
@@ -441,6 +437,7 @@ pub fn clip_region<K: KnownPoints>(
         bbox: [0.0; 4],
         applied: ArrayVec::new(),
         signs: [None; VMAX],
+        along: [[Sign::Zero; 2]; VMAX],
         events: ArrayVec::new(),
     };
     c.start(first)?;
@@ -535,13 +532,6 @@ impl<K: KnownPoints> Clipper<'_, K> {
             return (s != Sign::Zero).then_some(s);
         }
         cur.g.sign_at(&vx.z).filter(|&s| s != Sign::Zero)
-    }
-
-    /// sign(∇g · t_c) at vertex v of a piece on curve c.
-    fn dir_sign(&self, g: usize, c: usize, v: u32) -> Option<Sign> {
-        let z = &self.vertices[v as usize].z;
-        let s = dot(&self.curves[g].gradient(z), &self.curves[c].tangent(z)).sign()?;
-        (s != Sign::Zero).then_some(s)
     }
 
     /// The common points of curves g and c, with their vertex keys (roots
@@ -660,8 +650,12 @@ impl<K: KnownPoints> Clipper<'_, K> {
     }
 
     /// Whether the tangent of g at boundary vertex v (on g) points into the
-    /// region backwards and forwards: (inside before, inside after).
-    fn points_inside(&self, g: usize, v: u32) -> Option<(bool, bool)> {
+    /// region backwards and forwards: (inside before, inside after); and
+    /// the signs of ∇g·t_c there for the pieces arriving and leaving (the
+    /// sign of g along each near v). With t_g = (∂_y g, -∂_x g) the
+    /// gradient is (-t_g,y, t_g,x), so ∇g·t_c = t_g × t_c: the sector test's
+    /// crosses d_out × t_g and t_g × (-d_in) are those signs, negated.
+    fn points_inside(&self, g: usize, v: u32) -> Option<(bool, bool, Sign, Sign)> {
         let z = &self.vertices[v as usize].z;
         let (pin, pout) = (
             &self.pieces()[self.inc[v as usize] as usize],
@@ -669,15 +663,23 @@ impl<K: KnownPoints> Clipper<'_, K> {
         );
         let d_out = self.curves[pout.curve as usize].tangent(z);
         let t = self.curves[g].tangent(z);
+        let along = |crossed: bool| {
+            if crossed {
+                Sign::Negative
+            } else {
+                Sign::Positive
+            }
+        };
         if pin.curve == pout.curve {
             // A vertex inside one curve's run: the half-plane left of it.
             let after = positive(cross(&d_out, &t))?;
-            return Some((!after, after));
+            return Some((!after, after, along(after), along(after)));
         }
         let d_in = self.curves[pin.curve as usize].tangent(z);
         let back = [-d_in[0], -d_in[1]];
-        let (after, before) = ccw_between_both(&d_out, &t, &back)?;
-        Some((before, after))
+        let (az, zb) = (positive(cross(&d_out, &t))?, positive(cross(&t, &back))?);
+        let (after, before) = ccw_sector_both(&d_out, &back, az, zb)?;
+        Some((before, after, along(zb), along(az)))
     }
 
     fn clip(&mut self, g: usize) -> Option<()> {
@@ -696,7 +698,8 @@ impl<K: KnownPoints> Clipper<'_, K> {
         for k in 0..self.bufs[old].len() {
             let from = self.bufs[old][k].from;
             if self.signs[from as usize] == Some(Sign::Zero) {
-                let (inside_before, inside_after) = self.points_inside(g, from)?;
+                let (inside_before, inside_after, d_in, d_out) = self.points_inside(g, from)?;
+                self.along[from as usize] = [d_in, d_out];
                 self.events
                     .try_push(Event {
                         vertex: from,
@@ -712,13 +715,14 @@ impl<K: KnownPoints> Clipper<'_, K> {
             let p = self.bufs[old][k];
             let c = p.curve as usize;
             let (su, sw) = (self.signs[p.from as usize]?, self.signs[p.to as usize]?);
+            // At an end on g, the sign of ∇g·t_c (`points_inside`).
             let mut s = if su == Sign::Zero {
-                self.dir_sign(g, c, p.from)?
+                self.along[p.from as usize][1]
             } else {
                 su
             };
             let end = if sw == Sign::Zero {
-                self.dir_sign(g, c, p.to)?.negate()
+                self.along[p.to as usize][0].negate()
             } else {
                 sw
             };
@@ -877,7 +881,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
         };
         // The extreme point in direction ±x or ±y is on the arc iff that
         // axis lies in the counter-clockwise sector from s to e; with an
-        // axis for z, the crosses of `ccw_between_both` are coordinates:
+        // axis for z, the crosses of `ccw_sector_both` are coordinates:
         // s × (1, 0) = -s_y, (1, 0) × e = e_y, s × (0, 1) = s_x, ...
         let sg = |x: Ef| positive(x);
         let (sx, sy, ex, ey) = (sg(s[0]), sg(s[1]), sg(e[0]), sg(e[1]));
@@ -1097,6 +1101,12 @@ mod tests {
             }
         }
         assert!(missed > 500 && clear > 500, "{missed} {clear}");
+    }
+
+    /// `ccw_sector_both` for direction z, with the crosses computed.
+    fn ccw_between_both(a: &[Ef; 2], z: &[Ef; 2], b: &[Ef; 2]) -> Option<(bool, bool)> {
+        let (az, zb) = (positive(cross(a, z))?, positive(cross(z, b))?);
+        ccw_sector_both(a, b, az, zb)
     }
 
     #[test]
