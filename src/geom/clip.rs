@@ -322,28 +322,30 @@ pub struct ClipPiece {
 /// a box around the curve they make up (and around the region a cycle of
 /// them bounds).
 pub fn pieces_box(pieces: &[ClipPiece]) -> [f64; 4] {
-    // Plain comparisons (the boxes are finite: `arc_box`), not f64::min,
-    // which also handles NaN.
+    pieces.iter().fold(EMPTY_BOX, |b, p| union(b, &p.bbox))
+}
+
+/// The union of two boxes [x_min, y_min, x_max, y_max], by plain
+/// comparisons (not f64::min, which also handles NaN): the clipper's
+/// boxes are finite (vertex boxes checked at `add_vertex`, arc boxes at
+/// `arc_box`).
+fn union(a: [f64; 4], b: &[f64; 4]) -> [f64; 4] {
     let (lo, hi) = (
-        |a: f64, b: f64| if b < a { b } else { a },
-        |a: f64, b: f64| if b > a { b } else { a },
+        |x: f64, y: f64| if y < x { y } else { x },
+        |x: f64, y: f64| if y > x { y } else { x },
     );
-    pieces.iter().fold(
-        [
-            f64::INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NEG_INFINITY,
-        ],
-        |b, p| {
-            [
-                lo(b[0], p.bbox[0]),
-                lo(b[1], p.bbox[1]),
-                hi(b[2], p.bbox[2]),
-                hi(b[3], p.bbox[3]),
-            ]
-        },
-    )
+    [
+        lo(a[0], b[0]),
+        lo(a[1], b[1]),
+        hi(a[2], b[2]),
+        hi(a[3], b[3]),
+    ]
+}
+
+/// Whether all four bounds of a box are finite (NaN, ±inf and inf - inf
+/// all fail; an overflowing difference fails too, harmlessly).
+fn finite(b: &[f64; 4]) -> bool {
+    ((b[2] - b[0]) + (b[3] - b[1])).is_finite()
 }
 
 /// What the caller knows exactly about its input points.
@@ -381,6 +383,8 @@ struct Clipper<'a, K: KnownPoints> {
     inc: [u32; VMAX],
     out: [u32; VMAX],
     bbox: [f64; 4],
+    /// The box of the pieces kept so far by the clip in progress.
+    next_box: [f64; 4],
     applied: ArrayVec<u32, AMAX>,
     /// Scratch: signs of the clipping curve at the vertices, its events;
     /// at a vertex on it, its sign along the arriving and leaving pieces.
@@ -390,6 +394,14 @@ struct Clipper<'a, K: KnownPoints> {
 }
 
 const NONE: u32 = u32::MAX;
+
+/// The box of nothing, [x_min, y_min, x_max, y_max]: every union grows it.
+const EMPTY_BOX: [f64; 4] = [
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+];
 
 /// Up to two common points of two curves, or crossings of a curve with a
 /// piece: vertex key and point.
@@ -435,6 +447,7 @@ pub fn clip_region<K: KnownPoints>(
         inc: [NONE; VMAX],
         out: [NONE; VMAX],
         bbox: [0.0; 4],
+        next_box: EMPTY_BOX,
         applied: ArrayVec::new(),
         signs: [None; VMAX],
         along: [[Sign::Zero; 2]; VMAX],
@@ -451,6 +464,9 @@ impl<K: KnownPoints> Clipper<'_, K> {
     /// `None` past the capacity.
     fn add_vertex(&mut self, key: VertexKey, z: [Ef; 2]) -> Option<u32> {
         let bbox = [lower(z[0]), lower(z[1]), upper(z[0]), upper(z[1])];
+        if !finite(&bbox) {
+            return None;
+        }
         self.vertices.try_push(ClipVertex { key, z, bbox }).ok()?;
         Some((self.vertices.len() - 1) as u32)
     }
@@ -489,7 +505,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
         }
         self.applied.try_push(i as u32).ok()?;
         self.relink()?;
-        self.bbox = self.boundary_box();
+        self.bbox = pieces_box(self.pieces());
         Some(())
     }
 
@@ -710,6 +726,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
             }
         }
         self.bufs[new].clear();
+        self.next_box = EMPTY_BOX;
         let (mut common, mut xs) = (Crossings::default(), Crossings::default());
         for k in 0..self.bufs[old].len() {
             let p = self.bufs[old][k];
@@ -736,14 +753,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
                 if s == Sign::Positive {
                     // A cut piece gets its own (tighter) box.
                     let bbox = self.arc_box(c, at, x)?;
-                    self.bufs[new]
-                        .try_push(ClipPiece {
-                            curve: p.curve,
-                            from: at,
-                            to: x,
-                            bbox,
-                        })
-                        .ok()?;
+                    self.keep(p.curve, at, x, bbox)?;
                 }
                 // g beyond the crossing points into the region iff moving
                 // along c decreases g there (then g > 0 lies left of t_c).
@@ -764,14 +774,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
                 } else {
                     self.arc_box(c, at, p.to)?
                 };
-                self.bufs[new]
-                    .try_push(ClipPiece {
-                        curve: p.curve,
-                        from: at,
-                        to: p.to,
-                        bbox,
-                    })
-                    .ok()?;
+                self.keep(p.curve, at, p.to, bbox)?;
             }
         }
         if self.events.is_empty() && !self.outside(g) {
@@ -801,14 +804,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
             }
             if e.inside_after {
                 let bbox = self.arc_box(g, e.vertex, f.vertex)?;
-                self.bufs[new]
-                    .try_push(ClipPiece {
-                        curve: g as u32,
-                        from: e.vertex,
-                        to: f.vertex,
-                        bbox,
-                    })
-                    .ok()?;
+                self.keep(g as u32, e.vertex, f.vertex, bbox)?;
             }
         }
         if self.bufs[new].is_empty() {
@@ -817,8 +813,22 @@ impl<K: KnownPoints> Clipper<'_, K> {
         self.live = new;
         self.applied.try_push(g as u32).ok()?;
         self.relink()?;
-        self.bbox = self.boundary_box();
+        self.bbox = self.next_box;
         Some(())
+    }
+
+    /// Adds a piece to the boundary being built (the buffer not live) and
+    /// grows its box; `None` past the capacity.
+    fn keep(&mut self, curve: u32, from: u32, to: u32, bbox: [f64; 4]) -> Option<()> {
+        self.next_box = union(self.next_box, &bbox);
+        self.bufs[1 - self.live]
+            .try_push(ClipPiece {
+                curve,
+                from,
+                to,
+                bbox,
+            })
+            .ok()
     }
 
     /// Whether curve g, which meets the boundary nowhere, certainly has a
@@ -849,23 +859,10 @@ impl<K: KnownPoints> Clipper<'_, K> {
     /// counts as a pass).
     fn arc_box(&self, c: usize, u: u32, w: u32) -> Option<[f64; 4]> {
         let cur = &self.curves[c];
-        let (bu, bw) = (
-            &self.vertices[u as usize].bbox,
+        let mut b = union(
+            self.vertices[u as usize].bbox,
             &self.vertices[w as usize].bbox,
         );
-        // Plain comparisons: a NaN end makes the box fail the final check.
-        let (lo, hi) = (
-            |a: f64, b: f64| if b < a { b } else { a },
-            |a: f64, b: f64| if b > a { b } else { a },
-        );
-        let mut b = [
-            lo(bu[0], bw[0]),
-            lo(bu[1], bw[1]),
-            hi(bu[2], bw[2]),
-            hi(bu[3], bw[3]),
-        ];
-        // Finite iff all four are (NaN, ±inf and inf - inf all fail).
-        let finite = |b: &[f64; 4]| ((b[2] - b[0]) + (b[3] - b[1])).is_finite();
         if cur.shape == Sign::Zero {
             return finite(&b).then_some(b);
         }
@@ -907,11 +904,6 @@ impl<K: KnownPoints> Clipper<'_, K> {
             b[1] = cur.ext[1]; // -y
         }
         finite(&b).then_some(b)
-    }
-
-    /// The union of the pieces' boxes.
-    fn boundary_box(&self) -> [f64; 4] {
-        pieces_box(self.pieces())
     }
 
     /// The cycles of the final boundary, and a check that its used vertices
