@@ -636,8 +636,8 @@ impl<K: KnownPoints> Clipper<'_, K> {
         );
         let shared =
             |v: &ClipVertex| matches!(v.key, VertexKey::Known(id) if gc.knows(id) && cc.knows(id));
-        let (su, sw) = (shared(u), shared(w));
-        if (su && sw) || ((su || sw) && !odd) {
+        let (at_from, at_to) = (shared(u), shared(w));
+        if (at_from && at_to) || ((at_from || at_to) && !odd) {
             return Some(());
         }
         self.common_points(g, c, common)?;
