@@ -436,6 +436,36 @@ fn bench_free_region_json() {
     assert_eq!(v["nodes"], 200);
     assert!(v["per_node_us"].as_f64().expect("us") > 0.0);
     assert!(v["stability_radius"]["per_node_us"].as_f64().expect("us") > 0.0);
+    assert_eq!(v["runs_per_node_us"].as_array().expect("runs").len(), 1);
+    // --repeat: every run listed, the fastest reported.
+    let o = sadr(
+        &[
+            "bench",
+            "free-region",
+            "--n",
+            "200",
+            "--repeat",
+            "3",
+            "--json",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    let runs: Vec<f64> = v["runs_per_node_us"]
+        .as_array()
+        .expect("runs")
+        .iter()
+        .map(|r| r.as_f64().expect("us"))
+        .collect();
+    assert_eq!(runs.len(), 3);
+    let fastest = runs.iter().cloned().fold(f64::INFINITY, f64::min);
+    assert!((v["per_node_us"].as_f64().expect("us") - fastest).abs() < 1e-9);
+    let o = sadr(
+        &["bench", "free-region", "--n", "200", "--repeat", "0"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
 
 #[test]

@@ -113,6 +113,10 @@ pub struct FreeRegionBench {
     /// vertices, MPFR area), as `free-region --json` prints it.
     #[arg(long)]
     pub full: bool,
+    /// Time the free regions this many times and report the fastest run
+    /// (a shared host only ever adds time); every run is listed too.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=100))]
+    pub repeat: u32,
 }
 
 #[derive(ClapArgs, Debug)]
@@ -329,7 +333,13 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 let (again, tri, rho) = run()?;
                 (t, tri_seconds, rho_seconds) = (again, tri_seconds.min(tri), rho_seconds.min(rho));
             }
-            let (per, seconds) = time_boundaries(&t, b.threads)?;
+            let (per, mut seconds) = time_boundaries(&t, b.threads)?;
+            let mut runs = vec![seconds];
+            for _ in 1..b.repeat {
+                let (_, again) = time_boundaries(&t, b.threads)?;
+                seconds = seconds.min(again);
+                runs.push(again);
+            }
             let nodes = per.len();
             let fast = per.iter().filter(|&&f| f).count() as f64 / nodes.max(1) as f64;
             let full = if b.full {
@@ -347,8 +357,13 @@ pub fn run(a: Args) -> Result<(), CliError> {
                         )
                     })
                     .unwrap_or_default();
+                let runs = runs
+                    .iter()
+                    .map(|&r| format!("{:.3}", us(r)))
+                    .collect::<Vec<_>>()
+                    .join(", ");
                 println!(
-                    "{{\"n\": {}, \"nodes\": {nodes}, \"threads\": {}, \"seconds\": {seconds:.6}, \"per_node_us\": {:.3}, \"float_first_share\": {fast:.6}, \"stability_radius\": {{\"seconds\": {rho_seconds:.6}, \"per_node_us\": {:.3}}}, \"triangulation\": {{\"seconds\": {tri_seconds:.6}, \"per_node_us\": {:.3}}}{full}}}",
+                    "{{\"n\": {}, \"nodes\": {nodes}, \"threads\": {}, \"seconds\": {seconds:.6}, \"per_node_us\": {:.3}, \"runs_per_node_us\": [{runs}], \"float_first_share\": {fast:.6}, \"stability_radius\": {{\"seconds\": {rho_seconds:.6}, \"per_node_us\": {:.3}}}, \"triangulation\": {{\"seconds\": {tri_seconds:.6}, \"per_node_us\": {:.3}}}{full}}}",
                     s.n,
                     b.threads,
                     us(seconds),
@@ -357,8 +372,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 );
             } else {
                 println!(
-                    "free regions: {nodes} nodes in {seconds:.3} s ({:.1} us per node, {} thread(s), {:.2} % by the float-first path); stability radii alone: {rho_seconds:.3} s ({:.2} us per node); the triangulation (single-threaded): {tri_seconds:.3} s ({:.2} us per node)",
+                    "free regions: {nodes} nodes in {seconds:.3} s ({:.1} us per node, fastest of {} run(s), {} thread(s), {:.2} % by the float-first path); stability radii alone: {rho_seconds:.3} s ({:.2} us per node); the triangulation (single-threaded): {tri_seconds:.3} s ({:.2} us per node)",
                     us(seconds),
+                    b.repeat,
                     b.threads,
                     100.0 * fast,
                     us(rho_seconds),
