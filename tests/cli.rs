@@ -468,6 +468,43 @@ fn bench_free_region_json() {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
 
+/// `study cost`: every node of every size timed (the fastest of the
+/// repeats), counted by degree, and the report written out.
+#[test]
+fn study_cost_times_every_node() {
+    let dir = tmp("study_cost");
+    let prefix = dir.join("cost").to_string_lossy().into_owned();
+    let args = [
+        "study", "cost", "--sizes", "200,400", "--repeat", "2", "--json", "--out", &prefix,
+    ];
+    let o = sadr(&args, None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    assert_eq!(v["repeat"], 2);
+    let sizes = v["sizes"].as_array().expect("sizes");
+    assert_eq!(sizes.len(), 2);
+    for (s, n) in sizes.iter().zip([200, 400]) {
+        assert_eq!(s["n"], n);
+        assert_eq!(s["nodes"], n);
+        assert!(s["per_node_us"].as_f64().expect("us") > 0.0);
+    }
+    let by_degree: u64 = v["degrees"]
+        .as_array()
+        .expect("degrees")
+        .iter()
+        .map(|d| d["nodes"].as_u64().expect("nodes"))
+        .sum();
+    assert_eq!(by_degree, 600);
+    let md = std::fs::read_to_string(format!("{prefix}.md")).expect("table");
+    assert!(
+        md.contains("--repeat 2") && md.contains("| 400 | 400 |"),
+        "{md}"
+    );
+    assert!(std::fs::read_to_string(format!("{prefix}.svg"))
+        .expect("plot")
+        .starts_with("<svg"));
+}
+
 #[test]
 fn bench_relocate_json() {
     let mut lec_points = Vec::new();

@@ -66,6 +66,11 @@ pub struct CostArgs {
     pub seed: u64,
     #[arg(long, default_value_t = 1)]
     pub threads: usize,
+    /// Time every size this many times and keep, node by node, the fastest
+    /// of its times (and the fastest wall time): a shared host only ever
+    /// adds time.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=100))]
+    pub repeat: u32,
     /// Write PREFIX.md (table) and PREFIX.svg (plot).
     #[arg(long, value_name = "PREFIX")]
     pub out: Option<String>,
@@ -184,7 +189,15 @@ fn cost(c: CostArgs) -> Result<(), CliError> {
     for &n in &c.sizes {
         eprintln!("study cost: n = {n} ...");
         let t = Triangulation::new(PointSet::from_f64(&uniform_points(n, c.seed))?)?;
-        let (per, wall) = time_free_regions(&t, c.threads)?;
+        let (mut per, mut wall) = time_free_regions(&t, c.threads)?;
+        for _ in 1..c.repeat {
+            // The same nodes in the same order.
+            let (again, w) = time_free_regions(&t, c.threads)?;
+            for (p, q) in per.iter_mut().zip(&again) {
+                p.1 = p.1.min(q.1);
+            }
+            wall = wall.min(w);
+        }
         let total_us: f64 = per.iter().map(|p| p.1).sum();
         for &(deg, us, _) in &per {
             let e = by_degree.entry(deg).or_insert((0, 0.0));
@@ -234,9 +247,10 @@ fn cost(c: CostArgs) -> Result<(), CliError> {
             })
             .collect();
         println!(
-            "{{\"threads\": {}, \"seed\": {}, \"sizes\": [{}], \"degrees\": [{}], \"exponent_total_vs_n\": {n_exp:.4}, \"exponent_per_node_vs_n\": {node_exp:.4}, \"exponent_per_node_vs_degree\": {deg_exp:.4}}}",
+            "{{\"threads\": {}, \"seed\": {}, \"repeat\": {}, \"sizes\": [{}], \"degrees\": [{}], \"exponent_total_vs_n\": {n_exp:.4}, \"exponent_per_node_vs_n\": {node_exp:.4}, \"exponent_per_node_vs_degree\": {deg_exp:.4}}}",
             c.threads,
             c.seed,
+            c.repeat,
             sizes.join(", "),
             degs.join(", ")
         );
@@ -264,7 +278,7 @@ fn markdown(
 ) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# Free-region cost\n");
-    let _ = writeln!(s, "`sadr study cost --sizes {} --seed {} --threads {}`: the free region, as an ordered boundary with exact symbolic vertices (`free_region_boundary`: the float-first construction, the exact one where it steps aside; what `sadr bench free-region` measures), of every node of the Delaunay triangulation of N uniform random points; the triangulation is not timed.\n", c.sizes.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(","), c.seed, c.threads);
+    let _ = writeln!(s, "`sadr study cost --sizes {} --seed {} --threads {} --repeat {}`: the free region, as an ordered boundary with exact symbolic vertices (`free_region_boundary`: the float-first construction, the exact one where it steps aside; what `sadr bench free-region` measures), of every node of the Delaunay triangulation of N uniform random points, each node's time the fastest of the repeats; the triangulation is not timed.\n", c.sizes.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(","), c.seed, c.threads, c.repeat);
     let _ = writeln!(
         s,
         "| N | nodes | wall s | mean µs per node |\n|---|---|---|---|"
