@@ -16,6 +16,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 n=${1:-2000}
 r=${2:-3}
+case "$n$r" in
+  *[!0-9]*) echo "usage: $0 [N=2000] [R=3] (positive integers)" >&2; exit 2 ;;
+esac
+if [ "$n" -lt 100 ] || [ "$r" -lt 1 ]; then
+  echo "$0: N must be at least 100 (so that some node is interior) and R at least 1" >&2
+  exit 2
+fi
 if [ ! -f /usr/include/CGAL/Delaunay_triangulation_2.h ]; then
   echo "$0: CGAL is not installed (scripts/ensure-deps.sh --cgal)" >&2
   exit 2
@@ -45,6 +52,10 @@ for i in $(seq 1 "$r"); do
   "$tmp/cgal_free_region" < "$tmp/points.txt" > "$tmp/cgal.json"
   end=$(date +%s.%N)
   nodes=$(grep -o '"node": ' "$tmp/cgal.json" | wc -l)
+  if [ "$nodes" -eq 0 ]; then
+    echo "$0: CGAL handled no node" >&2
+    exit 1
+  fi
   cgal_us=$(echo "($end - $start) * 1000000 / $nodes" | bc -l)
   sadr_us=$(target/release/sadr bench free-region --n "$n" --json | grep -o '"per_node_us": [0-9.]*' | head -1 | awk '{print $2}')
   ratio=$(echo "$cgal_us / $sadr_us" | bc -l)
