@@ -52,11 +52,10 @@ pub struct ClipCurve {
     pub nknown: u8,
     /// Whether the fields below are set (always for a line).
     placed: bool,
-    /// Centre, squared radius and radius of a circle, enclosed; the
-    /// centre's box [x_lo, x_hi, y_lo, y_hi] and r²'s bounds for box tests.
+    /// Centre and squared radius of a circle, enclosed; the centre's box
+    /// [x_lo, x_hi, y_lo, y_hi] and r²'s bounds for box tests.
     centre: [Ef; 2],
     r2: Ef,
-    r: Ef,
     cbox: [f64; 4],
     r2b: [f64; 2],
     /// The circle's box [x_lo, y_lo, x_hi, y_hi] (centre ∓ r, rounded
@@ -90,21 +89,26 @@ impl ClipCurve {
             placed: shape == Sign::Zero,
             centre: [zero; 2],
             r2: zero,
-            r: zero,
             cbox: [0.0; 4],
             r2b: [0.0; 2],
             ext: [0.0; 4],
         }
     }
 
-    /// Encloses a circle's centre and radius, and their boxes; `None` when
-    /// the filter cannot.
+    /// Encloses a circle's centre and squared radius, and their boxes;
+    /// `None` when the filter cannot (or cannot show r² > 0).
+    ///
+    /// The circle's box needs only an upper bound of r, in plain f64: with
+    /// r² ≤ h = r2b[1], √h is rounded once (correctly rounded: within a
+    /// relative u), so √h·(1 + 2u) ≥ r once its own product's rounding is
+    /// covered; each side of the box is then the centre's box moved out by
+    /// it, rounded outwards by `down` and `up` (a relative 4u, plus the
+    /// underflow floor).
     pub fn place(&mut self) -> Option<()> {
         if self.placed {
             return Some(());
         }
         let (centre, r2) = self.g.centre_and_radius2()?;
-        self.r = r2.sqrt()?;
         self.cbox = [
             lower(centre[0]),
             upper(centre[0]),
@@ -112,12 +116,13 @@ impl ClipCurve {
             upper(centre[1]),
         ];
         self.r2b = [lower(r2), upper(r2)];
-        self.ext = [
-            lower(centre[0] - self.r),
-            lower(centre[1] - self.r),
-            upper(centre[0] + self.r),
-            upper(centre[1] + self.r),
-        ];
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
+        if !(self.r2b[0] > 0.0 && self.r2b[1].is_finite()) {
+            return None;
+        }
+        let r = self.r2b[1].sqrt() * (1.0 + 2.0 * U);
+        let [xl, xh, yl, yh] = self.cbox;
+        self.ext = [down(xl - r), down(yl - r), up(xh + r), up(yh + r)];
         (self.centre, self.r2, self.placed) = (centre, r2, true);
         Some(())
     }
@@ -246,13 +251,22 @@ const ETA_BOX: f64 = 1e-300;
 /// A certified lower bound of x: v - radius, minus a relative 4u for the
 /// rounding of that subtraction (and of this one).
 fn lower(x: Ef) -> f64 {
-    let t = x.v - x.radius();
-    t - t.abs() * (4.0 * U) - ETA_BOX
+    down(x.v - x.radius())
 }
 
 /// A certified upper bound of x.
 fn upper(x: Ef) -> f64 {
-    let t = x.v + x.radius();
+    up(x.v + x.radius())
+}
+
+/// t, the rounded result of one addition or subtraction, moved down past
+/// its exact value: a relative 4u covers that rounding and this one's.
+fn down(t: f64) -> f64 {
+    t - t.abs() * (4.0 * U) - ETA_BOX
+}
+
+/// t moved up past its exact value (as `down`).
+fn up(t: f64) -> f64 {
     t + t.abs() * (4.0 * U) + ETA_BOX
 }
 
