@@ -222,24 +222,18 @@ impl ClipCurve {
         // rounding of an exact difference of f64 numbers squared: within a
         // relative 4u of its value, so a factor (1 ∓ 2^-40) bounds it.
         let [xl, xh, yl, yh] = self.cbox;
-        let near = |cl: f64, ch: f64, lo: f64, hi: f64| {
-            if ch < lo {
-                lo - ch
-            } else if cl > hi {
-                cl - hi
-            } else {
-                0.0
-            }
-        };
-        let far = |cl: f64, ch: f64, lo: f64, hi: f64| (ch - lo).max(hi - cl);
+        // Plain selects, no branches: which side wins depends on the data
+        // (a mispredicted branch costs more than both sides). A distance
+        // of interval [cl, ch] to [lo, hi] is the larger of lo - ch and
+        // cl - hi when one is positive (at most one is), else 0.
+        let max = |x: f64, y: f64| if x > y { x } else { y };
+        let near = |cl: f64, ch: f64, lo: f64, hi: f64| max(max(lo - ch, cl - hi), 0.0);
+        let far = |cl: f64, ch: f64, lo: f64, hi: f64| max(ch - lo, hi - cl);
         let (nx, ny) = (near(xl, xh, b[0], b[2]), near(yl, yh, b[1], b[3]));
         let near2 = (nx * nx + ny * ny) * (1.0 - SLACK);
-        if near2 > self.r2b[1] {
-            return true;
-        }
         let (fx, fy) = (far(xl, xh, b[0], b[2]), far(yl, yh, b[1], b[3]));
         let far2 = (fx * fx + fy * fy) * (1.0 + SLACK) + ETA_BOX;
-        far2 < self.r2b[0]
+        (near2 > self.r2b[1]) | (far2 < self.r2b[0])
     }
 }
 
@@ -299,6 +293,37 @@ fn ccw_sector_both(a: &[Ef; 2], b: &[Ef; 2], az: bool, zb: bool) -> Option<(bool
         Sign::Zero => positive(-dot(a, b))
             .filter(|&opposite| opposite)
             .map(|_| (az, !az)),
+    }
+}
+
+/// A sign as two flags, set only when the filter decides it (as
+/// [`Ef::sign`], an exact zero counting as undecided): for combining signs
+/// with bitwise operations instead of branches.
+#[derive(Clone, Copy)]
+struct Decided {
+    pos: bool,
+    neg: bool,
+}
+
+impl Decided {
+    #[inline]
+    fn of(x: Ef) -> Decided {
+        let t = x.radius();
+        Decided {
+            pos: x.v > t,
+            neg: -x.v > t,
+        }
+    }
+
+    fn known(self) -> bool {
+        self.pos | self.neg
+    }
+
+    fn not(self) -> Decided {
+        Decided {
+            pos: self.neg,
+            neg: self.pos,
+        }
     }
 }
 
@@ -532,14 +557,14 @@ impl<K: KnownPoints> Clipper<'_, K> {
         let pieces = &self.bufs[self.live];
         for (k, p) in pieces.iter().enumerate() {
             let (f, t) = (p.from as usize, p.to as usize);
-            if self.out[f] != NONE || self.inc[t] != NONE {
+            if (self.out[f] != NONE) | (self.inc[t] != NONE) {
                 return None;
             }
             self.out[f] = k as u32;
             self.inc[t] = k as u32;
         }
         for p in pieces {
-            if self.inc[p.from as usize] == NONE || self.out[p.to as usize] == NONE {
+            if (self.inc[p.from as usize] == NONE) | (self.out[p.to as usize] == NONE) {
                 return None;
             }
         }
@@ -651,7 +676,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
         let shared =
             |v: &ClipVertex| matches!(v.key, VertexKey::Known(id) if gc.knows(id) && cc.knows(id));
         let (at_from, at_to) = (shared(u), shared(w));
-        if (at_from && at_to) || ((at_from || at_to) && !odd) {
+        if (at_from & at_to) | ((at_from | at_to) & !odd) {
             return Some(());
         }
         self.common_points(g, c, common)?;
@@ -661,7 +686,10 @@ impl<K: KnownPoints> Clipper<'_, K> {
             }
             // Outside the piece's box, certainly not on the piece.
             let b = &p.bbox;
-            if upper(z[0]) < b[0] || upper(z[1]) < b[1] || lower(z[0]) > b[2] || lower(z[1]) > b[3]
+            if (upper(z[0]) < b[0])
+                | (upper(z[1]) < b[1])
+                | (lower(z[0]) > b[2])
+                | (lower(z[1]) > b[3])
             {
                 continue;
             }
@@ -747,16 +775,13 @@ impl<K: KnownPoints> Clipper<'_, K> {
             let c = p.curve as usize;
             let (su, sw) = (self.signs[p.from as usize]?, self.signs[p.to as usize]?);
             // At an end on g, the sign of ∇g·t_c (`points_inside`).
-            let mut s = if su == Sign::Zero {
-                self.along[p.from as usize][1]
-            } else {
-                su
-            };
-            let end = if sw == Sign::Zero {
-                self.along[p.to as usize][0].negate()
-            } else {
-                sw
-            };
+            // (Both read, then picked: a select, not a branch.)
+            let (after_u, before_w) = (
+                self.along[p.from as usize][1],
+                self.along[p.to as usize][0].negate(),
+            );
+            let mut s = if su == Sign::Zero { after_u } else { su };
+            let end = if sw == Sign::Zero { before_w } else { sw };
             self.crossings(g, &p, s != end, &mut common, &mut xs)?;
             if (xs.n % 2 == 1) != (s != end) {
                 return None;
@@ -894,29 +919,27 @@ impl<K: KnownPoints> Clipper<'_, K> {
         // axis lies in the counter-clockwise sector from s to e; with an
         // axis for z, the crosses of `ccw_sector_both` are coordinates:
         // s × (1, 0) = -s_y, (1, 0) × e = e_y, s × (0, 1) = s_x, ...
-        let sg = |x: Ef| positive(x);
-        let (sx, sy, ex, ey) = (sg(s[0]), sg(s[1]), sg(e[0]), sg(e[1]));
-        let turn = cross(&s, &e).sign();
-        let passes = |az: Option<bool>, zb: Option<bool>| match (az, zb, turn) {
-            (Some(az), Some(zb), Some(Sign::Positive)) => az && zb,
-            (Some(az), Some(zb), Some(Sign::Negative)) => az || zb,
-            _ => true, // undecided: count it as a pass
+        let (sx, sy, ex, ey) = (
+            Decided::of(s[0]),
+            Decided::of(s[1]),
+            Decided::of(e[0]),
+            Decided::of(e[1]),
+        );
+        let turn = Decided::of(cross(&s, &e));
+        // `ccw_sector_both` for the sector from s to e: with turn > 0 both
+        // crosses positive, with turn < 0 either; anything undecided counts
+        // as a pass. Bitwise, not short-circuit: no data-dependent branch.
+        let passes = |az: Decided, zb: Decided| {
+            let decided = az.known() & zb.known() & turn.known();
+            !decided | (turn.pos & az.pos & zb.pos) | (turn.neg & (az.pos | zb.pos))
         };
-        let not = |x: Option<bool>| x.map(|v| !v);
         // The exact arc reaches the extreme point, which bounds its ends
         // too: it replaces that side of the box.
-        if passes(not(sy), ey) {
-            b[2] = cur.ext[2]; // +x
-        }
-        if passes(sx, not(ex)) {
-            b[3] = cur.ext[3]; // +y
-        }
-        if passes(sy, not(ey)) {
-            b[0] = cur.ext[0]; // -x
-        }
-        if passes(not(sx), ex) {
-            b[1] = cur.ext[1]; // -y
-        }
+        let pick = |pass: bool, ext: f64, end: f64| if pass { ext } else { end };
+        b[2] = pick(passes(sy.not(), ey), cur.ext[2], b[2]); // +x
+        b[3] = pick(passes(sx, ex.not()), cur.ext[3], b[3]); // +y
+        b[0] = pick(passes(sy, ey.not()), cur.ext[0], b[0]); // -x
+        b[1] = pick(passes(sx.not(), ex), cur.ext[1], b[1]); // -y
         finite(&b).then_some(b)
     }
 
