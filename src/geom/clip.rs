@@ -153,8 +153,14 @@ impl ClipCurve {
         self.r2.v
     }
 
+    /// Whether the curve passes through input point `id` by definition.
+    /// Unused slots hold `u32::MAX`, never an input point's index; three
+    /// comparisons, no loop (an early exit here is a branch mispredicted
+    /// about as often as taken).
+    #[inline]
     pub fn knows(&self, id: u32) -> bool {
-        self.known[..self.nknown as usize].contains(&id)
+        let k = &self.known;
+        (id != u32::MAX) & ((k[0] == id) | (k[1] == id) | (k[2] == id))
     }
 
     pub fn known_ids(&self) -> &[u32] {
@@ -601,10 +607,15 @@ impl<K: KnownPoints> Clipper<'_, K> {
             second: c as u32,
             root: r,
         };
-        let (mut shared, mut ns) = ([0u32; 2], 0);
-        for &id in gc.known_ids().iter().filter(|&&id| cc.knows(id)) {
-            *shared.get_mut(ns)? = id;
-            ns += 1;
+        // The known points on both, compacted without branches (at most
+        // two for different curves).
+        let (mut shared, mut ns) = ([0u32; 3], 0);
+        for id in gc.known {
+            shared[ns] = id;
+            ns += cc.knows(id) as usize;
+        }
+        if ns > 2 {
+            return None;
         }
         let known = |id: u32| (VertexKey::Known(id), self.known.point(id));
         out.n = 0;
@@ -674,7 +685,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
             &self.vertices[p.to as usize],
         );
         let shared =
-            |v: &ClipVertex| matches!(v.key, VertexKey::Known(id) if gc.knows(id) && cc.knows(id));
+            |v: &ClipVertex| matches!(v.key, VertexKey::Known(id) if gc.knows(id) & cc.knows(id));
         let (at_from, at_to) = (shared(u), shared(w));
         if (at_from & at_to) | ((at_from | at_to) & !odd) {
             return Some(());
