@@ -38,6 +38,7 @@ use super::gcircle::{ApproxCircle, ApproxMeet};
 use crate::exact::filter::U;
 use crate::exact::{Ef, Sign};
 use arrayvec::ArrayVec;
+use std::hint::select_unpredictable;
 
 /// A curve for clipping, in coordinates where the reference point (the
 /// node P) is the origin.
@@ -554,27 +555,25 @@ impl<K: KnownPoints> Clipper<'_, K> {
         Some(())
     }
 
-    /// Rebuilds the incoming / outgoing maps; `None` when some vertex has
-    /// two of either (a pinch) or a piece dangles.
+    /// Rebuilds the incoming / outgoing maps of the boundary's vertices
+    /// (entries of other vertices are stale, and never read); `None` when
+    /// some vertex has two of either (a pinch) or a piece dangles. The
+    /// vertices on the boundary as starts and as ends are two sets of bits
+    /// (VMAX = 64): a repeat is a bit already set, and no piece dangles
+    /// iff the two sets are equal. One pass, no branch on the data.
     fn relink(&mut self) -> Option<()> {
-        let n = self.vertices.len();
-        self.inc[..n].fill(NONE);
-        self.out[..n].fill(NONE);
-        let pieces = &self.bufs[self.live];
-        for (k, p) in pieces.iter().enumerate() {
+        const _: () = assert!(VMAX <= 64);
+        let (mut starts, mut ends, mut repeat) = (0u64, 0u64, 0u64);
+        for (k, p) in self.bufs[self.live].iter().enumerate() {
             let (f, t) = (p.from as usize, p.to as usize);
-            if (self.out[f] != NONE) | (self.inc[t] != NONE) {
-                return None;
-            }
             self.out[f] = k as u32;
             self.inc[t] = k as u32;
+            let (bf, bt) = (1u64 << f, 1u64 << t);
+            repeat |= (starts & bf) | (ends & bt);
+            starts |= bf;
+            ends |= bt;
         }
-        for p in pieces {
-            if (self.inc[p.from as usize] == NONE) | (self.out[p.to as usize] == NONE) {
-                return None;
-            }
-        }
-        Some(())
+        (repeat == 0 && starts == ends).then_some(())
     }
 
     /// The sign of curve g at vertex v: zero for a known point the curve
@@ -946,7 +945,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
         };
         // The exact arc reaches the extreme point, which bounds its ends
         // too: it replaces that side of the box.
-        let pick = |pass: bool, ext: f64, end: f64| if pass { ext } else { end };
+        let pick = |pass: bool, ext: f64, end: f64| select_unpredictable(pass, ext, end);
         b[2] = pick(passes(sy.not(), ey), cur.ext[2], b[2]); // +x
         b[3] = pick(passes(sx, ex.not()), cur.ext[3], b[3]); // +y
         b[0] = pick(passes(sy, ey.not()), cur.ext[0], b[0]); // -x

@@ -21,6 +21,7 @@ use crate::exact::{Ef, Sign};
 use crate::geom::clip::{clip_region, ClipCurve, ClipRegion, KnownPoints};
 use crate::geom::gcircle::{ApproxCircle, GCircle};
 use crate::mesh::Triangulation;
+use std::hint::select_unpredictable;
 
 /// A constraint's source, compactly: its type and the input points its
 /// curve passes through (as in `constraints::Source`).
@@ -418,10 +419,11 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
         if !left_out[i] {
             c.place()?;
             keyed[m] = (c.distance_estimate(), i);
-            if c.shape == Sign::Negative {
-                keyed.swap(discs, m);
-                discs += 1;
-            }
+            // A disc joins the discs at the front (a swap with itself
+            // otherwise): a select, not a branch on the data.
+            let disc = c.shape == Sign::Negative;
+            keyed.swap(select_unpredictable(disc, discs, m), m);
+            discs += disc as usize;
             m += 1;
         }
     }
