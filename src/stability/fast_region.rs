@@ -312,8 +312,10 @@ fn redundant(
     let mut out = [false; 3 * MAX_STAR];
     // Lateral j is source j, through (x_{j-1}, x_j, x_{j+1}), unless a
     // repeat was dropped (k = 3).
-    if k > 3 && srcs[..k].iter().all(|s| s.ty == ConstraintType::Lateral) {
-        let convex = |j: usize| curves[j].shape == Sign::Negative;
+    let laterals_first = k > 3 && srcs[..k].iter().all(|s| s.ty == ConstraintType::Lateral);
+    // Whether link vertex j is convex, when lateral j is source j.
+    let convex = |j: usize| curves[j].shape == Sign::Negative;
+    if laterals_first {
         // beaten[j]: the laterals j loses to, at its two edges.
         let mut beaten = [[usize::MAX; 2]; MAX_STAR];
         for j in 0..k {
@@ -333,14 +335,34 @@ fn redundant(
             out[j] = beaten[j].iter().any(|&w| w != usize::MAX && unbeaten(w));
         }
     }
-    let convex = |v: u32| {
-        srcs.iter().zip(curves).any(|(s, c)| {
-            s.ty == ConstraintType::Lateral && s.ids[1] == v && c.shape == Sign::Negative
-        })
-    };
-    for (i, s) in srcs.iter().enumerate() {
-        if s.ty == ConstraintType::Orientation && (convex(s.ids[0]) || convex(s.ids[1])) {
-            out[i] = true;
+    if laterals_first {
+        // Lateral j is centred on link vertex x_j = srcs[j].ids[1], and the
+        // orientation sources follow the link edges x_j x_{j+1} in order:
+        // one pointer walks the link, no search per source.
+        let mut j = 0;
+        for (i, s) in srcs.iter().enumerate().skip(k) {
+            if s.ty != ConstraintType::Orientation {
+                continue;
+            }
+            while j < k && srcs[j].ids[1] != s.ids[0] {
+                j += 1;
+            }
+            if j == k {
+                break; // not a link edge: cannot happen, and never wrong
+            }
+            out[i] = convex(j) | convex(if j + 1 == k { 0 } else { j + 1 });
+        }
+    } else {
+        // Convexity by vertex: whether a lateral centred on it is a disc.
+        let convex = |v: u32| {
+            srcs.iter().zip(curves).any(|(s, c)| {
+                s.ty == ConstraintType::Lateral && s.ids[1] == v && c.shape == Sign::Negative
+            })
+        };
+        for (i, s) in srcs.iter().enumerate() {
+            if s.ty == ConstraintType::Orientation && (convex(s.ids[0]) || convex(s.ids[1])) {
+                out[i] = true;
+            }
         }
     }
     out
