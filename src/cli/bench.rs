@@ -146,16 +146,25 @@ pub fn peak_rss_mb() -> Option<f64> {
     Some(kb * 1024.0 / 1e6)
 }
 
-/// `f` applied to every vertex of `t` on `threads` worker threads; the
-/// results in the order of `vertices_by_locality` and the wall time.
+/// `f` applied to every vertex of a copy of `t` renumbered in memory order
+/// (`Triangulation::in_memory_order`), on `threads` worker threads: the
+/// results in that order, and the wall time, the copy's included. A star's
+/// points are neighbours in the plane but, by input index, anywhere in
+/// memory: read so, their coordinates are a cache miss each (a sixth of
+/// the free region's time at 10⁶ points, `docs/benchmarks.md`); renumbered,
+/// the next star's points are mostly the last one's.
 fn over_vertices<T: Send>(
     t: &Triangulation,
     threads: usize,
-    f: impl Fn(u32) -> T + Sync,
+    f: impl Fn(&Triangulation, u32) -> T + Sync,
 ) -> Result<(Vec<T>, f64), CliError> {
-    // Neighbouring stars one after the other (the insertion order).
-    let nodes = t.vertices_by_locality();
-    Ok(over(&thread_pool(threads)?, &nodes, |&v| f(v)))
+    let pool = thread_pool(threads)?;
+    let start = Instant::now();
+    let (copy, _) = t.in_memory_order();
+    let nodes = copy.vertices_by_locality();
+    let copied = start.elapsed().as_secs_f64();
+    let (out, seconds) = over(&pool, &nodes, |&v| f(&copy, v));
+    Ok((out, copied + seconds))
 }
 
 fn thread_pool(threads: usize) -> Result<rayon::ThreadPool, CliError> {
@@ -188,7 +197,7 @@ pub fn time_free_regions(
     t: &Triangulation,
     threads: usize,
 ) -> Result<(Vec<NodeTiming>, f64), CliError> {
-    over_vertices(t, threads, |v| {
+    over_vertices(t, threads, |t, v| {
         let s = Instant::now();
         let b = free_region_boundary(t, v);
         let us = s.elapsed().as_secs_f64() * 1e6;
@@ -202,7 +211,7 @@ pub fn time_free_regions(
 /// read per node: two cost 50 ns here), and whether each came from the
 /// float-first path.
 pub fn time_boundaries(t: &Triangulation, threads: usize) -> Result<(Vec<bool>, f64), CliError> {
-    over_vertices(t, threads, |v| {
+    over_vertices(t, threads, |t, v| {
         matches!(free_region_boundary(t, v), Some(Boundary::Fast(_)))
     })
 }
@@ -210,7 +219,7 @@ pub fn time_boundaries(t: &Triangulation, threads: usize) -> Result<(Vec<bool>, 
 /// Wall time of the full free region (exact coefficients, materialised
 /// vertices, MPFR area) of every node.
 pub fn time_full_free_regions(t: &Triangulation, threads: usize) -> Result<f64, CliError> {
-    over_vertices(t, threads, |v| {
+    over_vertices(t, threads, |t, v| {
         free_region(t, v, RegionKind::Free).is_some()
     })
     .map(|r| r.1)
