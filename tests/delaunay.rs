@@ -8,7 +8,6 @@ use proptest::prelude::*;
 use rug::Rational;
 use sadr::exact::Sign;
 use sadr::geom::{Point, PointSet};
-use sadr::mesh::delaunay::Renumbering;
 use sadr::mesh::{Triangulation, TriangulationError};
 
 /// Global emptiness, by brute force: no point strictly inside any
@@ -284,18 +283,14 @@ proptest! {
     }
 }
 
-/// 300 points and two duplicates of them (which come last in a renumbered
-/// copy and keep their pairing).
-fn with_duplicates() -> Triangulation {
+#[test]
+fn the_copy_in_memory_order_is_the_same_triangulation() {
+    // Duplicates included: they come last and keep their pairing.
     let mut pts = uniform(300, 17, 1.0, 0.0);
     pts.push(pts[5].clone());
     pts.push(pts[40].clone());
-    Triangulation::new(PointSet::from_points(pts).expect("points")).expect("t")
-}
-
-/// A renumbered copy is the same triangulation: a permutation, the same
-/// points, triangles and duplicate pairs under it, still Delaunay.
-fn assert_same_under(t: &Triangulation, local: &Triangulation, ren: &Renumbering) {
+    let t = Triangulation::new(PointSet::from_points(pts).expect("points")).expect("t");
+    let (local, ren) = t.in_memory_order();
     let order = ren.order.clone();
     for (k, &v) in order.iter().enumerate() {
         assert_eq!(ren.new_id[v as usize], k as u32);
@@ -326,13 +321,6 @@ fn assert_same_under(t: &Triangulation, local: &Triangulation, ren: &Renumbering
         .map(|&(a, b)| (order[a as usize], order[b as usize]))
         .collect();
     assert_eq!(dup, t.duplicates());
-}
-
-#[test]
-fn the_copy_in_memory_order_is_the_same_triangulation() {
-    let t = with_duplicates();
-    let (local, ren) = t.in_memory_order();
-    assert_same_under(&t, &local, &ren);
     // Memory order: scanning the half-edges, new vertices appear as 0, 1, 2, ...
     let d = local.dcel();
     let mut next = 0u32;
@@ -345,23 +333,6 @@ fn the_copy_in_memory_order_is_the_same_triangulation() {
         next = next.max(v + 1);
     }
     assert_eq!(next, 300);
-}
-
-#[test]
-fn the_copy_in_hilbert_order_is_the_same_triangulation_along_a_curve() {
-    let t = with_duplicates();
-    let (local, ren) = t.in_hilbert_order();
-    assert_same_under(&t, &local, &ren);
-    // Along a Hilbert curve consecutive vertices are near: 300 points in
-    // the unit square are about 0.06 apart, random pairs about 0.52.
-    let p = |v: u32| local.points().approx(v);
-    let steps: f64 = (1..300u32)
-        .map(|v| {
-            let (a, b) = (p(v - 1), p(v));
-            (a[0] - b[0]).hypot(a[1] - b[1])
-        })
-        .sum();
-    assert!(steps / 299.0 < 0.1, "mean step {}", steps / 299.0);
 }
 
 /// `small_delaunay` (the boundary samples' triangulator) against the

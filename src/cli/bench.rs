@@ -146,11 +146,11 @@ pub fn peak_rss_mb() -> Option<f64> {
     Some(kb * 1024.0 / 1e6)
 }
 
-/// `f` applied to every vertex of a copy of `t` renumbered along a Hilbert
-/// curve (`Triangulation::in_hilbert_order`), on `threads` worker threads:
-/// the results in that order, and the wall time, the copy's included. A
-/// star's points are neighbours in the plane but, by input index, anywhere
-/// in memory: read so, their coordinates are a cache miss each (a sixth of
+/// `f` applied to every vertex of a copy of `t` renumbered in memory order
+/// (`Triangulation::in_memory_order`), on `threads` worker threads: the
+/// results in that order, and the wall time, the copy's included. A star's
+/// points are neighbours in the plane but, by input index, anywhere in
+/// memory: read so, their coordinates are a cache miss each (a sixth of
 /// the free region's time at 10⁶ points, `docs/benchmarks.md`); renumbered,
 /// the next star's points are mostly the last one's.
 fn over_vertices<T: Send>(
@@ -160,7 +160,7 @@ fn over_vertices<T: Send>(
 ) -> Result<(Vec<T>, f64), CliError> {
     let pool = thread_pool(threads)?;
     let start = Instant::now();
-    let (copy, _) = t.in_hilbert_order();
+    let (copy, _) = t.in_memory_order();
     let nodes = copy.vertices_by_locality();
     let copied = start.elapsed().as_secs_f64();
     let (out, seconds) = over(&pool, &nodes, |&v| f(&copy, v));

@@ -315,33 +315,7 @@ impl Triangulation {
     /// For sweeps over every vertex that read their neighbours'
     /// coordinates: by input index those reads are random.
     pub fn in_memory_order(&self) -> (Triangulation, Renumbering) {
-        self.renumbered(self.memory_renumbering())
-    }
-
-    /// A copy with the vertices renumbered along a Hilbert curve (points
-    /// that are no vertex last), the points stored in that order: for
-    /// sweeps over every vertex's star, which then find most of the next
-    /// star's points in cache. The insertion order (`in_memory_order`) is
-    /// a BRIO, whose rounds scatter a star's points over the whole array.
-    pub fn in_hilbert_order(&self) -> (Triangulation, Renumbering) {
-        let n = self.points.len();
-        let vertices: Vec<u32> = (0..n as u32).filter(|&v| self.is_vertex(v)).collect();
-        let coords: Vec<[f64; 2]> = vertices.iter().map(|&v| self.points.approx(v)).collect();
-        let mut order: Vec<u32> = crate::mesh::order::hilbert_order(&coords)
-            .into_iter()
-            .map(|i| vertices[i as usize])
-            .collect();
-        order.extend((0..n as u32).filter(|&v| !self.is_vertex(v)));
-        let mut new_id = vec![0; n];
-        for (k, &v) in order.iter().enumerate() {
-            new_id[v as usize] = k as u32;
-        }
-        self.renumbered(Renumbering { order, new_id })
-    }
-
-    /// A copy under renumbering `r` (new id k is old point r.order[k]).
-    fn renumbered(&self, r: Renumbering) -> (Triangulation, Renumbering) {
-        let Renumbering { order, new_id } = r;
+        let Renumbering { order, new_id } = self.memory_renumbering();
         let mut dcel = self.dcel.clone();
         dcel.relabel_vertices(&new_id);
         let key = |a: u32, b: u32| cdt::key(new_id[a as usize], new_id[b as usize]);

@@ -104,22 +104,8 @@ pub fn radix_sort(items: &mut Vec<(u64, u32)>) {
 /// A BRIO: point i goes to round r with probability about 2^-(R-r), the
 /// last round holding half the points; each round in Hilbert order.
 pub fn brio_hilbert(points: &[[f64; 2]], seed: u64) -> Vec<u32> {
-    let rounds = (usize::BITS - points.len().leading_zeros()).max(1) as u64;
-    let mut rng = SplitMix64(seed ^ 0x5AD2_0000);
-    sorted_by_hilbert(points, |_| {
-        let tz = u64::from(rng.next_u64().trailing_zeros());
-        rounds.saturating_sub(1 + tz)
-    })
-}
-
-/// The points in Hilbert order (of a 2^16 grid over their box).
-pub fn hilbert_order(points: &[[f64; 2]]) -> Vec<u32> {
-    sorted_by_hilbert(points, |_| 0)
-}
-
-/// The points sorted by (major(i), Hilbert index of point i).
-fn sorted_by_hilbert(points: &[[f64; 2]], mut major: impl FnMut(usize) -> u64) -> Vec<u32> {
-    if points.is_empty() {
+    let n = points.len();
+    if n == 0 {
         return Vec::new();
     }
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
@@ -136,12 +122,16 @@ fn sorted_by_hilbert(points: &[[f64; 2]], mut major: impl FnMut(usize) -> u64) -
         }
         (((v - lo[k]) / w) * 65535.0).clamp(0.0, 65535.0) as u32
     };
+    let rounds = (usize::BITS - n.leading_zeros()).max(1) as u64;
+    let mut rng = SplitMix64(seed ^ 0x5AD2_0000);
     let mut keys: Vec<(u64, u32)> = points
         .iter()
         .enumerate()
         .map(|(i, p)| {
+            let tz = u64::from(rng.next_u64().trailing_zeros());
+            let round = rounds.saturating_sub(1 + tz);
             let h = u64::from(hilbert16(scale(0, p[0]), scale(1, p[1])));
-            ((major(i) << 32) | h, i as u32)
+            ((round << 32) | h, i as u32)
         })
         .collect();
     radix_sort(&mut keys);
