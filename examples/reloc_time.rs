@@ -9,7 +9,7 @@ use sadr::stability::relocate::{relocate, Method, Options};
 use std::time::Instant;
 
 #[global_allocator]
-static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+static GLOBAL: sadr::exact::alloc::Allocator = sadr::exact::alloc::Allocator;
 
 fn main() {
     // SAFETY: before any big number exists.

@@ -1,7 +1,7 @@
 // mimalloc for Rust's allocations and for GMP's (`exact::alloc`): the
 // kernel makes many small big numbers.
 #[global_allocator]
-static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+static GLOBAL: sadr::exact::alloc::Allocator = sadr::exact::alloc::Allocator;
 
 fn main() {
     // SAFETY: first thing in the process, before any big number exists.

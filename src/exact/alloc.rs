@@ -44,3 +44,101 @@ pub unsafe fn use_mimalloc_for_gmp() {
     // SAFETY: the caller guarantees no GMP block is live yet.
     unsafe { gmp::set_memory_functions(Some(gmp_alloc), Some(gmp_realloc), Some(gmp_free)) }
 }
+
+/// Rust's global allocator, on mimalloc: `mi_malloc` itself whenever it
+/// meets the layout, as the standard library's `System` allocator uses
+/// plain `malloc` (alignment at most 16, the guaranteed alignment of a
+/// block of at least 16 bytes, `MI_MAX_ALIGN_SIZE`, and not above the
+/// size); `mi_malloc_aligned` otherwise. The `mimalloc` crate calls the
+/// aligned entry for every layout, whose fast path serves only blocks up
+/// to 1 KiB: a node's curve list is several.
+pub struct Allocator;
+
+/// Whether plain `mi_malloc` meets the layout's alignment.
+fn plain(size: usize, align: usize) -> bool {
+    align <= 16 && align <= size
+}
+
+// SAFETY: every block comes from mimalloc with at least the layout's
+// alignment (`plain`, else the aligned entry points), and is freed or
+// resized by mimalloc.
+unsafe impl std::alloc::GlobalAlloc for Allocator {
+    #[inline]
+    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+        let (size, align) = (layout.size(), layout.align());
+        // SAFETY: mimalloc's allocation functions have no preconditions.
+        unsafe {
+            if plain(size, align) {
+                libmimalloc_sys::mi_malloc(size) as *mut u8
+            } else {
+                libmimalloc_sys::mi_malloc_aligned(size, align) as *mut u8
+            }
+        }
+    }
+
+    #[inline]
+    unsafe fn alloc_zeroed(&self, layout: std::alloc::Layout) -> *mut u8 {
+        let (size, align) = (layout.size(), layout.align());
+        // SAFETY: as for `alloc`.
+        unsafe {
+            if plain(size, align) {
+                libmimalloc_sys::mi_zalloc(size) as *mut u8
+            } else {
+                libmimalloc_sys::mi_zalloc_aligned(size, align) as *mut u8
+            }
+        }
+    }
+
+    #[inline]
+    unsafe fn dealloc(&self, ptr: *mut u8, _layout: std::alloc::Layout) {
+        // SAFETY: the caller passes a block this allocator gave.
+        unsafe { mi_free(ptr as *mut c_void) }
+    }
+
+    #[inline]
+    unsafe fn realloc(&self, ptr: *mut u8, layout: std::alloc::Layout, new: usize) -> *mut u8 {
+        // SAFETY: the caller passes a block this allocator gave, with its
+        // layout; the new block keeps the alignment by the same rule.
+        unsafe {
+            if plain(new, layout.align()) {
+                mi_realloc(ptr as *mut c_void, new) as *mut u8
+            } else {
+                libmimalloc_sys::mi_realloc_aligned(ptr as *mut c_void, new, layout.align())
+                    as *mut u8
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::alloc::{GlobalAlloc, Layout};
+
+    /// Every layout gets a block with its alignment, zeroed when asked,
+    /// and a resized block keeps both the alignment and the contents.
+    #[test]
+    fn blocks_have_their_layouts_alignment_and_keep_their_contents() {
+        for align in [1, 2, 4, 8, 16, 32, 64, 4096] {
+            for size in [1, 7, 8, 9, 15, 16, 17, 24, 100, 1000, 1025, 5000, 100_000] {
+                let layout = Layout::from_size_align(size, align).unwrap();
+                // SAFETY: non-zero sizes; every block is freed by the same
+                // allocator with its layout.
+                unsafe {
+                    let p = Allocator.alloc(layout);
+                    assert!(!p.is_null() && p as usize % align == 0, "{size} {align}");
+                    std::ptr::write_bytes(p, 0xAB, size);
+                    let q = Allocator.realloc(p, layout, 2 * size + 3);
+                    assert!(!q.is_null() && q as usize % align == 0, "{size} {align}");
+                    assert!((0..size).all(|i| *q.add(i) == 0xAB));
+                    let grown = Layout::from_size_align(2 * size + 3, align).unwrap();
+                    Allocator.dealloc(q, grown);
+                    let z = Allocator.alloc_zeroed(layout);
+                    assert!(!z.is_null() && z as usize % align == 0);
+                    assert!((0..size).all(|i| *z.add(i) == 0));
+                    Allocator.dealloc(z, layout);
+                }
+            }
+        }
+    }
+}
