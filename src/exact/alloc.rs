@@ -126,15 +126,21 @@ mod tests {
                 // allocator with its layout.
                 unsafe {
                     let p = Allocator.alloc(layout);
-                    assert!(!p.is_null() && p as usize % align == 0, "{size} {align}");
+                    assert!(
+                        !p.is_null() && (p as usize).is_multiple_of(align),
+                        "{size} {align}"
+                    );
                     std::ptr::write_bytes(p, 0xAB, size);
                     let q = Allocator.realloc(p, layout, 2 * size + 3);
-                    assert!(!q.is_null() && q as usize % align == 0, "{size} {align}");
+                    assert!(
+                        !q.is_null() && (q as usize).is_multiple_of(align),
+                        "{size} {align}"
+                    );
                     assert!((0..size).all(|i| *q.add(i) == 0xAB));
                     let grown = Layout::from_size_align(2 * size + 3, align).unwrap();
                     Allocator.dealloc(q, grown);
                     let z = Allocator.alloc_zeroed(layout);
-                    assert!(!z.is_null() && z as usize % align == 0);
+                    assert!(!z.is_null() && (z as usize).is_multiple_of(align));
                     assert!((0..size).all(|i| *z.add(i) == 0));
                     Allocator.dealloc(z, layout);
                 }
