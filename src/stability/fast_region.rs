@@ -334,8 +334,6 @@ fn redundant(
         for j in 0..k {
             out[j] = beaten[j].iter().any(|&w| w != usize::MAX && unbeaten(w));
         }
-    }
-    if laterals_first {
         // Lateral j is centred on link vertex x_j = srcs[j].ids[1], and the
         // orientation sources follow the link edges x_j x_{j+1} in order:
         // one pointer walks the link, no search per source.
