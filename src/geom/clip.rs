@@ -500,8 +500,10 @@ pub fn clip_region<K: KnownPoints>(
         events: ArrayVec::new(),
     };
     c.start(first)?;
+    // Scratch for the clips, made once (each write precedes its read).
+    let (mut common, mut xs) = (Crossings::default(), Crossings::default());
     for &g in rest {
-        c.clip(g)?;
+        c.clip(g, &mut common, &mut xs)?;
     }
     c.finish()
 }
@@ -750,7 +752,8 @@ impl<K: KnownPoints> Clipper<'_, K> {
         Some((before, after, along(zb), along(az)))
     }
 
-    fn clip(&mut self, g: usize) -> Option<()> {
+    /// Clips the region by curve g; `common` and `xs` are scratch.
+    fn clip(&mut self, g: usize, common: &mut Crossings, xs: &mut Crossings) -> Option<()> {
         let cur = &self.curves[g];
         if cur.misses(&self.bbox) {
             return Some(()); // positive on the whole box
@@ -779,7 +782,6 @@ impl<K: KnownPoints> Clipper<'_, K> {
         }
         self.bufs[new].clear();
         self.next_box = EMPTY_BOX;
-        let (mut common, mut xs) = (Crossings::default(), Crossings::default());
         for k in 0..self.bufs[old].len() {
             let p = self.bufs[old][k];
             let c = p.curve as usize;
@@ -792,7 +794,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
             );
             let mut s = if su == Sign::Zero { after_u } else { su };
             let end = if sw == Sign::Zero { before_w } else { sw };
-            self.crossings(g, &p, s != end, &mut common, &mut xs)?;
+            self.crossings(g, &p, s != end, common, xs)?;
             if (xs.n % 2 == 1) != (s != end) {
                 return None;
             }

@@ -21,6 +21,7 @@ use crate::exact::{Ef, Sign};
 use crate::geom::clip::{clip_region, ClipCurve, ClipRegion, KnownPoints};
 use crate::geom::gcircle::{ApproxCircle, GCircle};
 use crate::mesh::Triangulation;
+use arrayvec::ArrayVec;
 use std::hint::select_unpredictable;
 
 /// A constraint's source, compactly: its type and the input points its
@@ -167,8 +168,15 @@ fn circle_through_f64(
     const LO: f64 = 1.0 / (1u128 << 100) as f64;
     let d = |u: [f64; 2], w: [f64; 2]| [w[0] - u[0], w[1] - u[1]];
     let (d1, d2, d3) = (d(p, p1), d(p1, p2), d(p1, p3));
-    let fits = |x: f64| x == 0.0 || (LO..=1.0 / LO).contains(&x.abs());
-    if ![d1, d2, d3].iter().flatten().all(|&x| fits(x)) {
+    // |x| in [LO, 1/LO] or x = 0, on the bits of |x| (positive doubles
+    // order as their bits), all six at once: no branch per coordinate.
+    let (lo, hi) = (LO.to_bits(), (1.0 / LO).to_bits());
+    let fits = |x: f64| {
+        let b = x.to_bits() & !(1u64 << 63);
+        (b == 0) | (b.wrapping_sub(lo) <= hi - lo)
+    };
+    let coords = [d1[0], d1[1], d2[0], d2[1], d3[0], d3[1]];
+    if !coords.iter().fold(true, |ok, &x| ok & fits(x)) {
         return None;
     }
     let (l2, l3) = (d2[0] * d2[0] + d2[1] * d2[1], d3[0] * d3[0] + d3[1] * d3[1]);
@@ -433,28 +441,26 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
     // convex and the rest carve it (about 4 % fewer instructions than one
     // nearest-first order, `docs/benchmarks.md`).
     let left_out = redundant(&srcs, &curves, pts, k);
-    let mut keyed = [(0.0f64, 0usize); 3 * MAX_STAR];
-    let (mut discs, mut m) = (0, 0);
+    // (Stack vectors, not arrays: nothing to fill per node.)
+    let mut keyed: ArrayVec<(f64, usize), { 3 * MAX_STAR }> = ArrayVec::new();
+    let mut discs = 0;
     for (i, c) in curves.iter_mut().enumerate() {
         if !left_out[i] {
             c.place()?;
-            keyed[m] = (c.distance_estimate(), i);
+            let m = keyed.len();
+            keyed.try_push((c.distance_estimate(), i)).ok()?;
             // A disc joins the discs at the front (a swap with itself
             // otherwise): a select, not a branch on the data.
             let disc = c.shape == Sign::Negative;
             keyed.swap(select_unpredictable(disc, discs, m), m);
             discs += disc as usize;
-            m += 1;
         }
     }
     let by_distance = |a: &(f64, usize), b: &(f64, usize)| a.0.total_cmp(&b.0);
     keyed[..discs].sort_unstable_by(by_distance);
-    keyed[discs..m].sort_unstable_by(by_distance);
-    let mut order = [0usize; 3 * MAX_STAR];
-    for (o, &(_, i)) in order.iter_mut().zip(&keyed[..m]) {
-        *o = i;
-    }
-    let order = &mut order[..m];
+    keyed[discs..].sort_unstable_by(by_distance);
+    let mut order: ArrayVec<usize, { 3 * MAX_STAR }> = keyed.iter().map(|&(_, i)| i).collect();
+    let order = &mut order[..];
     let first = (0..discs)
         .filter(|&k| curves[order[k]].nknown == 3)
         .min_by(|&a, &b| {
