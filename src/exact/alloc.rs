@@ -59,34 +59,36 @@ fn plain(size: usize, align: usize) -> bool {
     align <= 16 && align <= size
 }
 
+/// A new block for `layout` (zeroed if asked) from the cheapest mimalloc
+/// entry that meets it.
+#[inline]
+fn block(layout: std::alloc::Layout, zeroed: bool) -> *mut u8 {
+    use libmimalloc_sys::{mi_malloc_aligned, mi_zalloc, mi_zalloc_aligned};
+    let (size, align) = (layout.size(), layout.align());
+    // SAFETY: mimalloc's allocation functions have no preconditions.
+    let p = unsafe {
+        match (plain(size, align), zeroed) {
+            (true, false) => mi_malloc(size),
+            (true, true) => mi_zalloc(size),
+            (false, false) => mi_malloc_aligned(size, align),
+            (false, true) => mi_zalloc_aligned(size, align),
+        }
+    };
+    p as *mut u8
+}
+
 // SAFETY: every block comes from mimalloc with at least the layout's
 // alignment (`plain`, else the aligned entry points), and is freed or
 // resized by mimalloc.
 unsafe impl std::alloc::GlobalAlloc for Allocator {
     #[inline]
     unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
-        let (size, align) = (layout.size(), layout.align());
-        // SAFETY: mimalloc's allocation functions have no preconditions.
-        unsafe {
-            if plain(size, align) {
-                libmimalloc_sys::mi_malloc(size) as *mut u8
-            } else {
-                libmimalloc_sys::mi_malloc_aligned(size, align) as *mut u8
-            }
-        }
+        block(layout, false)
     }
 
     #[inline]
     unsafe fn alloc_zeroed(&self, layout: std::alloc::Layout) -> *mut u8 {
-        let (size, align) = (layout.size(), layout.align());
-        // SAFETY: as for `alloc`.
-        unsafe {
-            if plain(size, align) {
-                libmimalloc_sys::mi_zalloc(size) as *mut u8
-            } else {
-                libmimalloc_sys::mi_zalloc_aligned(size, align) as *mut u8
-            }
-        }
+        block(layout, true)
     }
 
     #[inline]
