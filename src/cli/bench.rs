@@ -150,9 +150,10 @@ pub fn peak_rss_mb() -> Option<f64> {
 /// (`Triangulation::in_memory_order`), on `threads` worker threads: the
 /// results in that order, and the wall time, the copy's included. A star's
 /// points are neighbours in the plane but, by input index, anywhere in
-/// memory: read so, their coordinates are a cache miss each (a sixth of
-/// the free region's time at 10⁶ points, `docs/benchmarks.md`); renumbered,
-/// the next star's points are mostly the last one's.
+/// memory: read so, their coordinates are a cache miss each (about 30 % of
+/// `fast_free_region`'s own time in perf's samples, `docs/benchmarks.md`,
+/// twelfth session); renumbered, the next star's points are mostly the last
+/// one's.
 fn over_vertices<T: Send>(
     t: &Triangulation,
     threads: usize,

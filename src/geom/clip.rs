@@ -425,7 +425,8 @@ struct Clipper<'a, K: KnownPoints> {
     /// and then makes it live (no copy).
     bufs: [ArrayVec<ClipPiece, PMAX>; 2],
     live: usize,
-    /// Per vertex: the piece arriving and the piece leaving.
+    /// Per vertex on the boundary: the piece arriving and the piece
+    /// leaving (`relink`; other vertices' entries are stale).
     inc: [u32; VMAX],
     out: [u32; VMAX],
     bbox: [f64; 4],
