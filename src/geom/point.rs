@@ -118,6 +118,8 @@ pub struct PointSet {
     exact: Vec<Option<Box<Exact>>>,
     /// Number of points that are not `Fast`.
     slow: usize,
+    /// Number of points that are not tame ([`tame_coordinate`]).
+    wild: usize,
 }
 
 const SAFE_MIN: f64 = f64::from_bits((1023 - 180) << 52); // 2^-180
@@ -125,6 +127,25 @@ const SAFE_MAX: f64 = f64::from_bits((1023 + 180) << 52); // 2^180
 
 pub(crate) fn fast_coordinate(c: f64) -> bool {
     c == 0.0 || (c.abs() >= SAFE_MIN && c.abs() <= SAFE_MAX)
+}
+
+const TAME_MIN: f64 = f64::from_bits((1023 - 48) << 52); // 2^-48
+const TAME_MAX: f64 = f64::from_bits((1023 + 99) << 52); // 2^99
+
+/// Whether an exact f64 coordinate is *tame*: 0 or of magnitude in
+/// [2^-48, 2^99]. The difference of two tame numbers is then 0 or of
+/// magnitude in [2^-100, 2^100]: at most |a| + |b| ≤ 2^100, and both are
+/// multiples of 2^-100 (an f64 of magnitude at least 2^-48 is a multiple
+/// of its ulp, at least 2^-48·2^-52), so a non-zero difference is at
+/// least 2^-100; rounding keeps both bounds, which are f64 numbers. The
+/// static error bounds of the free region's circles need that range
+/// (`fast_region::circle_through_f64`).
+pub(crate) fn tame_coordinate(c: f64) -> bool {
+    c == 0.0 || (c.abs() >= TAME_MIN && c.abs() <= TAME_MAX)
+}
+
+fn tame(class: Class, a: [f64; 2]) -> bool {
+    class != Class::Rounded && tame_coordinate(a[0]) && tame_coordinate(a[1])
 }
 
 impl PointSet {
@@ -138,6 +159,7 @@ impl PointSet {
             class: Vec::with_capacity(n),
             exact: Vec::new(),
             slow: 0,
+            wild: 0,
         }
     }
 
@@ -201,6 +223,7 @@ impl PointSet {
         if class != Class::Fast {
             self.slow += 1;
         }
+        self.wild += usize::from(!tame(class, a));
         if exact.is_some() || !self.exact.is_empty() {
             self.exact.resize_with(self.approx.len(), || None);
             self.exact.push(exact);
@@ -223,6 +246,7 @@ impl PointSet {
                     .collect()
             },
             slow: self.slow,
+            wild: self.wild,
         }
     }
 
@@ -234,6 +258,11 @@ impl PointSet {
         self.slow -= self.class[len..]
             .iter()
             .filter(|&&c| c != Class::Fast)
+            .count();
+        self.wild -= self.approx[len..]
+            .iter()
+            .zip(&self.class[len..])
+            .filter(|&(&a, &c)| !tame(c, a))
             .count();
         self.approx.truncate(len);
         self.class.truncate(len);
@@ -254,6 +283,8 @@ impl PointSet {
         if one.class[0] != Class::Fast {
             self.slow += 1;
         }
+        self.wild -= usize::from(!tame(self.class[i], self.approx[i]));
+        self.wild += usize::from(!tame(one.class[0], one.approx[0]));
         self.approx[i] = one.approx[0];
         self.class[i] = one.class[0];
         let exact = one.exact.pop().flatten();
@@ -285,6 +316,14 @@ impl PointSet {
     #[inline]
     pub fn all_fast(&self) -> bool {
         self.slow == 0
+    }
+
+    /// True when every point is tame (exactly f64, coordinates 0 or of
+    /// magnitude in [2^-48, 2^99]): differences of coordinates are then 0
+    /// or in [2^-100, 2^100] (`tame_coordinate`).
+    #[inline]
+    pub fn all_tame(&self) -> bool {
+        self.wild == 0
     }
 
     /// Whether point `i`'s approximation is its exact value.
@@ -331,5 +370,66 @@ impl PointSet {
             return self.approx(a) == self.approx(b);
         }
         self.point(a) == self.point(b)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The count of wild points follows pushes, moves and truncation, and
+    /// only coordinates outside {0} ∪ [2^-48, 2^99] (or rounded points)
+    /// are wild.
+    #[test]
+    fn all_tame_tracks_every_change_of_the_set() {
+        let mut s = PointSet::from_f64(&[[0.5, 0.0], [-3.0, 2f64.powi(-48)]]).unwrap();
+        assert!(s.all_tame());
+        s.push_f64(1e-20, 1.0).unwrap(); // 2^-66.4: exact and Fast, not tame
+        assert!(!s.all_tame() && s.all_fast());
+        s.set(2, Point::from_f64(0.25, 2f64.powi(99)).unwrap())
+            .unwrap();
+        assert!(s.all_tame());
+        s.set(2, Point::from_f64(0.25, 2f64.powi(100)).unwrap())
+            .unwrap();
+        assert!(!s.all_tame());
+        s.truncate(2);
+        assert!(s.all_tame());
+        let third = Point::new(Rational::from((1, 3)), Rational::from(0));
+        s.push(third).unwrap(); // rounded
+        assert!(!s.all_tame());
+        assert!(!s.permuted(&[2, 0, 1]).all_tame());
+        s.truncate(2);
+        assert!(s.permuted(&[1, 0]).all_tame());
+    }
+
+    /// Differences of tame coordinates are 0 or of magnitude in
+    /// [2^-100, 2^100], at the extremes of the range too.
+    #[test]
+    fn differences_of_tame_coordinates_stay_in_range() {
+        let lo = 2f64.powi(-48);
+        let hi = 2f64.powi(99);
+        let ulp = |x: f64| f64::from_bits(x.to_bits() + 1) - x;
+        let edge = [
+            0.0,
+            lo,
+            lo + ulp(lo),
+            1.0,
+            hi,
+            f64::from_bits(hi.to_bits() - 1),
+        ];
+        for &a in &edge {
+            for &b in &edge {
+                for (x, y) in [(a, b), (-a, b), (a, -b)] {
+                    assert!(tame_coordinate(x) && tame_coordinate(y));
+                    let d = (x - y).abs();
+                    assert!(
+                        d == 0.0 || (2f64.powi(-100)..=2f64.powi(100)).contains(&d),
+                        "{x} {y}"
+                    );
+                }
+            }
+        }
+        assert!(!tame_coordinate(f64::from_bits(lo.to_bits() - 1)));
+        assert!(!tame_coordinate(f64::from_bits(hi.to_bits() + 1)));
     }
 }

@@ -167,7 +167,6 @@ fn circle_through_f64(
 ) -> Option<ApproxCircle> {
     const LO: f64 = 1.0 / (1u128 << 100) as f64;
     let d = |u: [f64; 2], w: [f64; 2]| [w[0] - u[0], w[1] - u[1]];
-    let (d1, d2, d3) = (d(p, p1), d(p1, p2), d(p1, p3));
     // |x| in [LO, 1/LO] or x = 0, on the bits of |x| (positive doubles
     // order as their bits), all six at once: no branch per coordinate.
     let (lo, hi) = (LO.to_bits(), (1.0 / LO).to_bits());
@@ -175,10 +174,20 @@ fn circle_through_f64(
         let b = x.to_bits() & !(1u64 << 63);
         (b == 0) | (b.wrapping_sub(lo) <= hi - lo)
     };
+    let [d1, d2, d3] = [d(p, p1), d(p1, p2), d(p1, p3)];
     let coords = [d1[0], d1[1], d2[0], d2[1], d3[0], d3[1]];
-    if !coords.iter().fold(true, |ok, &x| ok & fits(x)) {
-        return None;
-    }
+    coords
+        .iter()
+        .fold(true, |ok, &x| ok & fits(x))
+        .then(|| circle_through_tame(p, p1, p2, p3))
+}
+
+/// [`circle_through_f64`] without its range check, for points known to be
+/// tame (`PointSet::all_tame`): their differences are 0 or in
+/// [2^-100, 2^100] by construction.
+fn circle_through_tame(p: [f64; 2], p1: [f64; 2], p2: [f64; 2], p3: [f64; 2]) -> ApproxCircle {
+    let d = |u: [f64; 2], w: [f64; 2]| [w[0] - u[0], w[1] - u[1]];
+    let (d1, d2, d3) = (d(p, p1), d(p1, p2), d(p1, p3));
     let (l2, l3) = (d2[0] * d2[0] + d2[1] * d2[1], d3[0] * d3[0] + d3[1] * d3[1]);
     let (a0, a1) = (d2[0] * d3[1], d2[1] * d3[0]);
     let a = -(a0 - a1);
@@ -196,12 +205,12 @@ fn circle_through_f64(
         v,
         e: GAMMA_8 * perm,
     };
-    Some(ApproxCircle {
+    ApproxCircle {
         a: ef(a, pa),
         bx: ef(bx - two_a * d1[0], pbx + 2.0 * pa * x1),
         by: ef(by - two_a * d1[1], pby + 2.0 * pa * y1),
         c: ef(c, pa * l1 + pbx * x1 + pby * y1),
-    })
+    }
 }
 
 /// g(q) = orient(p1, p2, q) = (p2 - p1) × (q - p1), relative to P.
@@ -393,19 +402,22 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
         let (pa, pb) = (pts.ef(a), pts.ef(b));
         [pb[0] - pa[0], pb[1] - pa[1]]
     };
+    // Tame points need no range check per circle (`circle_through_tame`).
+    let tame = pts.all_tame();
     let mut curves = Vec::with_capacity(srcs.len());
     for (i, src) in srcs.iter().enumerate() {
         let th = src.through();
         let curve = match (src.ty, th) {
             (ty, &[a, b, c]) => {
-                let f64s = [p, a, b, c].iter().all(|&i| pts.is_f64(i));
-                let g = f64s
-                    .then(|| {
-                        let q = |i| pts.approx(i);
-                        circle_through_f64(q(p), q(a), q(b), q(c))
-                    })
-                    .flatten()
-                    .unwrap_or_else(|| circle_through(star.point(a), diff(a, b), diff(a, c)));
+                let q = |i| pts.approx(i);
+                let g = if tame {
+                    Some(circle_through_tame(q(p), q(a), q(b), q(c)))
+                } else if [p, a, b, c].iter().all(|&i| pts.is_f64(i)) {
+                    circle_through_f64(q(p), q(a), q(b), q(c))
+                } else {
+                    None
+                };
+                let g = g.unwrap_or_else(|| circle_through(star.point(a), diff(a, b), diff(a, c)));
                 // a = -orient(a, b, c): the filter's sign, else exact.
                 let turn =
                     g.a.sign()
@@ -535,6 +547,39 @@ mod tests {
         }
         // Out of the model's range: left to the running-error version.
         assert!(circle_through_f64([0.0; 2], [1e-200, 0.0], [0.0, 1.0], [1.0, 1.0]).is_none());
+    }
+
+    /// The unchecked circles of a tame point set are the checked ones: the
+    /// same nodes with one wild point added far away (so every circle is
+    /// range-checked) get the same coefficients, bit for bit.
+    #[test]
+    fn tame_sets_skip_only_the_range_check() {
+        use crate::geom::PointSet;
+        let mut rng = SplitMix64(12);
+        let mut pts: Vec<[f64; 2]> = (0..300).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
+        let tame = Triangulation::new(PointSet::from_f64(&pts).unwrap()).unwrap();
+        pts.push([1e-30, 1e6]); // 1e-30 < 2^-48: wild, and far from the rest
+        let wild = Triangulation::new(PointSet::from_f64(&pts).unwrap()).unwrap();
+        assert!(tame.points().all_tame() && !wild.points().all_tame());
+        let mut same = 0;
+        for p in 0..300 {
+            let (Some(a), Some(b)) = (fast_free_region(&tame, p), fast_free_region(&wild, p))
+            else {
+                continue;
+            };
+            let bits = |c: &ClipCurve| {
+                [c.g.a, c.g.bx, c.g.by, c.g.c].map(|e| (e.v.to_bits(), e.e.to_bits()))
+            };
+            // The same source (the far point may change the star, and
+            // where its walk starts) has the same curve.
+            for (s, x) in a.sources.iter().zip(&a.curves) {
+                if let Some(i) = b.sources.iter().position(|t| t == s) {
+                    assert_eq!(bits(x), bits(&b.curves[i]), "node {p}");
+                    same += usize::from(s.n == 3);
+                }
+            }
+        }
+        assert!(same > 2500, "{same}");
     }
 
     /// What `redundant` leaves out of the clipping never bounds the exact
