@@ -201,12 +201,18 @@ impl ClipCurve {
         })
     }
 
-    /// Whether the curve certainly misses the closed box: a line with the
-    /// whole box strictly on one side; a circle whose centre is farther from
-    /// the box than the radius, or whose disc holds the whole box (the
-    /// farthest point of the box nearer than the radius). Bounds are
-    /// rounded outwards at every step.
+    /// Whether the curve certainly misses the closed box (`sign_off`).
     fn misses(&self, b: &[f64; 4]) -> bool {
+        self.sign_off(b).is_some()
+    }
+
+    /// The sign of g on the closed box when the curve certainly misses it:
+    /// a line with the whole box strictly on one side (the sign of g at
+    /// the box's midpoint); a circle whose centre is farther from the box
+    /// than the radius (g = a(|q - m|² - r²) has the sign of a, which is
+    /// the shape's) or whose disc holds the whole box (the opposite sign).
+    /// Bounds are rounded outwards at every step.
+    fn sign_off(&self, b: &[f64; 4]) -> Option<Sign> {
         debug_assert!(self.placed);
         if self.shape == Sign::Zero {
             // g = β·q + γ varies over the box by at most |β_x|h_x + |β_y|h_y
@@ -223,7 +229,9 @@ impl ClipCurve {
             );
             let at = bx * Ef::exact(mx) + by * Ef::exact(my) + c;
             let spread = ((bx.v.abs() + bx.e) * hx + (by.v.abs() + by.e) * hy) * (1.0 + 8.0 * U);
-            return (at.v.abs() - at.radius()) * (1.0 - 2.0 * U) > spread + ETA_BOX;
+            let off = (at.v.abs() - at.radius()) * (1.0 - 2.0 * U) > spread + ETA_BOX;
+            let sign = select_unpredictable(at.v > 0.0, Sign::Positive, Sign::Negative);
+            return off.then_some(sign);
         }
         // Every quantity below is a sum of non-negative terms, each one
         // rounding of an exact difference of f64 numbers squared: within a
@@ -240,7 +248,9 @@ impl ClipCurve {
         let near2 = (nx * nx + ny * ny) * (1.0 - SLACK);
         let (fx, fy) = (far(xl, xh, b[0], b[2]), far(yl, yh, b[1], b[3]));
         let far2 = (fx * fx + fy * fy) * (1.0 + SLACK) + ETA_BOX;
-        (near2 > self.r2b[1]) | (far2 < self.r2b[0])
+        let (outside, inside) = (near2 > self.r2b[1], far2 < self.r2b[0]);
+        let sign = select_unpredictable(outside, self.shape, self.shape.negate());
+        (outside | inside).then_some(sign)
     }
 }
 
@@ -657,7 +667,8 @@ impl<K: KnownPoints> Clipper<'_, K> {
     /// The interior crossings of curve g with piece p (at most two), in
     /// travel order, into `out` (filled in place: a struct this size, built
     /// and returned for every piece, stalls on its own stores); `common`
-    /// is scratch. `odd`: whether g's sign just after the piece's start
+    /// is scratch. `missed`: whether g certainly misses the piece's box
+    /// (`sign_off`). `odd`: whether g's sign just after the piece's start
     /// differs from its sign just before its end (the parity of the
     /// crossings, which the caller checks against them).
     ///
@@ -671,13 +682,14 @@ impl<K: KnownPoints> Clipper<'_, K> {
         &self,
         g: usize,
         p: &ClipPiece,
+        missed: bool,
         odd: bool,
         common: &mut Crossings,
         out: &mut Crossings,
     ) -> Option<()> {
         let c = p.curve as usize;
         out.n = 0;
-        if self.curves[g].misses(&p.bbox) {
+        if missed {
             return Some(());
         }
         let cc = &self.curves[c];
@@ -759,11 +771,22 @@ impl<K: KnownPoints> Clipper<'_, K> {
         if cur.misses(&self.bbox) {
             return Some(()); // positive on the whole box
         }
-        // Signs of g at the boundary vertices (each starts one piece).
+        // The pieces whose boxes g misses, with its sign on each: the sign
+        // at both ends too (a piece's box holds its ends' boxes).
         let (old, new) = (self.live, 1 - self.live);
+        let mut off = [None; PMAX];
+        for (o, p) in off.iter_mut().zip(&self.bufs[old]) {
+            *o = cur.sign_off(&p.bbox);
+        }
+        // Signs of g at the boundary vertices (each starts one piece, and
+        // ends the piece `inc` names): from a missed box, else evaluated.
         for k in 0..self.bufs[old].len() {
             let from = self.bufs[old][k].from;
-            self.signs[from as usize] = Some(self.vertex_sign(g, from)?);
+            let known = off[k].or(off[self.inc[from as usize] as usize]);
+            self.signs[from as usize] = match known {
+                Some(s) => Some(s),
+                None => Some(self.vertex_sign(g, from)?),
+            };
         }
         self.events.clear();
         // Boundary vertices on g.
@@ -783,7 +806,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
         }
         self.bufs[new].clear();
         self.next_box = EMPTY_BOX;
-        for k in 0..self.bufs[old].len() {
+        for (k, &missed) in off.iter().enumerate().take(self.bufs[old].len()) {
             let p = self.bufs[old][k];
             let c = p.curve as usize;
             let (su, sw) = (self.signs[p.from as usize]?, self.signs[p.to as usize]?);
@@ -795,7 +818,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
             );
             let mut s = if su == Sign::Zero { after_u } else { su };
             let end = if sw == Sign::Zero { before_w } else { sw };
-            self.crossings(g, &p, s != end, common, xs)?;
+            self.crossings(g, &p, missed.is_some(), s != end, common, xs)?;
             if (xs.n % 2 == 1) != (s != end) {
                 return None;
             }
@@ -1124,8 +1147,8 @@ mod tests {
                 sign(b[0], b[3]),
             ];
             let one_side = corners.iter().all(|&s| s == corners[0] && s != Sign::Zero);
-            if line.misses(&b) {
-                assert!(one_side, "line {n}: {corners:?}");
+            if let Some(s) = line.sign_off(&b) {
+                assert!(one_side && s == corners[0], "line {n}: {s:?} {corners:?}");
                 missed += 1;
             }
             // Clear of the box by more than a millionth of its size.
@@ -1149,6 +1172,47 @@ mod tests {
     fn ccw_between_both(a: &[Ef; 2], z: &[Ef; 2], b: &[Ef; 2]) -> Option<(bool, bool)> {
         let (az, zb) = (positive(cross(a, z))?, positive(cross(z, b))?);
         ccw_sector_both(a, b, az, zb)
+    }
+
+    #[test]
+    fn a_circle_off_a_box_has_its_sign_on_the_whole_box() {
+        use crate::geom::gcircle::GCircle;
+        use crate::geom::Point;
+        use crate::mesh::order::SplitMix64;
+        let mut rng = SplitMix64(13);
+        let (mut outside, mut inside) = (0, 0);
+        for n in 0..3000 {
+            let mut q = || [rng.next_f64(), rng.next_f64()];
+            let (p1, p2, p3, c1, c2) = (q(), q(), q(), q(), q());
+            let Some(g) = GCircle::incircle_of_f64([p1, p2, p3]) else {
+                continue;
+            };
+            let approx = ApproxCircle::of(&g);
+            let shape = Sign::of_ordering(g.a.cmp0());
+            let Some(c) = ClipCurve::new(approx, shape, &[]) else {
+                continue;
+            };
+            let w = 0.05 * (n % 7) as f64;
+            let b = [c1[0], c1[1], c1[0] + w, c1[1] + w * c2[0]];
+            let Some(s) = c.sign_off(&b) else {
+                continue;
+            };
+            // A 5 × 5 grid of the box, corners included, has that sign.
+            for i in 0..5 {
+                for j in 0..5 {
+                    let x = b[0] + (b[2] - b[0]) * i as f64 / 4.0;
+                    let y = b[1] + (b[3] - b[1]) * j as f64 / 4.0;
+                    let at = g.sign_at(&Point::from_f64(x, y).unwrap());
+                    assert_eq!(at, s, "circle {n} at ({x}, {y})");
+                }
+            }
+            if s == shape {
+                outside += 1;
+            } else {
+                inside += 1;
+            }
+        }
+        assert!(outside > 300 && inside > 300, "{outside} {inside}");
     }
 
     #[test]
