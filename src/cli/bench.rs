@@ -162,7 +162,11 @@ fn over_vertices<T: Send>(
     let pool = thread_pool(threads)?;
     let start = Instant::now();
     let (copy, _) = t.in_memory_order();
-    let nodes = copy.vertices_by_locality();
+    // The copy's numbering is already its memory order (no sort, unlike
+    // `vertices_by_locality`: 0.04 s at 10⁶), its vertices first.
+    let nodes: Vec<u32> = (0..copy.points().len() as u32)
+        .take_while(|&v| copy.is_vertex(v))
+        .collect();
     let copied = start.elapsed().as_secs_f64();
     let (out, seconds) = over(&pool, &nodes, |&v| f(&copy, v));
     Ok((out, copied + seconds))
