@@ -316,16 +316,15 @@ impl FastRegion {
 ///   incircle(x_j, x_{j+1}, x_{j+2}, x_{j-1}) > 0: the disc with the
 ///   larger cap holds wherever the other and the edge's half-plane hold.
 ///   A lateral is left out when it loses so to one that loses nowhere.
+///   That incircle is the second lateral's g at x_{j-1} (g is a positive
+///   multiple of incircle(x_j, x_{j+1}, x_{j+2}, q), `Star::sign`): its
+///   filtered sign, the exact predicate only when the filter cannot tell.
 /// - *Implied orientations.* orient(x_j, x_{j+1}, q) > 0 when x_j or
 ///   x_{j+1} is convex: on the line x_j x_{j+1} a point is inside the
 ///   radial disc (open segment), on a lateral circle (an end) or outside
 ///   every circle through both ends (beyond them).
-fn redundant(
-    srcs: &[Src],
-    curves: &[ClipCurve],
-    pts: &crate::geom::PointSet,
-    k: usize,
-) -> [bool; 3 * MAX_STAR] {
+fn redundant(star: &Star, curves: &[ClipCurve], k: usize) -> [bool; 3 * MAX_STAR] {
+    let srcs = star.sources;
     let mut out = [false; 3 * MAX_STAR];
     // Lateral j is source j, through (x_{j-1}, x_j, x_{j+1}), unless a
     // repeat was dropped (k = 3).
@@ -340,8 +339,9 @@ fn redundant(
             if !(convex(j) && convex(jn)) {
                 continue;
             }
-            let [prev, x, next] = srcs[j].ids;
-            match pts.incircle(x, next, srcs[jn].ids[2], prev) {
+            let prev = srcs[j].ids[0];
+            let inside = curves[jn].g.sign_at(&star.point(prev));
+            match inside.unwrap_or_else(|| star.sign(jn, prev)) {
                 Sign::Positive => beaten[jn][0] = j,
                 Sign::Negative => beaten[j][1] = jn,
                 Sign::Zero => {}
@@ -452,7 +452,7 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
     // smallest disc (the tightest first box): the discs' intersection is
     // convex and the rest carve it (about 4 % fewer instructions than one
     // nearest-first order, `docs/benchmarks.md`).
-    let left_out = redundant(&srcs, &curves, pts, k);
+    let left_out = redundant(&star, &curves, k);
     // (Stack vectors, not arrays: nothing to fill per node.)
     let mut keyed: ArrayVec<(f64, usize), { 3 * MAX_STAR }> = ArrayVec::new();
     let mut discs = 0;
@@ -598,7 +598,12 @@ mod tests {
                 continue;
             };
             let k = t.neighbours(p).len();
-            let left_out = redundant(&f.sources, &f.curves, t.points(), k);
+            let star = Star {
+                t: &t,
+                sources: &f.sources,
+                origin: t.points().ef(p),
+            };
+            let left_out = redundant(&star, &f.curves, k);
             let exact = free_region_exact(&t, p, RegionKind::Free).unwrap();
             for piece in &exact.boundary {
                 let c = &exact.constraints[piece.constraint.expect("a constraint")];
