@@ -60,10 +60,16 @@ impl Ef {
     #[inline]
     pub fn sign(self) -> Option<Sign> {
         let threshold = self.e * MARGIN + FLOOR;
-        if self.v > threshold {
-            Some(Sign::Positive)
-        } else if -self.v > threshold {
-            Some(Sign::Negative)
+        if self.v.abs() > threshold {
+            // Decided: |v| above the threshold (> 0), so v > 0 is the
+            // sign. Which sign it is is geometry, a coin toss for the
+            // branch predictor: a select, not a branch (about 6 % of the
+            // free region's wall time, `docs/benchmarks.md`).
+            Some(std::hint::select_unpredictable(
+                self.v > 0.0,
+                Sign::Positive,
+                Sign::Negative,
+            ))
         } else if self.v == 0.0 && self.e == 0.0 {
             // Exact zero: every input exact and every operation exact.
             Some(Sign::Zero)
