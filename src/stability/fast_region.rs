@@ -347,7 +347,8 @@ fn redundant(star: &Star, curves: &[ClipCurve], k: usize) -> [bool; 3 * MAX_STAR
             beaten[jn][0] = select_unpredictable(pos, j, beaten[jn][0]);
             beaten[j][1] = select_unpredictable(neg, jn, beaten[j][1]);
         }
-        // Lost to w, and w lost nowhere (an index past k never loses).
+        // Lost to w, and w lost nowhere (w is a lateral's index or MAX;
+        // the `min` only keeps the read in range when it is MAX).
         let to_unbeaten = |w: usize| w != usize::MAX && beaten[w.min(k - 1)] == [usize::MAX; 2];
         for j in 0..k {
             out[j] = to_unbeaten(beaten[j][0]) | to_unbeaten(beaten[j][1]);
