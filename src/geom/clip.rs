@@ -357,9 +357,6 @@ pub enum VertexKey {
 #[derive(Clone, Copy, Debug)]
 pub struct ClipVertex {
     pub key: VertexKey,
-    /// The input point it is (`VertexKey::Known`), else `u32::MAX`, which
-    /// no curve knows: `knows(known)` with no branch on the key's kind.
-    known: u32,
     /// Enclosed coordinates, relative to the reference point.
     pub z: [Ef; 2],
     /// Its certified box [x_lo, y_lo, x_hi, y_hi].
@@ -529,18 +526,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
         if !finite(&bbox) {
             return None;
         }
-        let known = match key {
-            VertexKey::Known(id) => id,
-            VertexKey::Meet { .. } => u32::MAX,
-        };
-        self.vertices
-            .try_push(ClipVertex {
-                key,
-                known,
-                z,
-                bbox,
-            })
-            .ok()?;
+        self.vertices.try_push(ClipVertex { key, z, bbox }).ok()?;
         Some((self.vertices.len() - 1) as u32)
     }
 
@@ -712,7 +698,8 @@ impl<K: KnownPoints> Clipper<'_, K> {
             &self.vertices[p.from as usize],
             &self.vertices[p.to as usize],
         );
-        let shared = |v: &ClipVertex| gc.knows(v.known) & cc.knows(v.known);
+        let shared =
+            |v: &ClipVertex| matches!(v.key, VertexKey::Known(id) if gc.knows(id) & cc.knows(id));
         let (at_from, at_to) = (shared(u), shared(w));
         if (at_from & at_to) | ((at_from | at_to) & !odd) {
             return Some(());

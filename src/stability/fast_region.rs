@@ -341,17 +341,15 @@ fn redundant(star: &Star, curves: &[ClipCurve], k: usize) -> [bool; 3 * MAX_STAR
             }
             let prev = srcs[j].ids[0];
             let inside = curves[jn].g.sign_at(&star.point(prev));
-            let s = inside.unwrap_or_else(|| star.sign(jn, prev));
-            // Which one loses is geometry: selects, no branch.
-            let (pos, neg) = (s == Sign::Positive, s == Sign::Negative);
-            beaten[jn][0] = select_unpredictable(pos, j, beaten[jn][0]);
-            beaten[j][1] = select_unpredictable(neg, jn, beaten[j][1]);
+            match inside.unwrap_or_else(|| star.sign(jn, prev)) {
+                Sign::Positive => beaten[jn][0] = j,
+                Sign::Negative => beaten[j][1] = jn,
+                Sign::Zero => {}
+            }
         }
-        // Lost to w, and w lost nowhere (w is a lateral's index or MAX;
-        // the `min` only keeps the read in range when it is MAX).
-        let to_unbeaten = |w: usize| w != usize::MAX && beaten[w.min(k - 1)] == [usize::MAX; 2];
+        let unbeaten = |j: usize| beaten[j] == [usize::MAX; 2];
         for j in 0..k {
-            out[j] = to_unbeaten(beaten[j][0]) | to_unbeaten(beaten[j][1]);
+            out[j] = beaten[j].iter().any(|&w| w != usize::MAX && unbeaten(w));
         }
         // Lateral j is centred on link vertex x_j = srcs[j].ids[1], and the
         // orientation sources follow the link edges x_j x_{j+1} in order:
