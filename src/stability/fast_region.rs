@@ -319,6 +319,16 @@ impl FastRegion {
 ///   That incircle is the second lateral's g at x_{j-1} (g is a positive
 ///   multiple of incircle(x_j, x_{j+1}, x_{j+2}, q), `Star::sign`): its
 ///   filtered sign, the exact predicate only when the filter cannot tell.
+/// - *Reflex laterals.* The lateral of a reflex x_j is a disc complement,
+///   and so is the radial of each of its limit edges; both circles pass
+///   through the edge's ends. The lateral's third point there (x_{j-1} on
+///   x_j x_{j+1}, x_{j+1} on x_{j-1} x_j) lies across the edge, and not
+///   inside the radial circle, whose triangle is Delaunay (on it, the two
+///   are one constraint). So on P's side of the edge the radial's excluded
+///   cap holds the lateral's, and the lateral is left out whenever either
+///   of its edges has a radial: no predicate at all (unless a radial was
+///   dropped there as the repeat of a lateral, which then stands for it
+///   and stays).
 /// - *Implied orientations.* orient(x_j, x_{j+1}, q) > 0 when x_j or
 ///   x_{j+1} is convex: on the line x_j x_{j+1} a point is inside the
 ///   radial disc (open segment), on a lateral circle (an end) or outside
@@ -350,6 +360,35 @@ fn redundant(star: &Star, curves: &[ClipCurve], k: usize) -> [bool; 3 * MAX_STAR
         let unbeaten = |j: usize| beaten[j] == [usize::MAX; 2];
         for j in 0..k {
             out[j] = beaten[j].iter().any(|&w| w != usize::MAX && unbeaten(w));
+        }
+        // Reflex laterals. The radial or hull-edge sources follow the
+        // laterals in edge order (one pointer walks the link): `radial`
+        // has bit j when limit edge j has a radial source, `repeat` when
+        // it has neither (its radial dropped as the repeat of a lateral
+        // there, which then stands for it and stays).
+        let (mut radial, mut repeat) = (0u64, 0u64);
+        let mut j = 0;
+        for s in &srcs[k..] {
+            let x = match s.ty {
+                ConstraintType::Radial => s.ids[1],
+                ConstraintType::HullEdge => s.ids[0],
+                _ => break, // the orientations follow
+            };
+            while j < k && srcs[j].ids[1] != x {
+                repeat |= 1 << j;
+                j += 1;
+            }
+            radial |= u64::from(s.ty == ConstraintType::Radial) << j;
+            j += 1;
+        }
+        if j < k {
+            repeat |= u64::MAX << j; // (bits past k are never read)
+        }
+        // Lateral j lies on limit edges j - 1 and j: bits j - 1 and j, the
+        // first cyclically.
+        let both = |m: u64, j: usize| (m >> j) | (m >> (if j == 0 { k - 1 } else { j - 1 }));
+        for (j, o) in out.iter_mut().enumerate().take(k) {
+            *o |= !convex(j) & (both(radial, j) & !both(repeat, j) & 1 == 1);
         }
         // Lateral j is centred on link vertex x_j = srcs[j].ids[1], and the
         // orientation sources follow the link edges x_j x_{j+1} in order:
@@ -583,7 +622,7 @@ mod tests {
     }
 
     /// What `redundant` leaves out of the clipping never bounds the exact
-    /// region (built from every constraint), and both rules fire often.
+    /// region (built from every constraint), and every rule fires often.
     #[test]
     fn left_out_constraints_never_bound_the_exact_region() {
         use crate::geom::PointSet;
@@ -593,6 +632,7 @@ mod tests {
         let pts: Vec<[f64; 2]> = (0..500).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
         let t = Triangulation::new(PointSet::from_f64(&pts).unwrap()).unwrap();
         let (mut laterals, mut orientations, mut nodes) = (0, 0, 0);
+        let mut reflex = 0;
         for p in 0..pts.len() as u32 {
             let Some(f) = fast_free_region(&t, p) else {
                 continue;
@@ -624,6 +664,9 @@ mod tests {
                 laterals += usize::from(out && s.ty == ConstraintType::Lateral);
                 orientations += usize::from(out && s.ty == ConstraintType::Orientation);
             }
+            reflex += (0..k.min(f.curves.len()))
+                .filter(|&j| left_out[j] && f.curves[j].shape == Sign::Positive)
+                .count();
             nodes += 1;
         }
         assert!(nodes > 400, "{nodes}");
@@ -631,5 +674,7 @@ mod tests {
             laterals > nodes && orientations > 5 * nodes,
             "{laterals} {orientations}"
         );
+        // About one reflex lateral in two nodes (256 of 481 here).
+        assert!(4 * reflex > nodes && reflex < laterals, "{reflex}");
     }
 }
