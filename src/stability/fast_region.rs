@@ -492,25 +492,31 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
     // convex and the rest carve it (about 4 % fewer instructions than one
     // nearest-first order, `docs/benchmarks.md`).
     let left_out = redundant(&star, &curves, k);
-    // (Stack vectors, not arrays: nothing to fill per node.)
-    let mut keyed: ArrayVec<(f64, usize), { 3 * MAX_STAR }> = ArrayVec::new();
-    let mut discs = 0;
+    // Keys packed in a u64: the distance's bits (a non-negative f64 orders
+    // as its bits; the low 7 bits give way to the index, an order only).
+    // Discs fill the array from the front, the rest from the back: a store
+    // at a selected index, no branch on the shape and no load.
+    const N: usize = 3 * MAX_STAR;
+    const _: () = assert!(N <= 128);
+    let mut keys = [0u64; N];
+    let (mut discs, mut rest) = (0, 0);
     for (i, c) in curves.iter_mut().enumerate() {
         if !left_out[i] {
             c.place()?;
-            let m = keyed.len();
-            keyed.try_push((c.distance_estimate(), i)).ok()?;
-            // A disc joins the discs at the front (a swap with itself
-            // otherwise): a select, not a branch on the data.
+            let key = (c.distance_estimate().to_bits() & !0x7f) | i as u64;
             let disc = c.shape == Sign::Negative;
-            keyed.swap(select_unpredictable(disc, discs, m), m);
+            keys[select_unpredictable(disc, discs, N - 1 - rest)] = key;
             discs += disc as usize;
+            rest += !disc as usize;
         }
     }
-    let by_distance = |a: &(f64, usize), b: &(f64, usize)| a.0.total_cmp(&b.0);
-    keyed[..discs].sort_unstable_by(by_distance);
-    keyed[discs..].sort_unstable_by(by_distance);
-    let mut order: ArrayVec<usize, { 3 * MAX_STAR }> = keyed.iter().map(|&(_, i)| i).collect();
+    keys[..discs].sort_unstable();
+    keys[N - rest..].sort_unstable();
+    let mut order: ArrayVec<usize, N> = keys[..discs]
+        .iter()
+        .chain(&keys[N - rest..])
+        .map(|&key| (key & 0x7f) as usize)
+        .collect();
     let order = &mut order[..];
     let first = (0..discs)
         .filter(|&k| curves[order[k]].nknown == 3)
