@@ -315,7 +315,10 @@ impl FastRegion {
 ///   x_{j-1}, on the first one's arc, lies inside the second disc iff
 ///   incircle(x_j, x_{j+1}, x_{j+2}, x_{j-1}) > 0: the disc with the
 ///   larger cap holds wherever the other and the edge's half-plane hold.
-///   A lateral is left out when it loses so to one that loses nowhere.
+///   Every lateral that loses so somewhere is left out, unless every one
+///   does (losses all the way round the link): from a loser, following
+///   losses goes one way along the link and ends at one that loses
+///   nowhere, kept, and each holds where the next one does.
 ///   That incircle is the second lateral's g at x_{j-1} (g is a positive
 ///   multiple of incircle(x_j, x_{j+1}, x_{j+2}, q), `Star::sign`): its
 ///   filtered sign, the exact predicate only when the filter cannot tell.
@@ -357,9 +360,11 @@ fn redundant(star: &Star, curves: &[ClipCurve], k: usize) -> [bool; 3 * MAX_STAR
                 Sign::Zero => {}
             }
         }
-        let unbeaten = |j: usize| beaten[j] == [usize::MAX; 2];
-        for j in 0..k {
-            out[j] = beaten[j].iter().any(|&w| w != usize::MAX && unbeaten(w));
+        let loses = |j: usize| beaten[j] != [usize::MAX; 2];
+        if !(0..k).all(loses) {
+            for (j, o) in out.iter_mut().enumerate().take(k) {
+                *o = loses(j);
+            }
         }
         // Reflex laterals. The radial or hull-edge sources follow the
         // laterals in edge order (one pointer walks the link): `radial`
