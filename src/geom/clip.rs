@@ -667,10 +667,15 @@ impl<K: KnownPoints> Clipper<'_, K> {
     /// The interior crossings of curve g with piece p (at most two), in
     /// travel order, into `out` (filled in place: a struct this size, built
     /// and returned for every piece, stalls on its own stores); `common`
-    /// is scratch. `missed`: whether g certainly misses the piece's box
-    /// (`sign_off`). `odd`: whether g's sign just after the piece's start
+    /// is scratch; g does not certainly miss the piece's box (`sign_off`).
+    /// `odd`: whether g's sign just after the piece's start
     /// differs from its sign just before its end (the parity of the
-    /// crossings, which the caller checks against them).
+    /// crossings, which the caller checks against them). `on_g`: whether
+    /// each end is on g, i.e. g's sign there is zero: an input point g
+    /// passes through (`vertex_sign`), and so an input point on both
+    /// curves (a piece's curve passes through every input point that ends
+    /// it: such a vertex is made only where both curves pass, and pieces
+    /// end only at their curve's vertices).
     ///
     /// An end of the piece that is an input point on both curves is one of
     /// their at most two common points (two distinct curves; the same one
@@ -682,25 +687,24 @@ impl<K: KnownPoints> Clipper<'_, K> {
         &self,
         g: usize,
         p: &ClipPiece,
-        missed: bool,
         odd: bool,
+        on_g: (bool, bool),
         common: &mut Crossings,
         out: &mut Crossings,
     ) -> Option<()> {
         let c = p.curve as usize;
         out.n = 0;
-        if missed {
-            return Some(());
-        }
         let cc = &self.curves[c];
         let (gc, u, w) = (
             &self.curves[g],
             &self.vertices[p.from as usize],
             &self.vertices[p.to as usize],
         );
-        let shared =
-            |v: &ClipVertex| matches!(v.key, VertexKey::Known(id) if gc.knows(id) & cc.knows(id));
-        let (at_from, at_to) = (shared(u), shared(w));
+        debug_assert!({
+            let shared = |v: &ClipVertex| matches!(v.key, VertexKey::Known(id) if gc.knows(id) & cc.knows(id));
+            (shared(u), shared(w)) == on_g
+        });
+        let (at_from, at_to) = on_g;
         if (at_from & at_to) | ((at_from | at_to) & !odd) {
             return Some(());
         }
@@ -818,7 +822,12 @@ impl<K: KnownPoints> Clipper<'_, K> {
             );
             let mut s = if su == Sign::Zero { after_u } else { su };
             let end = if sw == Sign::Zero { before_w } else { sw };
-            self.crossings(g, &p, missed.is_some(), s != end, common, xs)?;
+            let on_g = (su == Sign::Zero, sw == Sign::Zero);
+            if missed.is_some() {
+                xs.n = 0; // no crossing in a box g misses
+            } else {
+                self.crossings(g, &p, s != end, on_g, common, xs)?;
+            }
             if (xs.n % 2 == 1) != (s != end) {
                 return None;
             }
