@@ -445,7 +445,7 @@ struct Clipper<'a, K: KnownPoints> {
     applied: ArrayVec<u32, AMAX>,
     /// Scratch: signs of the clipping curve at the vertices, its events;
     /// at a vertex on it, its sign along the arriving and leaving pieces.
-    signs: [Option<Sign>; VMAX],
+    signs: [Sign; VMAX],
     along: [[Sign; 2]; VMAX],
     events: ArrayVec<Event, VMAX>,
 }
@@ -506,7 +506,7 @@ pub fn clip_region<K: KnownPoints>(
         bbox: [0.0; 4],
         next_box: EMPTY_BOX,
         applied: ArrayVec::new(),
-        signs: [None; VMAX],
+        signs: [Sign::Zero; VMAX],
         along: [[Sign::Zero; 2]; VMAX],
         events: ArrayVec::new(),
     };
@@ -783,20 +783,17 @@ impl<K: KnownPoints> Clipper<'_, K> {
             *o = cur.sign_off(&p.bbox);
         }
         // Signs of g at the boundary vertices (each starts one piece, and
-        // ends the piece `inc` names): from a missed box, else evaluated.
-        for k in 0..self.bufs[old].len() {
-            let from = self.bufs[old][k].from;
-            let known = off[k].or(off[self.inc[from as usize] as usize]);
-            self.signs[from as usize] = match known {
-                Some(s) => Some(s),
-                None => Some(self.vertex_sign(g, from)?),
-            };
-        }
+        // ends the piece `inc` names): from a missed box, else evaluated;
+        // a vertex on g is an event.
         self.events.clear();
-        // Boundary vertices on g.
         for k in 0..self.bufs[old].len() {
             let from = self.bufs[old][k].from;
-            if self.signs[from as usize] == Some(Sign::Zero) {
+            let s = match off[k].or(off[self.inc[from as usize] as usize]) {
+                Some(s) => s,
+                None => self.vertex_sign(g, from)?,
+            };
+            self.signs[from as usize] = s;
+            if s == Sign::Zero {
                 let (inside_before, inside_after, d_in, d_out) = self.points_inside(g, from)?;
                 self.along[from as usize] = [d_in, d_out];
                 self.events
@@ -813,7 +810,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
         for (k, &missed) in off.iter().enumerate().take(self.bufs[old].len()) {
             let p = self.bufs[old][k];
             let c = p.curve as usize;
-            let (su, sw) = (self.signs[p.from as usize]?, self.signs[p.to as usize]?);
+            let (su, sw) = (self.signs[p.from as usize], self.signs[p.to as usize]);
             // At an end on g, the sign of ∇g·t_c (`points_inside`).
             // (Both read, then picked: a select, not a branch.)
             let (after_u, before_w) = (
