@@ -809,6 +809,14 @@ impl<K: KnownPoints> Clipper<'_, K> {
         self.next_box = EMPTY_BOX;
         for (k, &missed) in off.iter().enumerate().take(self.bufs[old].len()) {
             let p = self.bufs[old][k];
+            if let Some(sign) = missed {
+                // g keeps one sign on the piece's box: no crossing, and
+                // the piece stays whole or goes.
+                if sign == Sign::Positive {
+                    self.keep(p.curve, p.from, p.to, p.bbox)?;
+                }
+                continue;
+            }
             let c = p.curve as usize;
             let (su, sw) = (self.signs[p.from as usize], self.signs[p.to as usize]);
             // At an end on g, the sign of ∇g·t_c (`points_inside`).
@@ -820,11 +828,7 @@ impl<K: KnownPoints> Clipper<'_, K> {
             let mut s = if su == Sign::Zero { after_u } else { su };
             let end = if sw == Sign::Zero { before_w } else { sw };
             let on_g = (su == Sign::Zero, sw == Sign::Zero);
-            if missed.is_some() {
-                xs.n = 0; // no crossing in a box g misses
-            } else {
-                self.crossings(g, &p, s != end, on_g, common, xs)?;
-            }
+            self.crossings(g, &p, s != end, on_g, common, xs)?;
             if (xs.n % 2 == 1) != (s != end) {
                 return None;
             }
