@@ -93,6 +93,19 @@ impl Ef {
         self * self
     }
 
+    /// 2·self, exactly: doubling a double is exact (an overflow gives inf,
+    /// which every later comparison leaves undecided, as for a product),
+    /// and |2A - 2a| = 2|A - a| ≤ 2e. Three operations fewer than
+    /// `Ef::exact(2.0) * self`, whose zero error terms the compiler must
+    /// keep (x·0 is not 0 for every double).
+    #[inline]
+    pub fn twice(self) -> Ef {
+        Ef {
+            v: 2.0 * self.v,
+            e: 2.0 * self.e,
+        }
+    }
+
     /// self / o, when o is certainly non-zero:
     /// |A/B - a/b| <= (e_a + |a/b| e_b) / (|b| - e_b), plus rounding.
     #[inline]
@@ -225,6 +238,19 @@ mod tests {
         let x = Ef::rounded(0.1) * Ef::rounded(3.0) - Ef::rounded(0.2);
         assert_eq!(x.sign(), Some(Sign::Positive));
         assert_eq!((-x).sign(), Some(Sign::Negative));
+    }
+
+    #[test]
+    fn doubling_is_exact_and_keeps_its_bound() {
+        let x = Ef::rounded(0.1) * Ef::rounded(3.0) - Ef::rounded(0.2);
+        let y = x.twice();
+        assert_eq!((y.v, y.e), (2.0 * x.v, 2.0 * x.e));
+        assert_eq!(y.sign(), x.sign());
+        assert_eq!(Ef::exact(1e308).twice().twice().v, f64::INFINITY);
+        assert_eq!(
+            (Ef::exact(1e308).twice() - Ef::exact(1e308).twice()).sign(),
+            None
+        );
     }
 
     #[test]

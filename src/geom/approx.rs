@@ -15,7 +15,7 @@ use crate::exact::{Ef, Sign};
 pub fn circumcentre(a: [Ef; 2], b: [Ef; 2], c: [Ef; 2]) -> Option<([Ef; 2], Ef)> {
     let u = [b[0] - a[0], b[1] - a[1]];
     let v = [c[0] - a[0], c[1] - a[1]];
-    let d = Ef::exact(2.0) * (u[0] * v[1] - u[1] * v[0]);
+    let d = (u[0] * v[1] - u[1] * v[0]).twice();
     let (u2, v2) = (u[0].square() + u[1].square(), v[0].square() + v[1].square());
     let ox = (v[1] * u2 - u[1] * v2).div(d)?;
     let oy = (u[0] * v2 - v[0] * u2).div(d)?;

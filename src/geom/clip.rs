@@ -171,7 +171,7 @@ impl ClipCurve {
     /// Travel tangent at z: ∇g turned clockwise, (∂g/∂y, -∂g/∂x), so that
     /// g > 0 lies on its left.
     fn tangent(&self, z: &[Ef; 2]) -> [Ef; 2] {
-        let two_a = Ef::exact(2.0) * self.g.a;
+        let two_a = self.g.a.twice();
         let gx = two_a * z[0] + self.g.bx;
         let gy = two_a * z[1] + self.g.by;
         [gy, -gx]

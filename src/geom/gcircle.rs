@@ -702,9 +702,9 @@ impl ApproxCircle {
     /// (g = a|q - m|² - a r²), with one division: i = 1/(2a), m = -b i,
     /// c/a = 2c i; `None` when the filter cannot bound a away from 0.
     pub fn centre_and_radius2(&self) -> Option<([Ef; 2], Ef)> {
-        let inv = Ef::exact(1.0).div(Ef::exact(2.0) * self.a)?;
+        let inv = Ef::exact(1.0).div(self.a.twice())?;
         let m = [-(self.bx * inv), -(self.by * inv)];
-        let r2 = m[0].square() + m[1].square() - Ef::exact(2.0) * self.c * inv;
+        let r2 = m[0].square() + m[1].square() - self.c.twice() * inv;
         Some((m, r2))
     }
 
@@ -764,7 +764,7 @@ impl ApproxCircle {
             (false, false) => (self, self.radical_normal(o)),
         };
         let dir = [-normal[1], normal[0]];
-        let two_a = Ef::exact(2.0) * circle.a;
+        let two_a = circle.a.twice();
         let grad = [two_a * k[0] + circle.bx, two_a * k[1] + circle.by];
         let slope = grad[0] * dir[0] + grad[1] * dir[1];
         let root = match slope.sign()? {
@@ -817,12 +817,11 @@ impl ApproxCircle {
         let big_a = circle.a * u2;
         let big_b = circle.bx * dx + circle.by * dy;
         let big_c = circle.eval(&q0);
-        let disc = big_b.square() - Ef::exact(4.0) * big_a * big_c;
+        let disc = big_b.square() - big_a.twice().twice() * big_c;
         match disc.sign() {
             Some(Sign::Negative) => ApproxMeet::Disjoint,
             Some(Sign::Positive) => {
-                let (Some(root), Some(inv)) =
-                    (disc.sqrt(), Ef::exact(1.0).div(Ef::exact(2.0) * big_a))
+                let (Some(root), Some(inv)) = (disc.sqrt(), Ef::exact(1.0).div(big_a.twice()))
                 else {
                     return ApproxMeet::Unknown;
                 };

@@ -130,7 +130,7 @@ fn approx_travel_cmp(g: &GCircle, ag: &ApproxCircle, a: &[Ef; 2], b: &[Ef; 2]) -
         let s = (key(a) - key(b)).sign()?;
         return (s != Sign::Zero).then(|| ord_of(s));
     }
-    let two_a = Ef::exact(2.0) * ag.a;
+    let two_a = ag.a.twice();
     let cy = (-ag.by).div(two_a)?;
     let upper = |v: &[Ef; 2]| -> Option<bool> {
         match (v[1] - cy).sign()? {

@@ -134,7 +134,7 @@ fn circle_through(d1: [Ef; 2], d2: [Ef; 2], d3: [Ef; 2]) -> ApproxCircle {
     let a = -(d2[0] * d3[1] - d2[1] * d3[0]);
     let bx = l2 * d3[1] - d2[1] * l3;
     let by = d2[0] * l3 - l2 * d3[0];
-    let two_a = Ef::exact(2.0) * a;
+    let two_a = a.twice();
     ApproxCircle {
         a,
         bx: bx - two_a * d1[0],

@@ -86,7 +86,7 @@ fn filtered_radius(constraints: &[Constraint], p: &Point) -> Option<[f64; 2]> {
         let dist = if c.g.is_line() {
             v.div((g.bx.square() + g.by.square()).sqrt()?)?
         } else {
-            let two_a = Ef::exact(2.0) * g.a;
+            let two_a = g.a.twice();
             let m = [(-g.bx).div(two_a)?, (-g.by).div(two_a)?];
             let s = (q[0] - m[0]).square() + (q[1] - m[1]).square();
             let t = m[0].square() + m[1].square() - g.c.div(g.a)?;
@@ -130,7 +130,7 @@ fn source_distance(ty: ConstraintType, p: &[[Ef; 2]]) -> Option<(Ef, bool)> {
                 return None;
             }
             let (u2, v2) = (u[0].square() + u[1].square(), v[0].square() + v[1].square());
-            let two_d = Ef::exact(2.0) * d;
+            let two_d = d.twice();
             let mx = a[0] + (v[1] * u2 - u[1] * v2).div(two_d)?;
             let my = a[1] + (u[0] * v2 - v[0] * u2).div(two_d)?;
             let s = mx.square() + my.square();
