@@ -495,21 +495,7 @@ pub fn clip_region<K: KnownPoints>(
     known: &K,
 ) -> Option<ClipRegion> {
     let (&first, rest) = order.split_first()?;
-    let mut c = Clipper {
-        curves,
-        known,
-        vertices: ArrayVec::new(),
-        bufs: [ArrayVec::new(), ArrayVec::new()],
-        live: 0,
-        inc: [NONE; VMAX],
-        out: [NONE; VMAX],
-        bbox: [0.0; 4],
-        next_box: EMPTY_BOX,
-        applied: ArrayVec::new(),
-        signs: [Sign::Zero; VMAX],
-        along: [[Sign::Zero; 2]; VMAX],
-        events: ArrayVec::new(),
-    };
+    let mut c = Clipper::new(curves, known);
     c.start(first)?;
     // Scratch for the clips, made once (each write precedes its read).
     let (mut common, mut xs) = (Crossings::default(), Crossings::default());
@@ -519,7 +505,26 @@ pub fn clip_region<K: KnownPoints>(
     c.finish()
 }
 
-impl<K: KnownPoints> Clipper<'_, K> {
+impl<'a, K: KnownPoints> Clipper<'a, K> {
+    /// An empty clipper over these curves.
+    fn new(curves: &'a [ClipCurve], known: &'a K) -> Self {
+        Clipper {
+            curves,
+            known,
+            vertices: ArrayVec::new(),
+            bufs: [ArrayVec::new(), ArrayVec::new()],
+            live: 0,
+            inc: [NONE; VMAX],
+            out: [NONE; VMAX],
+            bbox: [0.0; 4],
+            next_box: EMPTY_BOX,
+            applied: ArrayVec::new(),
+            signs: [Sign::Zero; VMAX],
+            along: [[Sign::Zero; 2]; VMAX],
+            events: ArrayVec::new(),
+        }
+    }
+
     /// `None` past the capacity.
     fn add_vertex(&mut self, key: VertexKey, z: [Ef; 2]) -> Option<u32> {
         let bbox = [lower(z[0]), lower(z[1]), upper(z[0]), upper(z[1])];
@@ -1223,6 +1228,78 @@ mod tests {
             }
         }
         assert!(outside > 300 && inside > 300, "{outside} {inside}");
+    }
+
+    /// Arc boxes hold their arcs, and reach out to an extreme point of
+    /// the circle (centre ± r along an axis) exactly when the arc passes
+    /// it (arcs within a hair of an extreme point left out of the count).
+    #[test]
+    fn arc_boxes_hold_their_arcs_and_only_the_extremes_they_pass() {
+        use crate::geom::gcircle::GCircle;
+        use crate::mesh::order::SplitMix64;
+        use std::f64::consts::{PI, TAU};
+        struct Nothing;
+        impl KnownPoints for Nothing {
+            fn point(&self, _: u32) -> [Ef; 2] {
+                [Ef::exact(0.0); 2]
+            }
+            fn sign(&self, _: usize, _: u32) -> Sign {
+                Sign::Zero
+            }
+        }
+        let mut rng = SplitMix64(17);
+        let (mut passed, mut avoided) = (0, 0);
+        for n in 0..3000 {
+            let mut q = || [rng.next_f64(), rng.next_f64()];
+            let (p1, p2, p3) = (q(), q(), q());
+            let (t1, t2) = (TAU * rng.next_f64(), TAU * rng.next_f64());
+            let Some(g) = GCircle::incircle_of_f64([p1, p2, p3]) else {
+                continue;
+            };
+            let shape = Sign::of_ordering(g.a.cmp0());
+            let Some(c) = ClipCurve::new(ApproxCircle::of(&g), shape, &[]) else {
+                continue;
+            };
+            let (m, r2) = c.circle().unwrap();
+            let r = r2.v.sqrt();
+            let on = |t: f64| [m[0].v + r * t.cos(), m[1].v + r * t.sin()];
+            let curves = [c];
+            let mut k = Clipper::new(&curves, &Nothing);
+            let u = k.add_vertex(VertexKey::Known(0), at(on(t1))).unwrap();
+            let w = k.add_vertex(VertexKey::Known(1), at(on(t2))).unwrap();
+            let b = k.arc_box(0, u, w).unwrap();
+            // The arc from u to w: counter-clockwise round a disc, clockwise
+            // round a complement.
+            let (from, to) = if shape == Sign::Negative {
+                (t1, t2)
+            } else {
+                (t2, t1)
+            };
+            let sweep = (to - from).rem_euclid(TAU);
+            let slack = 1e-12 * (1.0 + r);
+            for i in 0..=64 {
+                let z = on(from + sweep * i as f64 / 64.0);
+                let inside = b[0] - slack <= z[0]
+                    && z[0] <= b[2] + slack
+                    && b[1] - slack <= z[1]
+                    && z[1] <= b[3] + slack;
+                assert!(inside, "arc {n}: {z:?} outside {b:?}");
+            }
+            // Box sides [x_lo, y_lo, x_hi, y_hi] and the angles of their
+            // extreme points.
+            for (side, angle) in [(0, PI), (1, 1.5 * PI), (2, 0.0), (3, 0.5 * PI)] {
+                let ahead = (angle - from).rem_euclid(TAU);
+                let hair = 1e-6;
+                if hair < ahead && ahead < sweep - hair {
+                    assert_eq!(b[side], curves[0].ext[side], "arc {n} passes side {side}");
+                    passed += 1;
+                } else if sweep + hair < ahead && ahead < TAU - hair {
+                    assert_ne!(b[side], curves[0].ext[side], "arc {n} avoids side {side}");
+                    avoided += 1;
+                }
+            }
+        }
+        assert!(passed > 2000 && avoided > 2000, "{passed} {avoided}");
     }
 
     #[test]
