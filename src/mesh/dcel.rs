@@ -382,6 +382,18 @@ impl Dcel {
                 *o = map[*o as usize];
             }
         }
+        self.relabel_out(map);
+    }
+
+    /// Sets the origin of half-edge `e` (a relabelling done half-edge by
+    /// half-edge; `relabel_out` then moves the per-vertex entries).
+    pub fn set_origin(&mut self, e: u32, v: u32) {
+        self.he[e as usize][0] = v;
+    }
+
+    /// The per-vertex half-edges moved to the new labels (`map[old]`), the
+    /// half-edges' origins left as they are.
+    pub fn relabel_out(&mut self, map: &[u32]) {
         let mut out = vec![NONE; self.out.len()];
         for (v, &e) in self.out.iter().enumerate() {
             out[map[v] as usize] = e;

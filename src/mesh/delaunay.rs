@@ -315,9 +315,13 @@ impl Triangulation {
     /// For sweeps over every vertex that read their neighbours'
     /// coordinates: by input index those reads are random.
     pub fn in_memory_order(&self) -> (Triangulation, Renumbering) {
-        let Renumbering { order, new_id } = self.memory_renumbering();
+        // The copy's origins are written in the renumbering's own pass
+        // (which reads each new number anyway), not in a second pass of
+        // random reads of the map.
         let mut dcel = self.dcel.clone();
-        dcel.relabel_vertices(&new_id);
+        let Renumbering { order, new_id } =
+            self.memory_renumbering_with(|e, v| dcel.set_origin(e, v));
+        dcel.relabel_out(&new_id);
         let key = |a: u32, b: u32| cdt::key(new_id[a as usize], new_id[b as usize]);
         let t = Triangulation {
             points: self.points.permuted(&order),
