@@ -17,8 +17,10 @@
 //! therefore decides only when |v| > e(1 + 2^-20) + 2^-900: for the short
 //! expressions of sadr's predicates (k < 200) that margin exceeds both
 //! losses by many orders of magnitude, so a decided sign is the exact sign.
-//! Overflow gives inf or NaN, and every comparison with those is false, so
-//! the filter then answers "undecided". Proof: `proofs/filter.md`.
+//! Overflow gives inf or NaN in the bound, and every comparison with those
+//! is false, so the filter then answers "undecided" (an exact doubling,
+//! [`Ef::twice`], may overflow only its value: then the sign is right).
+//! Proof: `proofs/filter.md`.
 
 use super::Sign;
 use std::ops::{Add, Mul, Neg, Sub};
@@ -93,11 +95,13 @@ impl Ef {
         self * self
     }
 
-    /// 2·self, exactly: doubling a double is exact (an overflow gives inf,
-    /// which every later comparison leaves undecided, as for a product),
-    /// and |2A - 2a| = 2|A - a| ≤ 2e. Three operations fewer than
-    /// `Ef::exact(2.0) * self`, whose zero error terms the compiler must
-    /// keep (x·0 is not 0 for every double).
+    /// 2·self, exactly: doubling a double is exact and |2A - 2a| = 2|A - a|
+    /// ≤ 2e. An overflow gives ±inf; with the bound still finite, |v| >
+    /// MAX/2 ≥ e, so the sign it shows is right, and every later sum,
+    /// product, quotient or root of it has an infinite or NaN bound
+    /// (`proofs/filter.md`). Three operations fewer than `Ef::exact(2.0) *
+    /// self`, whose zero error terms the compiler must keep (x·0 is not 0
+    /// for every double).
     #[inline]
     pub fn twice(self) -> Ef {
         Ef {

@@ -706,7 +706,10 @@ impl<'a, K: KnownPoints> Clipper<'a, K> {
             &self.vertices[p.to as usize],
         );
         debug_assert!({
-            let shared = |v: &ClipVertex| matches!(v.key, VertexKey::Known(id) if gc.knows(id) & cc.knows(id));
+            let shared = |v: &ClipVertex| match v.key {
+                VertexKey::Known(id) => gc.knows(id) & cc.knows(id),
+                VertexKey::Meet { .. } => false,
+            };
             (shared(u), shared(w)) == on_g
         });
         let (at_from, at_to) = on_g;
