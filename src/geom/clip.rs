@@ -149,11 +149,6 @@ impl ClipCurve {
         }
     }
 
-    /// The approximate squared radius (an order only).
-    pub fn radius2(&self) -> f64 {
-        self.r2.v
-    }
-
     /// Whether the curve passes through input point `id` by definition.
     /// Unused slots hold `u32::MAX`, never an input point's index; three
     /// comparisons, no loop (an early exit here is a branch mispredicted

@@ -492,10 +492,11 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
     // The constraints left out of the clipping (`redundant`) get no centre
     // or radius. The others are clipped discs first, then the rest (disc
     // complements and half-planes), each group nearest first (an estimate
-    // of the distance: an order only, never a decision), starting from the
-    // smallest disc (the tightest first box): the discs' intersection is
-    // convex and the rest carve it (about 4 % fewer instructions than one
-    // nearest-first order, `docs/benchmarks.md`).
+    // of the distance: an order only, never a decision), so starting from
+    // the nearest disc: the discs' intersection is convex and the rest
+    // carve it (about 4 % fewer instructions than one nearest-first order;
+    // with the losing laterals left out, the nearest disc is a better start
+    // than the smallest, `docs/benchmarks.md`).
     let left_out = redundant(&star, &curves, k);
     // Keys packed in a u64: the distance's bits (a non-negative f64 orders
     // as its bits; the low 7 bits give way to the index, an order only).
@@ -523,13 +524,8 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
         .map(|&key| (key & 0x7f) as usize)
         .collect();
     let order = &mut order[..];
-    let first = (0..discs)
-        .filter(|&k| curves[order[k]].nknown == 3)
-        .min_by(|&a, &b| {
-            curves[order[a]]
-                .radius2()
-                .total_cmp(&curves[order[b]].radius2())
-        })?;
+    // The start needs three known points (every lateral has them).
+    let first = (0..discs).find(|&k| curves[order[k]].nknown == 3)?;
     order[..=first].rotate_right(1);
     let region = clip_region(&curves, order, &star)?;
     let cycle = region.cycle_around_origin(&curves)?;
