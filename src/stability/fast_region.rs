@@ -383,6 +383,9 @@ fn redundant(star: &Star, curves: &[ClipCurve], k: usize) -> [bool; 3 * MAX_STAR
                 repeat |= 1 << j;
                 j += 1;
             }
+            if j == k {
+                break; // not a link edge: cannot happen; every lateral pinned
+            }
             radial |= u64::from(s.ty == ConstraintType::Radial) << j;
             j += 1;
         }
