@@ -504,7 +504,7 @@ fn compare_float_first(points: &[Point]) -> (usize, usize) {
             .expect("a float-first region matches the exact constraint list");
         let b = free_region_exact(&t, p, RegionKind::Free).expect("vertex");
         assert_eq!(a.components, b.components, "node {p}");
-        assert_eq!(a.components, f.region.cycles.len(), "node {p}");
+        assert_eq!(a.components, f.region.cycle_count(), "node {p}");
         assert_eq!(a.boundary, b.boundary, "node {p}");
         assert_eq!(a.vertices.len(), b.vertices.len(), "node {p}");
         for (x, y) in a.vertices.iter().zip(&b.vertices) {

@@ -4,7 +4,8 @@ use super::CliError;
 use crate::geom::PointSet;
 use crate::mesh::order::SplitMix64;
 use crate::mesh::Triangulation;
-use crate::stability::free_region::{free_region_boundary, Boundary};
+use crate::stability::fast_region::FastRegion;
+use crate::stability::free_region::{free_region_boundary_in, BoundaryIn};
 use crate::stability::radius::stability_radii;
 use crate::stability::{free_region, RegionKind};
 use clap::{Args as ClapArgs, Subcommand};
@@ -159,6 +160,18 @@ fn over_vertices<T: Send>(
     threads: usize,
     f: impl Fn(&Triangulation, u32) -> T + Sync,
 ) -> Result<(Vec<T>, f64), CliError> {
+    over_vertices_with(t, threads, || (), |_, t, v| f(t, v))
+}
+
+/// [`over_vertices`] with per-thread storage made by `init` and handed to
+/// every call on that thread (rayon's `map_init`: once per work item split,
+/// a few per thread).
+fn over_vertices_with<W, T: Send>(
+    t: &Triangulation,
+    threads: usize,
+    init: impl Fn() -> W + Sync,
+    f: impl Fn(&mut W, &Triangulation, u32) -> T + Sync,
+) -> Result<(Vec<T>, f64), CliError> {
     let pool = thread_pool(threads)?;
     let start = Instant::now();
     let (copy, _) = t.in_memory_order();
@@ -168,7 +181,7 @@ fn over_vertices<T: Send>(
         .take_while(|&v| copy.is_vertex(v))
         .collect();
     let copied = start.elapsed().as_secs_f64();
-    let (out, seconds) = over(&pool, &nodes, |&v| f(&copy, v));
+    let (out, seconds) = over_with(&pool, &nodes, init, |w, &v| f(w, &copy, v));
     Ok((out, copied + seconds))
 }
 
@@ -185,9 +198,19 @@ fn over<I: Sync, T: Send>(
     items: &[I],
     f: impl Fn(&I) -> T + Sync,
 ) -> (Vec<T>, f64) {
+    over_with(pool, items, || (), |_, i| f(i))
+}
+
+/// [`over`] with per-thread storage (as [`over_vertices_with`]).
+fn over_with<I: Sync, W, T: Send>(
+    pool: &rayon::ThreadPool,
+    items: &[I],
+    init: impl Fn() -> W + Sync,
+    f: impl Fn(&mut W, &I) -> T + Sync,
+) -> (Vec<T>, f64) {
     use rayon::prelude::*;
     let start = Instant::now();
-    let out = pool.install(|| items.par_iter().map(&f).collect());
+    let out = pool.install(|| items.par_iter().map_init(&init, &f).collect());
     (out, start.elapsed().as_secs_f64())
 }
 
@@ -202,11 +225,11 @@ pub fn time_free_regions(
     t: &Triangulation,
     threads: usize,
 ) -> Result<(Vec<NodeTiming>, f64), CliError> {
-    over_vertices(t, threads, |t, v| {
+    over_vertices_with(t, threads, FastRegion::default, |w, t, v| {
         let s = Instant::now();
-        let b = free_region_boundary(t, v);
+        let b = free_region_boundary_in(t, v, w);
         let us = s.elapsed().as_secs_f64() * 1e6;
-        let fast = matches!(b, Some(Boundary::Fast(_)));
+        let fast = matches!(b, Some(BoundaryIn::Fast(_)));
         (b.map(|_| t.neighbours(v).len()).unwrap_or(0), us, fast)
     })
 }
@@ -216,8 +239,8 @@ pub fn time_free_regions(
 /// read per node: two cost 50 ns here), and whether each came from the
 /// float-first path.
 pub fn time_boundaries(t: &Triangulation, threads: usize) -> Result<(Vec<bool>, f64), CliError> {
-    over_vertices(t, threads, |t, v| {
-        matches!(free_region_boundary(t, v), Some(Boundary::Fast(_)))
+    over_vertices_with(t, threads, FastRegion::default, |w, t, v| {
+        matches!(free_region_boundary_in(t, v, w), Some(BoundaryIn::Fast(_)))
     })
 }
 

@@ -408,11 +408,14 @@ pub trait KnownPoints {
 }
 
 /// The result: every boundary cycle, counter-clockwise round its
-/// component when the region has no holes.
-#[derive(Clone, Debug)]
+/// component when the region has no holes. The cycles lie end to end in
+/// one list (cycle k is `pieces[ends[k - 1]..ends[k]]`), so that a region
+/// written over an old one reuses its storage (`clip_region_into`).
+#[derive(Clone, Debug, Default)]
 pub struct ClipRegion {
     pub vertices: Vec<ClipVertex>,
-    pub cycles: Vec<Vec<ClipPiece>>,
+    pieces: Vec<ClipPiece>,
+    ends: Vec<u32>,
 }
 
 /// Capacities of the clipper's working storage, which lives on the stack
@@ -489,6 +492,19 @@ pub fn clip_region<K: KnownPoints>(
     order: &[usize],
     known: &K,
 ) -> Option<ClipRegion> {
+    let mut out = ClipRegion::default();
+    clip_region_into(curves, order, known, &mut out)?;
+    Some(out)
+}
+
+/// [`clip_region`] written over `out`, whose storage it reuses; on `None`
+/// `out` holds no region.
+pub fn clip_region_into<K: KnownPoints>(
+    curves: &[ClipCurve],
+    order: &[usize],
+    known: &K,
+    out: &mut ClipRegion,
+) -> Option<()> {
     let (&first, rest) = order.split_first()?;
     let mut c = Clipper::new(curves, known);
     c.start(first)?;
@@ -497,7 +513,7 @@ pub fn clip_region<K: KnownPoints>(
     for &g in rest {
         c.clip(g, &mut common, &mut xs)?;
     }
-    c.finish()
+    c.finish(out)
 }
 
 impl<'a, K: KnownPoints> Clipper<'a, K> {
@@ -992,9 +1008,9 @@ impl<'a, K: KnownPoints> Clipper<'a, K> {
         finite(&b).then_some(b)
     }
 
-    /// The cycles of the final boundary, and a check that its used vertices
-    /// are pairwise distinct.
-    fn finish(&self) -> Option<ClipRegion> {
+    /// The cycles of the final boundary, written over `out`, and a check
+    /// that its used vertices are pairwise distinct.
+    fn finish(&self, out: &mut ClipRegion) -> Option<()> {
         let pieces = self.pieces();
         let z = |p: &ClipPiece| &self.vertices[p.from as usize].z;
         for (i, p) in pieces.iter().enumerate() {
@@ -1002,28 +1018,27 @@ impl<'a, K: KnownPoints> Clipper<'a, K> {
                 return None;
             }
         }
+        out.vertices.clear();
+        out.vertices.extend_from_slice(&self.vertices);
+        out.pieces.clear();
+        out.ends.clear();
         let mut done = [false; PMAX];
-        let mut cycles = Vec::with_capacity(1);
         for s in 0..pieces.len() {
             if done[s] {
                 continue;
             }
-            let mut cyc = Vec::with_capacity(pieces.len());
             let mut k = s;
             while !done[k] {
                 done[k] = true;
-                cyc.push(pieces[k]);
+                out.pieces.push(pieces[k]);
                 k = self.out[pieces[k].to as usize] as usize;
             }
             if k != s {
                 return None;
             }
-            cycles.push(cyc);
+            out.ends.push(out.pieces.len() as u32);
         }
-        Some(ClipRegion {
-            vertices: self.vertices.to_vec(),
-            cycles,
-        })
+        Some(())
     }
 }
 
@@ -1063,6 +1078,22 @@ fn sort_along(cur: &ClipCurve, vertices: &[ClipVertex], events: &mut [Event]) ->
 }
 
 impl ClipRegion {
+    /// How many cycles.
+    pub fn cycle_count(&self) -> usize {
+        self.ends.len()
+    }
+
+    /// Cycle k's pieces, in travel order.
+    pub fn cycle(&self, k: usize) -> &[ClipPiece] {
+        let start = if k == 0 { 0 } else { self.ends[k - 1] as usize };
+        &self.pieces[start..self.ends[k] as usize]
+    }
+
+    /// Every cycle's pieces, in order.
+    pub fn cycles(&self) -> impl Iterator<Item = &[ClipPiece]> {
+        (0..self.cycle_count()).map(|k| self.cycle(k))
+    }
+
     /// The cycle around the origin, by the parity of the crossings of the
     /// ray from the origin along +x; `None` if undecided.
     pub fn cycle_around_origin(&self, curves: &[ClipCurve]) -> Option<usize> {
@@ -1073,7 +1104,7 @@ impl ClipRegion {
     /// crossings of the ray from z along +x; `None` if undecided or if z
     /// is in no cycle.
     pub fn cycle_around(&self, curves: &[ClipCurve], z: &[Ef; 2]) -> Option<usize> {
-        if self.cycles.len() == 1 {
+        if self.cycle_count() == 1 {
             return Some(0);
         }
         // The line y = z_y: g = y - z_y.
@@ -1084,7 +1115,7 @@ impl ClipRegion {
             c: -z[1],
         };
         let mut found = None;
-        for (k, cyc) in self.cycles.iter().enumerate() {
+        for (k, cyc) in self.cycles().enumerate() {
             let mut odd = false;
             for p in cyc {
                 let (u, w) = (
@@ -1096,15 +1127,15 @@ impl ClipRegion {
                     return None;
                 }
                 let cur = &curves[p.curve as usize];
-                let pts = match cur.g.meet(&ray) {
+                let (pts, n) = match cur.g.meet(&ray) {
                     ApproxMeet::Disjoint => continue,
                     ApproxMeet::Unknown => return None,
-                    ApproxMeet::Points(pts, n) => pts[..n].to_vec(),
+                    ApproxMeet::Points(pts, n) => (pts, n),
                 };
-                if pts.len() < 2 && cur.shape != Sign::Zero {
+                if n < 2 && cur.shape != Sign::Zero {
                     return None; // tangent
                 }
-                for q in &pts {
+                for q in &pts[..n] {
                     if positive(q[0] - z[0])? && cur.between(u, q, w)? {
                         odd = !odd;
                     }

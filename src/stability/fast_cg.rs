@@ -55,7 +55,7 @@ pub fn fast_cg(
 /// A lower bound of the diameter of P's cycle: the extent of its vertices
 /// (or a whole circle's diameter), from their approximations minus errors.
 fn diameter_lower(fr: &FastRegion) -> f64 {
-    let cyc = &fr.region.cycles[fr.cycle];
+    let cyc = fr.region.cycle(fr.cycle);
     let mut lo = [f64::INFINITY; 2];
     let mut hi = [f64::NEG_INFINITY; 2];
     let mut diam: f64 = 0.0;

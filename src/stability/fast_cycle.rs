@@ -49,7 +49,7 @@ impl<'a> PreciseCycle<'a> {
         }
         let origin = pts.approx(p);
         let mut curves: Vec<Option<ClipCurve>> = vec![None; fr.curves.len()];
-        for pc in &fr.region.cycles[fr.cycle] {
+        for pc in fr.region.cycle(fr.cycle) {
             let i = pc.curve as usize;
             if curves[i].is_none() {
                 let c = &fr.curves[i];
@@ -71,7 +71,7 @@ impl<'a> PreciseCycle<'a> {
 
     /// The cycle's pieces, in travel order (R on their left).
     pub fn pieces(&self) -> &'a [ClipPiece] {
-        &self.fr.region.cycles[self.fr.cycle]
+        self.fr.region.cycle(self.fr.cycle)
     }
 
     /// The precise curve of a piece of the cycle.

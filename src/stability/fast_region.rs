@@ -18,7 +18,7 @@ use super::constraints::{
     closed_star, raw_coefficients, ClosedStar, Constraint, ConstraintType, MAX_STAR,
 };
 use crate::exact::{Ef, Sign};
-use crate::geom::clip::{clip_region, ClipCurve, ClipRegion, KnownPoints};
+use crate::geom::clip::{clip_region_into, ClipCurve, ClipRegion, KnownPoints};
 use crate::geom::gcircle::{ApproxCircle, GCircle};
 use crate::mesh::Triangulation;
 use arrayvec::ArrayVec;
@@ -39,8 +39,10 @@ impl Src {
     }
 }
 
-/// P's free region, built in f64 with certified decisions.
-#[derive(Clone, Debug)]
+/// P's free region, built in f64 with certified decisions. A default
+/// (empty) one is storage for [`fast_free_region_into`], which writes each
+/// node's region over the last one's: no allocation per node once warm.
+#[derive(Clone, Debug, Default)]
 pub struct FastRegion {
     /// The distinct constraints in the order of `constraints::sources`.
     pub sources: Vec<Src>,
@@ -434,15 +436,30 @@ fn redundant(star: &Star, curves: &[ClipCurve], k: usize) -> [bool; 3 * MAX_STAR
 /// neighbourhoods (P on the boundary, collinear lateral triples, repeated
 /// curves) and whatever the filter cannot decide.
 pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
-    let mut srcs = Vec::with_capacity(3 * 8);
-    let k = star_sources(t, p, &mut srcs)?;
+    let mut out = FastRegion::default();
+    fast_free_region_into(t, p, &mut out)?;
+    Some(out)
+}
+
+/// [`fast_free_region`] written over `out`, whose storage it reuses; on
+/// `None` its contents are unspecified (partly this node's).
+pub fn fast_free_region_into(t: &Triangulation, p: u32, out: &mut FastRegion) -> Option<()> {
+    let FastRegion {
+        sources: srcs,
+        curves,
+        region,
+        cycle,
+    } = out;
+    srcs.clear();
+    curves.clear();
+    let k = star_sources(t, p, srcs)?;
     if k == 3 {
-        distinct(&mut srcs)?;
+        distinct(srcs)?;
     }
     let pts = t.points();
     let star = Star {
         t,
-        sources: &srcs,
+        sources: srcs,
         origin: pts.ef(p),
     };
     let diff = |a: u32, b: u32| {
@@ -451,7 +468,6 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
     };
     // Tame points need no range check per circle (`circle_through_tame`).
     let tame = pts.all_tame();
-    let mut curves = Vec::with_capacity(srcs.len());
     for (i, src) in srcs.iter().enumerate() {
         let th = src.through();
         let curve = match (src.ty, th) {
@@ -500,7 +516,7 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
     // carve it (about 4 % fewer instructions than one nearest-first order;
     // with the losing laterals left out, the nearest disc is a better start
     // than the smallest, `docs/benchmarks.md`).
-    let left_out = redundant(&star, &curves, k);
+    let left_out = redundant(&star, curves, k);
     // Keys packed in a u64: the distance's bits (a non-negative f64 orders
     // as its bits; the low 7 bits give way to the index, an order only).
     // Discs fill the array from the front, the rest from the back: a store
@@ -530,14 +546,9 @@ pub fn fast_free_region(t: &Triangulation, p: u32) -> Option<FastRegion> {
     // The start needs three known points (every lateral has them).
     let first = (0..discs).find(|&k| curves[order[k]].nknown == 3)?;
     order[..=first].rotate_right(1);
-    let region = clip_region(&curves, order, &star)?;
-    let cycle = region.cycle_around_origin(&curves)?;
-    Some(FastRegion {
-        sources: srcs,
-        curves,
-        region,
-        cycle,
-    })
+    clip_region_into(curves, order, &star, region)?;
+    *cycle = region.cycle_around_origin(curves)?;
+    Some(())
 }
 
 #[cfg(test)]
@@ -686,5 +697,39 @@ mod tests {
         );
         // About one reflex lateral in two nodes (256 of 481 here).
         assert!(4 * reflex > nodes && reflex < laterals, "{reflex}");
+    }
+
+    /// A region written over storage that held other nodes' regions (or a
+    /// failed attempt) is the region built from scratch: the same sources,
+    /// curves, vertices and cycles.
+    #[test]
+    fn regions_written_over_old_ones_equal_fresh_ones() {
+        use crate::geom::PointSet;
+        let mut rng = SplitMix64(11);
+        let pts: Vec<[f64; 2]> = (0..300).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
+        let t = Triangulation::new(PointSet::from_f64(&pts).unwrap()).unwrap();
+        let mut reused = FastRegion::default();
+        let (mut fast, mut failed) = (0, 0);
+        // Every node twice, in an order that mixes degrees and failures.
+        for step in 0..2 * pts.len() as u32 {
+            let p = (step * 97) % pts.len() as u32;
+            let fresh = fast_free_region(&t, p);
+            let ok = fast_free_region_into(&t, p, &mut reused);
+            assert_eq!(ok.is_some(), fresh.is_some(), "node {p}");
+            let Some(f) = fresh else {
+                failed += 1;
+                continue;
+            };
+            fast += 1;
+            assert_eq!(reused.sources, f.sources);
+            assert_eq!(reused.cycle, f.cycle);
+            assert_eq!(format!("{:?}", reused.curves), format!("{:?}", f.curves));
+            let keys = |r: &ClipRegion| r.vertices.iter().map(|v| v.key).collect::<Vec<_>>();
+            assert_eq!(keys(&reused.region), keys(&f.region));
+            assert_eq!(reused.region.cycle_count(), f.region.cycle_count());
+            assert!(reused.region.cycles().eq(f.region.cycles()));
+        }
+        // Hull nodes and their like fail; almost all others succeed.
+        assert!(failed > 0 && fast > 500, "{fast} {failed}");
     }
 }

@@ -11,7 +11,7 @@ use super::constraints::{
     constraints, constraints_of, curves, neighbourhood, sources, Constraint, ConstraintType,
     NodeKind,
 };
-use super::fast_region::{fast_free_region, FastRegion};
+use super::fast_region::{fast_free_region, fast_free_region_into, FastRegion};
 use super::radius::stability_radius;
 use crate::exact::interval::PREC;
 use crate::exact::{Interval, RootPoint};
@@ -147,6 +147,28 @@ pub fn free_region_boundary(t: &Triangulation, p: u32) -> Option<Boundary> {
     }
 }
 
+/// A boundary built into reusable storage ([`free_region_boundary_in`]).
+#[derive(Debug)]
+pub enum BoundaryIn<'w> {
+    Fast(&'w FastRegion),
+    Exact(Box<FreeRegion>),
+}
+
+/// [`free_region_boundary`] with the float-first region written over
+/// `fast`, whose storage it reuses (no allocation per node once warm: for
+/// loops over many nodes); `None` if p is not a vertex.
+pub fn free_region_boundary_in<'w>(
+    t: &Triangulation,
+    p: u32,
+    fast: &'w mut FastRegion,
+) -> Option<BoundaryIn<'w>> {
+    if fast_free_region_into(t, p, fast).is_some() {
+        return Some(BoundaryIn::Fast(fast));
+    }
+    let exact = free_region_exact(t, p, RegionKind::Free)?;
+    Some(BoundaryIn::Exact(Box::new(exact)))
+}
+
 /// The free region built by the float-first construction alone; `None`
 /// where it steps aside.
 pub fn free_region_float_first(t: &Triangulation, p: u32) -> Option<FreeRegion> {
@@ -261,7 +283,7 @@ fn from_fast(t: &Triangulation, p: u32, fast: &FastRegion) -> Option<FreeRegion>
     let pv = pts.ef(p);
     let mut index = vec![usize::MAX; fast.region.vertices.len()];
     let mut vertices: Vec<Vertex> = Vec::new();
-    for pc in fast.region.cycles.iter().flatten() {
+    for pc in fast.region.cycles().flatten() {
         let v = pc.from as usize;
         if index[v] != usize::MAX {
             continue;
@@ -298,8 +320,7 @@ fn from_fast(t: &Triangulation, p: u32, fast: &FastRegion) -> Option<FreeRegion>
     }
     let cycles: Vec<Cycle> = fast
         .region
-        .cycles
-        .iter()
+        .cycles()
         .map(|cyc| {
             let pieces: Vec<Piece> = cyc
                 .iter()
