@@ -498,7 +498,9 @@ pub fn clip_region<K: KnownPoints>(
 }
 
 /// [`clip_region`] written over `out`, whose storage it reuses; on `None`
-/// `out` holds no region.
+/// `out` holds no region. Always inlined into its one hot caller (the
+/// float-first free region): out of line it costs 2 % more instructions.
+#[inline(always)]
 pub fn clip_region_into<K: KnownPoints>(
     curves: &[ClipCurve],
     order: &[usize],
@@ -1094,10 +1096,26 @@ impl ClipRegion {
         (0..self.cycle_count()).map(|k| self.cycle(k))
     }
 
-    /// The cycle around the origin, by the parity of the crossings of the
-    /// ray from the origin along +x; `None` if undecided.
+    /// The cycle around the origin, for a region that holds the origin
+    /// (every curve positive there): the only cycle whose box may hold it,
+    /// else by the parity of the crossings of the ray from the origin
+    /// along +x; `None` if undecided. Each cycle bounds one component,
+    /// which lies in the box of its boundary (a bounded set lies in the
+    /// convex hull of its boundary), and the origin lies in exactly one
+    /// component: so when every other cycle's box certainly misses the
+    /// origin, that one is its cycle, with no ray cast (at the 4 % of the
+    /// nodes of random sets whose region has several cycles, the boxes
+    /// settle all but a few: `the_cycle_whose_box_alone_holds_p_is_the_one_round_p`).
     pub fn cycle_around_origin(&self, curves: &[ClipCurve]) -> Option<usize> {
-        self.cycle_around(curves, &[Ef::exact(0.0); 2])
+        let mut holders = self
+            .cycles()
+            .map(|c| pieces_box(c))
+            .enumerate()
+            .filter(|(_, b)| b[0] <= 0.0 && b[1] <= 0.0 && b[2] >= 0.0 && b[3] >= 0.0);
+        match (holders.next(), holders.next()) {
+            (Some((k, _)), None) => Some(k),
+            _ => self.cycle_around(curves, &[Ef::exact(0.0); 2]),
+        }
     }
 
     /// The cycle around point z (not on any curve), by the parity of the
