@@ -1109,7 +1109,7 @@ impl ClipRegion {
     pub fn cycle_around_origin(&self, curves: &[ClipCurve]) -> Option<usize> {
         let mut holders = self
             .cycles()
-            .map(|c| pieces_box(c))
+            .map(pieces_box)
             .enumerate()
             .filter(|(_, b)| b[0] <= 0.0 && b[1] <= 0.0 && b[2] >= 0.0 && b[3] >= 0.0);
         match (holders.next(), holders.next()) {
