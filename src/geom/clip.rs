@@ -1107,6 +1107,9 @@ impl ClipRegion {
     /// nodes of random sets whose region has several cycles, the boxes
     /// settle all but a few: `the_cycle_whose_box_alone_holds_p_is_the_one_round_p`).
     pub fn cycle_around_origin(&self, curves: &[ClipCurve]) -> Option<usize> {
+        if self.cycle_count() == 1 {
+            return Some(0);
+        }
         let mut holders = self
             .cycles()
             .map(pieces_box)
