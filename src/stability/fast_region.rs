@@ -215,6 +215,27 @@ fn circle_through_tame(p: [f64; 2], p1: [f64; 2], p2: [f64; 2], p3: [f64; 2]) ->
     }
 }
 
+/// `line_through` for tame points P, p1, p2 (as [`circle_through_tame`]),
+/// in plain f64 with static bounds: d1 = p1 - P and dir = p2 - p1 each
+/// rounded once, so β = (-dir_y, dir_x) is within u|β| of its exact value
+/// and γ = dir_y d1_x - dir_x d1_y, at depth 3, within γ_3 of the perm
+/// |dir_y d1_x| + |dir_x d1_y| (computed from the computed terms: the factor
+/// 2 of [`GAMMA_8`] covers that, as there).
+fn line_through_tame(p: [f64; 2], p1: [f64; 2], p2: [f64; 2]) -> ApproxCircle {
+    let (d1, dir) = ([p1[0] - p[0], p1[1] - p[1]], [p2[0] - p1[0], p2[1] - p1[1]]);
+    let (t0, t1) = (dir[1] * d1[0], dir[0] * d1[1]);
+    let ef = |v: f64, perm: f64| Ef {
+        v,
+        e: GAMMA_8 * perm,
+    };
+    ApproxCircle {
+        a: Ef::exact(0.0),
+        bx: ef(-dir[1], dir[1].abs()),
+        by: ef(dir[0], dir[0].abs()),
+        c: ef(t0 - t1, t0.abs() + t1.abs()),
+    }
+}
+
 /// g(q) = orient(p1, p2, q) = (p2 - p1) × (q - p1), relative to P.
 fn line_through(d1: [Ef; 2], dir: [Ef; 2]) -> ApproxCircle {
     ApproxCircle {
@@ -499,7 +520,12 @@ pub fn fast_free_region_into(t: &Triangulation, p: u32, out: &mut FastRegion) ->
                 }
             }
             (_, &[a, b]) => {
-                ClipCurve::unplaced(line_through(star.point(a), diff(a, b)), Sign::Zero, th)
+                let g = if tame {
+                    line_through_tame(pts.approx(p), pts.approx(a), pts.approx(b))
+                } else {
+                    line_through(star.point(a), diff(a, b))
+                };
+                ClipCurve::unplaced(g, Sign::Zero, th)
             }
             _ => return None,
         };
@@ -611,6 +637,51 @@ mod tests {
         assert!(circle_through_f64([0.0; 2], [1e-200, 0.0], [0.0, 1.0], [1.0, 1.0]).is_none());
     }
 
+    /// The static bounds of `line_through_tame` enclose the exact
+    /// coefficients of orient(p1, p2, P + z), for lines at every scale,
+    /// through P or nearly, and nearly degenerate ones.
+    #[test]
+    fn static_line_coefficients_enclose_the_exact_ones() {
+        let mut rng = SplitMix64(4);
+        let mut decided = [0; 2];
+        for n in 0..3000 {
+            let scale = [1e-6, 1.0, 1e6][n % 3];
+            let mut q = || [rng.next_f64() * scale, rng.next_f64() * scale];
+            let (mut p, p1, mut p2) = (q(), q(), q());
+            match n % 4 {
+                // P nearly on the line.
+                1 => p = [0.5 * (p1[0] + p2[0]), 0.5 * (p1[1] + p2[1]) * (1.0 + 1e-15)],
+                // A short segment.
+                2 => p2 = [p1[0] * (1.0 + 1e-12), p1[1]],
+                _ => {}
+            }
+            let g = line_through_tame(p, p1, p2);
+            let r = |x: f64| Rational::from_f64(x).unwrap();
+            let (d1, dir) = (
+                [r(p1[0]) - r(p[0]), r(p1[1]) - r(p[1])],
+                [r(p2[0]) - r(p1[0]), r(p2[1]) - r(p1[1])],
+            );
+            let c = Rational::from(&dir[1] * &d1[0]) - Rational::from(&dir[0] * &d1[1]);
+            let bx = Rational::from(-&dir[1]);
+            for (name, approx, exact) in [
+                ("a", g.a, &Rational::new()),
+                ("bx", g.bx, &bx),
+                ("by", g.by, &dir[0]),
+                ("c", g.c, &c),
+            ] {
+                let err = (r(approx.v) - exact).abs();
+                assert!(
+                    err <= r(approx.e),
+                    "case {n}, {name}: {approx:?} vs {exact}"
+                );
+            }
+            decided[usize::from(n % 4 == 1)] += usize::from(g.c.sign().is_some());
+        }
+        // Every sign at P is decided but some of those within 1e-15 of the
+        // line.
+        assert!(decided[0] == 2250 && decided[1] > 100, "{decided:?}");
+    }
+
     /// The unchecked circles of a tame point set are the checked ones: the
     /// same nodes with one wild point added far away (so every circle is
     /// range-checked) get the same coefficients, bit for bit.
@@ -632,12 +703,17 @@ mod tests {
             let bits = |c: &ClipCurve| {
                 [c.g.a, c.g.bx, c.g.by, c.g.c].map(|e| (e.v.to_bits(), e.e.to_bits()))
             };
-            // The same source (the far point may change the star, and
-            // where its walk starts) has the same curve.
+            // The same circle source (the far point may change the star,
+            // and where its walk starts) has the same curve. (Lines have
+            // a static version of their own, used only for tame sets:
+            // `static_line_coefficients_enclose_the_exact_ones`.)
             for (s, x) in a.sources.iter().zip(&a.curves) {
+                if s.n != 3 {
+                    continue;
+                }
                 if let Some(i) = b.sources.iter().position(|t| t == s) {
                     assert_eq!(bits(x), bits(&b.curves[i]), "node {p}");
-                    same += usize::from(s.n == 3);
+                    same += 1;
                 }
             }
         }
