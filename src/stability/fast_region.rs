@@ -585,6 +585,15 @@ mod tests {
     use crate::mesh::order::SplitMix64;
     use rug::Rational;
 
+    /// n uniform points of the unit square (seeded) and their triangulation.
+    fn uniform(seed: u64, n: usize) -> (Vec<[f64; 2]>, Triangulation) {
+        use crate::geom::PointSet;
+        let mut rng = SplitMix64(seed);
+        let pts: Vec<[f64; 2]> = (0..n).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
+        let t = Triangulation::new(PointSet::from_f64(&pts).unwrap()).unwrap();
+        (pts, t)
+    }
+
     /// The static bounds of `circle_through_f64` enclose the exact
     /// coefficients (the same formulas in rationals), for well-shaped,
     /// nearly collinear and far-away triples.
@@ -724,12 +733,9 @@ mod tests {
     /// region (built from every constraint), and every rule fires often.
     #[test]
     fn left_out_constraints_never_bound_the_exact_region() {
-        use crate::geom::PointSet;
         use crate::stability::free_region::free_region_exact;
         use crate::stability::RegionKind;
-        let mut rng = SplitMix64(8);
-        let pts: Vec<[f64; 2]> = (0..500).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
-        let t = Triangulation::new(PointSet::from_f64(&pts).unwrap()).unwrap();
+        let (pts, t) = uniform(8, 500);
         let (mut laterals, mut orientations, mut nodes) = (0, 0, 0);
         let mut reflex = 0;
         for p in 0..pts.len() as u32 {
@@ -782,10 +788,7 @@ mod tests {
     /// curves, vertices and cycles.
     #[test]
     fn regions_written_over_old_ones_equal_fresh_ones() {
-        use crate::geom::PointSet;
-        let mut rng = SplitMix64(11);
-        let pts: Vec<[f64; 2]> = (0..300).map(|_| [rng.next_f64(), rng.next_f64()]).collect();
-        let t = Triangulation::new(PointSet::from_f64(&pts).unwrap()).unwrap();
+        let (pts, t) = uniform(11, 300);
         let mut reused = FastRegion::default();
         let (mut fast, mut failed) = (0, 0);
         // Every node twice, in an order that mixes degrees and failures.
@@ -815,12 +818,7 @@ mod tests {
     /// finds, at nodes whose region has several cycles.
     #[test]
     fn the_cycle_whose_box_alone_holds_p_is_the_one_round_p() {
-        use crate::geom::PointSet;
-        let mut rng = SplitMix64(5);
-        let pts: Vec<[f64; 2]> = (0..2000)
-            .map(|_| [rng.next_f64(), rng.next_f64()])
-            .collect();
-        let t = Triangulation::new(PointSet::from_f64(&pts).unwrap()).unwrap();
+        let (pts, t) = uniform(5, 2000);
         let (mut several, mut by_box) = (0, 0);
         for p in 0..pts.len() as u32 {
             let Some(f) = fast_free_region(&t, p) else {
