@@ -730,23 +730,29 @@ impl<'a, K: KnownPoints> Clipper<'a, K> {
             return Some(());
         }
         self.common_points(g, c, common)?;
+        // With one end on g (so at_from ≠ at_to here) and odd parity, the
+        // piece has exactly one interior crossing, and the common point
+        // that is not that end is the only candidate: it is the crossing.
+        let sure = at_from | at_to;
         for &(key, z) in &common.at[..common.n] {
             if key == u.key || key == w.key {
                 continue; // an end of the piece, on g: seen as a vertex event
             }
             // Outside the piece's box, certainly not on the piece.
             let b = &p.bbox;
-            if (upper(z[0]) < b[0])
-                | (upper(z[1]) < b[1])
-                | (lower(z[0]) > b[2])
-                | (lower(z[1]) > b[3])
+            if !sure
+                && ((upper(z[0]) < b[0])
+                    | (upper(z[1]) < b[1])
+                    | (lower(z[0]) > b[2])
+                    | (lower(z[1]) > b[3]))
             {
                 continue;
             }
             if !apart(&z, &u.z) || !apart(&z, &w.z) {
                 return None;
             }
-            if cc.between(&u.z, &z, &w.z)? {
+            debug_assert!(!sure || cc.between(&u.z, &z, &w.z) != Some(false));
+            if sure || cc.between(&u.z, &z, &w.z)? {
                 out.at[out.n] = (key, z);
                 out.n += 1;
             }
