@@ -741,7 +741,7 @@ impl<'a, K: KnownPoints> Clipper<'a, K> {
             // Outside the piece's box, certainly not on the piece.
             let b = &p.bbox;
             if !sure
-                && ((upper(z[0]) < b[0])
+                & ((upper(z[0]) < b[0])
                     | (upper(z[1]) < b[1])
                     | (lower(z[0]) > b[2])
                     | (lower(z[1]) > b[3]))
