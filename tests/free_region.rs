@@ -485,6 +485,42 @@ fn float_first_equals_exact() {
     assert!(fast * 100 >= closed * 95, "{fast} of {closed}");
 }
 
+/// `free_region_boundary` over one reused storage: the float-first region
+/// wherever that path decides (the same as one built afresh), else the
+/// exact one (every hull node among them), for every node.
+#[test]
+fn the_boundary_is_float_first_where_that_decides_and_exact_elsewhere() {
+    use sadr::stability::fast_region::{fast_free_region, FastRegion};
+    use sadr::stability::free_region::{free_region_boundary, free_region_exact, Boundary};
+    let points = uniform(400, 21, 1.0, 0.0);
+    let t = Triangulation::new(point_set(&points)).expect("triangulation");
+    let on_hull = t.hull();
+    let mut storage = FastRegion::default();
+    let (mut fast, mut exact, mut hull) = (0, 0, 0);
+    for p in 0..points.len() as u32 {
+        let fresh = fast_free_region(&t, p);
+        match free_region_boundary(&t, p, &mut storage).expect("a vertex") {
+            Boundary::Fast(f) => {
+                let fresh = fresh.expect("the float-first path decides");
+                assert_eq!(f.sources, fresh.sources, "node {p}");
+                assert!(f.region.cycles().eq(fresh.region.cycles()), "node {p}");
+                fast += 1;
+            }
+            Boundary::Exact(r) => {
+                assert!(fresh.is_none(), "node {p}");
+                let b = free_region_exact(&t, p, RegionKind::Free).expect("vertex");
+                assert_eq!(r.boundary, b.boundary, "node {p}");
+                hull += usize::from(on_hull.contains(&p));
+                exact += 1;
+            }
+        }
+    }
+    assert!(
+        fast > 350 && hull == on_hull.len() && exact >= hull,
+        "{fast} {exact} {hull}"
+    );
+}
+
 /// Every node the float-first path builds, against the exact construction;
 /// (nodes built float-first, nodes with a closed link).
 fn compare_float_first(points: &[Point]) -> (usize, usize) {

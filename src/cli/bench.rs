@@ -5,7 +5,7 @@ use crate::geom::PointSet;
 use crate::mesh::order::SplitMix64;
 use crate::mesh::Triangulation;
 use crate::stability::fast_region::FastRegion;
-use crate::stability::free_region::{free_region_boundary_in, BoundaryIn};
+use crate::stability::free_region::{free_region_boundary, Boundary};
 use crate::stability::radius::stability_radii;
 use crate::stability::{free_region, RegionKind};
 use clap::{Args as ClapArgs, Subcommand};
@@ -227,9 +227,9 @@ pub fn time_free_regions(
 ) -> Result<(Vec<NodeTiming>, f64), CliError> {
     over_vertices_with(t, threads, FastRegion::default, |w, t, v| {
         let s = Instant::now();
-        let b = free_region_boundary_in(t, v, w);
+        let b = free_region_boundary(t, v, w);
         let us = s.elapsed().as_secs_f64() * 1e6;
-        let fast = matches!(b, Some(BoundaryIn::Fast(_)));
+        let fast = matches!(b, Some(Boundary::Fast(_)));
         (b.map(|_| t.neighbours(v).len()).unwrap_or(0), us, fast)
     })
 }
@@ -240,7 +240,7 @@ pub fn time_free_regions(
 /// float-first path.
 pub fn time_boundaries(t: &Triangulation, threads: usize) -> Result<(Vec<bool>, f64), CliError> {
     over_vertices_with(t, threads, FastRegion::default, |w, t, v| {
-        matches!(free_region_boundary_in(t, v, w), Some(BoundaryIn::Fast(_)))
+        matches!(free_region_boundary(t, v, w), Some(Boundary::Fast(_)))
     })
 }
 

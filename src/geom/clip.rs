@@ -498,7 +498,7 @@ pub fn clip_region<K: KnownPoints>(
 }
 
 /// [`clip_region`] written over `out`, whose storage it reuses; on `None`
-/// `out` holds no region. Always inlined into its one hot caller (the
+/// its contents are unspecified. Always inlined into its one hot caller (the
 /// float-first free region): out of line it costs 2 % more instructions.
 #[inline(always)]
 pub fn clip_region_into<K: KnownPoints>(

@@ -124,49 +124,33 @@ pub fn free_region_within(
     exact_free_region_within(t, p, which, clip)
 }
 
-/// P's free region as an ordered boundary with exact (symbolic) vertices:
-/// the float-first construction when it decides everything, else the
-/// exact one. This is what `sadr bench free-region` measures; the full
-/// [`FreeRegion`] adds the exact constraint coefficients, materialised
-/// one-root vertices and the MPFR area.
-#[derive(Clone, Debug)]
-pub enum Boundary {
-    Fast(FastRegion),
-    Exact(Box<FreeRegion>),
-}
-
-/// The ordered boundary of P's free region; `None` if p is not a vertex.
-pub fn free_region_boundary(t: &Triangulation, p: u32) -> Option<Boundary> {
-    match fast_free_region(t, p) {
-        Some(f) => Some(Boundary::Fast(f)),
-        None => Some(Boundary::Exact(Box::new(free_region_exact(
-            t,
-            p,
-            RegionKind::Free,
-        )?))),
-    }
-}
-
-/// A boundary built into reusable storage ([`free_region_boundary_in`]).
+/// P's free region as an ordered boundary with exact (symbolic) vertices
+/// ([`free_region_boundary`]): the float-first construction when it
+/// decides everything, else the exact one. This is what `sadr bench
+/// free-region` measures; the full [`FreeRegion`] adds the exact
+/// constraint coefficients, materialised one-root vertices and the MPFR
+/// area.
 #[derive(Debug)]
-pub enum BoundaryIn<'w> {
+pub enum Boundary<'w> {
+    /// Written over the caller's storage.
     Fast(&'w FastRegion),
     Exact(Box<FreeRegion>),
 }
 
-/// [`free_region_boundary`] with the float-first region written over
-/// `fast`, whose storage it reuses (no allocation per node once warm: for
-/// loops over many nodes); `None` if p is not a vertex.
-pub fn free_region_boundary_in<'w>(
+/// The ordered boundary of P's free region, the float-first one written
+/// over `fast`, whose storage it reuses (a default `FastRegion` to start
+/// with: a loop over many nodes then allocates nothing per node once
+/// warm); `None` if p is not a vertex.
+pub fn free_region_boundary<'w>(
     t: &Triangulation,
     p: u32,
     fast: &'w mut FastRegion,
-) -> Option<BoundaryIn<'w>> {
+) -> Option<Boundary<'w>> {
     if fast_free_region_into(t, p, fast).is_some() {
-        return Some(BoundaryIn::Fast(fast));
+        return Some(Boundary::Fast(fast));
     }
     let exact = free_region_exact(t, p, RegionKind::Free)?;
-    Some(BoundaryIn::Exact(Box::new(exact)))
+    Some(Boundary::Exact(Box::new(exact)))
 }
 
 /// The free region built by the float-first construction alone; `None`
