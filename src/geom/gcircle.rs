@@ -701,11 +701,54 @@ impl ApproxCircle {
     /// A circle's centre m = -b/(2a) and squared radius r² = |m|² - c/a
     /// (g = a|q - m|² - a r²), with one division: i = 1/(2a), m = -b i,
     /// c/a = 2c i; `None` when the filter cannot bound a away from 0.
+    ///
+    /// The values are those of the running-error filter; the bounds come
+    /// from one derivation each instead of a bound per operation (as
+    /// [`ApproxCircle::sign_at`]). With enclosures (v̂, e) of a, b, c and
+    /// A = 2a (doubling exact, e_A = 2e_a), and |Â|_lo = |Â| - e_A (the
+    /// margin of [`Ef::div`]):
+    ///
+    /// - |1/A - i| ≤ e_i = |i| e_A / |Â|_lo, plus u|i| for its rounding;
+    /// - for m_x = -b_x i, |M_x - m̂_x| ≤ e_bx (|i| + e_i) + |b̂_x| e_i, plus
+    ///   u|m̂_x|;
+    /// - for r² = m_x² + m_y² - 2c i, each square errs by (2|m̂| + e_m) e_m,
+    ///   the product by 2(e_c (|i| + e_i) + |ĉ| e_i), and the rounding of
+    ///   the five operations (depth 3) by γ₃ of the sum of their
+    ///   magnitudes, taken as 4u.
+    ///
+    /// Each value that can underflow adds η (4η per product, as [`Ef`]'s
+    /// product), and the bounds' own roundings are the margin and floor
+    /// that every use of them adds (`Ef::radius`, `Ef::sign`). Test:
+    /// `centre_and_radius2_enclose_the_exact_ones`.
     pub fn centre_and_radius2(&self) -> Option<([Ef; 2], Ef)> {
-        let inv = Ef::exact(1.0).div(self.a.twice())?;
-        let m = [-(self.bx * inv), -(self.by * inv)];
-        let r2 = m[0].square() + m[1].square() - self.c.twice() * inv;
-        Some((m, r2))
+        use crate::exact::filter::{ETA, U};
+        let (two_a, e_two_a) = (2.0 * self.a.v, 2.0 * self.a.e);
+        // |Â| - e_A·(1 + 2^-20) - 2^-900, as `Ef::div`: the divisor bounded
+        // away from 0 (NaN fails too).
+        let lo = two_a.abs() - Ef { v: 0.0, e: e_two_a }.radius();
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        if !(lo > 0.0) {
+            return None;
+        }
+        let inv = 1.0 / two_a;
+        let e_inv = inv.abs() * e_two_a / lo + U * inv.abs() + ETA;
+        let (bx, by, c) = (self.bx, self.by, self.c);
+        let (mx, my) = (-(bx.v * inv), -(by.v * inv));
+        let big_inv = inv.abs() + e_inv;
+        let e_mx = bx.e * big_inv + bx.v.abs() * e_inv + U * mx.abs() + 4.0 * ETA;
+        let e_my = by.e * big_inv + by.v.abs() * e_inv + U * my.abs() + 4.0 * ETA;
+        let (sx, sy, ci) = (mx * mx, my * my, 2.0 * (c.v * inv));
+        let r2 = sx + sy - ci;
+        let e_r2 = (2.0 * mx.abs() + e_mx) * e_mx
+            + (2.0 * my.abs() + e_my) * e_my
+            + 2.0 * (c.e * big_inv + c.v.abs() * e_inv)
+            + 4.0 * U * (sx + sy + ci.abs())
+            + 12.0 * ETA;
+        let ok = (e_inv + e_r2).is_finite();
+        ok.then_some((
+            [Ef { v: mx, e: e_mx }, Ef { v: my, e: e_my }],
+            Ef { v: r2, e: e_r2 },
+        ))
     }
 
     fn is_line(&self) -> bool {
@@ -995,6 +1038,71 @@ mod tests {
         let line = GCircle::orient_of_f64([pts[0], pts[1]]).unwrap();
         assert_eq!(Sign::of_ordering(l[3].cmp0()), line.sign_at(&qp));
         assert_eq!(l[0], 0);
+    }
+
+    /// The enclosures of `ApproxCircle::centre_and_radius2` hold the exact
+    /// centre and squared radius of every circle their coefficients'
+    /// enclosures allow: circles at three scales and nearly straight ones,
+    /// their coefficients moved within the bounds (up to a relative 1e-9)
+    /// and the moved values taken as exact.
+    #[test]
+    fn centre_and_radius2_enclose_the_exact_ones() {
+        use crate::mesh::order::SplitMix64;
+        use rug::Rational;
+        let r = |x: f64| Rational::from_f64(x).unwrap();
+        let mut rng = SplitMix64(23);
+        let mut checked = 0;
+        for n in 0..3000 {
+            let scale = [1e-5, 1.0, 1e5][n % 3];
+            let mut q = || [rng.next_f64() * scale, rng.next_f64() * scale];
+            let (p1, p2) = (q(), q());
+            let p3 = if n % 4 == 0 {
+                // Nearly on the line p1 p2: a huge circle.
+                let t = 2.5;
+                [
+                    p1[0] + t * (p2[0] - p1[0]),
+                    (p1[1] + t * (p2[1] - p1[1])) * (1.0 + 1e-9),
+                ]
+            } else {
+                q()
+            };
+            let Some(g) = GCircle::incircle_of_f64([p1, p2, p3]) else {
+                continue;
+            };
+            let mut approx = ApproxCircle::of(&g);
+            // The true coefficients: the values moved by up to their bound,
+            // widened to a relative 1e-9 for one case in two.
+            let wide = n % 2 == 1;
+            let mut exact = [
+                Rational::new(),
+                Rational::new(),
+                Rational::new(),
+                Rational::new(),
+            ];
+            for (k, c) in [&mut approx.a, &mut approx.bx, &mut approx.by, &mut approx.c]
+                .into_iter()
+                .enumerate()
+            {
+                if wide {
+                    c.e = c.v.abs() * 1e-9;
+                }
+                let t = 2.0 * rng.next_f64() - 1.0;
+                exact[k] = r(c.v) + r(t * c.e * 0.999);
+            }
+            let Some(([mx, my], r2)) = approx.centre_and_radius2() else {
+                continue;
+            };
+            let [a, bx, by, c] = &exact;
+            let two_a = Rational::from(a * 2u32);
+            let (ex, ey) = (Rational::from(-bx) / &two_a, Rational::from(-by) / &two_a);
+            let er2 = Rational::from(&ex * &ex) + Rational::from(&ey * &ey) - Rational::from(c / a);
+            for (name, got, want) in [("x", mx, &ex), ("y", my, &ey), ("r2", r2, &er2)] {
+                let err = (r(got.v) - want).abs();
+                assert!(err <= r(got.e), "case {n}, {name}: {got:?} vs {want}");
+            }
+            checked += 1;
+        }
+        assert!(checked > 2900, "{checked}");
     }
 
     #[test]
