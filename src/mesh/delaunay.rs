@@ -274,15 +274,10 @@ impl Triangulation {
     }
 
     /// The vertices renumbered in the memory order of their first
-    /// half-edge, points that are no vertex last (`in_memory_order`).
-    pub fn memory_renumbering(&self) -> Renumbering {
-        self.memory_renumbering_with(|_, _| {})
-    }
-
-    /// [`Triangulation::memory_renumbering`], telling `renamed` each
-    /// half-edge with a real origin and that origin's new number, in
-    /// half-edge order (the same pass: a relabelled copy of the origins
-    /// for free).
+    /// half-edge, points that are no vertex last (`in_memory_order`),
+    /// telling `renamed` each half-edge with a real origin and that
+    /// origin's new number, in half-edge order (the same pass: a
+    /// relabelled copy of the origins for free).
     pub fn memory_renumbering_with(&self, mut renamed: impl FnMut(u32, u32)) -> Renumbering {
         let n = self.points.len();
         let mut new_id = vec![NONE; n];

@@ -148,6 +148,15 @@ fn circle_through(d1: [Ef; 2], d2: [Ef; 2], d3: [Ef; 2]) -> ApproxCircle {
 /// 16u: twice γ_8 = 8u/(1 - 8u), the rounding bound at depth 8.
 const GAMMA_8: f64 = 16.0 * crate::exact::filter::U;
 
+/// A value within γ₈ of its perm (the static bound of the tame
+/// constructions below).
+fn within_gamma_8(v: f64, perm: f64) -> Ef {
+    Ef {
+        v,
+        e: GAMMA_8 * perm,
+    }
+}
+
 /// `circle_through` for exact f64 points P, p1, p2, p3, in plain f64 with
 /// static error bounds (Higham §3.1, as in `star_radius`): the same
 /// formulas on d1 = p1 - P, d2 = p2 - p1, d3 = p3 - p1 (each one rounding,
@@ -203,10 +212,7 @@ fn circle_through_tame(p: [f64; 2], p1: [f64; 2], p2: [f64; 2], p3: [f64; 2]) ->
     let pa = a0.abs() + a1.abs();
     let pbx = l2 * d3[1].abs() + d2[1].abs() * l3;
     let pby = d2[0].abs() * l3 + l2 * d3[0].abs();
-    let ef = |v: f64, perm: f64| Ef {
-        v,
-        e: GAMMA_8 * perm,
-    };
+    let ef = within_gamma_8;
     ApproxCircle {
         a: ef(a, pa),
         bx: ef(bx - two_a * d1[0], pbx + 2.0 * pa * x1),
@@ -224,10 +230,7 @@ fn circle_through_tame(p: [f64; 2], p1: [f64; 2], p2: [f64; 2], p3: [f64; 2]) ->
 fn line_through_tame(p: [f64; 2], p1: [f64; 2], p2: [f64; 2]) -> ApproxCircle {
     let (d1, dir) = ([p1[0] - p[0], p1[1] - p[1]], [p2[0] - p1[0], p2[1] - p1[1]]);
     let (t0, t1) = (dir[1] * d1[0], dir[0] * d1[1]);
-    let ef = |v: f64, perm: f64| Ef {
-        v,
-        e: GAMMA_8 * perm,
-    };
+    let ef = within_gamma_8;
     ApproxCircle {
         a: Ef::exact(0.0),
         bx: ef(-dir[1], dir[1].abs()),
