@@ -105,6 +105,11 @@ impl ClipCurve {
     /// covered; each side of the box is then the centre's box moved out by
     /// it, rounded outwards by `down` and `up` (a relative 4u, plus the
     /// underflow floor).
+    ///
+    /// Always inlined (with `centre_and_radius2`) into the placement loop:
+    /// out of line, one curve's division and square roots could not
+    /// overlap the next curve's (pair ratio 0.97, `docs/benchmarks.md`).
+    #[inline(always)]
     pub fn place(&mut self) -> Option<()> {
         if self.placed {
             return Some(());
@@ -206,7 +211,9 @@ impl ClipCurve {
     /// the box's midpoint); a circle whose centre is farther from the box
     /// than the radius (g = a(|q - m|² - r²) has the sign of a, which is
     /// the shape's) or whose disc holds the whole box (the opposite sign).
-    /// Bounds are rounded outwards at every step.
+    /// Bounds are rounded outwards at every step. Always inlined into its
+    /// two callers in `Clipper::clip`, which run it per clip and per piece.
+    #[inline(always)]
     fn sign_off(&self, b: &[f64; 4]) -> Option<Sign> {
         debug_assert!(self.placed);
         if self.shape == Sign::Zero {

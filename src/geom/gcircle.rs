@@ -720,6 +720,7 @@ impl ApproxCircle {
     /// product), and the bounds' own roundings are the margin and floor
     /// that every use of them adds (`Ef::radius`, `Ef::sign`). Test:
     /// `centre_and_radius2_enclose_the_exact_ones`.
+    #[inline(always)]
     pub fn centre_and_radius2(&self) -> Option<([Ef; 2], Ef)> {
         use crate::exact::filter::{ETA, U};
         let (two_a, e_two_a) = (2.0 * self.a.v, 2.0 * self.a.e);
