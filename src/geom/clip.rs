@@ -62,6 +62,8 @@ pub struct ClipCurve {
     /// The circle's box [x_lo, y_lo, x_hi, y_hi] (centre ∓ r, rounded
     /// outwards): the extreme points an arc box may need.
     ext: [f64; 4],
+    /// [`ClipCurve::distance_estimate`] of a circle.
+    distance: f64,
 }
 
 impl ClipCurve {
@@ -93,6 +95,7 @@ impl ClipCurve {
             cbox: [0.0; 4],
             r2b: [0.0; 2],
             ext: [0.0; 4],
+            distance: 0.0,
         }
     }
 
@@ -129,20 +132,22 @@ impl ClipCurve {
         let r = self.r2b[1].sqrt() * (1.0 + 2.0 * U);
         let [xl, xh, yl, yh] = self.cbox;
         self.ext = [down(xl - r), down(yl - r), up(xh + r), up(yh + r)];
+        let m2 = centre[0].v * centre[0].v + centre[1].v * centre[1].v;
+        self.distance = (m2.sqrt() - r).abs();
         (self.centre, self.r2, self.placed) = (centre, r2, true);
         Some(())
     }
 
     /// An estimate of the distance from the origin to the curve (an order
-    /// only, never a decision): |√(|m|²) - r| for a circle, |g(0)|/|∇g| for
+    /// only, never a decision): | |m| - r | for a circle (r the upper bound
+    /// of the box, whose square root `place` takes anyway), |g(0)|/|∇g| for
     /// a line.
     pub fn distance_estimate(&self) -> f64 {
         debug_assert!(self.placed);
         if self.shape == Sign::Zero {
             return self.g.c.v.abs() / self.g.bx.v.hypot(self.g.by.v);
         }
-        let m2 = self.centre[0].v * self.centre[0].v + self.centre[1].v * self.centre[1].v;
-        (m2.sqrt() - self.r2.v.max(0.0).sqrt()).abs()
+        self.distance
     }
 
     /// The enclosed centre and squared radius of a circle (`None` for a line).
@@ -179,6 +184,8 @@ impl ClipCurve {
 
     /// Whether z lies strictly between u and w along the direction of
     /// travel (the three points on the curve, u ≠ w); `None` if undecided.
+    /// Always inlined: small, and called per candidate crossing.
+    #[inline(always)]
     fn between(&self, u: &[Ef; 2], z: &[Ef; 2], w: &[Ef; 2]) -> Option<bool> {
         if self.shape == Sign::Zero {
             let t = self.tangent(u);
