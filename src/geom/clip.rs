@@ -118,13 +118,9 @@ impl ClipCurve {
             return Some(());
         }
         let (centre, r2) = self.g.centre_and_radius2()?;
-        self.cbox = [
-            lower(centre[0]),
-            upper(centre[0]),
-            lower(centre[1]),
-            upper(centre[1]),
-        ];
-        self.r2b = [lower(r2), upper(r2)];
+        let ((xl, xh), (yl, yh), (rl, rh)) = (bounds(centre[0]), bounds(centre[1]), bounds(r2));
+        self.cbox = [xl, xh, yl, yh];
+        self.r2b = [rl, rh];
         #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail too
         if !(self.r2b[0] > 0.0 && self.r2b[1].is_finite()) {
             return None;
@@ -268,15 +264,19 @@ const SLACK: f64 = 1.0 / (1u64 << 40) as f64;
 /// Absolute slack for underflowing squares.
 const ETA_BOX: f64 = 1e-300;
 
-/// A certified lower bound of x: v - radius, minus a relative 4u for the
-/// rounding of that subtraction (and of this one).
-fn lower(x: Ef) -> f64 {
-    down(x.v - x.radius())
-}
-
-/// A certified upper bound of x.
-fn upper(x: Ef) -> f64 {
-    up(x.v + x.radius())
+/// Certified lower and upper bounds of x at once: v ∓ w with one width
+/// w = radius + 4u|v| + η (`Ef::radius`). Each bound is one rounded
+/// addition, within u|v| + u·w of v ∓ w; w's two roundings lose at most a
+/// relative 2u of it. So v - w, rounded, is at most v - w(1 - u) + u|v|
+/// ≤ v - radius(1 - 3u) - 2u|v|, and the radius's own margin (a relative
+/// 2^-20 over the filter's bound, `proofs/filter.md`) covers the 3u; η
+/// covers an underflowing 4u|v|. Two operations per bound after the
+/// shared width, where rounding each bound outwards apart (`down`, `up`)
+/// takes five.
+#[inline]
+fn bounds(x: Ef) -> (f64, f64) {
+    let w = x.radius() + x.v.abs() * (4.0 * U) + ETA_BOX;
+    (x.v - w, x.v + w)
 }
 
 /// t, the rounded result of one addition or subtraction, moved down past
@@ -554,7 +554,8 @@ impl<'a, K: KnownPoints> Clipper<'a, K> {
 
     /// `None` past the capacity.
     fn add_vertex(&mut self, key: VertexKey, z: [Ef; 2]) -> Option<u32> {
-        let bbox = [lower(z[0]), lower(z[1]), upper(z[0]), upper(z[1])];
+        let ((xl, xh), (yl, yh)) = (bounds(z[0]), bounds(z[1]));
+        let bbox = [xl, yl, xh, yh];
         if !finite(&bbox) {
             return None;
         }
@@ -753,13 +754,8 @@ impl<'a, K: KnownPoints> Clipper<'a, K> {
                 continue; // an end of the piece, on g: seen as a vertex event
             }
             // Outside the piece's box, certainly not on the piece.
-            let b = &p.bbox;
-            if !sure
-                & ((upper(z[0]) < b[0])
-                    | (upper(z[1]) < b[1])
-                    | (lower(z[0]) > b[2])
-                    | (lower(z[1]) > b[3]))
-            {
+            let (b, (xl, xh), (yl, yh)) = (&p.bbox, bounds(z[0]), bounds(z[1]));
+            if !sure & ((xh < b[0]) | (yh < b[1]) | (xl > b[2]) | (yl > b[3])) {
                 continue;
             }
             if !apart(&z, &u.z) || !apart(&z, &w.z) {
@@ -970,11 +966,11 @@ impl<'a, K: KnownPoints> Clipper<'a, K> {
         };
         cur.known_ids().iter().any(|&id| {
             let k = self.known.point(id);
-            let b = &self.bbox;
-            upper(k[0]) < b[0]
-                || lower(k[0]) > b[2]
-                || upper(k[1]) < b[1]
-                || lower(k[1]) > b[3]
+            let (b, (xl, xh), (yl, yh)) = (&self.bbox, bounds(k[0]), bounds(k[1]));
+            xh < b[0]
+                || xl > b[2]
+                || yh < b[1]
+                || yl > b[3]
                 || self.applied.iter().any(|&h| excluded(id, h as usize, &k))
         })
     }
@@ -1199,6 +1195,30 @@ mod tests {
 
     fn at(p: [f64; 2]) -> [Ef; 2] {
         [Ef::exact(p[0]), Ef::exact(p[1])]
+    }
+
+    /// The shared-width bounds enclose [v - e, v + e] exactly (rationals),
+    /// at every scale down to subnormal values and widths, and with e = 0.
+    #[test]
+    fn bounds_enclose_every_value_within_the_error() {
+        use crate::mesh::order::SplitMix64;
+        use rug::Rational;
+        let mut rng = SplitMix64(41);
+        let r = |x: f64| Rational::from_f64(x).unwrap();
+        for n in 0..20000 {
+            let scale = [1e-310, 1e-200, 1e-8, 1.0, 1e8, 1e200][n % 6];
+            let v = (rng.next_f64() - 0.5) * scale;
+            let e = match n % 4 {
+                0 => 0.0,
+                1 => v.abs() * 1e-16 * rng.next_f64(),
+                2 => v.abs() * rng.next_f64(),
+                _ => scale * 1e-3 * rng.next_f64(),
+            };
+            let (lo, hi) = bounds(Ef { v, e });
+            assert!(r(lo) <= r(v) - r(e), "{v:e} {e:e}: lower {lo:e}");
+            assert!(r(hi) >= r(v) + r(e), "{v:e} {e:e}: upper {hi:e}");
+            assert!(lo < v || v == 0.0 && lo <= 0.0, "{v:e}: {lo:e}");
+        }
     }
 
     /// A line said to miss a box has its four corners strictly on one side
