@@ -564,7 +564,10 @@ pub fn fast_free_region_into(t: &Triangulation, p: u32, out: &mut FastRegion) ->
     // as its bits, and its sign bit is free: set for the rest, so that they
     // follow the discs; the low 7 bits give way to the index, an order
     // only). One short insertion sort (8 keys per node on average) in place
-    // of two library sorts: 0.5 k instructions fewer per node.
+    // of two library sorts: 0.13 k instructions fewer per node by callgrind,
+    // about 3 % less time (`docs/benchmarks.md`). At most 3 · MAX_STAR
+    // curves (`star_sources`), so the keys fit; past that the fast path
+    // would step aside, not panic.
     const N: usize = 3 * MAX_STAR;
     const _: () = assert!(N <= 128);
     let mut keys: ArrayVec<u64, N> = ArrayVec::new();
@@ -574,7 +577,8 @@ pub fn fast_free_region_into(t: &Triangulation, p: u32, out: &mut FastRegion) ->
             c.place()?;
             let disc = c.shape == Sign::Negative;
             let bits = c.distance_estimate().to_bits() & !0x7f;
-            keys.push(bits | u64::from(!disc) << 63 | i as u64);
+            keys.try_push(bits | u64::from(!disc) << 63 | i as u64)
+                .ok()?;
             discs += disc as usize;
         }
     }
