@@ -35,19 +35,23 @@ use crate::mesh::dcel::{next, prev, GHOST};
 use crate::mesh::Triangulation;
 
 /// Per vertex: the least lower and upper bounds offered so far, and
-/// whether the per-node path must decide instead.
+/// whether the per-node path must decide instead (`flag` is `DEFER`). The
+/// same arrays become the result (`Radii`), finished in place.
 struct Acc {
     lo: Vec<f64>,
     hi: Vec<f64>,
-    per_node: Vec<bool>,
+    flag: Vec<u8>,
 }
+
+/// `Acc::flag` while the edges are read: the per-node path decides.
+const DEFER: u8 = 1;
 
 impl Acc {
     fn new(n: usize) -> Acc {
         Acc {
             lo: vec![f64::INFINITY; n],
             hi: vec![f64::INFINITY; n],
-            per_node: vec![false; n],
+            flag: vec![0; n],
         }
     }
 
@@ -59,21 +63,21 @@ impl Acc {
                 self.lo[v] = self.lo[v].min(l);
                 self.hi[v] = self.hi[v].min(h);
             }
-            None => self.per_node[v] = true, // as `defer`
+            None => self.flag[v] = DEFER, // as `defer`
         }
     }
 
     /// Leaves these vertices to the per-node path.
     #[inline]
     fn defer(&mut self, vs: &[u32]) {
-        vs.iter().for_each(|&v| self.per_node[v as usize] = true);
+        vs.iter().for_each(|&v| self.flag[v as usize] = DEFER);
     }
 
     fn merge(mut self, other: Acc) -> Acc {
         for v in 0..self.lo.len() {
             self.lo[v] = self.lo[v].min(other.lo[v]);
             self.hi[v] = self.hi[v].min(other.hi[v]);
-            self.per_node[v] |= other.per_node[v];
+            self.flag[v] |= other.flag[v];
         }
         self
     }
@@ -242,23 +246,38 @@ pub fn edge_radii(t: &Triangulation) -> Radii {
         .map(|r| accumulate(t, &local, r * step..((r + 1) * step).min(slots)))
         .reduce_with(Acc::merge)
         .unwrap_or_else(|| Acc::new(t.num_points()));
-    let values = (0..t.num_points())
-        .into_par_iter()
-        .map(|k| {
+    // Finished in place (a fresh array of results would be another 24
+    // bytes a point of memory touched for the first time).
+    let Acc {
+        mut lo,
+        mut hi,
+        mut flag,
+    } = acc;
+    lo.par_iter_mut()
+        .zip(hi.par_iter_mut())
+        .zip(flag.par_iter_mut())
+        .enumerate()
+        .for_each(|(k, ((lo, hi), flag))| {
             let v = local.order[k];
-            if !t.is_vertex(v) {
-                return None;
-            }
-            let (lo, hi) = (acc.lo[k], acc.hi[k]);
-            let narrow = hi - lo <= NARROW * hi; // false for ∞ - ∞
-            if acc.per_node[k] || !narrow {
+            let narrow = *hi - *lo <= NARROW * *hi; // false for ∞ - ∞
+            let r = if !t.is_vertex(v) {
+                None
+            } else if *flag == DEFER || !narrow {
                 stability_radius_bounds(t, v)
             } else {
-                Some(([lo, hi], false))
-            }
-        })
-        .collect();
-    Radii { values, new_id }
+                Some(([*lo, *hi], false))
+            };
+            (*lo, *hi, *flag) = match r {
+                Some(([l, h], on)) => (l, h, if on { Radii::ON } else { Radii::OFF }),
+                None => (f64::NAN, f64::NAN, Radii::NONE),
+            };
+        });
+    Radii {
+        lo,
+        hi,
+        flag,
+        new_id,
+    }
 }
 
 #[cfg(test)]
@@ -308,7 +327,7 @@ mod tests {
                 let [elo, ehi] = exact.to_f64_pair();
                 let k = new_id[v as usize] as usize;
                 let (lo, hi) = (acc.lo[k], acc.hi[k]);
-                if acc.per_node[k] {
+                if acc.flag[k] == DEFER {
                     continue;
                 }
                 assert!(!on, "{name} node {v}: on the boundary, yet decided");

@@ -342,27 +342,37 @@ pub fn stability_radii(t: &Triangulation) -> Radii {
 
 /// The stability radius of every point, stored in the memory order they
 /// were computed in (writing them back by input index would be a random
-/// write per point, a tenth of the cost at 10⁶ points).
+/// write per point, a tenth of the cost at 10⁶ points): certified bounds
+/// `lo`, `hi` and a `flag` (`OFF`, `ON` the boundary, or `NONE`: no vertex).
 pub struct Radii {
-    pub(super) values: Vec<Option<([f64; 2], bool)>>,
-    /// Input index → position in `values`.
+    pub(super) lo: Vec<f64>,
+    pub(super) hi: Vec<f64>,
+    pub(super) flag: Vec<u8>,
+    /// Input index → position in the three arrays.
     pub(super) new_id: Vec<u32>,
 }
 
 impl Radii {
+    pub(super) const OFF: u8 = 0;
+    pub(super) const ON: u8 = 2;
+    pub(super) const NONE: u8 = 3;
+
     /// Point v's (by input index): certified bounds and whether P is on
     /// the boundary; `None` for a point that is no vertex.
     pub fn of(&self, v: u32) -> Option<([f64; 2], bool)> {
-        let k = *self.new_id.get(v as usize)?;
-        self.values[k as usize]
+        let k = *self.new_id.get(v as usize)? as usize;
+        match self.flag[k] {
+            Radii::NONE => None,
+            f => Some(([self.lo[k], self.hi[k]], f == Radii::ON)),
+        }
     }
 
     pub fn len(&self) -> usize {
-        self.values.len()
+        self.lo.len()
     }
 
     pub fn is_empty(&self) -> bool {
-        self.values.is_empty()
+        self.lo.is_empty()
     }
 }
 
