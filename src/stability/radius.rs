@@ -353,6 +353,8 @@ pub struct Radii {
 }
 
 impl Radii {
+    // Apart from `edge_radii`'s DEFER (1), which the same array holds
+    // while the edges are read, so a flag is never read as the other kind.
     pub(super) const OFF: u8 = 0;
     pub(super) const ON: u8 = 2;
     pub(super) const NONE: u8 = 3;
