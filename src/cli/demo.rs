@@ -5,7 +5,8 @@
 //! least and the most stable node, prints their stability radii, relocates
 //! the least stable interior nodes by CG and LEC with certificates, and
 //! re-checks the certificates from the written files, and refines a
-//! built-in domain by Ruppert and by stability-aware refinement.
+//! built-in domain by Ruppert, by Lloyd smoothing and by stability-aware
+//! refinement.
 
 use super::triangulate::{outputs, triangulation_json};
 use super::CliError;
@@ -16,6 +17,7 @@ use crate::io::region_json::free_region_json;
 use crate::io::relocate_json::{certificate_json, parse_certificate};
 use crate::io::svg_region::stability_svg;
 use crate::mesh::Triangulation;
+use crate::refine::measure::Spread;
 use crate::stability::certificate::{check, Certificate};
 use crate::stability::relocate::{relocate, Method, Options};
 use crate::stability::{free_region, NodeKind, RegionKind};
@@ -240,21 +242,24 @@ pub fn run(a: Args) -> Result<(), CliError> {
         );
     }
     println!();
-    println!("  refinement of the unit square with the hole [0.4, 0.6]² (25°, area ≤ 1/250), free Steiner points' stability radii:");
+    println!("  refinement of the unit square with the hole [0.4, 0.6]² (30°, area ≤ 1/1000); nodes off the boundary, ρ/ℓ (ℓ their shortest edge):");
     println!(
-        "  {:<22} {:>8} {:>9} {:>10} {:>12} {:>12} {:>12}",
-        "method", "vertices", "triangles", "min angle", "ρ min", "ρ median", "ρ mean"
+        "  {:<27} {:>8} {:>9} {:>10} {:>7} {:>9} {:>9} {:>9}",
+        "method", "vertices", "triangles", "min angle", "ρ = 0", "1 %", "5 %", "median"
     );
-    for row in &refinement.rows {
+    for (name, v, t, angle, sp) in &refinement.rows {
         println!(
-            "  {:<22} {:>8} {:>9} {:>9.3}° {:>12.4e} {:>12.4e} {:>12.4e}",
-            row.0, row.1, row.2, row.3, row.4[0], row.4[1], row.4[2]
+            "  {:<27} {:>8} {:>9} {:>9.3}° {:>6.1}% {:>9.4} {:>9.4} {:>9.4}",
+            name,
+            v,
+            t,
+            angle,
+            100.0 * sp.zero_share(),
+            sp.p1,
+            sp.p5,
+            sp.median
         );
     }
-    println!(
-        "  ({} of {} free Steiner points moved, {} refused for the angle bound)",
-        refinement.moved.0, refinement.moved.1, refinement.moved.2
-    );
     println!();
     for w in &written {
         println!("  wrote             {w}");
@@ -265,101 +270,70 @@ pub fn run(a: Args) -> Result<(), CliError> {
     Ok(())
 }
 
-/// The demo's refinement: Ruppert and stability-aware refinement of the
-/// square with a hole, their quality and stability, and the picture.
+/// The demo's refinement: Ruppert, Lloyd smoothing and stability-aware
+/// refinement of the square with a hole, side by side, coloured by ρ/ℓ.
 struct Refinement {
     svg: String,
-    /// (method, vertices, triangles, min angle, [ρ min, median, mean]).
-    rows: Vec<(&'static str, usize, usize, f64, [f64; 3])>,
-    /// (moved, candidates, refused).
-    moved: (usize, usize, usize),
+    /// (method, vertices, triangles, min angle, nodes off the boundary: ρ/ℓ).
+    rows: Vec<(&'static str, usize, usize, f64, Spread)>,
 }
 
 fn refine_domain() -> Result<Refinement, CliError> {
     use crate::io::svg_mesh::{side_by_side, Panel};
     use crate::refine::iterative::Steiner;
+    use crate::refine::measure::{boundary_flags, mesh_stability};
     use crate::refine::quality::quality;
-    use crate::refine::ruppert::RuppertOptions;
-    use crate::refine::stable::stable_refine;
+    use crate::refine::ruppert::{ruppert, RuppertOptions};
+    use crate::refine::smooth::Smoother;
+    use crate::refine::stable::{smooth_refine, stable_refine, StableOptions};
     use crate::refine::AngleBound;
     let pslg = crate::io::triangle::parse_poly("demo domain", super::bench::SQUARE_WITH_HOLE)?;
-    let bound = AngleBound::new(25.0).ok_or_else(|| CliError::new("bound"))?;
+    let bound = AngleBound::new(30.0).ok_or_else(|| CliError::new("bound"))?;
     let opts = RuppertOptions {
         bound: bound.clone(),
-        max_area: Some(rug::Rational::from((1, 250))),
+        max_area: Some(rug::Rational::from((1, 1000))),
         mode: Steiner::Rounded,
         budget: 100_000,
         convex_hull: false,
         chew: false,
     };
-    let (after, rep) = stable_refine(
-        pslg.points,
-        &pslg.segments,
-        &pslg.holes,
-        opts,
-        crate::stability::relocate::Method::Lec,
-        |_, _| {},
-    )
-    .map_err(CliError::new)?;
-    let stats = crate::refine::stable::summary;
-    // Ruppert's mesh: the same triangles with the moved points put back.
-    let mut before = after.mesh.clone();
-    for (v, p) in &rep.moved_from {
-        before.points[*v as usize] = p.clone();
+    let (p, s, h) = (&pslg.points, &pslg.segments[..], &pslg.holes[..]);
+    let none = |_: &str, _: usize, _: usize| {};
+    let meshes = [
+        ("Ruppert", ruppert(p.clone(), s, h, opts.clone(), |_, _| {})),
+        (
+            "Ruppert + 100 Lloyd sweeps",
+            smooth_refine(p.clone(), s, h, opts.clone(), Smoother::Lloyd, 100, none).map(|r| r.0),
+        ),
+        (
+            "stable",
+            stable_refine(p.clone(), s, h, opts.clone(), StableOptions::default(), none)
+                .map(|r| r.0),
+        ),
+    ];
+    let mut rows = Vec::new();
+    let mut drawn = Vec::new();
+    for (name, r) in meshes {
+        let r = r.map_err(CliError::new)?;
+        let m = &r.mesh;
+        let approx: Vec<[f64; 2]> = m.points.iter().map(|p| p.approx()).collect();
+        let q = quality(&m.points, &approx, &m.triangles, &bound);
+        let st = mesh_stability(&m.points, &boundary_flags(&r.triangulation))
+            .map_err(CliError::new)?;
+        rows.push((name, m.vertex_count(), q.triangles, q.min_angle_deg, st.interior.clone()));
+        drawn.push((name, approx, m.triangles.clone(), st.interior_values));
     }
-    let approx = |m: &crate::refine::Mesh| m.points.iter().map(|p| p.approx()).collect::<Vec<_>>();
-    let (ab, aa) = (approx(&before), approx(&after.mesh));
-    let (qb, qa) = (
-        quality(&before.points, &ab, &before.triangles, &bound),
-        quality(&after.mesh.points, &aa, &after.mesh.triangles, &bound),
-    );
-    let vb: Vec<(u32, f64)> = rep
-        .vertices
+    let panels: Vec<Panel> = drawn
         .iter()
-        .copied()
-        .zip(rep.rho_before.iter().copied())
+        .map(|(title, points, triangles, values)| Panel {
+            title,
+            points,
+            triangles,
+            values,
+        })
         .collect();
-    let va: Vec<(u32, f64)> = rep
-        .vertices
-        .iter()
-        .copied()
-        .zip(rep.rho_after.iter().copied())
-        .collect();
-    let svg = side_by_side(
-        &[
-            Panel {
-                title: "Ruppert",
-                points: &ab,
-                triangles: &before.triangles,
-                values: &vb,
-            },
-            Panel {
-                title: "stability-aware (LEC relocation)",
-                points: &aa,
-                triangles: &after.mesh.triangles,
-                values: &va,
-            },
-        ],
-        600.0,
-    );
     Ok(Refinement {
-        svg,
-        rows: vec![
-            (
-                "Ruppert",
-                ab.len(),
-                qb.triangles,
-                qb.min_angle_deg,
-                stats(&rep.rho_before),
-            ),
-            (
-                "stability-aware (LEC)",
-                aa.len(),
-                qa.triangles,
-                qa.min_angle_deg,
-                stats(&rep.rho_after),
-            ),
-        ],
-        moved: (rep.moved, rep.candidates, rep.refused_quality),
+        svg: side_by_side(&panels, 600.0),
+        rows,
     })
 }

@@ -9,6 +9,7 @@ pub mod node;
 pub mod refine;
 pub mod relocate;
 pub mod study;
+pub mod study_refinement;
 pub mod study_stability;
 pub mod study_tables;
 pub mod triangulate;

@@ -11,6 +11,8 @@ use crate::refine::iterative::{
 };
 use crate::refine::quality::quality;
 use crate::refine::AngleBound;
+use crate::refine::smooth::{SmoothReport, Smoother};
+use crate::refine::stable::{smooth_refine, stable_refine, summary, StableOptions, StableReport};
 use clap::{Args as ClapArgs, ValueEnum};
 use serde_json::json;
 
@@ -26,8 +28,18 @@ pub enum Algorithm {
     Ruppert,
     /// Chew's second algorithm: subsegments split only when a circumcentre lies beyond them, then the free points in their diametral circle deleted.
     Chew,
-    /// Ruppert, then each free Steiner point relocated in its free region (certified LEC or CG) when that raises its stability radius and keeps the bounds.
+    /// Ruppert, then Lloyd smoothing (bounds not enforced; the triangles that break them are counted).
+    Lloyd,
+    /// Ruppert, then ODT smoothing (bounds not enforced; the triangles that break them are counted).
+    Odt,
+    /// Stability-aware: Ruppert, smoothing, Ruppert's repair, bounded smoothing, then certified relocations of the least stable nodes; every bound kept.
     Stable,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum SmootherArg {
+    Lloyd,
+    Odt,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -55,9 +67,15 @@ pub struct Args {
     /// The minimum angle in degrees: triangles with a smaller angle are skinny.
     #[arg(long, default_value_t = 20.0)]
     pub min_angle: f64,
-    /// Refinement rounds.
-    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(0..=12))]
-    pub iterations: u32,
+    /// Refinement rounds (cg, cc, quad: default 4, at most 12), smoothing sweeps (lloyd, odt: default 100; stable: default 40).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(0..=100_000))]
+    pub iterations: Option<u32>,
+    /// Stable: the smoother of its smoothing stages.
+    #[arg(long, value_enum, default_value = "lloyd")]
+    pub smoother: SmootherArg,
+    /// Stable: rounds of certified relocation of the least stable nodes.
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(0..=1000))]
+    pub polish_rounds: u32,
     #[arg(long, value_enum, default_value = "interior")]
     pub cc_variant: CcArg,
     /// Keep Steiner points exact (default: rounded to the nearest f64; predicates stay exact).
@@ -69,7 +87,7 @@ pub struct Args {
     /// Ruppert: at most this many Steiner points.
     #[arg(long, default_value_t = 50_000_000)]
     pub budget: usize,
-    /// Stable: how Steiner points are relocated.
+    /// Stable: how the polish relocates nodes.
     #[arg(long, value_enum, default_value = "lec")]
     pub relocate: RelocateArg,
     /// Ruppert on a .poly: add the crossing points of intersecting segments as vertices (else crossings are an error).
@@ -93,7 +111,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
         ))
     })?;
     match a.algorithm {
-        Algorithm::Ruppert | Algorithm::Chew | Algorithm::Stable => run_ruppert(a, bound),
+        Algorithm::Ruppert
+        | Algorithm::Chew
+        | Algorithm::Lloyd
+        | Algorithm::Odt
+        | Algorithm::Stable => run_ruppert(a, bound),
         Algorithm::Cg => run_iterative(a, bound, None),
         Algorithm::Cc => {
             let v = match a.cc_variant {
@@ -123,11 +145,17 @@ fn run_iterative(a: Args, bound: AngleBound, cc: Option<CcVariant>) -> Result<()
         if r.iteration > 0 {
             eprintln!(
                 "refine: iteration {} of {}: {} points, {} triangles",
-                r.iteration, a.iterations, r.points, r.triangles
+                r.iteration, a.iterations.unwrap_or(4), r.points, r.triangles
             );
         }
     };
-    let iterations = a.iterations as usize;
+    let iterations = a.iterations.unwrap_or(4) as usize;
+    if iterations > 12 {
+        return Err(CliError::new(format!(
+            "--iterations for {:?} must be at most 12 (each round multiplies the points), got {iterations}",
+            a.algorithm
+        )));
+    }
     let (mesh, rows) = if a.algorithm == Algorithm::Quad {
         refine_quad(points, iterations, &bound, mode, progress)
     } else {
@@ -243,31 +271,63 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         convex_hull: a.convex_hull,
         chew: a.algorithm == Algorithm::Chew,
     };
-    let (r, stable) = if a.algorithm == Algorithm::Stable {
-        let method = match a.relocate {
-            RelocateArg::Cg => crate::stability::relocate::Method::Cg,
-            RelocateArg::Lec => crate::stability::relocate::Method::Lec,
-        };
-        let (r, rep) = crate::refine::stable::stable_refine(
-            domain.points,
-            &domain.segments,
-            &domain.holes,
-            opts,
-            method,
-            |k, n| eprintln!("refine: relocating Steiner point {k} of {n}"),
-        )
-        .map_err(CliError::new)?;
-        (r, Some(rep))
-    } else {
-        let r = ruppert(
-            domain.points,
-            &domain.segments,
-            &domain.holes,
-            opts,
-            |s, n| eprintln!("refine: {s} Steiner points, {n} points"),
-        )
-        .map_err(CliError::new)?;
-        (r, None)
+    let smoother = match a.smoother {
+        SmootherArg::Lloyd => Smoother::Lloyd,
+        SmootherArg::Odt => Smoother::Odt,
+    };
+    let report = |stage: &str, k: usize, n: usize| match stage {
+        "ruppert" | "repair" => eprintln!("refine: {stage}: {k} Steiner points, {n} points"),
+        _ => eprintln!("refine: {stage}: {k} of {n}"),
+    };
+    let mut stable = None;
+    let mut smoothing = None;
+    let r = match a.algorithm {
+        Algorithm::Stable => {
+            let so = StableOptions {
+                smoother,
+                sweeps: a.iterations.map_or(StableOptions::default().sweeps, |i| i as usize),
+                relocate: match a.relocate {
+                    RelocateArg::Cg => crate::stability::relocate::Method::Cg,
+                    RelocateArg::Lec => crate::stability::relocate::Method::Lec,
+                },
+                polish_rounds: a.polish_rounds as usize,
+                ..StableOptions::default()
+            };
+            let (r, rep) = stable_refine(
+                domain.points,
+                &domain.segments,
+                &domain.holes,
+                opts,
+                so,
+                report,
+            )
+            .map_err(CliError::new)?;
+            stable = Some(rep);
+            r
+        }
+        Algorithm::Lloyd | Algorithm::Odt => {
+            let which = if a.algorithm == Algorithm::Lloyd {
+                Smoother::Lloyd
+            } else {
+                Smoother::Odt
+            };
+            let (r, rep) = smooth_refine(
+                domain.points,
+                &domain.segments,
+                &domain.holes,
+                opts,
+                which,
+                a.iterations.unwrap_or(100) as usize,
+                report,
+            )
+            .map_err(CliError::new)?;
+            smoothing = Some(rep);
+            r
+        }
+        _ => ruppert(domain.points, &domain.segments, &domain.holes, opts, |s, n| {
+            report("ruppert", s, n)
+        })
+        .map_err(CliError::new)?,
     };
     let approx: Vec<[f64; 2]> = r.mesh.points.iter().map(|p| p.approx()).collect();
     let q = quality(&r.mesh.points, &approx, &r.mesh.triangles, &bound);
@@ -283,17 +343,16 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         out.commit()?;
     }
     let used = r.mesh.vertex_count();
+    let name = format!("{:?}", a.algorithm).to_lowercase();
     if a.json {
-        let stats = |v: &[f64]| {
-            let [min, median, mean] = crate::refine::stable::summary(v);
-            json!({"min": min, "median": median, "mean": mean})
-        };
-        let stability = stable.as_ref().map(|s| json!({"candidates": s.candidates, "moved": s.moved, "refused_quality": s.refused_quality, "rho_before": stats(&s.rho_before), "rho_after": stats(&s.rho_after)}));
+        let smooth_json = |s: &SmoothReport| json!({"sweeps": s.sweeps, "moved": s.moved, "outside_kernel": s.outside_kernel, "refused_bounds": s.refused_bounds, "last_step": s.last_step});
+        let stability = stable.as_ref().map(|s| stable_json(s, &smooth_json));
         println!(
             "{}",
             json!({
-                "algorithm": if stable.is_some() { "stable" } else if a.algorithm == Algorithm::Chew { "chew" } else { "ruppert" },
+                "algorithm": name,
                 "stability": stability,
+                "smoothing": smoothing.as_ref().map(smooth_json),
                 "min_angle": a.min_angle,
                 "vertices": used,
                 "triangles": q.triangles,
@@ -314,18 +373,34 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         );
     } else {
         if let Some(s) = &stable {
-            let ([b0, _, b2], [a0, _, a2]) = (
-                crate::refine::stable::summary(&s.rho_before),
-                crate::refine::stable::summary(&s.rho_after),
+            let ([b0, b1, _], [a0, a1, _]) = (summary(&s.rho_before), summary(&s.rho_after));
+            println!(
+                "stable: Ruppert {} vertices; {} smoothing sweeps, {} repair points, polish moved {} of {} tried; free Steiner points' stability radius min {b0:.3e} -> {a0:.3e}, median {b1:.3e} -> {a1:.3e}; {} nodes off the boundary at rho = 0",
+                s.ruppert_vertices, s.smoothing.sweeps, s.repair_points, s.polish.moved, s.polish.tried, s.zero.len()
             );
-            println!("stable: {} of {} free Steiner points moved ({} refused for quality); stability radius min {b0:.3e} -> {a0:.3e}, mean {b2:.3e} -> {a2:.3e}", s.moved, s.candidates, s.refused_quality);
         }
-        let name = if a.algorithm == Algorithm::Chew {
-            "chew"
-        } else {
-            "ruppert"
-        };
+        if let Some(s) = &smoothing {
+            println!("{name}: {} sweeps, {} moves, last step {:.3e} of the shortest edge", s.sweeps, s.moved, s.last_step);
+        }
         println!("{name}: {used} vertices ({} Steiner), {} triangles; minimum angle {:.3}°, largest area {:.4e}; {} below the bound {:?}", r.steiner_points, q.triangles, q.min_angle_deg, q.max_area, r.below_bound, r.below_bound_reasons);
     }
     Ok(())
+}
+
+/// The stable refinement's report as JSON.
+fn stable_json(s: &StableReport, smooth_json: &dyn Fn(&SmoothReport) -> serde_json::Value) -> serde_json::Value {
+    let stats = |v: &[f64]| {
+        let [min, median, mean] = summary(v);
+        json!({"min": min, "median": median, "mean": mean})
+    };
+    json!({
+        "ruppert_vertices": s.ruppert_vertices,
+        "smoothing": smooth_json(&s.smoothing),
+        "bounded_smoothing": smooth_json(&s.bounded),
+        "repair_points": s.repair_points,
+        "polish": {"rounds": s.polish.rounds, "tried": s.polish.tried, "moved": s.polish.moved, "refused_quality": s.polish.refused_quality, "refused_neighbours": s.polish.refused_neighbours},
+        "rho_before": stats(&s.rho_before),
+        "rho_after": stats(&s.rho_after),
+        "zero_radius": s.zero.iter().map(|(v, why)| json!({"node": v, "why": why})).collect::<Vec<_>>(),
+    })
 }

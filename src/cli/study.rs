@@ -28,6 +28,8 @@ pub enum What {
     Lateral(LateralArgs),
     /// The thesis's stability claims: reflex links, thesis LR, disconnected and star-shaped regions, CG and LEC relocations.
     Stability(super::study_stability::StabilityArgs),
+    /// How stable each refinement method's meshes are: ρ/ℓ off and on the boundary, per domain, area bound and method (with CGAL Mesh_2 and Mesh_2 + Lloyd where installed).
+    Refinement(super::study_refinement::RefinementArgs),
     /// The structure of the thesis's Tables 4.4-4.12: CC and CG refinement of a seeded 10-point set, Ruppert on a 6-triangle input.
     ThesisTables(super::study_tables::TablesArgs),
 }
@@ -103,6 +105,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         What::Cost(c) => cost(c),
         What::Lateral(l) => lateral(l),
         What::Stability(s) => super::study_stability::run(s),
+        What::Refinement(r) => super::study_refinement::run(r),
         What::ThesisTables(t) => super::study_tables::run(t),
     }
 }

@@ -297,6 +297,30 @@ impl PointSet {
         Ok(())
     }
 
+    /// Moves point `i` to the f64 point (x, y), which must be finite (then
+    /// it is its own exact value); the cheap path of [`PointSet::set`].
+    pub fn set_f64(&mut self, i: u32, x: f64, y: f64) -> Result<(), PointError> {
+        if !x.is_finite() || !y.is_finite() {
+            return Err(PointError::NotFinite { index: i as usize });
+        }
+        let k = i as usize;
+        let class = if fast_coordinate(x) && fast_coordinate(y) {
+            Class::Fast
+        } else {
+            Class::F64
+        };
+        self.slow -= usize::from(self.class[k] != Class::Fast);
+        self.slow += usize::from(class != Class::Fast);
+        self.wild -= usize::from(!tame(self.class[k], self.approx[k]));
+        self.wild += usize::from(!tame(class, [x, y]));
+        self.approx[k] = [x, y];
+        self.class[k] = class;
+        if let Some(e) = self.exact.get_mut(k) {
+            *e = None;
+        }
+        Ok(())
+    }
+
     /// The f64 approximation of point `i` (its exact value when `is_f64`).
     #[inline]
     pub fn approx(&self, i: u32) -> [f64; 2] {

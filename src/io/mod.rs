@@ -14,6 +14,7 @@ pub mod output;
 pub mod region_json;
 pub mod relocate_json;
 pub mod svg;
+pub mod svg_histogram;
 pub mod svg_mesh;
 pub mod svg_region;
 pub mod triangle;

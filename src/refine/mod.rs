@@ -10,8 +10,10 @@
 //! nearest f64 (every predicate stays exact on the rounded points).
 
 pub mod iterative;
+pub mod measure;
 pub mod quality;
 pub mod ruppert;
+pub mod smooth;
 pub mod stable;
 
 pub use iterative::{Mesh, Steiner};

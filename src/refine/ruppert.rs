@@ -62,6 +62,8 @@ pub struct RuppertResult {
     pub triangulation: Triangulation,
     /// Points before this index are the input's.
     pub input_points: usize,
+    /// For each Steiner point on a segment, the input segment it lies on.
+    pub(crate) on_segment: BTreeMap<u32, (u32, u32)>,
 }
 
 /// Whether point p is strictly inside the diametral circle of a–b:
@@ -414,7 +416,7 @@ pub fn ruppert(
     segments: &[(u32, u32)],
     holes: &[Point],
     opts: RuppertOptions,
-    mut progress: impl FnMut(usize, usize),
+    progress: impl FnMut(usize, usize),
 ) -> Result<RuppertResult, String> {
     let set = PointSet::from_points(points).map_err(|e| e.to_string())?;
     let n_input = set.len();
@@ -424,6 +426,38 @@ pub fn ruppert(
     }
     let inside = t.domain(holes, opts.convex_hull || segments.is_empty());
     t.track_domain(inside);
+    refine_from(t, n_input, BTreeMap::new(), 0, opts, progress)
+}
+
+/// Ruppert's loop once more on a refined mesh whose free points have moved
+/// (smoothing, relocation): every subsegment and every triangle is queued
+/// again, so that what the moves made bad or encroached is split. The
+/// Steiner budget counts the points of the first run too.
+pub fn resume(
+    r: RuppertResult,
+    opts: RuppertOptions,
+    progress: impl FnMut(usize, usize),
+) -> Result<RuppertResult, String> {
+    refine_from(
+        r.triangulation,
+        r.input_points,
+        r.on_segment,
+        r.steiner_points,
+        opts,
+        progress,
+    )
+}
+
+/// The refinement loop on a constrained triangulation with its domain
+/// tracked, every subsegment and domain triangle queued.
+fn refine_from(
+    t: Triangulation,
+    n_input: usize,
+    on_segment: BTreeMap<u32, (u32, u32)>,
+    steiner: usize,
+    opts: RuppertOptions,
+    mut progress: impl FnMut(usize, usize),
+) -> Result<RuppertResult, String> {
     let twice_max = opts.max_area.as_ref().map(|m| {
         let t = Rational::from(m * 2u32);
         let f = Ef::rounded(to_f64_nearest(&t));
@@ -432,13 +466,13 @@ pub fn ruppert(
     let mut s = State {
         segs: VecDeque::new(),
         tris: VecDeque::new(),
-        steiner: 0,
+        steiner,
         budget_reached: false,
         twice_max,
         opts,
         t,
         n_input,
-        on_segment: BTreeMap::new(),
+        on_segment,
     };
     s.segs.extend(
         s.t.constrained_edges()
@@ -520,6 +554,7 @@ pub fn ruppert(
         below_bound_reasons: reasons,
         budget_reached: s.budget_reached,
         input_points: n_input,
+        on_segment: s.on_segment,
         mesh: Mesh {
             points,
             triangles: tris,

@@ -1,42 +1,122 @@
-//! Stability-aware refinement (new; the thesis's goal made a method):
-//! Ruppert's refinement, then every free Steiner point (not on a segment)
-//! is relocated inside its own free region, by the certified centroid or
-//! the largest empty circle (`stability::relocate`), when the move
-//! certainly raises its stability radius and every triangle around it
-//! keeps the angle and area bounds (decided exactly on the moved point).
+//! Stability-aware refinement: Ruppert's mesh made stable, every bound
+//! kept, every decision exact.
 //!
-//! A move keeps the connectivity (the target is in the free region, decided
-//! exactly), so the mesh stays the constrained Delaunay triangulation it
-//! was; the points are visited in insertion order, each on the current
-//! mesh, so every move is certified against the positions before it.
+//! Why Ruppert alone is not stable: on an axis-parallel domain its exact
+//! Steiner points form dyadic grids of right isosceles triangles, where
+//! every node is cocircular with its neighbours (ρ = 0: the free region
+//! has no interior, no move keeps the connectivity). A floating-point
+//! mesher breaks these ties by rounding noise; an exact one must break
+//! them on purpose. And a relocation that raises one node's ρ lowers some
+//! neighbours', which one pass never repairs.
+//!
+//! The stages (`stable_refine`):
+//!
+//! 1. **Ruppert** with the requested angle and area bounds.
+//! 2. **Smoothing** (`smooth`, Lloyd by default) of the free Steiner
+//!    points, bounds not enforced, after a seeded offset of each by at most
+//!    a fifth of its shortest edge (`smooth::jitter`: a grid node is a
+//!    fixed point of Lloyd's iteration): it moves the nodes off the grid
+//!    towards a centroidal Voronoi tessellation, whose triangles are close
+//!    to equilateral (every spoke far from cocircular). Connectivity
+//!    changes by exact flips.
+//! 3. **Repair**: Ruppert's loop again (`ruppert::resume`) splits what the
+//!    smoothing made encroached, skinny or too large.
+//! 4. **Bounded smoothing**: more sweeps in which a move is taken only when
+//!    its star keeps the bounds; then Ruppert's loop once more, so that
+//!    every bound is re-decided exactly on the final points.
+//! 5. **Polish** (`polish`): Gauss–Seidel over the nodes of least ρ/ℓ
+//!    (ℓ the shortest edge at the node), each relocated inside its own
+//!    free region (certified LEC, or CG) — so the connectivity and with it
+//!    the constrained Delaunay property are kept — when its star keeps the
+//!    bounds (exact) and the minimum of ρ/ℓ over the node and every node
+//!    whose constraints it enters (its link and its far vertices) certainly
+//!    rises. Each accepted move raises that local minimum, so a round
+//!    never lowers the smallest ρ/ℓ of the nodes it touches.
+//!
+//! Guarantees (`proofs/stable-refinement.md`): the output is Ruppert's
+//! output for its own points (stage 4 ends with Ruppert's loop, stage 5
+//! keeps connectivity and bounds), so every property Ruppert's checks
+//! decide holds exactly; every stage ends (a fixed number of sweeps and
+//! rounds, and Ruppert's loop under its budget).
 
 use super::quality::AngleBound;
-use super::ruppert::{ruppert, RuppertOptions, RuppertResult};
-use crate::geom::predicates::orient_rational;
+use super::ruppert::{resume, ruppert, RuppertOptions, RuppertResult};
+use super::smooth::{jitter, shortest_edge, smooth, Bounds, SmoothReport, Smoother};
+use super::Mesh;
 use crate::geom::Point;
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
-use crate::stability::radius::stability_radius_of;
+use crate::stability::radius::{stability_radii, stability_radius_bounds};
 use crate::stability::relocate::{relocate, Method, Options};
 use rug::Rational;
+use std::collections::BTreeMap;
 
-/// What the relocation pass did.
+/// The tie-breaking offset before smoothing, relative to the shortest
+/// edge (`smooth::jitter`), and its seed.
+const JITTER: f64 = 0.2;
+const JITTER_SEED: u64 = 0x5AD2;
+
+/// How the stable refinement runs.
+#[derive(Clone, Copy, Debug)]
+pub struct StableOptions {
+    pub smoother: Smoother,
+    /// Sweeps of free smoothing (stage 2).
+    pub sweeps: usize,
+    /// Sweeps of bounded smoothing (stage 4).
+    pub bounded_sweeps: usize,
+    /// Relocation of the polish (stage 5).
+    pub relocate: Method,
+    /// Polish rounds (stage 5).
+    pub polish_rounds: usize,
+    /// Share of the free nodes, lowest ρ/ℓ first, visited per round.
+    pub polish_share: f64,
+}
+
+impl Default for StableOptions {
+    fn default() -> StableOptions {
+        StableOptions {
+            smoother: Smoother::Lloyd,
+            sweeps: 40,
+            bounded_sweeps: 10,
+            relocate: Method::Lec,
+            polish_rounds: 3,
+            polish_share: 0.1,
+        }
+    }
+}
+
+/// What the polish did.
 #[derive(Clone, Debug, Default)]
-pub struct StableReport {
-    /// Free Steiner points considered.
-    pub candidates: usize,
-    /// Those points (the radii below are in this order).
-    pub vertices: Vec<u32>,
-    /// Points moved.
+pub struct PolishReport {
+    pub rounds: usize,
+    /// Nodes visited, over all rounds.
+    pub tried: usize,
+    /// Relocations kept.
     pub moved: usize,
     /// Targets refused because a triangle would break the bounds.
     pub refused_quality: usize,
-    /// Stability radii (lower ends, display) of the free Steiner points,
-    /// after Ruppert and after the pass.
+    /// Targets refused because the local minimum of ρ/ℓ would not surely rise.
+    pub refused_neighbours: usize,
+}
+
+/// What the stable refinement did, stage by stage.
+#[derive(Clone, Debug, Default)]
+pub struct StableReport {
+    /// Vertices after Ruppert (stage 1).
+    pub ruppert_vertices: usize,
+    pub smoothing: SmoothReport,
+    pub bounded: SmoothReport,
+    /// Steiner points the repair passes added (stages 3 and 4).
+    pub repair_points: usize,
+    pub polish: PolishReport,
+    /// The free Steiner points after Ruppert and their radii (lower ends).
+    pub ruppert_free: Vec<u32>,
     pub rho_before: Vec<f64>,
+    /// The free Steiner points of the result and their radii (lower ends).
+    pub vertices: Vec<u32>,
     pub rho_after: Vec<f64>,
-    /// The moved points and where Ruppert had put them.
-    pub moved_from: Vec<(u32, Point)>,
+    /// Nodes off the boundary whose ρ is certainly 0 at the end, and why.
+    pub zero: Vec<(u32, &'static str)>,
 }
 
 /// [min, median, mean] of some radii (display); zeros when empty.
@@ -51,92 +131,268 @@ pub fn summary(v: &[f64]) -> [f64; 3] {
     ]
 }
 
-/// Whether the triangles around v, with v at q, keep the bounds.
-fn star_keeps_bounds(
-    t: &Triangulation,
-    v: u32,
-    q: &Point,
-    bound: &AngleBound,
-    twice_max: Option<&Rational>,
-) -> bool {
-    let pt = |u: u32| {
-        if u == v {
-            q.clone()
-        } else {
-            t.points().point(u)
-        }
-    };
-    t.faces_around(v)
-        .into_iter()
-        .filter(|&f| t.in_domain(f))
-        .all(|f| {
-            let p = t.face_vertices(f).map(pt);
-            !bound.skinny([&p[0], &p[1], &p[2]])
-                && twice_max.is_none_or(|m| orient_rational(&p[0], &p[1], &p[2]) <= *m)
-        })
+/// Whether v is off the boundary: a vertex on no segment and not on the hull.
+pub fn off_boundary(t: &Triangulation, v: u32) -> bool {
+    t.is_vertex(v) && {
+        let nb = t.neighbours(v);
+        !nb.contains(&GHOST) && nb.iter().all(|&w| !t.is_constrained_pair(v, w))
+    }
 }
 
-/// Whether v is a free point: not on a constrained edge, not on the hull.
-fn free(t: &Triangulation, v: u32) -> bool {
-    let nb = t.neighbours(v);
-    !nb.contains(&GHOST) && nb.iter().all(|&w| !t.is_constrained_pair(v, w))
-}
-
-fn radii(t: &Triangulation, vs: &[u32]) -> Vec<f64> {
-    vs.iter()
-        .map(|&v| {
-            stability_radius_of(t, v)
-                .map(|r| r.0.to_f64_pair()[0])
-                .unwrap_or(0.0)
-        })
+/// The free Steiner points: Steiner points off the boundary.
+fn free_steiner(r: &RuppertResult) -> Vec<u32> {
+    let t = &r.triangulation;
+    (r.input_points as u32..t.num_points() as u32)
+        .filter(|&v| off_boundary(t, v))
         .collect()
 }
 
-/// Ruppert, then the relocation pass.
+fn lower_radii(t: &Triangulation, vs: &[u32]) -> Vec<f64> {
+    let radii = stability_radii(t);
+    vs.iter()
+        .map(|&v| radii.of(v).map(|r| r.0[0]).unwrap_or(0.0))
+        .collect()
+}
+
+/// The mesh the result carries, rebuilt from its triangulation (after
+/// moves and flips).
+fn refresh(r: &mut RuppertResult) {
+    let t = &r.triangulation;
+    r.mesh = Mesh {
+        points: (0..t.num_points() as u32).map(|v| t.points().point(v)).collect(),
+        triangles: t.domain_faces().into_iter().map(|f| t.face_vertices(f)).collect(),
+    };
+}
+
+/// Ruppert, then `sweeps` sweeps of `smoother` over the free Steiner
+/// points (the baseline smoothers: the bounds are not enforced, and the
+/// triangles that break them afterwards are counted in `below_bound`,
+/// decided exactly).
+pub fn smooth_refine(
+    points: Vec<Point>,
+    segments: &[(u32, u32)],
+    holes: &[Point],
+    opts: RuppertOptions,
+    smoother: Smoother,
+    sweeps: usize,
+    mut progress: impl FnMut(&str, usize, usize),
+) -> Result<(RuppertResult, SmoothReport), String> {
+    let bounds = Bounds::new(opts.bound.clone(), opts.max_area.as_ref());
+    let mut r = ruppert(points, segments, holes, opts, |s, n| progress("ruppert", s, n))?;
+    let free = free_steiner(&r);
+    jitter(&mut r.triangulation, &free, JITTER, JITTER_SEED);
+    let rep = smooth(&mut r.triangulation, &free, smoother, sweeps, None, |k, n| {
+        progress(smoother.name(), k, n)
+    });
+    refresh(&mut r);
+    let t = &r.triangulation;
+    let broken = r
+        .mesh
+        .triangles
+        .iter()
+        .filter(|&&tri| bounds.broken(t, tri))
+        .count();
+    r.below_bound = broken;
+    r.below_bound_reasons = BTreeMap::new();
+    if broken > 0 {
+        r.below_bound_reasons
+            .insert("moved by smoothing (no refinement after it)", broken);
+    }
+    Ok((r, rep))
+}
+
+/// The stable refinement (see the module's documentation).
 pub fn stable_refine(
     points: Vec<Point>,
     segments: &[(u32, u32)],
     holes: &[Point],
     opts: RuppertOptions,
-    method: Method,
-    mut progress: impl FnMut(usize, usize),
+    so: StableOptions,
+    mut progress: impl FnMut(&str, usize, usize),
 ) -> Result<(RuppertResult, StableReport), String> {
-    let bound = opts.bound.clone();
-    let twice_max = opts.max_area.as_ref().map(|m| Rational::from(m * 2u32));
-    let mut r = ruppert(points, segments, holes, opts, |_, _| {})?;
-    let t = &mut r.triangulation;
-    let steiner: Vec<u32> = (r.input_points as u32..t.num_points() as u32)
-        .filter(|&v| t.is_vertex(v) && free(t, v))
-        .collect();
+    let bounds = Bounds::new(opts.bound.clone(), opts.max_area.as_ref());
+    let mut r = ruppert(points, segments, holes, opts.clone(), |s, n| {
+        progress("ruppert", s, n)
+    })?;
     let mut rep = StableReport {
-        candidates: steiner.len(),
-        vertices: steiner.clone(),
-        rho_before: radii(t, &steiner),
+        ruppert_vertices: r.mesh.vertex_count(),
+        ruppert_free: free_steiner(&r),
         ..Default::default()
     };
-    let ropts = Options::default();
-    for (k, &v) in steiner.iter().enumerate() {
-        if k % 256 == 0 {
-            progress(k, steiner.len());
-        }
-        let Some(rel) = relocate(t, v, method, &ropts) else {
-            continue;
-        };
-        let (Some(q), true) = (rel.target, rel.improves) else {
-            continue;
-        };
-        if !star_keeps_bounds(t, v, &q, &bound, twice_max.as_ref()) {
-            rep.refused_quality += 1;
-            continue;
-        }
-        rep.moved_from.push((v, t.points().point(v)));
-        t.move_point(v, q).map_err(|e| e.to_string())?;
-        rep.moved += 1;
-    }
-    rep.rho_after = radii(t, &steiner);
-    // The mesh's points changed: refresh the copy the result carries.
-    for &v in &steiner {
-        r.mesh.points[v as usize] = r.triangulation.points().point(v);
-    }
+    rep.rho_before = lower_radii(&r.triangulation, &rep.ruppert_free);
+    // Stage 2: free smoothing.
+    let free = rep.ruppert_free.clone();
+    jitter(&mut r.triangulation, &free, JITTER, JITTER_SEED);
+    rep.smoothing = smooth(&mut r.triangulation, &free, so.smoother, so.sweeps, None, |k, n| {
+        progress(so.smoother.name(), k, n)
+    });
+    // Stage 3: repair.
+    let before = r.steiner_points;
+    r = resume(r, opts.clone(), |s, n| progress("repair", s, n))?;
+    // Stage 4: bounded smoothing, then Ruppert's loop on the final points.
+    let free = free_steiner(&r);
+    rep.bounded = smooth(
+        &mut r.triangulation,
+        &free,
+        so.smoother,
+        so.bounded_sweeps,
+        Some(&bounds),
+        |k, n| progress("bounded smoothing", k, n),
+    );
+    r = resume(r, opts, |s, n| progress("repair", s, n))?;
+    rep.repair_points = r.steiner_points - before;
+    // Stage 5: polish.
+    let free = free_steiner(&r);
+    rep.polish = polish(&mut r.triangulation, &free, &bounds, so, |k, n| {
+        progress("polish", k, n)
+    });
+    refresh(&mut r);
+    rep.vertices = free_steiner(&r);
+    rep.rho_after = lower_radii(&r.triangulation, &rep.vertices);
+    rep.zero = zero_radius_nodes(&r);
     Ok((r, rep))
+}
+
+/// Nodes off the boundary whose stability radius is certainly 0 (the upper
+/// end of its enclosure is 0), with the reason no stage moved them.
+fn zero_radius_nodes(r: &RuppertResult) -> Vec<(u32, &'static str)> {
+    let t = &r.triangulation;
+    let radii = stability_radii(t);
+    (0..t.num_points() as u32)
+        .filter(|&v| off_boundary(t, v))
+        .filter(|&v| radii.of(v).is_some_and(|([_, hi], _)| hi == 0.0))
+        .map(|v| {
+            let why = if (v as usize) < r.input_points {
+                "an input point (never moved)"
+            } else if !t.points().is_f64(v) {
+                "an exact Steiner point (--exact; not moved)"
+            } else {
+                "no move kept the bounds"
+            };
+            (v, why)
+        })
+        .collect()
+}
+
+/// Certified bounds on ρ/ℓ at node v: ρ's enclosure over ℓ computed in
+/// f64 (every operation within a relative 2⁻⁵² of its exact value, so the
+/// factors 1 ± 2⁻⁴⁸ cover the differences, the squares, the square root
+/// and the quotient).
+fn scaled_radius(t: &Triangulation, v: u32) -> Option<[f64; 2]> {
+    let ([lo, hi], _) = stability_radius_bounds(t, v)?;
+    let l = shortest_edge(t, v, &t.neighbours(v));
+    if !(l > 0.0 && l.is_finite()) {
+        return None;
+    }
+    const M: f64 = 1.0 / (1u64 << 48) as f64;
+    Some([lo / l * (1.0 - M), hi / l * (1.0 + M)])
+}
+
+/// The nodes whose constraints involve v: v, its link and the far vertex
+/// across each limit edge; only those off the boundary.
+fn touched_by(t: &Triangulation, v: u32) -> Vec<u32> {
+    let link = t.neighbours(v);
+    let mut out = vec![v];
+    let k = link.len();
+    for j in 0..k {
+        out.push(link[j]);
+        if let Some(w) = t.apex(link[(j + 1) % k], link[j]) {
+            out.push(w);
+        }
+    }
+    out.sort_unstable();
+    out.dedup();
+    out.retain(|&u| u != GHOST && off_boundary(t, u));
+    out
+}
+
+/// The smallest certified ρ/ℓ over `nodes`: [min of lower ends, min of
+/// upper ends]; `None` if one cannot be bounded.
+fn local_minimum(t: &Triangulation, nodes: &[u32]) -> Option<[f64; 2]> {
+    let mut m = [f64::INFINITY; 2];
+    for &u in nodes {
+        let [lo, hi] = scaled_radius(t, u)?;
+        m = [m[0].min(lo), m[1].min(hi)];
+    }
+    Some(m)
+}
+
+/// Whether the triangles around v, with v at q, keep the bounds (exact).
+fn star_keeps_bounds(t: &Triangulation, v: u32, q: &Point, bound: &AngleBound, twice_max: Option<&Rational>) -> bool {
+    use crate::geom::predicates::orient_rational;
+    let pt = |u: u32| if u == v { q.clone() } else { t.points().point(u) };
+    t.faces_around(v)
+        .into_iter()
+        .filter(|&f| t.in_domain(f))
+        .all(|f| {
+            let p = t.face_vertices(f).map(pt);
+            let skinny = (0..3).any(|k| {
+                let (w, x, y) = (
+                    t.face_vertices(f)[k],
+                    t.face_vertices(f)[(k + 1) % 3],
+                    t.face_vertices(f)[(k + 2) % 3],
+                );
+                !(t.is_constrained_pair(w, x) && t.is_constrained_pair(w, y))
+                    && bound.angle_below(&p[k], &p[(k + 1) % 3], &p[(k + 2) % 3])
+            });
+            !skinny && twice_max.is_none_or(|m| orient_rational(&p[0], &p[1], &p[2]) <= *m)
+        })
+}
+
+/// Stage 5: rounds of certified relocations of the nodes of least ρ/ℓ
+/// (see the module's documentation). `free` are the movable nodes.
+pub fn polish(
+    t: &mut Triangulation,
+    free: &[u32],
+    bounds: &Bounds,
+    so: StableOptions,
+    mut progress: impl FnMut(usize, usize),
+) -> PolishReport {
+    let mut rep = PolishReport::default();
+    let twice_max = bounds.twice_max_exact();
+    let ropts = Options::default();
+    for round in 0..so.polish_rounds {
+        let radii = stability_radii(t);
+        let mut order: Vec<(f64, u32)> = free
+            .iter()
+            .filter(|&&v| t.points().is_f64(v))
+            .filter_map(|&v| {
+                let l = shortest_edge(t, v, &t.neighbours(v));
+                radii.of(v).map(|([lo, _], _)| (lo / l, v))
+            })
+            .collect();
+        order.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let take = ((order.len() as f64 * so.polish_share).ceil() as usize).min(order.len());
+        for &(_, v) in &order[..take] {
+            rep.tried += 1;
+            let Some(rel) = relocate(t, v, so.relocate, &ropts) else {
+                continue;
+            };
+            let (Some(q), true) = (rel.target, rel.improves) else {
+                continue;
+            };
+            if !star_keeps_bounds(t, v, &q, &bounds.angle, twice_max) {
+                rep.refused_quality += 1;
+                continue;
+            }
+            let nodes = touched_by(t, v);
+            let Some(before) = local_minimum(t, &nodes) else {
+                continue;
+            };
+            let old = t.points().point(v);
+            if t.move_point(v, q).is_err() {
+                continue;
+            }
+            match local_minimum(t, &nodes) {
+                Some(after) if after[0] > before[1] => rep.moved += 1,
+                _ => {
+                    rep.refused_neighbours += 1;
+                    t.move_point(v, old).expect("the old position was a point");
+                }
+            }
+        }
+        rep.rounds = round + 1;
+        progress(round + 1, so.polish_rounds);
+    }
+    rep
 }

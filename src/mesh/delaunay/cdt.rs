@@ -460,8 +460,10 @@ impl Triangulation {
 
     /// Lawson's flips from the given edges until every non-constrained edge
     /// reached is locally Delaunay (the flipped quadrilateral's other four
-    /// edges are checked in turn).
-    fn restore_delaunay(&mut self, mut stack: Vec<(u32, u32)>) {
+    /// edges are checked in turn). Returns the face slots that flips
+    /// rewrote (each flip's two, repeats possible).
+    fn restore_delaunay(&mut self, mut stack: Vec<(u32, u32)>) -> Vec<u32> {
+        let mut flipped = Vec::new();
         while let Some((u, v)) = stack.pop() {
             let Some(e) = self.half_edge(u, v) else {
                 continue;
@@ -475,9 +477,55 @@ impl Triangulation {
             if far == GHOST || c == GHOST || !self.in_conflict(face(e), far) {
                 continue;
             }
+            flipped.extend([face(e), face(self.dcel.twin(e))]);
             self.dcel.flip(e);
             stack.extend([(u, far), (far, v), (v, c), (c, u)]);
         }
+        flipped
+    }
+
+    /// Moves the free vertex v (not on the hull, on no constrained edge,
+    /// an f64 point) to the f64 point q, when every triangle around v stays
+    /// positively oriented with v at q (q strictly inside the star's
+    /// kernel, decided exactly); then Lawson's flips from the star's edges
+    /// restore the constrained Delaunay property (Lawson's algorithm ends
+    /// on the constrained Delaunay triangulation from any triangulation;
+    /// flips never cross a constrained edge, so the domain is kept).
+    /// Returns the faces around v and the faces the flips rewrote, or
+    /// `None` (nothing changed) when v is not such a vertex or q is not in
+    /// the kernel.
+    pub fn relocate_free_vertex(&mut self, v: u32, q: [f64; 2]) -> Option<Vec<u32>> {
+        if !self.is_vertex(v) || !self.points.is_f64(v) || !q[0].is_finite() || !q[1].is_finite()
+        {
+            return None;
+        }
+        let link = self.neighbours(v);
+        if link.contains(&GHOST) || link.iter().any(|&w| self.is_constrained_pair(v, w)) {
+            return None;
+        }
+        if self.copies_of(v).next().is_some() {
+            return None; // duplicates would stay behind
+        }
+        let old = self.points.approx(v);
+        self.points.set_f64(v, q[0], q[1]).ok()?;
+        let k = link.len();
+        let oriented = (0..k).all(|j| {
+            self.points.orient(v, link[j], link[(j + 1) % k]) == Sign::Positive
+        });
+        if !oriented {
+            self.points
+                .set_f64(v, old[0], old[1])
+                .expect("the old position is finite");
+            return None;
+        }
+        let mut edges: Vec<(u32, u32)> = Vec::with_capacity(2 * k);
+        for j in 0..k {
+            edges.push((link[j], link[(j + 1) % k]));
+            edges.push((v, link[j]));
+        }
+        let mut touched = self.restore_delaunay(edges);
+        touched.extend(self.faces_around(v));
+        Some(touched)
     }
 
     /// Whether pushed point v lies in the closed face f (exact orientations).

@@ -1,0 +1,394 @@
+//! `sadr study refinement`: how stable the meshes of each refinement
+//! method are, on the same domains and bounds.
+//!
+//! Per domain, area bound and method: vertices, triangles, the smallest
+//! angle, the largest area over the bound, the time, and ρ/ℓ (the
+//! stability radius over the shortest edge, `refine::measure`) of the
+//! nodes off the boundary and, separately, on it: minimum, 1 %, 5 %,
+//! median and the share at ρ = 0 (certified). Methods: sadr's `ruppert`,
+//! `lloyd`, `odt` and `stable`, and, when CGAL is installed, CGAL Mesh_2
+//! without and with 100 Lloyd iterations (`tests/cgal/mesh_lloyd.cpp`,
+//! built on demand into the cache). `--svg DIR` draws a histogram of
+//! log₁₀(ρ/ℓ) per domain and bound.
+
+use super::CliError;
+use crate::geom::Point;
+use crate::io::output::OutputSet;
+use crate::io::svg_histogram::{histogram_svg, Series};
+use crate::refine::iterative::Steiner;
+use crate::refine::measure::{boundary_flags, mesh_stability, Spread};
+use crate::refine::quality::{angles_deg, area};
+use crate::refine::ruppert::{ruppert, RuppertOptions};
+use crate::refine::smooth::Smoother;
+use crate::refine::stable::{smooth_refine, stable_refine, StableOptions};
+use crate::refine::AngleBound;
+use clap::{Args as ClapArgs, ValueEnum};
+use serde_json::json;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum MethodArg {
+    Ruppert,
+    Lloyd,
+    Odt,
+    Stable,
+    /// CGAL Mesh_2 (edge bound √(2A), shape bound 0.125).
+    Cgal,
+    /// CGAL Mesh_2, then 100 Lloyd iterations (lloyd_optimize_mesh_2).
+    CgalLloyd,
+}
+
+impl MethodArg {
+    fn name(self) -> &'static str {
+        match self {
+            MethodArg::Ruppert => "sadr ruppert",
+            MethodArg::Lloyd => "sadr lloyd",
+            MethodArg::Odt => "sadr odt",
+            MethodArg::Stable => "sadr stable",
+            MethodArg::Cgal => "CGAL Mesh_2",
+            MethodArg::CgalLloyd => "CGAL Mesh_2 + Lloyd",
+        }
+    }
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct RefinementArgs {
+    /// Triangle .poly domains.
+    #[arg(required = true)]
+    pub domains: Vec<String>,
+    /// Area bounds (comma-separated).
+    #[arg(long, value_delimiter = ',', default_value = "1e-3,1e-4")]
+    pub max_area: Vec<f64>,
+    #[arg(long, default_value_t = 30.0)]
+    pub min_angle: f64,
+    /// Methods (comma-separated); the CGAL ones are skipped, with a note, where CGAL is not installed.
+    #[arg(
+        long,
+        value_enum,
+        value_delimiter = ',',
+        default_value = "ruppert,lloyd,odt,stable,cgal,cgal-lloyd"
+    )]
+    pub methods: Vec<MethodArg>,
+    /// Smoothing sweeps of sadr lloyd/odt and Lloyd iterations of CGAL.
+    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    pub iterations: u32,
+    /// Write one histogram of log10(ρ/ℓ) per domain and bound into DIR.
+    #[arg(long, value_name = "DIR")]
+    pub svg: Option<String>,
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// One method on one domain and bound.
+struct Row {
+    domain: String,
+    max_area: f64,
+    method: MethodArg,
+    vertices: usize,
+    triangles: usize,
+    min_angle: f64,
+    /// Largest triangle area over the bound.
+    area_ratio: f64,
+    seconds: f64,
+    interior: Spread,
+    boundary: Spread,
+    values: Vec<f64>,
+}
+
+/// A finished mesh: all points, the domain's triangles, boundary flags.
+struct Meshed {
+    points: Vec<Point>,
+    triangles: Vec<[u32; 3]>,
+    on_boundary: Vec<bool>,
+    seconds: f64,
+}
+
+pub fn run(a: RefinementArgs) -> Result<(), CliError> {
+    let bound = AngleBound::new(a.min_angle).ok_or_else(|| {
+        CliError::new(format!("--min-angle must be in (0, 90) degrees, got {}", a.min_angle))
+    })?;
+    if let Some(&m) = a.max_area.iter().find(|m| !(m.is_finite() && **m > 0.0)) {
+        return Err(CliError::new(format!("--max-area must be positive, got {m}")));
+    }
+    let cgal_wanted = a.methods.iter().any(|m| matches!(m, MethodArg::Cgal | MethodArg::CgalLloyd));
+    let cgal = if cgal_wanted { cgal_program() } else { Err(String::new()) };
+    if let (true, Err(why)) = (cgal_wanted, &cgal) {
+        eprintln!("sadr: note: the CGAL methods are skipped: {why}");
+    }
+    let mut rows = Vec::new();
+    for domain in &a.domains {
+        let pslg = crate::io::triangle::read_poly(domain)?;
+        for &area_bound in &a.max_area {
+            let max_area = rug::Rational::from_f64(area_bound)
+                .ok_or_else(|| CliError::new("--max-area must be finite"))?;
+            let opts = RuppertOptions {
+                bound: bound.clone(),
+                max_area: Some(max_area),
+                mode: Steiner::Rounded,
+                budget: 50_000_000,
+                convex_hull: false,
+                chew: false,
+            };
+            for &method in &a.methods {
+                eprintln!("study refinement: {domain}, area {area_bound:e}, {}", method.name());
+                let meshed = match method {
+                    MethodArg::Cgal | MethodArg::CgalLloyd => match &cgal {
+                        Ok(bin) => {
+                            let it = if method == MethodArg::Cgal { 0 } else { a.iterations };
+                            run_cgal(bin, Path::new(domain), area_bound, it)?
+                        }
+                        Err(_) => continue,
+                    },
+                    _ => run_sadr(method, &pslg, opts.clone(), a.iterations as usize)?,
+                };
+                rows.push(measure(domain, area_bound, method, meshed)?);
+            }
+        }
+    }
+    let mut out = OutputSet::new();
+    if let Some(dir) = &a.svg {
+        std::fs::create_dir_all(dir).map_err(|e| CliError::new(format!("cannot create {dir}: {e}")))?;
+        let mut k = 0;
+        while k < rows.len() {
+            let same = rows[k..]
+                .iter()
+                .take_while(|r| r.domain == rows[k].domain && r.max_area == rows[k].max_area)
+                .count();
+            let group = &rows[k..k + same];
+            let logs: Vec<Vec<f64>> = group
+                .iter()
+                .map(|r| r.values.iter().map(|&v| v.max(1e-300).log10()).collect())
+                .collect();
+            let series: Vec<Series> = group
+                .iter()
+                .zip(&logs)
+                .map(|(r, l)| Series {
+                    name: r.method.name(),
+                    values: l,
+                })
+                .collect();
+            let stem = Path::new(&group[0].domain)
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "domain".into());
+            let title = format!(
+                "{stem}, area ≤ {:e}, {}°: nodes off the boundary",
+                group[0].max_area, a.min_angle
+            );
+            out.add(
+                PathBuf::from(dir).join(format!("{stem}-{:e}.svg", group[0].max_area)),
+                histogram_svg(&title, "log10(ρ/ℓ)  (ρ = 0 drawn at the left end)", &series, -6.0, 0.0, 48),
+            );
+            k += same;
+        }
+    }
+    if a.json {
+        let spread = |s: &Spread| json!({"nodes": s.nodes, "rho_zero": s.zero, "rho_zero_share": s.zero_share(), "min": s.min, "p1": s.p1, "p5": s.p5, "median": s.median});
+        let v: Vec<_> = rows
+            .iter()
+            .map(|r| {
+                json!({"domain": r.domain, "max_area": r.max_area, "min_angle_bound": a.min_angle, "method": r.method.name(),
+                    "vertices": r.vertices, "triangles": r.triangles, "min_angle_deg": r.min_angle,
+                    "max_area_ratio": r.area_ratio, "seconds": r.seconds,
+                    "rho_over_l_interior": spread(&r.interior), "rho_over_l_boundary": spread(&r.boundary)})
+            })
+            .collect();
+        println!("{}", serde_json::Value::Array(v));
+    } else {
+        print!("{}", markdown(&rows, a.min_angle));
+    }
+    out.commit()?;
+    Ok(())
+}
+
+fn run_sadr(
+    method: MethodArg,
+    pslg: &crate::io::triangle::Pslg,
+    opts: RuppertOptions,
+    sweeps: usize,
+) -> Result<Meshed, CliError> {
+    let (p, s, h) = (pslg.points.clone(), &pslg.segments[..], &pslg.holes[..]);
+    let quiet = |_: &str, _: usize, _: usize| {};
+    let start = Instant::now();
+    let r = match method {
+        MethodArg::Ruppert => ruppert(p, s, h, opts, |_, _| {}),
+        MethodArg::Lloyd => smooth_refine(p, s, h, opts, Smoother::Lloyd, sweeps, quiet).map(|r| r.0),
+        MethodArg::Odt => smooth_refine(p, s, h, opts, Smoother::Odt, sweeps, quiet).map(|r| r.0),
+        _ => stable_refine(p, s, h, opts, StableOptions::default(), quiet).map(|r| r.0),
+    }
+    .map_err(CliError::new)?;
+    let seconds = start.elapsed().as_secs_f64();
+    Ok(Meshed {
+        on_boundary: boundary_flags(&r.triangulation),
+        points: r.mesh.points,
+        triangles: r.mesh.triangles,
+        seconds,
+    })
+}
+
+fn measure(domain: &str, max_area: f64, method: MethodArg, m: Meshed) -> Result<Row, CliError> {
+    // Only the vertices the triangles use (Chew's deleted points are gone).
+    let mut used = vec![false; m.points.len()];
+    for t in &m.triangles {
+        for &v in t {
+            used[v as usize] = true;
+        }
+    }
+    let keep: Vec<usize> = (0..m.points.len()).filter(|&i| used[i]).collect();
+    let points: Vec<Point> = keep.iter().map(|&i| m.points[i].clone()).collect();
+    let flags: Vec<bool> = keep.iter().map(|&i| m.on_boundary[i]).collect();
+    let st = mesh_stability(&points, &flags).map_err(CliError::new)?;
+    let approx: Vec<[f64; 2]> = m.points.iter().map(|p| p.approx()).collect();
+    let (mut min_angle, mut largest) = (180.0f64, 0.0f64);
+    for t in &m.triangles {
+        let c = t.map(|v| approx[v as usize]);
+        min_angle = min_angle.min(angles_deg(c).into_iter().fold(180.0, f64::min));
+        largest = largest.max(area(c));
+    }
+    Ok(Row {
+        domain: domain.to_string(),
+        max_area,
+        method,
+        vertices: points.len(),
+        triangles: m.triangles.len(),
+        min_angle,
+        area_ratio: largest / max_area,
+        seconds: m.seconds,
+        interior: st.interior,
+        boundary: st.boundary,
+        values: st.interior_values.into_iter().map(|x| x.1).collect(),
+    })
+}
+
+fn markdown(rows: &[Row], min_angle: f64) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "Minimum angle {min_angle}°; ρ/ℓ of the nodes off the boundary (and on it).\n");
+    let _ = writeln!(s, "| domain | max area | method | vertices | triangles | min angle | max area / bound | time s | ρ = 0 | ρ/ℓ min | 1 % | 5 % | median | boundary: ρ = 0 | median |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for r in rows {
+        let name = Path::new(&r.domain)
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let _ = writeln!(
+            s,
+            "| {name} | {:e} | {} | {} | {} | {:.2}° | {:.3} | {:.2} | {:.1} % | {:.2e} | {:.4} | {:.4} | {:.3} | {:.1} % | {:.3} |",
+            r.max_area,
+            r.method.name(),
+            r.vertices,
+            r.triangles,
+            r.min_angle,
+            r.area_ratio,
+            r.seconds,
+            100.0 * r.interior.zero_share(),
+            r.interior.min,
+            r.interior.p1,
+            r.interior.p5,
+            r.interior.median,
+            100.0 * r.boundary.zero_share(),
+            r.boundary.median
+        );
+    }
+    s
+}
+
+/// The CGAL program's source, compiled into the cache on first use.
+const CGAL_SOURCE: &str = include_str!("../../tests/cgal/mesh_lloyd.cpp");
+
+/// The CGAL Mesh_2 + Lloyd program, built with g++ into
+/// `$XDG_CACHE_HOME/sadr` (or `~/.cache/sadr`, else the temporary
+/// directory) under a name carrying a hash of its source.
+fn cgal_program() -> Result<PathBuf, String> {
+    if !Path::new("/usr/include/CGAL/lloyd_optimize_mesh_2.h").exists() {
+        return Err("CGAL's headers are not installed (Debian: libcgal-dev; `make deps-cgal`)".into());
+    }
+    let base = std::env::var_os("XDG_CACHE_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache")))
+        .unwrap_or_else(std::env::temp_dir)
+        .join("sadr");
+    let hash = CGAL_SOURCE
+        .bytes()
+        .fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3));
+    let bin = base.join(format!("cgal-mesh-lloyd-{hash:016x}"));
+    if bin.exists() {
+        return Ok(bin);
+    }
+    std::fs::create_dir_all(&base).map_err(|e| format!("{}: {e}", base.display()))?;
+    let src = base.join(format!("mesh_lloyd-{hash:016x}.cpp"));
+    std::fs::write(&src, CGAL_SOURCE).map_err(|e| format!("{}: {e}", src.display()))?;
+    let tmp = bin.with_extension(format!("building{}", std::process::id()));
+    eprintln!("study refinement: building the CGAL program (about 20 s, once)");
+    let status = std::process::Command::new("g++")
+        .args(["-O2", "-std=c++17"])
+        .arg(&src)
+        .arg("-o")
+        .arg(&tmp)
+        .args(["-lgmp", "-lmpfr"])
+        .status()
+        .map_err(|e| format!("g++ could not be run: {e}"))?;
+    if !status.success() {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(format!("g++ failed on {}", src.display()));
+    }
+    std::fs::rename(&tmp, &bin).map_err(|e| format!("{}: {e}", bin.display()))?;
+    Ok(bin)
+}
+
+/// Runs the CGAL program; its exact vertices, domain triangles and the
+/// vertices on constraints.
+fn run_cgal(bin: &Path, domain: &Path, area: f64, iterations: u32) -> Result<Meshed, CliError> {
+    let out = std::process::Command::new(bin)
+        .arg(domain)
+        .arg(format!("{area:e}"))
+        .arg(iterations.to_string())
+        .output()
+        .map_err(|e| CliError::new(format!("running {}: {e}", bin.display())))?;
+    if !out.status.success() {
+        return Err(CliError::new(format!(
+            "CGAL on {}: {}",
+            domain.display(),
+            String::from_utf8_lossy(&out.stderr).trim()
+        )));
+    }
+    let bad = || CliError::new(format!("CGAL on {}: malformed output", domain.display()));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).map_err(|_| bad())?;
+    let q = |x: &serde_json::Value| -> Option<rug::Rational> { crate::exact::parse_rational(x.as_str()?).ok() };
+    let points = v["vertices"]
+        .as_array()
+        .ok_or_else(bad)?
+        .iter()
+        .map(|p| Some(Point::new(q(&p[0])?, q(&p[1])?)))
+        .collect::<Option<Vec<Point>>>()
+        .ok_or_else(bad)?;
+    let on_boundary = v["on_constraint"]
+        .as_array()
+        .ok_or_else(bad)?
+        .iter()
+        .map(|b| b.as_bool())
+        .collect::<Option<Vec<bool>>>()
+        .ok_or_else(bad)?;
+    let n = points.len() as u64;
+    let triangles = v["triangles"]
+        .as_array()
+        .ok_or_else(bad)?
+        .iter()
+        .map(|t| {
+            let i = |k: usize| t[k].as_u64().filter(|&x| x < n).map(|x| x as u32);
+            Some([i(0)?, i(1)?, i(2)?])
+        })
+        .collect::<Option<Vec<[u32; 3]>>>()
+        .ok_or_else(bad)?;
+    if on_boundary.len() != points.len() {
+        return Err(bad());
+    }
+    let seconds = v["seconds_mesh"].as_f64().unwrap_or(0.0) + v["seconds_lloyd"].as_f64().unwrap_or(0.0);
+    Ok(Meshed {
+        points,
+        triangles,
+        on_boundary,
+        seconds,
+    })
+}

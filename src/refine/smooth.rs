@@ -1,0 +1,346 @@
+//! Smoothing of a refined mesh: Lloyd's centroidal Voronoi iteration and
+//! Chen's optimal Delaunay triangulation (ODT), on the constrained
+//! Delaunay triangulation, with exact predicates throughout.
+//!
+//! One sweep visits the movable vertices in turn (Gauss–Seidel: each sees
+//! the positions the earlier ones left) and moves each to its target:
+//!
+//! - **Lloyd**: the centroid of its Voronoi cell. For a vertex P of a
+//!   Delaunay triangulation with link x_0..x_{k-1} (counter-clockwise) the
+//!   cell is the polygon of the circumcentres c_j of (P, x_j, x_{j+1}), in
+//!   that order. Where a limit edge x_j x_{j+1} is a segment, the cell is
+//!   clipped by the segment's line (the domain's side, P's), as CGAL's
+//!   `lloyd_optimize_mesh_2` clips cells by the domain. Its centroid by
+//!   the shoelace formula, relative to P.
+//! - **ODT** (Chen 2004): the mean of the circumcentres weighted by the
+//!   triangles' areas, Σ|t_j| c_j / Σ|t_j|, the minimiser of the
+//!   interpolation error of |x|² over the star.
+//!
+//! Targets are f64 points: floats choose where to go, never whether the
+//! mesh is valid. The move itself (`Triangulation::relocate_free_vertex`)
+//! is taken only when every triangle of the star stays positively
+//! oriented (exact orientations; otherwise the step is halved, three
+//! times at most), then Lawson's flips (exact incircle tests, never across
+//! a segment) restore the constrained Delaunay triangulation. With bounds,
+//! a move is taken only when every triangle of the moved star keeps the
+//! angle bound (exact) and the area bound; a flip never lowers the
+//! smallest angle of the two triangles it replaces, so the angle bound
+//! holds after the flips too. Areas after flips, and everything Ruppert's
+//! checks cover, are re-decided by the caller's final Ruppert pass
+//! (`ruppert::resume`).
+
+use super::quality::AngleBound;
+use crate::exact::{to_f64_nearest, Ef, Sign};
+use crate::geom::approx::circumcentre;
+use crate::geom::predicates::orient_rational;
+use crate::mesh::Triangulation;
+use rug::Rational;
+
+/// Which target a vertex moves to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Smoother {
+    /// The centroid of the vertex's Voronoi cell (clipped by segments).
+    Lloyd,
+    /// The area-weighted mean of the circumcentres of its triangles.
+    Odt,
+}
+
+impl Smoother {
+    pub fn name(self) -> &'static str {
+        match self {
+            Smoother::Lloyd => "lloyd",
+            Smoother::Odt => "odt",
+        }
+    }
+}
+
+/// The quality bounds a move must keep: a minimum angle (exact) and
+/// optionally a maximum area.
+#[derive(Clone, Debug)]
+pub struct Bounds {
+    pub angle: AngleBound,
+    /// Twice the area bound, exactly and as an f64 enclosure.
+    twice_max: Option<(Rational, Ef)>,
+}
+
+impl Bounds {
+    pub fn new(angle: AngleBound, max_area: Option<&Rational>) -> Bounds {
+        let twice_max = max_area.map(|m| {
+            let t = Rational::from(m * 2u32);
+            let f = Ef::rounded(to_f64_nearest(&t));
+            (t, f)
+        });
+        Bounds { angle, twice_max }
+    }
+
+    /// Twice the area bound, exactly.
+    pub fn twice_max_exact(&self) -> Option<&Rational> {
+        self.twice_max.as_ref().map(|(m, _)| m)
+    }
+
+    /// Whether triangle `tri` (counter-clockwise) of `t` breaks the bounds:
+    /// an angle below the bound that does not lie between two segments (a
+    /// small input angle, which no move can mend), or twice its area above
+    /// twice the bound. The filter decides first, rationals when it cannot.
+    pub fn broken(&self, t: &Triangulation, tri: [u32; 3]) -> bool {
+        let pts = t.points();
+        if let Some((m, mf)) = &self.twice_max {
+            let [a, b, c] = tri.map(|v| pts.ef(v));
+            let cross = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+            let large = match (cross - *mf).sign() {
+                Some(s) => s == Sign::Positive,
+                None => {
+                    let p = tri.map(|v| pts.point(v));
+                    orient_rational(&p[0], &p[1], &p[2]) > *m
+                }
+            };
+            if large {
+                return true;
+            }
+        }
+        (0..3).any(|k| {
+            let (w, x, y) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
+            if t.is_constrained_pair(w, x) && t.is_constrained_pair(w, y) {
+                return false;
+            }
+            self.angle
+                .angle_below_filtered(pts.ef(w), pts.ef(x), pts.ef(y))
+                .unwrap_or_else(|| {
+                    self.angle
+                        .angle_below_exact(&pts.point(w), &pts.point(x), &pts.point(y))
+                })
+        })
+    }
+}
+
+/// What a smoothing run did.
+#[derive(Clone, Debug, Default)]
+pub struct SmoothReport {
+    pub sweeps: usize,
+    /// Moves taken, over all sweeps.
+    pub moved: usize,
+    /// Targets refused because no step towards them kept the star valid.
+    pub outside_kernel: usize,
+    /// Targets refused because a triangle would break the bounds.
+    pub refused_bounds: usize,
+    /// The largest step of the last sweep, relative to the vertex's
+    /// shortest edge (display: how far from converged).
+    pub last_step: f64,
+}
+
+/// The target of vertex v (with its counter-clockwise link), as an offset
+/// from v's position; `None` when a circumcentre cannot be formed.
+pub fn target_offset(t: &Triangulation, v: u32, link: &[u32], smoother: Smoother) -> Option<[f64; 2]> {
+    let pts = t.points();
+    let p = pts.approx(v);
+    let rel = |u: u32| {
+        let a = pts.approx(u);
+        [a[0] - p[0], a[1] - p[1]]
+    };
+    let k = link.len();
+    let mut cells: Vec<[f64; 2]> = Vec::with_capacity(k + 4);
+    let (mut sw, mut sx, mut sy) = (0.0, 0.0, 0.0);
+    for j in 0..k {
+        let (a, b) = (rel(link[j]), rel(link[(j + 1) % k]));
+        let (c, _) = circumcentre([Ef::exact(0.0); 2], a.map(Ef::exact), b.map(Ef::exact))?;
+        let c = [c[0].v, c[1].v];
+        if !(c[0].is_finite() && c[1].is_finite()) {
+            return None;
+        }
+        match smoother {
+            Smoother::Odt => {
+                let w = a[0] * b[1] - a[1] * b[0];
+                sw += w;
+                sx += w * c[0];
+                sy += w * c[1];
+            }
+            Smoother::Lloyd => cells.push(c),
+        }
+    }
+    if smoother == Smoother::Lloyd {
+        for j in 0..k {
+            let (x, y) = (link[j], link[(j + 1) % k]);
+            if t.is_constrained_pair(x, y) {
+                cells = clip_left(&cells, rel(x), rel(y));
+            }
+        }
+        let n = cells.len();
+        for j in 0..n {
+            let (a, b) = (cells[j], cells[(j + 1) % n]);
+            let w = a[0] * b[1] - a[1] * b[0];
+            sw += w;
+            sx += w * (a[0] + b[0]);
+            sy += w * (a[1] + b[1]);
+        }
+        sw *= 3.0;
+    }
+    let q = [sx / sw, sy / sw];
+    (sw > 0.0 && q[0].is_finite() && q[1].is_finite()).then_some(q)
+}
+
+/// The polygon clipped to the closed half-plane left of the line a → b
+/// (Sutherland–Hodgman, f64: a smoothing target, not a decision).
+fn clip_left(poly: &[[f64; 2]], a: [f64; 2], b: [f64; 2]) -> Vec<[f64; 2]> {
+    let side = |p: [f64; 2]| (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+    let mut out = Vec::with_capacity(poly.len() + 1);
+    for j in 0..poly.len() {
+        let (p, q) = (poly[j], poly[(j + 1) % poly.len()]);
+        let (sp, sq) = (side(p), side(q));
+        if sp >= 0.0 {
+            out.push(p);
+        }
+        if (sp >= 0.0) != (sq >= 0.0) {
+            let s = sp / (sp - sq);
+            out.push([p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1])]);
+        }
+    }
+    out
+}
+
+/// The shortest edge at v (f64, display and scale).
+pub fn shortest_edge(t: &Triangulation, v: u32, link: &[u32]) -> f64 {
+    let pts = t.points();
+    let p = pts.approx(v);
+    link.iter()
+        .filter(|&&u| u != crate::mesh::dcel::GHOST)
+        .map(|&u| {
+            let a = pts.approx(u);
+            (a[0] - p[0]).hypot(a[1] - p[1])
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Moves v towards `offset` (halving the step up to three times until the
+/// star stays valid and, with bounds, keeps them). Returns the step taken
+/// (as a fraction of the offset), or why none was.
+fn step(
+    t: &mut Triangulation,
+    v: u32,
+    offset: [f64; 2],
+    bounds: Option<&Bounds>,
+) -> Result<f64, Refusal> {
+    let p = t.points().approx(v);
+    let mut f = 1.0;
+    let mut refusal = Refusal::Kernel;
+    for _ in 0..4 {
+        let q = [p[0] + f * offset[0], p[1] + f * offset[1]];
+        if q != p {
+            if let Some(bounds) = bounds {
+                // Decide the bounds on the star with v at q before moving.
+                match star_at(t, v, q, bounds) {
+                    None => {}
+                    Some(Refusal::Kernel) => {
+                        f *= 0.5;
+                        continue;
+                    }
+                    Some(r) => {
+                        refusal = r;
+                        f *= 0.5;
+                        continue;
+                    }
+                }
+            }
+            if t.relocate_free_vertex(v, q).is_some() {
+                return Ok(f);
+            }
+        }
+        f *= 0.5;
+    }
+    Err(refusal)
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Refusal {
+    Kernel,
+    Bounds,
+}
+
+/// With v at q: `None` when the star is valid and keeps the bounds, else
+/// why not (v is put back either way).
+fn star_at(t: &mut Triangulation, v: u32, q: [f64; 2], bounds: &Bounds) -> Option<Refusal> {
+    let old = t.points().approx(v);
+    t.set_point_f64(v, q).ok()?;
+    let mut verdict = None;
+    for f in t.faces_around(v) {
+        let tri = t.face_vertices(f);
+        if t.points().orient(tri[0], tri[1], tri[2]) != Sign::Positive {
+            verdict = Some(Refusal::Kernel);
+            break;
+        }
+        if t.in_domain(f) && bounds.broken(t, tri) {
+            verdict = Some(Refusal::Bounds);
+        }
+    }
+    t.set_point_f64(v, old).expect("the old position is finite");
+    verdict
+}
+
+/// A number in [-1, 1) from (seed, v, k), the same on every run (SplitMix64's
+/// finaliser on a combination of the three).
+fn unit_noise(seed: u64, v: u32, k: u32) -> f64 {
+    let mut z = seed
+        .wrapping_add(u64::from(v).wrapping_mul(0x9E37_79B9_7F4A_7C15))
+        .wrapping_add(u64::from(k).wrapping_mul(0xD1B5_4A32_D192_ED03));
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+}
+
+/// Breaks the ties of an exact mesh on purpose: every movable vertex is
+/// moved by a seeded offset of at most `amplitude` times its shortest edge
+/// in each coordinate (halved while the star would not stay valid), with
+/// Lawson's flips after each move. A grid node of an exact mesh is a fixed
+/// point of Lloyd's and ODT's iterations (its cell is symmetric about it)
+/// and cocircular with its neighbours; a floating-point mesher leaves such
+/// ties to rounding noise, an exact one must break them itself. Returns the
+/// number of vertices moved.
+pub fn jitter(t: &mut Triangulation, movable: &[u32], amplitude: f64, seed: u64) -> usize {
+    let mut moved = 0;
+    for &v in movable {
+        let link = t.neighbours(v);
+        let l = shortest_edge(t, v, &link);
+        let offset = [
+            amplitude * l * unit_noise(seed, v, 0),
+            amplitude * l * unit_noise(seed, v, 1),
+        ];
+        moved += usize::from(step(t, v, offset, None).is_ok());
+    }
+    moved
+}
+
+/// `iterations` Gauss–Seidel sweeps of `smoother` over the movable
+/// vertices (free f64 vertices: not on a segment or the hull; others are
+/// skipped). `progress(sweep, iterations)` after each sweep.
+pub fn smooth(
+    t: &mut Triangulation,
+    movable: &[u32],
+    smoother: Smoother,
+    iterations: usize,
+    bounds: Option<&Bounds>,
+    mut progress: impl FnMut(usize, usize),
+) -> SmoothReport {
+    let mut rep = SmoothReport::default();
+    for sweep in 0..iterations {
+        let mut largest: f64 = 0.0;
+        for &v in movable {
+            let link = t.neighbours(v);
+            let Some(offset) = target_offset(t, v, &link, smoother) else {
+                continue;
+            };
+            let l = shortest_edge(t, v, &link);
+            match step(t, v, offset, bounds) {
+                Ok(f) => {
+                    rep.moved += 1;
+                    largest = largest.max(f * offset[0].hypot(offset[1]) / l);
+                }
+                Err(Refusal::Kernel) => rep.outside_kernel += 1,
+                Err(Refusal::Bounds) => rep.refused_bounds += 1,
+            }
+        }
+        rep.sweeps = sweep + 1;
+        rep.last_step = largest;
+        progress(sweep + 1, iterations);
+    }
+    rep
+}
