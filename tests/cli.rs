@@ -802,3 +802,43 @@ fn thesis_tables_json_contract() {
         .iter()
         .all(|r| r["initial_triangles"] == 6 && r["skinny"] == 0));
 }
+
+#[test]
+fn study_refinement_measures_every_method_against_cgal() {
+    let dir = tmp("study-refinement");
+    let poly = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/domains/l-shape.poly");
+    let poly = poly.to_string_lossy().into_owned();
+    let svg = dir.join("svg").to_string_lossy().into_owned();
+    let cgal = std::path::Path::new("/usr/include/CGAL/lloyd_optimize_mesh_2.h").exists();
+    if !cgal && std::env::var("SADR_REQUIRE_CGAL").is_ok_and(|v| v == "1") {
+        panic!("SADR_REQUIRE_CGAL=1 but CGAL is not installed");
+    }
+    let methods = if cgal { "ruppert,stable,cgal-lloyd" } else { "ruppert,stable" };
+    let o = sadr(
+        &["study", "refinement", &poly, "--max-area", "2e-3", "--methods", methods, "--json", "--svg", &svg],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    let rows = v.as_array().expect("rows");
+    assert_eq!(rows.len(), if cgal { 3 } else { 2 });
+    let interior = |k: usize, key: &str| rows[k]["rho_over_l_interior"][key].as_f64().expect(key);
+    // Ruppert on the L-shape: an exact grid, every node off the boundary at ρ = 0.
+    assert_eq!(rows[0]["method"], "sadr ruppert");
+    assert_eq!(interior(0, "rho_zero_share"), 1.0);
+    // Stable: none at ρ = 0, every bound kept (area ratio at most 1, angle at least 30°).
+    assert_eq!(rows[1]["method"], "sadr stable");
+    assert_eq!(interior(1, "rho_zero"), 0.0);
+    assert!(interior(1, "p5") > 0.05);
+    assert!(rows[1]["max_area_ratio"].as_f64().expect("ratio") <= 1.0);
+    assert!(rows[1]["min_angle_deg"].as_f64().expect("angle") >= 30.0);
+    // Boundary nodes slide along their segment: a positive median.
+    assert!(rows[1]["rho_over_l_boundary"]["median"].as_f64().expect("median") > 0.0);
+    if cgal {
+        assert_eq!(rows[2]["method"], "CGAL Mesh_2 + Lloyd");
+        assert_eq!(interior(2, "rho_zero"), 0.0);
+        assert!(rows[2]["vertices"].as_u64().expect("vertices") > 100);
+    }
+    let histogram = std::fs::read_to_string(dir.join("svg/l-shape-2e-3.svg")).expect("svg written");
+    assert!(histogram.starts_with("<svg") && histogram.contains("sadr stable"));
+}

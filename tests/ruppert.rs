@@ -242,30 +242,123 @@ fn the_budget_ends_the_run() {
     check(&r, &segs, &bound, None);
 }
 
+fn l_shape() -> (Vec<Point>, Vec<(u32, u32)>, Vec<Point>) {
+    let pts = vec![
+        pt("0", "0"),
+        pt("1", "0"),
+        pt("1", "1/2"),
+        pt("1/2", "1/2"),
+        pt("1/2", "1"),
+        pt("0", "1"),
+    ];
+    let segs = (0..6).map(|k| (k, (k + 1) % 6)).collect();
+    (pts, segs, Vec::new())
+}
+
+/// The nodes' stability, off the boundary, of a refinement result.
+fn interior_stability(r: &RuppertResult) -> sadr::refine::measure::Spread {
+    use sadr::refine::measure::{boundary_flags, mesh_stability};
+    mesh_stability(&r.mesh.points, &r.mesh.triangles, &boundary_flags(&r.triangulation))
+        .expect("stability")
+        .interior
+}
+
 #[test]
-fn stability_aware_refinement_raises_radii_and_keeps_the_bounds() {
-    use sadr::refine::stable::stable_refine;
-    use sadr::stability::relocate::Method;
-    let (pts, segs, holes) = square_with_hole();
-    let bound = AngleBound::new(25.0).expect("bound");
-    let area = q("1/200");
+fn stability_aware_refinement_leaves_no_node_at_zero_and_keeps_the_bounds() {
+    use sadr::refine::stable::{stable_refine, StableOptions};
+    let (pts, segs, holes) = l_shape();
+    let bound = AngleBound::new(30.0).expect("bound");
+    let area = q("1/2000");
     let opts = options(&bound, Some(area.clone()), Steiner::Rounded, 100_000, false);
-    let (r, rep) = stable_refine(pts, &segs, &holes, opts, Method::Lec, |_, _| {}).expect("refine");
-    assert!(rep.moved > 0 && rep.moved <= rep.candidates);
-    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    assert!(
-        mean(&rep.rho_after) > mean(&rep.rho_before),
-        "{} vs {}",
-        mean(&rep.rho_after),
-        mean(&rep.rho_before)
-    );
-    // Every moved point was certified: the mesh is still constrained Delaunay,
-    // with the same triangles, every bound kept.
+    // Ruppert alone: an exact dyadic grid, every node off the boundary
+    // cocircular with its neighbours (certified ρ = 0).
+    let plain = ruppert(pts.clone(), &segs, &holes, opts.clone(), |_, _| {}).expect("ruppert");
+    let before = interior_stability(&plain);
+    assert_eq!(before.zero, before.nodes, "{before:?}");
+    let (r, rep) = stable_refine(pts, &segs, &holes, opts, StableOptions::default(), |_, _, _| {})
+        .expect("refine");
+    // Every bound and Ruppert's output properties, exactly.
     r.triangulation
         .check_delaunay()
-        .expect("still constrained Delaunay");
+        .expect("constrained Delaunay");
     check(&r, &segs, &bound, Some(&area));
     assert_eq!(r.below_bound, 0);
+    // No node off the boundary at ρ = 0, and a real margin at the 5 % point.
+    let after = interior_stability(&r);
+    assert_eq!(after.zero, 0, "{after:?}");
+    assert!(rep.zero.is_empty());
+    assert!(after.p5 > 0.1 && after.median > 0.2, "{after:?}");
+    assert!(rep.smoothing.moved > 0 && rep.polish.tried > 0);
+    assert_eq!(rep.ruppert_vertices, plain.mesh.vertex_count());
+}
+
+#[test]
+fn smoothing_keeps_the_constrained_delaunay_triangulation_and_counts_what_breaks_the_bounds() {
+    use sadr::refine::smooth::{Bounds, Smoother};
+    use sadr::refine::stable::smooth_refine;
+    let (pts, segs, holes) = square_with_hole();
+    let bound = AngleBound::new(30.0).expect("bound");
+    let area = q("1/1000");
+    for smoother in [Smoother::Lloyd, Smoother::Odt] {
+        let opts = options(&bound, Some(area.clone()), Steiner::Rounded, 100_000, false);
+        let plain = ruppert(pts.clone(), &segs, &holes, opts.clone(), |_, _| {}).expect("ruppert");
+        let (r, rep) = smooth_refine(pts.clone(), &segs, &holes, opts, smoother, 20, |_, _, _| {})
+            .expect("smooth");
+        assert_eq!(rep.sweeps, 20);
+        assert!(rep.moved > 0);
+        // The same vertices (none inserted), the triangulation constrained
+        // Delaunay by exact flips, the domain's area unchanged (24/25).
+        assert_eq!(r.mesh.vertex_count(), plain.mesh.vertex_count());
+        r.triangulation.check_delaunay().expect("constrained Delaunay");
+        let twice: Rational = r
+            .mesh
+            .triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|v| &r.mesh.points[v as usize]);
+                orient_rational(a, b, c)
+            })
+            .sum();
+        assert_eq!(twice, q("48/25"));
+        // below_bound is the exact count of triangles breaking a bound.
+        let bounds = Bounds::new(bound.clone(), Some(&area));
+        let broken = r
+            .mesh
+            .triangles
+            .iter()
+            .filter(|&&t| bounds.broken(&r.triangulation, t))
+            .count();
+        assert_eq!(broken, r.below_bound);
+        // Smoothing breaks the grid's ties: no node off the boundary at ρ = 0.
+        assert_eq!(interior_stability(&r).zero, 0);
+    }
+}
+
+#[test]
+fn a_vertex_moves_only_inside_its_star_kernel() {
+    let (pts, segs, holes) = square_with_hole();
+    let bound = AngleBound::new(30.0).expect("bound");
+    let opts = options(&bound, Some(q("1/500")), Steiner::Rounded, 100_000, false);
+    let mut r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("ruppert");
+    let t = &mut r.triangulation;
+    let v = (r.input_points as u32..t.num_points() as u32)
+        .find(|&v| sadr::refine::stable::off_boundary(t, v))
+        .expect("a free Steiner point");
+    let p = t.points().approx(v);
+    let link = t.neighbours(v);
+    let before = t.canonical_triangles();
+    // Onto a neighbour: outside the kernel's interior, refused, nothing changes.
+    let w = t.points().approx(link[0]);
+    assert!(t.relocate_free_vertex(v, w).is_none());
+    assert_eq!(t.points().approx(v), p);
+    assert_eq!(t.canonical_triangles(), before);
+    // An input vertex (on segments) is never moved.
+    assert!(t.relocate_free_vertex(0, [0.01, 0.01]).is_none());
+    // A small step inside: taken, and the result is constrained Delaunay.
+    let q2 = [0.9 * p[0] + 0.1 * w[0], 0.9 * p[1] + 0.1 * w[1]];
+    assert!(t.relocate_free_vertex(v, q2).is_some());
+    assert_eq!(t.points().approx(v), q2);
+    t.check_delaunay().expect("constrained Delaunay after the flips");
 }
 
 #[test]

@@ -25,7 +25,7 @@ pub enum What {
     FreeRegion(FreeRegionBench),
     /// Certified relocation (with its certificate) of every interior node of N uniform points, then the checker on each certificate.
     Relocate(RelocateBench),
-    /// Ruppert's refinement of the unit square with the hole [0.4, 0.6]² (minimum angle, maximum area).
+    /// Refinement of the unit square with the hole [0.4, 0.6]² or another domain (minimum angle, maximum area); other methods than Ruppert are timed against Ruppert in the same run.
     Refine(RefineBench),
 }
 
@@ -35,7 +35,12 @@ pub struct RefineBench {
     pub min_angle: f64,
     #[arg(long, default_value_t = 1.5e-6)]
     pub max_area: f64,
-    /// Print {"seconds", "vertices", "triangles", "min_angle_deg"}.
+    #[arg(long, value_enum, default_value = "ruppert")]
+    pub algorithm: BenchAlgorithm,
+    /// square-hole, l-shape, or a .poly file.
+    #[arg(long, default_value = "square-hole")]
+    pub domain: String,
+    /// Print {"seconds", "vertices", "triangles", "min_angle_deg", ...; "ruppert_seconds", "ratio" for the others}.
     #[arg(long)]
     pub json: bool,
 }
@@ -56,17 +61,30 @@ pub fn bench_domain(name: &str) -> Option<&'static str> {
     }
 }
 
+#[derive(Clone, Copy, Debug, clap::ValueEnum, PartialEq, Eq)]
+pub enum BenchAlgorithm {
+    Ruppert,
+    Lloyd,
+    Odt,
+    Stable,
+}
+
 fn bench_refine(b: RefineBench) -> Result<(), CliError> {
     use crate::refine::iterative::Steiner;
     use crate::refine::ruppert::{ruppert, RuppertOptions};
+    use crate::refine::smooth::Smoother;
+    use crate::refine::stable::{smooth_refine, stable_refine, StableOptions};
     use crate::refine::AngleBound;
     let bound = AngleBound::new(b.min_angle)
         .ok_or_else(|| CliError::new("--min-angle must be in (0, 90)"))?;
     let max_area = rug::Rational::from_f64(b.max_area)
         .filter(|m| *m > 0)
         .ok_or_else(|| CliError::new("--max-area must be positive"))?;
-    let start = Instant::now();
-    let pslg = crate::io::triangle::parse_poly("square-with-hole.poly", SQUARE_WITH_HOLE)?;
+    let text = match bench_domain(&b.domain) {
+        Some(t) => t.to_string(),
+        None => std::fs::read_to_string(&b.domain)
+            .map_err(|e| CliError::new(format!("{}: {e}", b.domain)))?,
+    };
     let opts = RuppertOptions {
         bound: bound.clone(),
         max_area: Some(max_area),
@@ -75,16 +93,44 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
         convex_hull: false,
         chew: false,
     };
-    let r = ruppert(pslg.points, &pslg.segments, &pslg.holes, opts, |_, _| {})
+    // One timed run: the .poly parsed inside the timing.
+    let run = |alg: BenchAlgorithm| -> Result<(f64, crate::refine::ruppert::RuppertResult), CliError> {
+        let start = Instant::now();
+        let pslg = crate::io::triangle::parse_poly(&b.domain, &text)?;
+        let (p, s, h, o) = (pslg.points, &pslg.segments[..], &pslg.holes[..], opts.clone());
+        let quiet = |_: &str, _: usize, _: usize| {};
+        let r = match alg {
+            BenchAlgorithm::Ruppert => ruppert(p, s, h, o, |_, _| {}),
+            BenchAlgorithm::Lloyd => smooth_refine(p, s, h, o, Smoother::Lloyd, 100, quiet).map(|r| r.0),
+            BenchAlgorithm::Odt => smooth_refine(p, s, h, o, Smoother::Odt, 100, quiet).map(|r| r.0),
+            BenchAlgorithm::Stable => stable_refine(p, s, h, o, StableOptions::default(), quiet).map(|r| r.0),
+        }
         .map_err(CliError::new)?;
-    let seconds = start.elapsed().as_secs_f64();
+        Ok((start.elapsed().as_secs_f64(), r))
+    };
+    let base = if b.algorithm == BenchAlgorithm::Ruppert {
+        None
+    } else {
+        Some(run(BenchAlgorithm::Ruppert)?.0)
+    };
+    let (seconds, r) = run(b.algorithm)?;
     let approx: Vec<[f64; 2]> = r.mesh.points.iter().map(|p| p.approx()).collect();
     let q = crate::refine::quality::quality(&r.mesh.points, &approx, &r.mesh.triangles, &bound);
-    let vertices = r.mesh.points.len();
+    let vertices = r.mesh.vertex_count();
+    let name = format!("{:?}", b.algorithm).to_lowercase();
     if b.json {
-        println!("{{\"seconds\": {seconds:.6}, \"vertices\": {vertices}, \"triangles\": {}, \"min_angle_deg\": {:.6}, \"below_bound\": {}}}", q.triangles, q.min_angle_deg, r.below_bound);
+        let mut v = serde_json::json!({"algorithm": name, "seconds": seconds, "vertices": vertices, "triangles": q.triangles, "min_angle_deg": q.min_angle_deg, "below_bound": r.below_bound});
+        if let Some(t) = base {
+            v["ruppert_seconds"] = serde_json::json!(t);
+            v["ratio"] = serde_json::json!(seconds / t);
+        }
+        println!("{v}");
     } else {
-        println!("refine (ruppert): {vertices} vertices, {} triangles in {seconds:.3} s; minimum angle {:.3}°", q.triangles, q.min_angle_deg);
+        print!("refine ({name}): {vertices} vertices, {} triangles in {seconds:.3} s; minimum angle {:.3}°", q.triangles, q.min_angle_deg);
+        match base {
+            Some(t) => println!("; Ruppert in the same run {t:.3} s, ratio {:.2}", seconds / t),
+            None => println!(),
+        }
     }
     Ok(())
 }

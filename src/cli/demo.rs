@@ -318,7 +318,7 @@ fn refine_domain() -> Result<Refinement, CliError> {
         let m = &r.mesh;
         let approx: Vec<[f64; 2]> = m.points.iter().map(|p| p.approx()).collect();
         let q = quality(&m.points, &approx, &m.triangles, &bound);
-        let st = mesh_stability(&m.points, &boundary_flags(&r.triangulation))
+        let st = mesh_stability(&m.points, &m.triangles, &boundary_flags(&r.triangulation))
             .map_err(CliError::new)?;
         rows.push((name, m.vertex_count(), q.triangles, q.min_angle_deg, st.interior.clone()));
         drawn.push((name, approx, m.triangles.clone(), st.interior_values));

@@ -239,7 +239,12 @@ fn measure(domain: &str, max_area: f64, method: MethodArg, m: Meshed) -> Result<
     let keep: Vec<usize> = (0..m.points.len()).filter(|&i| used[i]).collect();
     let points: Vec<Point> = keep.iter().map(|&i| m.points[i].clone()).collect();
     let flags: Vec<bool> = keep.iter().map(|&i| m.on_boundary[i]).collect();
-    let st = mesh_stability(&points, &flags).map_err(CliError::new)?;
+    let mut renamed = vec![0u32; m.points.len()];
+    for (k, &i) in keep.iter().enumerate() {
+        renamed[i] = k as u32;
+    }
+    let tris: Vec<[u32; 3]> = m.triangles.iter().map(|t| t.map(|v| renamed[v as usize])).collect();
+    let st = mesh_stability(&points, &tris, &flags).map_err(CliError::new)?;
     let approx: Vec<[f64; 2]> = m.points.iter().map(|p| p.approx()).collect();
     let (mut min_angle, mut largest) = (180.0f64, 0.0f64);
     for t in &m.triangles {

@@ -15,6 +15,7 @@ use crate::geom::{Point, PointSet};
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
 use crate::stability::radius::stability_radii;
+use crate::stability::slide::slide;
 
 /// ρ/ℓ over a set of nodes.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -59,40 +60,106 @@ impl Spread {
 #[derive(Clone, Debug, Default)]
 pub struct MeshStability {
     pub interior: Spread,
+    /// Nodes inside a straight piece of the boundary: ρ of their free
+    /// interval along it (`stability::slide`), over ℓ.
     pub boundary: Spread,
+    /// Boundary nodes that cannot slide (corners: their two boundary
+    /// edges are not collinear), left out of `boundary`.
+    pub corners: usize,
     /// ρ/ℓ (lower ends) of the nodes off the boundary, by node index.
     pub interior_values: Vec<(u32, f64)>,
 }
 
-/// The stability of the nodes `points` (exact), `on_boundary[i]` telling
-/// which lie on the domain's boundary (a segment or the hull).
-pub fn mesh_stability(points: &[Point], on_boundary: &[bool]) -> Result<MeshStability, String> {
+/// The stability of a mesh: its nodes `points` (exact), its domain's
+/// triangles (counter-clockwise), and which nodes lie on the domain's
+/// boundary (a segment or the hull). Nodes off the boundary: ρ in the
+/// Delaunay triangulation of all the nodes; nodes on it: ρ of their free
+/// interval along their boundary piece, in the mesh (`stability::slide`).
+pub fn mesh_stability(
+    points: &[Point],
+    triangles: &[[u32; 3]],
+    on_boundary: &[bool],
+) -> Result<MeshStability, String> {
     let set = PointSet::from_points(points.to_vec()).map_err(|e| e.to_string())?;
     let t = Triangulation::new(set).map_err(|e| e.to_string())?;
     let radii = stability_radii(&t);
     let mut interior = Vec::new();
-    let mut boundary = Vec::new();
-    let (mut zi, mut zb) = (0, 0);
+    let mut zi = 0;
     for v in 0..points.len() as u32 {
+        if on_boundary.get(v as usize).copied().unwrap_or(false) {
+            continue;
+        }
         let Some(([lo, hi], _)) = radii.of(v) else {
             continue; // a duplicate
         };
         let l = shortest_dt_edge(&t, v);
-        let value = if l > 0.0 { lo / l } else { 0.0 };
-        if on_boundary.get(v as usize).copied().unwrap_or(false) {
-            boundary.push(value);
-            zb += usize::from(hi == 0.0);
-        } else {
-            interior.push((v, value));
-            zi += usize::from(hi == 0.0);
-        }
+        interior.push((v, if l > 0.0 { lo / l } else { 0.0 }));
+        zi += usize::from(hi == 0.0);
     }
+    let (boundary, zb, corners) = boundary_slides(points, triangles, on_boundary);
     let values: Vec<f64> = interior.iter().map(|x| x.1).collect();
     Ok(MeshStability {
         interior: Spread::of(&values, zi),
         boundary: Spread::of(&boundary, zb),
+        corners,
         interior_values: interior,
     })
+}
+
+/// ρ/ℓ (lower ends) of the boundary nodes that can slide, how many of them
+/// are certainly at ρ = 0, and how many boundary nodes are corners.
+fn boundary_slides(points: &[Point], triangles: &[[u32; 3]], on_boundary: &[bool]) -> (Vec<f64>, usize, usize) {
+    use crate::geom::predicates::orient_rational;
+    use std::collections::HashMap;
+    let mut apex: HashMap<(u32, u32), u32> = HashMap::with_capacity(3 * triangles.len());
+    let mut star: Vec<Vec<[u32; 3]>> = vec![Vec::new(); points.len()];
+    for &[a, b, c] in triangles {
+        apex.insert((a, b), c);
+        apex.insert((b, c), a);
+        apex.insert((c, a), b);
+        star[a as usize].push([a, b, c]);
+        star[b as usize].push([b, c, a]);
+        star[c as usize].push([c, a, b]);
+    }
+    let across = |u: u32, v: u32| apex.get(&(u, v)).copied();
+    let (mut values, mut zero, mut corners) = (Vec::new(), 0, 0);
+    for v in 0..points.len() as u32 {
+        if !on_boundary.get(v as usize).copied().unwrap_or(false) || star[v as usize].is_empty() {
+            continue;
+        }
+        // Boundary edges at v: v → x with no triangle on the other side,
+        // and y → v likewise.
+        let s = &star[v as usize];
+        let out: Vec<u32> = s.iter().map(|t| t[1]).filter(|&x| across(x, v).is_none()).collect();
+        let inn: Vec<u32> = s.iter().map(|t| t[2]).filter(|&y| across(v, y).is_none()).collect();
+        let (&[x], &[y]) = (&out[..], &inn[..]) else {
+            corners += 1;
+            continue;
+        };
+        let (pv, px, py) = (&points[v as usize], &points[x as usize], &points[y as usize]);
+        let between = {
+            let dot = (rug::Rational::from(&px.x - &pv.x) * rug::Rational::from(&py.x - &pv.x))
+                + (rug::Rational::from(&px.y - &pv.y) * rug::Rational::from(&py.y - &pv.y));
+            dot < 0
+        };
+        if orient_rational(py, pv, px) != 0 || !between {
+            corners += 1;
+            continue;
+        }
+        let sl = slide(points, v, (y, x), s, across);
+        let l = s
+            .iter()
+            .flat_map(|t| [t[1], t[2]])
+            .map(|u| {
+                let (a, b) = (points[u as usize].approx(), pv.approx());
+                (a[0] - b[0]).hypot(a[1] - b[1])
+            })
+            .fold(f64::INFINITY, f64::min);
+        let lo = sl.radius.lo.to_f64_round(rug::float::Round::Down);
+        values.push(if l > 0.0 { lo / l } else { 0.0 });
+        zero += usize::from(sl.on_boundary || sl.radius.hi == 0);
+    }
+    (values, zero, corners)
 }
 
 fn shortest_dt_edge(t: &Triangulation, v: u32) -> f64 {

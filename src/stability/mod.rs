@@ -24,4 +24,5 @@ pub use radius::stability_radius;
 pub mod certificate;
 pub mod relocate;
 pub mod shape;
+pub mod slide;
 pub mod thesis;

@@ -1,0 +1,227 @@
+//! The free interval of a node on the domain's boundary.
+//!
+//! A node P inside a straight piece of the boundary (its two boundary
+//! edges P–a and P–b collinear, P between a and b) can only slide along
+//! the piece: q(t) = P + t·d with d = b − a. The mesh keeps its
+//! connectivity while, for every triangle (P, x, y) of P's star
+//! (counter-clockwise, domain triangles only),
+//!
+//! - it stays positively oriented: orient(q, x, y) > 0;
+//! - its edge x–y, where another domain triangle (y, x, w) lies across,
+//!   stays locally Delaunay: incircle(q, x, y, w) < 0;
+//! - its spoke P–x, where the triangle (x, P, z) lies across, stays
+//!   locally Delaunay: incircle(q, x, y, z) < 0.
+//!
+//! Boundary edges are segments (constrained: no Delaunay condition). Each
+//! left-hand side is a polynomial in t of degree at most 2 (the
+//! determinants are affine in (q, |q|²)), found exactly from its values at
+//! t = −1, 0, 1: f(t) = A t² + B t + C with C = f(0), A = (f(1) + f(−1))/2
+//! − C, B = (f(1) − f(−1))/2. The free interval is the component of
+//! {t : every f > 0} that holds 0; its ends are roots of these quadratics,
+//! t = (−B ± √(B² − 4AC)) / 2A: one-root numbers, the exact ends of the
+//! free interval. Which roots exist, and their signs, are decided exactly
+//! from A, B, C (with C > 0: the roots' product C/A and sum −B/A tell);
+//! only their values are enclosed, at 256 bits by the cancellation-free
+//! formula q = −(B + sgn(B)√D)/2, roots q/A and C/q (each a handful of
+//! correctly rounded operations, relative error below 2⁻²⁴⁸, covered by the
+//! factor 1 ± 2⁻²⁴⁰). The stability radius is |d| · min(t₊, −t₋): the
+//! distance from P to the nearer end.
+
+use crate::exact::Interval;
+use crate::geom::predicates::{incircle_rational, orient_rational};
+use crate::geom::Point;
+use rug::float::Round;
+use rug::{Float, Rational};
+
+const PREC: u32 = 256;
+
+/// P's free interval on its boundary piece.
+#[derive(Clone, Debug)]
+pub struct Slide {
+    /// The two boundary neighbours a, b (P slides along b − a).
+    pub ends: (u32, u32),
+    /// Enclosures of the interval's ends as parameters of P + t(b − a):
+    /// t₋ ≤ 0 ≤ t₊.
+    pub t_minus: Interval,
+    pub t_plus: Interval,
+    /// The stability radius: the distance to the nearer end.
+    pub radius: Interval,
+    /// P is on the interval's boundary (some condition already holds with
+    /// equality): ρ = 0.
+    pub on_boundary: bool,
+}
+
+/// A condition f(q(t)) > 0 as its exact quadratic [A, B, C].
+fn quadratic(f: impl Fn(&Point) -> Rational, p: &Point, d: [&Rational; 2]) -> [Rational; 3] {
+    let at = |s: i32| {
+        Point::new(
+            Rational::from(d[0] * s) + &p.x,
+            Rational::from(d[1] * s) + &p.y,
+        )
+    };
+    let (fm, f0, f1) = (f(&at(-1)), f(p), f(&at(1)));
+    let a = (Rational::from(&f1 + &fm) / 2u32) - &f0;
+    let b = Rational::from(&f1 - &fm) / 2u32;
+    [a, b, f0]
+}
+
+fn float(x: &Rational) -> Float {
+    Float::with_val(PREC, x)
+}
+
+/// Widens x by the relative factor 1 ± 2⁻²⁴⁰.
+fn widened(x: Float) -> Interval {
+    let e = Float::with_val(PREC, Float::i_exp(1, -240));
+    let m = Float::with_val(PREC, x.abs_ref()) * &e;
+    Interval {
+        lo: Float::with_val(PREC, &x - &m),
+        hi: Float::with_val(PREC, &x + &m),
+    }
+}
+
+/// The nearest root above 0 and below 0 of A t² + B t + C (C > 0), as
+/// enclosures; signs and existence decided exactly.
+fn nearest_roots(q: &[Rational; 3]) -> (Option<Interval>, Option<Interval>) {
+    let [a, b, c] = q;
+    if *a == 0 {
+        if *b == 0 {
+            return (None, None);
+        }
+        let r = widened(float(&Rational::from(-c.clone() / b)));
+        return if *b < 0 { (Some(r), None) } else { (None, Some(r)) };
+    }
+    let disc = Rational::from(b.square_ref()) - Rational::from(a * c) * 4u32;
+    if disc < 0 {
+        return (None, None);
+    }
+    let sqrt = float(&disc).sqrt();
+    // qq = −(B + sgn(B)√D)/2, no cancellation; roots qq/A and C/qq.
+    let qq = if *b >= 0 {
+        -(float(b) + sqrt) / 2u32
+    } else {
+        (sqrt - float(b)) / 2u32
+    };
+    let r1 = widened(Float::with_val(PREC, &qq / &float(a)));
+    let r2 = widened(Float::with_val(PREC, &float(c) / &qq));
+    // The sign of qq is −sgn(B) (sgn(0) taken as +): r1 has sign −sgn(B)·sgn(A),
+    // r2 sign sgn(C)·(−sgn(B)) = −sgn(B).
+    let b_pos = *b >= 0;
+    let r1_pos = (!b_pos) == (*a > 0);
+    let r2_pos = !b_pos;
+    let mut pos: Option<Interval> = None;
+    let mut neg: Option<Interval> = None;
+    for (r, positive) in [(r1, r1_pos), (r2, r2_pos)] {
+        let slot = if positive { &mut pos } else { &mut neg };
+        *slot = Some(match slot.take() {
+            None => r,
+            Some(o) => {
+                if positive {
+                    min_interval(o, r)
+                } else {
+                    max_interval(o, r)
+                }
+            }
+        });
+    }
+    (pos, neg)
+}
+
+/// An enclosure of the smaller of two enclosed values.
+fn min_interval(x: Interval, y: Interval) -> Interval {
+    Interval {
+        lo: if x.lo < y.lo { x.lo } else { y.lo },
+        hi: if x.hi < y.hi { x.hi } else { y.hi },
+    }
+}
+
+fn max_interval(x: Interval, y: Interval) -> Interval {
+    Interval {
+        lo: if x.lo > y.lo { x.lo } else { y.lo },
+        hi: if x.hi > y.hi { x.hi } else { y.hi },
+    }
+}
+
+fn zero() -> Interval {
+    Interval {
+        lo: Float::with_val(PREC, 0),
+        hi: Float::with_val(PREC, 0),
+    }
+}
+
+/// The free interval of node `p` (at `points[p]`) sliding along b − a, its
+/// star given as its counter-clockwise domain triangles `star` (each
+/// starting at p), `across(u, v)` the apex of the domain triangle on the
+/// left of u → v, if any.
+pub fn slide(
+    points: &[Point],
+    p: u32,
+    ends: (u32, u32),
+    star: &[[u32; 3]],
+    across: impl Fn(u32, u32) -> Option<u32>,
+) -> Slide {
+    let pt = |v: u32| &points[v as usize];
+    let (a, b) = (pt(ends.0), pt(ends.1));
+    let d = [Rational::from(&b.x - &a.x), Rational::from(&b.y - &a.y)];
+    let dd = [&d[0], &d[1]];
+    let pp = pt(p);
+    let mut conditions: Vec<[Rational; 3]> = Vec::new();
+    for &[_, x, y] in star {
+        let (px, py) = (pt(x), pt(y));
+        conditions.push(quadratic(|q| orient_rational(q, px, py), pp, dd));
+        if let Some(w) = across(y, x) {
+            let pw = pt(w);
+            conditions.push(quadratic(|q| -incircle_rational(q, px, py, pw), pp, dd));
+        }
+        if let Some(z) = across(x, p) {
+            let pz = pt(z);
+            conditions.push(quadratic(|q| -incircle_rational(q, px, py, pz), pp, dd));
+        }
+    }
+    let len = float(&(Rational::from(d[0].square_ref()) + Rational::from(d[1].square_ref()))).sqrt();
+    let len = widened(len);
+    if conditions.iter().any(|c| c[2] <= 0) {
+        return Slide {
+            ends,
+            t_minus: zero(),
+            t_plus: zero(),
+            radius: zero(),
+            on_boundary: true,
+        };
+    }
+    let (mut plus, mut minus): (Option<Interval>, Option<Interval>) = (None, None);
+    for c in &conditions {
+        let (pos, neg) = nearest_roots(c);
+        if let Some(r) = pos {
+            plus = Some(match plus {
+                None => r,
+                Some(o) => min_interval(o, r),
+            });
+        }
+        if let Some(r) = neg {
+            minus = Some(match minus {
+                None => r,
+                Some(o) => max_interval(o, r),
+            });
+        }
+    }
+    // The orientation conditions of the two triangles at P's boundary
+    // edges bound the interval on both sides (P stays between a and b).
+    let plus = plus.unwrap_or_else(zero);
+    let minus = minus.unwrap_or_else(zero);
+    let neg_minus = Interval {
+        lo: Float::with_val(PREC, -&minus.hi),
+        hi: Float::with_val(PREC, -&minus.lo),
+    };
+    let nearer = min_interval(plus.clone(), neg_minus);
+    let radius = Interval {
+        lo: Float::with_val_round(PREC, &nearer.lo * &len.lo, Round::Down).0,
+        hi: Float::with_val_round(PREC, &nearer.hi * &len.hi, Round::Up).0,
+    };
+    Slide {
+        ends,
+        t_minus: minus,
+        t_plus: plus,
+        radius,
+        on_boundary: false,
+    }
+}
