@@ -349,14 +349,14 @@ fn a_vertex_moves_only_inside_its_star_kernel() {
     let before = t.canonical_triangles();
     // Onto a neighbour: outside the kernel's interior, refused, nothing changes.
     let w = t.points().approx(link[0]);
-    assert!(t.relocate_free_vertex(v, w).is_none());
+    assert!(!t.relocate_free_vertex(v, w));
     assert_eq!(t.points().approx(v), p);
     assert_eq!(t.canonical_triangles(), before);
     // An input vertex (on segments) is never moved.
-    assert!(t.relocate_free_vertex(0, [0.01, 0.01]).is_none());
+    assert!(!t.relocate_free_vertex(0, [0.01, 0.01]));
     // A small step inside: taken, and the result is constrained Delaunay.
     let q2 = [0.9 * p[0] + 0.1 * w[0], 0.9 * p[1] + 0.1 * w[1]];
-    assert!(t.relocate_free_vertex(v, q2).is_some());
+    assert!(t.relocate_free_vertex(v, q2));
     assert_eq!(t.points().approx(v), q2);
     t.check_delaunay().expect("constrained Delaunay after the flips");
 }

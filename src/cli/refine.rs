@@ -67,15 +67,18 @@ pub struct Args {
     /// The minimum angle in degrees: triangles with a smaller angle are skinny.
     #[arg(long, default_value_t = 20.0)]
     pub min_angle: f64,
-    /// Refinement rounds (cg, cc, quad: default 4, at most 12), smoothing sweeps (lloyd, odt: default 100; stable: default 40).
+    /// Refinement rounds (cg, cc, quad: default 4, at most 12), smoothing sweeps (lloyd, odt: default 100; stable: default 60).
     #[arg(long, value_parser = clap::value_parser!(u32).range(0..=100_000))]
     pub iterations: Option<u32>,
     /// Stable: the smoother of its smoothing stages.
     #[arg(long, value_enum, default_value = "lloyd")]
     pub smoother: SmootherArg,
     /// Stable: rounds of certified relocation of the least stable nodes.
-    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(0..=1000))]
+    #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(0..=1000))]
     pub polish_rounds: u32,
+    /// Stable: the share of the free nodes, least ρ/ℓ first, that each polish round visits.
+    #[arg(long, default_value_t = 0.2)]
+    pub polish_share: f64,
     #[arg(long, value_enum, default_value = "interior")]
     pub cc_variant: CcArg,
     /// Keep Steiner points exact (default: rounded to the nearest f64; predicates stay exact).
@@ -253,6 +256,12 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         }
         None => None,
     };
+    if !(a.polish_share > 0.0 && a.polish_share <= 1.0) {
+        return Err(CliError::new(format!(
+            "--polish-share must be in (0, 1], got {}",
+            a.polish_share
+        )));
+    }
     let mut domain = load_domain(&a.input)?;
     if a.split_intersections {
         let extra = crate::geom::segments::crossing_points(&domain.points, &domain.segments);
@@ -291,6 +300,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
                     RelocateArg::Lec => crate::stability::relocate::Method::Lec,
                 },
                 polish_rounds: a.polish_rounds as usize,
+                polish_share: a.polish_share,
                 ..StableOptions::default()
             };
             let (r, rep) = stable_refine(
@@ -344,8 +354,18 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
     }
     let used = r.mesh.vertex_count();
     let name = format!("{:?}", a.algorithm).to_lowercase();
+    let measured = if a.json {
+        let flags = crate::refine::measure::boundary_flags(&r.triangulation);
+        let (points, triangles, flags) = compact_for_measure(&r.mesh, &flags);
+        Some(
+            crate::refine::measure::mesh_stability(&points, &triangles, &flags)
+                .map_err(CliError::new)?,
+        )
+    } else {
+        None
+    };
     if a.json {
-        let smooth_json = |s: &SmoothReport| json!({"sweeps": s.sweeps, "moved": s.moved, "outside_kernel": s.outside_kernel, "refused_bounds": s.refused_bounds, "last_step": s.last_step});
+        let smooth_json = |s: &SmoothReport| json!({"sweeps": s.sweeps, "moved": s.moved, "outside_kernel": s.outside_kernel, "refused_bounds": s.refused_bounds, "skipped": s.skipped, "last_step": s.last_step});
         let stability = stable.as_ref().map(|s| stable_json(s, &smooth_json));
         println!(
             "{}",
@@ -369,6 +389,11 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
                 "caps": q.caps,
                 "max_aspect_ratio": q.max_aspect_ratio,
                 "exact": a.exact,
+                "rho_over_l": measured.as_ref().map(|m| json!({
+                    "interior": spread_json(&m.interior),
+                    "boundary": spread_json(&m.boundary),
+                    "corners": m.corners,
+                })),
             })
         );
     } else {
@@ -402,5 +427,33 @@ fn stable_json(s: &StableReport, smooth_json: &dyn Fn(&SmoothReport) -> serde_js
         "rho_before": stats(&s.rho_before),
         "rho_after": stats(&s.rho_after),
         "zero_radius": s.zero.iter().map(|(v, why)| json!({"node": v, "why": why})).collect::<Vec<_>>(),
+        "stage_seconds": s.stage_seconds.iter().map(|(k, t)| json!([k, t])).collect::<Vec<_>>(),
     })
+}
+
+/// ρ/ℓ quantiles as JSON.
+pub fn spread_json(s: &crate::refine::measure::Spread) -> serde_json::Value {
+    json!({"nodes": s.nodes, "rho_zero": s.zero, "rho_zero_share": s.zero_share(), "min": s.min, "p1": s.p1, "p5": s.p5, "median": s.median})
+}
+
+/// The mesh's used vertices renumbered from 0 (Chew's deleted points
+/// dropped), with its triangles and boundary flags, for `measure`.
+pub fn compact_for_measure(
+    mesh: &Mesh,
+    on_boundary: &[bool],
+) -> (Vec<crate::geom::Point>, Vec<[u32; 3]>, Vec<bool>) {
+    let mut renamed = vec![u32::MAX; mesh.points.len()];
+    let mut points = Vec::new();
+    let mut flags = Vec::new();
+    for t in &mesh.triangles {
+        for &v in t {
+            if renamed[v as usize] == u32::MAX {
+                renamed[v as usize] = points.len() as u32;
+                points.push(mesh.points[v as usize].clone());
+                flags.push(on_boundary.get(v as usize).copied().unwrap_or(false));
+            }
+        }
+    }
+    let triangles = mesh.triangles.iter().map(|t| t.map(|v| renamed[v as usize])).collect();
+    (points, triangles, flags)
 }

@@ -179,13 +179,13 @@ pub fn run(a: RefinementArgs) -> Result<(), CliError> {
             );
             out.add(
                 PathBuf::from(dir).join(format!("{stem}-{:e}.svg", group[0].max_area)),
-                histogram_svg(&title, "log10(ρ/ℓ)  (ρ = 0 drawn at the left end)", &series, -6.0, 0.0, 48),
+                histogram_svg(&title, "log10(ρ/ℓ)  (below -4 and ρ = 0 drawn at the left end)", &series, -4.0, 0.0, 64),
             );
             k += same;
         }
     }
     if a.json {
-        let spread = |s: &Spread| json!({"nodes": s.nodes, "rho_zero": s.zero, "rho_zero_share": s.zero_share(), "min": s.min, "p1": s.p1, "p5": s.p5, "median": s.median});
+        let spread = super::refine::spread_json;
         let v: Vec<_> = rows
             .iter()
             .map(|r| {
@@ -230,21 +230,18 @@ fn run_sadr(
 
 fn measure(domain: &str, max_area: f64, method: MethodArg, m: Meshed) -> Result<Row, CliError> {
     // Only the vertices the triangles use (Chew's deleted points are gone).
-    let mut used = vec![false; m.points.len()];
-    for t in &m.triangles {
-        for &v in t {
-            used[v as usize] = true;
-        }
-    }
-    let keep: Vec<usize> = (0..m.points.len()).filter(|&i| used[i]).collect();
-    let points: Vec<Point> = keep.iter().map(|&i| m.points[i].clone()).collect();
-    let flags: Vec<bool> = keep.iter().map(|&i| m.on_boundary[i]).collect();
-    let mut renamed = vec![0u32; m.points.len()];
-    for (k, &i) in keep.iter().enumerate() {
-        renamed[i] = k as u32;
-    }
-    let tris: Vec<[u32; 3]> = m.triangles.iter().map(|t| t.map(|v| renamed[v as usize])).collect();
+    let mesh = crate::refine::Mesh {
+        points: m.points,
+        triangles: m.triangles,
+    };
+    let (points, tris, flags) = super::refine::compact_for_measure(&mesh, &m.on_boundary);
     let st = mesh_stability(&points, &tris, &flags).map_err(CliError::new)?;
+    let m = Meshed {
+        points: mesh.points,
+        triangles: mesh.triangles,
+        on_boundary: Vec::new(),
+        seconds: m.seconds,
+    };
     let approx: Vec<[f64; 2]> = m.points.iter().map(|p| p.approx()).collect();
     let (mut min_angle, mut largest) = (180.0f64, 0.0f64);
     for t in &m.triangles {

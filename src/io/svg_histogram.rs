@@ -18,7 +18,7 @@ const COLOURS: [&str; 8] = [
 /// The share of each series' values per bin of [lo, hi) in `bins` bins,
 /// as step outlines; `x_label` names the axis.
 pub fn histogram_svg(title: &str, x_label: &str, series: &[Series], lo: f64, hi: f64, bins: usize) -> String {
-    let (w, h, ml, mr, mt, mb) = (720.0, 380.0, 60.0, 190.0, 36.0, 48.0);
+    let (w, h, ml, mr, mt, mb) = (780.0, 380.0, 60.0, 250.0, 36.0, 48.0);
     let (pw, ph) = (w - ml - mr, h - mt - mb);
     let width = (hi - lo) / bins as f64;
     let shares: Vec<Vec<f64>> = series

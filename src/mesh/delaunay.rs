@@ -593,6 +593,12 @@ impl Triangulation {
         self.dcel.outgoing(v).map(|e| self.dcel.dest(e)).collect()
     }
 
+    /// The same into a reused buffer (cleared first).
+    pub fn neighbours_into(&self, v: u32, out: &mut Vec<u32>) {
+        out.clear();
+        out.extend(self.dcel.outgoing(v).map(|e| self.dcel.dest(e)));
+    }
+
     /// Checks exactly that every edge is locally Delaunay (which implies the
     /// triangulation is Delaunay; constrained edges excepted, which makes it
     /// constrained Delaunay) and that the hull is convex. Returns the

@@ -76,11 +76,11 @@ impl Default for StableOptions {
     fn default() -> StableOptions {
         StableOptions {
             smoother: Smoother::Lloyd,
-            sweeps: 40,
+            sweeps: 60,
             bounded_sweeps: 10,
             relocate: Method::Lec,
-            polish_rounds: 3,
-            polish_share: 0.1,
+            polish_rounds: 5,
+            polish_share: 0.2,
         }
     }
 }
@@ -117,6 +117,8 @@ pub struct StableReport {
     pub rho_after: Vec<f64>,
     /// Nodes off the boundary whose ρ is certainly 0 at the end, and why.
     pub zero: Vec<(u32, &'static str)>,
+    /// Wall seconds per stage, in order (display).
+    pub stage_seconds: Vec<(&'static str, f64)>,
 }
 
 /// [min, median, mean] of some radii (display); zeros when empty.
@@ -211,6 +213,11 @@ pub fn stable_refine(
     mut progress: impl FnMut(&str, usize, usize),
 ) -> Result<(RuppertResult, StableReport), String> {
     let bounds = Bounds::new(opts.bound.clone(), opts.max_area.as_ref());
+    let mut clock = std::time::Instant::now();
+    let mut lap = |rep: &mut StableReport, stage: &'static str| {
+        rep.stage_seconds.push((stage, clock.elapsed().as_secs_f64()));
+        clock = std::time::Instant::now();
+    };
     let mut r = ruppert(points, segments, holes, opts.clone(), |s, n| {
         progress("ruppert", s, n)
     })?;
@@ -219,6 +226,7 @@ pub fn stable_refine(
         ruppert_free: free_steiner(&r),
         ..Default::default()
     };
+    lap(&mut rep, "ruppert");
     rep.rho_before = lower_radii(&r.triangulation, &rep.ruppert_free);
     // Stage 2: free smoothing.
     let free = rep.ruppert_free.clone();
@@ -226,9 +234,11 @@ pub fn stable_refine(
     rep.smoothing = smooth(&mut r.triangulation, &free, so.smoother, so.sweeps, None, |k, n| {
         progress(so.smoother.name(), k, n)
     });
+    lap(&mut rep, "smoothing");
     // Stage 3: repair.
     let before = r.steiner_points;
     r = resume(r, opts.clone(), |s, n| progress("repair", s, n))?;
+    lap(&mut rep, "repair");
     // Stage 4: bounded smoothing, then Ruppert's loop on the final points.
     let free = free_steiner(&r);
     rep.bounded = smooth(
@@ -239,17 +249,21 @@ pub fn stable_refine(
         Some(&bounds),
         |k, n| progress("bounded smoothing", k, n),
     );
+    lap(&mut rep, "bounded smoothing");
     r = resume(r, opts, |s, n| progress("repair", s, n))?;
     rep.repair_points = r.steiner_points - before;
+    lap(&mut rep, "repair");
     // Stage 5: polish.
     let free = free_steiner(&r);
     rep.polish = polish(&mut r.triangulation, &free, &bounds, so, |k, n| {
         progress("polish", k, n)
     });
+    lap(&mut rep, "polish");
     refresh(&mut r);
     rep.vertices = free_steiner(&r);
     rep.rho_after = lower_radii(&r.triangulation, &rep.vertices);
     rep.zero = zero_radius_nodes(&r);
+    lap(&mut rep, "report");
     Ok((r, rep))
 }
 

@@ -460,10 +460,8 @@ impl Triangulation {
 
     /// Lawson's flips from the given edges until every non-constrained edge
     /// reached is locally Delaunay (the flipped quadrilateral's other four
-    /// edges are checked in turn). Returns the face slots that flips
-    /// rewrote (each flip's two, repeats possible).
-    fn restore_delaunay(&mut self, mut stack: Vec<(u32, u32)>) -> Vec<u32> {
-        let mut flipped = Vec::new();
+    /// edges are checked in turn).
+    fn restore_delaunay(&mut self, mut stack: Vec<(u32, u32)>) {
         while let Some((u, v)) = stack.pop() {
             let Some(e) = self.half_edge(u, v) else {
                 continue;
@@ -477,11 +475,9 @@ impl Triangulation {
             if far == GHOST || c == GHOST || !self.in_conflict(face(e), far) {
                 continue;
             }
-            flipped.extend([face(e), face(self.dcel.twin(e))]);
             self.dcel.flip(e);
             stack.extend([(u, far), (far, v), (v, c), (c, u)]);
         }
-        flipped
     }
 
     /// Moves the free vertex v (not on the hull, on no constrained edge,
@@ -491,41 +487,63 @@ impl Triangulation {
     /// restore the constrained Delaunay property (Lawson's algorithm ends
     /// on the constrained Delaunay triangulation from any triangulation;
     /// flips never cross a constrained edge, so the domain is kept).
-    /// Returns the faces around v and the faces the flips rewrote, or
-    /// `None` (nothing changed) when v is not such a vertex or q is not in
-    /// the kernel.
-    pub fn relocate_free_vertex(&mut self, v: u32, q: [f64; 2]) -> Option<Vec<u32>> {
+    /// Returns false (nothing changed) when v is not such a vertex or q is
+    /// not in the kernel.
+    pub fn relocate_free_vertex(&mut self, v: u32, q: [f64; 2]) -> bool {
         if !self.is_vertex(v) || !self.points.is_f64(v) || !q[0].is_finite() || !q[1].is_finite()
         {
-            return None;
+            return false;
         }
-        let link = self.neighbours(v);
-        if link.contains(&GHOST) || link.iter().any(|&w| self.is_constrained_pair(v, w)) {
-            return None;
-        }
-        if self.copies_of(v).next().is_some() {
-            return None; // duplicates would stay behind
+        let free = self.dcel.outgoing(v).all(|e| {
+            let w = self.dcel.dest(e);
+            w != GHOST && !self.is_constrained(e)
+        });
+        if !free || self.copies_of(v).next().is_some() {
+            return false; // on the hull or a segment; or duplicates would stay behind
         }
         let old = self.points.approx(v);
-        self.points.set_f64(v, q[0], q[1]).ok()?;
-        let k = link.len();
-        let oriented = (0..k).all(|j| {
-            self.points.orient(v, link[j], link[(j + 1) % k]) == Sign::Positive
+        if self.points.set_f64(v, q[0], q[1]).is_err() {
+            return false;
+        }
+        let oriented = self.dcel.outgoing(v).all(|e| {
+            let [a, b, c] = self.dcel.face_vertices(face(e));
+            self.points.orient(a, b, c) == Sign::Positive
         });
         if !oriented {
             self.points
                 .set_f64(v, old[0], old[1])
                 .expect("the old position is finite");
-            return None;
+            return false;
         }
-        let mut edges: Vec<(u32, u32)> = Vec::with_capacity(2 * k);
-        for j in 0..k {
-            edges.push((link[j], link[(j + 1) % k]));
-            edges.push((v, link[j]));
+        // Only edges whose incircle test involves v can have changed: the
+        // spokes and the link edges. Most small moves flip none of them, so
+        // test them by half-edge first and start Lawson's flips only then.
+        if !self.star_locally_delaunay(v) {
+            let link = self.neighbours(v);
+            let k = link.len();
+            let mut edges: Vec<(u32, u32)> = Vec::with_capacity(2 * k);
+            for j in 0..k {
+                edges.push((link[j], link[(j + 1) % k]));
+                edges.push((v, link[j]));
+            }
+            self.restore_delaunay(edges);
         }
-        let mut touched = self.restore_delaunay(edges);
-        touched.extend(self.faces_around(v));
-        Some(touched)
+        true
+    }
+
+    /// Whether every spoke and every link edge of v's star is locally
+    /// Delaunay or constrained (exact incircle tests; a ghost side is
+    /// never in conflict here, as v is off the hull).
+    fn star_locally_delaunay(&self, v: u32) -> bool {
+        let d = &self.dcel;
+        d.outgoing(v).all(|e| {
+            [e, next(e)].into_iter().all(|h| {
+                let far = d.dest(next(d.twin(h)));
+                far == GHOST
+                    || !self.in_conflict(face(h), far)
+                    || self.is_constrained(h)
+            })
+        })
     }
 
     /// Whether pushed point v lies in the closed face f (exact orientations).
