@@ -146,7 +146,7 @@ fn boundary_slides(points: &[Point], triangles: &[[u32; 3]], on_boundary: &[bool
             corners += 1;
             continue;
         }
-        let sl = slide(points, v, (y, x), s, across);
+        let sl = slide(|u| points[u as usize].clone(), v, (y, x), s, across);
         let l = s
             .iter()
             .flat_map(|t| [t[1], t[2]])

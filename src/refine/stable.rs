@@ -31,7 +31,10 @@
 //!    bounds (exact) and the minimum of ρ/ℓ over the node and every node
 //!    whose constraints it enters (its link and its far vertices) certainly
 //!    rises. Each accepted move raises that local minimum, so a round
-//!    never lowers the smallest ρ/ℓ of the nodes it touches.
+//!    never lowers the smallest ρ/ℓ of the nodes it touches. Then every
+//!    Steiner point inside a segment slides to the middle of its free
+//!    interval along the segment (`stability::slide`; an exact rational
+//!    point of the segment), on the same conditions.
 //!
 //! Guarantees (`proofs/stable-refinement.md`): the output is Ruppert's
 //! output for its own points (stage 4 ends with Ruppert's loop, stage 5
@@ -48,6 +51,7 @@ use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
 use crate::stability::radius::{stability_radii, stability_radius_bounds};
 use crate::stability::relocate::{relocate, Method, Options};
+use crate::stability::slide::{slide, Slide};
 use rug::Rational;
 use std::collections::BTreeMap;
 
@@ -97,6 +101,9 @@ pub struct PolishReport {
     pub refused_quality: usize,
     /// Targets refused because the local minimum of ρ/ℓ would not surely rise.
     pub refused_neighbours: usize,
+    /// Boundary Steiner points slid along their segment (visits, moves).
+    pub slides_tried: usize,
+    pub slides: usize,
 }
 
 /// What the stable refinement did, stage by stage.
@@ -255,7 +262,10 @@ pub fn stable_refine(
     lap(&mut rep, "repair");
     // Stage 5: polish.
     let free = free_steiner(&r);
-    rep.polish = polish(&mut r.triangulation, &free, &bounds, so, |k, n| {
+    let on_segments: Vec<u32> = (r.input_points as u32..r.triangulation.num_points() as u32)
+        .filter(|&v| r.triangulation.is_vertex(v) && segment_ends(&r.triangulation, v).is_some())
+        .collect();
+    rep.polish = polish(&mut r.triangulation, &free, &on_segments, &bounds, so, |k, n| {
         progress("polish", k, n)
     });
     lap(&mut rep, "polish");
@@ -353,11 +363,90 @@ fn star_keeps_bounds(t: &Triangulation, v: u32, q: &Point, bound: &AngleBound, t
         })
 }
 
+/// A Steiner point inside a segment: its two segment neighbours (a, b),
+/// collinear with it (exact), so that it can slide along b − a.
+fn segment_ends(t: &Triangulation, v: u32) -> Option<(u32, u32)> {
+    let on: Vec<u32> = t
+        .neighbours(v)
+        .into_iter()
+        .filter(|&w| w != GHOST && t.is_constrained_pair(v, w))
+        .collect();
+    let &[a, b] = &on[..] else { return None };
+    (t.points().orient(a, v, b) == crate::exact::Sign::Zero).then_some((a, b))
+}
+
+/// v's free interval along its segment in the whole triangulation (every
+/// real triangle around v, in the domain or not, must stay valid), and
+/// certified bounds on its ρ/ℓ.
+fn slide_of(t: &Triangulation, v: u32, ends: (u32, u32)) -> (Slide, Option<[f64; 2]>) {
+    let star: Vec<[u32; 3]> = t
+        .faces_around(v)
+        .into_iter()
+        .map(|f| {
+            let [a, b, c] = t.face_vertices(f);
+            if a == v {
+                [a, b, c]
+            } else if b == v {
+                [b, c, a]
+            } else {
+                [c, a, b]
+            }
+        })
+        .collect();
+    let across = |u: u32, w: u32| t.apex(u, w).filter(|&x| x != GHOST);
+    let sl = slide(|u| t.points().point(u), v, ends, &star, across);
+    let l = shortest_edge(t, v, &t.neighbours(v));
+    const M: f64 = 1.0 / (1u64 << 48) as f64;
+    let lo = sl.radius.lo.to_f64_round(rug::float::Round::Down);
+    let hi = sl.radius.hi.to_f64_round(rug::float::Round::Up);
+    let scaled = (l > 0.0 && l.is_finite()).then(|| [lo / l * (1.0 - M), hi / l * (1.0 + M)]);
+    (sl, scaled)
+}
+
+/// Slides boundary Steiner point v to the middle of its free interval when
+/// its star keeps the bounds and the minimum of ρ/ℓ over v and the nodes
+/// off the boundary whose constraints contain it certainly rises.
+fn slide_to_middle(t: &mut Triangulation, v: u32, bounds: &Bounds, rep: &mut PolishReport) {
+    let Some(ends) = segment_ends(t, v) else { return };
+    rep.slides_tried += 1;
+    let (sl, Some(own)) = slide_of(t, v, ends) else { return };
+    let Some(m) = sl.middle() else { return };
+    let (p, a, b) = (t.points().point(v), t.points().point(ends.0), t.points().point(ends.1));
+    let q = Point::new(
+        Rational::from(&b.x - &a.x) * &m + &p.x,
+        Rational::from(&b.y - &a.y) * &m + &p.y,
+    );
+    if !star_keeps_bounds(t, v, &q, &bounds.angle, bounds.twice_max_exact()) {
+        rep.refused_quality += 1;
+        return;
+    }
+    let nodes = touched_by(t, v);
+    let Some(others) = local_minimum(t, &nodes) else { return };
+    let before = [own[0].min(others[0]), own[1].min(others[1])];
+    if t.move_point(v, q).is_err() {
+        return;
+    }
+    let after = match (slide_of(t, v, ends).1, local_minimum(t, &nodes)) {
+        (Some(o), Some(n)) => Some([o[0].min(n[0]), o[1].min(n[1])]),
+        _ => None,
+    };
+    match after {
+        Some(after) if after[0] > before[1] => rep.slides += 1,
+        _ => {
+            rep.refused_neighbours += 1;
+            t.move_point(v, p).expect("the old position was a point");
+        }
+    }
+}
+
 /// Stage 5: rounds of certified relocations of the nodes of least ρ/ℓ
-/// (see the module's documentation). `free` are the movable nodes.
+/// (see the module's documentation), then of the Steiner points on
+/// segments, slid to the middle of their free interval. `free` are the
+/// movable nodes off the boundary, `boundary` the Steiner points on it.
 pub fn polish(
     t: &mut Triangulation,
     free: &[u32],
+    boundary: &[u32],
     bounds: &Bounds,
     so: StableOptions,
     mut progress: impl FnMut(usize, usize),
@@ -404,6 +493,9 @@ pub fn polish(
                     t.move_point(v, old).expect("the old position was a point");
                 }
             }
+        }
+        for &v in boundary {
+            slide_to_middle(t, v, bounds, &mut rep);
         }
         rep.rounds = round + 1;
         progress(round + 1, so.polish_rounds);

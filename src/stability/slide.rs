@@ -148,32 +148,31 @@ fn zero() -> Interval {
     }
 }
 
-/// The free interval of node `p` (at `points[p]`) sliding along b − a, its
-/// star given as its counter-clockwise domain triangles `star` (each
-/// starting at p), `across(u, v)` the apex of the domain triangle on the
-/// left of u → v, if any.
+/// The free interval of node `p` sliding along b − a (`ends` = (a, b)),
+/// the points given by `pt`, its star as its counter-clockwise triangles
+/// `star` (each starting at p), `across(u, v)` the apex of the triangle on
+/// the left of u → v, if any.
 pub fn slide(
-    points: &[Point],
+    pt: impl Fn(u32) -> Point,
     p: u32,
     ends: (u32, u32),
     star: &[[u32; 3]],
     across: impl Fn(u32, u32) -> Option<u32>,
 ) -> Slide {
-    let pt = |v: u32| &points[v as usize];
     let (a, b) = (pt(ends.0), pt(ends.1));
     let d = [Rational::from(&b.x - &a.x), Rational::from(&b.y - &a.y)];
     let dd = [&d[0], &d[1]];
-    let pp = pt(p);
+    let pp = &pt(p);
     let mut conditions: Vec<[Rational; 3]> = Vec::new();
     for &[_, x, y] in star {
-        let (px, py) = (pt(x), pt(y));
+        let (px, py) = (&pt(x), &pt(y));
         conditions.push(quadratic(|q| orient_rational(q, px, py), pp, dd));
         if let Some(w) = across(y, x) {
-            let pw = pt(w);
+            let pw = &pt(w);
             conditions.push(quadratic(|q| -incircle_rational(q, px, py, pw), pp, dd));
         }
         if let Some(z) = across(x, p) {
-            let pz = pt(z);
+            let pz = &pt(z);
             conditions.push(quadratic(|q| -incircle_rational(q, px, py, pz), pp, dd));
         }
     }
@@ -223,5 +222,26 @@ pub fn slide(
         t_plus: plus,
         radius,
         on_boundary: false,
+    }
+}
+
+impl Slide {
+    /// A short rational parameter strictly inside the free interval, near
+    /// its middle: the f64 midpoint of the enclosures' inner ends, kept only
+    /// when it lies strictly between them (then t₋ < t < t₊ exactly, as the
+    /// enclosures hold the true ends); `None` when the interval is empty or
+    /// too narrow for that, or the midpoint is 0 (P is there already).
+    pub fn middle(&self) -> Option<Rational> {
+        if self.on_boundary {
+            return None;
+        }
+        let (lo, hi) = (&self.t_minus.hi, &self.t_plus.lo);
+        if lo >= hi {
+            return None;
+        }
+        let m = Float::with_val(PREC, lo + hi) / 2u32;
+        let m = m.to_f64();
+        let mf = Float::with_val(PREC, m);
+        (m != 0.0 && mf > *lo && mf < *hi).then(|| Rational::from_f64(m)).flatten()
     }
 }
