@@ -101,9 +101,14 @@ pub struct PolishReport {
     pub refused_quality: usize,
     /// Targets refused because the local minimum of ρ/ℓ would not surely rise.
     pub refused_neighbours: usize,
+    /// Visits skipped: the node's last try was refused and nothing that
+    /// decides it has moved since (`Freshness`).
+    pub unchanged: usize,
     /// Boundary Steiner points slid along their segment (visits, moves).
     pub slides_tried: usize,
     pub slides: usize,
+    /// Wall seconds of the relocations and of the slides (display).
+    pub seconds: [f64; 2],
 }
 
 /// What the stable refinement did, stage by stage.
@@ -312,9 +317,10 @@ fn scaled_radius(t: &Triangulation, v: u32) -> Option<[f64; 2]> {
     Some([lo / l * (1.0 - M), hi / l * (1.0 + M)])
 }
 
-/// The nodes whose constraints involve v: v, its link and the far vertex
-/// across each limit edge; only those off the boundary.
-fn touched_by(t: &Triangulation, v: u32) -> Vec<u32> {
+/// v, its link and the far vertex across each limit edge: the nodes whose
+/// constraints involve v (the constraints are symmetric in this: u is in
+/// v's set iff v is in u's).
+fn closed_star_nodes(t: &Triangulation, v: u32) -> Vec<u32> {
     let link = t.neighbours(v);
     let mut out = vec![v];
     let k = link.len();
@@ -326,8 +332,58 @@ fn touched_by(t: &Triangulation, v: u32) -> Vec<u32> {
     }
     out.sort_unstable();
     out.dedup();
-    out.retain(|&u| u != GHOST && off_boundary(t, u));
+    out.retain(|&u| u != GHOST);
     out
+}
+
+/// The nodes off the boundary whose constraints involve v.
+fn touched_by(t: &Triangulation, v: u32) -> Vec<u32> {
+    let mut out = closed_star_nodes(t, v);
+    out.retain(|&u| off_boundary(t, u));
+    out
+}
+
+/// When each node's polish outcome last may have changed, and when it was
+/// last tried in vain. A try depends only on the positions of the closed
+/// stars of the nodes whose constraints involve it (its relocation on its
+/// own closed star, the acceptance on their radii), so after a move of z
+/// only the nodes within two such steps of z can decide differently; the
+/// others' refusals stand and they are not tried again.
+struct Freshness {
+    changed: Vec<u64>,
+    refused: Vec<u64>,
+    clock: u64,
+}
+
+impl Freshness {
+    fn new(n: usize) -> Freshness {
+        Freshness {
+            changed: vec![1; n],
+            refused: vec![0; n],
+            clock: 1,
+        }
+    }
+
+    /// Whether v's last try was refused and nothing near it moved since.
+    fn stale(&self, v: u32) -> bool {
+        self.refused[v as usize] > self.changed[v as usize]
+    }
+
+    fn refused(&mut self, v: u32) {
+        self.clock += 1;
+        self.refused[v as usize] = self.clock;
+    }
+
+    fn moved(&mut self, t: &Triangulation, z: u32) {
+        self.clock += 1;
+        for u in closed_star_nodes(t, z) {
+            for w in closed_star_nodes(t, u) {
+                if let Some(c) = self.changed.get_mut(w as usize) {
+                    *c = self.clock;
+                }
+            }
+        }
+    }
 }
 
 /// The smallest certified ρ/ℓ over `nodes`: [min of lower ends, min of
@@ -406,11 +462,11 @@ fn slide_of(t: &Triangulation, v: u32, ends: (u32, u32)) -> (Slide, Option<[f64;
 /// Slides boundary Steiner point v to the middle of its free interval when
 /// its star keeps the bounds and the minimum of ρ/ℓ over v and the nodes
 /// off the boundary whose constraints contain it certainly rises.
-fn slide_to_middle(t: &mut Triangulation, v: u32, bounds: &Bounds, rep: &mut PolishReport) {
-    let Some(ends) = segment_ends(t, v) else { return };
+fn slide_to_middle(t: &mut Triangulation, v: u32, bounds: &Bounds, rep: &mut PolishReport) -> bool {
+    let Some(ends) = segment_ends(t, v) else { return false };
     rep.slides_tried += 1;
-    let (sl, Some(own)) = slide_of(t, v, ends) else { return };
-    let Some(m) = sl.middle() else { return };
+    let (sl, Some(own)) = slide_of(t, v, ends) else { return false };
+    let Some(m) = sl.middle() else { return false };
     let (p, a, b) = (t.points().point(v), t.points().point(ends.0), t.points().point(ends.1));
     let q = Point::new(
         Rational::from(&b.x - &a.x) * &m + &p.x,
@@ -418,23 +474,27 @@ fn slide_to_middle(t: &mut Triangulation, v: u32, bounds: &Bounds, rep: &mut Pol
     );
     if !star_keeps_bounds(t, v, &q, &bounds.angle, bounds.twice_max_exact()) {
         rep.refused_quality += 1;
-        return;
+        return false;
     }
     let nodes = touched_by(t, v);
-    let Some(others) = local_minimum(t, &nodes) else { return };
+    let Some(others) = local_minimum(t, &nodes) else { return false };
     let before = [own[0].min(others[0]), own[1].min(others[1])];
     if t.move_point(v, q).is_err() {
-        return;
+        return false;
     }
     let after = match (slide_of(t, v, ends).1, local_minimum(t, &nodes)) {
         (Some(o), Some(n)) => Some([o[0].min(n[0]), o[1].min(n[1])]),
         _ => None,
     };
     match after {
-        Some(after) if after[0] > before[1] => rep.slides += 1,
+        Some(after) if after[0] > before[1] => {
+            rep.slides += 1;
+            true
+        }
         _ => {
             rep.refused_neighbours += 1;
             t.move_point(v, p).expect("the old position was a point");
+            false
         }
     }
 }
@@ -454,7 +514,9 @@ pub fn polish(
     let mut rep = PolishReport::default();
     let twice_max = bounds.twice_max_exact();
     let ropts = Options::default();
+    let mut fresh = Freshness::new(t.num_points());
     for round in 0..so.polish_rounds {
+        let clock = std::time::Instant::now();
         let radii = stability_radii(t);
         let mut order: Vec<(f64, u32)> = free
             .iter()
@@ -467,7 +529,12 @@ pub fn polish(
         order.sort_by(|a, b| a.0.total_cmp(&b.0));
         let take = ((order.len() as f64 * so.polish_share).ceil() as usize).min(order.len());
         for &(_, v) in &order[..take] {
+            if fresh.stale(v) {
+                rep.unchanged += 1;
+                continue;
+            }
             rep.tried += 1;
+            fresh.refused(v); // until the move below is kept
             let Some(rel) = relocate(t, v, so.relocate, &ropts) else {
                 continue;
             };
@@ -487,16 +554,29 @@ pub fn polish(
                 continue;
             }
             match local_minimum(t, &nodes) {
-                Some(after) if after[0] > before[1] => rep.moved += 1,
+                Some(after) if after[0] > before[1] => {
+                    rep.moved += 1;
+                    fresh.moved(t, v);
+                }
                 _ => {
                     rep.refused_neighbours += 1;
                     t.move_point(v, old).expect("the old position was a point");
                 }
             }
         }
+        rep.seconds[0] += clock.elapsed().as_secs_f64();
+        let clock = std::time::Instant::now();
         for &v in boundary {
-            slide_to_middle(t, v, bounds, &mut rep);
+            if fresh.stale(v) {
+                rep.unchanged += 1;
+                continue;
+            }
+            fresh.refused(v);
+            if slide_to_middle(t, v, bounds, &mut rep) {
+                fresh.moved(t, v);
+            }
         }
+        rep.seconds[1] += clock.elapsed().as_secs_f64();
         rep.rounds = round + 1;
         progress(round + 1, so.polish_rounds);
     }
