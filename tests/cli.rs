@@ -842,3 +842,38 @@ fn study_refinement_measures_every_method_against_cgal() {
     let histogram = std::fs::read_to_string(dir.join("svg/l-shape-2e-3.svg")).expect("svg written");
     assert!(histogram.starts_with("<svg") && histogram.contains("sadr stable"));
 }
+
+#[test]
+fn stability_on_a_poly_mesh_gives_boundary_nodes_their_free_interval() {
+    // The square (0,2)² with (1,0) on its bottom side and (1,1) inside:
+    // (1,0) slides along the side while the triangles to (1,1) stay
+    // oriented and Delaunay, for x in (0, 2): P + t·(2,0), -1/2 < t < 1/2,
+    // ρ = 1. The corners cannot move.
+    let dir = tmp("poly-stability");
+    let poly = write(
+        &dir,
+        "sq.poly",
+        "6 2 0 0\n0 0 0\n1 2 0\n2 2 2\n3 0 2\n4 1 0\n5 1 1\n5 0\n0 0 4\n1 4 1\n2 1 2\n3 2 3\n4 3 0\n0\n",
+    );
+    let o = sadr(&["stability", &poly, "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    let rows = v.as_array().expect("rows");
+    assert_eq!(rows.len(), 6);
+    for k in 0..4 {
+        assert_eq!(rows[k]["kind"], "corner");
+        assert_eq!(rows[k]["stability_radius"], serde_json::json!([0.0, 0.0]));
+    }
+    let p = &rows[4];
+    assert_eq!(p["kind"], "segment");
+    let r = |key: &str, k: usize| p[key][k].as_f64().expect("number");
+    assert!(r("stability_radius", 0) <= 1.0 && 1.0 <= r("stability_radius", 1));
+    assert!(r("stability_radius", 1) - r("stability_radius", 0) < 1e-15);
+    assert!(r("t_plus", 0) <= 0.5 && 0.5 <= r("t_plus", 1));
+    assert!(r("t_minus", 0) <= -0.5 && -0.5 <= r("t_minus", 1));
+    assert_eq!(rows[5]["kind"], "hull_adjacent");
+    let o = sadr(&["free-region", &poly, "--node", "4", "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let f: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    assert_eq!(f["segment"], serde_json::json!([1, 0]));
+}

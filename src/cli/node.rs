@@ -9,6 +9,8 @@ use crate::io::svg_region::stability_svg;
 use crate::mesh::Triangulation;
 use crate::stability::constraints::neighbourhood;
 use crate::stability::radius::stability_radius_of;
+use crate::mesh::dcel::GHOST;
+use crate::stability::slide::{segment_ends, slide_in, Slide};
 use crate::stability::{free_region, RegionKind};
 use clap::{Args as ClapArgs, ValueEnum};
 use serde_json::json;
@@ -75,10 +77,56 @@ pub struct RenderArgs {
     pub output: String,
 }
 
-/// Loads and triangulates the input.
+/// Loads and triangulates the input: a point set's Delaunay triangulation,
+/// or a `.poly` mesh's constrained Delaunay triangulation with its domain
+/// (holes removed; the convex hull when it has no segments).
 pub fn triangulate(input: &InputArgs) -> Result<Triangulation, CliError> {
+    if input.input.ends_with(".poly") {
+        let p = crate::io::triangle::read_poly(&input.input)?;
+        let set = crate::geom::PointSet::from_points(p.points)?;
+        let mut t = Triangulation::constrained(set, &p.segments).map_err(CliError::new)?;
+        if p.segments.is_empty() {
+            t.constrain_hull();
+        }
+        let inside = t.domain(&p.holes, p.segments.is_empty());
+        t.track_domain(inside);
+        return Ok(t);
+    }
     let loaded = input.load()?;
     Ok(Triangulation::new(loaded.points)?)
+}
+
+/// A node of a `.poly` mesh on its segments: inside a straight piece (its
+/// free interval along it, `stability::slide`), or a corner (it cannot
+/// move: ρ = 0). `None` for a node on no segment.
+enum OnSegment {
+    Piece((u32, u32), Slide),
+    Corner,
+}
+
+fn on_segment(t: &Triangulation, v: u32) -> Option<OnSegment> {
+    let nb = t.neighbours(v);
+    if !nb.iter().any(|&w| w != GHOST && t.is_constrained_pair(v, w)) {
+        return None;
+    }
+    Some(match segment_ends(t, v) {
+        Some(ends) => OnSegment::Piece(ends, slide_in(t, v, ends, true)),
+        None => OnSegment::Corner,
+    })
+}
+
+/// The JSON of a node on the segments.
+fn on_segment_json(v: u32, s: &OnSegment) -> serde_json::Value {
+    match s {
+        OnSegment::Piece((a, b), sl) => json!({
+            "node": v, "kind": "segment", "segment": [a, b],
+            "t_minus": interval(&sl.t_minus), "t_plus": interval(&sl.t_plus),
+            "stability_radius": interval(&sl.radius), "p_on_boundary": sl.on_boundary,
+        }),
+        OnSegment::Corner => json!({
+            "node": v, "kind": "corner", "stability_radius": [0.0, 0.0], "p_on_boundary": true,
+        }),
+    }
 }
 
 /// Checks that `node` names a vertex of `t`.
@@ -108,6 +156,24 @@ pub fn check_node(t: &Triangulation, node: u64) -> Result<u32, CliError> {
 pub fn run_free_region(a: FreeRegionArgs) -> Result<(), CliError> {
     let t = triangulate(&a.input)?;
     let v = check_node(&t, a.node)?;
+    if let Some(s) = on_segment(&t, v) {
+        if a.json {
+            println!("{}", on_segment_json(v, &s));
+        } else {
+            match &s {
+                OnSegment::Piece((pa, pb), sl) => {
+                    let ([m0, m1], [p0, p1], [lo, hi]) = (
+                        sl.t_minus.to_f64_pair(),
+                        sl.t_plus.to_f64_pair(),
+                        sl.radius.to_f64_pair(),
+                    );
+                    println!("node {v} (on the segment {pa}-{pb}): free interval P + t(b - a) for t in ([{m0:e}, {m1:e}], [{p0:e}, {p1:e}]), stability radius in [{lo:e}, {hi:e}]");
+                }
+                OnSegment::Corner => println!("node {v} (a corner of the segments): it cannot move, stability radius 0"),
+            }
+        }
+        return Ok(());
+    }
     let fr = free_region(&t, v, a.region.kind()).ok_or_else(|| CliError::new("not a vertex"))?;
     if a.json {
         println!("{}", free_region_json(&t, &fr));
@@ -130,7 +196,15 @@ pub fn run_free_region(a: FreeRegionArgs) -> Result<(), CliError> {
 pub fn run_stability(a: StabilityArgs) -> Result<(), CliError> {
     let t = triangulate(&a.input)?;
     let mut rows = Vec::new();
+    let mut segment_rows = Vec::new();
+    let poly = a.input.input.ends_with(".poly");
     for v in (0..t.num_points() as u32).filter(|&v| t.is_vertex(v)) {
+        if poly {
+            if let Some(s) = on_segment(&t, v) {
+                segment_rows.push((v, s));
+                continue;
+            }
+        }
         let Some(nb) = neighbourhood(&t, v) else {
             continue;
         };
@@ -140,16 +214,32 @@ pub fn run_stability(a: StabilityArgs) -> Result<(), CliError> {
         rows.push((v, nb.kind.name(), rho, on_boundary));
     }
     if a.json {
-        let out: Vec<_> = rows.iter().map(|(v, k, r, b)| json!({"node": v, "kind": k, "stability_radius": interval(r), "p_on_boundary": b})).collect();
-        println!("{}", serde_json::Value::Array(out));
+        let mut out: Vec<_> = rows.iter().map(|(v, k, r, b)| (*v, json!({"node": v, "kind": k, "stability_radius": interval(r), "p_on_boundary": b}))).collect();
+        out.extend(segment_rows.iter().map(|(v, s)| (*v, on_segment_json(*v, s))));
+        out.sort_by_key(|x| x.0);
+        println!("{}", serde_json::Value::Array(out.into_iter().map(|x| x.1).collect()));
     } else {
         println!(
             "{:>6}  {:<14} {:>24} {:>24}",
             "node", "kind", "radius lo", "radius hi"
         );
-        for (v, k, r, _) in &rows {
-            let [lo, hi] = r.to_f64_pair();
-            println!("{v:>6}  {k:<14} {lo:>24e} {hi:>24e}");
+        let mut lines: Vec<(u32, String)> = rows
+            .iter()
+            .map(|(v, k, r, _)| {
+                let [lo, hi] = r.to_f64_pair();
+                (*v, format!("{v:>6}  {k:<14} {lo:>24e} {hi:>24e}"))
+            })
+            .collect();
+        lines.extend(segment_rows.iter().map(|(v, s)| {
+            let (k, [lo, hi]) = match s {
+                OnSegment::Piece(_, sl) => ("segment", sl.radius.to_f64_pair()),
+                OnSegment::Corner => ("corner", [0.0, 0.0]),
+            };
+            (*v, format!("{v:>6}  {k:<14} {lo:>24e} {hi:>24e}"))
+        }));
+        lines.sort_by_key(|x| x.0);
+        for (_, l) in lines {
+            println!("{l}");
         }
     }
     Ok(())

@@ -51,7 +51,7 @@ use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
 use crate::stability::radius::{stability_radii, stability_radius_bounds};
 use crate::stability::relocate::{relocate, Method, Options};
-use crate::stability::slide::{slide, Slide};
+use crate::stability::slide::{segment_ends, slide_in, Slide};
 use rug::Rational;
 use std::collections::BTreeMap;
 
@@ -419,38 +419,11 @@ fn star_keeps_bounds(t: &Triangulation, v: u32, q: &Point, bound: &AngleBound, t
         })
 }
 
-/// A Steiner point inside a segment: its two segment neighbours (a, b),
-/// collinear with it (exact), so that it can slide along b − a.
-fn segment_ends(t: &Triangulation, v: u32) -> Option<(u32, u32)> {
-    let on: Vec<u32> = t
-        .neighbours(v)
-        .into_iter()
-        .filter(|&w| w != GHOST && t.is_constrained_pair(v, w))
-        .collect();
-    let &[a, b] = &on[..] else { return None };
-    (t.points().orient(a, v, b) == crate::exact::Sign::Zero).then_some((a, b))
-}
-
 /// v's free interval along its segment in the whole triangulation (every
 /// real triangle around v, in the domain or not, must stay valid), and
 /// certified bounds on its ρ/ℓ.
 fn slide_of(t: &Triangulation, v: u32, ends: (u32, u32)) -> (Slide, Option<[f64; 2]>) {
-    let star: Vec<[u32; 3]> = t
-        .faces_around(v)
-        .into_iter()
-        .map(|f| {
-            let [a, b, c] = t.face_vertices(f);
-            if a == v {
-                [a, b, c]
-            } else if b == v {
-                [b, c, a]
-            } else {
-                [c, a, b]
-            }
-        })
-        .collect();
-    let across = |u: u32, w: u32| t.apex(u, w).filter(|&x| x != GHOST);
-    let sl = slide(|u| t.points().point(u), v, ends, &star, across);
+    let sl = slide_in(t, v, ends, false);
     let l = shortest_edge(t, v, &t.neighbours(v));
     const M: f64 = 1.0 / (1u64 << 48) as f64;
     let lo = sl.radius.lo.to_f64_round(rug::float::Round::Down);

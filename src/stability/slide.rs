@@ -27,7 +27,9 @@
 //! factor 1 ± 2⁻²⁴⁰). The stability radius is |d| · min(t₊, −t₋): the
 //! distance from P to the nearer end.
 
-use crate::exact::Interval;
+use crate::exact::{Interval, Sign};
+use crate::mesh::dcel::GHOST;
+use crate::mesh::Triangulation;
 use crate::geom::predicates::{incircle_rational, orient_rational};
 use crate::geom::Point;
 use rug::float::Round;
@@ -244,4 +246,47 @@ impl Slide {
         let mf = Float::with_val(PREC, m);
         (m != 0.0 && mf > *lo && mf < *hi).then(|| Rational::from_f64(m)).flatten()
     }
+}
+
+/// A vertex inside a straight piece of the segments: its two segment
+/// neighbours (a, b), collinear with it (exact), so that it can slide
+/// along b − a; `None` for a corner or a vertex on no segment.
+pub fn segment_ends(t: &Triangulation, v: u32) -> Option<(u32, u32)> {
+    let on: Vec<u32> = t
+        .neighbours(v)
+        .into_iter()
+        .filter(|&w| w != GHOST && t.is_constrained_pair(v, w))
+        .collect();
+    let &[a, b] = &on[..] else { return None };
+    (t.points().orient(a, v, b) == Sign::Zero).then_some((a, b))
+}
+
+/// v's free interval along b − a (`ends` from [`segment_ends`]) in the
+/// triangulation: over the domain's triangles around v (`domain_only`: the
+/// mesh's own connectivity), or over every real triangle around it (the
+/// whole triangulation stays valid).
+pub fn slide_in(t: &Triangulation, v: u32, ends: (u32, u32), domain_only: bool) -> Slide {
+    let keep = |f: u32| !domain_only || t.in_domain(f);
+    let star: Vec<[u32; 3]> = t
+        .faces_around(v)
+        .into_iter()
+        .filter(|&f| keep(f))
+        .map(|f| {
+            let [a, b, c] = t.face_vertices(f);
+            if a == v {
+                [a, b, c]
+            } else if b == v {
+                [b, c, a]
+            } else {
+                [c, a, b]
+            }
+        })
+        .collect();
+    let across = |u: u32, w: u32| {
+        let e = t.half_edge(u, w)?;
+        let f = crate::mesh::dcel::face(e);
+        let x = t.apex(u, w)?;
+        (x != GHOST && keep(f)).then_some(x)
+    };
+    slide(|u| t.points().point(u), v, ends, &star, across)
 }
