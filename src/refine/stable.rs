@@ -42,7 +42,6 @@
 //! decide holds exactly; every stage ends (a fixed number of sweeps and
 //! rounds, and Ruppert's loop under its budget).
 
-use super::quality::AngleBound;
 use super::ruppert::{resume, ruppert, RuppertOptions, RuppertResult};
 use super::smooth::{jitter, shortest_edge, smooth, Bounds, SmoothReport, Smoother};
 use super::Mesh;
@@ -397,26 +396,42 @@ fn local_minimum(t: &Triangulation, nodes: &[u32]) -> Option<[f64; 2]> {
     Some(m)
 }
 
-/// Whether the triangles around v, with v at q, keep the bounds (exact).
-fn star_keeps_bounds(t: &Triangulation, v: u32, q: &Point, bound: &AngleBound, twice_max: Option<&Rational>) -> bool {
-    use crate::geom::predicates::orient_rational;
-    let pt = |u: u32| if u == v { q.clone() } else { t.points().point(u) };
+/// Whether every domain triangle around v keeps the bounds (`Bounds::broken`:
+/// filter, then exact).
+fn star_keeps_bounds(t: &Triangulation, v: u32, bounds: &Bounds) -> bool {
     t.faces_around(v)
         .into_iter()
         .filter(|&f| t.in_domain(f))
-        .all(|f| {
-            let p = t.face_vertices(f).map(pt);
-            let skinny = (0..3).any(|k| {
-                let (w, x, y) = (
-                    t.face_vertices(f)[k],
-                    t.face_vertices(f)[(k + 1) % 3],
-                    t.face_vertices(f)[(k + 2) % 3],
-                );
-                !(t.is_constrained_pair(w, x) && t.is_constrained_pair(w, y))
-                    && bound.angle_below(&p[k], &p[(k + 1) % 3], &p[(k + 2) % 3])
-            });
-            !skinny && twice_max.is_none_or(|m| orient_rational(&p[0], &p[1], &p[2]) <= *m)
-        })
+        .all(|f| !bounds.broken(t, t.face_vertices(f)))
+}
+
+/// The point P + m(b − a) of the segment line, its
+/// coordinates rounded to the nearest doubles when that point is still
+/// exactly on the line a–b and its parameter still strictly inside the free
+/// interval (an axis-parallel segment with f64 coordinates always allows
+/// it; f64 points keep the fast predicates); else the exact rational point.
+fn slide_target(t: &Triangulation, v: u32, ends: (u32, u32), sl: &Slide, m: &Rational) -> Point {
+    use crate::exact::to_f64_nearest;
+    let (p, a, b) = (t.points().point(v), t.points().point(ends.0), t.points().point(ends.1));
+    let d = [Rational::from(&b.x - &a.x), Rational::from(&b.y - &a.y)];
+    let q = Point::new(
+        Rational::from(&d[0] * m) + &p.x,
+        Rational::from(&d[1] * m) + &p.y,
+    );
+    let rounded = Rational::from_f64(to_f64_nearest(&q.x))
+        .zip(Rational::from_f64(to_f64_nearest(&q.y)))
+        .map(|(x, y)| Point::new(x, y));
+    if let Some(r) = rounded {
+        let on_line = crate::geom::predicates::orient_rational(&a, &b, &r) == 0;
+        // Its parameter along d, from the larger component of d.
+        let k = usize::from(d[1].clone().abs() > d[0].clone().abs());
+        let (rc, pc) = if k == 0 { (&r.x, &p.x) } else { (&r.y, &p.y) };
+        let m2 = Rational::from(rc - pc) / &d[k];
+        if on_line && sl.t_minus.hi < m2 && sl.t_plus.lo > m2 {
+            return r;
+        }
+    }
+    q
 }
 
 /// v's free interval along its segment in the whole triangulation (every
@@ -440,19 +455,17 @@ fn slide_to_middle(t: &mut Triangulation, v: u32, bounds: &Bounds, rep: &mut Pol
     rep.slides_tried += 1;
     let (sl, Some(own)) = slide_of(t, v, ends) else { return false };
     let Some(m) = sl.middle() else { return false };
-    let (p, a, b) = (t.points().point(v), t.points().point(ends.0), t.points().point(ends.1));
-    let q = Point::new(
-        Rational::from(&b.x - &a.x) * &m + &p.x,
-        Rational::from(&b.y - &a.y) * &m + &p.y,
-    );
-    if !star_keeps_bounds(t, v, &q, &bounds.angle, bounds.twice_max_exact()) {
-        rep.refused_quality += 1;
-        return false;
-    }
+    let q = slide_target(t, v, ends, &sl, &m);
+    let p = t.points().point(v);
     let nodes = touched_by(t, v);
     let Some(others) = local_minimum(t, &nodes) else { return false };
     let before = [own[0].min(others[0]), own[1].min(others[1])];
     if t.move_point(v, q).is_err() {
+        return false;
+    }
+    if !star_keeps_bounds(t, v, bounds) {
+        rep.refused_quality += 1;
+        t.move_point(v, p).expect("the old position was a point");
         return false;
     }
     let after = match (slide_of(t, v, ends).1, local_minimum(t, &nodes)) {
@@ -485,7 +498,6 @@ pub fn polish(
     mut progress: impl FnMut(usize, usize),
 ) -> PolishReport {
     let mut rep = PolishReport::default();
-    let twice_max = bounds.twice_max_exact();
     let ropts = Options::default();
     let mut fresh = Freshness::new(t.num_points());
     for round in 0..so.polish_rounds {
@@ -514,16 +526,17 @@ pub fn polish(
             let (Some(q), true) = (rel.target, rel.improves) else {
                 continue;
             };
-            if !star_keeps_bounds(t, v, &q, &bounds.angle, twice_max) {
-                rep.refused_quality += 1;
-                continue;
-            }
             let nodes = touched_by(t, v);
             let Some(before) = local_minimum(t, &nodes) else {
                 continue;
             };
             let old = t.points().point(v);
             if t.move_point(v, q).is_err() {
+                continue;
+            }
+            if !star_keeps_bounds(t, v, bounds) {
+                rep.refused_quality += 1;
+                t.move_point(v, old).expect("the old position was a point");
                 continue;
             }
             match local_minimum(t, &nodes) {
