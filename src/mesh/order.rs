@@ -101,13 +101,8 @@ pub fn radix_sort(items: &mut Vec<(u64, u32)>) {
     }
 }
 
-/// A BRIO: point i goes to round r with probability about 2^-(R-r), the
-/// last round holding half the points; each round in Hilbert order.
-pub fn brio_hilbert(points: &[[f64; 2]], seed: u64) -> Vec<u32> {
-    let n = points.len();
-    if n == 0 {
-        return Vec::new();
-    }
+/// The map of each coordinate onto the 16-bit grid of the points' bounding box.
+fn grid_scale<'a>(points: impl Iterator<Item = &'a [f64; 2]>) -> impl Fn(usize, f64) -> u32 {
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
     for p in points {
         for k in 0..2 {
@@ -115,13 +110,38 @@ pub fn brio_hilbert(points: &[[f64; 2]], seed: u64) -> Vec<u32> {
             hi[k] = hi[k].max(p[k]);
         }
     }
-    let scale = |k: usize, v: f64| -> u32 {
+    move |k: usize, v: f64| -> u32 {
         let w = hi[k] - lo[k];
         if w.is_nan() || w <= 0.0 || !w.is_finite() {
             return 0;
         }
         (((v - lo[k]) / w) * 65535.0).clamp(0.0, 65535.0) as u32
-    };
+    }
+}
+
+/// The points `ids` of `points` in Hilbert order (a sweep over them then
+/// touches neighbouring stars one after the other).
+pub fn hilbert_sorted(points: &[[f64; 2]], ids: &[u32]) -> Vec<u32> {
+    let scale = grid_scale(ids.iter().map(|&i| &points[i as usize]));
+    let mut keys: Vec<(u64, u32)> = ids
+        .iter()
+        .map(|&i| {
+            let p = points[i as usize];
+            (u64::from(hilbert16(scale(0, p[0]), scale(1, p[1]))), i)
+        })
+        .collect();
+    radix_sort(&mut keys);
+    keys.into_iter().map(|(_, i)| i).collect()
+}
+
+/// A BRIO: point i goes to round r with probability about 2^-(R-r), the
+/// last round holding half the points; each round in Hilbert order.
+pub fn brio_hilbert(points: &[[f64; 2]], seed: u64) -> Vec<u32> {
+    let n = points.len();
+    if n == 0 {
+        return Vec::new();
+    }
+    let scale = grid_scale(points.iter());
     let rounds = (usize::BITS - n.leading_zeros()).max(1) as u64;
     let mut rng = SplitMix64(seed ^ 0x5AD2_0000);
     let mut keys: Vec<(u64, u32)> = points

@@ -152,12 +152,15 @@ pub fn off_boundary(t: &Triangulation, v: u32) -> bool {
     }
 }
 
-/// The free Steiner points: Steiner points off the boundary.
+/// The free Steiner points: Steiner points off the boundary, in Hilbert
+/// order (sweeps over them then read nearby stars one after the other: at
+/// 5·10⁵ points, in Ruppert's insertion order, most stars were cache misses).
 fn free_steiner(r: &RuppertResult) -> Vec<u32> {
     let t = &r.triangulation;
-    (r.input_points as u32..t.num_points() as u32)
+    let ids: Vec<u32> = (r.input_points as u32..t.num_points() as u32)
         .filter(|&v| off_boundary(t, v))
-        .collect()
+        .collect();
+    crate::mesh::order::hilbert_sorted(t.points().approx_all(), &ids)
 }
 
 fn lower_radii(t: &Triangulation, vs: &[u32]) -> Vec<f64> {
