@@ -516,7 +516,11 @@ pub fn polish(
             .collect();
         order.sort_by(|a, b| a.0.total_cmp(&b.0));
         let take = ((order.len() as f64 * so.polish_share).ceil() as usize).min(order.len());
-        for &(_, v) in &order[..take] {
+        // The least stable share, visited in Hilbert order (near stars one
+        // after the other; least first read a random star per visit).
+        let chosen: Vec<u32> = order[..take].iter().map(|x| x.1).collect();
+        let chosen = crate::mesh::order::hilbert_sorted(t.points().approx_all(), &chosen);
+        for &v in &chosen {
             if fresh.stale(v) {
                 rep.unchanged += 1;
                 continue;
