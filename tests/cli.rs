@@ -877,3 +877,33 @@ fn stability_on_a_poly_mesh_gives_boundary_nodes_their_free_interval() {
     let f: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
     assert_eq!(f["segment"], serde_json::json!([1, 0]));
 }
+
+#[test]
+fn a_given_mesh_is_smoothed_only_with_move_input_points() {
+    let dir = tmp("given-mesh");
+    let key = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/domains/key.poly");
+    let prefix = dir.join("mesh").to_string_lossy().into_owned();
+    let o = sadr(
+        &["refine", &key.to_string_lossy(), "--algorithm", "ruppert", "--min-angle", "30", "--max-area", "2e-3", "-o", &prefix],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let mesh = format!("{prefix}.poly");
+    let run = |extra: &[&str]| -> serde_json::Value {
+        let mut args = vec!["refine", &mesh, "--algorithm", "lloyd", "--iterations", "10", "--min-angle", "30", "--max-area", "2e-3", "--json"];
+        args.extend_from_slice(extra);
+        let o = sadr(&args, None);
+        assert!(o.status.success(), "{}", stderr(&o));
+        serde_json::from_str(&stdout(&o)).expect("json")
+    };
+    // The mesh meets the bounds: Ruppert adds nothing, and its points are all input points.
+    let fixed = run(&[]);
+    assert_eq!(fixed["steiner_points"], 0);
+    assert_eq!(fixed["smoothing"]["moved"], 0);
+    let moved = run(&["--move-input-points"]);
+    assert_eq!(moved["steiner_points"], 0);
+    assert_eq!(moved["vertices"], fixed["vertices"]);
+    assert!(moved["smoothing"]["moved"].as_u64().expect("moves") > 0);
+    let median = |v: &serde_json::Value| v["rho_over_l"]["interior"]["median"].as_f64().expect("median");
+    assert!(median(&moved) > median(&fixed), "{} vs {}", median(&moved), median(&fixed));
+}

@@ -295,14 +295,14 @@ fn stability_aware_refinement_leaves_no_node_at_zero_and_keeps_the_bounds() {
 #[test]
 fn smoothing_keeps_the_constrained_delaunay_triangulation_and_counts_what_breaks_the_bounds() {
     use sadr::refine::smooth::{Bounds, Smoother};
-    use sadr::refine::stable::smooth_refine;
+    use sadr::refine::stable::{smooth_refine, Smoothing};
     let (pts, segs, holes) = square_with_hole();
     let bound = AngleBound::new(30.0).expect("bound");
     let area = q("1/1000");
     for smoother in [Smoother::Lloyd, Smoother::Odt] {
         let opts = options(&bound, Some(area.clone()), Steiner::Rounded, 100_000, false);
         let plain = ruppert(pts.clone(), &segs, &holes, opts.clone(), |_, _| {}).expect("ruppert");
-        let (r, rep) = smooth_refine(pts.clone(), &segs, &holes, opts, smoother, 20, |_, _, _| {})
+        let (r, rep) = smooth_refine(pts.clone(), &segs, &holes, opts, Smoothing { smoother, sweeps: 20, move_input: false }, |_, _, _| {})
             .expect("smooth");
         assert_eq!(rep.sweeps, 20);
         assert!(rep.moved > 0);

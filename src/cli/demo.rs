@@ -285,7 +285,7 @@ fn refine_domain() -> Result<Refinement, CliError> {
     use crate::refine::quality::quality;
     use crate::refine::ruppert::{ruppert, RuppertOptions};
     use crate::refine::smooth::Smoother;
-    use crate::refine::stable::{smooth_refine, stable_refine, StableOptions};
+    use crate::refine::stable::{smooth_refine, stable_refine, Smoothing, StableOptions};
     use crate::refine::AngleBound;
     let pslg = crate::io::triangle::parse_poly("demo domain", super::bench::SQUARE_WITH_HOLE)?;
     let bound = AngleBound::new(30.0).ok_or_else(|| CliError::new("bound"))?;
@@ -303,7 +303,7 @@ fn refine_domain() -> Result<Refinement, CliError> {
         ("Ruppert", ruppert(p.clone(), s, h, opts.clone(), |_, _| {})),
         (
             "Ruppert + 100 Lloyd sweeps",
-            smooth_refine(p.clone(), s, h, opts.clone(), Smoother::Lloyd, 100, none).map(|r| r.0),
+            smooth_refine(p.clone(), s, h, opts.clone(), Smoothing { smoother: Smoother::Lloyd, sweeps: 100, move_input: false }, none).map(|r| r.0),
         ),
         (
             "stable",

@@ -12,7 +12,9 @@ use crate::refine::iterative::{
 use crate::refine::quality::quality;
 use crate::refine::AngleBound;
 use crate::refine::smooth::{SmoothReport, Smoother};
-use crate::refine::stable::{smooth_refine, stable_refine, summary, StableOptions, StableReport};
+use crate::refine::stable::{
+    smooth_refine, stable_refine, summary, Smoothing, StableOptions, StableReport,
+};
 use clap::{Args as ClapArgs, ValueEnum};
 use serde_json::json;
 
@@ -76,6 +78,9 @@ pub struct Args {
     /// Stable: rounds of certified relocation of the least stable nodes.
     #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(0..=1000))]
     pub polish_rounds: u32,
+    /// Lloyd, odt, stable: move the input's points on no segment too, not only the Steiner points (to smooth a given mesh: pass its .poly; Ruppert adds nothing to a mesh that meets the bounds).
+    #[arg(long)]
+    pub move_input_points: bool,
     /// Stable: the share of the free nodes, least ρ/ℓ first, that each polish round visits.
     #[arg(long, default_value_t = 0.2)]
     pub polish_share: f64,
@@ -301,6 +306,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
                 },
                 polish_rounds: a.polish_rounds as usize,
                 polish_share: a.polish_share,
+                move_input: a.move_input_points,
                 ..StableOptions::default()
             };
             let (r, rep) = stable_refine(
@@ -326,8 +332,11 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
                 &domain.segments,
                 &domain.holes,
                 opts,
-                which,
-                a.iterations.unwrap_or(100) as usize,
+                Smoothing {
+                    smoother: which,
+                    sweeps: a.iterations.unwrap_or(100) as usize,
+                    move_input: a.move_input_points,
+                },
                 report,
             )
             .map_err(CliError::new)?;

@@ -8,7 +8,8 @@
 //! median and the share at ρ = 0 (certified). Methods: sadr's `ruppert`,
 //! `lloyd`, `odt` and `stable`, and, when CGAL is installed, CGAL Mesh_2
 //! without and with 100 Lloyd iterations (`tests/cgal/mesh_lloyd.cpp`,
-//! built on demand into the cache). `--svg DIR` draws a histogram of
+//! built on demand into the cache), and Triangle where PyPI's `triangle` is
+//! installed (`scripts/peers/triangle_mesh.py`). `--svg DIR` draws a histogram of
 //! log₁₀(ρ/ℓ) per domain and bound.
 
 use super::CliError;
@@ -20,7 +21,7 @@ use crate::refine::measure::{boundary_flags, mesh_stability, Spread};
 use crate::refine::quality::{angles_deg, area};
 use crate::refine::ruppert::{ruppert, RuppertOptions};
 use crate::refine::smooth::Smoother;
-use crate::refine::stable::{smooth_refine, stable_refine, StableOptions};
+use crate::refine::stable::{smooth_refine, stable_refine, Smoothing, StableOptions};
 use crate::refine::AngleBound;
 use clap::{Args as ClapArgs, ValueEnum};
 use serde_json::json;
@@ -38,6 +39,8 @@ pub enum MethodArg {
     Cgal,
     /// CGAL Mesh_2, then 100 Lloyd iterations (lloyd_optimize_mesh_2).
     CgalLloyd,
+    /// Shewchuk's Triangle (PyPI `triangle`), `pq<angle>a<area>`.
+    Triangle,
 }
 
 impl MethodArg {
@@ -49,6 +52,7 @@ impl MethodArg {
             MethodArg::Stable => "sadr stable",
             MethodArg::Cgal => "CGAL Mesh_2",
             MethodArg::CgalLloyd => "CGAL Mesh_2 + Lloyd",
+            MethodArg::Triangle => "Triangle",
         }
     }
 }
@@ -63,12 +67,12 @@ pub struct RefinementArgs {
     pub max_area: Vec<f64>,
     #[arg(long, default_value_t = 30.0)]
     pub min_angle: f64,
-    /// Methods (comma-separated); the CGAL ones are skipped, with a note, where CGAL is not installed.
+    /// Methods (comma-separated); the CGAL ones and Triangle are skipped, with a note, where they are not installed.
     #[arg(
         long,
         value_enum,
         value_delimiter = ',',
-        default_value = "ruppert,lloyd,odt,stable,cgal,cgal-lloyd"
+        default_value = "ruppert,lloyd,odt,stable,cgal,cgal-lloyd,triangle"
     )]
     pub methods: Vec<MethodArg>,
     /// Smoothing sweeps of sadr lloyd/odt and Lloyd iterations of CGAL.
@@ -117,6 +121,11 @@ pub fn run(a: RefinementArgs) -> Result<(), CliError> {
     if let (true, Err(why)) = (cgal_wanted, &cgal) {
         eprintln!("sadr: note: the CGAL methods are skipped: {why}");
     }
+    let triangle_wanted = a.methods.contains(&MethodArg::Triangle);
+    let triangle_ok = triangle_wanted && triangle_available();
+    if triangle_wanted && !triangle_ok {
+        eprintln!("sadr: note: Triangle is skipped: python3 with the `triangle` package (pip install triangle) is not installed");
+    }
     let mut rows = Vec::new();
     for domain in &a.domains {
         let pslg = crate::io::triangle::read_poly(domain)?;
@@ -141,6 +150,8 @@ pub fn run(a: RefinementArgs) -> Result<(), CliError> {
                         }
                         Err(_) => continue,
                     },
+                    MethodArg::Triangle if !triangle_ok => continue,
+                    MethodArg::Triangle => run_triangle(&pslg, area_bound, a.min_angle)?,
                     _ => run_sadr(method, &pslg, opts.clone(), a.iterations as usize)?,
                 };
                 rows.push(measure(domain, area_bound, method, meshed)?);
@@ -203,6 +214,15 @@ pub fn run(a: RefinementArgs) -> Result<(), CliError> {
     Ok(())
 }
 
+/// A baseline smoother run on the Steiner points.
+fn baseline(smoother: Smoother, sweeps: usize) -> Smoothing {
+    Smoothing {
+        smoother,
+        sweeps,
+        move_input: false,
+    }
+}
+
 fn run_sadr(
     method: MethodArg,
     pslg: &crate::io::triangle::Pslg,
@@ -214,8 +234,8 @@ fn run_sadr(
     let start = Instant::now();
     let r = match method {
         MethodArg::Ruppert => ruppert(p, s, h, opts, |_, _| {}),
-        MethodArg::Lloyd => smooth_refine(p, s, h, opts, Smoother::Lloyd, sweeps, quiet).map(|r| r.0),
-        MethodArg::Odt => smooth_refine(p, s, h, opts, Smoother::Odt, sweeps, quiet).map(|r| r.0),
+        MethodArg::Lloyd => smooth_refine(p, s, h, opts, baseline(Smoother::Lloyd, sweeps), quiet).map(|r| r.0),
+        MethodArg::Odt => smooth_refine(p, s, h, opts, baseline(Smoother::Odt, sweeps), quiet).map(|r| r.0),
         _ => stable_refine(p, s, h, opts, StableOptions::default(), quiet).map(|r| r.0),
     }
     .map_err(CliError::new)?;
@@ -357,31 +377,13 @@ fn run_cgal(bin: &Path, domain: &Path, area: f64, iterations: u32) -> Result<Mes
     }
     let bad = || CliError::new(format!("CGAL on {}: malformed output", domain.display()));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).map_err(|_| bad())?;
-    let q = |x: &serde_json::Value| -> Option<rug::Rational> { crate::exact::parse_rational(x.as_str()?).ok() };
-    let points = v["vertices"]
-        .as_array()
-        .ok_or_else(bad)?
-        .iter()
-        .map(|p| Some(Point::new(q(&p[0])?, q(&p[1])?)))
-        .collect::<Option<Vec<Point>>>()
-        .ok_or_else(bad)?;
+    let (points, triangles) = parse_mesh(&v).ok_or_else(bad)?;
     let on_boundary = v["on_constraint"]
         .as_array()
         .ok_or_else(bad)?
         .iter()
         .map(|b| b.as_bool())
         .collect::<Option<Vec<bool>>>()
-        .ok_or_else(bad)?;
-    let n = points.len() as u64;
-    let triangles = v["triangles"]
-        .as_array()
-        .ok_or_else(bad)?
-        .iter()
-        .map(|t| {
-            let i = |k: usize| t[k].as_u64().filter(|&x| x < n).map(|x| x as u32);
-            Some([i(0)?, i(1)?, i(2)?])
-        })
-        .collect::<Option<Vec<[u32; 3]>>>()
         .ok_or_else(bad)?;
     if on_boundary.len() != points.len() {
         return Err(bad());
@@ -393,4 +395,102 @@ fn run_cgal(bin: &Path, domain: &Path, area: f64, iterations: u32) -> Result<Mes
         on_boundary,
         seconds,
     })
+}
+
+/// The Triangle peer's script (`scripts/peers/triangle_mesh.py`).
+const TRIANGLE_SCRIPT: &str = include_str!("../../scripts/peers/triangle_mesh.py");
+
+fn triangle_available() -> bool {
+    std::process::Command::new("python3")
+        .args(["-c", "import triangle, numpy"])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
+}
+
+/// Triangle on the domain (coordinates rounded to doubles, as Triangle
+/// reads them); its exact output points, triangles made counter-clockwise
+/// (exact orientation), boundary flags from its output segments.
+fn run_triangle(pslg: &crate::io::triangle::Pslg, area: f64, angle: f64) -> Result<Meshed, CliError> {
+    use std::io::Write;
+    let input = json!({
+        "vertices": pslg.points.iter().map(|p| p.approx()).collect::<Vec<_>>(),
+        "segments": pslg.segments,
+        "holes": pslg.holes.iter().map(|p| p.approx()).collect::<Vec<_>>(),
+        "area": area,
+        "angle": angle,
+    });
+    let mut child = std::process::Command::new("python3")
+        .args(["-c", TRIANGLE_SCRIPT])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .map_err(|e| CliError::new(format!("running python3: {e}")))?;
+    if let Some(mut stdin) = child.stdin.take() {
+        stdin
+            .write_all(input.to_string().as_bytes())
+            .map_err(|e| CliError::new(format!("Triangle's input: {e}")))?;
+    }
+    let out = child
+        .wait_with_output()
+        .map_err(|e| CliError::new(format!("running Triangle: {e}")))?;
+    if !out.status.success() {
+        return Err(CliError::new(format!(
+            "Triangle: {}",
+            String::from_utf8_lossy(&out.stderr).lines().last().unwrap_or("failed")
+        )));
+    }
+    let bad = || CliError::new("Triangle: malformed output");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).map_err(|_| bad())?;
+    let (points, triangles) = parse_mesh(&v).ok_or_else(bad)?;
+    let triangles = triangles
+        .into_iter()
+        .map(|[a, b, c]| {
+            let o = crate::geom::predicates::orient_rational(
+                &points[a as usize],
+                &points[b as usize],
+                &points[c as usize],
+            );
+            if o < 0 {
+                [a, c, b]
+            } else {
+                [a, b, c]
+            }
+        })
+        .collect();
+    let mut on_boundary = vec![false; points.len()];
+    for s in v["segments"].as_array().ok_or_else(bad)? {
+        for k in 0..2 {
+            let i = s[k].as_u64().filter(|&i| (i as usize) < points.len()).ok_or_else(bad)?;
+            on_boundary[i as usize] = true;
+        }
+    }
+    Ok(Meshed {
+        points,
+        triangles,
+        on_boundary,
+        seconds: v["seconds"].as_f64().unwrap_or(0.0),
+    })
+}
+
+/// Exact vertices (rational strings) and triangles (indices) of a peer's JSON.
+fn parse_mesh(v: &serde_json::Value) -> Option<(Vec<Point>, Vec<[u32; 3]>)> {
+    let q = |x: &serde_json::Value| -> Option<rug::Rational> { crate::exact::parse_rational(x.as_str()?).ok() };
+    let points = v["vertices"]
+        .as_array()?
+        .iter()
+        .map(|p| Some(Point::new(q(&p[0])?, q(&p[1])?)))
+        .collect::<Option<Vec<Point>>>()?;
+    let n = points.len() as u64;
+    let triangles = v["triangles"]
+        .as_array()?
+        .iter()
+        .map(|t| {
+            let i = |k: usize| t[k].as_u64().filter(|&x| x < n).map(|x| x as u32);
+            Some([i(0)?, i(1)?, i(2)?])
+        })
+        .collect::<Option<Vec<[u32; 3]>>>()?;
+    Some((points, triangles))
 }

@@ -73,6 +73,18 @@ pub struct StableOptions {
     pub polish_rounds: usize,
     /// Share of the free nodes, lowest ρ/ℓ first, visited per round.
     pub polish_share: f64,
+    /// Move the input's free points too (those on no segment), not only the
+    /// Steiner points: to smooth a given mesh (its `.poly`).
+    pub move_input: bool,
+}
+
+/// A baseline smoothing run (`smooth_refine`).
+#[derive(Clone, Copy, Debug)]
+pub struct Smoothing {
+    pub smoother: Smoother,
+    pub sweeps: usize,
+    /// As `StableOptions::move_input`.
+    pub move_input: bool,
 }
 
 impl Default for StableOptions {
@@ -84,6 +96,7 @@ impl Default for StableOptions {
             relocate: Method::Lec,
             polish_rounds: 5,
             polish_share: 0.2,
+            move_input: false,
         }
     }
 }
@@ -152,12 +165,14 @@ pub fn off_boundary(t: &Triangulation, v: u32) -> bool {
     }
 }
 
-/// The free Steiner points: Steiner points off the boundary, in Hilbert
+/// The free Steiner points (with `move_input`, every free point): those off
+/// the boundary, in Hilbert
 /// order (sweeps over them then read nearby stars one after the other: at
 /// 5·10⁵ points, in Ruppert's insertion order, most stars were cache misses).
-fn free_steiner(r: &RuppertResult) -> Vec<u32> {
+fn free_steiner(r: &RuppertResult, move_input: bool) -> Vec<u32> {
     let t = &r.triangulation;
-    let ids: Vec<u32> = (r.input_points as u32..t.num_points() as u32)
+    let first = if move_input { 0 } else { r.input_points as u32 };
+    let ids: Vec<u32> = (first..t.num_points() as u32)
         .filter(|&v| off_boundary(t, v))
         .collect();
     crate::mesh::order::hilbert_sorted(t.points().approx_all(), &ids)
@@ -189,13 +204,17 @@ pub fn smooth_refine(
     segments: &[(u32, u32)],
     holes: &[Point],
     opts: RuppertOptions,
-    smoother: Smoother,
-    sweeps: usize,
+    run: Smoothing,
     mut progress: impl FnMut(&str, usize, usize),
 ) -> Result<(RuppertResult, SmoothReport), String> {
+    let Smoothing {
+        smoother,
+        sweeps,
+        move_input,
+    } = run;
     let bounds = Bounds::new(opts.bound.clone(), opts.max_area.as_ref());
     let mut r = ruppert(points, segments, holes, opts, |s, n| progress("ruppert", s, n))?;
-    let free = free_steiner(&r);
+    let free = free_steiner(&r, move_input);
     jitter(&mut r.triangulation, &free, JITTER, JITTER_SEED);
     let rep = smooth(&mut r.triangulation, &free, smoother, sweeps, None, |k, n| {
         progress(smoother.name(), k, n)
@@ -237,7 +256,7 @@ pub fn stable_refine(
     })?;
     let mut rep = StableReport {
         ruppert_vertices: r.mesh.vertex_count(),
-        ruppert_free: free_steiner(&r),
+        ruppert_free: free_steiner(&r, so.move_input),
         ..Default::default()
     };
     lap(&mut rep, "ruppert");
@@ -254,7 +273,7 @@ pub fn stable_refine(
     r = resume(r, opts.clone(), |s, n| progress("repair", s, n))?;
     lap(&mut rep, "repair");
     // Stage 4: bounded smoothing, then Ruppert's loop on the final points.
-    let free = free_steiner(&r);
+    let free = free_steiner(&r, so.move_input);
     rep.bounded = smooth(
         &mut r.triangulation,
         &free,
@@ -268,7 +287,7 @@ pub fn stable_refine(
     rep.repair_points = r.steiner_points - before;
     lap(&mut rep, "repair");
     // Stage 5: polish.
-    let free = free_steiner(&r);
+    let free = free_steiner(&r, so.move_input);
     let on_segments: Vec<u32> = (r.input_points as u32..r.triangulation.num_points() as u32)
         .filter(|&v| r.triangulation.is_vertex(v) && segment_ends(&r.triangulation, v).is_some())
         .collect();
@@ -277,7 +296,7 @@ pub fn stable_refine(
     });
     lap(&mut rep, "polish");
     refresh(&mut r);
-    rep.vertices = free_steiner(&r);
+    rep.vertices = free_steiner(&r, so.move_input);
     rep.rho_after = lower_radii(&r.triangulation, &rep.vertices);
     rep.zero = zero_radius_nodes(&r);
     lap(&mut rep, "report");
