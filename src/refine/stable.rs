@@ -24,8 +24,9 @@
 //! 4. **Bounded smoothing**: more sweeps in which a move is taken only when
 //!    its star keeps the bounds; then Ruppert's loop once more, so that
 //!    every bound is re-decided exactly on the final points.
-//! 5. **Polish** (`polish`): Gauss–Seidel over the nodes of least ρ/ℓ
-//!    (ℓ the shortest edge at the node), each relocated inside its own
+//! 5. **Polish** (`polish`): rounds over the fifth of the free nodes of
+//!    least ρ/ℓ (ℓ the shortest edge at the node; visited in Hilbert
+//!    order, Gauss–Seidel), each relocated inside its own
 //!    free region (certified LEC, or CG) — so the connectivity and with it
 //!    the constrained Delaunay property are kept — when its star keeps the
 //!    bounds (exact) and the minimum of ρ/ℓ over the node and every node
@@ -33,8 +34,9 @@
 //!    rises. Each accepted move raises that local minimum, so a round
 //!    never lowers the smallest ρ/ℓ of the nodes it touches. Then every
 //!    Steiner point inside a segment slides to the middle of its free
-//!    interval along the segment (`stability::slide`; an exact rational
-//!    point of the segment), on the same conditions.
+//!    interval along the segment (`stability::slide`; an exact point of the
+//!    segment, a double one where the segment allows), on the same
+//!    conditions.
 //!
 //! Guarantees (`proofs/stable-refinement.md`): the output is Ruppert's
 //! output for its own points (stage 4 ends with Ruppert's loop, stage 5
