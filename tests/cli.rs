@@ -860,9 +860,9 @@ fn stability_on_a_poly_mesh_gives_boundary_nodes_their_free_interval() {
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
     let rows = v.as_array().expect("rows");
     assert_eq!(rows.len(), 6);
-    for k in 0..4 {
-        assert_eq!(rows[k]["kind"], "corner");
-        assert_eq!(rows[k]["stability_radius"], serde_json::json!([0.0, 0.0]));
+    for row in &rows[..4] {
+        assert_eq!(row["kind"], "corner");
+        assert_eq!(row["stability_radius"], serde_json::json!([0.0, 0.0]));
     }
     let p = &rows[4];
     assert_eq!(p["kind"], "segment");

@@ -100,7 +100,7 @@ pub fn triangulate(input: &InputArgs) -> Result<Triangulation, CliError> {
 /// free interval along it, `stability::slide`), or a corner (it cannot
 /// move: ρ = 0). `None` for a node on no segment.
 enum OnSegment {
-    Piece((u32, u32), Slide),
+    Piece((u32, u32), Box<Slide>),
     Corner,
 }
 
@@ -110,7 +110,7 @@ fn on_segment(t: &Triangulation, v: u32) -> Option<OnSegment> {
         return None;
     }
     Some(match segment_ends(t, v) {
-        Some(ends) => OnSegment::Piece(ends, slide_in(t, v, ends, true)),
+        Some(ends) => OnSegment::Piece(ends, Box::new(slide_in(t, v, ends, true))),
         None => OnSegment::Corner,
     })
 }

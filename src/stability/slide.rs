@@ -89,7 +89,7 @@ fn nearest_roots(q: &[Rational; 3]) -> (Option<Interval>, Option<Interval>) {
         if *b == 0 {
             return (None, None);
         }
-        let r = widened(float(&Rational::from(-c.clone() / b)));
+        let r = widened(float(&(-c.clone() / b)));
         return if *b < 0 { (Some(r), None) } else { (None, Some(r)) };
     }
     let disc = Rational::from(b.square_ref()) - Rational::from(a * c) * 4u32;
@@ -108,7 +108,7 @@ fn nearest_roots(q: &[Rational; 3]) -> (Option<Interval>, Option<Interval>) {
     // The sign of qq is −sgn(B) (sgn(0) taken as +): r1 has sign −sgn(B)·sgn(A),
     // r2 sign sgn(C)·(−sgn(B)) = −sgn(B).
     let b_pos = *b >= 0;
-    let r1_pos = (!b_pos) == (*a > 0);
+    let r1_pos = b_pos != (*a > 0);
     let r2_pos = !b_pos;
     let mut pos: Option<Interval> = None;
     let mut neg: Option<Interval> = None;
