@@ -121,6 +121,10 @@ pub fn run(a: RefinementArgs) -> Result<(), CliError> {
     if let (true, Err(why)) = (cgal_wanted, &cgal) {
         eprintln!("sadr: note: the CGAL methods are skipped: {why}");
     }
+    if let Some(dir) = &a.svg {
+        // Before any work: a directory that cannot be made fails at once.
+        std::fs::create_dir_all(dir).map_err(|e| CliError::new(format!("cannot create {dir}: {e}")))?;
+    }
     let triangle_wanted = a.methods.contains(&MethodArg::Triangle);
     let triangle_ok = triangle_wanted && triangle_available();
     if triangle_wanted && !triangle_ok {
@@ -160,7 +164,6 @@ pub fn run(a: RefinementArgs) -> Result<(), CliError> {
     }
     let mut out = OutputSet::new();
     if let Some(dir) = &a.svg {
-        std::fs::create_dir_all(dir).map_err(|e| CliError::new(format!("cannot create {dir}: {e}")))?;
         let mut k = 0;
         while k < rows.len() {
             let same = rows[k..]
