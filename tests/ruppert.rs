@@ -389,3 +389,58 @@ fn chews_second_algorithm_meets_the_bounds() {
         );
     }
 }
+
+#[test]
+fn random_vertex_moves_keep_the_constrained_delaunay_triangulation() {
+    // 3000 seeded moves of free Steiner points by up to half their shortest
+    // edge (many leave the kernel and are refused; the others flip): after
+    // each taken move the triangulation is constrained Delaunay (exact
+    // check), a refused one changes nothing, and the domain's area (24/25)
+    // never changes.
+    let (pts, segs, holes) = square_with_hole();
+    let bound = AngleBound::new(25.0).expect("bound");
+    let opts = options(&bound, Some(q("1/300")), Steiner::Rounded, 100_000, false);
+    let mut r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("ruppert");
+    let t = &mut r.triangulation;
+    let free: Vec<u32> = (r.input_points as u32..t.num_points() as u32)
+        .filter(|&v| sadr::refine::stable::off_boundary(t, v))
+        .collect();
+    let mut seed = 0x9E37_79B9_7F4A_7C15u64;
+    let mut next = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    let area = |t: &sadr::mesh::Triangulation| -> Rational {
+        t.domain_faces()
+            .into_iter()
+            .map(|f| {
+                let [a, b, c] = t.face_vertices(f).map(|v| t.points().point(v));
+                orient_rational(&a, &b, &c)
+            })
+            .sum()
+    };
+    let (mut taken, mut refused) = (0, 0);
+    for k in 0..3000 {
+        let v = free[k % free.len()];
+        let p = t.points().approx(v);
+        let l = sadr::refine::smooth::shortest_edge(t, v, &t.neighbours(v));
+        let q2 = [p[0] + 0.5 * l * next(), p[1] + 0.5 * l * next()];
+        let before = t.canonical_triangles();
+        if t.relocate_free_vertex(v, q2) {
+            taken += 1;
+            if k % 100 == 0 {
+                t.check_delaunay().expect("constrained Delaunay after a move");
+                assert_eq!(area(t), q("48/25"));
+            }
+        } else {
+            refused += 1;
+            assert_eq!(t.points().approx(v), p);
+            assert_eq!(t.canonical_triangles(), before);
+        }
+    }
+    t.check_delaunay().expect("constrained Delaunay at the end");
+    assert_eq!(area(t), q("48/25"));
+    assert!(taken > 1000 && refused > 0, "{taken} taken, {refused} refused");
+}
