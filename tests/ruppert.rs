@@ -302,7 +302,7 @@ fn smoothing_keeps_the_constrained_delaunay_triangulation_and_counts_what_breaks
     for smoother in [Smoother::Lloyd, Smoother::Odt] {
         let opts = options(&bound, Some(area.clone()), Steiner::Rounded, 100_000, false);
         let plain = ruppert(pts.clone(), &segs, &holes, opts.clone(), |_, _| {}).expect("ruppert");
-        let (r, rep) = smooth_refine(pts.clone(), &segs, &holes, opts, Smoothing { smoother, sweeps: 20, move_input: false }, |_, _, _| {})
+        let (r, rep) = smooth_refine(pts.clone(), &segs, &holes, opts, Smoothing { smoother, sweeps: 20, move_input: false, slide: false }, |_, _, _| {})
             .expect("smooth");
         assert_eq!(rep.sweeps, 20);
         assert!(rep.moved > 0);
@@ -332,6 +332,15 @@ fn smoothing_keeps_the_constrained_delaunay_triangulation_and_counts_what_breaks
         // Smoothing breaks the grid's ties: no node off the boundary at ρ = 0.
         assert_eq!(interior_stability(&r).zero, 0);
     }
+    // Sliding the segment points along their segments keeps them exactly on
+    // them (the segments still covered by mesh edges) and the mesh
+    // constrained Delaunay.
+    let opts = options(&bound, Some(area.clone()), Steiner::Rounded, 100_000, false);
+    let run = Smoothing { smoother: Smoother::Lloyd, sweeps: 10, move_input: false, slide: true };
+    let (r, rep) = smooth_refine(pts, &segs, &holes, opts, run, |_, _, _| {}).expect("slide");
+    assert!(rep.slid > 0);
+    r.triangulation.check_delaunay().expect("constrained Delaunay after slides");
+    check(&r, &segs, &bound, None);
 }
 
 #[test]

@@ -101,8 +101,8 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
         let quiet = |_: &str, _: usize, _: usize| {};
         let r = match alg {
             BenchAlgorithm::Ruppert => ruppert(p, s, h, o, |_, _| {}),
-            BenchAlgorithm::Lloyd => smooth_refine(p, s, h, o, Smoothing { smoother: Smoother::Lloyd, sweeps: 100, move_input: false }, quiet).map(|r| r.0),
-            BenchAlgorithm::Odt => smooth_refine(p, s, h, o, Smoothing { smoother: Smoother::Odt, sweeps: 100, move_input: false }, quiet).map(|r| r.0),
+            BenchAlgorithm::Lloyd => smooth_refine(p, s, h, o, Smoothing { smoother: Smoother::Lloyd, sweeps: 100, move_input: false, slide: false }, quiet).map(|r| r.0),
+            BenchAlgorithm::Odt => smooth_refine(p, s, h, o, Smoothing { smoother: Smoother::Odt, sweeps: 100, move_input: false, slide: false }, quiet).map(|r| r.0),
             BenchAlgorithm::Stable => stable_refine(p, s, h, o, StableOptions::default(), quiet).map(|r| r.0),
         }
         .map_err(CliError::new)?;

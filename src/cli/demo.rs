@@ -303,7 +303,7 @@ fn refine_domain() -> Result<Refinement, CliError> {
         ("Ruppert", ruppert(p.clone(), s, h, opts.clone(), |_, _| {})),
         (
             "Ruppert + 100 Lloyd sweeps",
-            smooth_refine(p.clone(), s, h, opts.clone(), Smoothing { smoother: Smoother::Lloyd, sweeps: 100, move_input: false }, none).map(|r| r.0),
+            smooth_refine(p.clone(), s, h, opts.clone(), Smoothing { smoother: Smoother::Lloyd, sweeps: 100, move_input: false, slide: false }, none).map(|r| r.0),
         ),
         (
             "stable",

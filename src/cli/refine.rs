@@ -81,6 +81,9 @@ pub struct Args {
     /// Lloyd, odt, stable: move the input's points on no segment too, not only the Steiner points (to smooth a given mesh: pass its .poly; Ruppert adds nothing to a mesh that meets the bounds).
     #[arg(long)]
     pub move_input_points: bool,
+    /// Lloyd, odt: Steiner points inside segments slide along them after each sweep (Lloyd on the segment); else they stay fixed.
+    #[arg(long)]
+    pub slide_boundary: bool,
     /// Stable: the share of the free nodes, least ρ/ℓ first, that each polish round visits.
     #[arg(long, default_value_t = 0.2)]
     pub polish_share: f64,
@@ -336,6 +339,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
                     smoother: which,
                     sweeps: a.iterations.unwrap_or(100) as usize,
                     move_input: a.move_input_points,
+                    slide: a.slide_boundary,
                 },
                 report,
             )
@@ -374,7 +378,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         None
     };
     if a.json {
-        let smooth_json = |s: &SmoothReport| json!({"sweeps": s.sweeps, "moved": s.moved, "outside_kernel": s.outside_kernel, "refused_bounds": s.refused_bounds, "skipped": s.skipped, "last_step": s.last_step});
+        let smooth_json = |s: &SmoothReport| json!({"sweeps": s.sweeps, "moved": s.moved, "outside_kernel": s.outside_kernel, "refused_bounds": s.refused_bounds, "skipped": s.skipped, "slid": s.slid, "last_step": s.last_step});
         let stability = stable.as_ref().map(|s| stable_json(s, &smooth_json));
         println!(
             "{}",

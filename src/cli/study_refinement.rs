@@ -223,6 +223,7 @@ fn baseline(smoother: Smoother, sweeps: usize) -> Smoothing {
         smoother,
         sweeps,
         move_input: false,
+        slide: false,
     }
 }
 

@@ -124,6 +124,8 @@ pub struct SmoothReport {
     pub refused_bounds: usize,
     /// Visits skipped because the vertex and its neighbours had settled.
     pub skipped: usize,
+    /// Slides of vertices inside segments, over all sweeps.
+    pub slid: usize,
     /// The largest step of the last sweep, relative to the vertex's
     /// shortest edge (display: how far from converged).
     pub last_step: f64,
@@ -321,13 +323,60 @@ pub fn jitter(t: &mut Triangulation, movable: &[u32], amplitude: f64, seed: u64)
 /// quantiles of ρ/ℓ move by under 0.005 against visiting every vertex.
 pub const SETTLED: f64 = 1e-3;
 
+/// Slides vertex v, inside a segment between its segment neighbours a and
+/// b, towards (a + 2v + b)/4: Lloyd's iteration on the segment (v's cell
+/// on it runs from the middle of a–v to the middle of v–b). The point is
+/// exact and on the segment (an affine combination of collinear points),
+/// rounded to doubles when that stays exactly on the line; the step is
+/// halved, three times at most, until the connectivity is kept
+/// (`Triangulation::move_keeping_connectivity`) and, with bounds, the star
+/// keeps them. Returns whether v moved.
+pub fn slide_along_segment(t: &mut Triangulation, v: u32, bounds: Option<&Bounds>) -> bool {
+    use crate::exact::to_f64_nearest;
+    use crate::geom::Point;
+    let Some((a, b)) = crate::stability::slide::segment_ends(t, v) else {
+        return false;
+    };
+    let (pa, pb, pv) = (t.points().point(a), t.points().point(b), t.points().point(v));
+    let mut q = Point::new(
+        (Rational::from(&pa.x + &pb.x) + Rational::from(&pv.x * 2u32)) / 4u32,
+        (Rational::from(&pa.y + &pb.y) + Rational::from(&pv.y * 2u32)) / 4u32,
+    );
+    for _ in 0..4 {
+        let rounded = Rational::from_f64(to_f64_nearest(&q.x))
+            .zip(Rational::from_f64(to_f64_nearest(&q.y)))
+            .map(|(x, y)| Point::new(x, y))
+            .filter(|r| orient_rational(&pa, &pb, r) == 0);
+        let target = rounded.unwrap_or_else(|| q.clone());
+        if t.move_keeping_connectivity(v, target) {
+            let keeps = bounds.is_none_or(|bd| {
+                t.faces_around(v)
+                    .into_iter()
+                    .filter(|&f| t.in_domain(f))
+                    .all(|f| !bd.broken(t, t.face_vertices(f)))
+            });
+            if keeps {
+                return true;
+            }
+            t.move_point(v, pv.clone()).expect("the old position was a point");
+        }
+        q = Point::new(
+            Rational::from(&q.x + &pv.x) / 2u32,
+            Rational::from(&q.y + &pv.y) / 2u32,
+        );
+    }
+    false
+}
+
 /// `iterations` Gauss–Seidel sweeps of `smoother` over the movable
 /// vertices (free f64 vertices: not on a segment or the hull; others are
-/// skipped), settled vertices left out (`SETTLED`).
-/// `progress(sweep, iterations)` after each sweep.
+/// skipped), settled vertices left out (`SETTLED`); after each sweep the
+/// `sliding` vertices (inside segments) slide along them
+/// (`slide_along_segment`). `progress(sweep, iterations)` after each sweep.
 pub fn smooth(
     t: &mut Triangulation,
     movable: &[u32],
+    sliding: &[u32],
     smoother: Smoother,
     iterations: usize,
     bounds: Option<&Bounds>,
@@ -366,6 +415,9 @@ pub fn smooth(
                 Err(Refusal::Kernel) => rep.outside_kernel += 1,
                 Err(Refusal::Bounds) => rep.refused_bounds += 1,
             }
+        }
+        for &v in sliding {
+            rep.slid += usize::from(slide_along_segment(t, v, bounds));
         }
         rep.sweeps = sweep + 1;
         rep.last_step = largest;

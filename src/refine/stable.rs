@@ -87,6 +87,9 @@ pub struct Smoothing {
     pub sweeps: usize,
     /// As `StableOptions::move_input`.
     pub move_input: bool,
+    /// Steiner points inside segments slide along them after each sweep
+    /// (`smooth::slide_along_segment`; else they stay fixed).
+    pub slide: bool,
 }
 
 impl Default for StableOptions {
@@ -167,6 +170,14 @@ pub fn off_boundary(t: &Triangulation, v: u32) -> bool {
     }
 }
 
+/// The Steiner points inside segments (they can slide along them).
+fn on_segments(r: &RuppertResult) -> Vec<u32> {
+    let t = &r.triangulation;
+    (r.input_points as u32..t.num_points() as u32)
+        .filter(|&v| t.is_vertex(v) && segment_ends(t, v).is_some())
+        .collect()
+}
+
 /// The free Steiner points (with `move_input`, every free point): those off
 /// the boundary, in Hilbert
 /// order (sweeps over them then read nearby stars one after the other: at
@@ -213,12 +224,14 @@ pub fn smooth_refine(
         smoother,
         sweeps,
         move_input,
+        slide,
     } = run;
     let bounds = Bounds::new(opts.bound.clone(), opts.max_area.as_ref());
     let mut r = ruppert(points, segments, holes, opts, |s, n| progress("ruppert", s, n))?;
     let free = free_steiner(&r, move_input);
+    let sliding = if slide { on_segments(&r) } else { Vec::new() };
     jitter(&mut r.triangulation, &free, JITTER, JITTER_SEED);
-    let rep = smooth(&mut r.triangulation, &free, smoother, sweeps, None, |k, n| {
+    let rep = smooth(&mut r.triangulation, &free, &sliding, smoother, sweeps, None, |k, n| {
         progress(smoother.name(), k, n)
     });
     refresh(&mut r);
@@ -266,7 +279,7 @@ pub fn stable_refine(
     // Stage 2: free smoothing.
     let free = rep.ruppert_free.clone();
     jitter(&mut r.triangulation, &free, JITTER, JITTER_SEED);
-    rep.smoothing = smooth(&mut r.triangulation, &free, so.smoother, so.sweeps, None, |k, n| {
+    rep.smoothing = smooth(&mut r.triangulation, &free, &[], so.smoother, so.sweeps, None, |k, n| {
         progress(so.smoother.name(), k, n)
     });
     lap(&mut rep, "smoothing");
@@ -279,6 +292,7 @@ pub fn stable_refine(
     rep.bounded = smooth(
         &mut r.triangulation,
         &free,
+        &[],
         so.smoother,
         so.bounded_sweeps,
         Some(&bounds),
@@ -290,9 +304,7 @@ pub fn stable_refine(
     lap(&mut rep, "repair");
     // Stage 5: polish.
     let free = free_steiner(&r, so.move_input);
-    let on_segments: Vec<u32> = (r.input_points as u32..r.triangulation.num_points() as u32)
-        .filter(|&v| r.triangulation.is_vertex(v) && segment_ends(&r.triangulation, v).is_some())
-        .collect();
+    let on_segments = on_segments(&r);
     rep.polish = polish(&mut r.triangulation, &free, &on_segments, &bounds, so, |k, n| {
         progress("polish", k, n)
     });

@@ -531,6 +531,36 @@ impl Triangulation {
         true
     }
 
+    /// Moves vertex v to q keeping the connectivity, when with v at q every
+    /// real triangle around v is positively oriented and every spoke and
+    /// link edge of its star is locally Delaunay or a segment (exact):
+    /// then the triangulation is the constrained Delaunay triangulation of
+    /// the moved points with the same triangles. Returns false, v left where
+    /// it was, otherwise. (For a vertex on a segment, q on the segment's
+    /// line: a slide.)
+    pub fn move_keeping_connectivity(&mut self, v: u32, q: Point) -> bool {
+        if !self.is_vertex(v) || self.copies_of(v).next().is_some() {
+            return false;
+        }
+        let old = self.points.point(v);
+        if self.points.set(v, q).is_err() {
+            return false;
+        }
+        let d = &self.dcel;
+        let oriented = d.outgoing(v).all(|e| {
+            let f = face(e);
+            d.is_ghost_face(f) || {
+                let [a, b, c] = d.face_vertices(f);
+                self.points.orient(a, b, c) == Sign::Positive
+            }
+        });
+        if oriented && self.star_locally_delaunay(v) {
+            return true;
+        }
+        self.points.set(v, old).expect("the old position was a point");
+        false
+    }
+
     /// Whether every spoke and every link edge of v's star is locally
     /// Delaunay or constrained (exact incircle tests; a ghost side is
     /// never in conflict here, as v is off the hull).
