@@ -907,3 +907,28 @@ fn a_given_mesh_is_smoothed_only_with_move_input_points() {
     let median = |v: &serde_json::Value| v["rho_over_l"]["interior"]["median"].as_f64().expect("median");
     assert!(median(&moved) > median(&fixed), "{} vs {}", median(&moved), median(&fixed));
 }
+
+#[test]
+fn a_byte_order_mark_is_skipped_and_a_full_device_is_an_error() {
+    use std::os::unix::fs::FileTypeExt;
+    let dir = tmp("bom-full");
+    let pts = dir.join("bom.txt");
+    std::fs::write(&pts, "\u{feff}0 0\n1 0\n0 1\n").expect("write");
+    let pts = pts.to_string_lossy().into_owned();
+    let o = sadr(&["triangulate", &pts, "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    assert_eq!(v["vertices"], 3);
+    // A device is written in place, never replaced by a renamed file; a
+    // write error (ENOSPC on /dev/full) ends with one line and exit 1.
+    let full = Path::new("/dev/full");
+    if std::fs::metadata(full).is_ok_and(|m| m.file_type().is_char_device()) {
+        let o = sadr(&["triangulate", &pts, "--svg", "/dev/full"], None);
+        assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+        assert!(stderr(&o).contains("cannot write /dev/full"), "{}", stderr(&o));
+        assert!(std::fs::metadata(full).expect("still there").file_type().is_char_device());
+        let o = sadr(&["triangulate", &pts, "--svg", "/dev/null"], None);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(std::fs::metadata("/dev/null").expect("null").file_type().is_char_device());
+    }
+}

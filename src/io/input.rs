@@ -36,20 +36,26 @@ pub struct PointInput {
     pub node_base: Option<u32>,
 }
 
-/// Reads the whole source: a path, or `-` for standard input.
+/// Reads the whole source: a path, or `-` for standard input. A UTF-8
+/// byte-order mark at the start (what many Windows editors write) is
+/// dropped.
 pub fn read_source(path: &str) -> Result<String, IoError> {
-    if path == "-" {
+    let text = if path == "-" {
         let mut s = String::new();
         std::io::stdin()
             .read_to_string(&mut s)
             .map_err(|e| IoError::new(format!("cannot read standard input: {e}")))?;
-        Ok(s)
+        s
     } else {
         let bytes =
             std::fs::read(path).map_err(|e| IoError::new(format!("cannot read {path}: {e}")))?;
         String::from_utf8(bytes)
-            .map_err(|_| IoError::new(format!("{path}: not a text file (invalid UTF-8)")))
-    }
+            .map_err(|_| IoError::new(format!("{path}: not a text file (invalid UTF-8)")))?
+    };
+    Ok(match text.strip_prefix('\u{feff}') {
+        Some(rest) => rest.to_string(),
+        None => text,
+    })
 }
 
 /// The format a source is in, from its name or (stdin) its first character.

@@ -44,7 +44,11 @@ pub fn format_decimal_or_fraction(r: &Rational) -> String {
 
 /// Files written together: each goes to a temporary file beside its target
 /// and all are renamed into place only when every one was written, so a
-/// failure never leaves a half-written output.
+/// failure never leaves a half-written output. A target that exists and is
+/// not a regular file (a device such as /dev/null or /dev/full, a pipe) is
+/// written in place instead, after the temporaries and before the renames
+/// (renaming over it would replace the device by a file), and its write
+/// errors are reported.
 #[derive(Default)]
 pub struct OutputSet {
     files: Vec<(PathBuf, Vec<u8>)>,
@@ -71,7 +75,11 @@ impl OutputSet {
                 let _ = std::fs::remove_file(tmp);
             }
         };
+        let special = |p: &Path| std::fs::metadata(p).is_ok_and(|m| !m.is_file() && !m.is_dir());
         for (path, contents) in &self.files {
+            if special(path) {
+                continue;
+            }
             let name = path
                 .file_name()
                 .map(|n| n.to_string_lossy().into_owned())
@@ -86,6 +94,23 @@ impl OutputSet {
                 )));
             }
             temps.push((tmp, path.clone()));
+        }
+        for (path, contents) in self.files.iter().filter(|(p, _)| special(p)) {
+            let written = std::fs::OpenOptions::new()
+                .write(true)
+                .open(path)
+                .and_then(|mut f| {
+                    use std::io::Write;
+                    f.write_all(contents)?;
+                    f.flush()
+                });
+            if let Err(e) = written {
+                cleanup(&temps);
+                return Err(IoError::new(format!(
+                    "cannot write {}: {e}",
+                    path.display()
+                )));
+            }
         }
         for (tmp, path) in &temps {
             if let Err(e) = std::fs::rename(tmp, path) {
