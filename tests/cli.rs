@@ -932,3 +932,11 @@ fn a_byte_order_mark_is_skipped_and_a_full_device_is_an_error() {
         assert!(std::fs::metadata("/dev/null").expect("null").file_type().is_char_device());
     }
 }
+
+#[test]
+fn a_bench_size_beyond_memory_is_an_error_not_an_abort() {
+    let o = sadr(&["bench", "delaunay", "--n", "100000000000"], None);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(e.starts_with("sadr: error: --n 100000000000 needs about") && e.contains("GB"), "{e}");
+}

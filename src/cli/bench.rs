@@ -185,6 +185,42 @@ pub fn uniform_points(n: usize, seed: u64) -> Vec<[f64; 2]> {
     (0..n).map(|_| [rng.next_f64(), rng.next_f64()]).collect()
 }
 
+impl SizeArgs {
+    /// About this many bytes per point at the peak of the benches (the
+    /// Delaunay bench measures 107 at 10⁶ points; the free-region and
+    /// relocation benches copy the triangulation).
+    const BYTES_PER_POINT: f64 = 300.0;
+
+    /// At least 3 points, and no more than the memory available can hold:
+    /// a size that cannot fit is an error before anything is allocated
+    /// (an allocation failure would abort the process).
+    pub fn check(&self) -> Result<(), CliError> {
+        if self.n < 3 {
+            return Err(CliError::new("--n must be at least 3"));
+        }
+        let need = self.n as f64 * Self::BYTES_PER_POINT;
+        if let Some(avail) = available_memory_bytes() {
+            if need > avail {
+                return Err(CliError::new(format!(
+                    "--n {} needs about {:.1} GB, and {:.1} GB of memory is available",
+                    self.n,
+                    need / 1e9,
+                    avail / 1e9
+                )));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The memory available to a new allocation (MemAvailable), in bytes.
+fn available_memory_bytes() -> Option<f64> {
+    let info = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = info.lines().find(|l| l.starts_with("MemAvailable:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024.0)
+}
+
 /// Peak resident memory of this process so far (VmHWM), in MB (10^6 bytes).
 pub fn peak_rss_mb() -> Option<f64> {
     let status = std::fs::read_to_string("/proc/self/status").ok()?;
@@ -328,9 +364,7 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
     use crate::stability::certificate::{check_local, Claim};
     use crate::stability::relocate::{relocate, Options};
     let s = b.size;
-    if s.n < 3 {
-        return Err(CliError::new("--n must be at least 3"));
-    }
+    s.check()?;
     let t = Triangulation::new(PointSet::from_f64(&uniform_points(s.n, s.seed))?)?;
     // In the triangulation's memory order, as the free-region bench.
     let interior = interior_nodes(&t);
@@ -397,9 +431,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         What::Refine(b) => bench_refine(b),
         What::FreeRegion(b) => {
             let s = b.size;
-            if s.n < 3 {
-                return Err(CliError::new("--n must be at least 3"));
-            }
+            s.check()?;
             let pts = PointSet::from_f64(&uniform_points(s.n, s.seed))?;
             // The triangulation and the radii, each the best of three runs
             // taken in turn (the host is shared), before the free regions
@@ -470,9 +502,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
             Ok(())
         }
         What::Delaunay(s) => {
-            if s.n < 3 {
-                return Err(CliError::new("--n must be at least 3"));
-            }
+            s.check()?;
             let pts = PointSet::from_f64(&uniform_points(s.n, s.seed))?;
             let start = Instant::now();
             let t = Triangulation::new(pts)?;
