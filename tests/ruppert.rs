@@ -453,3 +453,24 @@ fn random_vertex_moves_keep_the_constrained_delaunay_triangulation() {
     assert_eq!(area(t), q("48/25"));
     assert!(taken > 1000 && refused > 0, "{taken} taken, {refused} refused");
 }
+
+#[test]
+fn stable_refinement_with_exact_steiner_points_keeps_them_exact_and_the_mesh_valid() {
+    use sadr::refine::stable::{stable_refine, StableOptions};
+    let (pts, segs, holes) = square_with_hole();
+    let bound = AngleBound::new(25.0).expect("bound");
+    let area = q("1/100");
+    let opts = options(&bound, Some(area.clone()), Steiner::Exact, 10_000, false);
+    let (r, _) = stable_refine(pts, &segs, &holes, opts, StableOptions::default(), |_, _, _| {})
+        .expect("refine");
+    // Exact points that are no double were never written over by a
+    // double; the result is still a valid, bounded, constrained Delaunay mesh.
+    r.triangulation.check_delaunay().expect("constrained Delaunay");
+    check(&r, &segs, &bound, Some(&area));
+    assert_eq!(r.below_bound, 0);
+    let t = &r.triangulation;
+    let exact = (0..t.num_points() as u32)
+        .filter(|&v| t.is_vertex(v) && !t.points().is_f64(v))
+        .count();
+    assert!(exact > 0, "some Steiner points are exact rationals, not doubles");
+}

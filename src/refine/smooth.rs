@@ -227,6 +227,11 @@ fn step(
     offset: [f64; 2],
     bounds: Option<&Bounds>,
 ) -> Result<f64, Refusal> {
+    if !t.points().is_f64(v) {
+        // An exact point (--exact) is not moved: trying positions writes
+        // doubles over it, which would lose its exact value.
+        return Err(Refusal::Kernel);
+    }
     let p = t.points().approx(v);
     let mut f = 1.0;
     let mut refusal = Refusal::Kernel;
@@ -263,7 +268,7 @@ enum Refusal {
     Bounds,
 }
 
-/// With v at q: `None` when the star is valid and keeps the bounds, else
+/// With v (an f64 point) at q: `None` when the star is valid and keeps the bounds, else
 /// why not (v is put back either way).
 fn star_at(t: &mut Triangulation, v: u32, q: [f64; 2], bounds: &Bounds) -> Option<Refusal> {
     let old = t.points().approx(v);
