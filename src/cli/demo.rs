@@ -281,7 +281,7 @@ struct Refinement {
 fn refine_domain() -> Result<Refinement, CliError> {
     use crate::io::svg_mesh::{side_by_side, Panel};
     use crate::refine::iterative::Steiner;
-    use crate::refine::measure::{boundary_flags, mesh_stability};
+    use crate::refine::measure::{boundary_flags, stability_of_mesh};
     use crate::refine::quality::quality;
     use crate::refine::ruppert::{ruppert, RuppertOptions};
     use crate::refine::smooth::Smoother;
@@ -318,7 +318,7 @@ fn refine_domain() -> Result<Refinement, CliError> {
         let m = &r.mesh;
         let approx: Vec<[f64; 2]> = m.points.iter().map(|p| p.approx()).collect();
         let q = quality(&m.points, &approx, &m.triangles, &bound);
-        let st = mesh_stability(&m.points, &m.triangles, &boundary_flags(&r.triangulation))
+        let st = stability_of_mesh(m, &boundary_flags(&r.triangulation))
             .map_err(CliError::new)?;
         rows.push((name, m.vertex_count(), q.triangles, q.min_angle_deg, st.interior.clone()));
         drawn.push((name, approx, m.triangles.clone(), st.interior_values));

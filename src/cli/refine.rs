@@ -369,11 +369,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
     let name = format!("{:?}", a.algorithm).to_lowercase();
     let measured = if a.json {
         let flags = crate::refine::measure::boundary_flags(&r.triangulation);
-        let (points, triangles, flags) = compact_for_measure(&r.mesh, &flags);
-        Some(
-            crate::refine::measure::mesh_stability(&points, &triangles, &flags)
-                .map_err(CliError::new)?,
-        )
+        Some(crate::refine::measure::stability_of_mesh(&r.mesh, &flags).map_err(CliError::new)?)
     } else {
         None
     };
@@ -449,24 +445,3 @@ pub fn spread_json(s: &crate::refine::measure::Spread) -> serde_json::Value {
     json!({"nodes": s.nodes, "rho_zero": s.zero, "rho_zero_share": s.zero_share(), "min": s.min, "p1": s.p1, "p5": s.p5, "median": s.median})
 }
 
-/// The mesh's used vertices renumbered from 0 (Chew's deleted points
-/// dropped), with its triangles and boundary flags, for `measure`.
-pub fn compact_for_measure(
-    mesh: &Mesh,
-    on_boundary: &[bool],
-) -> (Vec<crate::geom::Point>, Vec<[u32; 3]>, Vec<bool>) {
-    let mut renamed = vec![u32::MAX; mesh.points.len()];
-    let mut points = Vec::new();
-    let mut flags = Vec::new();
-    for t in &mesh.triangles {
-        for &v in t {
-            if renamed[v as usize] == u32::MAX {
-                renamed[v as usize] = points.len() as u32;
-                points.push(mesh.points[v as usize].clone());
-                flags.push(on_boundary.get(v as usize).copied().unwrap_or(false));
-            }
-        }
-    }
-    let triangles = mesh.triangles.iter().map(|t| t.map(|v| renamed[v as usize])).collect();
-    (points, triangles, flags)
-}

@@ -17,8 +17,8 @@ use crate::geom::Point;
 use crate::io::output::OutputSet;
 use crate::io::svg_histogram::{histogram_svg, Series};
 use crate::refine::iterative::Steiner;
-use crate::refine::measure::{boundary_flags, mesh_stability, Spread};
-use crate::refine::quality::{angles_deg, area};
+use crate::refine::measure::{boundary_flags, stability_of_mesh, Spread};
+use crate::refine::quality::quality;
 use crate::refine::ruppert::{ruppert, RuppertOptions};
 use crate::refine::smooth::Smoother;
 use crate::refine::stable::{smooth_refine, stable_refine, Smoothing, StableOptions};
@@ -101,10 +101,10 @@ struct Row {
     values: Vec<f64>,
 }
 
-/// A finished mesh: all points, the domain's triangles, boundary flags.
+/// A finished mesh (all points, the domain's triangles), its boundary
+/// flags and the time it took.
 struct Meshed {
-    points: Vec<Point>,
-    triangles: Vec<[u32; 3]>,
+    mesh: crate::refine::Mesh,
     on_boundary: Vec<bool>,
     seconds: f64,
 }
@@ -158,7 +158,7 @@ pub fn run(a: RefinementArgs) -> Result<(), CliError> {
                     MethodArg::Triangle => run_triangle(&pslg, area_bound, a.min_angle)?,
                     _ => run_sadr(method, &pslg, opts.clone(), a.iterations as usize)?,
                 };
-                rows.push(measure(domain, area_bound, method, meshed)?);
+                rows.push(measure(domain, area_bound, method, meshed, &bound)?);
             }
         }
     }
@@ -246,41 +246,29 @@ fn run_sadr(
     let seconds = start.elapsed().as_secs_f64();
     Ok(Meshed {
         on_boundary: boundary_flags(&r.triangulation),
-        points: r.mesh.points,
-        triangles: r.mesh.triangles,
+        mesh: r.mesh,
         seconds,
     })
 }
 
-fn measure(domain: &str, max_area: f64, method: MethodArg, m: Meshed) -> Result<Row, CliError> {
-    // Only the vertices the triangles use (Chew's deleted points are gone).
-    let mesh = crate::refine::Mesh {
-        points: m.points,
-        triangles: m.triangles,
-    };
-    let (points, tris, flags) = super::refine::compact_for_measure(&mesh, &m.on_boundary);
-    let st = mesh_stability(&points, &tris, &flags).map_err(CliError::new)?;
-    let m = Meshed {
-        points: mesh.points,
-        triangles: mesh.triangles,
-        on_boundary: Vec::new(),
-        seconds: m.seconds,
-    };
-    let approx: Vec<[f64; 2]> = m.points.iter().map(|p| p.approx()).collect();
-    let (mut min_angle, mut largest) = (180.0f64, 0.0f64);
-    for t in &m.triangles {
-        let c = t.map(|v| approx[v as usize]);
-        min_angle = min_angle.min(angles_deg(c).into_iter().fold(180.0, f64::min));
-        largest = largest.max(area(c));
-    }
+fn measure(
+    domain: &str,
+    max_area: f64,
+    method: MethodArg,
+    m: Meshed,
+    bound: &AngleBound,
+) -> Result<Row, CliError> {
+    let st = stability_of_mesh(&m.mesh, &m.on_boundary).map_err(CliError::new)?;
+    let approx: Vec<[f64; 2]> = m.mesh.points.iter().map(|p| p.approx()).collect();
+    let q = quality(&m.mesh.points, &approx, &m.mesh.triangles, bound);
     Ok(Row {
         domain: domain.to_string(),
         max_area,
         method,
-        vertices: points.len(),
-        triangles: m.triangles.len(),
-        min_angle,
-        area_ratio: largest / max_area,
+        vertices: m.mesh.vertex_count(),
+        triangles: q.triangles,
+        min_angle: q.min_angle_deg,
+        area_ratio: q.max_area / max_area,
         seconds: m.seconds,
         interior: st.interior,
         boundary: st.boundary,
@@ -394,8 +382,7 @@ fn run_cgal(bin: &Path, domain: &Path, area: f64, iterations: u32) -> Result<Mes
     }
     let seconds = v["seconds_mesh"].as_f64().unwrap_or(0.0) + v["seconds_lloyd"].as_f64().unwrap_or(0.0);
     Ok(Meshed {
-        points,
-        triangles,
+        mesh: crate::refine::Mesh { points, triangles },
         on_boundary,
         seconds,
     })
@@ -472,8 +459,7 @@ fn run_triangle(pslg: &crate::io::triangle::Pslg, area: f64, angle: f64) -> Resu
         }
     }
     Ok(Meshed {
-        points,
-        triangles,
+        mesh: crate::refine::Mesh { points, triangles },
         on_boundary,
         seconds: v["seconds"].as_f64().unwrap_or(0.0),
     })

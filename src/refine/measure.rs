@@ -70,6 +70,27 @@ pub struct MeshStability {
     pub interior_values: Vec<(u32, f64)>,
 }
 
+/// The stability of a mesh (`refine::Mesh`, triangles counter-clockwise)
+/// whose points the triangles may not all use (Chew's deleted points):
+/// the used ones renumbered from 0, then [`mesh_stability`].
+pub fn stability_of_mesh(mesh: &super::Mesh, on_boundary: &[bool]) -> Result<MeshStability, String> {
+    let mut renamed = vec![u32::MAX; mesh.points.len()];
+    let (mut points, mut flags) = (Vec::new(), Vec::new());
+    for &v in mesh.triangles.iter().flatten() {
+        if renamed[v as usize] == u32::MAX {
+            renamed[v as usize] = points.len() as u32;
+            points.push(mesh.points[v as usize].clone());
+            flags.push(on_boundary.get(v as usize).copied().unwrap_or(false));
+        }
+    }
+    let triangles: Vec<[u32; 3]> = mesh
+        .triangles
+        .iter()
+        .map(|t| t.map(|v| renamed[v as usize]))
+        .collect();
+    mesh_stability(&points, &triangles, &flags)
+}
+
 /// The stability of a mesh: its nodes `points` (exact), its domain's
 /// triangles (counter-clockwise), and which nodes lie on the domain's
 /// boundary (a segment or the hull). Nodes off the boundary: ρ in the

@@ -77,6 +77,14 @@ impl Bounds {
         self.twice_max.as_ref().map(|(m, _)| m)
     }
 
+    /// Whether every domain triangle around v keeps the bounds.
+    pub fn star_kept(&self, t: &Triangulation, v: u32) -> bool {
+        t.faces_around(v)
+            .into_iter()
+            .filter(|&f| t.in_domain(f))
+            .all(|f| !self.broken(t, t.face_vertices(f)))
+    }
+
     /// Whether triangle `tri` (counter-clockwise) of `t` breaks the bounds:
     /// an angle below the bound that does not lie between two segments (a
     /// small input angle, which no move can mend), or twice its area above
@@ -354,13 +362,7 @@ pub fn slide_along_segment(t: &mut Triangulation, v: u32, bounds: Option<&Bounds
             .filter(|r| orient_rational(&pa, &pb, r) == 0);
         let target = rounded.unwrap_or_else(|| q.clone());
         if t.move_keeping_connectivity(v, target) {
-            let keeps = bounds.is_none_or(|bd| {
-                t.faces_around(v)
-                    .into_iter()
-                    .filter(|&f| t.in_domain(f))
-                    .all(|f| !bd.broken(t, t.face_vertices(f)))
-            });
-            if keeps {
+            if bounds.is_none_or(|bd| bd.star_kept(t, v)) {
                 return true;
             }
             t.move_point(v, pv.clone()).expect("the old position was a point");

@@ -338,18 +338,19 @@ fn zero_radius_nodes(r: &RuppertResult) -> Vec<(u32, &'static str)> {
         .collect()
 }
 
-/// Certified bounds on ρ/ℓ at node v: ρ's enclosure over ℓ computed in
-/// f64 (every operation within a relative 2⁻⁵² of its exact value, so the
-/// factors 1 ± 2⁻⁴⁸ cover the differences, the squares, the square root
-/// and the quotient).
+/// Certified bounds on ρ/ℓ from certified bounds [lo, hi] on ρ and ℓ
+/// computed in f64 (every operation of ℓ — two differences, two squares, a
+/// sum, a square root — and the quotient within a relative 2⁻⁵² of its
+/// exact value, so the factors 1 ± 2⁻⁴⁸ cover them).
+fn over_length(lo: f64, hi: f64, l: f64) -> Option<[f64; 2]> {
+    const M: f64 = 1.0 / (1u64 << 48) as f64;
+    (l > 0.0 && l.is_finite()).then(|| [lo / l * (1.0 - M), hi / l * (1.0 + M)])
+}
+
+/// Certified bounds on ρ/ℓ at node v off the boundary.
 fn scaled_radius(t: &Triangulation, v: u32) -> Option<[f64; 2]> {
     let ([lo, hi], _) = stability_radius_bounds(t, v)?;
-    let l = shortest_edge(t, v, &t.neighbours(v));
-    if !(l > 0.0 && l.is_finite()) {
-        return None;
-    }
-    const M: f64 = 1.0 / (1u64 << 48) as f64;
-    Some([lo / l * (1.0 - M), hi / l * (1.0 + M)])
+    over_length(lo, hi, shortest_edge(t, v, &t.neighbours(v)))
 }
 
 /// v, its link and the far vertex across each limit edge: the nodes whose
@@ -432,15 +433,6 @@ fn local_minimum(t: &Triangulation, nodes: &[u32]) -> Option<[f64; 2]> {
     Some(m)
 }
 
-/// Whether every domain triangle around v keeps the bounds (`Bounds::broken`:
-/// filter, then exact).
-fn star_keeps_bounds(t: &Triangulation, v: u32, bounds: &Bounds) -> bool {
-    t.faces_around(v)
-        .into_iter()
-        .filter(|&f| t.in_domain(f))
-        .all(|f| !bounds.broken(t, t.face_vertices(f)))
-}
-
 /// The point P + m(b − a) of the segment line, its
 /// coordinates rounded to the nearest doubles when that point is still
 /// exactly on the line a–b and its parameter still strictly inside the free
@@ -475,11 +467,9 @@ fn slide_target(t: &Triangulation, v: u32, ends: (u32, u32), sl: &Slide, m: &Rat
 /// certified bounds on its ρ/ℓ.
 fn slide_of(t: &Triangulation, v: u32, ends: (u32, u32)) -> (Slide, Option<[f64; 2]>) {
     let sl = slide_in(t, v, ends, false);
-    let l = shortest_edge(t, v, &t.neighbours(v));
-    const M: f64 = 1.0 / (1u64 << 48) as f64;
     let lo = sl.radius.lo.to_f64_round(rug::float::Round::Down);
     let hi = sl.radius.hi.to_f64_round(rug::float::Round::Up);
-    let scaled = (l > 0.0 && l.is_finite()).then(|| [lo / l * (1.0 - M), hi / l * (1.0 + M)]);
+    let scaled = over_length(lo, hi, shortest_edge(t, v, &t.neighbours(v)));
     (sl, scaled)
 }
 
@@ -499,7 +489,7 @@ fn slide_to_middle(t: &mut Triangulation, v: u32, bounds: &Bounds, rep: &mut Pol
     if t.move_point(v, q).is_err() {
         return false;
     }
-    if !star_keeps_bounds(t, v, bounds) {
+    if !bounds.star_kept(t, v) {
         rep.refused_quality += 1;
         t.move_point(v, p).expect("the old position was a point");
         return false;
@@ -574,7 +564,7 @@ pub fn polish(
             if t.move_point(v, q).is_err() {
                 continue;
             }
-            if !star_keeps_bounds(t, v, bounds) {
+            if !bounds.star_kept(t, v) {
                 rep.refused_quality += 1;
                 t.move_point(v, old).expect("the old position was a point");
                 continue;

@@ -505,11 +505,7 @@ impl Triangulation {
         if self.points.set_f64(v, q[0], q[1]).is_err() {
             return false;
         }
-        let oriented = self.dcel.outgoing(v).all(|e| {
-            let [a, b, c] = self.dcel.face_vertices(face(e));
-            self.points.orient(a, b, c) == Sign::Positive
-        });
-        if !oriented {
+        if !self.star_oriented(v) {
             self.points
                 .set_f64(v, old[0], old[1])
                 .expect("the old position is finite");
@@ -546,19 +542,23 @@ impl Triangulation {
         if self.points.set(v, q).is_err() {
             return false;
         }
+        if self.star_oriented(v) && self.star_locally_delaunay(v) {
+            return true;
+        }
+        self.points.set(v, old).expect("the old position was a point");
+        false
+    }
+
+    /// Whether every real triangle around v is positively oriented (exact).
+    fn star_oriented(&self, v: u32) -> bool {
         let d = &self.dcel;
-        let oriented = d.outgoing(v).all(|e| {
+        d.outgoing(v).all(|e| {
             let f = face(e);
             d.is_ghost_face(f) || {
                 let [a, b, c] = d.face_vertices(f);
                 self.points.orient(a, b, c) == Sign::Positive
             }
-        });
-        if oriented && self.star_locally_delaunay(v) {
-            return true;
-        }
-        self.points.set(v, old).expect("the old position was a point");
-        false
+        })
     }
 
     /// Whether every spoke and every link edge of v's star is locally
