@@ -7,10 +7,9 @@
 #
 # By default the two run at the same moment, one per core: a busy host
 # slows both members of a pair alike, so the ratio is far steadier than
-# either time (docs/benchmarks.md, "Free region, tenth session"). With
-# --alternate they run one after the other, so that neither shares the
-# machine with the other ("Free region, seventeenth session", where that
-# and REPEAT > 1 steadied the comparisons on the busiest host).
+# either time. With --alternate they run one after the other, so that
+# neither shares the machine with the other (with REPEAT > 1 that steadies
+# the comparisons on the busiest host).
 #
 #   scripts/bench-pair.sh [--alternate] OLD_BINARY NEW_BINARY [N] [ROUNDS] [REPEAT]
 set -euo pipefail

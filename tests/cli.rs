@@ -813,9 +813,24 @@ fn study_refinement_measures_every_method_against_cgal() {
     if !cgal && std::env::var("SADR_REQUIRE_CGAL").is_ok_and(|v| v == "1") {
         panic!("SADR_REQUIRE_CGAL=1 but CGAL is not installed");
     }
-    let methods = if cgal { "ruppert,stable,cgal-lloyd" } else { "ruppert,stable" };
+    let methods = if cgal {
+        "ruppert,stable,cgal-lloyd"
+    } else {
+        "ruppert,stable"
+    };
     let o = sadr(
-        &["study", "refinement", &poly, "--max-area", "2e-3", "--methods", methods, "--json", "--svg", &svg],
+        &[
+            "study",
+            "refinement",
+            &poly,
+            "--max-area",
+            "2e-3",
+            "--methods",
+            methods,
+            "--json",
+            "--svg",
+            &svg,
+        ],
         None,
     );
     assert!(o.status.success(), "{}", stderr(&o));
@@ -833,7 +848,12 @@ fn study_refinement_measures_every_method_against_cgal() {
     assert!(rows[1]["max_area_ratio"].as_f64().expect("ratio") <= 1.0);
     assert!(rows[1]["min_angle_deg"].as_f64().expect("angle") >= 30.0);
     // Boundary nodes slide along their segment: a positive median.
-    assert!(rows[1]["rho_over_l_boundary"]["median"].as_f64().expect("median") > 0.0);
+    assert!(
+        rows[1]["rho_over_l_boundary"]["median"]
+            .as_f64()
+            .expect("median")
+            > 0.0
+    );
     if cgal {
         assert_eq!(rows[2]["method"], "CGAL Mesh_2 + Lloyd");
         assert_eq!(interior(2, "rho_zero"), 0.0);
@@ -884,13 +904,36 @@ fn a_given_mesh_is_smoothed_only_with_move_input_points() {
     let key = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/domains/key.poly");
     let prefix = dir.join("mesh").to_string_lossy().into_owned();
     let o = sadr(
-        &["refine", &key.to_string_lossy(), "--algorithm", "ruppert", "--min-angle", "30", "--max-area", "2e-3", "-o", &prefix],
+        &[
+            "refine",
+            &key.to_string_lossy(),
+            "--algorithm",
+            "ruppert",
+            "--min-angle",
+            "30",
+            "--max-area",
+            "2e-3",
+            "-o",
+            &prefix,
+        ],
         None,
     );
     assert!(o.status.success(), "{}", stderr(&o));
     let mesh = format!("{prefix}.poly");
     let run = |extra: &[&str]| -> serde_json::Value {
-        let mut args = vec!["refine", &mesh, "--algorithm", "lloyd", "--iterations", "10", "--min-angle", "30", "--max-area", "2e-3", "--json"];
+        let mut args = vec![
+            "refine",
+            &mesh,
+            "--algorithm",
+            "lloyd",
+            "--iterations",
+            "10",
+            "--min-angle",
+            "30",
+            "--max-area",
+            "2e-3",
+            "--json",
+        ];
         args.extend_from_slice(extra);
         let o = sadr(&args, None);
         assert!(o.status.success(), "{}", stderr(&o));
@@ -904,8 +947,17 @@ fn a_given_mesh_is_smoothed_only_with_move_input_points() {
     assert_eq!(moved["steiner_points"], 0);
     assert_eq!(moved["vertices"], fixed["vertices"]);
     assert!(moved["smoothing"]["moved"].as_u64().expect("moves") > 0);
-    let median = |v: &serde_json::Value| v["rho_over_l"]["interior"]["median"].as_f64().expect("median");
-    assert!(median(&moved) > median(&fixed), "{} vs {}", median(&moved), median(&fixed));
+    let median = |v: &serde_json::Value| {
+        v["rho_over_l"]["interior"]["median"]
+            .as_f64()
+            .expect("median")
+    };
+    assert!(
+        median(&moved) > median(&fixed),
+        "{} vs {}",
+        median(&moved),
+        median(&fixed)
+    );
 }
 
 #[test]
@@ -925,11 +977,21 @@ fn a_byte_order_mark_is_skipped_and_a_full_device_is_an_error() {
     if std::fs::metadata(full).is_ok_and(|m| m.file_type().is_char_device()) {
         let o = sadr(&["triangulate", &pts, "--svg", "/dev/full"], None);
         assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
-        assert!(stderr(&o).contains("cannot write /dev/full"), "{}", stderr(&o));
-        assert!(std::fs::metadata(full).expect("still there").file_type().is_char_device());
+        assert!(
+            stderr(&o).contains("cannot write /dev/full"),
+            "{}",
+            stderr(&o)
+        );
+        assert!(std::fs::metadata(full)
+            .expect("still there")
+            .file_type()
+            .is_char_device());
         let o = sadr(&["triangulate", &pts, "--svg", "/dev/null"], None);
         assert!(o.status.success(), "{}", stderr(&o));
-        assert!(std::fs::metadata("/dev/null").expect("null").file_type().is_char_device());
+        assert!(std::fs::metadata("/dev/null")
+            .expect("null")
+            .file_type()
+            .is_char_device());
     }
 }
 
@@ -938,5 +1000,8 @@ fn a_bench_size_beyond_memory_is_an_error_not_an_abort() {
     let o = sadr(&["bench", "delaunay", "--n", "100000000000"], None);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     let e = stderr(&o);
-    assert!(e.starts_with("sadr: error: --n 100000000000 needs about") && e.contains("GB"), "{e}");
+    assert!(
+        e.starts_with("sadr: error: --n 100000000000 needs about") && e.contains("GB"),
+        "{e}"
+    );
 }

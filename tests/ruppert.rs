@@ -258,9 +258,13 @@ fn l_shape() -> (Vec<Point>, Vec<(u32, u32)>, Vec<Point>) {
 /// The nodes' stability, off the boundary, of a refinement result.
 fn interior_stability(r: &RuppertResult) -> sadr::refine::measure::Spread {
     use sadr::refine::measure::{boundary_flags, mesh_stability};
-    mesh_stability(&r.mesh.points, &r.mesh.triangles, &boundary_flags(&r.triangulation))
-        .expect("stability")
-        .interior
+    mesh_stability(
+        &r.mesh.points,
+        &r.mesh.triangles,
+        &boundary_flags(&r.triangulation),
+    )
+    .expect("stability")
+    .interior
 }
 
 #[test]
@@ -275,8 +279,15 @@ fn stability_aware_refinement_leaves_no_node_at_zero_and_keeps_the_bounds() {
     let plain = ruppert(pts.clone(), &segs, &holes, opts.clone(), |_, _| {}).expect("ruppert");
     let before = interior_stability(&plain);
     assert_eq!(before.zero, before.nodes, "{before:?}");
-    let (r, rep) = stable_refine(pts, &segs, &holes, opts, StableOptions::default(), |_, _, _| {})
-        .expect("refine");
+    let (r, rep) = stable_refine(
+        pts,
+        &segs,
+        &holes,
+        opts,
+        StableOptions::default(),
+        |_, _, _| {},
+    )
+    .expect("refine");
     // Every bound and Ruppert's output properties, exactly.
     r.triangulation
         .check_delaunay()
@@ -302,14 +313,28 @@ fn smoothing_keeps_the_constrained_delaunay_triangulation_and_counts_what_breaks
     for smoother in [Smoother::Lloyd, Smoother::Odt] {
         let opts = options(&bound, Some(area.clone()), Steiner::Rounded, 100_000, false);
         let plain = ruppert(pts.clone(), &segs, &holes, opts.clone(), |_, _| {}).expect("ruppert");
-        let (r, rep) = smooth_refine(pts.clone(), &segs, &holes, opts, Smoothing { smoother, sweeps: 20, move_input: false, slide: false }, |_, _, _| {})
-            .expect("smooth");
+        let (r, rep) = smooth_refine(
+            pts.clone(),
+            &segs,
+            &holes,
+            opts,
+            Smoothing {
+                smoother,
+                sweeps: 20,
+                move_input: false,
+                slide: false,
+            },
+            |_, _, _| {},
+        )
+        .expect("smooth");
         assert_eq!(rep.sweeps, 20);
         assert!(rep.moved > 0);
         // The same vertices (none inserted), the triangulation constrained
         // Delaunay by exact flips, the domain's area unchanged (24/25).
         assert_eq!(r.mesh.vertex_count(), plain.mesh.vertex_count());
-        r.triangulation.check_delaunay().expect("constrained Delaunay");
+        r.triangulation
+            .check_delaunay()
+            .expect("constrained Delaunay");
         let twice: Rational = r
             .mesh
             .triangles
@@ -336,10 +361,17 @@ fn smoothing_keeps_the_constrained_delaunay_triangulation_and_counts_what_breaks
     // them (the segments still covered by mesh edges) and the mesh
     // constrained Delaunay.
     let opts = options(&bound, Some(area.clone()), Steiner::Rounded, 100_000, false);
-    let run = Smoothing { smoother: Smoother::Lloyd, sweeps: 10, move_input: false, slide: true };
+    let run = Smoothing {
+        smoother: Smoother::Lloyd,
+        sweeps: 10,
+        move_input: false,
+        slide: true,
+    };
     let (r, rep) = smooth_refine(pts, &segs, &holes, opts, run, |_, _, _| {}).expect("slide");
     assert!(rep.slid > 0);
-    r.triangulation.check_delaunay().expect("constrained Delaunay after slides");
+    r.triangulation
+        .check_delaunay()
+        .expect("constrained Delaunay after slides");
     check(&r, &segs, &bound, None);
 }
 
@@ -367,7 +399,8 @@ fn a_vertex_moves_only_inside_its_star_kernel() {
     let q2 = [0.9 * p[0] + 0.1 * w[0], 0.9 * p[1] + 0.1 * w[1]];
     assert!(t.relocate_free_vertex(v, q2));
     assert_eq!(t.points().approx(v), q2);
-    t.check_delaunay().expect("constrained Delaunay after the flips");
+    t.check_delaunay()
+        .expect("constrained Delaunay after the flips");
 }
 
 #[test]
@@ -440,7 +473,8 @@ fn random_vertex_moves_keep_the_constrained_delaunay_triangulation() {
         if t.relocate_free_vertex(v, q2) {
             taken += 1;
             if k % 100 == 0 {
-                t.check_delaunay().expect("constrained Delaunay after a move");
+                t.check_delaunay()
+                    .expect("constrained Delaunay after a move");
                 assert_eq!(area(t), q("48/25"));
             }
         } else {
@@ -451,7 +485,10 @@ fn random_vertex_moves_keep_the_constrained_delaunay_triangulation() {
     }
     t.check_delaunay().expect("constrained Delaunay at the end");
     assert_eq!(area(t), q("48/25"));
-    assert!(taken > 1000 && refused > 0, "{taken} taken, {refused} refused");
+    assert!(
+        taken > 1000 && refused > 0,
+        "{taken} taken, {refused} refused"
+    );
 }
 
 #[test]
@@ -461,16 +498,28 @@ fn stable_refinement_with_exact_steiner_points_keeps_them_exact_and_the_mesh_val
     let bound = AngleBound::new(25.0).expect("bound");
     let area = q("1/100");
     let opts = options(&bound, Some(area.clone()), Steiner::Exact, 10_000, false);
-    let (r, _) = stable_refine(pts, &segs, &holes, opts, StableOptions::default(), |_, _, _| {})
-        .expect("refine");
+    let (r, _) = stable_refine(
+        pts,
+        &segs,
+        &holes,
+        opts,
+        StableOptions::default(),
+        |_, _, _| {},
+    )
+    .expect("refine");
     // Exact points that are no double were never written over by a
     // double; the result is still a valid, bounded, constrained Delaunay mesh.
-    r.triangulation.check_delaunay().expect("constrained Delaunay");
+    r.triangulation
+        .check_delaunay()
+        .expect("constrained Delaunay");
     check(&r, &segs, &bound, Some(&area));
     assert_eq!(r.below_bound, 0);
     let t = &r.triangulation;
     let exact = (0..t.num_points() as u32)
         .filter(|&v| t.is_vertex(v) && !t.points().is_f64(v))
         .count();
-    assert!(exact > 0, "some Steiner points are exact rationals, not doubles");
+    assert!(
+        exact > 0,
+        "some Steiner points are exact rationals, not doubles"
+    );
 }

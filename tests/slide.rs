@@ -46,7 +46,10 @@ fn a_centred_node_slides_to_either_end_and_stays() {
 fn an_off_centre_node_is_sent_to_the_middle() {
     let s = interval_for("1/4");
     // (1/4 + 2t, 0) inside (-1, 1): -5/8 < t < 3/8, ρ = 2 · 3/8 = 3/4.
-    assert!(close(&s.t_minus, -0.625) && close(&s.t_plus, 0.375), "{s:?}");
+    assert!(
+        close(&s.t_minus, -0.625) && close(&s.t_plus, 0.375),
+        "{s:?}"
+    );
     assert!(close(&s.radius, 0.75), "{s:?}");
     assert_eq!(s.middle(), Some(q("-1/8")));
 }
@@ -57,7 +60,13 @@ fn a_node_on_the_circle_cannot_slide() {
     // with no vertex, but the triangle (P, b, c) is flat): ρ = 0.
     let points = [pt("-1", "0"), pt("1", "0"), pt("1", "0"), pt("0", "1")];
     let star = [[1u32, 2, 3], [1, 3, 0]];
-    let s = slide(|v| points[v as usize].clone(), 1, (0, 2), &star, |_, _| None);
+    let s = slide(
+        |v| points[v as usize].clone(),
+        1,
+        (0, 2),
+        &star,
+        |_, _| None,
+    );
     assert!(s.on_boundary);
     assert_eq!(s.radius.hi.to_f64(), 0.0);
 }

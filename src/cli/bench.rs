@@ -94,20 +94,54 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
         chew: false,
     };
     // One timed run: the .poly parsed inside the timing.
-    let run = |alg: BenchAlgorithm| -> Result<(f64, crate::refine::ruppert::RuppertResult), CliError> {
-        let start = Instant::now();
-        let pslg = crate::io::triangle::parse_poly(&b.domain, &text)?;
-        let (p, s, h, o) = (pslg.points, &pslg.segments[..], &pslg.holes[..], opts.clone());
-        let quiet = |_: &str, _: usize, _: usize| {};
-        let r = match alg {
-            BenchAlgorithm::Ruppert => ruppert(p, s, h, o, |_, _| {}),
-            BenchAlgorithm::Lloyd => smooth_refine(p, s, h, o, Smoothing { smoother: Smoother::Lloyd, sweeps: 100, move_input: false, slide: false }, quiet).map(|r| r.0),
-            BenchAlgorithm::Odt => smooth_refine(p, s, h, o, Smoothing { smoother: Smoother::Odt, sweeps: 100, move_input: false, slide: false }, quiet).map(|r| r.0),
-            BenchAlgorithm::Stable => stable_refine(p, s, h, o, StableOptions::default(), quiet).map(|r| r.0),
-        }
-        .map_err(CliError::new)?;
-        Ok((start.elapsed().as_secs_f64(), r))
-    };
+    let run =
+        |alg: BenchAlgorithm| -> Result<(f64, crate::refine::ruppert::RuppertResult), CliError> {
+            let start = Instant::now();
+            let pslg = crate::io::triangle::parse_poly(&b.domain, &text)?;
+            let (p, s, h, o) = (
+                pslg.points,
+                &pslg.segments[..],
+                &pslg.holes[..],
+                opts.clone(),
+            );
+            let quiet = |_: &str, _: usize, _: usize| {};
+            let r = match alg {
+                BenchAlgorithm::Ruppert => ruppert(p, s, h, o, |_, _| {}),
+                BenchAlgorithm::Lloyd => smooth_refine(
+                    p,
+                    s,
+                    h,
+                    o,
+                    Smoothing {
+                        smoother: Smoother::Lloyd,
+                        sweeps: 100,
+                        move_input: false,
+                        slide: false,
+                    },
+                    quiet,
+                )
+                .map(|r| r.0),
+                BenchAlgorithm::Odt => smooth_refine(
+                    p,
+                    s,
+                    h,
+                    o,
+                    Smoothing {
+                        smoother: Smoother::Odt,
+                        sweeps: 100,
+                        move_input: false,
+                        slide: false,
+                    },
+                    quiet,
+                )
+                .map(|r| r.0),
+                BenchAlgorithm::Stable => {
+                    stable_refine(p, s, h, o, StableOptions::default(), quiet).map(|r| r.0)
+                }
+            }
+            .map_err(CliError::new)?;
+            Ok((start.elapsed().as_secs_f64(), r))
+        };
     let base = if b.algorithm == BenchAlgorithm::Ruppert {
         None
     } else {
@@ -128,7 +162,10 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
     } else {
         print!("refine ({name}): {vertices} vertices, {} triangles in {seconds:.3} s; minimum angle {:.3}°", q.triangles, q.min_angle_deg);
         match base {
-            Some(t) => println!("; Ruppert in the same run {t:.3} s, ratio {:.2}", seconds / t),
+            Some(t) => println!(
+                "; Ruppert in the same run {t:.3} s, ratio {:.2}",
+                seconds / t
+            ),
             None => println!(),
         }
     }
@@ -234,9 +271,8 @@ pub fn peak_rss_mb() -> Option<f64> {
 /// results in that order, and the wall time, the copy's included. A star's
 /// points are neighbours in the plane but, by input index, anywhere in
 /// memory: read so, their coordinates are a cache miss each (about 30 % of
-/// `fast_free_region`'s own time in perf's samples, `docs/benchmarks.md`,
-/// twelfth session); renumbered, the next star's points are mostly the last
-/// one's.
+/// `fast_free_region`'s own time in perf's samples, `docs/benchmarks.md`);
+/// renumbered, the next star's points are mostly the last one's.
 fn over_vertices<T: Send>(
     t: &Triangulation,
     threads: usize,

@@ -303,12 +303,32 @@ fn refine_domain() -> Result<Refinement, CliError> {
         ("Ruppert", ruppert(p.clone(), s, h, opts.clone(), |_, _| {})),
         (
             "Ruppert + 100 Lloyd sweeps",
-            smooth_refine(p.clone(), s, h, opts.clone(), Smoothing { smoother: Smoother::Lloyd, sweeps: 100, move_input: false, slide: false }, none).map(|r| r.0),
+            smooth_refine(
+                p.clone(),
+                s,
+                h,
+                opts.clone(),
+                Smoothing {
+                    smoother: Smoother::Lloyd,
+                    sweeps: 100,
+                    move_input: false,
+                    slide: false,
+                },
+                none,
+            )
+            .map(|r| r.0),
         ),
         (
             "stable",
-            stable_refine(p.clone(), s, h, opts.clone(), StableOptions::default(), none)
-                .map(|r| r.0),
+            stable_refine(
+                p.clone(),
+                s,
+                h,
+                opts.clone(),
+                StableOptions::default(),
+                none,
+            )
+            .map(|r| r.0),
         ),
     ];
     let mut rows = Vec::new();
@@ -318,9 +338,14 @@ fn refine_domain() -> Result<Refinement, CliError> {
         let m = &r.mesh;
         let approx: Vec<[f64; 2]> = m.points.iter().map(|p| p.approx()).collect();
         let q = quality(&m.points, &approx, &m.triangles, &bound);
-        let st = stability_of_mesh(m, &boundary_flags(&r.triangulation))
-            .map_err(CliError::new)?;
-        rows.push((name, m.vertex_count(), q.triangles, q.min_angle_deg, st.interior.clone()));
+        let st = stability_of_mesh(m, &boundary_flags(&r.triangulation)).map_err(CliError::new)?;
+        rows.push((
+            name,
+            m.vertex_count(),
+            q.triangles,
+            q.min_angle_deg,
+            st.interior.clone(),
+        ));
         drawn.push((name, approx, m.triangles.clone(), st.interior_values));
     }
     let panels: Vec<Panel> = drawn

@@ -6,10 +6,10 @@ use super::CliError;
 use crate::io::output::OutputSet;
 use crate::io::region_json::{free_region_json, interval};
 use crate::io::svg_region::stability_svg;
+use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
 use crate::stability::constraints::neighbourhood;
 use crate::stability::radius::stability_radius_of;
-use crate::mesh::dcel::GHOST;
 use crate::stability::slide::{segment_ends, slide_in, Slide};
 use crate::stability::{free_region, RegionKind};
 use clap::{Args as ClapArgs, ValueEnum};
@@ -106,7 +106,10 @@ enum OnSegment {
 
 fn on_segment(t: &Triangulation, v: u32) -> Option<OnSegment> {
     let nb = t.neighbours(v);
-    if !nb.iter().any(|&w| w != GHOST && t.is_constrained_pair(v, w)) {
+    if !nb
+        .iter()
+        .any(|&w| w != GHOST && t.is_constrained_pair(v, w))
+    {
         return None;
     }
     Some(match segment_ends(t, v) {
@@ -169,7 +172,9 @@ pub fn run_free_region(a: FreeRegionArgs) -> Result<(), CliError> {
                     );
                     println!("node {v} (on the segment {pa}-{pb}): free interval P + t(b - a) for t in ([{m0:e}, {m1:e}], [{p0:e}, {p1:e}]), stability radius in [{lo:e}, {hi:e}]");
                 }
-                OnSegment::Corner => println!("node {v} (a corner of the segments): it cannot move, stability radius 0"),
+                OnSegment::Corner => println!(
+                    "node {v} (a corner of the segments): it cannot move, stability radius 0"
+                ),
             }
         }
         return Ok(());
@@ -215,9 +220,16 @@ pub fn run_stability(a: StabilityArgs) -> Result<(), CliError> {
     }
     if a.json {
         let mut out: Vec<_> = rows.iter().map(|(v, k, r, b)| (*v, json!({"node": v, "kind": k, "stability_radius": interval(r), "p_on_boundary": b}))).collect();
-        out.extend(segment_rows.iter().map(|(v, s)| (*v, on_segment_json(*v, s))));
+        out.extend(
+            segment_rows
+                .iter()
+                .map(|(v, s)| (*v, on_segment_json(*v, s))),
+        );
         out.sort_by_key(|x| x.0);
-        println!("{}", serde_json::Value::Array(out.into_iter().map(|x| x.1).collect()));
+        println!(
+            "{}",
+            serde_json::Value::Array(out.into_iter().map(|x| x.1).collect())
+        );
     } else {
         println!(
             "{:>6}  {:<14} {:>24} {:>24}",

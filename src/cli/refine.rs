@@ -10,11 +10,11 @@ use crate::refine::iterative::{
     refine_insert, refine_quad, CcVariant, IterationStats, Mesh, Steiner,
 };
 use crate::refine::quality::quality;
-use crate::refine::AngleBound;
 use crate::refine::smooth::{SmoothReport, Smoother};
 use crate::refine::stable::{
     smooth_refine, stable_refine, summary, Smoothing, StableOptions, StableReport,
 };
+use crate::refine::AngleBound;
 use clap::{Args as ClapArgs, ValueEnum};
 use serde_json::json;
 
@@ -156,7 +156,10 @@ fn run_iterative(a: Args, bound: AngleBound, cc: Option<CcVariant>) -> Result<()
         if r.iteration > 0 {
             eprintln!(
                 "refine: iteration {} of {}: {} points, {} triangles",
-                r.iteration, a.iterations.unwrap_or(4), r.points, r.triangles
+                r.iteration,
+                a.iterations.unwrap_or(4),
+                r.points,
+                r.triangles
             );
         }
     };
@@ -302,7 +305,9 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         Algorithm::Stable => {
             let so = StableOptions {
                 smoother,
-                sweeps: a.iterations.map_or(StableOptions::default().sweeps, |i| i as usize),
+                sweeps: a
+                    .iterations
+                    .map_or(StableOptions::default().sweeps, |i| i as usize),
                 relocate: match a.relocate {
                     RelocateArg::Cg => crate::stability::relocate::Method::Cg,
                     RelocateArg::Lec => crate::stability::relocate::Method::Lec,
@@ -347,9 +352,13 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
             smoothing = Some(rep);
             r
         }
-        _ => ruppert(domain.points, &domain.segments, &domain.holes, opts, |s, n| {
-            report("ruppert", s, n)
-        })
+        _ => ruppert(
+            domain.points,
+            &domain.segments,
+            &domain.holes,
+            opts,
+            |s, n| report("ruppert", s, n),
+        )
         .map_err(CliError::new)?,
     };
     let approx: Vec<[f64; 2]> = r.mesh.points.iter().map(|p| p.approx()).collect();
@@ -414,7 +423,10 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
             );
         }
         if let Some(s) = &smoothing {
-            println!("{name}: {} sweeps, {} moves, last step {:.3e} of the shortest edge", s.sweeps, s.moved, s.last_step);
+            println!(
+                "{name}: {} sweeps, {} moves, last step {:.3e} of the shortest edge",
+                s.sweeps, s.moved, s.last_step
+            );
         }
         println!("{name}: {used} vertices ({} Steiner), {} triangles; minimum angle {:.3}°, largest area {:.4e}; {} below the bound {:?}", r.steiner_points, q.triangles, q.min_angle_deg, q.max_area, r.below_bound, r.below_bound_reasons);
     }
@@ -422,7 +434,10 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
 }
 
 /// The stable refinement's report as JSON.
-fn stable_json(s: &StableReport, smooth_json: &dyn Fn(&SmoothReport) -> serde_json::Value) -> serde_json::Value {
+fn stable_json(
+    s: &StableReport,
+    smooth_json: &dyn Fn(&SmoothReport) -> serde_json::Value,
+) -> serde_json::Value {
     let stats = |v: &[f64]| {
         let [min, median, mean] = summary(v);
         json!({"min": min, "median": median, "mean": mean})
@@ -444,4 +459,3 @@ fn stable_json(s: &StableReport, smooth_json: &dyn Fn(&SmoothReport) -> serde_js
 pub fn spread_json(s: &crate::refine::measure::Spread) -> serde_json::Value {
     json!({"nodes": s.nodes, "rho_zero": s.zero, "rho_zero_share": s.zero_share(), "min": s.min, "p1": s.p1, "p5": s.p5, "median": s.median})
 }
-

@@ -111,19 +111,32 @@ struct Meshed {
 
 pub fn run(a: RefinementArgs) -> Result<(), CliError> {
     let bound = AngleBound::new(a.min_angle).ok_or_else(|| {
-        CliError::new(format!("--min-angle must be in (0, 90) degrees, got {}", a.min_angle))
+        CliError::new(format!(
+            "--min-angle must be in (0, 90) degrees, got {}",
+            a.min_angle
+        ))
     })?;
     if let Some(&m) = a.max_area.iter().find(|m| !(m.is_finite() && **m > 0.0)) {
-        return Err(CliError::new(format!("--max-area must be positive, got {m}")));
+        return Err(CliError::new(format!(
+            "--max-area must be positive, got {m}"
+        )));
     }
-    let cgal_wanted = a.methods.iter().any(|m| matches!(m, MethodArg::Cgal | MethodArg::CgalLloyd));
-    let cgal = if cgal_wanted { cgal_program() } else { Err(String::new()) };
+    let cgal_wanted = a
+        .methods
+        .iter()
+        .any(|m| matches!(m, MethodArg::Cgal | MethodArg::CgalLloyd));
+    let cgal = if cgal_wanted {
+        cgal_program()
+    } else {
+        Err(String::new())
+    };
     if let (true, Err(why)) = (cgal_wanted, &cgal) {
         eprintln!("sadr: note: the CGAL methods are skipped: {why}");
     }
     if let Some(dir) = &a.svg {
         // Before any work: a directory that cannot be made fails at once.
-        std::fs::create_dir_all(dir).map_err(|e| CliError::new(format!("cannot create {dir}: {e}")))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| CliError::new(format!("cannot create {dir}: {e}")))?;
     }
     let triangle_wanted = a.methods.contains(&MethodArg::Triangle);
     let triangle_ok = triangle_wanted && triangle_available();
@@ -145,11 +158,18 @@ pub fn run(a: RefinementArgs) -> Result<(), CliError> {
                 chew: false,
             };
             for &method in &a.methods {
-                eprintln!("study refinement: {domain}, area {area_bound:e}, {}", method.name());
+                eprintln!(
+                    "study refinement: {domain}, area {area_bound:e}, {}",
+                    method.name()
+                );
                 let meshed = match method {
                     MethodArg::Cgal | MethodArg::CgalLloyd => match &cgal {
                         Ok(bin) => {
-                            let it = if method == MethodArg::Cgal { 0 } else { a.iterations };
+                            let it = if method == MethodArg::Cgal {
+                                0
+                            } else {
+                                a.iterations
+                            };
                             run_cgal(bin, Path::new(domain), area_bound, it)?
                         }
                         Err(_) => continue,
@@ -193,7 +213,14 @@ pub fn run(a: RefinementArgs) -> Result<(), CliError> {
             );
             out.add(
                 PathBuf::from(dir).join(format!("{stem}-{:e}.svg", group[0].max_area)),
-                histogram_svg(&title, "log10(ρ/ℓ)  (below -4 and ρ = 0 drawn at the left end)", &series, -4.0, 0.0, 64),
+                histogram_svg(
+                    &title,
+                    "log10(ρ/ℓ)  (below -4 and ρ = 0 drawn at the left end)",
+                    &series,
+                    -4.0,
+                    0.0,
+                    64,
+                ),
             );
             k += same;
         }
@@ -238,8 +265,12 @@ fn run_sadr(
     let start = Instant::now();
     let r = match method {
         MethodArg::Ruppert => ruppert(p, s, h, opts, |_, _| {}),
-        MethodArg::Lloyd => smooth_refine(p, s, h, opts, baseline(Smoother::Lloyd, sweeps), quiet).map(|r| r.0),
-        MethodArg::Odt => smooth_refine(p, s, h, opts, baseline(Smoother::Odt, sweeps), quiet).map(|r| r.0),
+        MethodArg::Lloyd => {
+            smooth_refine(p, s, h, opts, baseline(Smoother::Lloyd, sweeps), quiet).map(|r| r.0)
+        }
+        MethodArg::Odt => {
+            smooth_refine(p, s, h, opts, baseline(Smoother::Odt, sweeps), quiet).map(|r| r.0)
+        }
         _ => stable_refine(p, s, h, opts, StableOptions::default(), quiet).map(|r| r.0),
     }
     .map_err(CliError::new)?;
@@ -278,9 +309,15 @@ fn measure(
 
 fn markdown(rows: &[Row], min_angle: f64) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "Minimum angle {min_angle}°; ρ/ℓ of the nodes off the boundary (and on it).\n");
+    let _ = writeln!(
+        s,
+        "Minimum angle {min_angle}°; ρ/ℓ of the nodes off the boundary (and on it).\n"
+    );
     let _ = writeln!(s, "| domain | max area | method | vertices | triangles | min angle | max area / bound | time s | ρ = 0 | ρ/ℓ min | 1 % | 5 % | median | boundary: ρ = 0 | median |");
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(
+        s,
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+    );
     for r in rows {
         let name = Path::new(&r.domain)
             .file_name()
@@ -316,16 +353,18 @@ const CGAL_SOURCE: &str = include_str!("../../tests/cgal/mesh_lloyd.cpp");
 /// directory) under a name carrying a hash of its source.
 fn cgal_program() -> Result<PathBuf, String> {
     if !Path::new("/usr/include/CGAL/lloyd_optimize_mesh_2.h").exists() {
-        return Err("CGAL's headers are not installed (Debian: libcgal-dev; `make deps-cgal`)".into());
+        return Err(
+            "CGAL's headers are not installed (Debian: libcgal-dev; `make deps-cgal`)".into(),
+        );
     }
     let base = std::env::var_os("XDG_CACHE_HOME")
         .map(PathBuf::from)
         .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache")))
         .unwrap_or_else(std::env::temp_dir)
         .join("sadr");
-    let hash = CGAL_SOURCE
-        .bytes()
-        .fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3));
+    let hash = CGAL_SOURCE.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3)
+    });
     let bin = base.join(format!("cgal-mesh-lloyd-{hash:016x}"));
     if bin.exists() {
         return Ok(bin);
@@ -380,7 +419,8 @@ fn run_cgal(bin: &Path, domain: &Path, area: f64, iterations: u32) -> Result<Mes
     if on_boundary.len() != points.len() {
         return Err(bad());
     }
-    let seconds = v["seconds_mesh"].as_f64().unwrap_or(0.0) + v["seconds_lloyd"].as_f64().unwrap_or(0.0);
+    let seconds =
+        v["seconds_mesh"].as_f64().unwrap_or(0.0) + v["seconds_lloyd"].as_f64().unwrap_or(0.0);
     Ok(Meshed {
         mesh: crate::refine::Mesh { points, triangles },
         on_boundary,
@@ -403,7 +443,11 @@ fn triangle_available() -> bool {
 /// Triangle on the domain (coordinates rounded to doubles, as Triangle
 /// reads them); its exact output points, triangles made counter-clockwise
 /// (exact orientation), boundary flags from its output segments.
-fn run_triangle(pslg: &crate::io::triangle::Pslg, area: f64, angle: f64) -> Result<Meshed, CliError> {
+fn run_triangle(
+    pslg: &crate::io::triangle::Pslg,
+    area: f64,
+    angle: f64,
+) -> Result<Meshed, CliError> {
     use std::io::Write;
     let input = json!({
         "vertices": pslg.points.iter().map(|p| p.approx()).collect::<Vec<_>>(),
@@ -430,7 +474,10 @@ fn run_triangle(pslg: &crate::io::triangle::Pslg, area: f64, angle: f64) -> Resu
     if !out.status.success() {
         return Err(CliError::new(format!(
             "Triangle: {}",
-            String::from_utf8_lossy(&out.stderr).lines().last().unwrap_or("failed")
+            String::from_utf8_lossy(&out.stderr)
+                .lines()
+                .last()
+                .unwrap_or("failed")
         )));
     }
     let bad = || CliError::new("Triangle: malformed output");
@@ -454,7 +501,10 @@ fn run_triangle(pslg: &crate::io::triangle::Pslg, area: f64, angle: f64) -> Resu
     let mut on_boundary = vec![false; points.len()];
     for s in v["segments"].as_array().ok_or_else(bad)? {
         for k in 0..2 {
-            let i = s[k].as_u64().filter(|&i| (i as usize) < points.len()).ok_or_else(bad)?;
+            let i = s[k]
+                .as_u64()
+                .filter(|&i| (i as usize) < points.len())
+                .ok_or_else(bad)?;
             on_boundary[i as usize] = true;
         }
     }
@@ -467,7 +517,9 @@ fn run_triangle(pslg: &crate::io::triangle::Pslg, area: f64, angle: f64) -> Resu
 
 /// Exact vertices (rational strings) and triangles (indices) of a peer's JSON.
 fn parse_mesh(v: &serde_json::Value) -> Option<(Vec<Point>, Vec<[u32; 3]>)> {
-    let q = |x: &serde_json::Value| -> Option<rug::Rational> { crate::exact::parse_rational(x.as_str()?).ok() };
+    let q = |x: &serde_json::Value| -> Option<rug::Rational> {
+        crate::exact::parse_rational(x.as_str()?).ok()
+    };
     let points = v["vertices"]
         .as_array()?
         .iter()

@@ -17,7 +17,14 @@ const COLOURS: [&str; 8] = [
 
 /// The share of each series' values per bin of [lo, hi) in `bins` bins,
 /// as step outlines; `x_label` names the axis.
-pub fn histogram_svg(title: &str, x_label: &str, series: &[Series], lo: f64, hi: f64, bins: usize) -> String {
+pub fn histogram_svg(
+    title: &str,
+    x_label: &str,
+    series: &[Series],
+    lo: f64,
+    hi: f64,
+    bins: usize,
+) -> String {
     let (w, h, ml, mr, mt, mb) = (780.0, 380.0, 60.0, 250.0, 36.0, 48.0);
     let (pw, ph) = (w - ml - mr, h - mt - mb);
     let width = (hi - lo) / bins as f64;
@@ -27,7 +34,11 @@ pub fn histogram_svg(title: &str, x_label: &str, series: &[Series], lo: f64, hi:
             let mut c = vec![0usize; bins];
             for &v in s.values {
                 let k = ((v - lo) / width).floor();
-                let k = if k.is_nan() { 0.0 } else { k.clamp(0.0, (bins - 1) as f64) };
+                let k = if k.is_nan() {
+                    0.0
+                } else {
+                    k.clamp(0.0, (bins - 1) as f64)
+                };
                 c[k as usize] += 1;
             }
             let n = s.values.len().max(1) as f64;

@@ -222,7 +222,11 @@ impl Triangulation {
     /// Sets point v's coordinates to the f64 point q without touching the
     /// connectivity: for trying a position (orientations, bounds) and
     /// putting the old one back. The caller restores validity.
-    pub(crate) fn set_point_f64(&mut self, v: u32, q: [f64; 2]) -> Result<(), crate::geom::PointError> {
+    pub(crate) fn set_point_f64(
+        &mut self,
+        v: u32,
+        q: [f64; 2],
+    ) -> Result<(), crate::geom::PointError> {
         self.points.set_f64(v, q[0], q[1])
     }
 

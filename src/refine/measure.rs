@@ -73,7 +73,10 @@ pub struct MeshStability {
 /// The stability of a mesh (`refine::Mesh`, triangles counter-clockwise)
 /// whose points the triangles may not all use (Chew's deleted points):
 /// the used ones renumbered from 0, then [`mesh_stability`].
-pub fn stability_of_mesh(mesh: &super::Mesh, on_boundary: &[bool]) -> Result<MeshStability, String> {
+pub fn stability_of_mesh(
+    mesh: &super::Mesh,
+    on_boundary: &[bool],
+) -> Result<MeshStability, String> {
     let mut renamed = vec![u32::MAX; mesh.points.len()];
     let (mut points, mut flags) = (Vec::new(), Vec::new());
     for &v in mesh.triangles.iter().flatten() {
@@ -129,7 +132,11 @@ pub fn mesh_stability(
 
 /// ρ/ℓ (lower ends) of the boundary nodes that can slide, how many of them
 /// are certainly at ρ = 0, and how many boundary nodes are corners.
-fn boundary_slides(points: &[Point], triangles: &[[u32; 3]], on_boundary: &[bool]) -> (Vec<f64>, usize, usize) {
+fn boundary_slides(
+    points: &[Point],
+    triangles: &[[u32; 3]],
+    on_boundary: &[bool],
+) -> (Vec<f64>, usize, usize) {
     use crate::geom::predicates::orient_rational;
     use std::collections::HashMap;
     let mut apex: HashMap<(u32, u32), u32> = HashMap::with_capacity(3 * triangles.len());
@@ -151,13 +158,25 @@ fn boundary_slides(points: &[Point], triangles: &[[u32; 3]], on_boundary: &[bool
         // Boundary edges at v: v → x with no triangle on the other side,
         // and y → v likewise.
         let s = &star[v as usize];
-        let out: Vec<u32> = s.iter().map(|t| t[1]).filter(|&x| across(x, v).is_none()).collect();
-        let inn: Vec<u32> = s.iter().map(|t| t[2]).filter(|&y| across(v, y).is_none()).collect();
+        let out: Vec<u32> = s
+            .iter()
+            .map(|t| t[1])
+            .filter(|&x| across(x, v).is_none())
+            .collect();
+        let inn: Vec<u32> = s
+            .iter()
+            .map(|t| t[2])
+            .filter(|&y| across(v, y).is_none())
+            .collect();
         let (&[x], &[y]) = (&out[..], &inn[..]) else {
             corners += 1;
             continue;
         };
-        let (pv, px, py) = (&points[v as usize], &points[x as usize], &points[y as usize]);
+        let (pv, px, py) = (
+            &points[v as usize],
+            &points[x as usize],
+            &points[y as usize],
+        );
         let between = {
             let dot = (rug::Rational::from(&px.x - &pv.x) * rug::Rational::from(&py.x - &pv.x))
                 + (rug::Rational::from(&px.y - &pv.y) * rug::Rational::from(&py.y - &pv.y));

@@ -141,7 +141,12 @@ pub struct SmoothReport {
 
 /// The target of vertex v (with its counter-clockwise link), as an offset
 /// from v's position; `None` when a circumcentre cannot be formed.
-pub fn target_offset(t: &Triangulation, v: u32, link: &[u32], smoother: Smoother) -> Option<[f64; 2]> {
+pub fn target_offset(
+    t: &Triangulation,
+    v: u32,
+    link: &[u32],
+    smoother: Smoother,
+) -> Option<[f64; 2]> {
     let pts = t.points();
     let p = pts.approx(v);
     let rel = |u: u32| {
@@ -350,7 +355,11 @@ pub fn slide_along_segment(t: &mut Triangulation, v: u32, bounds: Option<&Bounds
     let Some((a, b)) = crate::stability::slide::segment_ends(t, v) else {
         return false;
     };
-    let (pa, pb, pv) = (t.points().point(a), t.points().point(b), t.points().point(v));
+    let (pa, pb, pv) = (
+        t.points().point(a),
+        t.points().point(b),
+        t.points().point(v),
+    );
     let mut q = Point::new(
         (Rational::from(&pa.x + &pb.x) + Rational::from(&pv.x * 2u32)) / 4u32,
         (Rational::from(&pa.y + &pb.y) + Rational::from(&pv.y * 2u32)) / 4u32,
@@ -365,7 +374,8 @@ pub fn slide_along_segment(t: &mut Triangulation, v: u32, bounds: Option<&Bounds
             if bounds.is_none_or(|bd| bd.star_kept(t, v)) {
                 return true;
             }
-            t.move_point(v, pv.clone()).expect("the old position was a point");
+            t.move_point(v, pv.clone())
+                .expect("the old position was a point");
         }
         q = Point::new(
             Rational::from(&q.x + &pv.x) / 2u32,

@@ -203,8 +203,14 @@ fn lower_radii(t: &Triangulation, vs: &[u32]) -> Vec<f64> {
 fn refresh(r: &mut RuppertResult) {
     let t = &r.triangulation;
     r.mesh = Mesh {
-        points: (0..t.num_points() as u32).map(|v| t.points().point(v)).collect(),
-        triangles: t.domain_faces().into_iter().map(|f| t.face_vertices(f)).collect(),
+        points: (0..t.num_points() as u32)
+            .map(|v| t.points().point(v))
+            .collect(),
+        triangles: t
+            .domain_faces()
+            .into_iter()
+            .map(|f| t.face_vertices(f))
+            .collect(),
     };
 }
 
@@ -227,13 +233,21 @@ pub fn smooth_refine(
         slide,
     } = run;
     let bounds = Bounds::new(opts.bound.clone(), opts.max_area.as_ref());
-    let mut r = ruppert(points, segments, holes, opts, |s, n| progress("ruppert", s, n))?;
+    let mut r = ruppert(points, segments, holes, opts, |s, n| {
+        progress("ruppert", s, n)
+    })?;
     let free = free_steiner(&r, move_input);
     let sliding = if slide { on_segments(&r) } else { Vec::new() };
     jitter(&mut r.triangulation, &free, JITTER, JITTER_SEED);
-    let rep = smooth(&mut r.triangulation, &free, &sliding, smoother, sweeps, None, |k, n| {
-        progress(smoother.name(), k, n)
-    });
+    let rep = smooth(
+        &mut r.triangulation,
+        &free,
+        &sliding,
+        smoother,
+        sweeps,
+        None,
+        |k, n| progress(smoother.name(), k, n),
+    );
     refresh(&mut r);
     let t = &r.triangulation;
     let broken = r
@@ -263,7 +277,8 @@ pub fn stable_refine(
     let bounds = Bounds::new(opts.bound.clone(), opts.max_area.as_ref());
     let mut clock = std::time::Instant::now();
     let mut lap = |rep: &mut StableReport, stage: &'static str| {
-        rep.stage_seconds.push((stage, clock.elapsed().as_secs_f64()));
+        rep.stage_seconds
+            .push((stage, clock.elapsed().as_secs_f64()));
         clock = std::time::Instant::now();
     };
     let mut r = ruppert(points, segments, holes, opts.clone(), |s, n| {
@@ -279,9 +294,15 @@ pub fn stable_refine(
     // Stage 2: free smoothing.
     let free = rep.ruppert_free.clone();
     jitter(&mut r.triangulation, &free, JITTER, JITTER_SEED);
-    rep.smoothing = smooth(&mut r.triangulation, &free, &[], so.smoother, so.sweeps, None, |k, n| {
-        progress(so.smoother.name(), k, n)
-    });
+    rep.smoothing = smooth(
+        &mut r.triangulation,
+        &free,
+        &[],
+        so.smoother,
+        so.sweeps,
+        None,
+        |k, n| progress(so.smoother.name(), k, n),
+    );
     lap(&mut rep, "smoothing");
     // Stage 3: repair.
     let before = r.steiner_points;
@@ -305,9 +326,14 @@ pub fn stable_refine(
     // Stage 5: polish.
     let free = free_steiner(&r, so.move_input);
     let on_segments = on_segments(&r);
-    rep.polish = polish(&mut r.triangulation, &free, &on_segments, &bounds, so, |k, n| {
-        progress("polish", k, n)
-    });
+    rep.polish = polish(
+        &mut r.triangulation,
+        &free,
+        &on_segments,
+        &bounds,
+        so,
+        |k, n| progress("polish", k, n),
+    );
     lap(&mut rep, "polish");
     refresh(&mut r);
     rep.vertices = free_steiner(&r, so.move_input);
@@ -440,7 +466,11 @@ fn local_minimum(t: &Triangulation, nodes: &[u32]) -> Option<[f64; 2]> {
 /// it; f64 points keep the fast predicates); else the exact rational point.
 fn slide_target(t: &Triangulation, v: u32, ends: (u32, u32), sl: &Slide, m: &Rational) -> Point {
     use crate::exact::to_f64_nearest;
-    let (p, a, b) = (t.points().point(v), t.points().point(ends.0), t.points().point(ends.1));
+    let (p, a, b) = (
+        t.points().point(v),
+        t.points().point(ends.0),
+        t.points().point(ends.1),
+    );
     let d = [Rational::from(&b.x - &a.x), Rational::from(&b.y - &a.y)];
     let q = Point::new(
         Rational::from(&d[0] * m) + &p.x,
@@ -477,14 +507,20 @@ fn slide_of(t: &Triangulation, v: u32, ends: (u32, u32)) -> (Slide, Option<[f64;
 /// its star keeps the bounds and the minimum of ρ/ℓ over v and the nodes
 /// off the boundary whose constraints contain it certainly rises.
 fn slide_to_middle(t: &mut Triangulation, v: u32, bounds: &Bounds, rep: &mut PolishReport) -> bool {
-    let Some(ends) = segment_ends(t, v) else { return false };
+    let Some(ends) = segment_ends(t, v) else {
+        return false;
+    };
     rep.slides_tried += 1;
-    let (sl, Some(own)) = slide_of(t, v, ends) else { return false };
+    let (sl, Some(own)) = slide_of(t, v, ends) else {
+        return false;
+    };
     let Some(m) = sl.middle() else { return false };
     let q = slide_target(t, v, ends, &sl, &m);
     let p = t.points().point(v);
     let nodes = touched_by(t, v);
-    let Some(others) = local_minimum(t, &nodes) else { return false };
+    let Some(others) = local_minimum(t, &nodes) else {
+        return false;
+    };
     let before = [own[0].min(others[0]), own[1].min(others[1])];
     if t.move_point(v, q).is_err() {
         return false;

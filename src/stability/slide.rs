@@ -28,10 +28,10 @@
 //! distance from P to the nearer end.
 
 use crate::exact::{Interval, Sign};
-use crate::mesh::dcel::GHOST;
-use crate::mesh::Triangulation;
 use crate::geom::predicates::{incircle_rational, orient_rational};
 use crate::geom::Point;
+use crate::mesh::dcel::GHOST;
+use crate::mesh::Triangulation;
 use rug::float::Round;
 use rug::{Float, Rational};
 
@@ -90,7 +90,11 @@ fn nearest_roots(q: &[Rational; 3]) -> (Option<Interval>, Option<Interval>) {
             return (None, None);
         }
         let r = widened(float(&(-c.clone() / b)));
-        return if *b < 0 { (Some(r), None) } else { (None, Some(r)) };
+        return if *b < 0 {
+            (Some(r), None)
+        } else {
+            (None, Some(r))
+        };
     }
     let disc = Rational::from(b.square_ref()) - Rational::from(a * c) * 4u32;
     if disc < 0 {
@@ -178,7 +182,8 @@ pub fn slide(
             conditions.push(quadratic(|q| -incircle_rational(q, px, py, pz), pp, dd));
         }
     }
-    let len = float(&(Rational::from(d[0].square_ref()) + Rational::from(d[1].square_ref()))).sqrt();
+    let len =
+        float(&(Rational::from(d[0].square_ref()) + Rational::from(d[1].square_ref()))).sqrt();
     let len = widened(len);
     if conditions.iter().any(|c| c[2] <= 0) {
         return Slide {
@@ -244,7 +249,9 @@ impl Slide {
         let m = Float::with_val(PREC, lo + hi) / 2u32;
         let m = m.to_f64();
         let mf = Float::with_val(PREC, m);
-        (m != 0.0 && mf > *lo && mf < *hi).then(|| Rational::from_f64(m)).flatten()
+        (m != 0.0 && mf > *lo && mf < *hi)
+            .then(|| Rational::from_f64(m))
+            .flatten()
     }
 }
 

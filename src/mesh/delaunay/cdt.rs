@@ -490,8 +490,7 @@ impl Triangulation {
     /// Returns false (nothing changed) when v is not such a vertex or q is
     /// not in the kernel.
     pub fn relocate_free_vertex(&mut self, v: u32, q: [f64; 2]) -> bool {
-        if !self.is_vertex(v) || !self.points.is_f64(v) || !q[0].is_finite() || !q[1].is_finite()
-        {
+        if !self.is_vertex(v) || !self.points.is_f64(v) || !q[0].is_finite() || !q[1].is_finite() {
             return false;
         }
         let free = self.dcel.outgoing(v).all(|e| {
@@ -545,7 +544,9 @@ impl Triangulation {
         if self.star_oriented(v) && self.star_locally_delaunay(v) {
             return true;
         }
-        self.points.set(v, old).expect("the old position was a point");
+        self.points
+            .set(v, old)
+            .expect("the old position was a point");
         false
     }
 
@@ -569,9 +570,7 @@ impl Triangulation {
         d.outgoing(v).all(|e| {
             [e, next(e)].into_iter().all(|h| {
                 let far = d.dest(next(d.twin(h)));
-                far == GHOST
-                    || !self.in_conflict(face(h), far)
-                    || self.is_constrained(h)
+                far == GHOST || !self.in_conflict(face(h), far) || self.is_constrained(h)
             })
         })
     }
