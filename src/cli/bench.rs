@@ -40,7 +40,7 @@ pub struct RefineBench {
     /// square-hole, l-shape, or a .poly file.
     #[arg(long, default_value = "square-hole")]
     pub domain: String,
-    /// Print {"seconds", "vertices", "triangles", "min_angle_deg", ...; "ruppert_seconds", "ratio" for the others}.
+    /// Print {"seconds", "vertices", "triangles", "min_angle_deg", ...; "ruppert_seconds" (the faster of a Ruppert run before and one after), "ruppert_runs", "ratio" for the others}.
     #[arg(long)]
     pub json: bool,
 }
@@ -142,12 +142,17 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
             .map_err(CliError::new)?;
             Ok((start.elapsed().as_secs_f64(), r))
         };
-    let base = if b.algorithm == BenchAlgorithm::Ruppert {
-        None
-    } else {
-        Some(run(BenchAlgorithm::Ruppert)?.0)
-    };
+    // Ruppert before and after the method, the faster of the two as the
+    // base of the ratio (the first run also pays the allocator's warm-up).
+    let mut ruppert_runs = Vec::new();
+    if b.algorithm != BenchAlgorithm::Ruppert {
+        ruppert_runs.push(run(BenchAlgorithm::Ruppert)?.0);
+    }
     let (seconds, r) = run(b.algorithm)?;
+    if b.algorithm != BenchAlgorithm::Ruppert {
+        ruppert_runs.push(run(BenchAlgorithm::Ruppert)?.0);
+    }
+    let base = ruppert_runs.iter().copied().reduce(f64::min);
     let approx: Vec<[f64; 2]> = r.mesh.points.iter().map(|p| p.approx()).collect();
     let q = crate::refine::quality::quality(&r.mesh.points, &approx, &r.mesh.triangles, &bound);
     let vertices = r.mesh.vertex_count();
@@ -156,6 +161,7 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
         let mut v = serde_json::json!({"algorithm": name, "seconds": seconds, "vertices": vertices, "triangles": q.triangles, "min_angle_deg": q.min_angle_deg, "below_bound": r.below_bound});
         if let Some(t) = base {
             v["ruppert_seconds"] = serde_json::json!(t);
+            v["ruppert_runs"] = serde_json::json!(ruppert_runs);
             v["ratio"] = serde_json::json!(seconds / t);
         }
         println!("{v}");
@@ -163,7 +169,7 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
         print!("refine ({name}): {vertices} vertices, {} triangles in {seconds:.3} s; minimum angle {:.3}°", q.triangles, q.min_angle_deg);
         match base {
             Some(t) => println!(
-                "; Ruppert in the same run {t:.3} s, ratio {:.2}",
+                "; Ruppert in the same run {t:.3} s (the faster of a run before and one after), ratio {:.2}",
                 seconds / t
             ),
             None => println!(),

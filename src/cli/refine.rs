@@ -69,15 +69,21 @@ pub struct Args {
     /// The minimum angle in degrees: triangles with a smaller angle are skinny.
     #[arg(long, default_value_t = 20.0)]
     pub min_angle: f64,
-    /// Refinement rounds (cg, cc, quad: default 4, at most 12), smoothing sweeps (lloyd, odt: default 100; stable: default 60).
+    /// Refinement rounds (cg, cc, quad: default 4, at most 12), smoothing sweeps (lloyd, odt: default 100; stable: default 20).
     #[arg(long, value_parser = clap::value_parser!(u32).range(0..=100_000))]
     pub iterations: Option<u32>,
     /// Stable: the smoother of its smoothing stages.
     #[arg(long, value_enum, default_value = "lloyd")]
     pub smoother: SmootherArg,
     /// Stable: rounds of certified relocation of the least stable nodes.
-    #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(0..=1000))]
+    #[arg(long, default_value_t = StableOptions::default().polish_rounds as u32, value_parser = clap::value_parser!(u32).range(0..=1000))]
     pub polish_rounds: u32,
+    /// Stable: the over-relaxation ω of its free smoothing (1 = plain Lloyd or ODT steps).
+    #[arg(long, default_value_t = StableOptions::default().relaxation)]
+    pub relaxation: f64,
+    /// Stable: sweeps of bounded smoothing (every move keeps the angle and area bounds).
+    #[arg(long, default_value_t = StableOptions::default().bounded_sweeps as u32, value_parser = clap::value_parser!(u32).range(0..=100_000))]
+    pub bounded_sweeps: u32,
     /// Lloyd, odt, stable: move the input's points on no segment too, not only the Steiner points (to smooth a given mesh: pass its .poly; Ruppert adds nothing to a mesh that meets the bounds).
     #[arg(long)]
     pub move_input_points: bool,
@@ -85,8 +91,11 @@ pub struct Args {
     #[arg(long)]
     pub slide_boundary: bool,
     /// Stable: the share of the free nodes, least ρ/ℓ first, that each polish round visits.
-    #[arg(long, default_value_t = 0.2)]
+    #[arg(long, default_value_t = StableOptions::default().polish_share)]
     pub polish_share: f64,
+    /// Stable: the polish visits only nodes whose ρ/ℓ is below this (within the share).
+    #[arg(long, default_value_t = StableOptions::default().polish_below)]
+    pub polish_below: f64,
     #[arg(long, value_enum, default_value = "interior")]
     pub cc_variant: CcArg,
     /// Keep Steiner points exact (default: rounded to the nearest f64; predicates stay exact).
@@ -98,8 +107,8 @@ pub struct Args {
     /// Ruppert: at most this many Steiner points.
     #[arg(long, default_value_t = 50_000_000)]
     pub budget: usize,
-    /// Stable: how the polish relocates nodes.
-    #[arg(long, value_enum, default_value = "lec")]
+    /// Stable: how the polish relocates nodes (the centre of gravity of the free region, or its certified largest empty circle).
+    #[arg(long, value_enum, default_value = "cg")]
     pub relocate: RelocateArg,
     /// Ruppert on a .poly: add the crossing points of intersecting segments as vertices (else crossings are an error).
     #[arg(long)]
@@ -273,6 +282,15 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
             a.polish_share
         )));
     }
+    if !(a.relaxation > 0.0 && a.relaxation < 2.0) {
+        return Err(CliError::new(format!(
+            "--relaxation must be in (0, 2) (over-relaxation diverges at 2 and beyond), got {}",
+            a.relaxation
+        )));
+    }
+    if a.polish_below.is_nan() {
+        return Err(CliError::new("--polish-below must be a number"));
+    }
     let mut domain = load_domain(&a.input)?;
     if a.split_intersections {
         let extra = crate::geom::segments::crossing_points(&domain.points, &domain.segments);
@@ -313,9 +331,11 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
                     RelocateArg::Lec => crate::stability::relocate::Method::Lec,
                 },
                 polish_rounds: a.polish_rounds as usize,
+                bounded_sweeps: a.bounded_sweeps as usize,
+                relaxation: a.relaxation,
                 polish_share: a.polish_share,
+                polish_below: a.polish_below,
                 move_input: a.move_input_points,
-                ..StableOptions::default()
             };
             let (r, rep) = stable_refine(
                 domain.points,

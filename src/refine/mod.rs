@@ -11,6 +11,7 @@
 
 pub mod iterative;
 pub mod measure;
+pub mod polish;
 pub mod quality;
 pub mod ruppert;
 pub mod smooth;

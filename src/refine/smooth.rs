@@ -35,6 +35,29 @@ use crate::geom::predicates::orient_rational;
 use crate::mesh::Triangulation;
 use rug::Rational;
 
+/// How many sweeps of which smoother, and how far each move goes.
+#[derive(Clone, Copy, Debug)]
+pub struct Sweeps {
+    pub smoother: Smoother,
+    pub count: usize,
+    /// A vertex is first tried at p + ω·(target − p) (then halved, see
+    /// `step`). ω = 1 is the plain iteration; ω > 1 over-relaxes it, which
+    /// converges in fewer sweeps (Gauss–Seidel SOR on the fixed-point
+    /// map; `StableOptions::relaxation`).
+    pub relaxation: f64,
+}
+
+impl Sweeps {
+    /// `count` plain sweeps (ω = 1) of `smoother`.
+    pub fn plain(smoother: Smoother, count: usize) -> Sweeps {
+        Sweeps {
+            smoother,
+            count,
+            relaxation: 1.0,
+        }
+    }
+}
+
 /// Which target a vertex moves to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Smoother {
@@ -238,6 +261,7 @@ fn step(
     t: &mut Triangulation,
     v: u32,
     offset: [f64; 2],
+    relaxation: f64,
     bounds: Option<&Bounds>,
 ) -> Result<f64, Refusal> {
     if !t.points().is_f64(v) {
@@ -246,7 +270,7 @@ fn step(
         return Err(Refusal::Kernel);
     }
     let p = t.points().approx(v);
-    let mut f = 1.0;
+    let mut f = relaxation;
     let mut refusal = Refusal::Kernel;
     for _ in 0..4 {
         let q = [p[0] + f * offset[0], p[1] + f * offset[1]];
@@ -330,7 +354,7 @@ pub fn jitter(t: &mut Triangulation, movable: &[u32], amplitude: f64, seed: u64)
             amplitude * l * unit_noise(seed, v, 0),
             amplitude * l * unit_noise(seed, v, 1),
         ];
-        moved += usize::from(step(t, v, offset, None).is_ok());
+        moved += usize::from(step(t, v, offset, 1.0, None).is_ok());
     }
     moved
 }
@@ -394,8 +418,7 @@ pub fn smooth(
     t: &mut Triangulation,
     movable: &[u32],
     sliding: &[u32],
-    smoother: Smoother,
-    iterations: usize,
+    plan: Sweeps,
     bounds: Option<&Bounds>,
     mut progress: impl FnMut(usize, usize),
 ) -> SmoothReport {
@@ -406,7 +429,7 @@ pub fn smooth(
     for &v in movable {
         stirred[v as usize] = 1;
     }
-    for sweep in 0..iterations {
+    for sweep in 0..plan.count {
         let mut largest: f64 = 0.0;
         let s = sweep as u32;
         for &v in movable {
@@ -416,11 +439,11 @@ pub fn smooth(
                 rep.skipped += 1;
                 continue;
             }
-            let Some(offset) = target_offset(t, v, &link, smoother) else {
+            let Some(offset) = target_offset(t, v, &link, plan.smoother) else {
                 continue;
             };
             let l = shortest_edge(t, v, &link);
-            match step(t, v, offset, bounds) {
+            match step(t, v, offset, plan.relaxation, bounds) {
                 Ok(f) => {
                     rep.moved += 1;
                     let d = f * (offset[0] * offset[0] + offset[1] * offset[1]).sqrt() / l;
@@ -438,7 +461,7 @@ pub fn smooth(
         }
         rep.sweeps = sweep + 1;
         rep.last_step = largest;
-        progress(sweep + 1, iterations);
+        progress(sweep + 1, plan.count);
     }
     rep
 }
