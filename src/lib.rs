@@ -8,6 +8,7 @@
 //! - [`cli`]: the `sadr` command line.
 
 pub mod cli;
+pub mod corpus;
 pub mod exact;
 pub mod geom;
 pub mod io;

@@ -4,6 +4,7 @@
 
 pub mod bench;
 pub mod common;
+pub mod corpus;
 pub mod demo;
 pub mod node;
 pub mod refine;
@@ -57,6 +58,8 @@ pub enum Command {
     Bench(bench::Args),
     /// Runs the main job on a built-in example and writes its outputs to a folder.
     Demo(demo::Args),
+    /// The reference corpus: generate it, answer it, verify another implementation's answers, re-check it.
+    Corpus(corpus::Args),
 }
 
 /// A failed command: its one-line message and exit status.
@@ -109,6 +112,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Study(a) => study::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Demo(a) => demo::run(a),
+        Command::Corpus(a) => corpus::run(a),
     }
 }
 

@@ -1,0 +1,327 @@
+//! A case file: the input and sadr's reference answers.
+//!
+//! **Delaunay.** The triangles of sadr's exact Delaunay triangulation,
+//! canonical (each ccw from its smallest index, sorted), the hull, the
+//! duplicates, and the *cocircular edges*: interior edges whose two
+//! triangles have the same circumcircle (incircle = 0, exact). The
+//! Delaunay subdivision is unique; a Delaunay triangulation differs from
+//! another only by the diagonals inside its cocircular cells, and an edge
+//! whose two triangles are not cocircular separates two cells, so it is in
+//! every Delaunay triangulation. Hence the triangulation is unique iff
+//! there is no cocircular edge, and the edges every Delaunay
+//! triangulation has are the others.
+//!
+//! **Per node** (each vertex): kind, components, `p_on_boundary`,
+//! `bounded`, the number of vertices of P's component, its area, and the
+//! stability radius ρ. ρ is the distance from P to the nearest constraint
+//! curve over *all* the node's constraints (`DESIGN.md` §2: a disc of that
+//! radius around P meets no curve, so it lies in R; the nearest point of
+//! the nearest curve is reached first, so it is on ∂R). Each curve's
+//! distance is |√A − √B| with rationals A, B: a circle of centre c and
+//! squared radius r² gives A = |P − c|², B = r²; a line g = β·q + γ gives
+//! A = g(P)²/|β|², B = 0. The closed form names the constraint of least
+//! distance (and any other whose enclosure meets it), and the decimal
+//! interval is that distance enclosed at 160 bits, printed to 40
+//! significant digits rounded outward.
+
+use super::{points_f64_json, points_json, Case, FORMAT};
+use crate::exact::{format_rational, Interval, Sign};
+use crate::geom::{Point, PointSet};
+use crate::io::region_json::{free_region_json, interval};
+use crate::io::relocate_json::{certificate_json, relocation_json};
+use crate::mesh::dcel::GHOST;
+use crate::mesh::delaunay::rotate_min_first;
+use crate::mesh::Triangulation;
+use crate::stability::certificate::Certificate;
+use crate::stability::constraints::{neighbourhood, Constraint, NodeKind};
+use crate::stability::relocate::{relocate, Method, Options};
+use crate::stability::{free_region, RegionKind};
+use rug::{Integer, Rational};
+use serde_json::{json, Value};
+
+/// Cases up to this many points carry each node's whole free region and
+/// the relocations of their least stable interior nodes.
+pub const DETAIL_POINTS: usize = 20;
+/// Relocated nodes per detailed case (the least stable nodes off the hull).
+pub const RELOCATED: usize = 3;
+/// Significant decimal digits of the printed tight intervals.
+pub const DIGITS: usize = 40;
+
+/// The features the `stability` family searches for, and their tags.
+pub const FEATURES: &[(&str, &str)] = &[
+    ("reflex-link-vertex", "reflex"),
+    ("disconnected-feasible-set", "disconnected"),
+    ("centroid-outside-region", "centroid-outside"),
+    ("unbounded-region", "unbounded"),
+];
+
+/// The Delaunay triangulation of a case's points, or why there is none.
+pub fn triangulate(points: &[Point]) -> Result<Triangulation, String> {
+    let set = PointSet::from_points(points.to_vec()).map_err(|e| e.to_string())?;
+    Triangulation::new(set).map_err(|e| e.to_string())
+}
+
+/// The nodes of the Delaunay triangulation of `points` that have `feature`.
+pub fn feature_nodes(points: &[Point], feature: &str) -> Vec<u32> {
+    let Ok(t) = triangulate(points) else {
+        return Vec::new();
+    };
+    (0..t.num_points() as u32)
+        .filter(|&v| t.is_vertex(v))
+        .filter(|&v| match feature {
+            "reflex-link-vertex" => reflex_link(&t, v),
+            "disconnected-feasible-set" => {
+                free_region(&t, v, RegionKind::Free).is_some_and(|f| f.components > 1)
+            }
+            "unbounded-region" => free_region(&t, v, RegionKind::Free).is_some_and(|f| !f.bounded),
+            "centroid-outside-region" => relocate(&t, v, Method::Cg, &Options::default())
+                .is_some_and(|r| r.proposed.is_some() && !r.inside),
+            _ => false,
+        })
+        .collect()
+}
+
+/// Whether interior node v has a reflex vertex in its link.
+fn reflex_link(t: &Triangulation, v: u32) -> bool {
+    let Some(nb) = neighbourhood(t, v) else {
+        return false;
+    };
+    let k = nb.link.len();
+    nb.closed
+        && (0..k).any(|j| {
+            let (a, b, c) = (nb.link[(j + k - 1) % k], nb.link[j], nb.link[(j + 1) % k]);
+            t.points().orient(a, b, c) == Sign::Negative
+        })
+}
+
+/// x rounded to `DIGITS` significant decimal digits, down or up, as
+/// "<integer>e<exponent>" (exact: rationals throughout).
+pub fn round_decimal(x: &Rational, up: bool) -> String {
+    if *x == 0 {
+        return "0".into();
+    }
+    let ten = |k: i64| -> Rational {
+        let p = Rational::from(Integer::from(Integer::u_pow_u(10, k.unsigned_abs() as u32)));
+        if k >= 0 {
+            p
+        } else {
+            p.recip()
+        }
+    };
+    let a = Rational::from(x.abs_ref());
+    let bits = a.numer().significant_bits() as i64 - a.denom().significant_bits() as i64;
+    let mut e = (bits as f64 * std::f64::consts::LOG10_2).floor() as i64;
+    while ten(e) > a {
+        e -= 1;
+    }
+    while ten(e + 1) <= a {
+        e += 1;
+    }
+    let shift = DIGITS as i64 - 1 - e;
+    let y = x * ten(shift);
+    let m = if up { y.ceil() } else { y.floor() };
+    format!("{}e{}", m.numer(), -shift)
+}
+
+/// Outward-rounded decimals of an interval: [lo, hi] as strings.
+pub fn decimal(i: &Interval) -> Value {
+    match (i.lo.to_rational(), i.hi.to_rational()) {
+        (Some(lo), Some(hi)) => json!([round_decimal(&lo, false), round_decimal(&hi, true)]),
+        _ => Value::Null,
+    }
+}
+
+/// A curve's distance from p as |√A − √B|: (A, B) exactly, and the
+/// distance enclosed.
+pub fn distance_form(c: &Constraint, p: &Point) -> (Rational, Rational, Interval) {
+    let g = &c.g;
+    let d = crate::stability::radius::distance_to_curve(g, p);
+    match (g.center(), g.radius2()) {
+        (Some(m), Some(r2)) => {
+            let s = Rational::from(&p.x - &m.x).square() + Rational::from(&p.y - &m.y).square();
+            (s, r2, d)
+        }
+        _ => {
+            let v = g.value_at(p);
+            let n2 = Integer::from(g.bx.square_ref()) + Integer::from(g.by.square_ref());
+            (v.square() / Rational::from(n2), Rational::new(), d)
+        }
+    }
+}
+
+/// ρ in closed form over `constraints` and its tight enclosure.
+fn closed_form(constraints: &[Constraint], p: &Point) -> Option<(Value, Interval)> {
+    let forms: Vec<(Rational, Rational, Interval)> =
+        constraints.iter().map(|c| distance_form(c, p)).collect();
+    let (best, (a, b, d)) = forms
+        .iter()
+        .enumerate()
+        .min_by(|x, y| x.1 .2.lo.total_cmp(&y.1 .2.lo))?;
+    let ties: Vec<usize> = forms
+        .iter()
+        .enumerate()
+        .filter(|&(k, f)| k != best && f.2.lo <= d.hi)
+        .map(|(k, _)| k)
+        .collect();
+    let c = &constraints[best];
+    let form = json!({
+        "constraint": best,
+        "type": c.ty.name(),
+        "through": c.through,
+        "A": format_rational(a),
+        "B": format_rational(b),
+        "also_within_interval": ties,
+    });
+    // The enclosure of the minimum over every curve (equal to d unless a
+    // tie's enclosure reaches below it).
+    let rho = forms.iter().fold(d.clone(), |m, f| m.min(&f.2));
+    Some((form, rho))
+}
+
+/// One node's reference answers.
+fn node_json(t: &Triangulation, v: u32, detail: bool) -> Option<Value> {
+    let fr = free_region(t, v, RegionKind::Free)?;
+    let p = t.points().point(v);
+    let (form, rho) = closed_form(&fr.constraints, &p)?;
+    let area = fr.area();
+    let finite = fr.bounded || fr.boundary.is_empty();
+    let mut n = json!({
+        "node": v,
+        "kind": fr.kind.name(),
+        "bounded": fr.bounded,
+        "components": fr.components,
+        "p_on_boundary": fr.p_on_boundary,
+        "region_vertices": fr.vertices.len(),
+        "constraints": fr.constraints.len(),
+        "stability_radius": interval(&rho),
+        "stability_radius_decimal": decimal(&rho),
+        "stability_radius_closed_form": form,
+        "area": if finite { interval(area) } else { Value::Null },
+        "area_decimal": if finite { decimal(area) } else { Value::Null },
+    });
+    if detail {
+        n["free_region"] = free_region_json(t, &fr);
+    }
+    Some(n)
+}
+
+/// The relocations (CG and LEC) of the least stable nodes off the hull, each
+/// with its certificate (the case's points left out).
+fn relocations(t: &Triangulation, nodes: &[Value]) -> Vec<Value> {
+    let mut interior: Vec<(f64, u32)> = nodes
+        .iter()
+        .filter(|n| n["kind"] != NodeKind::Hull.name() && n["p_on_boundary"] == false)
+        .filter_map(|n| {
+            Some((
+                n["stability_radius"][0].as_f64()?,
+                n["node"].as_u64()? as u32,
+            ))
+        })
+        .collect();
+    interior.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    let mut out = Vec::new();
+    for &(_, v) in interior.iter().take(RELOCATED) {
+        for m in [Method::Cg, Method::Lec] {
+            let Some(r) = relocate(t, v, m, &Options::default()) else {
+                continue;
+            };
+            let mut j = relocation_json(&r, &[]);
+            if let Some(c) = Certificate::of(t, &r) {
+                let mut cj = certificate_json(&c);
+                if let Some(o) = cj.as_object_mut() {
+                    o.remove("points");
+                }
+                j["certificate"] = cj;
+            }
+            out.push(j);
+        }
+    }
+    out
+}
+
+/// The canonical triangles, hull, duplicates and cocircular edges.
+fn delaunay_json(t: &Triangulation, out: &mut Value) {
+    let tris = t.canonical_triangles();
+    let mut cocircular = Vec::new();
+    for &[a, b, c] in &tris {
+        for (x, y, z) in [(a, b, c), (b, c, a), (c, a, b)] {
+            if x > y {
+                continue; // each interior edge once, from its smaller end
+            }
+            if let Some(d) = t.apex(y, x).filter(|&d| d != GHOST) {
+                if t.points().incircle(x, y, z, d) == Sign::Zero {
+                    cocircular.push([x, y]);
+                }
+            }
+        }
+    }
+    cocircular.sort_unstable();
+    out["triangles"] = json!(tris);
+    out["hull"] = json!(t.hull());
+    out["duplicates"] = json!(t.duplicates());
+    out["delaunay_unique"] = json!(cocircular.is_empty());
+    out["cocircular_edges"] = json!(cocircular);
+}
+
+/// The case file of `case`, and how many nodes it answers.
+pub fn case_json(case: &Case) -> (Value, usize) {
+    let mut out = json!({
+        "format": FORMAT,
+        "id": case.id,
+        "family": case.family,
+        "tags": case.tags,
+        "description": case.description,
+        "points": points_json(&case.points),
+    });
+    if let Some(f) = points_f64_json(&case.points) {
+        out["points_f64"] = f;
+    }
+    if case.constrained() {
+        out["segments"] = json!(case.segments);
+        out["holes"] = points_json(&case.holes);
+        return match constrained_triangles(case) {
+            Ok(tris) => {
+                out["triangles"] = json!(tris);
+                (out, 0)
+            }
+            Err(e) => {
+                out["error"] = json!(e);
+                (out, 0)
+            }
+        };
+    }
+    let t = match triangulate(&case.points) {
+        Ok(t) => t,
+        Err(e) => {
+            out["error"] = json!(e);
+            return (out, 0);
+        }
+    };
+    delaunay_json(&t, &mut out);
+    let detail = case.detail;
+    let nodes: Vec<Value> = (0..t.num_points() as u32)
+        .filter(|&v| t.is_vertex(v))
+        .filter_map(|v| node_json(&t, v, detail))
+        .collect();
+    if detail {
+        out["relocations"] = json!(relocations(&t, &nodes));
+    }
+    let answered = nodes.len();
+    out["nodes"] = json!(nodes);
+    (out, answered)
+}
+
+/// The domain triangles of a constrained case's exact constrained
+/// Delaunay triangulation, canonical.
+pub fn constrained_triangles(case: &Case) -> Result<Vec<[u32; 3]>, String> {
+    let set = PointSet::from_points(case.points.clone()).map_err(|e| e.to_string())?;
+    let mut t = Triangulation::constrained(set, &case.segments)?;
+    let domain = t.domain(&case.holes, false);
+    let mut tris: Vec<[u32; 3]> = t
+        .domain_triangles(&domain)
+        .into_iter()
+        .map(rotate_min_first)
+        .collect();
+    tris.sort_unstable();
+    Ok(tris)
+}
