@@ -155,6 +155,11 @@ fn generate(a: GenerateArgs) -> Result<(), CliError> {
     let bytes: usize = texts.iter().map(String::len).sum();
     let mut files: Vec<(String, String)> = cases.iter().map(|c| c.file()).zip(texts).collect();
     files.push(("manifest.json".into(), corpus::file_text(&manifest)));
+    files.extend(
+        corpus::SCHEMAS
+            .iter()
+            .map(|(p, t)| (p.to_string(), t.to_string())),
+    );
     write_all(&a.out, files)?;
     println!(
         "corpus: {} cases, {} nodes answered, {:.1} MB in {}",

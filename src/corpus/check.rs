@@ -85,24 +85,37 @@ fn check_node(
     let p = &points[v as usize];
     let f = &n["stability_radius_closed_form"];
     // The constraint named by its type and points (its index depends on
-    // where the link's walk starts).
+    // where the link's walk starts), else, where identical curves were
+    // merged under another name, any constraint with the same A and B.
     let through: Vec<u32> = f["through"]
         .as_array()?
         .iter()
         .filter_map(|x| x.as_u64().map(|x| x as u32))
         .collect();
-    let k = f["constraint"].clone();
-    let Some(c) = cs
+    let (fa, fb) = (rat(&f["A"]), rat(&f["B"]));
+    let same = |a: &Rational, b: &Rational| Some(a) == fa.as_ref() && Some(b) == fb.as_ref();
+    let named = cs
         .iter()
         .find(|c| c.ty.name() == f["type"] && c.through == through)
-    else {
-        return Some(format!(
-            "node {v}: no {} constraint through {through:?}",
-            f["type"]
-        ));
+        .map(|c| distance_form(c, p));
+    let (a, b, d) = match named {
+        Some(form) => form,
+        None => match cs
+            .iter()
+            .map(|c| distance_form(c, p))
+            .find(|(a, b, _)| same(a, b))
+        {
+            Some(form) => form,
+            None => {
+                return Some(format!(
+                    "node {v}: no constraint is the {} curve through {through:?}",
+                    f["type"]
+                ))
+            }
+        },
     };
-    let (a, b, d) = distance_form(c, p);
-    if Some(&a) != rat(&f["A"]).as_ref() || Some(&b) != rat(&f["B"]).as_ref() {
+    let k = f["constraint"].clone();
+    if !same(&a, &b) {
         return Some(format!(
             "node {v}: A, B of constraint {k} are not those of the file"
         ));

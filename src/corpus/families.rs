@@ -127,7 +127,7 @@ fn uniform_f64(scale: Scale, seed: u64) -> Vec<Case> {
     let mut sizes = vec![(10, 1), (100, 1), (500, 1)];
     if scale == Scale::Full {
         sizes.extend([(10, 2), (100, 2), (1000, 2)]);
-        sizes.extend((1..=60).map(|s| (10_000, s)));
+        sizes.extend((1..=85).map(|s| (10_000, s)));
     }
     sizes
         .into_iter()
@@ -206,7 +206,7 @@ fn integer_grid(scale: Scale, _seed: u64) -> Vec<Case> {
 }
 
 fn jittered_grid(scale: Scale, seed: u64) -> Vec<Case> {
-    let k: i64 = if scale == Scale::Full { 300 } else { 10 };
+    let k: i64 = if scale == Scale::Full { 100 } else { 10 };
     [10u32, 30, 52]
         .iter()
         .map(|&e| {
@@ -241,7 +241,7 @@ fn jittered_grid(scale: Scale, seed: u64) -> Vec<Case> {
 
 fn rotated_grid(scale: Scale, _seed: u64) -> Vec<Case> {
     let sizes: &[i64] = if scale == Scale::Full {
-        &[6, 12, 300]
+        &[6, 12, 100]
     } else {
         &[6, 12]
     };
@@ -534,7 +534,7 @@ type Found = (&'static str, &'static str, Vec<u32>);
 fn stability(scale: Scale, seed: u64) -> Vec<Case> {
     let mut out = Vec::new();
     let degrees: &[i64] = if scale == Scale::Full {
-        &[10, 100, 1000, 10_000]
+        &[10, 30, 100, 300, 1000]
     } else {
         &[10, 100, 1000]
     };

@@ -29,6 +29,23 @@ pub const FORMAT: &str = "sadr-corpus/1";
 /// The format of answer files.
 pub const ANSWER_FORMAT: &str = "sadr-answers/1";
 
+/// The JSON Schemas of the manifest, the case files and the answer files
+/// (`schema/` in the repository), written into every corpus folder.
+pub const SCHEMAS: &[(&str, &str)] = &[
+    (
+        "schema/sadr-corpus-1.manifest.json",
+        include_str!("../../schema/sadr-corpus-1.manifest.json"),
+    ),
+    (
+        "schema/sadr-corpus-1.case.json",
+        include_str!("../../schema/sadr-corpus-1.case.json"),
+    ),
+    (
+        "schema/sadr-answers-1.json",
+        include_str!("../../schema/sadr-answers-1.json"),
+    ),
+];
+
 /// How large a corpus is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Scale {
