@@ -1005,3 +1005,93 @@ fn a_bench_size_beyond_memory_is_an_error_not_an_abort() {
         "{e}"
     );
 }
+
+#[test]
+fn refinements_that_cannot_end_are_refused_before_they_start() {
+    let l = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/domains/l-shape.poly");
+    // No triangulation has every angle at 60°: refused unless bounded.
+    let o = sadr(
+        &["refine", l, "--algorithm", "ruppert", "--min-angle", "60"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--min-angle 60° is above 34°"));
+    // Bounded by --budget: it stops there, says so, and the JSON says why.
+    let o = sadr(
+        &[
+            "refine",
+            l,
+            "--algorithm",
+            "ruppert",
+            "--min-angle",
+            "60",
+            "--budget",
+            "500",
+            "--json",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    assert_eq!(v["stopped"], "budget");
+    assert_eq!(v["steiner_points"], 500);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("stopped at the Steiner budget (500)"));
+    // An area bound whose mesh cannot fit: refused with the estimate.
+    let o = sadr(
+        &[
+            "refine",
+            l,
+            "--algorithm",
+            "ruppert",
+            "--max-area",
+            "1e-300",
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("would need about 7.50e299 points"));
+    let o = sadr(
+        &[
+            "refine",
+            l,
+            "--algorithm",
+            "stable",
+            "--max-area",
+            "1e-4",
+            "--budget",
+            "100",
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("the --budget is 100"));
+    // A budget larger than memory: refused before any allocation.
+    let o = sadr(
+        &[
+            "refine",
+            l,
+            "--algorithm",
+            "ruppert",
+            "--budget",
+            "100000000000000",
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("GB are available"));
+    // A normal run still has no stop.
+    let o = sadr(
+        &[
+            "refine",
+            l,
+            "--algorithm",
+            "ruppert",
+            "--max-area",
+            "1e-3",
+            "--json",
+        ],
+        None,
+    );
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    assert_eq!(v["stopped"], serde_json::Value::Null);
+}

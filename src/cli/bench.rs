@@ -242,7 +242,7 @@ impl SizeArgs {
             return Err(CliError::new("--n must be at least 3"));
         }
         let need = self.n as f64 * Self::BYTES_PER_POINT;
-        if let Some(avail) = available_memory_bytes() {
+        if let Some(avail) = super::refine_limits::available_memory_bytes() {
             if need > avail {
                 return Err(CliError::new(format!(
                     "--n {} needs about {:.1} GB, and {:.1} GB of memory is available",
@@ -254,14 +254,6 @@ impl SizeArgs {
         }
         Ok(())
     }
-}
-
-/// The memory available to a new allocation (MemAvailable), in bytes.
-fn available_memory_bytes() -> Option<f64> {
-    let info = std::fs::read_to_string("/proc/meminfo").ok()?;
-    let line = info.lines().find(|l| l.starts_with("MemAvailable:"))?;
-    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
-    Some(kb * 1024.0)
 }
 
 /// Peak resident memory of this process so far (VmHWM), in MB (10^6 bytes).

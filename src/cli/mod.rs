@@ -8,6 +8,7 @@ pub mod corpus;
 pub mod demo;
 pub mod node;
 pub mod refine;
+pub mod refine_limits;
 pub mod relocate;
 pub mod study;
 pub mod study_refinement;

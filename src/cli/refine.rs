@@ -104,9 +104,9 @@ pub struct Args {
     /// Ruppert: the largest triangle area allowed.
     #[arg(long)]
     pub max_area: Option<f64>,
-    /// Ruppert: at most this many Steiner points.
-    #[arg(long, default_value_t = 50_000_000)]
-    pub budget: usize,
+    /// Ruppert: at most this many Steiner points (default: what fits in the available memory, at most 50 million); the run stops there with a partial mesh ("stopped": "budget").
+    #[arg(long)]
+    pub budget: Option<usize>,
     /// Stable: how the polish relocates nodes (the centre of gravity of the free region, or its certified largest empty circle).
     #[arg(long, value_enum, default_value = "cg")]
     pub relocate: RelocateArg,
@@ -262,9 +262,6 @@ pub fn load_domain(input: &InputArgs) -> Result<crate::io::triangle::Pslg, CliEr
 
 fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
     use crate::refine::ruppert::{ruppert, RuppertOptions};
-    if a.min_angle > 34.0 {
-        eprintln!("sadr: warning: Ruppert's algorithm is only guaranteed to terminate for minimum angles up to about 20.7°, and rarely does above 34°; the Steiner budget ({}) ends the run", a.budget);
-    }
     let max_area = match a.max_area {
         Some(m) if m > 0.0 && m.is_finite() => Some(
             rug::Rational::from_f64(m).ok_or_else(|| CliError::new("--max-area must be finite"))?,
@@ -297,6 +294,11 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         domain.points.extend(extra);
     }
     let n_input = domain.points.len();
+    let area = super::refine_limits::domain_area(&domain, a.convex_hull);
+    let budget = super::refine_limits::budget(a.min_angle, a.budget, area, a.max_area)?;
+    if a.min_angle > super::refine_limits::MAX_MIN_ANGLE {
+        eprintln!("sadr: warning: --min-angle {}° is above what Ruppert's refinement ends at in practice; the run stops at the Steiner budget ({budget})", a.min_angle);
+    }
     let opts = RuppertOptions {
         bound: bound.clone(),
         max_area,
@@ -305,7 +307,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         } else {
             Steiner::Rounded
         },
-        budget: a.budget,
+        budget,
         convex_hull: a.convex_hull,
         chew: a.algorithm == Algorithm::Chew,
     };
@@ -422,6 +424,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
                 "below_bound": r.below_bound,
                 "below_bound_reasons": r.below_bound_reasons,
                 "budget_reached": r.budget_reached,
+                "stopped": if r.budget_reached { json!("budget") } else { serde_json::Value::Null },
                 "min_angle_histogram": q.min_angle_histogram,
                 "needles": q.needles,
                 "caps": q.caps,
@@ -449,6 +452,9 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
             );
         }
         println!("{name}: {used} vertices ({} Steiner), {} triangles; minimum angle {:.3}°, largest area {:.4e}; {} below the bound {:?}", r.steiner_points, q.triangles, q.min_angle_deg, q.max_area, r.below_bound, r.below_bound_reasons);
+    }
+    if r.budget_reached {
+        eprintln!("sadr: warning: stopped at the Steiner budget ({budget}): the mesh is partial");
     }
     Ok(())
 }
