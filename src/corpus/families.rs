@@ -501,8 +501,10 @@ fn scale_sweep(scale: Scale, seed: u64) -> Vec<Case> {
 }
 
 fn wheel(k: i64) -> Vec<Point> {
-    // The rim: rational points of the circle of radius 1, spread by the
-    // parameter t = tan(θ/2) in (-1, 1] ∪ its reciprocals; the centre last.
+    // The rim: rational points of the unit circle t ↦ ((1 - t²)/(1 + t²),
+    // 2t/(1 + t²)) at t = u/(1 - u²), u = (2j - k)/k (increasing in u, so the
+    // points run counter-clockwise all round; j = 0 is (-1, 0)). Exact, no
+    // trigonometry: the same on every platform. The centre, off (0, 0), last.
     let on_circle = |t: Rational| {
         let t2 = Rational::from(t.square_ref());
         let d = Rational::from(&t2 + 1u32);
@@ -511,19 +513,12 @@ fn wheel(k: i64) -> Vec<Point> {
             Rational::from(&t * 2u32) / d,
         )
     };
-    let mut rim: Vec<Point> = (0..k)
-        .map(|j| {
-            // θ_j = 2πj/k; t = tan(θ_j/2) rounded to a short rational.
-            let theta = std::f64::consts::PI * (2 * j) as f64 / k as f64;
-            let t = (theta / 2.0).tan();
-            if t.abs() > 1e6 {
-                pt(q(-1, 1), q(0, 1))
-            } else {
-                on_circle(Rational::from((((t * 4096.0).round()) as i64, 4096)))
-            }
-        })
-        .collect();
-    rim.dedup_by(|a, b| a.x == b.x && a.y == b.y);
+    let mut rim = vec![pt(q(-1, 1), q(0, 1))];
+    for j in 1..k {
+        let u = q(2 * j - k, k);
+        let t = Rational::from(&u / (Rational::from(1) - Rational::from(u.square_ref())));
+        rim.push(on_circle(t));
+    }
     rim.push(pt(q(1, 1000), q(1, 997)));
     rim
 }
