@@ -1095,3 +1095,108 @@ fn refinements_that_cannot_end_are_refused_before_they_start() {
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
     assert_eq!(v["stopped"], serde_json::Value::Null);
 }
+
+/// Runs sadr with RAYON_NUM_THREADS set.
+fn sadr_threads(args: &[&str], threads: usize) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_sadr"))
+        .args(args)
+        .env("RAYON_NUM_THREADS", threads.to_string())
+        .output()
+        .expect("run sadr")
+}
+
+#[test]
+fn outputs_are_the_same_bytes_whatever_the_number_of_threads() {
+    let dir = tmp("threads");
+    let mut rng = 0x5AD2u64;
+    let mut next = || {
+        rng = rng
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (rng >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let text: String = (0..400)
+        .map(|_| format!("{} {}\n", next(), next()))
+        .collect();
+    let pts = write(&dir, "pts.txt", &text);
+    let poly = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/domains/key.poly");
+    let runs: Vec<Vec<&str>> = vec![
+        vec!["triangulate", &pts, "--json"],
+        vec!["stability", &pts, "--json"],
+        vec!["free-region", &pts, "--node", "17", "--json"],
+        vec![
+            "relocate", &pts, "--node", "17", "--method", "lec", "--json",
+        ],
+        vec![
+            "study",
+            "stability",
+            "--sets",
+            "2",
+            "--points",
+            "60",
+            "--json",
+        ],
+        vec!["study", "thesis-tables"],
+    ];
+    for args in &runs {
+        let (one, two) = (sadr_threads(args, 1), sadr_threads(args, 2));
+        assert!(
+            one.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&one.stderr)
+        );
+        assert!(
+            one.stdout == two.stdout,
+            "{args:?}: the output differs between 1 and 2 threads"
+        );
+    }
+    // Refinement and the corpus: the files written.
+    let files = |threads: usize| -> Vec<Vec<u8>> {
+        let out = dir.join(format!("t{threads}"));
+        let prefix = out.join("mesh");
+        std::fs::create_dir_all(&out).expect("dir");
+        let o = sadr_threads(
+            &[
+                "refine",
+                poly,
+                "--algorithm",
+                "stable",
+                "--min-angle",
+                "30",
+                "--max-area",
+                "1e-3",
+                "-o",
+                prefix.to_str().expect("p"),
+            ],
+            threads,
+        );
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let c = out.join("corpus");
+        let o = sadr_threads(
+            &[
+                "corpus",
+                "generate",
+                "--out",
+                c.to_str().expect("p"),
+                "--families",
+                "uniform-f64,stability",
+                "--quiet",
+            ],
+            threads,
+        );
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        [
+            "mesh.node",
+            "mesh.ele",
+            "corpus/manifest.json",
+            "corpus/cases/uniform-f64/n500-s1.json",
+        ]
+        .iter()
+        .map(|f| std::fs::read(out.join(f)).expect("written"))
+        .collect()
+    };
+    assert!(
+        files(1) == files(2),
+        "refine or corpus files differ between 1 and 2 threads"
+    );
+}
