@@ -138,6 +138,23 @@ fn fixtures_agree_exactly_with_cgal() {
             &stored, points,
             "{name}: fixture input differs from the generator"
         );
+        // It is a case of the committed corpus, and CGAL's triangles are a
+        // correct answer to it (the corpus's exact Delaunay checker).
+        let case_path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("corpus/cases/cgal-fixtures")
+            .join(format!("{}.json", name.replace('_', "-")));
+        let case: Value = serde_json::from_str(
+            &std::fs::read_to_string(&case_path)
+                .unwrap_or_else(|_| panic!("{name}: no corpus case {}", case_path.display())),
+        )
+        .expect("case JSON");
+        let in_corpus = sadr::corpus::verify::parse_points(&case["points"], name).expect("points");
+        assert_eq!(
+            &in_corpus, points,
+            "{name}: the corpus case has other points"
+        );
+        sadr::corpus::verify::check_delaunay(points, &triangles(&fx["triangles"]))
+            .unwrap_or_else(|e| panic!("{name}: CGAL's triangles fail the corpus checker: {e}"));
         let kind = compare(name, points, &fx);
         assert_eq!(fx["kind"].as_str(), Some(kind), "{name}: kind");
         *kinds.entry(kind).or_insert(0) += 1;

@@ -1189,7 +1189,7 @@ fn outputs_are_the_same_bytes_whatever_the_number_of_threads() {
             "mesh.node",
             "mesh.ele",
             "corpus/manifest.json",
-            "corpus/cases/uniform-f64/n500-s1.json",
+            "corpus/cases/uniform-f64/n300-s1.json",
         ]
         .iter()
         .map(|f| std::fs::read(out.join(f)).expect("written"))
@@ -1199,4 +1199,27 @@ fn outputs_are_the_same_bytes_whatever_the_number_of_threads() {
         files(1) == files(2),
         "refine or corpus files differ between 1 and 2 threads"
     );
+}
+
+#[test]
+fn standard_output_that_cannot_be_written_is_an_error_not_a_panic() {
+    let dir = tmp("stdout-full");
+    let pts = write(&dir, "pts.txt", "0 0\n1 0\n0 1\n1 1\n0.5 0.25\n");
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .expect("/dev/full");
+    let o = Command::new(env!("CARGO_BIN_EXE_sadr"))
+        .args(["triangulate", &pts, "--json"])
+        .stdout(full)
+        .stderr(Stdio::piped())
+        .output()
+        .expect("run sadr");
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.starts_with("sadr: error: cannot write to standard output: No space left on device"),
+        "{err}"
+    );
+    assert!(!err.contains("internal error"), "{err}");
 }

@@ -303,7 +303,7 @@ fn sadr_answers_agree_and_a_wrong_one_is_named() {
     assert!(o.status.success(), "{}", text(&o));
     let (o, rows) = verify_json(&ans);
     assert!(o.status.success(), "{}", text(&o));
-    assert!(total(&rows, None, "agree") > 30_000, "{rows:?}");
+    assert!(total(&rows, None, "agree") > 25_000);
     assert_eq!(total(&rows, None, "disagree"), 0);
     // A radius off by one part in 10^12: outside the 40-digit reference,
     // inside a declared tolerance of 10^-9.

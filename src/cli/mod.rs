@@ -119,14 +119,25 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
 
 /// Parses the arguments, runs, prints any error as one line; returns the
 /// exit status.
+/// The text of a panic's payload.
+fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_default()
+}
+
+/// What `print!` panics with when standard output cannot be written (a
+/// full disk, a closed pipe): an error of the user's environment, not ours.
+const STDOUT_FAILED: &str = "failed printing to stdout: ";
+
 pub fn main() -> i32 {
     std::panic::set_hook(Box::new(|info| {
-        let msg = info
-            .payload()
-            .downcast_ref::<&str>()
-            .map(|s| s.to_string())
-            .or_else(|| info.payload().downcast_ref::<String>().cloned())
-            .unwrap_or_default();
+        let msg = panic_text(info.payload());
+        if msg.starts_with(STDOUT_FAILED) {
+            return; // reported below as an error
+        }
         let place = info
             .location()
             .map(|l| format!(" at {}:{}", l.file(), l.line()))
@@ -134,7 +145,22 @@ pub fn main() -> i32 {
         eprintln!("sadr: internal error{place}: {msg} (please report this)");
     }));
     let cli = Cli::parse();
-    match run(cli) {
+    let result = match std::panic::catch_unwind(|| run(cli)) {
+        Ok(r) => r,
+        Err(payload) => match panic_text(payload.as_ref()).strip_prefix(STDOUT_FAILED) {
+            Some(why) => Err(CliError::new(format!(
+                "cannot write to standard output: {why}"
+            ))),
+            None => return 101,
+        },
+    };
+    // Standard output is buffered: a write error can first show at the
+    // flush, which the exit would otherwise drop silently.
+    let result = result.and_then(|()| {
+        std::io::Write::flush(&mut std::io::stdout())
+            .map_err(|e| CliError::new(format!("cannot write to standard output: {e}")))
+    });
+    match result {
         Ok(()) => 0,
         Err(e) => {
             let line = e.message.lines().next().unwrap_or("").to_string();

@@ -37,6 +37,7 @@ pub fn case_of(file: &Value) -> Result<Case, Malformed> {
         segments,
         holes,
         detail: false,
+        nodes: file["nodes"].is_array(),
     })
 }
 

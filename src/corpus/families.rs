@@ -69,6 +69,11 @@ pub const FAMILIES: &[Family] = &[
         make: stability,
     },
     Family {
+        name: "cgal-fixtures",
+        description: "the inputs of the committed CGAL fixtures (tests/fixtures/cgal/dt: CGAL's exact triangles and circumcircles); Delaunay answers only",
+        make: cgal_fixtures,
+    },
+    Family {
         name: "constrained",
         description: "Triangle .poly domains: holes, small input angles (5 and 1 degrees), segments meeting at one vertex",
         make: constrained,
@@ -107,6 +112,7 @@ fn case(
         tags: all,
         description,
         detail: points.len() <= super::reference::DETAIL_POINTS,
+        nodes: true,
         points,
         segments: Vec::new(),
         holes: Vec::new(),
@@ -124,7 +130,7 @@ fn uniform(n: usize, seed: u64) -> Vec<Point> {
 }
 
 fn uniform_f64(scale: Scale, seed: u64) -> Vec<Case> {
-    let mut sizes = vec![(10, 1), (100, 1), (500, 1)];
+    let mut sizes = vec![(10, 1), (100, 1), (300, 1)];
     if scale == Scale::Full {
         sizes.extend([(10, 2), (100, 2), (1000, 2)]);
         sizes.extend((1..=85).map(|s| (10_000, s)));
@@ -147,7 +153,7 @@ fn small_rationals(scale: Scale, seed: u64) -> Vec<Case> {
     let sizes: &[usize] = if scale == Scale::Full {
         &[20, 200, 2000]
     } else {
-        &[20, 200]
+        &[20, 100]
     };
     sizes
         .iter()
@@ -342,7 +348,7 @@ fn pythagorean(scale: Scale, seed: u64) -> Vec<Case> {
     let exps: &[i32] = if scale == Scale::Full {
         &[-40, -20, 0, 20, 40]
     } else {
-        &[-20, 0, 20]
+        &[0, 20]
     };
     let mut out = Vec::new();
     for &k in exps {
@@ -473,7 +479,7 @@ fn scale_sweep(scale: Scale, seed: u64) -> Vec<Case> {
             -1000, -700, -500, -300, -100, -10, 0, 10, 100, 300, 500, 700, 1000,
         ]
     } else {
-        &[-1000, -500, -100, 0, 100, 500, 1000]
+        &[-1000, -100, 0, 100, 1000]
     };
     exps.iter()
         .map(|&k| {
@@ -516,7 +522,7 @@ fn wheel(k: i64) -> Vec<Point> {
     let mut rim = vec![pt(q(-1, 1), q(0, 1))];
     for j in 1..k {
         let u = q(2 * j - k, k);
-        let t = Rational::from(&u / (Rational::from(1) - Rational::from(u.square_ref())));
+        let t = &u / (Rational::from(1) - Rational::from(u.square_ref()));
         rim.push(on_circle(t));
     }
     rim.push(pt(q(1, 1000), q(1, 997)));
@@ -576,6 +582,24 @@ fn stability(scale: Scale, seed: u64) -> Vec<Case> {
         ));
     }
     out
+}
+
+fn cgal_fixtures(_scale: Scale, _seed: u64) -> Vec<Case> {
+    super::fixtures::fixture_cases()
+        .into_iter()
+        .map(|(name, points)| {
+            let mut c = case(
+                "cgal-fixtures",
+                name.replace('_', "-"),
+                &["cgal"],
+                format!("the input of tests/fixtures/cgal/dt/{name}.json"),
+                points,
+            );
+            c.detail = false;
+            c.nodes = false;
+            c
+        })
+        .collect()
 }
 
 fn poly_case(

@@ -15,6 +15,7 @@
 pub mod answer;
 pub mod check;
 pub mod families;
+pub mod fixtures;
 pub mod reference;
 pub mod verify;
 
@@ -79,6 +80,9 @@ pub struct Case {
     /// Whether the case file carries each node's whole free region and the
     /// relocations of its least stable interior nodes.
     pub detail: bool,
+    /// Whether the case file answers per node (not for `cgal-fixtures`,
+    /// whose answers are CGAL's triangles).
+    pub nodes: bool,
 }
 
 impl Case {

@@ -298,6 +298,9 @@ pub fn case_json(case: &Case) -> (Value, usize) {
         }
     };
     delaunay_json(&t, &mut out);
+    if !case.nodes {
+        return (out, 0);
+    }
     let detail = case.detail;
     let nodes: Vec<Value> = (0..t.num_points() as u32)
         .filter(|&v| t.is_vertex(v))

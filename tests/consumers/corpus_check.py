@@ -159,7 +159,9 @@ class Checker:
             return
         self.tris += 1
         topo = self.check_delaunay(cid, data, pts)
-        if topo is not None:
+        # Cases without "nodes" (the cgal-fixtures family) answer the
+        # triangulation only.
+        if topo is not None and "nodes" in data:
             self.check_nodes(cid, data, pts, scale, *topo)
 
     def check_delaunay(self, cid, data, pts):
