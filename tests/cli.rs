@@ -1223,3 +1223,12 @@ fn standard_output_that_cannot_be_written_is_an_error_not_a_panic() {
     );
     assert!(!err.contains("internal error"), "{err}");
 }
+
+#[test]
+fn relocate_refuses_a_domain() {
+    let l = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/domains/l-shape.poly");
+    let o = sadr(&["relocate", l, "--node", "0", "--json"], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("relocate takes a point set"));
+    assert!(o.stdout.is_empty());
+}

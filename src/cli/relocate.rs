@@ -84,6 +84,15 @@ pub fn relocate_node(
 }
 
 pub fn run_relocate(a: RelocateArgs) -> Result<(), CliError> {
+    if a.input.input.ends_with(".poly") {
+        // Relocation is defined for the nodes of a Delaunay triangulation of
+        // points; a mesh's segment and corner nodes cannot take a CG or LEC
+        // position (their free set is an interval of the segment, or none).
+        return Err(CliError::new(format!(
+            "{}: relocate takes a point set (.node, .json or x y text), not a .poly domain; for a mesh node, free-region and stability report its free interval along its segment",
+            a.input.input
+        )));
+    }
     let t = triangulate(&a.input)?;
     let v = check_node(&t, a.node)?;
     let opts = Options {
