@@ -1225,6 +1225,18 @@ fn standard_output_that_cannot_be_written_is_an_error_not_a_panic() {
 }
 
 #[test]
+fn options_an_algorithm_does_not_use_are_refused() {
+    let dir = tmp("iterative-area");
+    let pts = write(&dir, "pts.txt", "0 0\n1 0\n0 1\n1 1\n0.5 0.25\n");
+    let o = sadr(
+        &["refine", &pts, "--algorithm", "cg", "--max-area", "0.1"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--max-area and --budget apply to ruppert"));
+}
+
+#[test]
 fn relocate_refuses_a_domain() {
     let l = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/domains/l-shape.poly");
     let o = sadr(&["relocate", l, "--node", "0", "--json"], None);

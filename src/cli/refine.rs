@@ -130,6 +130,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
             a.min_angle
         ))
     })?;
+    let iterative = matches!(a.algorithm, Algorithm::Cg | Algorithm::Cc | Algorithm::Quad);
+    if iterative && (a.max_area.is_some() || a.budget.is_some()) {
+        return Err(CliError::new(
+            "--max-area and --budget apply to ruppert, chew, lloyd, odt and stable; cg, cc and quad run --iterations rounds",
+        ));
+    }
     match a.algorithm {
         Algorithm::Ruppert
         | Algorithm::Chew
