@@ -117,8 +117,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     }
 }
 
-/// Parses the arguments, runs, prints any error as one line; returns the
-/// exit status.
 /// The text of a panic's payload.
 fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
     payload
@@ -132,6 +130,8 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 /// full disk, a closed pipe): an error of the user's environment, not ours.
 const STDOUT_FAILED: &str = "failed printing to stdout: ";
 
+/// Parses the arguments, runs, prints any error as one line; returns the
+/// exit status.
 pub fn main() -> i32 {
     std::panic::set_hook(Box::new(|info| {
         let msg = panic_text(info.payload());
