@@ -78,6 +78,12 @@ fn check_node(
     rep: &mut CheckReport,
 ) -> Option<String> {
     let v = n["node"].as_u64()? as u32;
+    if v as usize >= points.len() {
+        return Some(format!(
+            "node {v} is out of range ({} points)",
+            points.len()
+        ));
+    }
     let Some(nb) = neighbourhood(t, v) else {
         return Some(format!("node {v} is no vertex of the file's triangles"));
     };
@@ -160,8 +166,8 @@ fn check_node(
             };
             let next = &pieces[(i + 1) % m];
             let (Some(vx), Some(vy)) = (
-                oneroot(&verts[to as usize]["x"]),
-                oneroot(&verts[to as usize]["y"]),
+                verts.get(to as usize).and_then(|w| oneroot(&w["x"])),
+                verts.get(to as usize).and_then(|w| oneroot(&w["y"])),
             ) else {
                 return Some(format!("node {v}: vertex {to} is not two one-root numbers"));
             };

@@ -88,6 +88,26 @@ fn pt(x: Rational, y: Rational) -> Point {
     Point::new(x, y)
 }
 
+/// 2^k exactly, for any sign of k.
+fn pow2(k: i32) -> Rational {
+    let p = Rational::from(Integer::from(1) << k.unsigned_abs());
+    if k >= 0 {
+        p
+    } else {
+        p.recip()
+    }
+}
+
+/// The rational point ((1 - t²)/(1 + t²), 2t/(1 + t²)) of the unit circle.
+fn on_unit_circle(t: Rational) -> Point {
+    let t2 = Rational::from(t.square_ref());
+    let d = Rational::from(&t2 + 1u32);
+    pt(
+        (Rational::from(1) - &t2) / &d,
+        Rational::from(&t * 2u32) / d,
+    )
+}
+
 fn dyadic(x: f64) -> Rational {
     Rational::from_f64(x).expect("finite")
 }
@@ -217,7 +237,7 @@ fn jittered_grid(scale: Scale, seed: u64) -> Vec<Case> {
         .iter()
         .map(|&e| {
             let mut rng = SplitMix64(seed ^ (u64::from(e) << 32));
-            let unit = Rational::from(Integer::from(1) << e).recip();
+            let unit = pow2(-(e as i32));
             let mut off = || {
                 // A multiple of 2^-(e+8) in [-2^-e, 2^-e].
                 let m = (rng.next_u64() % 513) as i64 - 256;
@@ -292,7 +312,7 @@ fn kettner(scale: Scale, _seed: u64) -> Vec<Case> {
     sizes
         .iter()
         .map(|&k| {
-            let u = Rational::from(Integer::from(1) << 53u32).recip();
+            let u = pow2(-53);
             let mut points: Vec<Point> = (0..k)
                 .flat_map(|j| {
                     let u = u.clone();
@@ -352,11 +372,7 @@ fn pythagorean(scale: Scale, seed: u64) -> Vec<Case> {
     };
     let mut out = Vec::new();
     for &k in exps {
-        let s = if k >= 0 {
-            Rational::from(Integer::from(1) << k as u32)
-        } else {
-            Rational::from(Integer::from(1) << (-k) as u32).recip()
-        };
+        let s = pow2(k);
         let exact: Vec<Point> = circle
             .iter()
             .map(|&(x, y)| pt(Rational::from(&s * x), Rational::from(&s * y)))
@@ -397,17 +413,10 @@ fn pythagorean(scale: Scale, seed: u64) -> Vec<Case> {
 
 fn degenerate(_scale: Scale, seed: u64) -> Vec<Case> {
     let mut out = Vec::new();
-    // Rational points of the unit circle: t ↦ ((1 - t²)/(1 + t²), 2t/(1 + t²)).
-    let on_circle = |t: Rational| {
-        let t2 = Rational::from(t.square_ref());
-        let d = Rational::from(&t2 + 1u32);
-        pt(
-            (Rational::from(1) - &t2) / &d,
-            Rational::from(&t * 2u32) / d,
-        )
-    };
     for n in [8i64, 16] {
-        let points = (0..n).map(|k| on_circle(q(2 * k - n + 1, n + 1))).collect();
+        let points = (0..n)
+            .map(|k| on_unit_circle(q(2 * k - n + 1, n + 1)))
+            .collect();
         out.push(case(
             "degenerate",
             format!("cocircular-{n}"),
@@ -483,11 +492,7 @@ fn scale_sweep(scale: Scale, seed: u64) -> Vec<Case> {
     };
     exps.iter()
         .map(|&k| {
-            let s = if k >= 0 {
-                Rational::from(Integer::from(1) << k as u32)
-            } else {
-                Rational::from(Integer::from(1) << (-k) as u32).recip()
-            };
+            let s = pow2(k);
             let points = base
                 .iter()
                 .map(|p| pt(Rational::from(&p.x * &s), Rational::from(&p.y * &s)))
@@ -511,19 +516,11 @@ fn wheel(k: i64) -> Vec<Point> {
     // 2t/(1 + t²)) at t = u/(1 - u²), u = (2j - k)/k (increasing in u, so the
     // points run counter-clockwise all round; j = 0 is (-1, 0)). Exact, no
     // trigonometry: the same on every platform. The centre, off (0, 0), last.
-    let on_circle = |t: Rational| {
-        let t2 = Rational::from(t.square_ref());
-        let d = Rational::from(&t2 + 1u32);
-        pt(
-            (Rational::from(1) - &t2) / &d,
-            Rational::from(&t * 2u32) / d,
-        )
-    };
     let mut rim = vec![pt(q(-1, 1), q(0, 1))];
     for j in 1..k {
         let u = q(2 * j - k, k);
         let t = &u / (Rational::from(1) - Rational::from(u.square_ref()));
-        rim.push(on_circle(t));
+        rim.push(on_unit_circle(t));
     }
     rim.push(pt(q(1, 1000), q(1, 997)));
     rim
