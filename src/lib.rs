@@ -14,4 +14,5 @@ pub mod geom;
 pub mod io;
 pub mod mesh;
 pub mod refine;
+pub mod serve;
 pub mod stability;

@@ -10,6 +10,7 @@ pub mod node;
 pub mod refine;
 pub mod refine_limits;
 pub mod relocate;
+pub mod serve;
 pub mod study;
 pub mod study_refinement;
 pub mod study_stability;
@@ -59,6 +60,8 @@ pub enum Command {
     Bench(bench::Args),
     /// Runs the main job on a built-in example and writes its outputs to a folder.
     Demo(demo::Args),
+    /// The interactive explorer: a local web page (127.0.0.1 only) over the exact kernel; prints its URL.
+    Serve(serve::Args),
     /// The reference corpus: generate it, answer it, verify another implementation's answers, re-check it.
     Corpus(corpus::Args),
 }
@@ -114,6 +117,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Bench(a) => bench::run(a),
         Command::Demo(a) => demo::run(a),
         Command::Corpus(a) => corpus::run(a),
+        Command::Serve(a) => serve::run(a),
     }
 }
 

@@ -6,11 +6,11 @@ use super::CliError;
 use crate::io::output::OutputSet;
 use crate::io::region_json::{free_region_json, interval};
 use crate::io::svg_region::stability_svg;
-use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
 use crate::stability::constraints::neighbourhood;
 use crate::stability::radius::stability_radius_of;
-use crate::stability::slide::{segment_ends, slide_in, Slide};
+use crate::io::region_json::on_segment_json;
+use crate::stability::slide::{on_segment, OnSegment};
 use crate::stability::{free_region, RegionKind};
 use clap::{Args as ClapArgs, ValueEnum};
 use serde_json::json;
@@ -84,52 +84,10 @@ pub fn triangulate(input: &InputArgs) -> Result<Triangulation, CliError> {
     if input.input.ends_with(".poly") {
         let p = crate::io::triangle::read_poly(&input.input)?;
         let set = crate::geom::PointSet::from_points(p.points)?;
-        let mut t = Triangulation::constrained(set, &p.segments).map_err(CliError::new)?;
-        if p.segments.is_empty() {
-            t.constrain_hull();
-        }
-        let inside = t.domain(&p.holes, p.segments.is_empty());
-        t.track_domain(inside);
-        return Ok(t);
+        return Triangulation::of_domain(set, &p.segments, &p.holes).map_err(CliError::new);
     }
     let loaded = input.load()?;
     Ok(Triangulation::new(loaded.points)?)
-}
-
-/// A node of a `.poly` mesh on its segments: inside a straight piece (its
-/// free interval along it, `stability::slide`), or a corner (it cannot
-/// move: ρ = 0). `None` for a node on no segment.
-enum OnSegment {
-    Piece((u32, u32), Box<Slide>),
-    Corner,
-}
-
-fn on_segment(t: &Triangulation, v: u32) -> Option<OnSegment> {
-    let nb = t.neighbours(v);
-    if !nb
-        .iter()
-        .any(|&w| w != GHOST && t.is_constrained_pair(v, w))
-    {
-        return None;
-    }
-    Some(match segment_ends(t, v) {
-        Some(ends) => OnSegment::Piece(ends, Box::new(slide_in(t, v, ends, true))),
-        None => OnSegment::Corner,
-    })
-}
-
-/// The JSON of a node on the segments.
-fn on_segment_json(v: u32, s: &OnSegment) -> serde_json::Value {
-    match s {
-        OnSegment::Piece((a, b), sl) => json!({
-            "node": v, "kind": "segment", "segment": [a, b],
-            "t_minus": interval(&sl.t_minus), "t_plus": interval(&sl.t_plus),
-            "stability_radius": interval(&sl.radius), "p_on_boundary": sl.on_boundary,
-        }),
-        OnSegment::Corner => json!({
-            "node": v, "kind": "corner", "stability_radius": [0.0, 0.0], "p_on_boundary": true,
-        }),
-    }
 }
 
 /// Checks that `node` names a vertex of `t`.

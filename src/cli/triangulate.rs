@@ -24,6 +24,9 @@ pub struct Args {
     /// Also write the mesh in the DCEL text format (docs/formats.md).
     #[arg(long, value_name = "FILE")]
     pub dcel: Option<String>,
+    /// Also write the Voronoi diagram (exact vertices and ray directions): FILE.svg draws it over the triangulation, FILE.json lists it ({"vertices": [{"x", "y"}], "edges": [{"sites", "from", "to" | "direction"}]}).
+    #[arg(long, value_name = "FILE.svg|FILE.json")]
+    pub voronoi: Option<String>,
     /// For a .poly input: keep every triangle of the convex hull (holes are still removed).
     #[arg(long)]
     pub convex_hull: bool,
@@ -86,19 +89,36 @@ pub fn outputs(
     out
 }
 
+/// The Voronoi file's text, by the path's extension.
+fn voronoi_file(t: &Triangulation, path: &str) -> Result<String, CliError> {
+    let v = crate::mesh::voronoi::Voronoi::of(t);
+    if path.ends_with(".svg") {
+        Ok(crate::io::voronoi_out::voronoi_svg(t, &v))
+    } else if path.ends_with(".json") {
+        Ok(format!("{}\n", crate::io::voronoi_out::voronoi_json(&v)))
+    } else {
+        Err(CliError::new(format!(
+            "--voronoi {path}: the file must end in .svg or .json"
+        )))
+    }
+}
+
 pub fn run(a: Args) -> Result<(), CliError> {
     if a.input.input.ends_with(".poly") {
         return run_poly(a);
     }
     let loaded = a.input.load()?;
     let t = Triangulation::new(loaded.points)?;
-    let out = outputs(
+    let mut out = outputs(
         &t,
         loaded.node_base,
         a.output.as_deref(),
         a.svg.as_deref(),
         a.dcel.as_deref(),
     );
+    if let Some(path) = &a.voronoi {
+        out.add(path, voronoi_file(&t, path)?);
+    }
     out.commit()?;
     if a.json {
         print!("{}", triangulation_json(&t));
@@ -124,9 +144,9 @@ fn run_poly(a: Args) -> Result<(), CliError> {
         let extra = crate::geom::segments::crossing_points(&pslg.points, &pslg.segments);
         pslg.points.extend(extra);
     }
-    if a.svg.is_some() || a.dcel.is_some() {
+    if a.svg.is_some() || a.dcel.is_some() || a.voronoi.is_some() {
         return Err(CliError::new(
-            "--svg and --dcel are not available for a .poly input (use -o for .node/.ele/.poly)",
+            "--svg, --dcel and --voronoi are not available for a .poly input (use -o for .node/.ele/.poly)",
         ));
     }
     let points = crate::geom::PointSet::from_points(pslg.points.clone())?;

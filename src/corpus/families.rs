@@ -526,6 +526,17 @@ fn wheel(k: i64) -> Vec<Point> {
     rim
 }
 
+/// The first small uniform set (14 doubles; search seeds 0, 1, … mixed
+/// into `seed`) in which some node has `feature` (one of
+/// `reference::FEATURES`): the search seed, the points, those nodes.
+pub fn feature_example(feature: &str, seed: u64) -> Option<(u64, Vec<Point>, Vec<u32>)> {
+    (0..4000u64).find_map(|s| {
+        let pts = uniform(14, seed ^ (s << 20) ^ 0x57AB);
+        let nodes = super::reference::feature_nodes(&pts, feature);
+        (!nodes.is_empty()).then_some((s, pts, nodes))
+    })
+}
+
 /// A feature found: its name, its tag, the nodes that have it.
 type Found = (&'static str, &'static str, Vec<u32>);
 
@@ -552,12 +563,7 @@ fn stability(scale: Scale, seed: u64) -> Vec<Case> {
     // several is one case.
     let mut found: Vec<(u64, Vec<Point>, Vec<Found>)> = Vec::new();
     for &(feature, tag) in super::reference::FEATURES {
-        let hit = (0..4000u64).find_map(|s| {
-            let pts = uniform(14, seed ^ (s << 20) ^ 0x57AB);
-            let nodes = super::reference::feature_nodes(&pts, feature);
-            (!nodes.is_empty()).then_some((s, pts, nodes))
-        });
-        if let Some((s, pts, nodes)) = hit {
+        if let Some((s, pts, nodes)) = feature_example(feature, seed) {
             match found.iter_mut().find(|f| f.0 == s) {
                 Some(f) => f.2.push((feature, tag, nodes)),
                 None => found.push((s, pts, vec![(feature, tag, nodes)])),

@@ -33,7 +33,7 @@ use crate::mesh::dcel::GHOST;
 use crate::mesh::delaunay::rotate_min_first;
 use crate::mesh::Triangulation;
 use crate::stability::certificate::Certificate;
-use crate::stability::constraints::{neighbourhood, Constraint, NodeKind};
+use crate::stability::constraints::{Constraint, NodeKind};
 use crate::stability::relocate::{relocate, Method, Options};
 use crate::stability::{free_region, RegionKind};
 use rug::{Integer, Rational};
@@ -83,15 +83,7 @@ pub fn feature_nodes(points: &[Point], feature: &str) -> Vec<u32> {
 
 /// Whether interior node v has a reflex vertex in its link.
 fn reflex_link(t: &Triangulation, v: u32) -> bool {
-    let Some(nb) = neighbourhood(t, v) else {
-        return false;
-    };
-    let k = nb.link.len();
-    nb.closed
-        && (0..k).any(|j| {
-            let (a, b, c) = (nb.link[(j + k - 1) % k], nb.link[j], nb.link[(j + 1) % k]);
-            t.points().orient(a, b, c) == Sign::Negative
-        })
+    !crate::stability::thesis::reflex_link_vertices(t, v).is_empty()
 }
 
 /// x rounded to `DIGITS` significant decimal digits, down or up, as

@@ -5,7 +5,7 @@
 //! - [`input`] detects formats and reads plain `x y` and JSON;
 //! - [`triangle`] reads and writes Triangle's `.node` and `.ele`;
 //! - [`dcel_text`] is the DCEL text format (docs/formats.md);
-//! - [`svg`] draws pictures;
+//! - [`svg`] draws pictures; [`voronoi_out`] the Voronoi diagram as JSON and SVG;
 //! - [`output`] prints exact numbers and writes files all-or-nothing.
 
 pub mod dcel_text;
@@ -18,6 +18,7 @@ pub mod svg_histogram;
 pub mod svg_mesh;
 pub mod svg_region;
 pub mod triangle;
+pub mod voronoi_out;
 
 use std::fmt;
 

@@ -6,6 +6,7 @@ use crate::exact::{format_rational, Interval, OneRoot};
 use crate::geom::gcircle::GCircle;
 use crate::mesh::Triangulation;
 use crate::stability::constraints::{lateral_triangles, neighbourhood, radial_triangles};
+use crate::stability::slide::OnSegment;
 use crate::stability::FreeRegion;
 use serde_json::{json, Value};
 
@@ -77,4 +78,19 @@ pub fn free_region_json(t: &Triangulation, fr: &FreeRegion) -> Value {
         "radial_triangles": nb.as_ref().map(|nb| radial_triangles(t, nb)).unwrap_or_default(),
         "lateral_triangles": nb.as_ref().map(lateral_triangles).unwrap_or_default(),
     })
+}
+
+/// The JSON of a node on a mesh's segments (`free-region` and `stability`
+/// on a `.poly`).
+pub fn on_segment_json(v: u32, s: &OnSegment) -> Value {
+    match s {
+        OnSegment::Piece((a, b), sl) => json!({
+            "node": v, "kind": "segment", "segment": [a, b],
+            "t_minus": interval(&sl.t_minus), "t_plus": interval(&sl.t_plus),
+            "stability_radius": interval(&sl.radius), "p_on_boundary": sl.on_boundary,
+        }),
+        OnSegment::Corner => json!({
+            "node": v, "kind": "corner", "stability_radius": [0.0, 0.0], "p_on_boundary": true,
+        }),
+    }
 }

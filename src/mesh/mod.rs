@@ -6,5 +6,6 @@ pub mod dcel;
 pub mod delaunay;
 pub mod order;
 pub mod small_delaunay;
+pub mod voronoi;
 
 pub use delaunay::{Location, Renumbering, Triangulation, TriangulationError};

@@ -128,7 +128,7 @@ fn stats(iteration: usize, m: &Mesh, bound: &AngleBound) -> IterationStats {
     }
 }
 
-fn steiner(p: Point, mode: Steiner) -> Point {
+pub fn steiner(p: Point, mode: Steiner) -> Point {
     match mode {
         Steiner::Exact => p,
         Steiner::Rounded => Point::new(
@@ -138,13 +138,13 @@ fn steiner(p: Point, mode: Steiner) -> Point {
     }
 }
 
-fn centroid(t: [&Point; 3]) -> Point {
+pub fn centroid(t: [&Point; 3]) -> Point {
     let x = Rational::from(&t[0].x + &t[1].x) + &t[2].x;
     let y = Rational::from(&t[0].y + &t[1].y) + &t[2].y;
     Point::new(x / 3u32, y / 3u32)
 }
 
-fn midpoint(a: &Point, b: &Point) -> Point {
+pub fn midpoint(a: &Point, b: &Point) -> Point {
     Point::new(
         Rational::from(&a.x + &b.x) / 2u32,
         Rational::from(&a.y + &b.y) / 2u32,
@@ -157,7 +157,7 @@ fn delaunay(points: Vec<Point>) -> Result<Triangulation, String> {
 }
 
 /// Whether q is strictly inside the convex polygon `hull` (counter-clockwise).
-fn inside_hull(hull: &[Point], q: &Point) -> bool {
+pub fn inside_hull(hull: &[Point], q: &Point) -> bool {
     let n = hull.len();
     (0..n).all(|k| orient_rational(&hull[k], &hull[(k + 1) % n], q) > 0)
 }

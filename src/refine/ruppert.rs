@@ -68,7 +68,7 @@ pub struct RuppertResult {
 
 /// Whether point p is strictly inside the diametral circle of a–b:
 /// (a - p)·(b - p) < 0, by the filter on the f64 shadows, else exactly.
-fn encroaches(pts: &PointSet, a: u32, b: u32, p: u32) -> bool {
+pub(crate) fn encroaches(pts: &PointSet, a: u32, b: u32, p: u32) -> bool {
     let (ea, eb, ep) = (pts.ef(a), pts.ef(b), pts.ef(p));
     let dot = (ea[0] - ep[0]) * (eb[0] - ep[0]) + (ea[1] - ep[1]) * (eb[1] - ep[1]);
     if let Some(s) = dot.sign() {

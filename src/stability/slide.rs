@@ -297,3 +297,26 @@ pub fn slide_in(t: &Triangulation, v: u32, ends: (u32, u32), domain_only: bool) 
     };
     slide(|u| t.points().point(u), v, ends, &star, across)
 }
+
+/// A node of a mesh on its segments: inside a straight piece (its free
+/// interval along it), or a corner (it cannot move: ρ = 0).
+pub enum OnSegment {
+    Piece((u32, u32), Box<Slide>),
+    Corner,
+}
+
+/// Whether v lies on a segment of the mesh, and how it may move there;
+/// `None` for a node on no segment.
+pub fn on_segment(t: &Triangulation, v: u32) -> Option<OnSegment> {
+    let nb = t.neighbours(v);
+    if !nb
+        .iter()
+        .any(|&w| w != crate::mesh::dcel::GHOST && t.is_constrained_pair(v, w))
+    {
+        return None;
+    }
+    Some(match segment_ends(t, v) {
+        Some(ends) => OnSegment::Piece(ends, Box::new(slide_in(t, v, ends, true))),
+        None => OnSegment::Corner,
+    })
+}

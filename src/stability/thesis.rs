@@ -66,3 +66,25 @@ fn compare(
         empty: thesis.region.opposed || thesis.components == 0,
     }
 }
+
+/// The reflex vertices of v's closed link (a turn to the right, b between
+/// its link neighbours a and c): where the thesis's lateral region and the
+/// exact one part (exact orientation tests).
+pub fn reflex_link_vertices(t: &Triangulation, v: u32) -> Vec<u32> {
+    let Some(nb) = super::constraints::neighbourhood(t, v) else {
+        return Vec::new();
+    };
+    let k = nb.link.len();
+    if !nb.closed {
+        return Vec::new();
+    }
+    (0..k)
+        .filter(|&j| {
+            let (a, b, c) = (nb.link[(j + k - 1) % k], nb.link[j], nb.link[(j + 1) % k]);
+            t.points().orient(a, b, c) == Sign::Negative
+        })
+        .map(|j| nb.link[j])
+        .collect()
+}
+
+

@@ -74,6 +74,36 @@ impl Triangulation {
         Ok(t)
     }
 
+    /// The constrained Delaunay triangulation of a domain (Triangle's
+    /// `-p`): the segments inserted, the outside of the segments and the
+    /// holes removed, the domain tracked through later insertions. With no
+    /// segments the domain is the convex hull (its edges constrained).
+    pub fn of_domain(
+        points: crate::geom::PointSet,
+        segments: &[(u32, u32)],
+        holes: &[Point],
+    ) -> Result<Triangulation, String> {
+        let mut t = Triangulation::constrained(points, segments)?;
+        if segments.is_empty() {
+            t.constrain_hull();
+        }
+        let inside = t.domain(holes, segments.is_empty());
+        t.track_domain(inside);
+        Ok(t)
+    }
+
+    /// The tracked domain's triangles (counter-clockwise), or every real
+    /// triangle when no domain is tracked.
+    pub fn shown_triangles(&self) -> Vec<[u32; 3]> {
+        if self.inside.is_empty() {
+            return self.triangles().collect();
+        }
+        self.domain_faces()
+            .into_iter()
+            .map(|f| self.dcel.face_vertices(f))
+            .collect()
+    }
+
     /// Whether the edge of half-edge e is constrained.
     pub fn is_constrained(&self, e: u32) -> bool {
         let d = &self.dcel;

@@ -1,0 +1,176 @@
+//! One node as the page shows it: its free region R, LR, RR and the
+//! thesis's LR with every cycle's exact pieces (as circles and lines to
+//! draw), the constraints, the certified stability radius; and a drag: is
+//! the triangulation of the moved set the same, and which constraints does
+//! the new position break.
+
+use super::layers::{mesh_json, Wanted};
+use super::scene::{Frame, Scene};
+use super::ApiError;
+use crate::exact::Sign;
+use crate::geom::region::CycleKind;
+use crate::geom::Point;
+use crate::io::region_json::{free_region_json, interval, on_segment_json};
+use crate::mesh::Triangulation;
+use crate::stability::constraints::{lateral_triangles, neighbourhood, radial_triangles};
+use crate::stability::relocate::in_component;
+use crate::stability::slide::on_segment;
+use crate::stability::thesis::{compare_lateral, reflex_link_vertices};
+use crate::stability::{free_region, FreeRegion, RegionKind};
+use serde_json::{json, Value};
+
+/// Checks that `node` is a vertex of `t` (not out of range, not a merged
+/// duplicate).
+pub fn vertex_arg(t: &Triangulation, body: &Value) -> Result<u32, ApiError> {
+    let node = body
+        .get("node")
+        .and_then(Value::as_u64)
+        .ok_or_else(|| ApiError::bad("the request has no \"node\" (a point index)"))?;
+    let n = t.num_points() as u64;
+    if node >= n {
+        return Err(ApiError::bad(format!("node {node} does not exist: the scene has {n} points")));
+    }
+    let v = node as u32;
+    if !t.is_vertex(v) {
+        let kept = t.duplicates().iter().find(|d| d.1 == v).map(|d| d.0).unwrap_or(v);
+        return Err(ApiError::bad(format!("node {node} is a duplicate of point {kept}")));
+    }
+    Ok(v)
+}
+
+/// Every cycle of the region as pieces to draw: a circle {"circle": [cx,
+/// cy, r], "ccw"} or a line {"line": [px, py, dx, dy]} from one vertex to
+/// the next (null: at infinity). The region lies to the left of each piece.
+fn cycles_json(fr: &FreeRegion, frame: &Frame) -> Value {
+    let at = |k: Option<usize>| k.map(|k| frame.map_root(fr.region.vertices[k].point()));
+    let cycles: Vec<Value> = fr
+        .region
+        .cycles
+        .iter()
+        .enumerate()
+        .map(|(k, c)| {
+            let pieces: Vec<Value> = c
+                .pieces
+                .iter()
+                .filter_map(|p| {
+                    let g = &fr.curves[p.curve?].g;
+                    let mut piece = match (g.center(), g.radius2()) {
+                        (Some(c), Some(r2)) => {
+                            let [x, y] = frame.map(&c);
+                            json!({"circle": [x, y, crate::exact::to_f64_nearest(&r2).max(0.0).sqrt()], "ccw": g.a < 0})
+                        }
+                        _ => {
+                            let q = frame.map(&g.line_point());
+                            json!({"line": [q[0], q[1], g.by.to_f64(), -g.bx.to_f64()]})
+                        }
+                    };
+                    piece["from"] = json!(at(p.from));
+                    piece["to"] = json!(at(p.to));
+                    Some(piece)
+                })
+                .collect();
+            let kind = match c.kind {
+                CycleKind::Outer => "outer",
+                CycleKind::Hole => "hole",
+                _ => "unbounded",
+            };
+            json!({"kind": kind, "of_p": fr.cycle == Some(k), "pieces": pieces})
+        })
+        .collect();
+    json!(cycles)
+}
+
+/// The node view: kind, radius, constraints, and R, LR, RR, the thesis's
+/// LR with their cycles; a node on a domain's segments gets its free
+/// interval instead.
+pub fn node_view(t: &Triangulation, v: u32, frame: &Frame) -> Result<Value, ApiError> {
+    if let Some(s) = on_segment(t, v) {
+        let mut out = on_segment_json(v, &s);
+        out["on_segment"] = json!(true);
+        return Ok(out);
+    }
+    let fr = free_region(t, v, RegionKind::Free).ok_or_else(|| ApiError::bad("not a vertex"))?;
+    let mut out = free_region_json(t, &fr);
+    out["cycles"] = cycles_json(&fr, frame);
+    out["xy"] = json!(frame.map(&t.points().point(v)));
+    let mut regions = serde_json::Map::new();
+    for kind in [RegionKind::Lateral, RegionKind::Radial, RegionKind::ThesisLateral] {
+        if let Some(r) = free_region(t, v, kind) {
+            regions.insert(
+                kind.name().to_string(),
+                json!({
+                    "cycles": cycles_json(&r, frame),
+                    "components": r.components,
+                    "p_on_boundary": r.p_on_boundary,
+                    "area": if r.bounded || r.boundary.is_empty() { interval(r.area()) } else { Value::Null },
+                }),
+            );
+        }
+    }
+    out["regions"] = Value::Object(regions);
+    if let Some(nb) = neighbourhood(t, v) {
+        let discs = |tris: &[[u32; 3]]| -> Vec<[f64; 3]> {
+            tris.iter()
+                .filter_map(|tr| {
+                    let p = tr.map(|w| t.points().point(w));
+                    let (c, r2) = crate::geom::construct::circumcircle(&p[0], &p[1], &p[2])?;
+                    let [x, y] = frame.map(&c);
+                    Some([x, y, crate::exact::to_f64_nearest(&r2).sqrt()])
+                })
+                .collect()
+        };
+        out["radial_discs"] = json!(discs(&radial_triangles(t, &nb)));
+        out["lateral_discs"] = json!(discs(&lateral_triangles(&nb)));
+    }
+    if let Some(c) = compare_lateral(t, v) {
+        out["thesis"] = json!({
+            "reflex": c.reflex, "differs": c.differs, "excludes_p": c.excludes_p, "empty": c.empty,
+            "reflex_link_vertices": reflex_link_vertices(t, v),
+        });
+    }
+    out["area"] = if fr.bounded || fr.boundary.is_empty() {
+        interval(fr.area())
+    } else {
+        Value::Null
+    };
+    Ok(out)
+}
+
+/// The triangles of a triangulation as a set: canonical rotation, sorted.
+fn triangle_set(t: &Triangulation) -> Vec<[u32; 3]> {
+    let mut tris: Vec<[u32; 3]> = t
+        .shown_triangles()
+        .into_iter()
+        .map(crate::mesh::delaunay::rotate_min_first)
+        .collect();
+    tris.sort_unstable();
+    tris
+}
+
+/// Node v of the scene moved to q: whether the triangulation keeps its
+/// triangles (decided by triangulating the moved set exactly), which
+/// constraints of v's free region q breaks (g(q) ≤ 0, exactly), whether q
+/// is in P's component of R, and the moved mesh.
+pub fn drag(scene: &Scene, t: &Triangulation, v: u32, q: Point, frame: &Frame) -> Result<Value, ApiError> {
+    let mut moved = scene.clone();
+    moved.points[v as usize] = q.clone();
+    let after = moved.triangulate()?;
+    let same = after.duplicates() == t.duplicates() && triangle_set(&after) == triangle_set(t);
+    let mut out = json!({"same": same});
+    if on_segment(t, v).is_none() {
+        if let Some(fr) = free_region(t, v, RegionKind::Free) {
+            let broken: Vec<Value> = fr
+                .constraints
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| c.g.sign_at(&q) != Sign::Positive)
+                .map(|(k, c)| json!({"index": k, "type": c.ty.name(), "through": c.through}))
+                .collect();
+            out["broken"] = json!(broken);
+            out["in_region"] = json!(in_component(&fr, &q));
+        }
+    }
+    out["mesh"] = mesh_json(&after, moved.is_domain(), frame, &Wanted::default());
+    out["scene"] = moved.to_json();
+    Ok(out)
+}
