@@ -4,12 +4,12 @@
 use super::common::InputArgs;
 use super::CliError;
 use crate::io::output::OutputSet;
+use crate::io::region_json::on_segment_json;
 use crate::io::region_json::{free_region_json, interval};
 use crate::io::svg_region::stability_svg;
 use crate::mesh::Triangulation;
 use crate::stability::constraints::neighbourhood;
 use crate::stability::radius::stability_radius_of;
-use crate::io::region_json::on_segment_json;
 use crate::stability::slide::{on_segment, OnSegment};
 use crate::stability::{free_region, RegionKind};
 use clap::{Args as ClapArgs, ValueEnum};

@@ -29,7 +29,8 @@ fn initial(path: Option<&str>) -> Result<Value, CliError> {
         .map(|n| n.to_string_lossy().to_string())
         .unwrap_or_else(|| path.to_string());
     let files = json!({"files": [{"name": name, "text": text}]});
-    let mut v = handle("parse", &files).map_err(|e| CliError::new(format!("{path}: {}", e.message)))?;
+    let mut v =
+        handle("parse", &files).map_err(|e| CliError::new(format!("{path}: {}", e.message)))?;
     v["name"] = json!(name);
     Ok(v)
 }

@@ -24,7 +24,11 @@ pub fn voronoi_json(v: &Voronoi) -> Value {
             VoronoiEdge::Segment { from, to, sites } => {
                 json!({"sites": sites, "from": from, "to": to})
             }
-            VoronoiEdge::Ray { from, direction, sites } => json!({
+            VoronoiEdge::Ray {
+                from,
+                direction,
+                sites,
+            } => json!({
                 "sites": sites, "from": from,
                 "direction": [format_rational(&direction[0]), format_rational(&direction[1])],
             }),
@@ -40,7 +44,9 @@ pub fn edge_lines(v: &Voronoi, far: f64) -> Vec<[[f64; 2]; 2]> {
         .iter()
         .map(|e| match e {
             VoronoiEdge::Segment { from, to, .. } => [at(*from), at(*to)],
-            VoronoiEdge::Ray { from, direction, .. } => {
+            VoronoiEdge::Ray {
+                from, direction, ..
+            } => {
                 let a = at(*from);
                 let d = [direction[0].to_f64(), direction[1].to_f64()];
                 let n = d[0].hypot(d[1]).max(f64::MIN_POSITIVE);
@@ -74,5 +80,9 @@ pub fn voronoi_svg(t: &Triangulation, v: &Voronoi) -> String {
         let _ = writeln!(body, "<circle cx=\"{x:.2}\" cy=\"{y:.2}\" r=\"1.8\"/>");
     }
     body.push_str("</g>\n</g>\n");
-    document(&view, "sadr: Voronoi diagram (red) over the Delaunay triangulation", &body)
+    document(
+        &view,
+        "sadr: Voronoi diagram (red) over the Delaunay triangulation",
+        &body,
+    )
 }

@@ -21,9 +21,17 @@ use std::collections::{BTreeMap, HashMap};
 #[derive(Clone, Debug, PartialEq)]
 pub enum VoronoiEdge {
     /// The segment between two vertices (indices into `vertices`).
-    Segment { from: usize, to: usize, sites: [u32; 2] },
+    Segment {
+        from: usize,
+        to: usize,
+        sites: [u32; 2],
+    },
     /// The ray from a vertex in an exact direction (unnormalised).
-    Ray { from: usize, direction: [Rational; 2], sites: [u32; 2] },
+    Ray {
+        from: usize,
+        direction: [Rational; 2],
+        sites: [u32; 2],
+    },
 }
 
 #[derive(Clone, Debug, Default)]
@@ -71,16 +79,22 @@ impl Voronoi {
                             continue;
                         };
                         if to != from {
-                            edges.push(VoronoiEdge::Segment { from, to, sites: [a, b] });
+                            edges.push(VoronoiEdge::Segment {
+                                from,
+                                to,
+                                sites: [a, b],
+                            });
                         }
                     }
                     _ => {
                         let (pa, pb) = (pts.point(a), pts.point(b));
-                        let direction = [
-                            Rational::from(&pb.y - &pa.y),
-                            Rational::from(&pa.x - &pb.x),
-                        ];
-                        edges.push(VoronoiEdge::Ray { from, direction, sites: [a, b] });
+                        let direction =
+                            [Rational::from(&pb.y - &pa.y), Rational::from(&pa.x - &pb.x)];
+                        edges.push(VoronoiEdge::Ray {
+                            from,
+                            direction,
+                            sites: [a, b],
+                        });
                     }
                 }
             }
@@ -118,8 +132,16 @@ mod tests {
         assert_eq!(centres[8], [2.5, 2.5]);
         // Between the 9 cell centres: 12 grid-adjacent segments; no
         // zero-length edge; 12 hull edges, one ray each.
-        let segments = v.edges.iter().filter(|e| matches!(e, VoronoiEdge::Segment { .. })).count();
-        let rays = v.edges.iter().filter(|e| matches!(e, VoronoiEdge::Ray { .. })).count();
+        let segments = v
+            .edges
+            .iter()
+            .filter(|e| matches!(e, VoronoiEdge::Segment { .. }))
+            .count();
+        let rays = v
+            .edges
+            .iter()
+            .filter(|e| matches!(e, VoronoiEdge::Ray { .. }))
+            .count();
         assert_eq!((segments, rays), (12, 12));
     }
 
@@ -133,7 +155,9 @@ mod tests {
             .edges
             .iter()
             .map(|e| match e {
-                VoronoiEdge::Ray { direction, .. } => [direction[0].to_f64(), direction[1].to_f64()],
+                VoronoiEdge::Ray { direction, .. } => {
+                    [direction[0].to_f64(), direction[1].to_f64()]
+                }
                 _ => panic!("a triangle's diagram has rays only"),
             })
             .collect();

@@ -32,7 +32,9 @@ impl Wanted {
         let skinny = match l.get("skinny").and_then(Value::as_f64) {
             None => None,
             Some(d) => Some(AngleBound::new(d).ok_or_else(|| {
-                super::ApiError::bad(format!("the skinny-triangle angle must be in (0, 90) degrees, got {d}"))
+                super::ApiError::bad(format!(
+                    "the skinny-triangle angle must be in (0, 90) degrees, got {d}"
+                ))
             })?),
         };
         Ok(Wanted {
@@ -60,7 +62,11 @@ pub fn segments(t: &Triangulation, domain: bool) -> Vec<(u32, u32)> {
 pub fn encroached(t: &Triangulation, segs: &[(u32, u32)]) -> Vec<(u32, u32)> {
     segs.iter()
         .copied()
-        .filter(|&(a, b)| t.apexes(a, b).into_iter().any(|p| encroaches(t.points(), a, b, p)))
+        .filter(|&(a, b)| {
+            t.apexes(a, b)
+                .into_iter()
+                .any(|p| encroaches(t.points(), a, b, p))
+        })
         .collect()
 }
 
@@ -134,7 +140,9 @@ pub fn mesh_json(t: &Triangulation, domain: bool, frame: &Frame, want: &Wanted) 
                     let (a, b) = (at(*from), at(*to));
                     [a[0], a[1], b[0], b[1]]
                 }
-                crate::mesh::voronoi::VoronoiEdge::Ray { from, direction, .. } => {
+                crate::mesh::voronoi::VoronoiEdge::Ray {
+                    from, direction, ..
+                } => {
                     let a = at(*from);
                     let d = [direction[0].to_f64(), direction[1].to_f64()];
                     let l = d[0].hypot(d[1]).max(f64::MIN_POSITIVE);
@@ -172,8 +180,20 @@ pub fn mesh_json(t: &Triangulation, domain: bool, frame: &Frame, want: &Wanted) 
 
 fn bbox(xy: &[[f64; 2]]) -> [f64; 4] {
     xy.iter().fold(
-        [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY],
-        |b, p| [b[0].min(p[0]), b[1].min(p[1]), b[2].max(p[0]), b[3].max(p[1])],
+        [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ],
+        |b, p| {
+            [
+                b[0].min(p[0]),
+                b[1].min(p[1]),
+                b[2].max(p[0]),
+                b[3].max(p[1]),
+            ]
+        },
     )
 }
 

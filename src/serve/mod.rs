@@ -44,17 +44,29 @@ pub struct ApiError {
 
 impl ApiError {
     pub fn bad(message: impl Into<String>) -> ApiError {
-        ApiError { status: 400, message: message.into() }
+        ApiError {
+            status: 400,
+            message: message.into(),
+        }
     }
     pub fn not_found(message: impl Into<String>) -> ApiError {
-        ApiError { status: 404, message: message.into() }
+        ApiError {
+            status: 404,
+            message: message.into(),
+        }
     }
     pub fn too_large(message: impl Into<String>) -> ApiError {
-        ApiError { status: 413, message: message.into() }
+        ApiError {
+            status: 413,
+            message: message.into(),
+        }
     }
     /// Well-formed, but the kernel cannot do it (an impossible refinement).
     pub fn refused(message: impl Into<String>) -> ApiError {
-        ApiError { status: 422, message: message.into() }
+        ApiError {
+            status: 422,
+            message: message.into(),
+        }
     }
 }
 
@@ -115,7 +127,11 @@ pub fn start(port: u16, initial: Value) -> Result<Running, String> {
             })
         })
         .collect();
-    Ok(Running { addr, stop, workers })
+    Ok(Running {
+        addr,
+        stop,
+        workers,
+    })
 }
 
 fn header(name: &str, value: &str) -> Header {
@@ -194,9 +210,13 @@ fn answer(mut rq: Request, addr: SocketAddr, initial: &Value) {
     }
     let json_ty = "application/json; charset=utf-8";
     match (rq.method().clone(), url.as_str()) {
-        (Method::Get, "/") | (Method::Get, "/index.html") => {
-            respond(rq, 200, "text/html; charset=utf-8", PAGE.to_string(), started)
-        }
+        (Method::Get, "/") | (Method::Get, "/index.html") => respond(
+            rq,
+            200,
+            "text/html; charset=utf-8",
+            PAGE.to_string(),
+            started,
+        ),
         (Method::Get, "/app.js") => respond(
             rq,
             200,
@@ -204,9 +224,13 @@ fn answer(mut rq: Request, addr: SocketAddr, initial: &Value) {
             SCRIPT.to_string(),
             started,
         ),
-        (Method::Get, "/app.css") => {
-            respond(rq, 200, "text/css; charset=utf-8", STYLE.to_string(), started)
-        }
+        (Method::Get, "/app.css") => respond(
+            rq,
+            200,
+            "text/css; charset=utf-8",
+            STYLE.to_string(),
+            started,
+        ),
         (Method::Get, "/api/initial") => respond(rq, 200, json_ty, initial.to_string(), started),
         (Method::Post, path) if path.starts_with("/api/") => {
             let name = path.trim_start_matches("/api/").to_string();

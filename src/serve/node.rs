@@ -28,12 +28,21 @@ pub fn vertex_arg(t: &Triangulation, body: &Value) -> Result<u32, ApiError> {
         .ok_or_else(|| ApiError::bad("the request has no \"node\" (a point index)"))?;
     let n = t.num_points() as u64;
     if node >= n {
-        return Err(ApiError::bad(format!("node {node} does not exist: the scene has {n} points")));
+        return Err(ApiError::bad(format!(
+            "node {node} does not exist: the scene has {n} points"
+        )));
     }
     let v = node as u32;
     if !t.is_vertex(v) {
-        let kept = t.duplicates().iter().find(|d| d.1 == v).map(|d| d.0).unwrap_or(v);
-        return Err(ApiError::bad(format!("node {node} is a duplicate of point {kept}")));
+        let kept = t
+            .duplicates()
+            .iter()
+            .find(|d| d.1 == v)
+            .map(|d| d.0)
+            .unwrap_or(v);
+        return Err(ApiError::bad(format!(
+            "node {node} is a duplicate of point {kept}"
+        )));
     }
     Ok(v)
 }
@@ -94,7 +103,11 @@ pub fn node_view(t: &Triangulation, v: u32, frame: &Frame) -> Result<Value, ApiE
     out["cycles"] = cycles_json(&fr, frame);
     out["xy"] = json!(frame.map(&t.points().point(v)));
     let mut regions = serde_json::Map::new();
-    for kind in [RegionKind::Lateral, RegionKind::Radial, RegionKind::ThesisLateral] {
+    for kind in [
+        RegionKind::Lateral,
+        RegionKind::Radial,
+        RegionKind::ThesisLateral,
+    ] {
         if let Some(r) = free_region(t, v, kind) {
             regions.insert(
                 kind.name().to_string(),
@@ -151,7 +164,13 @@ fn triangle_set(t: &Triangulation) -> Vec<[u32; 3]> {
 /// triangles (decided by triangulating the moved set exactly), which
 /// constraints of v's free region q breaks (g(q) ≤ 0, exactly), whether q
 /// is in P's component of R, and the moved mesh.
-pub fn drag(scene: &Scene, t: &Triangulation, v: u32, q: Point, frame: &Frame) -> Result<Value, ApiError> {
+pub fn drag(
+    scene: &Scene,
+    t: &Triangulation,
+    v: u32,
+    q: Point,
+    frame: &Frame,
+) -> Result<Value, ApiError> {
     let mut moved = scene.clone();
     moved.points[v as usize] = q.clone();
     let after = moved.triangulate()?;

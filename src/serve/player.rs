@@ -33,27 +33,52 @@ struct Request {
 }
 
 fn request(body: &Value) -> Result<Request, ApiError> {
-    let algorithm = body.get("algorithm").and_then(Value::as_str).unwrap_or("ruppert").to_string();
-    let min_angle = body.get("min_angle").and_then(Value::as_f64).unwrap_or(20.0);
-    let bound = AngleBound::new(min_angle)
-        .ok_or_else(|| ApiError::bad(format!("the minimum angle must be in (0, 90) degrees, got {min_angle}")))?;
+    let algorithm = body
+        .get("algorithm")
+        .and_then(Value::as_str)
+        .unwrap_or("ruppert")
+        .to_string();
+    let min_angle = body
+        .get("min_angle")
+        .and_then(Value::as_f64)
+        .unwrap_or(20.0);
+    let bound = AngleBound::new(min_angle).ok_or_else(|| {
+        ApiError::bad(format!(
+            "the minimum angle must be in (0, 90) degrees, got {min_angle}"
+        ))
+    })?;
     let max_area = match body.get("max_area") {
         None | Some(Value::Null) => None,
         Some(v) => match v.as_f64() {
             Some(m) if m > 0.0 && m.is_finite() => Some(m),
-            _ => return Err(ApiError::bad(format!("the maximum area must be a positive number, got {v}"))),
+            _ => {
+                return Err(ApiError::bad(format!(
+                    "the maximum area must be a positive number, got {v}"
+                )))
+            }
         },
     };
-    if min_angle > crate::cli::refine_limits::MAX_MIN_ANGLE && !matches!(algorithm.as_str(), "cg" | "cc" | "quad") {
+    if min_angle > crate::cli::refine_limits::MAX_MIN_ANGLE
+        && !matches!(algorithm.as_str(), "cg" | "cc" | "quad")
+    {
         return Err(ApiError::refused(format!(
             "a minimum angle of {min_angle}° is above {}°: Ruppert's refinement does not end there in practice",
             crate::cli::refine_limits::MAX_MIN_ANGLE
         )));
     }
-    Ok(Request { algorithm, bound, max_area })
+    Ok(Request {
+        algorithm,
+        bound,
+        max_area,
+    })
 }
 
-fn options(scene: &Scene, r: &Request, budget: usize, chew: bool) -> Result<RuppertOptions, ApiError> {
+fn options(
+    scene: &Scene,
+    r: &Request,
+    budget: usize,
+    chew: bool,
+) -> Result<RuppertOptions, ApiError> {
     if let Some(m) = r.max_area {
         let pslg = crate::io::triangle::Pslg {
             points: scene.points.clone(),
@@ -81,14 +106,24 @@ fn options(scene: &Scene, r: &Request, budget: usize, chew: bool) -> Result<Rupp
 }
 
 fn run_ruppert(scene: &Scene, opts: RuppertOptions) -> Result<RuppertResult, ApiError> {
-    ruppert(scene.points.clone(), &scene.segments, &scene.holes, opts, |_, _| {})
-        .map_err(ApiError::bad)
+    ruppert(
+        scene.points.clone(),
+        &scene.segments,
+        &scene.holes,
+        opts,
+        |_, _| {},
+    )
+    .map_err(ApiError::bad)
 }
 
 /// The scene of a refined mesh (its segments: the subsegments).
 fn scene_of(r: &RuppertResult, holes: &[Point]) -> Scene {
     let (mesh, segs) = r.mesh.compacted(r.input_points, &r.segments);
-    Scene { points: mesh.points, segments: segs, holes: holes.to_vec() }
+    Scene {
+        points: mesh.points,
+        segments: segs,
+        holes: holes.to_vec(),
+    }
 }
 
 fn quality_json(points: &[Point], triangles: &[[u32; 3]], bound: &AngleBound) -> Value {
@@ -114,10 +149,16 @@ fn reason(before: &RuppertResult, p: &Point, bound: &AngleBound) -> Value {
     let bad = skinny(t, &tris, bound);
     for (k, tr) in tris.iter().enumerate() {
         let c = tr.map(|v| pts.point(v));
-        let Some((centre, _)) = circumcircle(&c[0], &c[1], &c[2]) else { continue };
+        let Some((centre, _)) = circumcircle(&c[0], &c[1], &c[2]) else {
+            continue;
+        };
         // Steiner points are rounded to the nearest doubles.
         if steiner(centre, Steiner::Rounded) == *p {
-            let why = if bad.contains(&k) { "split a skinny triangle" } else { "split a triangle larger than the area bound" };
+            let why = if bad.contains(&k) {
+                "split a skinny triangle"
+            } else {
+                "split a triangle larger than the area bound"
+            };
             return json!({"why": why, "triangle": tr});
         }
     }
@@ -160,7 +201,9 @@ pub fn refine(scene: &Scene, body: &Value) -> Result<Value, ApiError> {
     let chew = r.algorithm == "chew";
     if let Some(k) = body.get("step").and_then(Value::as_u64) {
         if !matches!(r.algorithm.as_str(), "ruppert" | "chew" | "stable") {
-            return Err(ApiError::bad("step by step is for ruppert, chew and stable"));
+            return Err(ApiError::bad(
+                "step by step is for ruppert, chew and stable",
+            ));
         }
         return step(scene, &r, k as usize, chew);
     }
@@ -186,7 +229,9 @@ pub fn refine(scene: &Scene, body: &Value) -> Result<Value, ApiError> {
         }
         "cg" | "cc" | "quad" => {
             if scene.is_domain() {
-                return Err(ApiError::bad("cg, cc and quad refine a point set's triangulation, not a domain"));
+                return Err(ApiError::bad(
+                    "cg, cc and quad refine a point set's triangulation, not a domain",
+                ));
             }
             let rounds = body.get("iterations").and_then(Value::as_u64).unwrap_or(1) as usize;
             if rounds > MAX_ROUNDS {
@@ -201,25 +246,64 @@ pub fn refine(scene: &Scene, body: &Value) -> Result<Value, ApiError> {
                     scene.points.len()
                 )));
             }
-            let variant = match body.get("cc_variant").and_then(Value::as_str).unwrap_or("interior") {
+            let variant = match body
+                .get("cc_variant")
+                .and_then(Value::as_str)
+                .unwrap_or("interior")
+            {
                 "all" => CcVariant::All,
                 "interior" => CcVariant::Interior,
                 "skinny" => CcVariant::Skinny,
-                v => return Err(ApiError::bad(format!("cc_variant must be all, interior or skinny, got {v}"))),
+                v => {
+                    return Err(ApiError::bad(format!(
+                        "cc_variant must be all, interior or skinny, got {v}"
+                    )))
+                }
             };
             let (mesh, rows) = match r.algorithm.as_str() {
-                "quad" => refine_quad(scene.points.clone(), rounds, &r.bound, Steiner::Rounded, |_| {}),
-                "cc" => refine_insert(scene.points.clone(), rounds, &r.bound, Some(variant), Steiner::Rounded, |_| {}),
-                _ => refine_insert(scene.points.clone(), rounds, &r.bound, None, Steiner::Rounded, |_| {}),
+                "quad" => refine_quad(
+                    scene.points.clone(),
+                    rounds,
+                    &r.bound,
+                    Steiner::Rounded,
+                    |_| {},
+                ),
+                "cc" => refine_insert(
+                    scene.points.clone(),
+                    rounds,
+                    &r.bound,
+                    Some(variant),
+                    Steiner::Rounded,
+                    |_| {},
+                ),
+                _ => refine_insert(
+                    scene.points.clone(),
+                    rounds,
+                    &r.bound,
+                    None,
+                    Steiner::Rounded,
+                    |_| {},
+                ),
             }
             .map_err(ApiError::bad)?;
             let table: Vec<Value> = rows
                 .iter()
                 .map(|r| json!({"iteration": r.iteration, "points": r.points, "triangles": r.triangles, "skinny": r.skinny}))
                 .collect();
-            (Scene { points: mesh.points, segments: Vec::new(), holes: Vec::new() }, json!({"iterations": table}))
+            (
+                Scene {
+                    points: mesh.points,
+                    segments: Vec::new(),
+                    holes: Vec::new(),
+                },
+                json!({"iterations": table}),
+            )
         }
-        a => return Err(ApiError::bad(format!("unknown algorithm {a}: ruppert, chew, stable, cg, cc or quad"))),
+        a => {
+            return Err(ApiError::bad(format!(
+                "unknown algorithm {a}: ruppert, chew, stable, cg, cc or quad"
+            )))
+        }
     };
     let t = new_scene.triangulate()?;
     let tris = t.shown_triangles();

@@ -65,11 +65,16 @@ impl Scene {
                 .as_array()
                 .ok_or_else(|| ApiError::bad("\"segments\" must be an array of [a, b]"))?;
             for (k, seg) in a.iter().enumerate() {
-                let ends: Option<Vec<u32>> = seg.as_array().filter(|e| e.len() == 2).and_then(|e| {
-                    e.iter()
-                        .map(|x| x.as_u64().filter(|&i| (i as usize) < points.len()).map(|i| i as u32))
-                        .collect()
-                });
+                let ends: Option<Vec<u32>> =
+                    seg.as_array().filter(|e| e.len() == 2).and_then(|e| {
+                        e.iter()
+                            .map(|x| {
+                                x.as_u64()
+                                    .filter(|&i| (i as usize) < points.len())
+                                    .map(|i| i as u32)
+                            })
+                            .collect()
+                    });
                 let ends = ends.ok_or_else(|| {
                     ApiError::bad(format!(
                         "segments[{k}] must be two point indices below {}, got {seg}",
@@ -79,13 +84,22 @@ impl Scene {
                 segments.push((ends[0], ends[1]));
             }
         }
-        Ok(Scene { points, segments, holes })
+        Ok(Scene {
+            points,
+            segments,
+            holes,
+        })
     }
 
     /// The scene as the page keeps it: exact coordinates as decimal or
     /// "p/q" strings.
     pub fn to_json(&self) -> Value {
-        let p = |p: &Point| json!([format_decimal_or_fraction(&p.x), format_decimal_or_fraction(&p.y)]);
+        let p = |p: &Point| {
+            json!([
+                format_decimal_or_fraction(&p.x),
+                format_decimal_or_fraction(&p.y)
+            ])
+        };
         json!({
             "points": self.points.iter().map(p).collect::<Vec<_>>(),
             "segments": self.segments.iter().map(|&(a, b)| [a, b]).collect::<Vec<_>>(),
@@ -100,7 +114,8 @@ impl Scene {
     /// The Delaunay triangulation of the points, or the constrained one of
     /// the domain when there are segments.
     pub fn triangulate(&self) -> Result<Triangulation, ApiError> {
-        let set = PointSet::from_points(self.points.clone()).map_err(|e| ApiError::bad(e.to_string()))?;
+        let set =
+            PointSet::from_points(self.points.clone()).map_err(|e| ApiError::bad(e.to_string()))?;
         if self.is_domain() {
             Triangulation::of_domain(set, &self.segments, &self.holes).map_err(ApiError::bad)
         } else {
@@ -146,7 +161,10 @@ impl Frame {
     pub fn origin_json(&self) -> Value {
         match &self.origin {
             None => Value::Null,
-            Some(o) => json!([format_decimal_or_fraction(&o.x), format_decimal_or_fraction(&o.y)]),
+            Some(o) => json!([
+                format_decimal_or_fraction(&o.x),
+                format_decimal_or_fraction(&o.y)
+            ]),
         }
     }
 
@@ -176,7 +194,9 @@ impl Frame {
         let pts = t.points();
         match &self.origin {
             None => pts.approx_all().to_vec(),
-            Some(_) => (0..pts.len() as u32).map(|i| self.map(&pts.point(i))).collect(),
+            Some(_) => (0..pts.len() as u32)
+                .map(|i| self.map(&pts.point(i)))
+                .collect(),
         }
     }
 }

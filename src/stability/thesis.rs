@@ -86,5 +86,3 @@ pub fn reflex_link_vertices(t: &Triangulation, v: u32) -> Vec<u32> {
         .map(|j| nb.link[j])
         .collect()
 }
-
-

@@ -326,7 +326,7 @@ function showNode(broken) {
   const b = new Set((broken || []).map(c => c.index));
   const rows = nv.constraints.map((c, k) => `<tr class="${b.has(k) ? 'broken' : ''}"><td>${k}</td><td>${c.type}</td><td>${c.through.join(', ')}</td><td>${c.shape}</td><td>${c.in_region ? '✓' : ''}</td></tr>`).join('');
   const th = nv.thesis;
-  const thesis = th ? (th.differs ? `<div>thesis LR <b>differs</b> from the true LR${th.reflex ? ' (reflex link vertex ' + th.reflex_link_vertices.join(', ') + ', circled)' : ''}${th.excludes_p ? '; it excludes P' : ''} — dashed</div>` : '<div>thesis LR = true LR</div>') : '';
+  const thesis = th ? (th.differs ? `<div>thesis LR <b>differs</b> from the true LR${th.reflex ? ' (reflex link vertex ' + th.reflex_link_vertices.join(', ') + ', circled)' : ''}${th.empty ? '; it is <b>empty</b>' : (th.excludes_p ? '; it excludes P' : '')}${th.empty ? '' : ' — dashed'}</div>` : '<div>thesis LR = true LR</div>') : '';
   box.innerHTML = `<div>node <b id="node-id">${nv.node}</b> (${nv.kind}), ${nv.components} component(s)${nv.bounded ? '' : ', unbounded'}${nv.p_on_boundary ? ', <b>P on the boundary</b>' : ''}</div>
 <div>stability radius <span id="node-rho">${r}</span></div>
 <div>area ${nv.area ? '[' + fmt(nv.area[0]) + ', ' + fmt(nv.area[1]) + ']' : '∞'}; <span id="node-vertices">${nv.vertices.length}</span> region vertices</div>${thesis}
@@ -379,7 +379,7 @@ async function playerStep(k) {
   S.scene = r.scene; S.selected = null; S.nodeView = null;
   await refresh();
   histogram(r.quality.min_angle_histogram);
-  const why = r.next ? `next: ${r.next.why}` : (alg === 'stable' ? 'Ruppert done: 'to end' smooths and relocates' : 'done');
+  const why = r.next ? `next: ${r.next.why}` : (alg === 'stable' ? 'Ruppert done: "to end" smooths and relocates' : 'done');
   $('player-status').innerHTML = `<span id="player-k">${r.step}</span> Steiner points; ${why}`;
   return r;
 }

@@ -1,0 +1,862 @@
+//! The explorer in a real browser: headless Chromium driven through
+//! chromedriver (WebDriver, `fantoccini`), clicking and dragging like a
+//! user, and every count and number on the page compared with the kernel's
+//! own answer (the library, or the `sadr` command).
+//!
+//! Needs Debian's `chromium` and `chromium-driver`. Without them the tests
+//! skip with a message, unless `SADR_REQUIRE_BROWSER=1` (set by `.ci/run`)
+//! makes their absence a failure. Screenshots of the main views are
+//! written to `target/explorer-screenshots/` (or `$SADR_SCREENSHOTS`).
+//!
+//! `cargo test --release --test explorer -- --ignored --nocapture bench`
+//! measures the drag feedback and the first paint (`docs/explorer.md`).
+
+use fantoccini::actions::{InputSource, MouseActions, PointerAction, MOUSE_BUTTON_LEFT};
+use fantoccini::{Client, ClientBuilder, Locator};
+use serde_json::{json, Value};
+use std::path::PathBuf;
+use std::process::{Child, Command, Stdio};
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
+
+const CHROMIUM: &str = "/usr/bin/chromium";
+const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
+
+/// One browser at a time: the machine has two cores.
+static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
+
+fn driver_path() -> String {
+    std::env::var("CHROMEDRIVER").unwrap_or_else(|_| CHROMEDRIVER.to_string())
+}
+
+/// Whether the browser tests can run here; panics when they must.
+fn available() -> bool {
+    let there =
+        std::path::Path::new(CHROMIUM).exists() && std::path::Path::new(&driver_path()).exists();
+    if !there {
+        if std::env::var("SADR_REQUIRE_BROWSER").is_ok_and(|v| v == "1") {
+            panic!("SADR_REQUIRE_BROWSER=1 but {CHROMIUM} or {} is missing (apt-get install chromium chromium-driver)", driver_path());
+        }
+        eprintln!(
+            "skipped: no {CHROMIUM} and {} (apt-get install chromium chromium-driver)",
+            driver_path()
+        );
+    }
+    there
+}
+
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
+/// chromedriver on a loopback port, killed on drop.
+struct Driver(Child);
+
+impl Drop for Driver {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+struct Page {
+    c: Client,
+    url: String,
+    _server: sadr::serve::Running,
+    _driver: Driver,
+    _profile: PathBuf,
+}
+
+async fn open() -> Page {
+    let server = sadr::serve::start(0, json!({"scene": null})).expect("server");
+    let url = server.url();
+    let port = free_port();
+    let child = Command::new(driver_path())
+        .arg(format!("--port={port}"))
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("chromedriver starts");
+    let driver = Driver(child);
+    let profile = std::env::temp_dir().join(format!("sadr-chromium-{}-{port}", std::process::id()));
+    let caps: serde_json::Map<String, Value> = serde_json::from_value(json!({
+        "goog:chromeOptions": {
+            "binary": CHROMIUM,
+            "args": ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                     "--disable-quic", "--no-first-run", "--disable-background-networking",
+                     "--disable-component-update", "--disable-sync", "--window-size=1400,900",
+                     format!("--user-data-dir={}", profile.display())],
+        }
+    }))
+    .unwrap();
+    let started = Instant::now();
+    let c = loop {
+        let mut b = ClientBuilder::new(hyper_util::client::legacy::connect::HttpConnector::new());
+        b.capabilities(caps.clone());
+        match b.connect(&format!("http://127.0.0.1:{port}")).await {
+            Ok(c) => break c,
+            Err(e) if started.elapsed() < Duration::from_secs(30) => {
+                let _ = e;
+                tokio::time::sleep(Duration::from_millis(200)).await;
+            }
+            Err(e) => panic!("chromedriver does not answer: {e}"),
+        }
+    };
+    c.set_window_size(1400, 900).await.unwrap();
+    let page = Page {
+        c,
+        url,
+        _server: server,
+        _driver: driver,
+        _profile: profile,
+    };
+    page.goto("").await;
+    page
+}
+
+impl Page {
+    async fn goto(&self, hash: &str) {
+        self.c.goto(&format!("{}{hash}", self.url)).await.unwrap();
+        self.c
+            .execute_async("const done = arguments[arguments.length - 1]; window.sadrReady.then(() => done(true));", vec![])
+            .await
+            .unwrap();
+        self.idle().await;
+    }
+
+    /// Waits until no request is in flight (twice in a row, a frame apart).
+    async fn idle(&self) {
+        let started = Instant::now();
+        let mut quiet = 0;
+        while quiet < 2 {
+            tokio::time::sleep(Duration::from_millis(40)).await;
+            let idle = self
+                .js("return window.sadrIdle ? window.sadrIdle() : false")
+                .await;
+            quiet = if idle == json!(true) { quiet + 1 } else { 0 };
+            assert!(
+                started.elapsed() < Duration::from_secs(120),
+                "the page never became idle"
+            );
+        }
+    }
+
+    async fn js(&self, script: &str) -> Value {
+        self.c
+            .execute(script, vec![])
+            .await
+            .unwrap_or_else(|e| panic!("{script}: {e}"))
+    }
+
+    async fn count(&self, css: &str) -> usize {
+        self.c.find_all(Locator::Css(css)).await.unwrap().len()
+    }
+
+    async fn click(&self, css: &str) {
+        self.c
+            .find(Locator::Css(css))
+            .await
+            .unwrap_or_else(|e| panic!("{css}: {e}"))
+            .click()
+            .await
+            .unwrap();
+        self.idle().await;
+    }
+
+    async fn text(&self, css: &str) -> String {
+        self.c
+            .find(Locator::Css(css))
+            .await
+            .unwrap_or_else(|e| panic!("{css}: {e}"))
+            .text()
+            .await
+            .unwrap()
+    }
+
+    async fn set_value(&self, css: &str, value: &str) {
+        let e = self.c.find(Locator::Css(css)).await.unwrap();
+        e.clear().await.unwrap();
+        e.send_keys(value).await.unwrap();
+    }
+
+    async fn scene(&self) -> Value {
+        self.js("return window.sadr.scene").await
+    }
+
+    /// The viewport position of a world point (relative to the view's origin).
+    async fn screen_of(&self, xy: [f64; 2]) -> (f64, f64) {
+        let v = self
+            .c
+            .execute(
+                "const r = document.getElementById('stage').getBoundingClientRect(); const p = toScreen(arguments[0]); return [r.left + p[0], r.top + p[1]];",
+                vec![json!(xy)],
+            )
+            .await
+            .unwrap();
+        (v[0].as_f64().unwrap(), v[1].as_f64().unwrap())
+    }
+
+    async fn node_screen(&self, v: usize) -> (f64, f64) {
+        let xy = self.js(&format!("return window.sadr.mesh.xy[{v}]")).await;
+        self.screen_of([xy[0].as_f64().unwrap(), xy[1].as_f64().unwrap()])
+            .await
+    }
+
+    async fn mouse(&self, steps: Vec<PointerAction>) {
+        let mut m = MouseActions::new("mouse".into());
+        for s in steps {
+            m = m.then(s);
+        }
+        self.c.perform_actions(m).await.unwrap();
+    }
+
+    async fn click_at(&self, (x, y): (f64, f64)) {
+        self.mouse(vec![
+            PointerAction::MoveTo {
+                duration: None,
+                x: x.round(),
+                y: y.round(),
+            },
+            PointerAction::Down {
+                button: MOUSE_BUTTON_LEFT,
+            },
+            PointerAction::Up {
+                button: MOUSE_BUTTON_LEFT,
+            },
+        ])
+        .await;
+        self.idle().await;
+    }
+
+    async fn screenshot(&self, name: &str) {
+        let dir = std::env::var("SADR_SCREENSHOTS")
+            .map(PathBuf::from)
+            .unwrap_or_else(|_| {
+                PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/explorer-screenshots")
+            });
+        std::fs::create_dir_all(&dir).unwrap();
+        let png = self.c.screenshot().await.unwrap();
+        std::fs::write(dir.join(format!("{name}.png")), png).unwrap();
+    }
+
+    async fn preset(&self, name: &str) {
+        self.c
+            .find(Locator::Css("#preset"))
+            .await
+            .unwrap()
+            .select_by_value(name)
+            .await
+            .unwrap();
+        self.idle().await;
+    }
+}
+
+/// Runs one browser test (skipped without a browser).
+fn with_page<F, Fut>(f: F)
+where
+    F: FnOnce(Page) -> Fut,
+    Fut: std::future::Future<Output = ()>,
+{
+    if !available() {
+        return;
+    }
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let rt = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    rt.block_on(async {
+        let page = open().await;
+        f(page).await;
+    });
+}
+
+/// The scene's points as the kernel reads them.
+fn points_of(scene: &Value) -> Vec<sadr::geom::Point> {
+    scene["points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| {
+            let c = |k: usize| sadr::exact::parse_rational(p[k].as_str().unwrap()).unwrap();
+            sadr::geom::Point::new(c(0), c(1))
+        })
+        .collect()
+}
+
+fn triangulation(scene: &Value) -> sadr::mesh::Triangulation {
+    sadr::mesh::Triangulation::new(sadr::geom::PointSet::from_points(points_of(scene)).unwrap())
+        .unwrap()
+}
+
+fn temp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("sadr-explorer-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn sadr_json(args: &[&str]) -> Value {
+    let out = Command::new(env!("CARGO_BIN_EXE_sadr"))
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "sadr {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn write_scene(scene: &Value, name: &str) -> String {
+    let path = temp(name);
+    std::fs::write(&path, json!({"points": scene["points"]}).to_string()).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+#[test]
+fn clicks_add_points_and_the_triangulation_is_the_kernels() {
+    with_page(|p| async move {
+        for (x, y) in [
+            (300.0, 300.0),
+            (700.0, 320.0),
+            (500.0, 650.0),
+            (520.0, 420.0),
+            (350.0, 600.0),
+        ] {
+            p.click_at((x, y)).await;
+        }
+        let scene = p.scene().await;
+        assert_eq!(scene["points"].as_array().unwrap().len(), 5);
+        let t = triangulation(&scene);
+        assert_eq!(p.count("#triangles .tri").await, t.triangles().count());
+        assert_eq!(p.count("#nodes circle").await, 5);
+        // Undo removes the last point, redo brings it back.
+        p.click("#undo").await;
+        assert_eq!(p.scene().await["points"].as_array().unwrap().len(), 4);
+        p.click("#redo").await;
+        assert_eq!(p.scene().await["points"], scene["points"]);
+        // The whole state is in the URL: a fresh page on it shows the same.
+        let url: String = p
+            .js("return location.href")
+            .await
+            .as_str()
+            .unwrap()
+            .to_string();
+        let hash = &url[url.find('#').unwrap()..];
+        p.goto(hash).await;
+        assert_eq!(p.scene().await["points"], scene["points"]);
+        assert_eq!(p.count("#triangles .tri").await, t.triangles().count());
+    });
+}
+
+#[test]
+fn every_check_box_draws_what_the_kernel_counts() {
+    with_page(|p| async move {
+        p.click("[data-preset=ten]").await;
+        let scene = p.scene().await;
+        let t = triangulation(&scene);
+        let tris = t.triangles().count();
+        assert_eq!(p.count("#triangles .tri").await, tris);
+        p.click("#layer-circumcircles").await;
+        assert_eq!(p.count("#circumcircles circle").await, tris);
+        p.click("#layer-encroached").await;
+        let segs = sadr::serve::layers::segments(&t, false);
+        let enc = sadr::serve::layers::encroached(&t, &segs).len();
+        assert_eq!(p.count("#encroached line").await, enc);
+        p.click("#layer-skinny").await;
+        let bound = sadr::refine::AngleBound::new(20.0).unwrap();
+        let skinny = t
+            .triangles()
+            .filter(|tr| {
+                let q = tr.map(|v| t.points().point(v));
+                bound.skinny([&q[0], &q[1], &q[2]])
+            })
+            .count();
+        assert!(skinny > 0);
+        assert_eq!(p.count("#triangles .tri.skinny").await, skinny);
+        p.click("#layer-voronoi").await;
+        let vor = sadr::mesh::voronoi::Voronoi::of(&t);
+        assert_eq!(p.count("#voronoi line").await, vor.edges.len());
+        p.click("#layer-quad").await;
+        assert_eq!(p.count("#quads path").await, 3 * tris);
+        p.click("#layer-grid").await;
+        assert!(p.count("#grid line").await > 4);
+        p.screenshot("layers").await;
+        // Delaunay triangulate off: no triangles drawn.
+        p.click("#layer-triangles").await;
+        assert_eq!(p.count("#triangles .tri").await, 0);
+        p.click("#layer-triangles").await;
+        // Refine quadrangulation: one round of the thesis's refinement; untick undoes it.
+        p.click("#refine-quad").await;
+        let (mesh, _) = sadr::refine::iterative::refine_quad(
+            points_of(&scene),
+            1,
+            &bound,
+            sadr::refine::iterative::Steiner::Rounded,
+            |_| {},
+        )
+        .unwrap();
+        assert_eq!(
+            p.scene().await["points"].as_array().unwrap().len(),
+            mesh.points.len()
+        );
+        p.click("#refine-quad").await;
+        assert_eq!(p.scene().await["points"], scene["points"]);
+        // The mode boxes: split triangle at CG adds the centroid of the clicked triangle.
+        p.click("#mode-split_triangle_cg").await;
+        assert_eq!(p.js("return window.sadr.mode").await, "split_triangle_cg");
+        let tr = t.triangles().next().unwrap();
+        let c: Vec<[f64; 2]> = tr.iter().map(|&v| t.points().approx(v)).collect();
+        let g = [
+            (c[0][0] + c[1][0] + c[2][0]) / 3.0,
+            (c[0][1] + c[1][1] + c[2][1]) / 3.0,
+        ];
+        p.click_at(p.screen_of(g).await).await;
+        let after = p.scene().await;
+        let pts = points_of(&after);
+        let q = tr.map(|v| t.points().point(v));
+        assert_eq!(
+            pts.last().unwrap(),
+            &sadr::refine::iterative::centroid([&q[0], &q[1], &q[2]])
+        );
+        for mode in [
+            "split_segment",
+            "split_triangle",
+            "refine_triangle",
+            "edit",
+            "draw",
+        ] {
+            p.click(&format!("#mode-{mode}")).await;
+            assert_eq!(p.js("return window.sadr.mode").await, mode);
+            assert_eq!(p.count(".mode:checked").await, 1);
+        }
+    });
+}
+
+#[test]
+fn a_selected_node_shows_the_region_and_radius_of_free_region() {
+    with_page(|p| async move {
+        p.preset("reflex-link").await;
+        let v = p
+            .js("return window.sadr.selected")
+            .await
+            .as_u64()
+            .expect("the preset selects a node") as usize;
+        let scene = p.scene().await;
+        let file = write_scene(&scene, "reflex.json");
+        let cli = sadr_json(&["free-region", &file, "--node", &v.to_string(), "--json"]);
+        let shown: usize = p.text("#node-vertices").await.parse().unwrap();
+        assert_eq!(shown, cli["vertices"].as_array().unwrap().len());
+        let rho = p.js("return window.sadr.nodeView.stability_radius").await;
+        assert_eq!(rho, cli["stability_radius"]);
+        assert!(p.text("#node-rho").await.starts_with('['));
+        assert_eq!(
+            p.count("#constraints tr").await,
+            1 + cli["constraints"].as_array().unwrap().len()
+        );
+        // The reflex link vertex is circled and the thesis's LR drawn beside the true one.
+        let reflex =
+            sadr::stability::thesis::reflex_link_vertices(&triangulation(&scene), v as u32);
+        assert!(!reflex.is_empty());
+        assert_eq!(p.count("#node-view .reflex").await, reflex.len());
+        let thesis = p.js("return window.sadr.nodeView.thesis").await;
+        assert_eq!(thesis["differs"], true);
+        let cycles = p
+            .js("return window.sadr.nodeView.regions['thesis-lateral'].cycles.length")
+            .await
+            .as_u64()
+            .unwrap();
+        assert_eq!(p.count("#thesis-lr").await, usize::from(cycles > 0));
+        assert!(p.text("#node-info").await.contains("differs"));
+        assert_eq!(p.count("#region-p").await, 1);
+        assert_eq!(p.count("#rho").await, 1);
+        p.click("#layer-radial").await;
+        p.click("#layer-lateral").await;
+        assert_eq!(p.count("#rr").await, 1);
+        assert_eq!(p.count("#lr").await, 1);
+        p.screenshot("node").await;
+    });
+}
+
+#[test]
+fn dragging_inside_the_region_keeps_the_triangles_and_leaving_it_names_the_constraint() {
+    with_page(|p| async move {
+        p.click("[data-preset=five]").await; // selects node 4
+        p.click("#mode-edit").await;
+        let rho = p
+            .js("return window.sadr.nodeView.stability_radius[0] * window.sadr.view.scale")
+            .await
+            .as_f64()
+            .unwrap();
+        assert!(rho > 6.0, "the node's radius is {rho} px");
+        let before = p
+            .js("return JSON.stringify(window.sadr.mesh.triangles)")
+            .await;
+        let (x, y) = p.node_screen(4).await;
+        let inside = (0.4 * rho).round();
+        p.mouse(vec![
+            PointerAction::MoveTo {
+                duration: None,
+                x: x.round(),
+                y: y.round(),
+            },
+            PointerAction::Down {
+                button: MOUSE_BUTTON_LEFT,
+            },
+            PointerAction::MoveBy {
+                duration: None,
+                x: inside,
+                y: 0.0,
+            },
+            PointerAction::MoveBy {
+                duration: None,
+                x: 1.0,
+                y: 0.0,
+            },
+        ])
+        .await;
+        p.idle().await;
+        assert_eq!(
+            p.js("return document.getElementById('message').dataset.same")
+                .await,
+            "true"
+        );
+        assert_eq!(
+            p.js("return JSON.stringify(window.sadr.mesh.triangles)")
+                .await,
+            before
+        );
+        p.screenshot("drag-inside").await;
+        p.mouse(vec![PointerAction::Up {
+            button: MOUSE_BUTTON_LEFT,
+        }])
+        .await;
+        p.idle().await;
+        // The kernel agrees: the moved set has the same triangulation.
+        let moved = p.scene().await;
+        let t0 = triangulation(&moved);
+        assert_eq!(t0.triangles().count(), 4);
+        // Far away, past node 2: out of R.
+        let (x, y) = p.node_screen(4).await;
+        let (tx, ty) = p.node_screen(2).await;
+        let (dx, dy) = (1.3 * (tx - x), 1.3 * (ty - y));
+        p.mouse(vec![
+            PointerAction::MoveTo {
+                duration: None,
+                x: x.round(),
+                y: y.round(),
+            },
+            PointerAction::Down {
+                button: MOUSE_BUTTON_LEFT,
+            },
+            PointerAction::MoveBy {
+                duration: None,
+                x: dx.round(),
+                y: dy.round(),
+            },
+            PointerAction::MoveBy {
+                duration: None,
+                x: 0.0,
+                y: -1.0,
+            },
+        ])
+        .await;
+        p.idle().await;
+        assert_eq!(
+            p.js("return document.getElementById('message').dataset.same")
+                .await,
+            "false"
+        );
+        let msg = p.text("#message").await;
+        assert!(msg.contains("constraint through"), "{msg}");
+        assert!(p.count("#constraints tr.broken").await >= 1);
+        p.screenshot("drag-outside").await;
+        p.mouse(vec![PointerAction::Up {
+            button: MOUSE_BUTTON_LEFT,
+        }])
+        .await;
+        p.idle().await;
+        let after = triangulation(&p.scene().await);
+        assert_ne!(after.canonical_triangles(), t0.canonical_triangles());
+    });
+}
+
+#[test]
+fn ruppert_dialog_matches_sadr_refine() {
+    with_page(|p| async move {
+        p.click("[data-preset=ten]").await;
+        let scene = p.scene().await;
+        let file = write_scene(&scene, "ten.json");
+        p.click("#ruppert").await;
+        p.set_value("#ruppert-angle", "25").await;
+        p.set_value("#ruppert-area", "0.02").await;
+        p.click("#ruppert-run").await;
+        let cli = sadr_json(&[
+            "refine",
+            &file,
+            "--algorithm",
+            "ruppert",
+            "--min-angle",
+            "25",
+            "--max-area",
+            "0.02",
+            "--json",
+        ]);
+        let after = p.scene().await;
+        let n = after["points"].as_array().unwrap().len() as u64;
+        assert_eq!(n, cli["vertices"].as_u64().unwrap(), "{cli}");
+        assert_eq!(
+            p.count("#triangles .tri").await as u64,
+            cli["triangles"].as_u64().unwrap()
+        );
+        assert!(p.count("#histogram rect").await == 6);
+    });
+}
+
+#[test]
+fn the_player_steps_through_ruppert() {
+    with_page(|p| async move {
+        p.click("[data-preset=ten]").await;
+        let input = points_of(&p.scene().await);
+        p.set_value("#player-angle", "25").await;
+        for _ in 0..3 {
+            p.click("#player-step").await;
+        }
+        assert_eq!(p.text("#player-k").await, "3");
+        assert_eq!(p.count("#next-point").await, 1);
+        assert!(p.text("#player-status").await.contains("next: split"));
+        let opts = sadr::refine::ruppert::RuppertOptions {
+            bound: sadr::refine::AngleBound::new(25.0).unwrap(),
+            max_area: None,
+            mode: sadr::refine::iterative::Steiner::Rounded,
+            budget: 3,
+            convex_hull: false,
+            chew: false,
+        };
+        let r = sadr::refine::ruppert::ruppert(input, &[], &[], opts, |_, _| {}).unwrap();
+        assert_eq!(
+            points_of(&p.scene().await),
+            r.mesh.compacted(r.input_points, &r.segments).0.points
+        );
+        p.screenshot("player").await;
+        p.click("#player-end").await;
+        assert!(p.text("#player-status").await.contains("done"));
+    });
+}
+
+#[test]
+fn stability_colours_relocation_and_the_certificate_check() {
+    with_page(|p| async move {
+        p.click("[data-preset=ten]").await;
+        p.click("#layer-stability").await;
+        assert!(!p
+            .js("return document.getElementById('legend').hidden")
+            .await
+            .as_bool()
+            .unwrap());
+        assert_eq!(p.count("#least a").await, 10);
+        p.click("#least a").await; // the least stable node
+        let v = p.js("return window.sadr.selected").await.as_u64().unwrap();
+        let before = p.js("return window.sadr.nodeView.stability_radius").await;
+        p.click("#relocate-cg").await;
+        assert_eq!(p.text("#relocated").await, "1");
+        let cert = p
+            .js("return JSON.stringify(window.sadr.lastCertificate)")
+            .await;
+        let cert = sadr::io::relocate_json::parse_certificate(cert.as_str().unwrap()).unwrap();
+        assert!(sadr::stability::certificate::check(&cert).holds());
+        let after = p.js("return window.sadr.nodeView.stability_radius").await;
+        assert!(
+            after[0].as_f64().unwrap() > before[0].as_f64().unwrap(),
+            "node {v}: {before} -> {after}"
+        );
+        // The certificate checked on the page, by file.
+        let text = p
+            .js("return JSON.stringify(window.sadr.lastCertificate)")
+            .await;
+        let path = temp("node.cert.json");
+        std::fs::write(&path, text.as_str().unwrap()).unwrap();
+        p.c.find(Locator::Css("#certificate"))
+            .await
+            .unwrap()
+            .send_keys(path.to_str().unwrap())
+            .await
+            .unwrap();
+        p.idle().await;
+        assert_eq!(p.text("#check-holds").await, "certificate holds");
+        p.screenshot("stability").await;
+    });
+}
+
+#[test]
+fn dcel_saved_and_read_back_and_a_bad_file_is_an_error_on_the_page() {
+    with_page(|p| async move {
+        p.click("[data-preset=ten]").await;
+        let scene = p.scene().await;
+        p.click("[data-save=dcel]").await;
+        let dcel = p.js("return window.sadrLastDownload.text").await;
+        let dcel = dcel.as_str().unwrap();
+        let t = sadr::io::dcel_text::read_dcel("saved.dcel", dcel).unwrap();
+        assert_eq!(
+            t.canonical_triangles(),
+            triangulation(&scene).canonical_triangles()
+        );
+        let path = temp("saved.dcel");
+        std::fs::write(&path, dcel).unwrap();
+        p.click("#clear").await;
+        assert_eq!(p.scene().await["points"].as_array().unwrap().len(), 0);
+        p.c.find(Locator::Css("#open"))
+            .await
+            .unwrap()
+            .send_keys(path.to_str().unwrap())
+            .await
+            .unwrap();
+        p.idle().await;
+        let back = points_of(&p.scene().await);
+        assert_eq!(back, points_of(&scene));
+        // A bad file: a clear message, and the page goes on working.
+        let bad = temp("bad.txt");
+        std::fs::write(&bad, "0 0\n1 one\n").unwrap();
+        p.c.find(Locator::Css("#open"))
+            .await
+            .unwrap()
+            .send_keys(bad.to_str().unwrap())
+            .await
+            .unwrap();
+        p.idle().await;
+        let msg = p.text("#message").await;
+        assert!(msg.contains("bad.txt"), "{msg}");
+        assert_eq!(
+            p.js("return document.getElementById('message').className")
+                .await,
+            "error"
+        );
+        assert_eq!(points_of(&p.scene().await), points_of(&scene));
+        p.click_at((200.0, 200.0)).await;
+        assert_eq!(p.scene().await["points"].as_array().unwrap().len(), 11);
+        // Too many random points: the kernel's limit, on the page.
+        p.set_value("#random-n", "999999").await;
+        p.click("#random").await;
+        assert!(p.text("#message").await.contains("200000"));
+    });
+}
+
+#[test]
+fn zoom_far_into_points_two_to_the_minus_53_apart() {
+    with_page(|p| async move {
+        p.preset("ulp-cluster").await;
+        // Zoom in around the cluster until its points are pixels apart:
+        // the view's exact origin moves there, the drawing stays f64.
+        let c = p.node_screen(0).await;
+        for _ in 0..40 {
+            p.c.execute(
+                "const s = document.getElementById('canvas'); s.dispatchEvent(new WheelEvent('wheel', {deltaY: -1200, clientX: arguments[0], clientY: arguments[1], bubbles: true, cancelable: true}));",
+                vec![json!(c.0), json!(c.1)],
+            )
+            .await
+            .unwrap();
+            p.idle().await;
+        }
+        let scale = p
+            .js("return window.sadr.view.scale")
+            .await
+            .as_f64()
+            .unwrap();
+        assert!(scale > 1e15, "scale {scale}");
+        let (a, b) = (p.node_screen(0).await, p.node_screen(1).await);
+        let apart = (a.0 - b.0).hypot(a.1 - b.1);
+        assert!(apart > 1.0, "points 2^-53 apart are {apart} px apart");
+        assert!(p.js("return window.sadr.origin").await.is_array());
+        p.screenshot("zoom").await;
+    });
+}
+
+/// Drag feedback and first paint: `cargo test --release --test explorer --
+/// --ignored --nocapture bench`. Prints one JSON line per measurement.
+#[test]
+#[ignore]
+fn bench_explorer() {
+    with_page(|p| async move {
+        for n in [1000u64, 10_000] {
+            p.c.find(Locator::Css("#random-n"))
+                .await
+                .unwrap()
+                .clear()
+                .await
+                .unwrap();
+            p.set_value("#random-n", &n.to_string()).await;
+            p.click("#random").await;
+            p.click("#mode-edit").await;
+            // The most central node: its drag moves within the point cloud.
+            let v = p
+                .js("const xy = window.sadr.mesh.xy; let best = 0, d = 1e9; xy.forEach((q, k) => { const e = Math.hypot(q[0] - 0.5, q[1] - 0.5); if (e < d) { d = e; best = k; } }); return best;")
+                .await
+                .as_u64()
+                .unwrap() as usize;
+            p.js("window.sadrTimings.drag = []").await;
+            let (x, y) = p.node_screen(v).await;
+            let mut steps = vec![
+                PointerAction::MoveTo {
+                    duration: None,
+                    x: x.round(),
+                    y: y.round(),
+                },
+                PointerAction::Down {
+                    button: MOUSE_BUTTON_LEFT,
+                },
+            ];
+            for k in 0..40 {
+                steps.push(PointerAction::MoveBy {
+                    duration: None,
+                    x: if k % 2 == 0 { 1.0 } else { -1.0 },
+                    y: 0.0,
+                });
+                steps.push(PointerAction::Pause {
+                    duration: Duration::from_millis(60),
+                });
+            }
+            steps.push(PointerAction::Up {
+                button: MOUSE_BUTTON_LEFT,
+            });
+            p.mouse(steps).await;
+            p.idle().await;
+            let t = p.js("return window.sadrTimings.drag").await;
+            let med = |key: &str| {
+                let mut v: Vec<f64> = t
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .filter_map(|r| r[key].as_f64())
+                    .collect();
+                v.sort_by(f64::total_cmp);
+                v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+            };
+            println!(
+                "{}",
+                json!({"measure": "drag", "points": n, "samples": t.as_array().unwrap().len(), "server_ms": med("server_ms"), "fetch_ms": med("fetch_ms"), "frame_ms": med("total_ms")})
+            );
+            p.click("#mode-draw").await;
+        }
+        p.set_value("#random-n", "100000").await;
+        p.js("window.sadrTimings.paint = []").await;
+        let t0 = Instant::now();
+        p.click("#random").await;
+        let wall = t0.elapsed().as_secs_f64() * 1e3;
+        let paint = p.js("return window.sadrTimings.paint").await;
+        let last = paint
+            .as_array()
+            .unwrap()
+            .last()
+            .cloned()
+            .unwrap_or(Value::Null);
+        println!(
+            "{}",
+            json!({"measure": "first_paint", "points": 100000, "page_ms": last["ms"], "server_ms": last["server_ms"], "webdriver_wall_ms": wall})
+        );
+    });
+}

@@ -1,0 +1,417 @@
+//! The explorer's JSON API over HTTP: status codes, limits, bad bodies,
+//! concurrent requests, the loopback-only Host check, and `sadr serve` as a
+//! command (prints its URL, stops on Ctrl-C).
+
+use serde_json::{json, Value};
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::TcpStream;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// One HTTP request: the status and the body.
+fn http(addr: &str, method: &str, path: &str, host: &str, body: &[u8]) -> (u16, String) {
+    let mut s = TcpStream::connect(addr).expect("connect");
+    s.set_read_timeout(Some(Duration::from_secs(120))).unwrap();
+    let head = format!(
+        "{method} {path} HTTP/1.0\r\nHost: {host}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+        body.len()
+    );
+    s.write_all(head.as_bytes()).unwrap();
+    let _ = s.write_all(body);
+    let mut out = Vec::new();
+    let _ = s.read_to_end(&mut out);
+    let text = String::from_utf8_lossy(&out).to_string();
+    let status = text
+        .split_whitespace()
+        .nth(1)
+        .and_then(|c| c.parse().ok())
+        .unwrap_or(0);
+    let body = text.split("\r\n\r\n").nth(1).unwrap_or("").to_string();
+    (status, body)
+}
+
+struct Server {
+    running: Option<sadr::serve::Running>,
+    addr: String,
+}
+
+impl Server {
+    fn start() -> Server {
+        let running = sadr::serve::start(0, json!({"scene": null})).expect("server starts");
+        let addr = running.addr.to_string();
+        Server {
+            running: Some(running),
+            addr,
+        }
+    }
+    fn post(&self, name: &str, body: &Value) -> (u16, Value) {
+        let (status, text) = http(
+            &self.addr,
+            "POST",
+            &format!("/api/{name}"),
+            &self.addr,
+            body.to_string().as_bytes(),
+        );
+        (
+            status,
+            serde_json::from_str(&text)
+                .unwrap_or_else(|e| panic!("{name}: not JSON ({e}): {text}")),
+        )
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        if let Some(r) = self.running.take() {
+            r.stop();
+        }
+    }
+}
+
+fn square_scene() -> Value {
+    json!({"points": [[0, 0], [1, 0], [0, 1], [1, 1], ["1/2", "1/3"]]})
+}
+
+#[test]
+fn the_page_and_its_files_are_served_from_the_binary() {
+    let s = Server::start();
+    let (status, page) = http(&s.addr, "GET", "/", &s.addr, b"");
+    assert_eq!(status, 200);
+    assert!(page.contains("<script src=\"/app.js\">") && page.contains("Table 4.2"));
+    // Offline: no address outside the server.
+    for path in ["/", "/app.js", "/app.css"] {
+        let (st, text) = http(&s.addr, "GET", path, &s.addr, b"");
+        assert_eq!(st, 200, "{path}");
+        for outside in [
+            "src=\"http",
+            "href=\"http",
+            "url(http",
+            "fetch('http",
+            "import ",
+        ] {
+            assert!(
+                !text.contains(outside),
+                "{path} loads from outside: {outside}"
+            );
+        }
+    }
+    let (st, v) = http(&s.addr, "GET", "/api/initial", &s.addr, b"");
+    assert_eq!((st, v.as_str()), (200, r#"{"scene":null}"#));
+    let (st, _) = http(&s.addr, "GET", "/nothing", &s.addr, b"");
+    assert_eq!(st, 404);
+}
+
+#[test]
+fn status_codes_and_error_bodies() {
+    let s = Server::start();
+    let (st, text) = http(&s.addr, "POST", "/api/mesh", &s.addr, b"{not json");
+    assert_eq!(st, 400);
+    assert!(text.contains("not JSON"), "{text}");
+    let (st, v) = s.post("nosuch", &json!({}));
+    assert_eq!(st, 404);
+    assert!(v["error"].as_str().unwrap().contains("nosuch"));
+    let (st, v) = s.post("mesh", &json!({"scene": {"points": [[0, 0], ["x", 1]]}}));
+    assert_eq!(st, 400, "{v}");
+    let (st, v) = s.post(
+        "mesh",
+        &json!({"scene": {"points": [[0, 0], [1, 1], [2, 2]]}}),
+    );
+    assert_eq!(st, 400, "collinear points: {v}");
+    let (st, v) = s.post("node", &json!({"scene": square_scene(), "node": 9}));
+    assert_eq!(st, 400);
+    assert!(
+        v["error"].as_str().unwrap().contains("does not exist"),
+        "{v}"
+    );
+    // Impossible refinements are refused before they start.
+    let (st, v) = s.post(
+        "refine",
+        &json!({"scene": square_scene(), "algorithm": "ruppert", "max_area": 1e-300}),
+    );
+    assert_eq!(st, 422, "{v}");
+    let (st, v) = s.post(
+        "refine",
+        &json!({"scene": square_scene(), "algorithm": "ruppert", "min_angle": 60}),
+    );
+    assert_eq!(st, 422, "{v}");
+    let (st, _) = s.post(
+        "refine",
+        &json!({"scene": square_scene(), "algorithm": "cg", "iterations": 9}),
+    );
+    assert_eq!(st, 422);
+    // A body above the limit is refused from its Content-Length alone.
+    let mut c = TcpStream::connect(&s.addr).unwrap();
+    let head = format!(
+        "POST /api/mesh HTTP/1.1\r\nHost: {}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+        s.addr,
+        sadr::serve::MAX_BODY + 1
+    );
+    c.write_all(head.as_bytes()).unwrap();
+    let mut out = String::new();
+    let _ = c.read_to_string(&mut out);
+    assert!(out.starts_with("HTTP/1.1 413"), "{out}");
+}
+
+#[test]
+fn only_loopback_names_are_answered() {
+    let s = Server::start();
+    let (st, _) = http(&s.addr, "GET", "/", "evil.example:80", b"");
+    assert_eq!(st, 403);
+    let port = s.addr.rsplit(':').next().unwrap();
+    let (st, _) = http(&s.addr, "GET", "/", &format!("localhost:{port}"), b"");
+    assert_eq!(st, 200);
+}
+
+#[test]
+fn mesh_layers_are_the_kernels() {
+    let s = Server::start();
+    let (st, m) = s.post(
+        "mesh",
+        &json!({"scene": square_scene(), "layers": {"circumcircles": true, "encroached": true, "skinny": 20, "voronoi": true, "quad": true}}),
+    );
+    assert_eq!(st, 200, "{m}");
+    let c = &m["counts"];
+    assert_eq!(
+        (c["points"].as_u64(), c["triangles"].as_u64()),
+        (Some(5), Some(4))
+    );
+    assert_eq!(c["circumcircles"], 4);
+    assert_eq!(c["quads"], 12);
+    // (1/2, 1/3) is inside the diametral circle of the bottom edge only.
+    assert_eq!(m["encroached"], json!([[0, 1]]));
+    assert_eq!(c["voronoi_vertices"], 4);
+    // An exact origin: coordinates relative to it, rounded once.
+    let (_, m) = s.post("mesh", &json!({"scene": {"points": [["0.5", "0.5"], ["0.5000000000000000000001", "0.5"], ["0.5", "0.5000000000000000000001"]]}, "origin": ["0.5", "0.5"]}));
+    assert_eq!(m["xy"][1], json!([1e-22, 0.0]));
+    assert_eq!(m["origin"], json!(["0.5", "0.5"]));
+}
+
+#[test]
+fn drag_inside_keeps_the_triangles_and_outside_names_the_constraint() {
+    let s = Server::start();
+    let (_, inside) = s.post(
+        "drag",
+        &json!({"scene": square_scene(), "node": 4, "to": ["0.5", "0.4"]}),
+    );
+    assert_eq!(inside["same"], true, "{inside}");
+    assert_eq!(inside["in_region"], true);
+    assert_eq!(inside["broken"], json!([]));
+    // Beyond the top edge of the square: a hull constraint breaks.
+    let (_, out) = s.post("drag", &json!({"scene": square_scene(), "node": 4, "to": {"origin": ["0.5", "1"], "offset": ["0", "0.25"]}}));
+    assert_eq!(out["same"], false, "{out}");
+    assert_eq!(out["in_region"], false);
+    assert!(!out["broken"].as_array().unwrap().is_empty(), "{out}");
+    assert_eq!(out["scene"]["points"][4], json!(["0.5", "1.25"]));
+}
+
+#[test]
+fn edits_split_exactly() {
+    let s = Server::start();
+    let (_, r) = s.post(
+        "edit",
+        &json!({"scene": square_scene(), "op": "split_triangle_cg", "at": ["0.5", "0.1"]}),
+    );
+    // The triangle (0,0) (1,0) (1/2,1/3): centroid (1/2, 1/9).
+    assert_eq!(r["scene"]["points"][5], json!(["0.5", "1/9"]));
+    let (_, r) = s.post(
+        "edit",
+        &json!({"scene": square_scene(), "op": "split_segment", "at": ["0.5", "-0.01"]}),
+    );
+    assert_eq!(r["scene"]["points"][5], json!(["0.5", "0"]));
+    let (_, r) = s.post(
+        "edit",
+        &json!({"scene": square_scene(), "op": "delete", "node": 0}),
+    );
+    assert_eq!(r["scene"]["points"].as_array().unwrap().len(), 4);
+    // Refine triangle: the circumcentre of (0,0) (1,0) (1/2,1/3) lies below
+    // the square, encroaching the bottom edge: the edge is split instead.
+    let (_, r) = s.post(
+        "edit",
+        &json!({"scene": square_scene(), "op": "refine_triangle", "at": ["0.5", "0.1"]}),
+    );
+    assert_eq!(r["scene"]["points"][5], json!(["0.5", "0"]));
+}
+
+#[test]
+fn relocation_certificate_checks_and_a_tampered_one_fails() {
+    let s = Server::start();
+    let (_, p) = s.post("preset", &json!({"name": "ten"}));
+    let scene = &p["scene"];
+    let (st, r) = s.post(
+        "relocate",
+        &json!({"scene": scene, "node": 9, "method": "cg"}),
+    );
+    assert_eq!(st, 200, "{r}");
+    assert_eq!(r["moves"][0]["moved"], true);
+    let cert = r["certificate"].clone();
+    let (_, c) = s.post("check", &json!({"certificate": cert.to_string()}));
+    assert_eq!(c["holds"], true, "{c}");
+    let mut bad = cert.clone();
+    bad["target"] = json!(["100", "100"]);
+    let (_, c) = s.post("check", &json!({"certificate": bad.to_string()}));
+    assert_eq!(c["holds"], false, "{c}");
+    let (st, _) = s.post("check", &json!({"certificate": "{}"}));
+    assert_eq!(st, 400);
+}
+
+#[test]
+fn player_steps_are_prefixes_of_the_run() {
+    let s = Server::start();
+    let (_, p) = s.post("preset", &json!({"name": "ten"}));
+    let scene = &p["scene"];
+    let (_, full) = s.post(
+        "refine",
+        &json!({"scene": scene, "algorithm": "ruppert", "min_angle": 25}),
+    );
+    let total = full["steiner_points"].as_u64().unwrap();
+    assert!(total >= 3, "{full}");
+    let (_, two) = s.post(
+        "refine",
+        &json!({"scene": scene, "algorithm": "ruppert", "min_angle": 25, "step": 2}),
+    );
+    assert_eq!(two["step"], 2);
+    assert_eq!(two["done"], false);
+    let next = &two["next"];
+    assert!(next["why"].as_str().unwrap().starts_with("split"), "{next}");
+    // The next point is the third Steiner point of the whole run.
+    let (_, three) = s.post(
+        "refine",
+        &json!({"scene": scene, "algorithm": "ruppert", "min_angle": 25, "step": 3}),
+    );
+    let third: Vec<f64> = three["scene"]["points"].as_array().unwrap()[12]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| {
+            let s = v.as_str().unwrap();
+            match s.split_once('/') {
+                Some((a, b)) => a.parse::<f64>().unwrap() / b.parse::<f64>().unwrap(),
+                None => s.parse().unwrap(),
+            }
+        })
+        .collect();
+    let np: Vec<f64> = next["point"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert_eq!(third, np);
+    let (_, last) = s.post(
+        "refine",
+        &json!({"scene": scene, "algorithm": "ruppert", "min_angle": 25, "step": total}),
+    );
+    assert_eq!(last["done"], true);
+    assert_eq!(
+        last["scene"]["points"].as_array().unwrap().len(),
+        full["scene"]["points"].as_array().unwrap().len()
+    );
+}
+
+#[test]
+fn concurrent_requests_are_answered_while_a_refinement_runs() {
+    let s = Server::start();
+    let (_, p) = s.post("preset", &json!({"name": "random", "n": 2000, "seed": 3}));
+    let scene = p["scene"].clone();
+    let addr = s.addr.clone();
+    let long = std::thread::spawn(move || {
+        let body =
+            json!({"scene": scene, "algorithm": "stable", "min_angle": 28, "max_area": 2e-5});
+        let t = Instant::now();
+        let (st, _) = http(
+            &addr,
+            "POST",
+            "/api/refine",
+            &addr,
+            body.to_string().as_bytes(),
+        );
+        (st, t.elapsed())
+    });
+    std::thread::sleep(Duration::from_millis(200));
+    let t = Instant::now();
+    let handles: Vec<_> = (0..6)
+        .map(|_| {
+            let addr = s.addr.clone();
+            std::thread::spawn(move || {
+                let body = json!({"scene": square_scene()});
+                http(
+                    &addr,
+                    "POST",
+                    "/api/mesh",
+                    &addr,
+                    body.to_string().as_bytes(),
+                )
+                .0
+            })
+        })
+        .collect();
+    for h in handles {
+        assert_eq!(h.join().unwrap(), 200);
+    }
+    let small = t.elapsed();
+    let (st, long_time) = long.join().unwrap();
+    assert_eq!(st, 200);
+    assert!(
+        small < long_time,
+        "small requests waited for the refinement ({small:?} vs {long_time:?})"
+    );
+}
+
+#[test]
+fn sadr_serve_prints_its_url_reads_its_input_and_stops_on_ctrl_c() {
+    let dir = std::env::temp_dir().join(format!("sadr-serve-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input = dir.join("pts.txt");
+    std::fs::write(&input, "0 0\n1 0\n0 1\n0.25 0.25\n").unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_sadr"))
+        .args(["serve", input.to_str().unwrap(), "--port", "0"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut line = String::new();
+    BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut line)
+        .unwrap();
+    let url = line.trim();
+    assert!(
+        url.starts_with("http://127.0.0.1:") && url.ends_with('/'),
+        "{url}"
+    );
+    let addr = url.trim_start_matches("http://").trim_end_matches('/');
+    let (st, v) = http(addr, "GET", "/api/initial", addr, b"");
+    assert_eq!(st, 200);
+    let v: Value = serde_json::from_str(&v).unwrap();
+    assert_eq!(v["scene"]["points"][3], json!(["0.25", "0.25"]));
+    assert_eq!(v["name"], "pts.txt");
+    unsafe_sigint(child.id());
+    let status = child.wait().unwrap();
+    assert!(status.success(), "{status:?}");
+    let mut err = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut err)
+        .unwrap();
+    assert!(err.contains("stopped"), "{err}");
+    // A bad input is an error before anything is served.
+    let bad = dir.join("bad.txt");
+    std::fs::write(&bad, "0 0\n1 nope\n").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_sadr"))
+        .args(["serve", bad.to_str().unwrap(), "--port", "0"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("bad.txt"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Sends SIGINT (Ctrl-C) with the `kill` command.
+fn unsafe_sigint(pid: u32) {
+    let st = Command::new("kill")
+        .args(["-INT", &pid.to_string()])
+        .status()
+        .unwrap();
+    assert!(st.success());
+}
