@@ -2,10 +2,18 @@
 # Installs what building sadr needs and a fresh machine lacks.
 # GMP (built from source by the rug crate) needs m4. With --cgal, also
 # Debian's header-only CGAL and the GMP/MPFR headers, for the live
-# differential tests against CGAL.
+# differential tests against CGAL. With --browser, also Debian's Chromium
+# and ChromeDriver (installed together so that their versions match), for
+# the explorer's browser tests. Options combine: --cgal --browser.
 set -euo pipefail
 want=(m4)
-[ "${1:-}" = "--cgal" ] && want+=(libcgal-dev libgmp-dev libmpfr-dev g++)
+for arg in "$@"; do
+  case "$arg" in
+    --cgal) want+=(libcgal-dev libgmp-dev libmpfr-dev g++) ;;
+    --browser) want+=(chromium chromium-driver) ;;
+    *) echo "ensure-deps.sh: unknown option $arg" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${want[@]}"; do
   case "$p" in

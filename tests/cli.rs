@@ -274,6 +274,8 @@ fn demo_runs_and_checks_itself() {
     assert!(text.contains("triangles         40"));
     assert!(text.contains("duplicates        [[6, 22]]"));
     assert!(text.contains("DCEL round trip   identical"));
+    let serve = format!("sadr serve {} --open", Path::new(&out).join("demo.node").display());
+    assert!(text.contains(&serve), "the demo names the explorer: {text}");
     for f in [
         "demo.node",
         "demo.ele",
@@ -290,7 +292,7 @@ fn help_lists_the_commands() {
     let o = sadr(&["--help"], None);
     assert!(o.status.success());
     let h = stdout(&o);
-    for c in ["triangulate", "bench", "demo"] {
+    for c in ["triangulate", "bench", "demo", "serve"] {
         assert!(h.contains(c), "{c} missing from --help");
     }
 }
@@ -1243,4 +1245,36 @@ fn relocate_refuses_a_domain() {
     assert_eq!(o.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&o.stderr).contains("relocate takes a point set"));
     assert!(o.stdout.is_empty());
+}
+
+#[test]
+fn triangulate_writes_the_voronoi_diagram() {
+    let dir = tmp("voronoi");
+    let input = dir.join("grid.txt");
+    // A 3 x 3 integer grid: 4 cells, each with two cocircular triangles
+    // whose circumcentres coincide: 4 Voronoi vertices, exactly.
+    std::fs::write(&input, "0 0\n1 0\n2 0\n0 1\n1 1\n2 1\n0 2\n1 2\n2 2\n").unwrap();
+    let json_path = dir.join("v.json");
+    let svg_path = dir.join("v.svg");
+    for p in [&json_path, &svg_path] {
+        let o = sadr(&["triangulate", input.to_str().unwrap(), "--voronoi", p.to_str().unwrap()], None);
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json_path).unwrap()).unwrap();
+    let mut xs: Vec<(String, String)> = v["vertices"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| (p["x"].as_str().unwrap().to_string(), p["y"].as_str().unwrap().to_string()))
+        .collect();
+    xs.sort();
+    let half = |a: &str, b: &str| (a.to_string(), b.to_string());
+    assert_eq!(xs, vec![half("1/2", "1/2"), half("1/2", "3/2"), half("3/2", "1/2"), half("3/2", "3/2")]);
+    let edges = v["edges"].as_array().unwrap();
+    assert_eq!(edges.iter().filter(|e| e.get("to").is_some()).count(), 4);
+    assert_eq!(edges.iter().filter(|e| e.get("direction").is_some()).count(), 8);
+    assert!(std::fs::read_to_string(&svg_path).unwrap().starts_with("<svg"));
+    let o = sadr(&["triangulate", input.to_str().unwrap(), "--voronoi", dir.join("v.txt").to_str().unwrap()], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains(".svg or .json"));
 }

@@ -264,6 +264,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
     for w in &written {
         println!("  wrote             {w}");
     }
+    println!(
+        "\n  explore it:       sadr serve {} --open",
+        path("demo.node")
+    );
     if delaunay.is_err() || !same_mesh || !same_points || rechecked.contains(&Some(false)) {
         return Err(CliError::new("the demo's self-check failed"));
     }
