@@ -274,7 +274,10 @@ fn demo_runs_and_checks_itself() {
     assert!(text.contains("triangles         40"));
     assert!(text.contains("duplicates        [[6, 22]]"));
     assert!(text.contains("DCEL round trip   identical"));
-    let serve = format!("sadr serve {} --open", Path::new(&out).join("demo.node").display());
+    let serve = format!(
+        "sadr serve {} --open",
+        Path::new(&out).join("demo.node").display()
+    );
     assert!(text.contains(&serve), "the demo names the explorer: {text}");
     for f in [
         "demo.node",
@@ -1257,24 +1260,62 @@ fn triangulate_writes_the_voronoi_diagram() {
     let json_path = dir.join("v.json");
     let svg_path = dir.join("v.svg");
     for p in [&json_path, &svg_path] {
-        let o = sadr(&["triangulate", input.to_str().unwrap(), "--voronoi", p.to_str().unwrap()], None);
+        let o = sadr(
+            &[
+                "triangulate",
+                input.to_str().unwrap(),
+                "--voronoi",
+                p.to_str().unwrap(),
+            ],
+            None,
+        );
         assert!(o.status.success(), "{}", stderr(&o));
     }
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json_path).unwrap()).unwrap();
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json_path).unwrap()).unwrap();
     let mut xs: Vec<(String, String)> = v["vertices"]
         .as_array()
         .unwrap()
         .iter()
-        .map(|p| (p["x"].as_str().unwrap().to_string(), p["y"].as_str().unwrap().to_string()))
+        .map(|p| {
+            (
+                p["x"].as_str().unwrap().to_string(),
+                p["y"].as_str().unwrap().to_string(),
+            )
+        })
         .collect();
     xs.sort();
     let half = |a: &str, b: &str| (a.to_string(), b.to_string());
-    assert_eq!(xs, vec![half("1/2", "1/2"), half("1/2", "3/2"), half("3/2", "1/2"), half("3/2", "3/2")]);
+    assert_eq!(
+        xs,
+        vec![
+            half("1/2", "1/2"),
+            half("1/2", "3/2"),
+            half("3/2", "1/2"),
+            half("3/2", "3/2")
+        ]
+    );
     let edges = v["edges"].as_array().unwrap();
     assert_eq!(edges.iter().filter(|e| e.get("to").is_some()).count(), 4);
-    assert_eq!(edges.iter().filter(|e| e.get("direction").is_some()).count(), 8);
-    assert!(std::fs::read_to_string(&svg_path).unwrap().starts_with("<svg"));
-    let o = sadr(&["triangulate", input.to_str().unwrap(), "--voronoi", dir.join("v.txt").to_str().unwrap()], None);
+    assert_eq!(
+        edges
+            .iter()
+            .filter(|e| e.get("direction").is_some())
+            .count(),
+        8
+    );
+    assert!(std::fs::read_to_string(&svg_path)
+        .unwrap()
+        .starts_with("<svg"));
+    let o = sadr(
+        &[
+            "triangulate",
+            input.to_str().unwrap(),
+            "--voronoi",
+            dir.join("v.txt").to_str().unwrap(),
+        ],
+        None,
+    );
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains(".svg or .json"));
 }

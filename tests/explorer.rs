@@ -45,6 +45,31 @@ fn available() -> bool {
     there
 }
 
+/// A press at (x, y), then `rest`.
+fn press_at(x: f64, y: f64, rest: Vec<PointerAction>) -> Vec<PointerAction> {
+    let mut v = vec![
+        PointerAction::MoveTo {
+            duration: None,
+            x: x.round(),
+            y: y.round(),
+        },
+        PointerAction::Down {
+            button: MOUSE_BUTTON_LEFT,
+        },
+    ];
+    v.extend(rest);
+    v
+}
+
+/// A relative pointer move.
+fn by(x: f64, y: f64) -> PointerAction {
+    PointerAction::MoveBy {
+        duration: None,
+        x,
+        y,
+    }
+}
+
 fn free_port() -> u16 {
     std::net::TcpListener::bind("127.0.0.1:0")
         .unwrap()
@@ -215,19 +240,13 @@ impl Page {
     }
 
     async fn click_at(&self, (x, y): (f64, f64)) {
-        self.mouse(vec![
-            PointerAction::MoveTo {
-                duration: None,
-                x: x.round(),
-                y: y.round(),
-            },
-            PointerAction::Down {
+        self.mouse(press_at(
+            x,
+            y,
+            vec![PointerAction::Up {
                 button: MOUSE_BUTTON_LEFT,
-            },
-            PointerAction::Up {
-                button: MOUSE_BUTTON_LEFT,
-            },
-        ])
+            }],
+        ))
         .await;
         self.idle().await;
     }
@@ -499,27 +518,8 @@ fn dragging_inside_the_region_keeps_the_triangles_and_leaving_it_names_the_const
             .await;
         let (x, y) = p.node_screen(4).await;
         let inside = (0.4 * rho).round();
-        p.mouse(vec![
-            PointerAction::MoveTo {
-                duration: None,
-                x: x.round(),
-                y: y.round(),
-            },
-            PointerAction::Down {
-                button: MOUSE_BUTTON_LEFT,
-            },
-            PointerAction::MoveBy {
-                duration: None,
-                x: inside,
-                y: 0.0,
-            },
-            PointerAction::MoveBy {
-                duration: None,
-                x: 1.0,
-                y: 0.0,
-            },
-        ])
-        .await;
+        p.mouse(press_at(x, y, vec![by(inside, 0.0), by(1.0, 0.0)]))
+            .await;
         p.idle().await;
         assert_eq!(
             p.js("return document.getElementById('message').dataset.same")
@@ -545,26 +545,11 @@ fn dragging_inside_the_region_keeps_the_triangles_and_leaving_it_names_the_const
         let (x, y) = p.node_screen(4).await;
         let (tx, ty) = p.node_screen(2).await;
         let (dx, dy) = (1.3 * (tx - x), 1.3 * (ty - y));
-        p.mouse(vec![
-            PointerAction::MoveTo {
-                duration: None,
-                x: x.round(),
-                y: y.round(),
-            },
-            PointerAction::Down {
-                button: MOUSE_BUTTON_LEFT,
-            },
-            PointerAction::MoveBy {
-                duration: None,
-                x: dx.round(),
-                y: dy.round(),
-            },
-            PointerAction::MoveBy {
-                duration: None,
-                x: 0.0,
-                y: -1.0,
-            },
-        ])
+        p.mouse(press_at(
+            x,
+            y,
+            vec![by(dx.round(), dy.round()), by(0.0, -1.0)],
+        ))
         .await;
         p.idle().await;
         assert_eq!(
@@ -777,69 +762,75 @@ fn zoom_far_into_points_two_to_the_minus_53_apart() {
 }
 
 /// Drag feedback and first paint: `cargo test --release --test explorer --
-/// --ignored --nocapture bench`. Prints one JSON line per measurement.
+/// --ignored --nocapture bench`. Prints one JSON line per measurement: the
+/// median over the moves of a drag of the kernel's time, the request's
+/// round trip, the time from the mouse event to the drawing done
+/// ("drawn_ms") and to the next animation frame ("frame_ms");
+/// "inside": the view zoomed so that the moves stay in R (ρ = 20 px),
+/// "outside": so that every move leaves it (ρ = 0.5 px).
 #[test]
 #[ignore]
 fn bench_explorer() {
     with_page(|p| async move {
         for n in [1000u64, 10_000] {
-            p.c.find(Locator::Css("#random-n"))
-                .await
-                .unwrap()
-                .clear()
-                .await
-                .unwrap();
             p.set_value("#random-n", &n.to_string()).await;
             p.click("#random").await;
             p.click("#mode-edit").await;
-            // The most central node: its drag moves within the point cloud.
+            // The most central node, and the view centred on it.
             let v = p
                 .js("const xy = window.sadr.mesh.xy; let best = 0, d = 1e9; xy.forEach((q, k) => { const e = Math.hypot(q[0] - 0.5, q[1] - 0.5); if (e < d) { d = e; best = k; } }); return best;")
                 .await
                 .as_u64()
-                .unwrap() as usize;
-            p.js("window.sadrTimings.drag = []").await;
-            let (x, y) = p.node_screen(v).await;
-            let mut steps = vec![
-                PointerAction::MoveTo {
-                    duration: None,
-                    x: x.round(),
-                    y: y.round(),
-                },
-                PointerAction::Down {
+                .unwrap();
+            for (case, px) in [("inside", 20.0), ("outside", 0.5)] {
+                p.js(&format!("return selectNode({v})")).await;
+                p.idle().await;
+                p.js(&format!(
+                    "const S = window.sadr; const q = S.mesh.xy[{v}]; S.view.cx = q[0]; S.view.cy = q[1]; S.view.scale = {px} / S.nodeView.stability_radius[0]; draw(); window.sadrTimings.drag = [];"
+                ))
+                .await;
+                let (x, y) = p.node_screen(v as usize).await;
+                let mut steps = press_at(
+                    x,
+                    y,
+                    vec![
+                        // Past the 3-pixel click threshold, then a pixel back and forth.
+                        by(4.0, 0.0),
+                    ],
+                );
+                for k in 0..40 {
+                    let x = if k % 2 == 0 { 1.0 } else { -1.0 };
+                    steps.push(PointerAction::MoveBy {
+                        duration: None,
+                        x,
+                        y: 0.0,
+                    });
+                    steps.push(PointerAction::Pause {
+                        duration: Duration::from_millis(60),
+                    });
+                }
+                p.mouse(steps).await;
+                p.idle().await;
+                let t = p.js("return window.sadrTimings.drag").await;
+                p.mouse(vec![PointerAction::Up {
                     button: MOUSE_BUTTON_LEFT,
-                },
-            ];
-            for k in 0..40 {
-                steps.push(PointerAction::MoveBy {
-                    duration: None,
-                    x: if k % 2 == 0 { 1.0 } else { -1.0 },
-                    y: 0.0,
-                });
-                steps.push(PointerAction::Pause {
-                    duration: Duration::from_millis(60),
-                });
+                }])
+                .await;
+                p.idle().await;
+                p.click("#undo").await;
+                let rows = t.as_array().unwrap();
+                let med = |key: &str| {
+                    let mut v: Vec<f64> = rows.iter().filter_map(|r| r[key].as_f64()).collect();
+                    v.sort_by(f64::total_cmp);
+                    v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+                };
+                let fast = rows.iter().filter(|r| r["fast"] == json!(true)).count();
+                println!(
+                    "{}",
+                    json!({"measure": "drag", "case": case, "points": n, "moves": rows.len(), "decided_by_region": fast,
+                           "server_ms": med("server_ms"), "fetch_ms": med("fetch_ms"), "drawn_ms": med("drawn_ms"), "frame_ms": med("total_ms")})
+                );
             }
-            steps.push(PointerAction::Up {
-                button: MOUSE_BUTTON_LEFT,
-            });
-            p.mouse(steps).await;
-            p.idle().await;
-            let t = p.js("return window.sadrTimings.drag").await;
-            let med = |key: &str| {
-                let mut v: Vec<f64> = t
-                    .as_array()
-                    .unwrap()
-                    .iter()
-                    .filter_map(|r| r[key].as_f64())
-                    .collect();
-                v.sort_by(f64::total_cmp);
-                v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
-            };
-            println!(
-                "{}",
-                json!({"measure": "drag", "points": n, "samples": t.as_array().unwrap().len(), "server_ms": med("server_ms"), "fetch_ms": med("fetch_ms"), "frame_ms": med("total_ms")})
-            );
             p.click("#mode-draw").await;
         }
         p.set_value("#random-n", "100000").await;

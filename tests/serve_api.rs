@@ -415,3 +415,29 @@ fn unsafe_sigint(pid: u32) {
         .unwrap();
     assert!(st.success());
 }
+
+#[test]
+fn a_started_drag_is_decided_by_the_free_region_inside_and_by_triangulation_outside() {
+    let s = Server::start();
+    let (st, d) = s.post("drag_start", &json!({"scene": square_scene(), "node": 4}));
+    assert_eq!(st, 200, "{d}");
+    let token = d["token"].clone();
+    let (_, inside) = s.post("drag", &json!({"token": token, "to": ["0.5", "0.4"]}));
+    assert_eq!(inside["same"], true, "{inside}");
+    assert_eq!(inside["decided_by"], "free region");
+    assert_eq!(inside["moved"], json!(["0.5", "0.4"]));
+    assert!(inside.get("mesh").is_none());
+    // The kernel's claim checked: the moved set's triangulation is the same.
+    let (_, check) = s.post(
+        "drag",
+        &json!({"scene": square_scene(), "node": 4, "to": ["0.5", "0.4"]}),
+    );
+    assert_eq!(check["same"], true);
+    let (_, out) = s.post("drag", &json!({"token": token, "to": ["0.5", "1.25"]}));
+    assert_eq!(out["same"], false);
+    assert_eq!(out["decided_by"], "triangulation");
+    assert!(out["mesh"]["triangles"].is_array());
+    let (st, e) = s.post("drag", &json!({"token": 999_999_999, "to": ["0", "0"]}));
+    assert_eq!(st, 400);
+    assert!(e["error"].as_str().unwrap().contains("drag_start"), "{e}");
+}

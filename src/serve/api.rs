@@ -3,7 +3,7 @@
 //! docs/explorer.md lists every call.
 
 use super::layers::{edges, mesh_json, segment_near, segments, triangle_at, Wanted};
-use super::node::{drag, node_view, vertex_arg};
+use super::node::{drag, drag_move, drag_start, node_view, vertex_arg};
 use super::scene::{Frame, Scene, MAX_POINTS};
 use super::ApiError;
 use crate::corpus::families::{feature_example, FAMILIES};
@@ -47,6 +47,18 @@ pub fn handle(name: &str, body: &Value) -> Result<Value, ApiError> {
             let t = s.triangulate()?;
             let v = vertex_arg(&t, body)?;
             node_view(&t, v, &Frame::from_request(body)?)
+        }
+        "drag_start" => {
+            let s = Scene::from_request(body, "scene")?;
+            let t = s.triangulate()?;
+            let v = vertex_arg(&t, body)?;
+            Ok(drag_start(s, t, v))
+        }
+        "drag" if body.get("token").is_some() => {
+            let token = body["token"]
+                .as_u64()
+                .ok_or_else(|| ApiError::bad("\"token\" must be a number"))?;
+            drag_move(token, at_arg(body, "to")?, &Frame::from_request(body)?)
         }
         "drag" => {
             let s = Scene::from_request(body, "scene")?;

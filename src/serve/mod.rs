@@ -197,7 +197,10 @@ fn answer(mut rq: Request, addr: SocketAddr, initial: &Value) {
     let url = rq.url().split('?').next().unwrap_or("").to_string();
     let respond = |rq: Request, status: u16, ty: &str, body: String, started: Instant| {
         let ms = started.elapsed().as_secs_f64() * 1e3;
+        // One Content-Length body, not chunks: small chunk writes meet the
+        // client's delayed acknowledgements (40 ms stalls on loopback).
         let r = Response::from_string(body)
+            .with_chunked_threshold(usize::MAX)
             .with_status_code(status)
             .with_header(header("Content-Type", ty))
             .with_header(header("Cache-Control", "no-store"))

@@ -18,6 +18,9 @@ use crate::stability::slide::on_segment;
 use crate::stability::thesis::{compare_lateral, reflex_link_vertices};
 use crate::stability::{free_region, FreeRegion, RegionKind};
 use serde_json::{json, Value};
+use std::collections::VecDeque;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// Checks that `node` is a vertex of `t` (not out of range, not a merged
 /// duplicate).
@@ -171,25 +174,108 @@ pub fn drag(
     q: Point,
     frame: &Frame,
 ) -> Result<Value, ApiError> {
+    let fr = if on_segment(t, v).is_none() {
+        free_region(t, v, RegionKind::Free)
+    } else {
+        None
+    };
+    drag_with(scene, t, v, q, frame, fr.as_ref())
+}
+
+/// [`drag`] with v's free region already built (`None`: v is on a segment).
+fn drag_with(
+    scene: &Scene,
+    t: &Triangulation,
+    v: u32,
+    q: Point,
+    frame: &Frame,
+    fr: Option<&FreeRegion>,
+) -> Result<Value, ApiError> {
     let mut moved = scene.clone();
     moved.points[v as usize] = q.clone();
     let after = moved.triangulate()?;
     let same = after.duplicates() == t.duplicates() && triangle_set(&after) == triangle_set(t);
     let mut out = json!({"same": same});
-    if on_segment(t, v).is_none() {
-        if let Some(fr) = free_region(t, v, RegionKind::Free) {
-            let broken: Vec<Value> = fr
-                .constraints
-                .iter()
-                .enumerate()
-                .filter(|(_, c)| c.g.sign_at(&q) != Sign::Positive)
-                .map(|(k, c)| json!({"index": k, "type": c.ty.name(), "through": c.through}))
-                .collect();
-            out["broken"] = json!(broken);
-            out["in_region"] = json!(in_component(&fr, &q));
-        }
+    if let Some(fr) = fr {
+        let broken: Vec<Value> = fr
+            .constraints
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.g.sign_at(&q) != Sign::Positive)
+            .map(|(k, c)| json!({"index": k, "type": c.ty.name(), "through": c.through}))
+            .collect();
+        out["broken"] = json!(broken);
+        out["in_region"] = json!(in_component(fr, &q));
     }
+
     out["mesh"] = mesh_json(&after, moved.is_domain(), frame, &Wanted::default());
     out["scene"] = moved.to_json();
+    Ok(out)
+}
+
+/// A drag in progress: the scene at the press, its triangulation and the
+/// dragged node's free region, kept so that each move costs only the exact
+/// test of the new position.
+struct Drag {
+    token: u64,
+    scene: Scene,
+    t: Triangulation,
+    v: u32,
+    fr: Option<FreeRegion>,
+}
+
+/// The drags kept (the oldest is dropped beyond this).
+const KEPT_DRAGS: usize = 16;
+
+fn drags() -> &'static Mutex<VecDeque<Arc<Drag>>> {
+    static DRAGS: std::sync::OnceLock<Mutex<VecDeque<Arc<Drag>>>> = std::sync::OnceLock::new();
+    DRAGS.get_or_init(|| Mutex::new(VecDeque::new()))
+}
+
+/// Starts a drag of node v: {"token"}.
+pub fn drag_start(scene: Scene, t: Triangulation, v: u32) -> Value {
+    static NEXT: AtomicU64 = AtomicU64::new(1);
+    let token = NEXT.fetch_add(1, Ordering::Relaxed);
+    let fr = if on_segment(&t, v).is_none() {
+        free_region(&t, v, RegionKind::Free)
+    } else {
+        None
+    };
+    let mut d = drags().lock().unwrap_or_else(|e| e.into_inner());
+    if d.len() >= KEPT_DRAGS {
+        d.pop_front();
+    }
+    d.push_back(Arc::new(Drag {
+        token,
+        scene,
+        t,
+        v,
+        fr,
+    }));
+    json!({"token": token})
+}
+
+/// A move of a started drag to q. Inside P's component of R (decided
+/// exactly) the triangulation is the one at the press
+/// (`proofs/free-region.md`): {"same": true} and nothing else to redraw.
+/// Elsewhere the moved set is triangulated and compared, as [`drag`] does.
+pub fn drag_move(token: u64, q: Point, frame: &Frame) -> Result<Value, ApiError> {
+    let d = drags()
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .iter()
+        .find(|d| d.token == token)
+        .cloned()
+        .ok_or_else(|| ApiError::bad(format!("no drag {token} (start it with drag_start)")))?;
+    if let Some(fr) = &d.fr {
+        if in_component(fr, &q) {
+            let exact = |r: &rug::Rational| crate::io::output::format_decimal_or_fraction(r);
+            return Ok(
+                json!({"same": true, "in_region": true, "broken": [], "moved": [exact(&q.x), exact(&q.y)], "decided_by": "free region"}),
+            );
+        }
+    }
+    let mut out = drag_with(&d.scene, &d.t, d.v, q, frame, d.fr.as_ref())?;
+    out["decided_by"] = json!("triangulation");
     Ok(out)
 }

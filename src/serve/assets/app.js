@@ -60,7 +60,13 @@ function num(s) {
   const k = s.indexOf('/');
   return k < 0 ? Number(s) : Number(s.slice(0, k)) / Number(s.slice(k + 1));
 }
-function stage() { const r = $('stage').getBoundingClientRect(); return { w: r.width, h: r.height }; }
+// The stage's size, read once per drawing: a layout query per point would
+// make drawing quadratic while elements are being added.
+let stageSize = null;
+function stage() {
+  if (!stageSize) { const r = $('stage').getBoundingClientRect(); stageSize = { w: r.width, h: r.height }; }
+  return stageSize;
+}
 function toScreen(p) {
   const { w, h } = stage();
   return [w / 2 + (p[0] - S.view.cx) * S.view.scale, h / 2 - (p[1] - S.view.cy) * S.view.scale];
@@ -83,7 +89,7 @@ function setScene(scene, opts = {}) {
   if (!opts.keepSelection) { S.selected = null; S.nodeView = null; }
   S.stability = null;
   saveHash();
-  return refresh();
+  return refresh(opts.fit);
 }
 function saveHash() {
   if (S.scene.points.length > 3000) { history.replaceState(null, '', '#'); return; }
@@ -106,8 +112,10 @@ function layerRequest() {
     skinny: L.skinny ? Number($('skinny-angle').value) : null,
   };
 }
-async function refresh() {
-  if (S.scene.points.length < 3) { S.mesh = null; draw(); counts(); return; }
+// Asks the kernel for the mesh and its layers and draws them; with
+// `fitView`, the view is fitted to the points first (one drawing, not two).
+async function refresh(fitView) {
+  if (S.scene.points.length < 3) { S.mesh = null; if (fitView) fit(true); draw(); counts(); return; }
   const t0 = performance.now();
   try {
     const m = await api('mesh', { scene: S.scene, origin: S.origin, layers: layerRequest() });
@@ -115,6 +123,7 @@ async function refresh() {
     S.origin = m.origin;
     message('');
   } catch (e) { S.mesh = null; message(e.message, true); }
+  if (fitView) fit(true);
   if (S.selected !== null && !S.nodeView) await selectNode(S.selected, true);
   if (S.layers.stability && !S.stability) await loadStability();
   draw();
@@ -157,6 +166,7 @@ function stabilityColour(v) {
 
 function draw() {
   const svg = $('canvas');
+  stageSize = null;
   const { w, h } = stage();
   svg.setAttribute('viewBox', `0 0 ${w} ${h}`);
   svg.textContent = '';
@@ -172,13 +182,7 @@ function draw() {
       const g = el('g', { id: 'triangles' }, svg);
       m.triangles.forEach((tr, k) => el('path', { d: triPath(xy, tr), class: 'tri' + (skinnySet.has(k) ? ' skinny' : ''), 'data-k': k }, g));
     } else {
-      ctx.beginPath();
-      for (const tr of m.triangles) {
-        const a = toScreen(xy[tr[0]]), b = toScreen(xy[tr[1]]), c = toScreen(xy[tr[2]]);
-        ctx.moveTo(a[0], a[1]); ctx.lineTo(b[0], b[1]); ctx.lineTo(c[0], c[1]); ctx.closePath();
-      }
-      ctx.fillStyle = '#eef3fb'; ctx.fill();
-      ctx.strokeStyle = '#3a5a8c'; ctx.lineWidth = 0.5; ctx.stroke();
+      paintTriangles(ctx, m, xy, null);
       el('g', { id: 'triangles', 'data-count': m.triangles.length, 'data-canvas': 'yes' }, svg);
     }
   }
@@ -211,6 +215,50 @@ function draw() {
   drawNodes(svg, ctx, xy);
   drawLegend();
 }
+// The triangles on the canvas (all but `skip`, a set of indices): the
+// hull filled once, the edges stroked in chunks (one path of 10^5
+// overlapping triangles is slow to fill and to stroke).
+function paintTriangles(ctx, m, xy, skip) {
+  if (!S.scene.segments.length && !skip) {
+    ctx.beginPath();
+    m.hull.forEach((v, k) => { const p = toScreen(xy[v]); if (k) ctx.lineTo(p[0], p[1]); else ctx.moveTo(p[0], p[1]); });
+    ctx.fillStyle = '#eef3fb'; ctx.fill();
+  }
+  ctx.strokeStyle = '#3a5a8c'; ctx.lineWidth = 0.5;
+  // Each interior edge once (from its smaller end: the triangle on its
+  // other side has it the other way round); the hull and the segments
+  // are stroked on their own. With triangles skipped, every edge of the
+  // others is stroked.
+  const T = m.triangles;
+  const P = xy.map(toScreen);
+  let path = 0;
+  ctx.beginPath();
+  for (let k = 0; k < T.length; k++) {
+    if (skip && skip.has(k)) continue;
+    const t = T[k];
+    for (let i = 0; i < 3; i++) {
+      const a = t[i], b = t[(i + 1) % 3];
+      if (!skip && a > b) continue;
+      ctx.moveTo(P[a][0], P[a][1]); ctx.lineTo(P[b][0], P[b][1]);
+      if (++path === 4000) { ctx.stroke(); ctx.beginPath(); path = 0; }
+    }
+  }
+  if (!skip) {
+    const ring = (vs) => vs.forEach((v, k) => { const w = vs[(k + 1) % vs.length]; ctx.moveTo(P[v][0], P[v][1]); ctx.lineTo(P[w][0], P[w][1]); });
+    ring(m.hull);
+    for (const [a, b] of m.segments || []) { ctx.moveTo(P[a][0], P[a][1]); ctx.lineTo(P[b][0], P[b][1]); }
+  }
+  ctx.stroke();
+}
+function paintNodes(ctx, xy, skip) {
+  const colours = S.layers.stability && S.stability ? S.stability.colour : null;
+  for (let i = 0; i < xy.length; i++) {
+    if (i === skip) continue;
+    const p = toScreen(xy[i]);
+    ctx.fillStyle = colours && colours[i] ? colours[i] : '#1b2a41';
+    ctx.fillRect(p[0] - 1, p[1] - 1, 2, 2);
+  }
+}
 function line(g, p, q, cls) {
   const a = toScreen(p), b = toScreen(q);
   return el('line', { class: cls, x1: a[0], y1: a[1], x2: b[0], y2: b[1] }, g);
@@ -227,11 +275,7 @@ function drawNodes(svg, ctx, xy) {
   const n = xy.length;
   const colours = S.layers.stability && S.stability ? S.stability.colour : null;
   if (n > 5000) {
-    for (let i = 0; i < n; i++) {
-      const p = toScreen(xy[i]);
-      ctx.fillStyle = colours && colours[i] ? colours[i] : '#1b2a41';
-      ctx.fillRect(p[0] - 1, p[1] - 1, 2, 2);
-    }
+    paintNodes(ctx, xy, null);
     el('g', { id: 'nodes', 'data-count': n, 'data-canvas': 'yes' }, svg);
   } else {
     const g = el('g', { id: 'nodes' }, svg);
@@ -394,32 +438,91 @@ async function playerEnd() {
 }
 
 // ---------- interaction ----------
+// The node under the pointer: its circle, or (nodes painted on the
+// canvas) the nearest within 6 px.
 function nodeAt(ev) {
   const t = ev.target;
   if (t && t.dataset && t.dataset.node !== undefined) return Number(t.dataset.node);
-  return null;
+  const xy = pts();
+  if (xy.length <= 5000) return null;
+  const r = $('stage').getBoundingClientRect();
+  const x = ev.clientX - r.left, y = ev.clientY - r.top;
+  let best = null, bd = 36;
+  for (let i = 0; i < xy.length; i++) {
+    const p = toScreen(xy[i]);
+    const d = (p[0] - x) * (p[0] - x) + (p[1] - y) * (p[1] - y);
+    if (d < bd) { bd = d; best = i; }
+  }
+  return best;
 }
 let down = null, dragBusy = false, dragQueued = null;
 function onDown(ev) {
   down = { x: ev.clientX, y: ev.clientY, view: Object.assign({}, S.view), node: nodeAt(ev), moved: false };
-  if (down.node !== null && S.mode === 'edit' && !ev.altKey) S.dragging = { node: down.node, start: JSON.stringify(S.scene) };
+  if (down.node !== null && S.mode === 'edit' && !ev.altKey && S.mesh) {
+    const v = down.node, m = S.mesh;
+    const star = new Set();
+    m.triangles.forEach((tr, k) => { if (tr[0] === v || tr[1] === v || tr[2] === v) star.add(k); });
+    S.dragging = {
+      node: v, start: JSON.stringify(S.scene), mesh0: m, xy0: m.xy[v], star, changed: false,
+      ready: api('drag_start', { scene: S.scene, node: v, origin: S.origin }),
+    };
+  }
+}
+// A frame of a drag inside R: the triangles are those at the press; only
+// the node's star moves. SVG elements are updated in place; what is on the
+// canvas is the rest of the mesh, painted once, and the star over it.
+function dragFrame(d, q) {
+  const m = S.mesh, xy = m.xy, v = d.node;
+  xy[v] = q;
+  const svgTris = m.triangles.length <= SVG_TRIANGLES, svgNodes = xy.length <= 5000;
+  if (svgTris) for (const k of d.star) { const e = document.querySelector(`#triangles [data-k="${k}"]`); if (e) e.setAttribute('d', triPath(xy, m.triangles[k])); }
+  if (svgNodes) { const c = document.querySelector(`#nodes [data-node="${v}"]`); if (c) { const p = toScreen(q); c.setAttribute('cx', p[0]); c.setAttribute('cy', p[1]); } }
+  if (svgTris && svgNodes) return;
+  const canvas = $('bulk'), ctx = canvas.getContext('2d');
+  if (!d.bg) {
+    d.bg = document.createElement('canvas');
+    d.bg.width = canvas.width; d.bg.height = canvas.height;
+    const b = d.bg.getContext('2d');
+    if (!svgTris) paintTriangles(b, m, xy, d.star);
+    if (!svgNodes) paintNodes(b, xy, v);
+  }
+  ctx.clearRect(0, 0, canvas.width, canvas.height);
+  ctx.drawImage(d.bg, 0, 0);
+  if (!svgTris) {
+    ctx.strokeStyle = '#3a5a8c'; ctx.lineWidth = 0.5; ctx.beginPath();
+    for (const k of d.star) { const t = m.triangles[k]; const a = toScreen(xy[t[0]]), b = toScreen(xy[t[1]]), c = toScreen(xy[t[2]]); ctx.moveTo(a[0], a[1]); ctx.lineTo(b[0], b[1]); ctx.lineTo(c[0], c[1]); ctx.closePath(); }
+    ctx.stroke();
+  }
+  if (!svgNodes) { const p = toScreen(q); ctx.fillStyle = '#e74c3c'; ctx.fillRect(p[0] - 2, p[1] - 2, 4, 4); }
 }
 async function sendDrag(pos, t0) {
   if (dragBusy) { dragQueued = [pos, t0]; return; }
   dragBusy = true;
   try {
     const d = S.dragging;
-    const r = await api('drag', { scene: JSON.parse(d.start), node: d.node, to: exactAt(pos), origin: S.origin });
+    const { token } = await d.ready;
+    const r = await api('drag', { token, to: exactAt(pos), origin: S.origin });
     if (!S.dragging) return;
-    d.last = r;
-    S.mesh = Object.assign(r.mesh, { counts: r.mesh.counts });
-    S.scene = r.scene;
+    const moved = JSON.parse(d.start);
+    if (r.same && !r.mesh) {
+      moved.points[d.node] = r.moved;
+      if (d.changed) { S.mesh = Object.assign({}, d.mesh0, { xy: d.mesh0.xy.slice() }); d.changed = false; d.bg = null; draw(); }
+      else if (S.mesh === d.mesh0) S.mesh = Object.assign({}, d.mesh0, { xy: d.mesh0.xy.slice() });
+      dragFrame(d, pos);
+      d.last = { scene: moved };
+    } else {
+      S.mesh = r.mesh; d.changed = true; d.bg = null;
+      d.last = r;
+      draw();
+    }
+    S.scene = d.last.scene;
     if (S.nodeView && S.selected === d.node) showNode(r.broken);
     const status = r.same ? 'inside R: the triangulation does not change' : `left R: ${(r.broken || []).map(c => c.type + ' constraint through ' + c.through.join(', ')).join('; ') || 'the triangulation changed'}`;
     message(status, !r.same);
     $('message').dataset.same = r.same;
-    draw(); counts();
-    requestAnimationFrame(() => window.sadrTimings.drag.push({ points: S.scene.points.length, server_ms: r._server_ms, fetch_ms: r._fetch_ms, total_ms: performance.now() - t0 }));
+    counts();
+    const drawn = performance.now() - t0;
+    requestAnimationFrame(() => window.sadrTimings.drag.push({ points: S.scene.points.length, server_ms: r._server_ms, fetch_ms: r._fetch_ms, drawn_ms: drawn, total_ms: performance.now() - t0, fast: !r.mesh }));
   } catch (e) { message(e.message, true); }
   finally {
     dragBusy = false;
@@ -490,16 +593,16 @@ async function recentre() {
   } catch (e) { message(e.message, true); }
   draw();
 }
-function fit() {
+function fit(noDraw) {
   const xy = pts();
-  if (!xy.length) { S.view = { cx: 0.5, cy: 0.5, scale: 400 }; draw(); return; }
+  if (!xy.length) { S.view = { cx: 0.5, cy: 0.5, scale: 400 }; if (!noDraw) draw(); return; }
   let lo = [Infinity, Infinity], hi = [-Infinity, -Infinity];
   for (const p of xy) { lo = [Math.min(lo[0], p[0]), Math.min(lo[1], p[1])]; hi = [Math.max(hi[0], p[0]), Math.max(hi[1], p[1])]; }
   const { w, h } = stage();
   const span = Math.max(hi[0] - lo[0], hi[1] - lo[1]) || 1;
   S.view = { cx: (lo[0] + hi[0]) / 2, cy: (lo[1] + hi[1]) / 2, scale: 0.85 * Math.min(w, h) / span };
   S.scaleAtOrigin = S.view.scale;
-  draw();
+  if (!noDraw) draw();
 }
 
 // ---------- files ----------
@@ -516,8 +619,7 @@ async function openFiles(files) {
   const r = await api('parse', { files: list });
   S.name = (list[0].name || 'sadr').replace(/\.[^.]*$/, '');
   S.origin = null;
-  await setScene(r.scene);
-  fit();
+  await setScene(r.scene, { fit: true });
   if (r.notes && r.notes.length) message(r.notes.join('; '));
 }
 
@@ -528,7 +630,7 @@ function wire() {
   window.addEventListener('mousemove', onMove);
   window.addEventListener('mouseup', onUp);
   svg.addEventListener('wheel', onWheel, { passive: false });
-  window.addEventListener('resize', draw);
+  window.addEventListener('resize', () => { stageSize = null; draw(); });
   svg.addEventListener('contextmenu', (ev) => { const n = nodeAt(ev); if (n !== null && S.mode === 'edit') { ev.preventDefault(); guarded(() => edit({ op: 'delete', node: n })); } });
   window.addEventListener('keydown', (ev) => {
     if (ev.target.tagName === 'INPUT') return;
@@ -608,8 +710,7 @@ function wire() {
 async function preset(name, extra) {
   const r = await api('preset', Object.assign({ name }, extra || {}));
   S.player = null; S.origin = null;
-  await setScene(r.scene);
-  fit();
+  await setScene(r.scene, { fit: true });
   if (r.select !== null && r.select !== undefined) await selectNode(r.select);
 }
 async function relocateNodes(req) {
@@ -642,7 +743,7 @@ async function start() {
   }
   try {
     const r = await fetch('/api/initial').then(r => r.json());
-    if (r.scene) { S.name = (r.name || 'sadr').replace(/\.[^.]*$/, ''); S.scene = r.scene; await refresh(); fit(); if (r.notes && r.notes.length) message(r.notes.join('; ')); return; }
+    if (r.scene) { S.name = (r.name || 'sadr').replace(/\.[^.]*$/, ''); S.scene = r.scene; await refresh(true); if (r.notes && r.notes.length) message(r.notes.join('; ')); return; }
   } catch (e) { message(e.message, true); }
   draw();
 }
