@@ -78,13 +78,19 @@ fn free_port() -> u16 {
         .port()
 }
 
-/// chromedriver on a loopback port, killed on drop.
-struct Driver(Child);
+/// chromedriver on a loopback port, in a process group of its own with
+/// the browser it starts: the whole group is killed on drop, also when a
+/// test fails (killing chromedriver alone leaves Chromium running).
+struct Driver(Child, PathBuf);
 
 impl Drop for Driver {
     fn drop(&mut self) {
+        let _ = Command::new("kill")
+            .args(["-KILL", "--", &format!("-{}", self.0.id())])
+            .status();
         let _ = self.0.kill();
         let _ = self.0.wait();
+        let _ = std::fs::remove_dir_all(&self.1);
     }
 }
 
@@ -93,21 +99,22 @@ struct Page {
     url: String,
     _server: sadr::serve::Running,
     _driver: Driver,
-    _profile: PathBuf,
 }
 
 async fn open() -> Page {
     let server = sadr::serve::start(0, json!({"scene": null})).expect("server");
     let url = server.url();
     let port = free_port();
+    use std::os::unix::process::CommandExt;
     let child = Command::new(driver_path())
         .arg(format!("--port={port}"))
+        .process_group(0)
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
         .expect("chromedriver starts");
-    let driver = Driver(child);
     let profile = std::env::temp_dir().join(format!("sadr-chromium-{}-{port}", std::process::id()));
+    let driver = Driver(child, profile.clone());
     let caps: serde_json::Map<String, Value> = serde_json::from_value(json!({
         "goog:chromeOptions": {
             "binary": CHROMIUM,
@@ -137,7 +144,6 @@ async fn open() -> Page {
         url,
         _server: server,
         _driver: driver,
-        _profile: profile,
     };
     page.goto("").await;
     page
@@ -290,7 +296,9 @@ where
         .unwrap();
     rt.block_on(async {
         let page = open().await;
+        let client = page.c.clone();
         f(page).await;
+        let _ = client.close().await;
     });
 }
 
@@ -443,12 +451,22 @@ fn every_check_box_draws_what_the_kernel_counts() {
             pts.last().unwrap(),
             &sadr::refine::iterative::centroid([&q[0], &q[1], &q[2]])
         );
+        // Split segment: the hull edge nearest the click, at its exact midpoint.
+        p.click("#mode-split_segment").await;
+        let h = t.hull();
+        let (a, b) = (t.points().point(h[0]), t.points().point(h[1]));
+        let m = sadr::refine::iterative::midpoint(&a, &b);
+        let n0 = p.scene().await["points"].as_array().unwrap().len();
+        p.click_at(p.screen_of(m.approx()).await).await;
+        let pts = points_of(&p.scene().await);
+        assert_eq!(pts.len(), n0 + 1);
+        assert_eq!(pts.last().unwrap(), &m);
         for mode in [
-            "split_segment",
             "split_triangle",
             "refine_triangle",
             "edit",
             "draw",
+            "split_segment",
         ] {
             p.click(&format!("#mode-{mode}")).await;
             assert_eq!(p.js("return window.sadr.mode").await, mode);
@@ -494,10 +512,31 @@ fn a_selected_node_shows_the_region_and_radius_of_free_region() {
         assert!(p.text("#node-info").await.contains("differs"));
         assert_eq!(p.count("#region-p").await, 1);
         assert_eq!(p.count("#rho").await, 1);
+        p.click("#layer-roaming").await;
+        assert_eq!((p.count("#rr").await, p.count("#lr").await), (1, 1));
+        assert_eq!(p.count("#node-view .disc-radial").await, 0);
+        p.click("#layer-roaming").await;
+        assert_eq!((p.count("#rr").await, p.count("#lr").await), (0, 0));
+        let t = triangulation(&scene);
+        let nb = sadr::stability::constraints::neighbourhood(&t, v as u32).unwrap();
         p.click("#layer-radial").await;
+        let radial = sadr::stability::constraints::radial_triangles(&t, &nb).len();
+        assert_eq!(
+            (
+                p.count("#rr").await,
+                p.count("#node-view .disc-radial").await
+            ),
+            (1, radial)
+        );
         p.click("#layer-lateral").await;
-        assert_eq!(p.count("#rr").await, 1);
-        assert_eq!(p.count("#lr").await, 1);
+        let lateral = sadr::stability::constraints::lateral_triangles(&nb).len();
+        assert_eq!(
+            (
+                p.count("#lr").await,
+                p.count("#node-view .disc-lateral").await
+            ),
+            (1, lateral)
+        );
         p.screenshot("node").await;
     });
 }
@@ -704,6 +743,23 @@ fn dcel_saved_and_read_back_and_a_bad_file_is_an_error_on_the_page() {
         p.idle().await;
         let back = points_of(&p.scene().await);
         assert_eq!(back, points_of(&scene));
+        // The whole state (scene and view) saved and opened again.
+        p.js("window.sadr.view.scale *= 3; draw();").await;
+        let view = p.js("return window.sadr.view").await;
+        p.click("[data-save=json]").await;
+        let state = p.js("return window.sadrLastDownload.text").await;
+        let path = temp("state.json");
+        std::fs::write(&path, state.as_str().unwrap()).unwrap();
+        p.click("#clear").await;
+        p.c.find(Locator::Css("#open"))
+            .await
+            .unwrap()
+            .send_keys(path.to_str().unwrap())
+            .await
+            .unwrap();
+        p.idle().await;
+        assert_eq!(points_of(&p.scene().await), points_of(&scene));
+        assert_eq!(p.js("return window.sadr.view").await, view);
         // A bad file: a clear message, and the page goes on working.
         let bad = temp("bad.txt");
         std::fs::write(&bad, "0 0\n1 one\n").unwrap();
@@ -773,8 +829,10 @@ fn zoom_far_into_points_two_to_the_minus_53_apart() {
 fn bench_explorer() {
     with_page(|p| async move {
         for n in [1000u64, 10_000] {
-            p.set_value("#random-n", &n.to_string()).await;
-            p.click("#random").await;
+            // Seeded: the same points every run.
+            p.js(&format!("return preset('random', {{n: {n}, seed: 7}})"))
+                .await;
+            p.idle().await;
             p.click("#mode-edit").await;
             // The most central node, and the view centred on it.
             let v = p
@@ -790,21 +848,18 @@ fn bench_explorer() {
                 ))
                 .await;
                 let (x, y) = p.node_screen(v as usize).await;
-                let mut steps = press_at(
-                    x,
-                    y,
-                    vec![
-                        // Past the 3-pixel click threshold, then a pixel back and forth.
-                        by(4.0, 0.0),
-                    ],
-                );
+                // Towards the nearest neighbour (on screen, y down): past the
+                // 3-pixel click threshold, then a pixel back and forth.
+                let u = p
+                    .js(&format!("const S = window.sadr, xy = S.mesh.xy, v = {v}; let w = null, d = Infinity; for (const t of S.mesh.triangles) if (t.includes(v)) for (const k of t) {{ const e = Math.hypot(xy[k][0] - xy[v][0], xy[k][1] - xy[v][1]); if (k !== v && e < d) {{ d = e; w = k; }} }} return [(xy[w][0] - xy[v][0]) / d, (xy[v][1] - xy[w][1]) / d];"))
+                    .await;
+                // Whole pixels: WebDriver does not keep fractions of a move.
+                let (ux, uy) = (u[0].as_f64().unwrap(), u[1].as_f64().unwrap());
+                let (sx, sy) = ((1.4 * ux).round(), (1.4 * uy).round());
+                let mut steps = press_at(x, y, vec![by((5.0 * ux).round(), (5.0 * uy).round())]);
                 for k in 0..40 {
-                    let x = if k % 2 == 0 { 1.0 } else { -1.0 };
-                    steps.push(PointerAction::MoveBy {
-                        duration: None,
-                        x,
-                        y: 0.0,
-                    });
+                    let s = if k % 2 == 0 { 1.0 } else { -1.0 };
+                    steps.push(by(s * sx, s * sy));
                     steps.push(PointerAction::Pause {
                         duration: Duration::from_millis(60),
                     });
@@ -833,10 +888,10 @@ fn bench_explorer() {
             }
             p.click("#mode-draw").await;
         }
-        p.set_value("#random-n", "100000").await;
         p.js("window.sadrTimings.paint = []").await;
         let t0 = Instant::now();
-        p.click("#random").await;
+        p.js("return preset('random', {n: 100000, seed: 7})").await;
+        p.idle().await;
         let wall = t0.elapsed().as_secs_f64() * 1e3;
         let paint = p.js("return window.sadrTimings.paint").await;
         let last = paint

@@ -108,6 +108,7 @@ fn parse(body: &Value) -> Result<Value, ApiError> {
         .and_then(Value::as_array)
         .ok_or_else(|| ApiError::bad("\"files\" must be an array of {\"name\", \"text\"}"))?;
     let mut scene = None;
+    let mut view = Value::Null;
     let mut ele = None;
     let mut notes = Vec::new();
     let mut base = 1;
@@ -146,6 +147,7 @@ fn parse(body: &Value) -> Result<Value, ApiError> {
             let v: Value = serde_json::from_str(text)
                 .map_err(|e| ApiError::bad(format!("{name}: not JSON: {e}")))?;
             if v.get("scene").is_some() {
+                view = v.get("view").cloned().unwrap_or(Value::Null);
                 Scene::from_request(&v, "scene")?
             } else {
                 Scene {
@@ -188,7 +190,7 @@ fn parse(body: &Value) -> Result<Value, ApiError> {
             if same { "is" } else { "is not" }
         ));
     }
-    Ok(json!({"scene": scene.to_json(), "notes": notes}))
+    Ok(json!({"scene": scene.to_json(), "view": view, "notes": notes}))
 }
 
 fn rational_point(x: i64, y: i64, d: i64) -> Point {
@@ -264,7 +266,8 @@ fn preset(body: &Value) -> Result<Value, ApiError> {
                     "random points: n must be in 3..={MAX_POINTS}, got {n}"
                 )));
             }
-            // Multiples of 10⁻⁶ in [0, 1): exact, short to send and to keep.
+            // Multiples of 10⁻⁶ in [0, 1): exact, and short to send and to
+            // keep (a double's exact value takes about 35 characters).
             let mut rng = SplitMix64(body.get("seed").and_then(Value::as_u64).unwrap_or(1));
             let mut unit = || Rational::from((rng.next_u64() % 1_000_000, 1_000_000u64));
             (

@@ -269,7 +269,7 @@ pub fn drag_move(token: u64, q: Point, frame: &Frame) -> Result<Value, ApiError>
         .ok_or_else(|| ApiError::bad(format!("no drag {token} (start it with drag_start)")))?;
     if let Some(fr) = &d.fr {
         if in_component(fr, &q) {
-            let exact = |r: &rug::Rational| crate::io::output::format_decimal_or_fraction(r);
+            let exact = super::scene::exact_text;
             return Ok(
                 json!({"same": true, "in_region": true, "broken": [], "moved": [exact(&q.x), exact(&q.y)], "decided_by": "free region"}),
             );

@@ -139,10 +139,24 @@ fn quality_json(points: &[Point], triangles: &[[u32; 3]], bound: &AngleBound) ->
 fn reason(before: &RuppertResult, p: &Point, bound: &AngleBound) -> Value {
     let t = &before.triangulation;
     let pts = t.points();
-    for (a, b) in encroached(t, &segments(t, true)) {
+    // A point on a segment splits it (midpoints of doubles are doubles:
+    // the rounded midpoint is the exact one): encroached by a vertex, or by
+    // the circumcentre of a triangle that Ruppert's rule then rejected.
+    let segs = segments(t, true);
+    let by_vertex = encroached(t, &segs);
+    for (a, b) in segs {
         let (pa, pb) = (pts.point(a), pts.point(b));
-        if orient_rational(&pa, &pb, p) == 0 {
-            return json!({"why": "split an encroached segment", "segment": [a, b]});
+        let between = |u: &rug::Rational, v: &rug::Rational, w: &rug::Rational| {
+            (u < w && w < v) || (v < w && w < u)
+        };
+        let inside = between(&pa.x, &pb.x, &p.x) || (pa.x == pb.x && between(&pa.y, &pb.y, &p.y));
+        if orient_rational(&pa, &pb, p) == 0 && inside {
+            let why = if by_vertex.contains(&(a, b)) {
+                "split a segment encroached by a vertex"
+            } else {
+                "split a segment encroached by a triangle's circumcentre"
+            };
+            return json!({"why": why, "segment": [a, b]});
         }
     }
     let tris = t.shown_triangles();

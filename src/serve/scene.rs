@@ -92,14 +92,10 @@ impl Scene {
     }
 
     /// The scene as the page keeps it: exact coordinates as decimal or
-    /// "p/q" strings.
+    /// "p/q" strings, whichever is shorter (a double's exact decimal has
+    /// up to 767 digits; as a fraction over its power of two, about 35).
     pub fn to_json(&self) -> Value {
-        let p = |p: &Point| {
-            json!([
-                format_decimal_or_fraction(&p.x),
-                format_decimal_or_fraction(&p.y)
-            ])
-        };
+        let p = |p: &Point| json!([exact_text(&p.x), exact_text(&p.y)]);
         json!({
             "points": self.points.iter().map(p).collect::<Vec<_>>(),
             "segments": self.segments.iter().map(|&(a, b)| [a, b]).collect::<Vec<_>>(),
@@ -121,6 +117,20 @@ impl Scene {
         } else {
             Triangulation::new(set).map_err(|e| ApiError::bad(e.to_string()))
         }
+    }
+}
+
+/// A rational as the shorter of its decimal and its "p/q" (both exact).
+pub fn exact_text(r: &Rational) -> String {
+    let decimal = format_decimal_or_fraction(r);
+    if decimal.len() <= 24 {
+        return decimal;
+    }
+    let fraction = crate::exact::format_rational(r);
+    if fraction.len() < decimal.len() {
+        fraction
+    } else {
+        decimal
     }
 }
 
@@ -161,10 +171,7 @@ impl Frame {
     pub fn origin_json(&self) -> Value {
         match &self.origin {
             None => Value::Null,
-            Some(o) => json!([
-                format_decimal_or_fraction(&o.x),
-                format_decimal_or_fraction(&o.y)
-            ]),
+            Some(o) => json!([exact_text(&o.x), exact_text(&o.y)]),
         }
     }
 

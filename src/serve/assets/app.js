@@ -618,8 +618,15 @@ async function openFiles(files) {
   for (const f of files) list.push({ name: f.name, text: await f.text() });
   const r = await api('parse', { files: list });
   S.name = (list[0].name || 'sadr').replace(/\.[^.]*$/, '');
-  S.origin = null;
-  await setScene(r.scene, { fit: true });
+  const v = r.view;
+  if (v && Number.isFinite(v.scale)) {
+    // A saved state: its scene in its view.
+    S.origin = v.origin; S.view = { cx: v.cx, cy: v.cy, scale: v.scale }; S.scaleAtOrigin = v.scale;
+    await setScene(r.scene);
+  } else {
+    S.origin = null;
+    await setScene(r.scene, { fit: true });
+  }
   if (r.notes && r.notes.length) message(r.notes.join('; '));
 }
 
@@ -689,7 +696,7 @@ function wire() {
   $('relocate-cg').onclick = () => guarded(() => relocateNodes({ node: S.selected, method: 'cg' }));
   $('relocate-lec').onclick = () => guarded(() => relocateNodes({ node: S.selected, method: 'lec' }));
   $('relocate-all').onclick = () => guarded(() => relocateNodes({ nodes: 'all', method: 'cg' }));
-  $('relocate-least').onclick = () => guarded(() => relocateNodes({ least: 10, method: 'cg' }));
+  $('relocate-least').onclick = () => guarded(() => relocateNodes({ least: Number($('least-k').value), method: 'cg' }));
   $('least').onclick = (ev) => { const n = ev.target.dataset && ev.target.dataset.node; if (n !== undefined) { ev.preventDefault(); guarded(() => selectNode(Number(n))); } };
   $('player-reset').onclick = () => guarded(async () => { if (S.player) { const input = S.player.input; S.player = null; await setScene(input); } });
   $('player-step').onclick = () => guarded(() => playerStep(S.player ? S.player.k + 1 : 1));
