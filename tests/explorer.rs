@@ -214,6 +214,13 @@ impl Page {
         e.send_keys(value).await.unwrap();
     }
 
+    /// Chooses a file in a file input, as a user does, and waits.
+    async fn upload(&self, css: &str, path: &std::path::Path) {
+        let input = self.c.find(Locator::Css(css)).await.unwrap();
+        input.send_keys(path.to_str().unwrap()).await.unwrap();
+        self.idle().await;
+    }
+
     async fn scene(&self) -> Value {
         self.js("return window.sadr.scene").await
     }
@@ -705,13 +712,7 @@ fn stability_colours_relocation_and_the_certificate_check() {
             .await;
         let path = temp("node.cert.json");
         std::fs::write(&path, text.as_str().unwrap()).unwrap();
-        p.c.find(Locator::Css("#certificate"))
-            .await
-            .unwrap()
-            .send_keys(path.to_str().unwrap())
-            .await
-            .unwrap();
-        p.idle().await;
+        p.upload("#certificate", &path).await;
         assert_eq!(p.text("#check-holds").await, "certificate holds");
         p.screenshot("stability").await;
     });
@@ -734,13 +735,7 @@ fn dcel_saved_and_read_back_and_a_bad_file_is_an_error_on_the_page() {
         std::fs::write(&path, dcel).unwrap();
         p.click("#clear").await;
         assert_eq!(p.scene().await["points"].as_array().unwrap().len(), 0);
-        p.c.find(Locator::Css("#open"))
-            .await
-            .unwrap()
-            .send_keys(path.to_str().unwrap())
-            .await
-            .unwrap();
-        p.idle().await;
+        p.upload("#open", &path).await;
         let back = points_of(&p.scene().await);
         assert_eq!(back, points_of(&scene));
         // The whole state (scene and view) saved and opened again.
@@ -751,25 +746,13 @@ fn dcel_saved_and_read_back_and_a_bad_file_is_an_error_on_the_page() {
         let path = temp("state.json");
         std::fs::write(&path, state.as_str().unwrap()).unwrap();
         p.click("#clear").await;
-        p.c.find(Locator::Css("#open"))
-            .await
-            .unwrap()
-            .send_keys(path.to_str().unwrap())
-            .await
-            .unwrap();
-        p.idle().await;
+        p.upload("#open", &path).await;
         assert_eq!(points_of(&p.scene().await), points_of(&scene));
         assert_eq!(p.js("return window.sadr.view").await, view);
         // A bad file: a clear message, and the page goes on working.
         let bad = temp("bad.txt");
         std::fs::write(&bad, "0 0\n1 one\n").unwrap();
-        p.c.find(Locator::Css("#open"))
-            .await
-            .unwrap()
-            .send_keys(bad.to_str().unwrap())
-            .await
-            .unwrap();
-        p.idle().await;
+        p.upload("#open", &bad).await;
         let msg = p.text("#message").await;
         assert!(msg.contains("bad.txt"), "{msg}");
         assert_eq!(

@@ -92,26 +92,7 @@ pub fn triangulate(input: &InputArgs) -> Result<Triangulation, CliError> {
 
 /// Checks that `node` names a vertex of `t`.
 pub fn check_node(t: &Triangulation, node: u64) -> Result<u32, CliError> {
-    let n = t.num_points();
-    if node >= n as u64 {
-        return Err(CliError::new(format!(
-            "node {node} does not exist: the input has {n} points (indices 0 to {})",
-            n - 1
-        )));
-    }
-    let v = node as u32;
-    if !t.is_vertex(v) {
-        let kept = t
-            .duplicates()
-            .iter()
-            .find(|d| d.1 == v)
-            .map(|d| d.0)
-            .unwrap_or(v);
-        return Err(CliError::new(format!(
-            "node {node} is a duplicate of point {kept}; use node {kept}"
-        )));
-    }
-    Ok(v)
+    t.vertex_named(node).map_err(CliError::new)
 }
 
 pub fn run_free_region(a: FreeRegionArgs) -> Result<(), CliError> {

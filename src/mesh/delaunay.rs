@@ -554,6 +554,30 @@ impl Triangulation {
         self.duplicates = pairs;
     }
 
+    /// The vertex a user's node index names: an error (in words) when the
+    /// index is out of range or names a duplicate merged into another point.
+    pub fn vertex_named(&self, node: u64) -> Result<u32, String> {
+        let n = self.num_points();
+        if node >= n as u64 {
+            return Err(format!(
+                "node {node} does not exist: the input has {n} points (indices 0 to {})",
+                n.saturating_sub(1)
+            ));
+        }
+        let v = node as u32;
+        if !self.is_vertex(v) {
+            let kept = self
+                .duplicates()
+                .iter()
+                .find(|d| d.1 == v)
+                .map_or(v, |d| d.0);
+            return Err(format!(
+                "node {node} is a duplicate of point {kept}; use node {kept}"
+            ));
+        }
+        Ok(v)
+    }
+
     /// The real triangles, counter-clockwise, as point indices, in storage order.
     pub fn triangles(&self) -> impl Iterator<Item = [u32; 3]> + '_ {
         let d = &self.dcel;

@@ -29,25 +29,7 @@ pub fn vertex_arg(t: &Triangulation, body: &Value) -> Result<u32, ApiError> {
         .get("node")
         .and_then(Value::as_u64)
         .ok_or_else(|| ApiError::bad("the request has no \"node\" (a point index)"))?;
-    let n = t.num_points() as u64;
-    if node >= n {
-        return Err(ApiError::bad(format!(
-            "node {node} does not exist: the scene has {n} points"
-        )));
-    }
-    let v = node as u32;
-    if !t.is_vertex(v) {
-        let kept = t
-            .duplicates()
-            .iter()
-            .find(|d| d.1 == v)
-            .map(|d| d.0)
-            .unwrap_or(v);
-        return Err(ApiError::bad(format!(
-            "node {node} is a duplicate of point {kept}"
-        )));
-    }
-    Ok(v)
+    t.vertex_named(node).map_err(ApiError::bad)
 }
 
 /// Every cycle of the region as pieces to draw: a circle {"circle": [cx,

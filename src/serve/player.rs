@@ -189,7 +189,12 @@ fn step(scene: &Scene, r: &Request, k: usize, chew: bool) -> Result<Value, ApiEr
     let next_json = if done {
         Value::Null
     } else {
-        let p = next.mesh.points.last().cloned().expect("a Steiner point");
+        let p = next
+            .mesh
+            .points
+            .last()
+            .cloned()
+            .ok_or_else(|| ApiError::bad("the next step inserts no point"))?;
         let mut n = reason(&now, &p, &r.bound);
         n["point"] = json!(p.approx());
         n
