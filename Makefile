@@ -1,7 +1,7 @@
 # The README's two commands: `make demo` and `make test`.
 CARGO ?= cargo
 
-.PHONY: demo test deps deps-cgal bench fixtures clean
+.PHONY: demo test deps deps-cgal bench fixtures fuzz clean
 
 deps:
 	@scripts/ensure-deps.sh
@@ -19,6 +19,13 @@ PROPTEST_RNG_SEED ?= 20261215
 
 test: deps
 	PROPTEST_RNG_SEED=$(PROPTEST_RNG_SEED) $(CARGO) test --release
+
+# Every input path fuzzed for SECONDS seconds in all (tests/fuzz.rs), from a
+# fresh seed (printed; SADR_FUZZ_SEED=<n> replays one). `make test` runs a
+# fixed 200 cases per target.
+SECONDS ?= 600
+fuzz: deps
+	SADR_FUZZ_SECONDS=$(SECONDS) $(CARGO) test --release --test fuzz -- --nocapture
 
 bench: deps
 	$(CARGO) bench --bench delaunay

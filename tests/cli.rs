@@ -606,6 +606,23 @@ fn relocate_and_check_contracts() {
     let o = sadr(&["check", &bad], None);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("does not hold"), "{}", stderr(&o));
+    // The clearance as exact strings is read too (and still checked).
+    let mut c: serde_json::Value = serde_json::from_str(&text).expect("json");
+    let lo = c["clearance"][0].as_f64().expect("lo");
+    let hi = c["clearance"][1].as_f64().expect("hi");
+    let exact = |x: f64| rug::Rational::from_f64(x).expect("finite").to_string();
+    c["clearance"] = serde_json::json!([exact(lo), exact(hi)]);
+    let strings = write(&dir, "strings.json", &c.to_string());
+    let o = sadr(&["check", &strings], None);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    c["clearance"] = serde_json::json!([exact(hi * 2.0), exact(hi * 3.0)]);
+    let wrong = write(&dir, "wrong.json", &c.to_string());
+    assert_eq!(sadr(&["check", &wrong], None).status.code(), Some(1));
+    c["clearance"] = serde_json::json!(["1/x", exact(hi)]);
+    let garbage = write(&dir, "garbage.json", &c.to_string());
+    let o = sadr(&["check", &garbage], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("clearance"), "{}", stderr(&o));
     // Malformed: exit 2.
     let broken = write(
         &dir,
@@ -770,9 +787,22 @@ fn poly_input_gives_the_constrained_triangulation_of_the_domain() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("intersect"), "{}", stderr(&o));
     assert!(std::fs::metadata(format!("{p2}.ele")).is_err());
-    // On request, the crossing (1, 1) becomes a vertex and splits both.
+    // On request, the crossing (1, 1) becomes a vertex and splits both;
+    // the segments enclose nothing, so the domain is the hull.
     let o = sadr(
         &["triangulate", &bad, "--split-intersections", "--json"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("the domain is empty: no triangle is enclosed by the segments"));
+    let o = sadr(
+        &[
+            "triangulate",
+            &bad,
+            "--split-intersections",
+            "--convex-hull",
+            "--json",
+        ],
         None,
     );
     assert!(o.status.success(), "{}", stderr(&o));
@@ -1318,4 +1348,66 @@ fn triangulate_writes_the_voronoi_diagram() {
     );
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains(".svg or .json"));
+}
+
+#[test]
+fn an_empty_domain_and_a_hole_point_on_a_segment_are_errors() {
+    let dir = tmp("empty-domain");
+    let square = "4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n";
+    let emptied = write(&dir, "emptied.poly", &format!("{square}1\n1 0.5 0.5\n"));
+    let on_segment = write(&dir, "on-segment.poly", &format!("{square}1\n1 1/2 0\n"));
+    let at_corner = write(&dir, "at-corner.poly", &format!("{square}1\n1 1 1\n"));
+    let out = dir.join("out").to_string_lossy().to_string();
+    for (file, says) in [
+        (
+            &emptied,
+            "the domain is empty: the hole point removes every triangle",
+        ),
+        (&on_segment, "hole 1 at (0.5, 0) lies on a segment"),
+        (&at_corner, "hole 1 at (1, 1) lies on a segment"),
+    ] {
+        for args in [
+            vec!["triangulate", file.as_str(), "-o", &out],
+            vec![
+                "refine",
+                file.as_str(),
+                "--algorithm",
+                "ruppert",
+                "-o",
+                &out,
+            ],
+            vec!["refine", file.as_str(), "--algorithm", "stable", "-o", &out],
+        ] {
+            let o = sadr(&args, None);
+            assert_eq!(o.status.code(), Some(1), "{args:?}");
+            assert!(stderr(&o).contains(says), "{args:?}: {}", stderr(&o));
+            assert!(!dir.join("out.node").exists(), "{args:?} wrote a file");
+        }
+    }
+    // A hole point strictly inside a hole still works.
+    let framed = write(
+        &dir,
+        "framed.poly",
+        "8 2 0 0\n1 0 0\n2 3 0\n3 3 3\n4 0 3\n5 1 1\n6 2 1\n7 2 2\n8 1 2\n8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n1\n1 1.5 1.5\n",
+    );
+    let o = sadr(&["triangulate", &framed, "--json"], None);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    assert_eq!(v["triangles"].as_array().map(|t| t.len()), Some(8));
+    // An infinite area bound is named as such.
+    let o = sadr(
+        &[
+            "refine",
+            &framed,
+            "--algorithm",
+            "ruppert",
+            "--max-area",
+            "inf",
+            "-o",
+            &out,
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("--max-area must be a finite positive area, got inf"));
 }

@@ -187,6 +187,11 @@ pub struct RelocateBench {
     /// Sample points on the longest boundary piece, the others at the same spacing (lec).
     #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub samples: u32,
+    /// Centroid boxes to 2^-BITS of the region's diameter (as `relocate --precision`; 40
+    /// is what the relocation's own decisions need), radii always tightened to 2^-50 as
+    /// `relocate` prints them.
+    #[arg(long, value_name = "BITS", default_value_t = 40, value_parser = clap::value_parser!(u32).range(1..=crate::stability::precision::MAX_BITS as i64))]
+    pub precision: u32,
     /// Worker threads (1 = single-threaded).
     #[arg(long, default_value_t = 1)]
     pub threads: usize,
@@ -380,6 +385,20 @@ pub fn time_stability_radii(t: &Triangulation, threads: usize) -> Result<f64, Cl
     Ok(seconds)
 }
 
+/// What tightening every node's printed ρ to the precision contract
+/// costs (`stability::precision`): the wall time of the tight radii
+/// less that of the certified ones they start from, over the same nodes
+/// in the same harness.
+pub fn time_tightening(t: &Triangulation, threads: usize) -> Result<f64, CliError> {
+    use crate::stability::precision::{stability_radius, DEFAULT_BITS};
+    use crate::stability::radius::stability_radius_of;
+    let (_, plain) = over_vertices(t, threads, |t, v| stability_radius_of(t, v).is_some())?;
+    let (_, tight) = over_vertices(t, threads, |t, v| {
+        stability_radius(t, v, DEFAULT_BITS).is_some()
+    })?;
+    Ok((tight - plain).max(0.0))
+}
+
 /// The interior nodes (the thesis's internal ones) in the triangulation's
 /// memory order, as `bench relocate` takes them.
 pub fn interior_nodes(t: &Triangulation) -> Vec<u32> {
@@ -396,6 +415,7 @@ const BATCH: usize = 4096;
 /// Relocation with its claim for every interior node, then the checker.
 fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
     use crate::stability::certificate::{check_local, Claim};
+    use crate::stability::precision::tighten_relocation;
     use crate::stability::relocate::{relocate, Options};
     let s = b.size;
     s.check()?;
@@ -405,20 +425,24 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
     let method = b.method.method();
     let opts = Options {
         samples: b.samples as usize,
-        ..Options::default()
+        precision: b.precision,
     };
     // In batches, each batch's certificates checked before the next batch
     // is made (as a run that writes them out would): memory stays that of
     // one batch, not of every certificate at once (~6 KB each).
     let pool = thread_pool(b.threads)?;
     let (mut seconds, mut check_seconds, mut targets, mut held) = (0.0, 0.0, 0, 0);
-    let mut sample_points = 0;
+    let (mut sample_points, mut tighten_seconds) = (0, 0.0);
     for batch in interior.chunks(BATCH) {
-        let (claims, s) = over(&pool, batch, |&v| {
-            let r = relocate(&t, v, method, &opts)?;
+        let (relocations, s) = over(&pool, batch, |&v| relocate(&t, v, method, &opts));
+        let (claims, tightening) = over(&pool, &relocations, |r| {
+            let mut r = r.clone()?;
+            tighten_relocation(&t, &mut r, crate::stability::precision::DEFAULT_BITS);
             let points = r.lec.as_ref().map_or(0, |l| l.samples);
             Some((Claim::from_relocation(r), points))
         });
+        seconds += tightening;
+        tighten_seconds += tightening;
         let claims: Vec<Claim> = claims
             .into_iter()
             .flatten()
@@ -437,7 +461,7 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
     let us = |sec: f64, m: usize| sec * 1e6 / m.max(1) as f64;
     if s.json {
         println!(
-            "{{\"n\": {}, \"nodes\": {nodes}, \"method\": \"{}\", \"samples\": {}, \"sample_points_per_node\": {:.2}, \"threads\": {}, \"seconds\": {seconds:.6}, \"per_node_us\": {:.3}, \"targets\": {}, \"check\": {{\"seconds\": {check_seconds:.6}, \"per_node_us\": {:.3}, \"holds\": {held}}}}}",
+            "{{\"n\": {}, \"nodes\": {nodes}, \"method\": \"{}\", \"samples\": {}, \"sample_points_per_node\": {:.2}, \"threads\": {}, \"seconds\": {seconds:.6}, \"per_node_us\": {:.3}, \"targets\": {}, \"tightening\": {{\"seconds\": {tighten_seconds:.6}, \"share\": {:.4}}}, \"check\": {{\"seconds\": {check_seconds:.6}, \"per_node_us\": {:.3}, \"holds\": {held}}}}}",
             s.n,
             method.name(),
             b.samples,
@@ -445,13 +469,15 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
             b.threads,
             us(seconds, nodes),
             targets,
+            tighten_seconds / seconds.max(f64::MIN_POSITIVE),
             us(check_seconds, targets)
         );
     } else {
         println!(
-            "relocate ({}): {nodes} interior nodes in {seconds:.3} s ({:.1} us per node), {} targets; checker {check_seconds:.3} s ({:.1} us per certificate), {held} hold",
+            "relocate ({}): {nodes} interior nodes in {seconds:.3} s ({:.1} us per node; {:.1} % of it tightening the radii to 2^-50), {} targets; checker {check_seconds:.3} s ({:.1} us per certificate), {held} hold",
             method.name(),
             us(seconds, nodes),
+            100.0 * tighten_seconds / seconds.max(f64::MIN_POSITIVE),
             targets,
             us(check_seconds, targets)
         );
@@ -496,6 +522,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
             } else {
                 None
             };
+            let tightening = time_tightening(&t, b.threads)?;
+            let share = tightening / (seconds + tightening).max(f64::MIN_POSITIVE);
             let us = |sec: f64| sec * 1e6 / nodes.max(1) as f64;
             if s.json {
                 let full = full
@@ -512,12 +540,13 @@ pub fn run(a: Args) -> Result<(), CliError> {
                     .collect::<Vec<_>>()
                     .join(", ");
                 println!(
-                    "{{\"n\": {}, \"nodes\": {nodes}, \"threads\": {}, \"seconds\": {seconds:.6}, \"per_node_us\": {:.3}, \"runs_per_node_us\": [{runs}], \"float_first_share\": {fast:.6}, \"stability_radius\": {{\"seconds\": {rho_seconds:.6}, \"per_node_us\": {:.3}}}, \"triangulation\": {{\"seconds\": {tri_seconds:.6}, \"per_node_us\": {:.3}}}{full}}}",
+                    "{{\"n\": {}, \"nodes\": {nodes}, \"threads\": {}, \"seconds\": {seconds:.6}, \"per_node_us\": {:.3}, \"runs_per_node_us\": [{runs}], \"float_first_share\": {fast:.6}, \"stability_radius\": {{\"seconds\": {rho_seconds:.6}, \"per_node_us\": {:.3}}}, \"triangulation\": {{\"seconds\": {tri_seconds:.6}, \"per_node_us\": {:.3}}}, \"tightening\": {{\"seconds\": {tightening:.6}, \"per_node_us\": {:.3}, \"share\": {share:.4}}}{full}}}",
                     s.n,
                     b.threads,
                     us(seconds),
                     us(rho_seconds),
-                    us(tri_seconds)
+                    us(tri_seconds),
+                    us(tightening)
                 );
             } else {
                 println!(
@@ -528,6 +557,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
                     100.0 * fast,
                     us(rho_seconds),
                     us(tri_seconds)
+                );
+                println!(
+                    "tightening every printed radius to 2^-50: {tightening:.3} s ({:.2} us per node, {:.1} % of the free regions and it)",
+                    us(tightening),
+                    100.0 * share
                 );
                 if let Some(f) = full {
                     println!("full free regions (exact coefficients, vertices, MPFR area): {f:.3} s ({:.1} us per node)", us(f));

@@ -90,7 +90,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
         .filter(|&v| t.is_vertex(v))
         .filter_map(|v| free_region(&t, v, RegionKind::Free))
         .collect();
-    let doc = serde_json::Value::Array(regions.iter().map(|fr| free_region_json(&t, fr)).collect());
+    let doc = serde_json::Value::Array(
+        regions
+            .iter()
+            .map(|fr| free_region_json(&t, fr, crate::stability::precision::DEFAULT_BITS))
+            .collect(),
+    );
     out.add(path("free_regions.json"), format!("{doc}\n"));
     let by_rho = |fr: &&crate::stability::FreeRegion| fr.stability_radius.to_f64_pair()[1];
     let least = regions

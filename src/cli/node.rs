@@ -5,11 +5,11 @@ use super::common::InputArgs;
 use super::CliError;
 use crate::io::output::OutputSet;
 use crate::io::region_json::on_segment_json;
-use crate::io::region_json::{free_region_json, interval};
+use crate::io::region_json::{free_region_json, interval_text, put_interval};
 use crate::io::svg_region::stability_svg;
 use crate::mesh::Triangulation;
 use crate::stability::constraints::neighbourhood;
-use crate::stability::radius::stability_radius_of;
+use crate::stability::precision;
 use crate::stability::slide::{on_segment, OnSegment};
 use crate::stability::{free_region, RegionKind};
 use clap::{Args as ClapArgs, ValueEnum};
@@ -54,6 +54,10 @@ pub struct FreeRegionArgs {
     /// Print the region as JSON (exact vertices, constraints, certified area and stability radius).
     #[arg(long)]
     pub json: bool,
+    /// Relative precision of every printed interval: width at most 2^-BITS times the value
+    /// (above 50, the ends are also printed as decimal strings, `<key>_decimal` in JSON).
+    #[arg(long, value_name = "BITS", default_value_t = crate::stability::precision::DEFAULT_BITS, value_parser = clap::value_parser!(u32).range(1..=crate::stability::precision::MAX_BITS as i64))]
+    pub precision: u32,
 }
 
 #[derive(ClapArgs, Debug)]
@@ -63,6 +67,10 @@ pub struct StabilityArgs {
     /// Print [{"node", "kind", "stability_radius": [lo, hi]}, ...].
     #[arg(long)]
     pub json: bool,
+    /// Relative precision of every printed interval: width at most 2^-BITS times the value
+    /// (above 50, the ends are also printed as decimal strings, `<key>_decimal` in JSON).
+    #[arg(long, value_name = "BITS", default_value_t = crate::stability::precision::DEFAULT_BITS, value_parser = clap::value_parser!(u32).range(1..=crate::stability::precision::MAX_BITS as i64))]
+    pub precision: u32,
 }
 
 #[derive(ClapArgs, Debug)]
@@ -100,16 +108,16 @@ pub fn run_free_region(a: FreeRegionArgs) -> Result<(), CliError> {
     let v = check_node(&t, a.node)?;
     if let Some(s) = on_segment(&t, v) {
         if a.json {
-            println!("{}", on_segment_json(v, &s));
+            println!("{}", on_segment_json(v, &s, a.precision));
         } else {
             match &s {
                 OnSegment::Piece((pa, pb), sl) => {
                     let ([m0, m1], [p0, p1], [lo, hi]) = (
-                        sl.t_minus.to_f64_pair(),
-                        sl.t_plus.to_f64_pair(),
-                        sl.radius.to_f64_pair(),
+                        interval_text(&sl.t_minus, a.precision),
+                        interval_text(&sl.t_plus, a.precision),
+                        interval_text(&sl.radius, a.precision),
                     );
-                    println!("node {v} (on the segment {pa}-{pb}): free interval P + t(b - a) for t in ([{m0:e}, {m1:e}], [{p0:e}, {p1:e}]), stability radius in [{lo:e}, {hi:e}]");
+                    println!("node {v} (on the segment {pa}-{pb}): free interval P + t(b - a) for t in ([{m0}, {m1}], [{p0}, {p1}]), stability radius in [{lo}, {hi}]");
                 }
                 OnSegment::Corner => println!(
                     "node {v} (a corner of the segments): it cannot move, stability radius 0"
@@ -120,11 +128,11 @@ pub fn run_free_region(a: FreeRegionArgs) -> Result<(), CliError> {
     }
     let fr = free_region(&t, v, a.region.kind()).ok_or_else(|| CliError::new("not a vertex"))?;
     if a.json {
-        println!("{}", free_region_json(&t, &fr));
+        println!("{}", free_region_json(&t, &fr, a.precision));
     } else {
-        let [lo, hi] = fr.stability_radius.to_f64_pair();
+        let [lo, hi] = interval_text(&fr.stability_radius_to(&t, a.precision), a.precision);
         println!(
-            "node {v} ({}): {} region, {} component(s), {} boundary pieces, {} vertices, {}{}stability radius in [{lo:e}, {hi:e}]",
+            "node {v} ({}): {} region, {} component(s), {} boundary pieces, {} vertices, {}{}stability radius in [{lo}, {hi}]",
             fr.kind.name(),
             fr.which.name(),
             fr.components,
@@ -152,17 +160,24 @@ pub fn run_stability(a: StabilityArgs) -> Result<(), CliError> {
         let Some(nb) = neighbourhood(&t, v) else {
             continue;
         };
-        let Some((rho, on_boundary)) = stability_radius_of(&t, v) else {
+        let Some((rho, on_boundary)) = precision::stability_radius(&t, v, a.precision) else {
             continue;
         };
         rows.push((v, nb.kind.name(), rho, on_boundary));
     }
     if a.json {
-        let mut out: Vec<_> = rows.iter().map(|(v, k, r, b)| (*v, json!({"node": v, "kind": k, "stability_radius": interval(r), "p_on_boundary": b}))).collect();
+        let mut out: Vec<_> = rows
+            .iter()
+            .map(|(v, k, r, b)| {
+                let mut row = json!({"node": v, "kind": k, "p_on_boundary": b});
+                put_interval(&mut row, "stability_radius", r, a.precision);
+                (*v, row)
+            })
+            .collect();
         out.extend(
             segment_rows
                 .iter()
-                .map(|(v, s)| (*v, on_segment_json(*v, s))),
+                .map(|(v, s)| (*v, on_segment_json(*v, s, a.precision))),
         );
         out.sort_by_key(|x| x.0);
         println!(
@@ -177,16 +192,16 @@ pub fn run_stability(a: StabilityArgs) -> Result<(), CliError> {
         let mut lines: Vec<(u32, String)> = rows
             .iter()
             .map(|(v, k, r, _)| {
-                let [lo, hi] = r.to_f64_pair();
-                (*v, format!("{v:>6}  {k:<14} {lo:>24e} {hi:>24e}"))
+                let [lo, hi] = interval_text(r, a.precision);
+                (*v, format!("{v:>6}  {k:<14} {lo:>24} {hi:>24}"))
             })
             .collect();
         lines.extend(segment_rows.iter().map(|(v, s)| {
             let (k, [lo, hi]) = match s {
-                OnSegment::Piece(_, sl) => ("segment", sl.radius.to_f64_pair()),
-                OnSegment::Corner => ("corner", [0.0, 0.0]),
+                OnSegment::Piece(_, sl) => ("segment", interval_text(&sl.radius, a.precision)),
+                OnSegment::Corner => ("corner", ["0".to_string(), "0".to_string()]),
             };
-            (*v, format!("{v:>6}  {k:<14} {lo:>24e} {hi:>24e}"))
+            (*v, format!("{v:>6}  {k:<14} {lo:>24} {hi:>24}"))
         }));
         lines.sort_by_key(|x| x.0);
         for (_, l) in lines {

@@ -274,8 +274,8 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         ),
         Some(m) => {
             return Err(CliError::new(format!(
-                "--max-area must be positive, got {m}"
-            )))
+            "--max-area must be a finite positive area, got {m} (leave it out for no area bound)"
+        )))
         }
         None => None,
     };

@@ -6,10 +6,12 @@ use super::common::InputArgs;
 use super::node::{check_node, triangulate};
 use super::CliError;
 use crate::io::output::OutputSet;
+use crate::io::region_json::interval_text;
 use crate::io::relocate_json::{certificate_json, parse_certificate, relocation_json};
 use crate::mesh::Triangulation;
 use crate::stability::certificate::{check, Certificate};
-use crate::stability::relocate::{neighbour_changes, relocate, Method, Options, Relocation};
+use crate::stability::precision;
+use crate::stability::relocate::{relocate, Method, Options, Relocation};
 use clap::{Args as ClapArgs, ValueEnum};
 use serde_json::json;
 
@@ -46,8 +48,10 @@ pub struct RelocateArgs {
     /// the same spacing (lec: quadrupled, up to 4096, while no Voronoi vertex is inside).
     #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub samples: u32,
-    /// Centroid box width at most 2^-BITS times the region's diameter.
-    #[arg(long, value_name = "BITS", default_value_t = 40, value_parser = clap::value_parser!(u32).range(1..=2000))]
+    /// Relative precision of every printed interval: radii at most 2^-BITS times their value
+    /// wide, the centroid box at most 2^-BITS times the region's diameter (above 50, the
+    /// radii's ends are also printed as decimal strings, `<key>_decimal` in JSON).
+    #[arg(long, value_name = "BITS", default_value_t = crate::stability::precision::DEFAULT_BITS, value_parser = clap::value_parser!(u32).range(1..=crate::stability::precision::MAX_BITS as i64))]
     pub precision: u32,
     /// When the method gives no point inside the region, try the largest empty circle instead.
     #[arg(long)]
@@ -99,8 +103,9 @@ pub fn run_relocate(a: RelocateArgs) -> Result<(), CliError> {
         samples: a.samples as usize,
         precision: a.precision,
     };
-    let r = relocate_node(&t, v, a.method.method(), &opts, a.fallback_lec)?;
-    let changes = neighbour_changes(&t, &r);
+    let mut r = relocate_node(&t, v, a.method.method(), &opts, a.fallback_lec)?;
+    precision::tighten_relocation(&t, &mut r, a.precision);
+    let changes = precision::neighbour_changes(&t, &r, a.precision);
     if let Some(path) = &a.certificate {
         match Certificate::of(&t, &r) {
             Some(c) => {
@@ -115,12 +120,12 @@ pub fn run_relocate(a: RelocateArgs) -> Result<(), CliError> {
         }
     }
     if a.json {
-        println!("{}", relocation_json(&r, &changes));
+        println!("{}", relocation_json(&r, &changes, a.precision));
         return Ok(());
     }
     let pair = |i: &crate::exact::Interval| {
-        let [lo, hi] = i.to_f64_pair();
-        format!("[{lo:e}, {hi:e}]")
+        let [lo, hi] = interval_text(i, a.precision);
+        format!("[{lo}, {hi}]")
     };
     println!("node {v} ({}), method {}", r.kind.name(), r.method.name());
     if let Some(q) = &r.target {

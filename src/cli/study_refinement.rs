@@ -118,7 +118,7 @@ pub fn run(a: RefinementArgs) -> Result<(), CliError> {
     })?;
     if let Some(&m) = a.max_area.iter().find(|m| !(m.is_finite() && **m > 0.0)) {
         return Err(CliError::new(format!(
-            "--max-area must be positive, got {m}"
+            "--max-area must be a finite positive area, got {m} (leave it out for no area bound)"
         )));
     }
     let cgal_wanted = a

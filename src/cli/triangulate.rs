@@ -152,7 +152,9 @@ fn run_poly(a: Args) -> Result<(), CliError> {
     let points = crate::geom::PointSet::from_points(pslg.points.clone())?;
     let mut t = Triangulation::constrained(points, &pslg.segments)
         .map_err(|e| CliError::new(format!("{path}: {e}")))?;
-    let domain = t.domain(&pslg.holes, a.convex_hull);
+    let domain = t
+        .checked_domain(&pslg.holes, a.convex_hull)
+        .map_err(|e| CliError::new(format!("{path}: {e}")))?;
     let mut tris: Vec<[u32; 3]> = t
         .domain_triangles(&domain)
         .into_iter()

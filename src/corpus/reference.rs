@@ -192,7 +192,7 @@ fn node_json(t: &Triangulation, v: u32, detail: bool) -> Option<Value> {
         "area_decimal": if finite { decimal(area) } else { Value::Null },
     });
     if detail {
-        n["free_region"] = free_region_json(t, &fr);
+        n["free_region"] = free_region_json(t, &fr, crate::stability::precision::DEFAULT_BITS);
     }
     Some(n)
 }
@@ -217,7 +217,7 @@ fn relocations(t: &Triangulation, nodes: &[Value]) -> Vec<Value> {
             let Some(r) = relocate(t, v, m, &Options::default()) else {
                 continue;
             };
-            let mut j = relocation_json(&r, &[]);
+            let mut j = relocation_json(&r, &[], crate::stability::precision::DEFAULT_BITS);
             if let Some(c) = Certificate::of(t, &r) {
                 let mut cj = certificate_json(&c);
                 if let Some(o) = cj.as_object_mut() {

@@ -249,6 +249,39 @@ impl Interval {
         ]
     }
 
+    /// Whether the interval is tight to `bits` relative bits: hi − lo ≤
+    /// 2^-bits · max(|lo|, |hi|) (decided on the MPFR ends, rounded up).
+    /// A point (lo = hi, 0 included) is tight; an infinite end is not.
+    pub fn is_tight(&self, bits: u32) -> bool {
+        if self.lo == self.hi {
+            return true;
+        }
+        if !(self.lo.is_finite() && self.hi.is_finite()) {
+            return false;
+        }
+        let mag = if self.lo.clone().abs() > self.hi.clone().abs() {
+            self.lo.clone().abs()
+        } else {
+            self.hi.clone().abs()
+        };
+        let mut allowed = Float::with_val(self.prec().max(64), &mag);
+        allowed >>= bits;
+        self.width() <= allowed
+    }
+
+    /// [lo, hi] as decimal strings, lo rounded down and hi up, with
+    /// `digits` significant digits: the certified pair beyond f64's 53 bits.
+    pub fn to_decimal_pair(&self, digits: usize) -> [String; 2] {
+        let s = |x: &Float, r: Round| {
+            if x.is_zero() {
+                "0".to_string()
+            } else {
+                x.to_string_radix_round(10, Some(digits), r)
+            }
+        };
+        [s(&self.lo, Round::Down), s(&self.hi, Round::Up)]
+    }
+
     pub fn width(&self) -> Float {
         let mut w = self.hi.clone();
         w.sub_assign_round(&self.lo, Round::Up);
@@ -269,6 +302,19 @@ mod tests {
         assert!(lo2 <= 2 && hi2 >= 2);
         let [l, h] = s.to_f64_pair();
         assert!(l <= std::f64::consts::SQRT_2 && h >= std::f64::consts::SQRT_2 && l < h);
+    }
+
+    #[test]
+    fn tightness_and_decimal_ends() {
+        let third = Interval::of_rational(&Rational::from((1, 3)), 200);
+        assert!(third.is_tight(190) && !third.is_tight(205));
+        let [lo, hi] = third.to_decimal_pair(30);
+        assert!(lo.starts_with("3.33333333333333333333333333333") && lo.ends_with("e-1"));
+        assert!(hi.starts_with("3.33333333333333333333333333334"), "{hi}");
+        assert!(Interval::zero().is_tight(1000));
+        assert!(Interval::infinite(64).is_tight(1), "an exact infinity");
+        let wide = Interval::of_f64_bounds(1.0, 1.0 + 1e-10);
+        assert!(wide.is_tight(30) && !wide.is_tight(40));
     }
 
     #[test]

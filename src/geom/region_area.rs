@@ -35,6 +35,32 @@ pub fn cycle_area(curves: &[Curve], vertices: &[Vertex], pieces: &[Piece]) -> In
     }
 }
 
+/// [`cycle_area`] tight to `bits` relative bits (`stability::precision`):
+/// when the enclosure from the vertices' f64 boxes is wider, the area is
+/// integrated again from their exact coordinates at bits + 32 bits (more
+/// when an angle's branch needs it).
+pub fn cycle_area_to(
+    curves: &[Curve],
+    vertices: &[Vertex],
+    pieces: &[Piece],
+    bits: u32,
+) -> Interval {
+    let quick = cycle_area(curves, vertices, pieces);
+    if quick.is_tight(bits) {
+        return quick;
+    }
+    let mut prec = (bits + 32).max(PREC);
+    while prec <= 40_000 {
+        if let Some([a, _, _]) = integrate(curves, vertices, pieces, None, true, prec) {
+            if a.is_tight(bits) {
+                return a;
+            }
+        }
+        prec *= 2;
+    }
+    quick
+}
+
 /// Area and first moments [A, Mx, My] of a bounded cycle about `origin`
 /// (Mx = ∬ (x - ox) dA, My = ∬ (y - oy) dA), at working precision `prec`;
 /// `None` when the cycle is unbounded or `prec` cannot fix an angle's

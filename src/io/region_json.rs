@@ -20,6 +20,43 @@ pub fn interval(i: &Interval) -> Value {
     }
 }
 
+/// Significant decimal digits that carry `bits` relative bits, and two more.
+pub fn decimal_digits(bits: u32) -> usize {
+    (f64::from(bits) * std::f64::consts::LOG10_2).ceil() as usize + 2
+}
+
+/// Whether `i`'s ends need decimal strings to carry `bits` relative bits:
+/// above `precision::DEFAULT_BITS` always, else when its outward f64 pair
+/// cannot (an end beyond f64's range, or subnormal).
+fn needs_decimals(i: &Interval, bits: u32) -> bool {
+    if !(i.lo.is_finite() && i.hi.is_finite()) {
+        return false;
+    }
+    let [lo, hi] = i.to_f64_pair();
+    bits > crate::stability::precision::DEFAULT_BITS
+        || !Interval::of_f64_bounds(lo, hi).is_tight(bits)
+}
+
+/// Sets `obj[key]` to the certified pair of `i` ([`interval`]) and, when
+/// the pair cannot carry `bits` relative bits (`needs_decimals`),
+/// `obj[key + "_decimal"]` to its ends as decimal strings, rounded
+/// outward (`Interval::to_decimal_pair`).
+pub fn put_interval(obj: &mut Value, key: &str, i: &Interval, bits: u32) {
+    obj[key] = interval(i);
+    if needs_decimals(i, bits) {
+        obj[format!("{key}_decimal")] = json!(i.to_decimal_pair(decimal_digits(bits)));
+    }
+}
+
+/// An interval for text output: its outward f64 ends, or (as
+/// [`put_interval`]) its decimal ends when those cannot carry `bits`.
+pub fn interval_text(i: &Interval, bits: u32) -> [String; 2] {
+    if needs_decimals(i, bits) {
+        return i.to_decimal_pair(decimal_digits(bits));
+    }
+    i.to_f64_pair().map(|x| format!("{x:e}"))
+}
+
 pub fn oneroot(v: &OneRoot) -> Value {
     json!({"a": format_rational(&v.a), "b": format_rational(&v.b), "d": v.d.to_string()})
 }
@@ -38,7 +75,9 @@ pub fn constraint_json(ty: &str, through: &[u32], g: &GCircle) -> Value {
     })
 }
 
-pub fn free_region_json(t: &Triangulation, fr: &FreeRegion) -> Value {
+/// The free region as JSON, its area and stability radius tight to `bits`
+/// relative bits (`stability::precision`).
+pub fn free_region_json(t: &Triangulation, fr: &FreeRegion, bits: u32) -> Value {
     let nb = neighbourhood(t, fr.node);
     let constraints: Vec<Value> = fr
         .constraints
@@ -62,7 +101,7 @@ pub fn free_region_json(t: &Triangulation, fr: &FreeRegion) -> Value {
         .iter()
         .map(|v| json!({"x": oneroot(&v.x), "y": oneroot(&v.y), "approx": v.approx()}))
         .collect();
-    json!({
+    let mut out = json!({
         "node": fr.node,
         "kind": fr.kind.name(),
         "region": fr.which.name(),
@@ -73,22 +112,38 @@ pub fn free_region_json(t: &Triangulation, fr: &FreeRegion) -> Value {
         "constraints": constraints,
         "boundary": boundary,
         "vertices": vertices,
-        "area": if fr.bounded || fr.boundary.is_empty() { interval(fr.area()) } else { Value::Null },
-        "stability_radius": interval(&fr.stability_radius),
         "radial_triangles": nb.as_ref().map(|nb| radial_triangles(t, nb)).unwrap_or_default(),
         "lateral_triangles": nb.as_ref().map(lateral_triangles).unwrap_or_default(),
-    })
+    });
+    if fr.bounded || fr.boundary.is_empty() {
+        put_interval(&mut out, "area", &fr.area_to(bits), bits);
+    } else {
+        out["area"] = Value::Null;
+    }
+    put_interval(
+        &mut out,
+        "stability_radius",
+        &fr.stability_radius_to(t, bits),
+        bits,
+    );
+    out
 }
 
 /// The JSON of a node on a mesh's segments (`free-region` and `stability`
 /// on a `.poly`).
-pub fn on_segment_json(v: u32, s: &OnSegment) -> Value {
+/// Its intervals are enclosed to 2^-240 relatively (`stability::slide`),
+/// printed to `bits` as [`put_interval`] does.
+pub fn on_segment_json(v: u32, s: &OnSegment, bits: u32) -> Value {
     match s {
-        OnSegment::Piece((a, b), sl) => json!({
-            "node": v, "kind": "segment", "segment": [a, b],
-            "t_minus": interval(&sl.t_minus), "t_plus": interval(&sl.t_plus),
-            "stability_radius": interval(&sl.radius), "p_on_boundary": sl.on_boundary,
-        }),
+        OnSegment::Piece((a, b), sl) => {
+            let mut out = json!({
+                "node": v, "kind": "segment", "segment": [a, b], "p_on_boundary": sl.on_boundary,
+            });
+            put_interval(&mut out, "t_minus", &sl.t_minus, bits);
+            put_interval(&mut out, "t_plus", &sl.t_plus, bits);
+            put_interval(&mut out, "stability_radius", &sl.radius, bits);
+            out
+        }
         OnSegment::Corner => json!({
             "node": v, "kind": "corner", "stability_radius": [0.0, 0.0], "p_on_boundary": true,
         }),

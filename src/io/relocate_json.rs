@@ -4,7 +4,7 @@
 //! "node": I, "target": ["p/q","p/q"], "constraints": [...],
 //! "clearance": [lo, hi]}`, constraints as in `free-region --json`.
 
-use super::region_json::{constraint_json, interval};
+use super::region_json::{constraint_json, interval, put_interval};
 use crate::exact::{format_rational, parse_rational, Interval};
 use crate::geom::gcircle::GCircle;
 use crate::geom::Point;
@@ -23,13 +23,17 @@ fn boxed(b: &[Interval; 2]) -> Value {
     json!([interval(&b[0]), interval(&b[1])])
 }
 
-pub fn relocation_json(r: &Relocation, neighbours: &[NeighbourChange]) -> Value {
+/// The relocation as JSON, its radii printed to `bits` (`put_interval`).
+pub fn relocation_json(r: &Relocation, neighbours: &[NeighbourChange], bits: u32) -> Value {
     let down: Vec<Value> = neighbours
         .iter()
         .filter(|n| n.after.below(&n.before))
-        .map(
-            |n| json!({"node": n.node, "before": interval(&n.before), "after": interval(&n.after)}),
-        )
+        .map(|n| {
+            let mut row = json!({"node": n.node});
+            put_interval(&mut row, "before", &n.before, bits);
+            put_interval(&mut row, "after", &n.after, bits);
+            row
+        })
         .collect();
     let mut v = json!({
         "node": r.node,
@@ -42,12 +46,24 @@ pub fn relocation_json(r: &Relocation, neighbours: &[NeighbourChange]) -> Value 
         "target_approx": r.target.as_ref().map(|p| p.approx()),
         "improves": r.improves,
         "reason": r.reason,
-        "stability_radius_before": interval(&r.rho_before),
-        "stability_radius_after": r.rho_after.as_ref().map(interval),
+
         "clip_box": r.clip_box.as_ref().map(|b| b.iter().map(format_rational).collect::<Vec<_>>()),
         "neighbours_rho_down": down,
         "neighbours": neighbours.len(),
     });
+    if let Some(c) = r
+        .centroid
+        .as_ref()
+        .filter(|_| bits > crate::stability::precision::DEFAULT_BITS)
+    {
+        let digits = super::region_json::decimal_digits(bits);
+        v["centroid_decimal"] = json!([c[0].to_decimal_pair(digits), c[1].to_decimal_pair(digits)]);
+    }
+    put_interval(&mut v, "stability_radius_before", &r.rho_before, bits);
+    match &r.rho_after {
+        Some(after) => put_interval(&mut v, "stability_radius_after", after, bits),
+        None => v["stability_radius_after"] = Value::Null,
+    }
     if let Some(l) = &r.lec {
         v["lec"] = json!({
             "samples": l.samples,
@@ -149,10 +165,12 @@ pub fn parse_certificate(text: &str) -> Result<Certificate, String> {
         .collect::<Result<Vec<_>, _>>()?;
     let clearance = match v["clearance"].as_array().map(|a| a.as_slice()) {
         Some([lo, hi]) => {
-            let f = |x: &Value| {
-                x.as_f64()
-                    .and_then(Rational::from_f64)
-                    .ok_or("\"clearance\" bounds are not finite numbers")
+            // Numbers (what `relocate --certificate` writes) or exact strings.
+            let f = |x: &Value| match x.as_str() {
+                Some(_) => rat(x, "a \"clearance\" bound"),
+                None => x.as_f64().and_then(Rational::from_f64).ok_or_else(|| {
+                    "\"clearance\" bounds are not finite numbers or \"p/q\" strings".to_string()
+                }),
             };
             [f(lo)?, f(hi)?]
         }

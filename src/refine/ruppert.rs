@@ -424,7 +424,7 @@ pub fn ruppert(
     if opts.convex_hull || segments.is_empty() {
         t.constrain_hull();
     }
-    let inside = t.domain(holes, opts.convex_hull || segments.is_empty());
+    let inside = t.checked_domain(holes, opts.convex_hull || segments.is_empty())?;
     t.track_domain(inside);
     refine_from(t, n_input, BTreeMap::new(), 0, opts, progress)
 }

@@ -79,12 +79,12 @@ fn cycles_json(fr: &FreeRegion, frame: &Frame) -> Value {
 /// interval instead.
 pub fn node_view(t: &Triangulation, v: u32, frame: &Frame) -> Result<Value, ApiError> {
     if let Some(s) = on_segment(t, v) {
-        let mut out = on_segment_json(v, &s);
+        let mut out = on_segment_json(v, &s, crate::stability::precision::DEFAULT_BITS);
         out["on_segment"] = json!(true);
         return Ok(out);
     }
     let fr = free_region(t, v, RegionKind::Free).ok_or_else(|| ApiError::bad("not a vertex"))?;
-    let mut out = free_region_json(t, &fr);
+    let mut out = free_region_json(t, &fr, crate::stability::precision::DEFAULT_BITS);
     out["cycles"] = cycles_json(&fr, frame);
     out["xy"] = json!(frame.map(&t.points().point(v)));
     let mut regions = serde_json::Map::new();

@@ -86,6 +86,43 @@ pub struct FreeRegion {
 }
 
 impl FreeRegion {
+    /// The stability radius tight to `bits` relative bits
+    /// (`stability::precision`): for R from the node's whole constraint
+    /// set, else (LR, RR) from the region's own.
+    pub fn stability_radius_to(&self, t: &Triangulation, bits: u32) -> Interval {
+        if self.stability_radius.is_tight(bits) {
+            return self.stability_radius.clone();
+        }
+        if self.which == RegionKind::Free {
+            if let Some((rho, _)) = super::precision::stability_radius(t, self.node, bits) {
+                return rho;
+            }
+        }
+        let family: Vec<Constraint> = self
+            .used
+            .iter()
+            .map(|&k| self.constraints[k].clone())
+            .collect();
+        let p = t.points().point(self.node);
+        let prec = super::precision::working_precision(bits);
+        super::radius::stability_radius_at(&family, &p, prec).0
+    }
+
+    /// [`FreeRegion::area`] tight to `bits` relative bits
+    /// (`stability::precision`).
+    pub fn area_to(&self, bits: u32) -> Interval {
+        match self.cycle {
+            Some(_) if self.area().is_tight(bits) => self.area().clone(),
+            Some(k) => crate::geom::region_area::cycle_area_to(
+                &self.curves,
+                &self.region.vertices,
+                &self.region.cycles[k].pieces,
+                bits,
+            ),
+            None => Interval::zero(),
+        }
+    }
+
     /// The area of P's component (or of the one whose closure has P),
     /// certified: infinite when unbounded, zero when there is none;
     /// computed (Green's theorem in MPFR) on first use.

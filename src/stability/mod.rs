@@ -15,6 +15,7 @@ pub mod fast_lec;
 pub mod fast_region;
 pub mod free_region;
 mod lec;
+pub mod precision;
 pub mod radius;
 mod star_radius;
 

@@ -23,24 +23,46 @@ use crate::geom::approx::ef_point;
 use crate::geom::gcircle::ApproxCircle;
 use crate::geom::Point;
 use crate::mesh::Triangulation;
-use rug::{Integer, Rational};
+use rug::Integer;
 
-/// Distance from p to the curve g = 0, enclosed.
+/// Distance from p to the curve g = 0, enclosed (at `PREC` bits).
 pub fn distance_to_curve(g: &crate::geom::gcircle::GCircle, p: &Point) -> Interval {
-    match (g.center(), g.radius2()) {
-        (Some(c), Some(t)) => {
-            let s = Rational::from(&p.x - &c.x).square() + Rational::from(&p.y - &c.y).square();
-            let num = Interval::point(&Rational::from(&s - &t).abs());
-            let den = Interval::point(&s).sqrt().add(&Interval::point(&t).sqrt());
-            num.div(&den).unwrap_or_else(Interval::zero)
-        }
-        _ => {
-            let v = g.value_at(p).abs();
-            let n2 = Integer::from(g.bx.square_ref()) + Integer::from(g.by.square_ref());
-            let den = Interval::of_integer(&n2, PREC).sqrt();
-            Interval::point(&v).div(&den).unwrap_or_else(Interval::zero)
-        }
+    distance_to_curve_at(g, p, PREC)
+}
+
+/// Distance from p to the curve g = 0, enclosed at `prec` bits, in
+/// integers: with p = (X, Y)/D (D the least common denominator) and g =
+/// a(x² + y²) + bx·x + by·y + c, put G = D²·g(p) = a(X² + Y²) + D(bx X +
+/// by Y) + c D², S = (2aX + bx D)² + (2aY + by D)² and T = bx² + by² − 4ac.
+/// A circle's centre is m = −b/2a and r² = T/4a², so s = |p − m|² =
+/// S/(4a²D²), t = r², s − t = g(p)/a and
+///   |s − t| / (√s + √t) = 2|G| / (D (√S + D √T)),
+/// without cancellation (both roots are added). A line's distance is
+/// |D g(p)| / (D √(bx² + by²)) with D g(p) = bx X + by Y + c D. One exact
+/// integer over correctly rounded roots: a few units of 2^-prec wide.
+pub fn distance_to_curve_at(g: &crate::geom::gcircle::GCircle, p: &Point, prec: u32) -> Interval {
+    let d = Integer::from(p.x.denom().lcm_ref(p.y.denom()));
+    let x: Integer = p.x.numer() * Integer::from(&d / p.x.denom());
+    let y: Integer = p.y.numer() * Integer::from(&d / p.y.denom());
+    let lin = Integer::from(&g.bx * &x) + Integer::from(&g.by * &y);
+    let b2 = Integer::from(g.bx.square_ref()) + Integer::from(g.by.square_ref());
+    let int = |v: &Integer| Interval::of_integer(v, prec);
+    if g.is_line() {
+        let num = (lin + Integer::from(&g.c * &d)).abs();
+        let den = int(&d).mul(&int(&b2).sqrt());
+        return int(&num).div(&den).unwrap_or_else(Interval::zero);
     }
+    let r2 = Integer::from(x.square_ref()) + Integer::from(y.square_ref());
+    let big_g =
+        Integer::from(&g.a * &r2) + Integer::from(&d * &lin) + &g.c * Integer::from(d.square_ref());
+    let two_a = Integer::from(&g.a * 2u32);
+    let sx = Integer::from(&two_a * &x) + Integer::from(&g.bx * &d);
+    let sy = Integer::from(&two_a * &y) + Integer::from(&g.by * &d);
+    let big_s = Integer::from(sx.square_ref()) + Integer::from(sy.square_ref());
+    let big_t = b2 - Integer::from(&g.a * &g.c) * 4u32;
+    let num = int(&(big_g.abs() * 2u32));
+    let den = int(&d).mul(&int(&big_s).sqrt().add(&int(&d).mul(&int(&big_t).sqrt())));
+    num.div(&den).unwrap_or_else(Interval::zero)
 }
 
 /// ρ(P) and whether P is on the boundary of its free region (some
@@ -58,14 +80,20 @@ pub fn stability_radius(constraints: &[Constraint], p: &Point) -> (Interval, boo
             false,
         );
     }
+    stability_radius_at(constraints, p, PREC)
+}
+
+/// [`stability_radius`] with the exact path's distances at `prec` bits
+/// (`precision::stability_radius`).
+pub fn stability_radius_at(constraints: &[Constraint], p: &Point, prec: u32) -> (Interval, bool) {
     if constraints.iter().any(|c| c.g.sign_at(p) != Sign::Positive) {
         return (Interval::zero(), true);
     }
     let rho = constraints
         .iter()
-        .map(|c| distance_to_curve(&c.g, p))
+        .map(|c| distance_to_curve_at(&c.g, p, prec))
         .reduce(|a, b| a.min(&b))
-        .unwrap_or_else(|| Interval::infinite(PREC));
+        .unwrap_or_else(|| Interval::infinite(prec));
     (rho, false)
 }
 
@@ -295,20 +323,10 @@ fn star_radius(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
 /// The fast path through the general source list (hull nodes, high degree).
 fn general_radius(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
     let nb = neighbourhood(t, v)?;
-    let pts = t.points();
-    let pv = pts.ef(v);
     let mut lo = f64::INFINITY;
     let mut hi = f64::INFINITY;
     for src in sources(t, &nb) {
-        let rel: Vec<[Ef; 2]> = src
-            .through
-            .iter()
-            .map(|&i| {
-                let q = pts.ef(i);
-                [q[0] - pv[0], q[1] - pv[1]]
-            })
-            .collect();
-        let (d, holds) = source_distance(src.ty, &rel)?;
+        let (d, holds) = filtered_source(t, v, &src)?;
         if !holds {
             return None;
         }
@@ -317,6 +335,36 @@ fn general_radius(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
         hi = hi.min(h);
     }
     Some(([lo, hi], false))
+}
+
+/// The f64 enclosure of the distance from vertex v to one source's curve
+/// (`precision::stability_radius` selects by it); `None` when the filter
+/// cannot tell.
+pub fn source_enclosure(
+    t: &Triangulation,
+    v: u32,
+    src: &super::constraints::Source,
+) -> Option<[f64; 2]> {
+    filtered_source(t, v, src).map(|(d, _)| enclosure(d))
+}
+
+/// `source_distance` of one source of vertex v, its points relative to v.
+fn filtered_source(
+    t: &Triangulation,
+    v: u32,
+    src: &super::constraints::Source,
+) -> Option<(Ef, bool)> {
+    let pts = t.points();
+    let pv = pts.ef(v);
+    let rel: Vec<[Ef; 2]> = src
+        .through
+        .iter()
+        .map(|&i| {
+            let q = pts.ef(i);
+            [q[0] - pv[0], q[1] - pv[1]]
+        })
+        .collect();
+    source_distance(src.ty, &rel)
 }
 
 /// ρ(P) for vertex v as certified f64 bounds: the fast path, else the exact
@@ -416,7 +464,7 @@ mod tests {
             let cs = constraints(&t, &nb);
             // P itself, and a rational point near it (not an f64).
             let p = t.points().point(v);
-            let near = Point::new(&p.x + Rational::from((1, 3_000_007)), p.y.clone());
+            let near = Point::new(&p.x + rug::Rational::from((1, 3_000_007)), p.y.clone());
             for q in [p, near] {
                 let exact = cs
                     .iter()

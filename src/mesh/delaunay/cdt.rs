@@ -87,7 +87,7 @@ impl Triangulation {
         if segments.is_empty() {
             t.constrain_hull();
         }
-        let inside = t.domain(holes, segments.is_empty());
+        let inside = t.checked_domain(holes, segments.is_empty())?;
         t.track_domain(inside);
         Ok(t)
     }
@@ -259,6 +259,44 @@ impl Triangulation {
     /// constrained edge are removed. Indexed by face slot; ghost and dead
     /// faces are never in the domain.
     pub fn domain(&mut self, holes: &[Point], keep_hull: bool) -> Vec<bool> {
+        self.domain_faces_of(holes, keep_hull).0
+    }
+
+    /// [`Triangulation::domain`], refusing what makes it meaningless: a
+    /// hole point on a segment (which side it removes would be arbitrary)
+    /// or a domain with no triangle left.
+    pub fn checked_domain(
+        &mut self,
+        holes: &[Point],
+        keep_hull: bool,
+    ) -> Result<Vec<bool>, String> {
+        let (inside, on_segment) = self.domain_faces_of(holes, keep_hull);
+        if let Some(k) = on_segment {
+            let h = &holes[k];
+            return Err(format!(
+                "hole {} at ({}, {}) lies on a segment: a hole point must be strictly inside the hole it removes",
+                k + 1,
+                h.x.to_f64(),
+                h.y.to_f64()
+            ));
+        }
+        if !inside.iter().any(|&f| f) {
+            return Err(if holes.is_empty() {
+                "the domain is empty: no triangle is enclosed by the segments (--convex-hull meshes the whole hull)".to_string()
+            } else {
+                format!(
+                    "the domain is empty: {} remove{} every triangle (each removes what segments enclose around it; is one outside its hole?)",
+                    if holes.len() == 1 { "the hole point".to_string() } else { format!("the {} hole points", holes.len()) },
+                    if holes.len() == 1 { "s" } else { "" }
+                )
+            });
+        }
+        Ok(inside)
+    }
+
+    /// The domain's faces and the first hole point (index) that lies on a
+    /// constrained edge, if any.
+    fn domain_faces_of(&mut self, holes: &[Point], keep_hull: bool) -> (Vec<bool>, Option<usize>) {
         let n = self.dcel.face_slots() as usize;
         let mut out = vec![false; n];
         let mut stack: Vec<u32> = Vec::new();
@@ -269,10 +307,14 @@ impl Triangulation {
                 }
             }
         }
-        for h in holes {
+        let mut on_segment = None;
+        for (k, h) in holes.iter().enumerate() {
             let Some(f) = self.face_containing(h) else {
                 continue;
             };
+            if on_segment.is_none() && self.on_constrained_edge(f, h) {
+                on_segment = Some(k);
+            }
             stack.push(f);
         }
         while let Some(f) = stack.pop() {
@@ -290,9 +332,23 @@ impl Triangulation {
                 }
             }
         }
-        (0..n as u32)
+        let inside = (0..n as u32)
             .map(|f| self.dcel.is_live(f) && !self.dcel.is_ghost_face(f) && !out[f as usize])
-            .collect()
+            .collect();
+        (inside, on_segment)
+    }
+
+    /// Whether p (in the closure of face f) lies on a constrained edge of f.
+    fn on_constrained_edge(&self, f: u32, p: &Point) -> bool {
+        use crate::geom::point::Homogeneous;
+        use crate::geom::predicates::orient_exact;
+        let hp = Homogeneous::of(p);
+        (0..3).any(|k| {
+            let e = 3 * f + k;
+            let h = |v: u32| self.points.homogeneous(v);
+            self.is_constrained(e)
+                && orient_exact(&h(self.dcel.origin(e)), &h(self.dcel.dest(e)), &hp) == Sign::Zero
+        })
     }
 
     /// A real face whose closure contains p (a walk over all faces: holes
