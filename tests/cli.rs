@@ -1411,3 +1411,66 @@ fn an_empty_domain_and_a_hole_point_on_a_segment_are_errors() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("--max-area must be a finite positive area, got inf"));
 }
+
+#[test]
+fn long_runs_report_one_line_per_phase_or_nothing_when_quiet() {
+    let key = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/domains/key.poly");
+    let dir = tmp("progress");
+    let out = dir.join("m").to_string_lossy().to_string();
+    let args = [
+        "refine",
+        key,
+        "--algorithm",
+        "stable",
+        "--max-area",
+        "1e-3",
+        "-o",
+        &out,
+    ];
+    // Standard error is a pipe here: one line per phase, no bar.
+    let o = sadr(&args, None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    let phases: Vec<&str> = err.lines().filter(|l| l.starts_with("refine: ")).collect();
+    assert_eq!(
+        phases
+            .iter()
+            .map(|l| l.split(" (").next().unwrap())
+            .collect::<Vec<_>>(),
+        [
+            "refine: ruppert",
+            "refine: lloyd",
+            "refine: repair",
+            "refine: bounded smoothing",
+            "refine: repair",
+            "refine: polish"
+        ],
+        "{err}"
+    );
+    assert!(phases[1].ends_with("(20 steps)"), "{err}");
+    assert!(!err.contains('\r'), "no bar drawn on a pipe");
+    let mut quiet = args.to_vec();
+    quiet.push("--quiet");
+    let o = sadr(&quiet, None);
+    assert!(o.status.success());
+    assert!(
+        stderr(&o).lines().all(|l| !l.starts_with("refine: ")),
+        "{}",
+        stderr(&o)
+    );
+    // --quiet is global: accepted after any command.
+    let o = sadr(
+        &[
+            "study",
+            "stability",
+            "--sets",
+            "1",
+            "--points",
+            "50",
+            "--quiet",
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("study stability:"), "{}", stderr(&o));
+}

@@ -44,9 +44,6 @@ pub struct GenerateArgs {
     pub seed: u64,
     #[arg(long, value_enum, default_value = "small")]
     pub scale: ScaleArg,
-    /// No progress bar.
-    #[arg(long)]
-    pub quiet: bool,
 }
 
 #[derive(ClapArgs, Debug)]
@@ -97,23 +94,6 @@ fn write_all(root: &Path, files: Vec<(String, String)>) -> Result<(), CliError> 
     Ok(out.commit()?)
 }
 
-fn progress(n: usize, quiet: bool, what: &str) -> indicatif::ProgressBar {
-    use std::io::IsTerminal;
-    if quiet || !std::io::stderr().is_terminal() {
-        return indicatif::ProgressBar::hidden();
-    }
-    let bar = indicatif::ProgressBar::new(n as u64);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{msg} [{bar:40}] {pos}/{len} cases, {per_sec}, {eta} left",
-        )
-        .expect("a valid template")
-        .progress_chars("=> "),
-    );
-    bar.set_message(what.to_string());
-    bar
-}
-
 fn generate(a: GenerateArgs) -> Result<(), CliError> {
     let scale = match a.scale {
         ScaleArg::Small => Scale::Small,
@@ -128,14 +108,14 @@ fn generate(a: GenerateArgs) -> Result<(), CliError> {
     if !a.families.is_empty() {
         generator.push_str(&format!(" --families {}", a.families.join(",")));
     }
-    if !a.quiet {
+    if !super::progress::quiet() {
         eprintln!("corpus: {} cases from {} families", cases.len(), {
             let mut f: Vec<&str> = cases.iter().map(|c| c.family).collect();
             f.dedup();
             f.len()
         });
     }
-    let bar = progress(cases.len(), a.quiet, "corpus generate");
+    let bar = super::progress::bar("corpus generate", cases.len() as u64, "cases");
     // Largest first, so the parallel pool ends together.
     let mut order: Vec<usize> = (0..cases.len()).collect();
     order.sort_by_key(|&i| std::cmp::Reverse(cases[i].points.len()));

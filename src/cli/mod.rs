@@ -7,6 +7,7 @@ pub mod common;
 pub mod corpus;
 pub mod demo;
 pub mod node;
+pub mod progress;
 pub mod refine;
 pub mod refine_limits;
 pub mod relocate;
@@ -36,6 +37,9 @@ line ('-' reads standard input); Triangle .poly domains for triangulate and refi
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
+    /// No progress on standard error (by default a bar on a terminal, else a line per phase).
+    #[arg(long, global = true)]
+    pub quiet: bool,
 }
 
 #[derive(Subcommand, Debug)]
@@ -149,6 +153,7 @@ pub fn main() -> i32 {
         eprintln!("sadr: internal error{place}: {msg} (please report this)");
     }));
     let cli = Cli::parse();
+    progress::set_quiet(cli.quiet);
     let result = match std::panic::catch_unwind(|| run(cli)) {
         Ok(r) => r,
         Err(payload) => match panic_text(payload.as_ref()).strip_prefix(STDOUT_FAILED) {

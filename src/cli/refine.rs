@@ -167,10 +167,21 @@ fn run_iterative(a: Args, bound: AngleBound, cc: Option<CcVariant>) -> Result<()
     } else {
         Steiner::Rounded
     };
+    // One line per round (rounds are few and each can be long), with the
+    // coordinates' size when they are exact.
     let progress = |r: &IterationStats| {
-        if r.iteration > 0 {
+        if r.iteration > 0 && !super::progress::quiet() {
+            let size = if a.exact {
+                format!(
+                    ", exact coordinates {:.1} MB (the largest point {} bits)",
+                    r.bits as f64 / 8.0 / f64::from(1 << 20),
+                    r.largest_bits
+                )
+            } else {
+                String::new()
+            };
             eprintln!(
-                "refine: iteration {} of {}: {} points, {} triangles",
+                "refine: iteration {} of {}: {} points, {} triangles{size}",
                 r.iteration,
                 a.iterations.unwrap_or(4),
                 r.points,
@@ -321,9 +332,17 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         SmootherArg::Lloyd => Smoother::Lloyd,
         SmootherArg::Odt => Smoother::Odt,
     };
-    let report = |stage: &str, k: usize, n: usize| match stage {
-        "ruppert" | "repair" => eprintln!("refine: {stage}: {k} Steiner points, {n} points"),
-        _ => eprintln!("refine: {stage}: {k} of {n}"),
+    // Ruppert's stages count points against an estimate from the area
+    // bound (when there is one: about 0.6 points per bound's area, as its
+    // triangles fill 0.6 to 1 of the bound); the others their sweeps or rounds.
+    let expected = match (area, a.max_area) {
+        (Some(d), Some(m)) if m > 0.0 => (0.6 * d / m).min(budget as f64) as u64,
+        _ => 0,
+    };
+    let mut phases = super::progress::Phases::new("refine");
+    let mut report = |stage: &str, k: usize, n: usize| match stage {
+        "ruppert" | "repair" => phases.update(stage, n as u64, expected.max(n as u64), "points"),
+        _ => phases.update(stage, k as u64, n as u64, "steps"),
     };
     let mut stable = None;
     let mut smoothing = None;
@@ -389,6 +408,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         )
         .map_err(CliError::new)?,
     };
+    drop(phases);
     let approx: Vec<[f64; 2]> = r.mesh.points.iter().map(|p| p.approx()).collect();
     let q = quality(&r.mesh.points, &approx, &r.mesh.triangles, &bound);
     if let Some(prefix) = &a.output {

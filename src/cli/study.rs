@@ -190,7 +190,9 @@ fn cost(c: CostArgs) -> Result<(), CliError> {
     let mut rows = Vec::new();
     let mut by_degree: BTreeMap<usize, (usize, f64)> = BTreeMap::new();
     for &n in &c.sizes {
-        eprintln!("study cost: n = {n} ...");
+        if !super::progress::quiet() {
+            eprintln!("study cost: n = {n} ...");
+        }
         let t = Triangulation::new(PointSet::from_f64(&uniform_points(n, c.seed))?)?;
         let (mut per, mut wall) = time_free_regions(&t, c.threads)?;
         for _ in 1..c.repeat {

@@ -144,6 +144,9 @@ pub fn run(a: RefinementArgs) -> Result<(), CliError> {
         eprintln!("sadr: note: Triangle is skipped: python3 with the `triangle` package (pip install triangle) is not installed");
     }
     let mut rows = Vec::new();
+    let runs = (a.domains.len() * a.max_area.len() * a.methods.len()) as u64;
+    let bar = super::progress::bar("study refinement", runs, "runs");
+    let terminal = !bar.is_hidden();
     for domain in &a.domains {
         let pslg = crate::io::triangle::read_poly(domain)?;
         for &area_bound in &a.max_area {
@@ -158,10 +161,13 @@ pub fn run(a: RefinementArgs) -> Result<(), CliError> {
                 chew: false,
             };
             for &method in &a.methods {
-                eprintln!(
-                    "study refinement: {domain}, area {area_bound:e}, {}",
-                    method.name()
-                );
+                let run = format!("{domain}, area {area_bound:e}, {}", method.name());
+                if terminal {
+                    bar.set_message(format!("study refinement: {run}"));
+                } else if !super::progress::quiet() {
+                    eprintln!("study refinement: {run}");
+                }
+                bar.inc(1);
                 let meshed = match method {
                     MethodArg::Cgal | MethodArg::CgalLloyd => match &cgal {
                         Ok(bin) => {
@@ -182,6 +188,7 @@ pub fn run(a: RefinementArgs) -> Result<(), CliError> {
             }
         }
     }
+    bar.finish_and_clear();
     let mut out = OutputSet::new();
     if let Some(dir) = &a.svg {
         let mut k = 0;

@@ -202,18 +202,24 @@ pub fn run(a: StabilityArgs) -> Result<(), CliError> {
     if a.set.points < 3 {
         return Err(CliError::new("--points must be at least 3"));
     }
-    let done = std::sync::atomic::AtomicUsize::new(0);
+    let bar = super::progress::bar("study stability", a.set.sets as u64, "sets");
+    if bar.is_hidden() && !super::progress::quiet() {
+        eprintln!(
+            "study stability: {} sets of {} points",
+            a.set.sets, a.set.points
+        );
+    }
     let per_set: Vec<Result<[Group; 2], CliError>> = (0..a.set.sets)
         .into_par_iter()
         .map(|set| {
             let pts = uniform_points(a.set.points, a.set.seed.wrapping_add(set as u64));
             let t = Triangulation::new(PointSet::from_f64(&pts)?)?;
             let g = study_set(&t, a.samples as usize);
-            let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            eprintln!("study stability: set {k}/{} done", a.set.sets);
+            bar.inc(1);
             Ok(g)
         })
         .collect();
+    bar.finish_and_clear();
     let mut groups = [Group::default(); 2];
     for g in per_set {
         let g = g?;

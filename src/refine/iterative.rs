@@ -117,6 +117,32 @@ pub struct IterationStats {
     pub points: usize,
     pub triangles: usize,
     pub skinny: usize,
+    /// The coordinates' total size: bits of every numerator and denominator.
+    pub bits: u64,
+    /// The largest coordinate's size (numerator and denominator) in bits.
+    pub largest_bits: u64,
+}
+
+/// Exact Steiner points are refused beyond this total size of coordinates
+/// (2^31 bits, 256 MiB): each CC round triples the bits of a circumcentre,
+/// so a run that would need more ends with a message, not an exhausted
+/// memory.
+pub const EXACT_LIMIT_BITS: u64 = 1 << 31;
+
+/// The size of a point's coordinates in bits (numerators and denominators).
+pub fn point_bits(p: &Point) -> u64 {
+    let b = |q: &Rational| {
+        u64::from(q.numer().significant_bits()) + u64::from(q.denom().significant_bits())
+    };
+    b(&p.x) + b(&p.y)
+}
+
+fn too_large(round: usize, limit: u64) -> String {
+    let mb = |b: u64| b as f64 / 8.0 / f64::from(1 << 20);
+    format!(
+        "exact Steiner points would need more than the limit of {:.1} MB of coordinates in round {round}: leave out --exact (rounded Steiner points, exact predicates) or ask for fewer --iterations",
+        mb(limit)
+    )
 }
 
 fn stats(iteration: usize, m: &Mesh, bound: &AngleBound) -> IterationStats {
@@ -125,6 +151,8 @@ fn stats(iteration: usize, m: &Mesh, bound: &AngleBound) -> IterationStats {
         points: m.vertex_count(),
         triangles: m.triangles.len(),
         skinny: m.skinny(bound),
+        bits: m.points.iter().map(point_bits).sum(),
+        largest_bits: m.points.iter().map(point_bits).max().unwrap_or(0),
     }
 }
 
@@ -170,6 +198,27 @@ pub fn refine_insert(
     bound: &AngleBound,
     cc: Option<CcVariant>,
     mode: Steiner,
+    progress: impl FnMut(&IterationStats),
+) -> Result<(Mesh, Vec<IterationStats>), String> {
+    refine_insert_within(
+        points,
+        iterations,
+        bound,
+        cc,
+        mode,
+        EXACT_LIMIT_BITS,
+        progress,
+    )
+}
+
+/// [`refine_insert`] with exact coordinates limited to `limit` bits in all.
+fn refine_insert_within(
+    points: Vec<Point>,
+    iterations: usize,
+    bound: &AngleBound,
+    cc: Option<CcVariant>,
+    mode: Steiner,
+    limit: u64,
     mut progress: impl FnMut(&IterationStats),
 ) -> Result<(Mesh, Vec<IterationStats>), String> {
     let mut t = delaunay(points)?;
@@ -184,6 +233,7 @@ pub fn refine_insert(
             on_hull[v as usize] = true;
         }
         let mut new = Vec::new();
+        let mut bits = rows.last().map_or(0, |r| r.bits);
         for tri in &mesh.triangles {
             let p = tri.map(|v| &mesh.points[v as usize]);
             let q = match cc {
@@ -204,7 +254,14 @@ pub fn refine_insert(
                 }
             };
             if let Some(q) = q {
-                new.push(steiner(q, mode));
+                let q = steiner(q, mode);
+                if mode == Steiner::Exact {
+                    bits += point_bits(&q);
+                    if bits > limit {
+                        return Err(too_large(it, limit));
+                    }
+                }
+                new.push(q);
             }
         }
         let mut pts = mesh.points.clone();
@@ -230,6 +287,14 @@ pub fn refine_quad(
     let mut rows = vec![stats(0, &mesh, bound)];
     progress(&rows[0]);
     for it in 1..=iterations {
+        // A round makes 3.5 points per triangle (centroid, half of each
+        // edge's midpoint), each at most as large as the largest point
+        // plus two bits.
+        let last = rows.last().map_or((0, 0), |r| (r.bits, r.largest_bits));
+        let estimate = last.0 as f64 + 3.5 * mesh.triangles.len() as f64 * (last.1 + 8) as f64;
+        if mode == Steiner::Exact && estimate > EXACT_LIMIT_BITS as f64 {
+            return Err(too_large(it, EXACT_LIMIT_BITS));
+        }
         mesh = quadrangulate(&mesh, mode);
         let row = stats(it, &mesh, bound);
         progress(&row);
@@ -284,4 +349,39 @@ pub fn quadrangulate(m: &Mesh, mode: Steiner) -> Mesh {
         triangles.extend(fan(g));
     }
     Mesh { points, triangles }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square() -> Vec<Point> {
+        [(0, 0), (7, 1), (6, 9), (-1, 5), (2, 3)]
+            .iter()
+            .map(|&(x, y)| Point::new(Rational::from(x) / 3u32, Rational::from(y) / 7u32))
+            .collect()
+    }
+
+    #[test]
+    fn exact_rounds_report_their_size_and_stop_at_the_limit() {
+        let bound = AngleBound::new(20.0).expect("bound");
+        let cc = Some(CcVariant::All);
+        let (_, rows) =
+            refine_insert(square(), 2, &bound, cc, Steiner::Exact, |_| {}).expect("refine");
+        // Each round's circumcentres are larger than the last round's points.
+        assert!(rows[0].bits > 0 && rows[1].largest_bits > rows[0].largest_bits);
+        assert!(rows[2].largest_bits > rows[1].largest_bits && rows[2].bits > rows[1].bits);
+        let limit = rows[1].bits + 1;
+        let e = refine_insert_within(square(), 3, &bound, cc, Steiner::Exact, limit, |_| {})
+            .expect_err("over the limit");
+        assert!(
+            e.contains("in round 2") && e.contains("leave out --exact"),
+            "{e}"
+        );
+        // Rounded points are not limited (their size is bounded).
+        let (_, rounded) =
+            refine_insert_within(square(), 3, &bound, cc, Steiner::Rounded, limit, |_| {})
+                .expect("rounded");
+        assert!(rounded[3].largest_bits <= 2 * 2 * 1100);
+    }
 }

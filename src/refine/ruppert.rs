@@ -483,7 +483,8 @@ fn refine_from(
     s.tris
         .extend(faces.into_iter().map(|f| (f, s.t.face_vertices(f))));
     let mut exempt: BTreeMap<[u32; 3], &'static str> = BTreeMap::new();
-    let mut reported = 0;
+    let mut reported = s.steiner;
+    progress(s.steiner, s.t.num_points()); // the stage has begun
     'refine: loop {
         while let Some((a, b, forced)) = s.segs.pop_front() {
             if !s.t.is_constrained_pair(a, b) || s.t.half_edge(a, b).is_none() {
