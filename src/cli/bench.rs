@@ -434,9 +434,12 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
     let (mut seconds, mut check_seconds, mut targets, mut held) = (0.0, 0.0, 0, 0);
     let (mut sample_points, mut tighten_seconds) = (0, 0.0);
     for batch in interior.chunks(BATCH) {
-        let (relocations, s) = over(&pool, batch, |&v| relocate(&t, v, method, &opts));
+        // Each relocation handed to its tightening without a copy.
+        let (relocations, s) = over(&pool, batch, |&v| {
+            std::sync::Mutex::new(relocate(&t, v, method, &opts))
+        });
         let (claims, tightening) = over(&pool, &relocations, |r| {
-            let mut r = r.clone()?;
+            let mut r = r.lock().ok()?.take()?;
             tighten_relocation(&t, &mut r, crate::stability::precision::DEFAULT_BITS);
             let points = r.lec.as_ref().map_or(0, |l| l.samples);
             Some((Claim::from_relocation(r), points))

@@ -88,6 +88,9 @@ struct State {
     tris: VecDeque<(u32, [u32; 3])>,
     steiner: usize,
     budget_reached: bool,
+    /// The size of the exact circumcentres inserted (`--exact`), in bits,
+    /// held under `iterative::EXACT_LIMIT_BITS`.
+    exact_bits: u64,
     /// Twice the area bound, exactly and as an f64 enclosure.
     twice_max: Option<(Rational, Ef)>,
     /// Points below this index are the input's.
@@ -240,7 +243,19 @@ impl State {
             return Ok(None);
         };
         let c = match self.opts.mode {
-            Steiner::Exact => c,
+            Steiner::Exact => {
+                use super::iterative::{point_bits, EXACT_LIMIT_BITS};
+                self.exact_bits += point_bits(&c);
+                if self.exact_bits > EXACT_LIMIT_BITS {
+                    return Err(format!(
+                        "exact Steiner points would need more than the limit of {:.1} MB of coordinates after {} Steiner points (the largest now {} bits): leave out --exact (rounded Steiner points, exact predicates) or bound the run with --budget",
+                        EXACT_LIMIT_BITS as f64 / 8.0 / f64::from(1 << 20),
+                        self.steiner,
+                        point_bits(&c)
+                    ));
+                }
+                c
+            }
             Steiner::Rounded => Point::new(
                 Rational::from_f64(to_f64_nearest(&c.x)).unwrap_or(c.x),
                 Rational::from_f64(to_f64_nearest(&c.y)).unwrap_or(c.y),
@@ -468,6 +483,7 @@ fn refine_from(
         tris: VecDeque::new(),
         steiner,
         budget_reached: false,
+        exact_bits: 0,
         twice_max,
         opts,
         t,

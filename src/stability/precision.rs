@@ -18,10 +18,14 @@
 //! f64 pair, rounded outward, is within two ulps (2^-51 relatively).
 
 use super::constraints::{constraints_of, neighbourhood, sources, Source};
-use super::radius::{distance_to_curve_at, source_enclosure, stability_radius_at};
+use super::radius::{
+    constraint_enclosures, distance_to_curve_at, source_enclosure, stability_radius_at,
+};
 use super::relocate::{NeighbourChange, Relocation};
+use super::Constraint;
 use crate::exact::interval::PREC;
 use crate::exact::Interval;
+use crate::geom::Point;
 use crate::mesh::Triangulation;
 
 /// Relative bits of every printed interval unless `--precision` says otherwise.
@@ -83,12 +87,30 @@ pub fn tighten_relocation(t: &Triangulation, r: &mut Relocation, bits: u32) {
     }
     if let (Some(after), Some(q)) = (&r.rho_after, &r.target) {
         if !after.is_tight(bits) {
-            r.rho_after = Some(stability_radius_at(&r.constraints, q, working_precision(bits)).0);
+            r.rho_after = Some(radius_at_point(&r.constraints, q, bits));
         }
     }
     if let Some(after) = &r.rho_after {
         r.improves = r.rho_before.below(after);
     }
+}
+
+/// The distance from q to the nearest curve of `constraints`, tight to
+/// `bits`: only the curves whose f64 enclosure can attain the minimum are
+/// evaluated in MPFR (all of them when the filter cannot tell).
+fn radius_at_point(constraints: &[Constraint], q: &Point, bits: u32) -> Interval {
+    let prec = working_precision(bits);
+    let Some(e) = constraint_enclosures(constraints, q) else {
+        return stability_radius_at(constraints, q, prec).0;
+    };
+    let h = e.iter().map(|[_, h]| *h).fold(f64::INFINITY, f64::min);
+    constraints
+        .iter()
+        .zip(&e)
+        .filter(|(_, [l, _])| *l <= h)
+        .map(|(c, _)| distance_to_curve_at(&c.g, q, prec))
+        .reduce(|a, b| a.min(&b))
+        .unwrap_or_else(|| Interval::infinite(prec))
 }
 
 /// `relocate::neighbour_changes` with both radii of each neighbour tight

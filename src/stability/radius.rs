@@ -103,28 +103,39 @@ pub fn stability_radius_at(constraints: &[Constraint], p: &Point, prec: u32) -> 
 /// s - t = g(p)/a with s = |p - m|², t = r² = |m|² - c/a, and the distance
 /// is |s - t|/(√s + √t); for a line |g(p)|/|b|.
 fn filtered_radius(constraints: &[Constraint], p: &Point) -> Option<[f64; 2]> {
-    let q = ef_point(p);
     let (mut lo, mut hi) = (f64::INFINITY, f64::INFINITY);
-    for c in constraints {
-        let g = ApproxCircle::of(&c.g);
-        let v = g.eval(&q);
-        if v.sign()? != Sign::Positive {
-            return None;
-        }
-        let dist = if c.g.is_line() {
-            v.div((g.bx.square() + g.by.square()).sqrt()?)?
-        } else {
-            let two_a = g.a.twice();
-            let m = [(-g.bx).div(two_a)?, (-g.by).div(two_a)?];
-            let s = (q[0] - m[0]).square() + (q[1] - m[1]).square();
-            let t = m[0].square() + m[1].square() - g.c.div(g.a)?;
-            v.div(g.a)?.abs().div(s.sqrt()? + t.sqrt()?)?
-        };
-        let [l, h] = enclosure(dist);
+    for [l, h] in constraint_enclosures(constraints, p)? {
         lo = lo.min(l);
         hi = hi.min(h);
     }
     Some([lo, hi])
+}
+
+/// The f64 enclosure of the distance from p to each constraint's curve,
+/// `None` when the filter cannot tell or some constraint does not hold
+/// strictly at p (as [`filtered_radius`]).
+pub fn constraint_enclosures(constraints: &[Constraint], p: &Point) -> Option<Vec<[f64; 2]>> {
+    let q = ef_point(p);
+    constraints
+        .iter()
+        .map(|c| {
+            let g = ApproxCircle::of(&c.g);
+            let v = g.eval(&q);
+            if v.sign()? != Sign::Positive {
+                return None;
+            }
+            let dist = if c.g.is_line() {
+                v.div((g.bx.square() + g.by.square()).sqrt()?)?
+            } else {
+                let two_a = g.a.twice();
+                let m = [(-g.bx).div(two_a)?, (-g.by).div(two_a)?];
+                let s = (q[0] - m[0]).square() + (q[1] - m[1]).square();
+                let t = m[0].square() + m[1].square() - g.c.div(g.a)?;
+                v.div(g.a)?.abs().div(s.sqrt()? + t.sqrt()?)?
+            };
+            Some(enclosure(dist))
+        })
+        .collect()
 }
 
 /// Certified f64 bounds [lo, hi] of a non-negative enclosed quantity (the
