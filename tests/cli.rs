@@ -670,7 +670,11 @@ fn study_stability_json_contract() {
         None,
     );
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(stderr(&o).contains("set 2/2"), "progress on stderr");
+    assert!(
+        stderr(&o).contains("study stability: 2 sets of 40 points"),
+        "progress on stderr: {}",
+        stderr(&o)
+    );
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
     assert_eq!(v["sets"], 2);
     assert_eq!(v["points"], 40);
