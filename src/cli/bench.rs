@@ -274,7 +274,7 @@ pub fn peak_rss_mb() -> Option<f64> {
 /// results in that order, and the wall time, the copy's included. A star's
 /// points are neighbours in the plane but, by input index, anywhere in
 /// memory: read so, their coordinates are a cache miss each (about 30 % of
-/// `fast_free_region`'s own time in perf's samples, `docs/benchmarks.md`);
+/// `fast_free_region`'s own time in perf's samples of `bench free-region`);
 /// renumbered, the next star's points are mostly the last one's.
 fn over_vertices<T: Send>(
     t: &Triangulation,

@@ -66,7 +66,7 @@ impl Ef {
             // Decided: |v| above the threshold (> 0), so v > 0 is the
             // sign. Which sign it is is geometry, a coin toss for the
             // branch predictor: a select, not a branch (about 6 % of the
-            // free region's wall time, `docs/benchmarks.md`).
+            // free region's wall time by `scripts/bench-pair.sh`).
             Some(std::hint::select_unpredictable(
                 self.v > 0.0,
                 Sign::Positive,

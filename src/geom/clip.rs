@@ -111,7 +111,8 @@ impl ClipCurve {
     ///
     /// Always inlined (with `centre_and_radius2`) into the placement loop:
     /// out of line, one curve's division and square roots could not
-    /// overlap the next curve's (pair ratio 0.97, `docs/benchmarks.md`).
+    /// overlap the next curve's (inlined against out of line: median pair
+    /// ratio 0.97, `scripts/bench-pair.sh`).
     #[inline(always)]
     pub fn place(&mut self) -> Option<()> {
         if self.placed {

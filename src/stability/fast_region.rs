@@ -558,14 +558,14 @@ pub fn fast_free_region_into(t: &Triangulation, p: u32, out: &mut FastRegion) ->
     // the nearest disc: the discs' intersection is convex and the rest
     // carve it (about 4 % fewer instructions than one nearest-first order;
     // with the losing laterals left out, the nearest disc is a better start
-    // than the smallest, `docs/benchmarks.md`).
+    // than the smallest; callgrind on `bench free-region --n 20000`).
     let left_out = redundant(&star, curves, k);
     // Keys packed in a u64: the distance's bits (a non-negative f64 orders
     // as its bits, and its sign bit is free: set for the rest, so that they
     // follow the discs; the low 7 bits give way to the index, an order
     // only). One short insertion sort (8 keys per node on average) in place
     // of two library sorts: 0.13 k instructions fewer per node by callgrind,
-    // about 3 % less time (`docs/benchmarks.md`). At most 3 · MAX_STAR
+    // about 3 % less time (`scripts/bench-pair.sh`). At most 3 · MAX_STAR
     // curves (`star_sources`), so the keys fit; past that the fast path
     // would step aside, not panic.
     const N: usize = 3 * MAX_STAR;
