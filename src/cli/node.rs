@@ -146,24 +146,39 @@ pub fn run_free_region(a: FreeRegionArgs) -> Result<(), CliError> {
 }
 
 pub fn run_stability(a: StabilityArgs) -> Result<(), CliError> {
+    use rayon::prelude::*;
+    enum Row {
+        Node(&'static str, crate::exact::Interval, bool),
+        Segment(OnSegment),
+    }
     let t = triangulate(&a.input)?;
+    let poly = a.input.input.ends_with(".poly");
+    // Every node on the rayon pool (the tightening of what is printed is
+    // most of the work), collected in node order: the same bytes on any
+    // number of threads.
+    let nodes: Vec<u32> = (0..t.num_points() as u32)
+        .filter(|&v| t.is_vertex(v))
+        .collect();
+    let all: Vec<(u32, Row)> = nodes
+        .par_iter()
+        .filter_map(|&v| {
+            if poly {
+                if let Some(s) = on_segment(&t, v) {
+                    return Some((v, Row::Segment(s)));
+                }
+            }
+            let nb = neighbourhood(&t, v)?;
+            let (rho, on) = precision::stability_radius(&t, v, a.precision)?;
+            Some((v, Row::Node(nb.kind.name(), rho, on)))
+        })
+        .collect();
     let mut rows = Vec::new();
     let mut segment_rows = Vec::new();
-    let poly = a.input.input.ends_with(".poly");
-    for v in (0..t.num_points() as u32).filter(|&v| t.is_vertex(v)) {
-        if poly {
-            if let Some(s) = on_segment(&t, v) {
-                segment_rows.push((v, s));
-                continue;
-            }
+    for (v, row) in all {
+        match row {
+            Row::Node(k, rho, on) => rows.push((v, k, rho, on)),
+            Row::Segment(s) => segment_rows.push((v, s)),
         }
-        let Some(nb) = neighbourhood(&t, v) else {
-            continue;
-        };
-        let Some((rho, on_boundary)) = precision::stability_radius(&t, v, a.precision) else {
-            continue;
-        };
-        rows.push((v, nb.kind.name(), rho, on_boundary));
     }
     if a.json {
         let mut out: Vec<_> = rows
