@@ -438,13 +438,17 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
         let (relocations, s) = over(&pool, batch, |&v| {
             std::sync::Mutex::new(relocate(&t, v, method, &opts))
         });
-        let (claims, tightening) = over(&pool, &relocations, |r| {
-            let mut r = r.lock().ok()?.take()?;
-            tighten_relocation(&t, &mut r, crate::stability::precision::DEFAULT_BITS);
+        let (_, tightening) = over(&pool, &relocations, |r| {
+            if let Some(r) = r.lock().ok().as_deref_mut().and_then(Option::as_mut) {
+                tighten_relocation(&t, r, crate::stability::precision::DEFAULT_BITS);
+            }
+        });
+        let (claims, claiming) = over(&pool, &relocations, |r| {
+            let r = r.lock().ok()?.take()?;
             let points = r.lec.as_ref().map_or(0, |l| l.samples);
             Some((Claim::from_relocation(r), points))
         });
-        seconds += tightening;
+        seconds += tightening + claiming;
         tighten_seconds += tightening;
         let claims: Vec<Claim> = claims
             .into_iter()

@@ -154,8 +154,8 @@ pub fn run_stability(a: StabilityArgs) -> Result<(), CliError> {
     let t = triangulate(&a.input)?;
     let poly = a.input.input.ends_with(".poly");
     // Every node on the rayon pool (the tightening of what is printed is
-    // most of the work), collected in node order: the same bytes on any
-    // number of threads.
+    // most of the work), collected in node order, the order printed: the
+    // same bytes on any number of threads.
     let nodes: Vec<u32> = (0..t.num_points() as u32)
         .filter(|&v| t.is_vertex(v))
         .collect();
@@ -172,55 +172,33 @@ pub fn run_stability(a: StabilityArgs) -> Result<(), CliError> {
             Some((v, Row::Node(nb.kind.name(), rho, on)))
         })
         .collect();
-    let mut rows = Vec::new();
-    let mut segment_rows = Vec::new();
-    for (v, row) in all {
-        match row {
-            Row::Node(k, rho, on) => rows.push((v, k, rho, on)),
-            Row::Segment(s) => segment_rows.push((v, s)),
-        }
-    }
     if a.json {
-        let mut out: Vec<_> = rows
+        let out: Vec<serde_json::Value> = all
             .iter()
-            .map(|(v, k, r, b)| {
-                let mut row = json!({"node": v, "kind": k, "p_on_boundary": b});
-                put_interval(&mut row, "stability_radius", r, a.precision);
-                (*v, row)
+            .map(|(v, row)| match row {
+                Row::Node(k, r, b) => {
+                    let mut row = json!({"node": v, "kind": k, "p_on_boundary": b});
+                    put_interval(&mut row, "stability_radius", r, a.precision);
+                    row
+                }
+                Row::Segment(s) => on_segment_json(*v, s, a.precision),
             })
             .collect();
-        out.extend(
-            segment_rows
-                .iter()
-                .map(|(v, s)| (*v, on_segment_json(*v, s, a.precision))),
-        );
-        out.sort_by_key(|x| x.0);
-        println!(
-            "{}",
-            serde_json::Value::Array(out.into_iter().map(|x| x.1).collect())
-        );
+        println!("{}", serde_json::Value::Array(out));
     } else {
         println!(
             "{:>6}  {:<14} {:>24} {:>24}",
             "node", "kind", "radius lo", "radius hi"
         );
-        let mut lines: Vec<(u32, String)> = rows
-            .iter()
-            .map(|(v, k, r, _)| {
-                let [lo, hi] = interval_text(r, a.precision);
-                (*v, format!("{v:>6}  {k:<14} {lo:>24} {hi:>24}"))
-            })
-            .collect();
-        lines.extend(segment_rows.iter().map(|(v, s)| {
-            let (k, [lo, hi]) = match s {
-                OnSegment::Piece(_, sl) => ("segment", interval_text(&sl.radius, a.precision)),
-                OnSegment::Corner => ("corner", ["0".to_string(), "0".to_string()]),
+        for (v, row) in &all {
+            let (k, [lo, hi]) = match row {
+                Row::Node(k, r, _) => (*k, interval_text(r, a.precision)),
+                Row::Segment(OnSegment::Piece(_, sl)) => {
+                    ("segment", interval_text(&sl.radius, a.precision))
+                }
+                Row::Segment(OnSegment::Corner) => ("corner", ["0".to_string(), "0".to_string()]),
             };
-            (*v, format!("{v:>6}  {k:<14} {lo:>24} {hi:>24}"))
-        }));
-        lines.sort_by_key(|x| x.0);
-        for (_, l) in lines {
-            println!("{l}");
+            println!("{v:>6}  {k:<14} {lo:>24} {hi:>24}");
         }
     }
     Ok(())

@@ -137,22 +137,36 @@ pub fn point_bits(p: &Point) -> u64 {
     b(&p.x) + b(&p.y)
 }
 
-fn too_large(round: usize, limit: u64) -> String {
-    let mb = |b: u64| b as f64 / 8.0 / f64::from(1 << 20);
+/// The message of a run stopped by the exact-size limit: `when` it was
+/// reached, and the option besides `--exact` that bounds the run.
+pub fn too_large(limit: u64, when: &str, bound_it: &str) -> String {
     format!(
-        "exact Steiner points would need more than the limit of {:.1} MB of coordinates in round {round}: leave out --exact (rounded Steiner points, exact predicates) or ask for fewer --iterations",
-        mb(limit)
+        "exact Steiner points would need more than the limit of {:.1} MB of coordinates {when}: leave out --exact (rounded Steiner points, exact predicates) or {bound_it}",
+        limit as f64 / 8.0 / f64::from(1 << 20)
+    )
+}
+
+fn round_too_large(round: usize, limit: u64) -> String {
+    too_large(
+        limit,
+        &format!("in round {round}"),
+        "ask for fewer --iterations",
     )
 }
 
 fn stats(iteration: usize, m: &Mesh, bound: &AngleBound) -> IterationStats {
+    let (bits, largest_bits) = m
+        .points
+        .iter()
+        .map(point_bits)
+        .fold((0, 0), |(sum, most), b| (sum + b, most.max(b)));
     IterationStats {
         iteration,
         points: m.vertex_count(),
         triangles: m.triangles.len(),
         skinny: m.skinny(bound),
-        bits: m.points.iter().map(point_bits).sum(),
-        largest_bits: m.points.iter().map(point_bits).max().unwrap_or(0),
+        bits,
+        largest_bits,
     }
 }
 
@@ -258,7 +272,7 @@ fn refine_insert_within(
                 if mode == Steiner::Exact {
                     bits += point_bits(&q);
                     if bits > limit {
-                        return Err(too_large(it, limit));
+                        return Err(round_too_large(it, limit));
                     }
                 }
                 new.push(q);
@@ -288,12 +302,12 @@ pub fn refine_quad(
     progress(&rows[0]);
     for it in 1..=iterations {
         // A round makes 3.5 points per triangle (centroid, half of each
-        // edge's midpoint), each at most as large as the largest point
-        // plus two bits.
+        // edge's midpoint), each about as large as the largest point: a
+        // centroid has at most two bits more, given 8 bits of margin.
         let last = rows.last().map_or((0, 0), |r| (r.bits, r.largest_bits));
         let estimate = last.0 as f64 + 3.5 * mesh.triangles.len() as f64 * (last.1 + 8) as f64;
         if mode == Steiner::Exact && estimate > EXACT_LIMIT_BITS as f64 {
-            return Err(too_large(it, EXACT_LIMIT_BITS));
+            return Err(round_too_large(it, EXACT_LIMIT_BITS));
         }
         mesh = quadrangulate(&mesh, mode);
         let row = stats(it, &mesh, bound);

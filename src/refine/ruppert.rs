@@ -244,14 +244,18 @@ impl State {
         };
         let c = match self.opts.mode {
             Steiner::Exact => {
-                use super::iterative::{point_bits, EXACT_LIMIT_BITS};
+                use super::iterative::{point_bits, too_large, EXACT_LIMIT_BITS};
                 self.exact_bits += point_bits(&c);
                 if self.exact_bits > EXACT_LIMIT_BITS {
-                    return Err(format!(
-                        "exact Steiner points would need more than the limit of {:.1} MB of coordinates after {} Steiner points (the largest now {} bits): leave out --exact (rounded Steiner points, exact predicates) or bound the run with --budget",
-                        EXACT_LIMIT_BITS as f64 / 8.0 / f64::from(1 << 20),
+                    let when = format!(
+                        "after {} Steiner points (the largest now {} bits)",
                         self.steiner,
                         point_bits(&c)
+                    );
+                    return Err(too_large(
+                        EXACT_LIMIT_BITS,
+                        &when,
+                        "bound the run with --budget",
                     ));
                 }
                 c

@@ -156,12 +156,22 @@ pub fn drag(
     q: Point,
     frame: &Frame,
 ) -> Result<Value, ApiError> {
-    let fr = if on_segment(t, v).is_none() {
-        free_region(t, v, RegionKind::Free)
-    } else {
-        None
-    };
-    drag_with(scene, t, v, q, frame, fr.as_ref())
+    drag_with(
+        scene,
+        t,
+        v,
+        q,
+        frame,
+        free_region_off_segments(t, v).as_ref(),
+    )
+}
+
+/// v's free region, `None` for a node on a segment (it slides instead).
+fn free_region_off_segments(t: &Triangulation, v: u32) -> Option<FreeRegion> {
+    on_segment(t, v)
+        .is_none()
+        .then(|| free_region(t, v, RegionKind::Free))
+        .flatten()
 }
 
 /// [`drag`] with v's free region already built (`None`: v is on a segment).
@@ -189,7 +199,6 @@ fn drag_with(
         out["broken"] = json!(broken);
         out["in_region"] = json!(in_component(fr, &q));
     }
-
     out["mesh"] = mesh_json(&after, moved.is_domain(), frame, &Wanted::default());
     out["scene"] = moved.to_json();
     Ok(out)
@@ -218,11 +227,7 @@ fn drags() -> &'static Mutex<VecDeque<Arc<Drag>>> {
 pub fn drag_start(scene: Scene, t: Triangulation, v: u32) -> Value {
     static NEXT: AtomicU64 = AtomicU64::new(1);
     let token = NEXT.fetch_add(1, Ordering::Relaxed);
-    let fr = if on_segment(&t, v).is_none() {
-        free_region(&t, v, RegionKind::Free)
-    } else {
-        None
-    };
+    let fr = free_region_off_segments(&t, v);
     let mut d = drags().lock().unwrap_or_else(|e| e.into_inner());
     if d.len() >= KEPT_DRAGS {
         d.pop_front();

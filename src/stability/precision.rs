@@ -18,9 +18,7 @@
 //! f64 pair, rounded outward, is within two ulps (2^-51 relatively).
 
 use super::constraints::{constraints_of, neighbourhood, sources, Source};
-use super::radius::{
-    constraint_enclosures, distance_to_curve_at, source_enclosure, stability_radius_at,
-};
+use super::radius::{constraint_enclosures, source_enclosure, stability_radius_at};
 use super::relocate::{NeighbourChange, Relocation};
 use super::Constraint;
 use crate::exact::interval::PREC;
@@ -70,12 +68,7 @@ pub fn stability_radius(t: &Triangulation, v: u32, bits: u32) -> Option<(Interva
         }
     };
     let (cs, _) = constraints_of(t, &candidates);
-    let rho = cs
-        .iter()
-        .map(|c| distance_to_curve_at(&c.g, &p, prec))
-        .reduce(|a, b| a.min(&b))
-        .unwrap_or_else(|| Interval::infinite(prec));
-    Some((rho, false))
+    Some(stability_radius_at(&cs, &p, prec))
 }
 
 /// A relocation's radii tight to `bits`: ρ before (the node's), ρ after
@@ -104,13 +97,13 @@ fn radius_at_point(constraints: &[Constraint], q: &Point, bits: u32) -> Interval
         return stability_radius_at(constraints, q, prec).0;
     };
     let h = e.iter().map(|[_, h]| *h).fold(f64::INFINITY, f64::min);
-    constraints
+    let candidates: Vec<Constraint> = constraints
         .iter()
         .zip(&e)
         .filter(|(_, [l, _])| *l <= h)
-        .map(|(c, _)| distance_to_curve_at(&c.g, q, prec))
-        .reduce(|a, b| a.min(&b))
-        .unwrap_or_else(|| Interval::infinite(prec))
+        .map(|(c, _)| c.clone())
+        .collect();
+    stability_radius_at(&candidates, q, prec).0
 }
 
 /// `relocate::neighbour_changes` with both radii of each neighbour tight
