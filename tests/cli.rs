@@ -53,10 +53,16 @@ fn triangulate_json_contract() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(
         stdout(&o),
-        "{\"vertices\": 6, \"triangles\": [[0, 1, 4], [0, 4, 3], [1, 2, 4], [2, 3, 4]], \"duplicates\": [[0, 5]], \"hull\": [2, 3, 0, 1]}\n"
+        "{\"vertices\": 6, \"triangles\": [[0, 1, 4], [0, 4, 3], [1, 2, 4], [2, 3, 4]], \"duplicates\": [[0, 5]], \"hull\": [2, 3, 0, 1], \"delaunay_unique\": true, \"cocircular_edges\": []}\n"
     );
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("valid JSON");
     assert_eq!(v["vertices"], 6);
+    // Without the centre the square's two diagonals are both Delaunay.
+    let input = write(&dir, "sq4.txt", "0 0\n2 0\n2 2\n0 2\n");
+    let o = sadr(&["triangulate", &input, "--json"], None);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("valid JSON");
+    assert_eq!(v["delaunay_unique"], false);
+    assert_eq!(v["cocircular_edges"], serde_json::json!([[0, 2]]));
 }
 
 #[test]

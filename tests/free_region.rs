@@ -664,3 +664,115 @@ fn all_radii_in_memory_order_are_each_nodes_radius() {
     assert_eq!(all.of(400), None);
     assert_eq!(some, 400);
 }
+
+/// ρ against an independent computation at every node of uniform,
+/// rational, decimal, offset and jittered-grid sets (hull nodes included):
+/// the constraints listed again from the table of `DESIGN.md`, their
+/// distances in 300-bit MPFR (`common::independent`), the minimum inside
+/// sadr's printed interval (tight to 2^-50) and in `free-region`'s; then
+/// probes at distance ρ(1 ± 10⁻⁹) towards the nearest curve point: inside,
+/// the triangulation is kept, outside it changes. A ρ too small, too large,
+/// or taken from a wrong or missing curve fails here.
+#[test]
+fn radius_matches_an_independent_minimum_distance() {
+    use common::independent::{constraints, nearest, step, BITS};
+    use rug::Float;
+    use sadr::stability::precision::{stability_radius, DEFAULT_BITS};
+    let sets = [
+        uniform(150, 41, 1.0, 0.0),
+        rationals(80, 42, 1000),
+        decimals(80, 43),
+        uniform(80, 44, 1e-3, 1e6),
+        jittered_grid(8, 45),
+    ];
+    let (mut nodes, mut hull) = (0, 0);
+    for points in sets {
+        let t = Triangulation::new(point_set(&points)).expect("triangulation");
+        for v in 0..points.len() as u32 {
+            if !t.is_vertex(v) {
+                continue;
+            }
+            let cs = constraints(&t, v);
+            let p = t.points().point(v);
+            if cs.iter().any(|c| c.value(&p) <= 0) {
+                // P on its boundary: ρ = [0, 0] exactly.
+                let (rho, on) = stability_radius(&t, v, DEFAULT_BITS).expect("vertex");
+                assert!(on && rho.to_f64_pair() == [0.0, 0.0], "node {v}");
+                continue;
+            }
+            let (i, d, u) = nearest(&cs, &p);
+            let slack = Float::with_val(BITS, 1) >> 250u32;
+            let (dlo, dhi) = (
+                d.clone() * (Float::with_val(BITS, 1) - &slack),
+                d.clone() * (Float::with_val(BITS, 1) + &slack),
+            );
+            let (rho, on) = stability_radius(&t, v, DEFAULT_BITS).expect("vertex");
+            assert!(!on, "node {v}: every constraint holds at P");
+            let fr = free_region(&t, v, RegionKind::Free).expect("vertex");
+            for (what, r) in [("stability", rho), ("free-region", fr.stability_radius_to(&t, DEFAULT_BITS))] {
+                assert!(
+                    r.lo <= dhi && dlo <= r.hi,
+                    "node {v}: {what} ρ [{}, {}] misses the independent {d} ({})",
+                    r.lo,
+                    r.hi,
+                    cs[i].name
+                );
+                assert!(r.is_tight(DEFAULT_BITS), "node {v}: {what} ρ not tight");
+            }
+            let ratio = |s: f64| d.clone() * Float::with_val(BITS, s);
+            let inner = step(&p, &u, &ratio(1.0 - 1e-9));
+            let outer = step(&p, &u, &ratio(1.0 + 1e-9));
+            assert!(
+                keeps(&t, v, &inner),
+                "node {v}: moving {d}·(1 - 1e-9) towards the nearest {} changed the triangulation",
+                cs[i].name
+            );
+            assert!(
+                !keeps(&t, v, &outer),
+                "node {v}: moving {d}·(1 + 1e-9) across the nearest {} kept the triangulation",
+                cs[i].name
+            );
+            nodes += 1;
+            hull += usize::from(t.neighbours(v).contains(&sadr::mesh::dcel::GHOST));
+        }
+    }
+    assert!(nodes > 400 && hull > 40, "{nodes} nodes, {hull} on the hull");
+}
+
+/// A cocircular square away from P (`proofs/free-region.md`, "Ties away
+/// from P"): node 6 is strictly inside its region, q = (12, 5/2) is in R,
+/// and T moved there is still a Delaunay triangulation, but not the only
+/// one: the square's two diagonals both are.
+#[test]
+fn a_tie_away_from_p_leaves_p_inside_and_the_triangulation_not_unique() {
+    let pts: Vec<Point> = [
+        (0, 0),
+        (2, 0),
+        (2, 2),
+        (0, 2),
+        (9, 1),
+        (12, -1),
+        (12, 3),
+        (15, 1),
+        (8, -4),
+        (8, 6),
+    ]
+    .iter()
+    .map(|&(x, y)| Point::new(Rational::from(x), Rational::from(y)))
+    .collect();
+    let t = Triangulation::new(point_set(&pts)).expect("triangulation");
+    assert_eq!(t.cocircular_edges().len(), 1, "one tie: the square's diagonal");
+    let fr = free_region(&t, 6, RegionKind::Free).expect("vertex");
+    assert!(!fr.p_on_boundary);
+    let rho = fr.stability_radius_to(&t, 50).to_f64_pair();
+    assert!((rho[0] - 0.11624763874381927).abs() < 1e-15, "{rho:?}");
+    let q = Point::new(Rational::from(12), Rational::from((5, 2)));
+    assert!(fr
+        .used
+        .iter()
+        .all(|&k| fr.constraints[k].g.sign_at(&q) == Sign::Positive));
+    let moved = t.with_moved_point(6, q.clone()).expect("valid move");
+    assert!(moved.check_delaunay().is_ok(), "T stays a Delaunay triangulation");
+    assert_eq!(moved.cocircular_edges().len(), 1, "and the tie stays");
+    assert!(keeps(&t, 6, &q));
+}

@@ -861,3 +861,103 @@ mod randomised {
         }
     }
 }
+
+/// U against a brute-force optimum on a few dozen nodes: the clearance
+/// (distance to the nearest constraint curve, `common::independent`) is
+/// maximised over a 100×100 grid on the region's vertex box widened by a
+/// quarter on each side and then by a pattern search in 16 directions
+/// from the twenty best points, in f64; the winners
+/// are then decided exactly (every constraint strictly positive, in P's
+/// component) and their clearance computed in 300-bit MPFR. None may
+/// exceed LEC's bound U on the optimum, and the best must come within 1 %
+/// of the LEC target's certified clearance (else the search would be too
+/// weak to test U).
+#[test]
+fn lec_bound_holds_against_a_brute_force_optimum() {
+    use common::independent::{constraints, nearest, BITS};
+    use rug::Float;
+    let mut checked = 0;
+    for seed in [51u64, 52] {
+        let t = random_set(60, seed);
+        for v in 0..60u32 {
+            let r = relocate(&t, v, Method::Lec, &Options::default()).expect("vertex");
+            let (Some(l), Some(after)) = (&r.lec, &r.rho_after) else {
+                continue;
+            };
+            let Some(u) = &l.optimum_upper else { continue };
+            let fr = free_region(&t, v, RegionKind::Free).expect("vertex");
+            let cs = constraints(&t, v);
+            let ap: Vec<_> = cs.iter().map(|c| c.approx()).collect();
+            let clearance = |z: [f64; 2]| -> f64 {
+                if ap.iter().all(|a| a.positive(z)) {
+                    ap.iter().map(|a| a.distance(z)).fold(f64::INFINITY, f64::min)
+                } else {
+                    -1.0
+                }
+            };
+            let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+            for z in fr.vertices.iter().map(|z| z.approx()) {
+                for k in 0..2 {
+                    lo[k] = lo[k].min(z[k]);
+                    hi[k] = hi[k].max(z[k]);
+                }
+            }
+            let w = [hi[0] - lo[0], hi[1] - lo[1]];
+            let n = 100;
+            let h = [1.5 * w[0] / n as f64, 1.5 * w[1] / n as f64];
+            let mut grid: Vec<(f64, [f64; 2])> = (0..=n * n + 2 * n)
+                .map(|i| {
+                    let (a, b) = ((i % (n + 1)) as f64, (i / (n + 1)) as f64);
+                    let z = [lo[0] - w[0] / 4.0 + a * h[0], lo[1] - w[1] / 4.0 + b * h[1]];
+                    (clearance(z), z)
+                })
+                .filter(|(c, _)| *c > 0.0)
+                .collect();
+            grid.sort_by(|a, b| b.0.total_cmp(&a.0));
+            let mut best = Float::with_val(BITS, 0);
+            let moves: Vec<[f64; 2]> = (0..16)
+                .map(|k| (k as f64 * std::f64::consts::PI / 8.0).sin_cos())
+                .map(|(y, x)| [x, y])
+                .collect();
+            for &(mut c, mut z) in grid.iter().take(20) {
+                let mut s = h;
+                // At most 4000 moves: a ridge walked at a tiny step could
+                // otherwise take for ever.
+                for _ in 0..4000 {
+                    if s[0] <= w[0] * 1e-13 {
+                        break;
+                    }
+                    let step = moves
+                        .iter()
+                        .map(|m| [z[0] + m[0] * s[0], z[1] + m[1] * s[1]])
+                        .map(|y| (clearance(y), y))
+                        .max_by(|a, b| a.0.total_cmp(&b.0))
+                        .expect("moves");
+                    if step.0 > c {
+                        (c, z) = step;
+                        s = [(s[0] * 2.0).min(h[0]), (s[1] * 2.0).min(h[1])];
+                    } else {
+                        s = [s[0] / 2.0, s[1] / 2.0];
+                    }
+                }
+                let zq = Point::from_f64(z[0], z[1]).expect("finite");
+                if cs.iter().all(|k| k.value(&zq) > 0) && in_component(&fr, &zq) {
+                    let (_, d, _) = nearest(&cs, &zq);
+                    best = best.max(&d);
+                }
+            }
+            assert!(
+                best <= u.hi,
+                "node {v}: a point of clearance {best} beats the bound U = {}",
+                u.hi
+            );
+            assert!(
+                best >= after.lo.clone() * 0.99,
+                "node {v}: the search found {best}, below LEC's {}",
+                after.lo
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 100, "{checked} nodes");
+}

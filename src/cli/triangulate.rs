@@ -35,7 +35,9 @@ pub struct Args {
     pub split_intersections: bool,
 }
 
-/// The `--json` document of a triangulation.
+/// The `--json` document of a triangulation, with the exact tie report:
+/// `delaunay_unique` and the `cocircular_edges` where another Delaunay
+/// triangulation flips.
 pub fn triangulation_json(t: &Triangulation) -> String {
     let tris = t.canonical_triangles();
     let mut s = String::with_capacity(tris.len() * 24 + 64);
@@ -50,6 +52,11 @@ pub fn triangulation_json(t: &Triangulation) -> String {
     s.push_str("], \"hull\": [");
     for (i, v) in t.hull().iter().enumerate() {
         let _ = write!(s, "{}{v}", if i == 0 { "" } else { ", " });
+    }
+    let ties = t.cocircular_edges();
+    let _ = write!(s, "], \"delaunay_unique\": {}, \"cocircular_edges\": [", ties.is_empty());
+    for (i, [x, y]) in ties.iter().enumerate() {
+        let _ = write!(s, "{}[{x}, {y}]", if i == 0 { "" } else { ", " });
     }
     s.push_str("]}\n");
     s

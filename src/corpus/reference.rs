@@ -25,11 +25,10 @@
 //! significant digits rounded outward.
 
 use super::{points_f64_json, points_json, Case, FORMAT};
-use crate::exact::{format_rational, Interval, Sign};
+use crate::exact::{format_rational, Interval};
 use crate::geom::{Point, PointSet};
 use crate::io::region_json::{free_region_json, interval};
 use crate::io::relocate_json::{certificate_json, relocation_json};
-use crate::mesh::dcel::GHOST;
 use crate::mesh::delaunay::rotate_min_first;
 use crate::mesh::Triangulation;
 use crate::stability::certificate::Certificate;
@@ -233,22 +232,8 @@ fn relocations(t: &Triangulation, nodes: &[Value]) -> Vec<Value> {
 
 /// The canonical triangles, hull, duplicates and cocircular edges.
 fn delaunay_json(t: &Triangulation, out: &mut Value) {
-    let tris = t.canonical_triangles();
-    let mut cocircular = Vec::new();
-    for &[a, b, c] in &tris {
-        for (x, y, z) in [(a, b, c), (b, c, a), (c, a, b)] {
-            if x > y {
-                continue; // each interior edge once, from its smaller end
-            }
-            if let Some(d) = t.apex(y, x).filter(|&d| d != GHOST) {
-                if t.points().incircle(x, y, z, d) == Sign::Zero {
-                    cocircular.push([x, y]);
-                }
-            }
-        }
-    }
-    cocircular.sort_unstable();
-    out["triangles"] = json!(tris);
+    let cocircular = t.cocircular_edges();
+    out["triangles"] = json!(t.canonical_triangles());
     out["hull"] = json!(t.hull());
     out["duplicates"] = json!(t.duplicates());
     out["delaunay_unique"] = json!(cocircular.is_empty());

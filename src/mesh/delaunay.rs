@@ -594,6 +594,29 @@ impl Triangulation {
         tris
     }
 
+    /// The interior unconstrained edges [x, y] (x < y, sorted) whose two
+    /// triangles have their four points on one circle, decided exactly:
+    /// where the (constrained) Delaunay triangulation is not unique. Empty
+    /// iff it is the unique one (a collinear hull side is no tie: its
+    /// triangles are forced; a constrained edge cannot flip).
+    pub fn cocircular_edges(&self) -> Vec<[u32; 2]> {
+        let mut out = Vec::new();
+        for [a, b, c] in self.triangles() {
+            for (x, y, z) in [(a, b, c), (b, c, a), (c, a, b)] {
+                if x > y || self.is_constrained_pair(x, y) {
+                    continue; // each interior edge once, from its smaller end
+                }
+                if let Some(d) = self.apex(y, x).filter(|&d| d != GHOST) {
+                    if self.points.incircle(x, y, z, d) == Sign::Zero {
+                        out.push([x, y]);
+                    }
+                }
+            }
+        }
+        out.sort_unstable();
+        out
+    }
+
     /// Convex-hull vertices in counter-clockwise order (collinear ones included).
     pub fn hull(&self) -> Vec<u32> {
         // Around ∞, half-edge ∞→x lies in the ghost face (∞, x, y) whose real

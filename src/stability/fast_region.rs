@@ -144,15 +144,25 @@ fn circle_through(d1: [Ef; 2], d2: [Ef; 2], d3: [Ef; 2]) -> ApproxCircle {
     }
 }
 
-/// 16u: twice γ_8 = 8u/(1 - 8u), the rounding bound at depth 8.
-const GAMMA_8: f64 = 16.0 * crate::exact::filter::U;
+/// 16u, the relative bound of the tame constructions below. Rounding
+/// counts add through products (θ_k·θ_j = θ_{k+j}, one more for the
+/// product itself) and take the larger count plus one through a sum: the
+/// differences are θ_1, a cross product or |d|² θ_4, so a is at θ_4; b -
+/// 2a·d1 at θ_8 (l2·d3y: θ_4+θ_1+1 = θ_6, θ_7 after the difference, θ_8
+/// after the shift); c = a|d1|² - b·d1 at θ_11 (a|d1|²: θ_9, b_x·d1_x:
+/// θ_9, their sum θ_10, the difference θ_11); a line's γ at θ_4 and β at
+/// θ_1. The perm, computed by the same tree on absolute values of the
+/// computed terms, has no cancellation: it is the exact perm times
+/// (1 + θ_11). So the error is at most γ_11/(1 - γ_11) ≈ 11.01u times the
+/// computed perm, inside 16u (`proofs/free-region.md`, "The static
+/// bound").
+const STATIC_REL: f64 = 16.0 * crate::exact::filter::U;
 
-/// A value within γ₈ of its perm (the static bound of the tame
-/// constructions below).
-fn within_gamma_8(v: f64, perm: f64) -> Ef {
+/// A value within [`STATIC_REL`] of its computed perm.
+fn within_static_bound(v: f64, perm: f64) -> Ef {
     Ef {
         v,
-        e: GAMMA_8 * perm,
+        e: STATIC_REL * perm,
     }
 }
 
@@ -161,10 +171,8 @@ fn within_gamma_8(v: f64, perm: f64) -> Ef {
 /// formulas on d1 = p1 - P, d2 = p2 - p1, d3 = p3 - p1 (each one rounding,
 /// the first level), so each coefficient is within γ_n perm of its exact
 /// value, perm the same formula on absolute values with every sign +, at
-/// depth n ≤ 8 (c: d1², a·, b·d1, +, -). [`GAMMA_8`] = 16u, twice γ_8 =
-/// 8u/(1 - 8u): the factor 2 covers the perms computed from the computed
-/// inputs (within 1 + u of the exact ones, to degree 4) and their own
-/// rounding (a few operations). `None` when a coordinate difference lies
+/// n ≤ 11 roundings (a: 4, b: 8, c: 11); [`STATIC_REL`] = 16u covers
+/// γ_11 and the perm's own rounding (derived there). `None` when a coordinate difference lies
 /// outside [2^-100, 2^100] (and is not 0), where under- or overflow could
 /// break the model; then the running-error version serves. Inside that
 /// range every non-zero perm is at least 2^-400 while an underflowing
@@ -211,7 +219,7 @@ fn circle_through_tame(p: [f64; 2], p1: [f64; 2], p2: [f64; 2], p3: [f64; 2]) ->
     let pa = a0.abs() + a1.abs();
     let pbx = l2 * d3[1].abs() + d2[1].abs() * l3;
     let pby = d2[0].abs() * l3 + l2 * d3[0].abs();
-    let ef = within_gamma_8;
+    let ef = within_static_bound;
     ApproxCircle {
         a: ef(a, pa),
         bx: ef(bx - two_a * d1[0], pbx + 2.0 * pa * x1),
@@ -223,13 +231,13 @@ fn circle_through_tame(p: [f64; 2], p1: [f64; 2], p2: [f64; 2], p3: [f64; 2]) ->
 /// `line_through` for tame points P, p1, p2 (as [`circle_through_tame`]),
 /// in plain f64 with static bounds: d1 = p1 - P and dir = p2 - p1 each
 /// rounded once, so β = (-dir_y, dir_x) is within u|β| of its exact value
-/// and γ = dir_y d1_x - dir_x d1_y, at depth 3, within γ_3 of the perm
-/// |dir_y d1_x| + |dir_x d1_y| (computed from the computed terms: the factor
-/// 2 of [`GAMMA_8`] covers that, as there).
+/// and γ = dir_y d1_x - dir_x d1_y, at θ_4, within γ_4 of the perm
+/// |dir_y d1_x| + |dir_x d1_y| (computed from the computed terms, within
+/// [`STATIC_REL`] as there).
 fn line_through_tame(p: [f64; 2], p1: [f64; 2], p2: [f64; 2]) -> ApproxCircle {
     let (d1, dir) = ([p1[0] - p[0], p1[1] - p[1]], [p2[0] - p1[0], p2[1] - p1[1]]);
     let (t0, t1) = (dir[1] * d1[0], dir[0] * d1[1]);
-    let ef = within_gamma_8;
+    let ef = within_static_bound;
     ApproxCircle {
         a: Ef::exact(0.0),
         bx: ef(-dir[1], dir[1].abs()),

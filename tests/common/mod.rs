@@ -2,6 +2,8 @@
 //! CGAL reference generator (built on demand when CGAL is installed).
 #![allow(dead_code)]
 
+pub mod independent;
+
 use rug::Rational;
 use sadr::exact::{format_rational, parse_rational};
 use sadr::geom::{Point, PointSet};
