@@ -709,7 +709,10 @@ fn radius_matches_an_independent_minimum_distance() {
             let (rho, on) = stability_radius(&t, v, DEFAULT_BITS).expect("vertex");
             assert!(!on, "node {v}: every constraint holds at P");
             let fr = free_region(&t, v, RegionKind::Free).expect("vertex");
-            for (what, r) in [("stability", rho), ("free-region", fr.stability_radius_to(&t, DEFAULT_BITS))] {
+            for (what, r) in [
+                ("stability", rho),
+                ("free-region", fr.stability_radius_to(&t, DEFAULT_BITS)),
+            ] {
                 assert!(
                     r.lo <= dhi && dlo <= r.hi,
                     "node {v}: {what} ρ [{}, {}] misses the independent {d} ({})",
@@ -736,7 +739,10 @@ fn radius_matches_an_independent_minimum_distance() {
             hull += usize::from(t.neighbours(v).contains(&sadr::mesh::dcel::GHOST));
         }
     }
-    assert!(nodes > 400 && hull > 40, "{nodes} nodes, {hull} on the hull");
+    assert!(
+        nodes > 400 && hull > 40,
+        "{nodes} nodes, {hull} on the hull"
+    );
 }
 
 /// A cocircular square away from P (`proofs/free-region.md`, "Ties away
@@ -761,7 +767,11 @@ fn a_tie_away_from_p_leaves_p_inside_and_the_triangulation_not_unique() {
     .map(|&(x, y)| Point::new(Rational::from(x), Rational::from(y)))
     .collect();
     let t = Triangulation::new(point_set(&pts)).expect("triangulation");
-    assert_eq!(t.cocircular_edges().len(), 1, "one tie: the square's diagonal");
+    assert_eq!(
+        t.cocircular_edges().len(),
+        1,
+        "one tie: the square's diagonal"
+    );
     let fr = free_region(&t, 6, RegionKind::Free).expect("vertex");
     assert!(!fr.p_on_boundary);
     let rho = fr.stability_radius_to(&t, 50).to_f64_pair();
@@ -772,7 +782,10 @@ fn a_tie_away_from_p_leaves_p_inside_and_the_triangulation_not_unique() {
         .iter()
         .all(|&k| fr.constraints[k].g.sign_at(&q) == Sign::Positive));
     let moved = t.with_moved_point(6, q.clone()).expect("valid move");
-    assert!(moved.check_delaunay().is_ok(), "T stays a Delaunay triangulation");
+    assert!(
+        moved.check_delaunay().is_ok(),
+        "T stays a Delaunay triangulation"
+    );
     assert_eq!(moved.cocircular_edges().len(), 1, "and the tie stays");
     assert!(keeps(&t, 6, &q));
 }

@@ -890,7 +890,9 @@ fn lec_bound_holds_against_a_brute_force_optimum() {
             let ap: Vec<_> = cs.iter().map(|c| c.approx()).collect();
             let clearance = |z: [f64; 2]| -> f64 {
                 if ap.iter().all(|a| a.positive(z)) {
-                    ap.iter().map(|a| a.distance(z)).fold(f64::INFINITY, f64::min)
+                    ap.iter()
+                        .map(|a| a.distance(z))
+                        .fold(f64::INFINITY, f64::min)
                 } else {
                     -1.0
                 }

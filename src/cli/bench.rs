@@ -335,23 +335,38 @@ fn over_with<I: Sync, W, T: Send>(
     (out, start.elapsed().as_secs_f64())
 }
 
-/// One node's timing: degree, microseconds, built by the float-first path.
-pub type NodeTiming = (usize, f64, bool);
+/// One node's free-region timing.
+#[derive(Clone, Copy, Debug)]
+pub struct NodeTiming {
+    /// Number of neighbours (the ghost counted at a hull node).
+    pub degree: usize,
+    pub micros: f64,
+    /// Built by the float-first construction (else the exact one).
+    pub fast: bool,
+    pub hull: bool,
+}
 
 /// Per-node timings of free regions (the ordered boundary with exact
-/// symbolic vertices, `free_region_boundary`): (node degree, microseconds,
-/// built by the float-first path) for every vertex, computed on `threads`
-/// threads; and the total wall time.
+/// symbolic vertices, `free_region_boundary`) of every vertex, in the
+/// memory order of the copy it runs on (the same order on every call),
+/// computed on `threads` threads; and the total wall time.
 pub fn time_free_regions(
     t: &Triangulation,
     threads: usize,
 ) -> Result<(Vec<NodeTiming>, f64), CliError> {
+    use crate::mesh::dcel::GHOST;
     over_vertices_with(t, threads, FastRegion::default, |w, t, v| {
         let s = Instant::now();
         let b = free_region_boundary(t, v, w);
-        let us = s.elapsed().as_secs_f64() * 1e6;
+        let micros = s.elapsed().as_secs_f64() * 1e6;
         let fast = matches!(b, Some(Boundary::Fast(_)));
-        (b.map(|_| t.neighbours(v).len()).unwrap_or(0), us, fast)
+        let nb = t.neighbours(v);
+        NodeTiming {
+            degree: if b.is_some() { nb.len() } else { 0 },
+            micros,
+            fast,
+            hull: nb.contains(&GHOST),
+        }
     })
 }
 

@@ -13,6 +13,7 @@ pub mod refine_limits;
 pub mod relocate;
 pub mod serve;
 pub mod study;
+pub mod study_cost;
 pub mod study_refinement;
 pub mod study_stability;
 pub mod study_tables;

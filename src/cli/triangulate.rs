@@ -54,7 +54,11 @@ pub fn triangulation_json(t: &Triangulation) -> String {
         let _ = write!(s, "{}{v}", if i == 0 { "" } else { ", " });
     }
     let ties = t.cocircular_edges();
-    let _ = write!(s, "], \"delaunay_unique\": {}, \"cocircular_edges\": [", ties.is_empty());
+    let _ = write!(
+        s,
+        "], \"delaunay_unique\": {}, \"cocircular_edges\": [",
+        ties.is_empty()
+    );
     for (i, [x, y]) in ties.iter().enumerate() {
         let _ = write!(s, "{}[{x}, {y}]", if i == 0 { "" } else { ", " });
     }

@@ -85,10 +85,7 @@ impl Independent {
             let o = orient(a, b, z);
             let len = f(&(Rational::from(&dx * &dx) + Rational::from(&dy * &dy))).sqrt();
             let side = if o > 0 { -1 } else { 1 };
-            let u = [
-                -f(&dy) / &len * side,
-                f(&dx) / &len * side,
-            ];
+            let u = [-f(&dy) / &len * side, f(&dx) / &len * side];
             return (f(&o).abs() / len, u);
         }
         // Circle: centre c, s = |z - c|², r²; distance |s - r²| / (√s + r),
@@ -128,7 +125,11 @@ pub enum Approx {
     /// Positive where σ·(r² - |z - o|²) > 0.
     Circle { o: [f64; 2], r: f64, sigma: f64 },
     /// Positive where σ·(b - a) × (z - a) > 0.
-    Line { a: [f64; 2], b: [f64; 2], sigma: f64 },
+    Line {
+        a: [f64; 2],
+        b: [f64; 2],
+        sigma: f64,
+    },
 }
 
 impl Approx {
@@ -218,7 +219,10 @@ pub fn constraints(t: &Triangulation, v: u32) -> Vec<Independent> {
     if hull_node {
         let hull = t.hull();
         let h = hull.len();
-        let at = hull.iter().position(|&x| x == v).expect("hull node on the hull");
+        let at = hull
+            .iter()
+            .position(|&x| x == v)
+            .expect("hull node on the hull");
         let (a, b) = (hull[(at + h - 1) % h], hull[(at + 1) % h]);
         let (a2, b2) = (hull[(at + h - 2) % h], hull[(at + 2) % h]);
         assert_eq!((a, b), (nb[k - 1], nb[0]), "hull neighbours");
