@@ -12,7 +12,7 @@
 use super::reference::distance_form;
 use super::verify::{check_delaunay, parse_points, parse_triangles, read_json, Malformed};
 use super::{sha256, FORMAT};
-use crate::exact::{parse_rational, Sign};
+use crate::exact::parse_rational;
 use crate::geom::{Point, PointSet};
 use crate::mesh::Triangulation;
 use crate::stability::certificate::check as check_certificate;
@@ -239,18 +239,11 @@ fn check_case(dir: &std::path::Path, e: &Value, rep: &mut CheckReport) -> Result
             return Ok(());
         }
     };
-    let mut cocircular = Vec::new();
-    for &[a, b, c] in &tris {
-        for (x, y, z) in [(a, b, c), (b, c, a), (c, a, b)] {
-            if x < y {
-                if let Some(d) = t.apex(y, x).filter(|&d| d != crate::mesh::dcel::GHOST) {
-                    if t.points().incircle(x, y, z, d) == Sign::Zero {
-                        cocircular.push(serde_json::json!([x, y]));
-                    }
-                }
-            }
-        }
-    }
+    let mut cocircular: Vec<Value> = t
+        .cocircular_edges()
+        .into_iter()
+        .map(|e| serde_json::json!(e))
+        .collect();
     cocircular.sort_by_key(|v| v.to_string());
     let mut listed = case["cocircular_edges"]
         .as_array()
