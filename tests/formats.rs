@@ -112,3 +112,117 @@ proptest! {
         prop_assert_eq!(text.parse::<f64>().unwrap(), x);
     }
 }
+
+/// Whether meshio must be present (CI sets SADR_REQUIRE_MESHIO=1).
+fn meshio_required() -> bool {
+    std::env::var("SADR_REQUIRE_MESHIO").is_ok_and(|v| v == "1")
+}
+
+/// `stability --vtu --msh` on points with a duplicate, read back by an
+/// independent reader (meshio, from PyPI): the same nodes (every input
+/// point), the same triangles (1-based tags undone for Gmsh), and the
+/// fields equal to the printed radii and kinds (a duplicate with its
+/// vertex's values).
+#[test]
+fn vtu_and_msh_read_back_by_meshio() {
+    use std::process::Command;
+    let have = Command::new("python3")
+        .args(["-c", "import meshio"])
+        .status()
+        .is_ok_and(|s| s.success());
+    if !have {
+        assert!(
+            !meshio_required(),
+            "meshio is required (SADR_REQUIRE_MESHIO=1) but python3 cannot import it"
+        );
+        eprintln!("skipped: python3 cannot import meshio (pip install meshio)");
+        return;
+    }
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("mesh_view");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let mut pts = uniform(200, 61, 1.0, 0.0);
+    pts.push(pts[17].clone());
+    let text: String = pts
+        .iter()
+        .map(|p| format!("{} {}\n", format_rational(&p.x), format_rational(&p.y)))
+        .collect();
+    let input = dir.join("pts.txt");
+    std::fs::write(&input, text).expect("write");
+    let (vtu, msh) = (dir.join("m.vtu"), dir.join("m.msh"));
+    let bin = env!("CARGO_BIN_EXE_sadr");
+    let o = Command::new(bin)
+        .args(["stability", input.to_str().unwrap(), "--json", "--vtu"])
+        .arg(&vtu)
+        .arg("--msh")
+        .arg(&msh)
+        .output()
+        .expect("sadr runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let rows: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    let t = Triangulation::new(point_set(&pts)).expect("triangulation");
+    let script = "import json, sys, meshio\n\
+        out = {}\n\
+        for f in sys.argv[1:]:\n\
+        \x20   m = meshio.read(f)\n\
+        \x20   out[f] = {'points': m.points.tolist(), 'triangles': m.cells_dict['triangle'].tolist(),\n\
+        \x20             'fields': {k: [None if x != x else x for x in v.tolist()] for k, v in m.point_data.items() if not k.startswith('gmsh:')}}\n\
+        print(json.dumps(out))\n";
+    let r = Command::new("python3")
+        .args(["-c", script])
+        .arg(&vtu)
+        .arg(&msh)
+        .output()
+        .expect("python3 runs");
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let read: serde_json::Value = serde_json::from_slice(&r.stdout).expect("json");
+    let kinds = ["interior", "hull_adjacent", "hull"];
+    for f in [&vtu, &msh] {
+        let m = &read[f.to_str().unwrap()];
+        let points = m["points"].as_array().expect("points");
+        assert_eq!(
+            points.len(),
+            pts.len(),
+            "{}: every input point a node",
+            f.display()
+        );
+        for (p, q) in points.iter().zip(&pts) {
+            assert_eq!(p[0].as_f64(), Some(q.approx()[0]));
+            assert_eq!(p[1].as_f64(), Some(q.approx()[1]));
+        }
+        let mut tris: Vec<[u32; 3]> = m["triangles"]
+            .as_array()
+            .expect("triangles")
+            .iter()
+            .map(|t| {
+                let v: Vec<u32> = t
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|x| x.as_u64().unwrap() as u32)
+                    .collect();
+                sadr::mesh::delaunay::rotate_min_first([v[0], v[1], v[2]])
+            })
+            .collect();
+        tris.sort_unstable();
+        assert_eq!(tris, t.canonical_triangles(), "{}", f.display());
+        let fields = &m["fields"];
+        for row in rows.as_array().expect("rows") {
+            let v = row["node"].as_u64().unwrap() as usize;
+            let rho = &row["stability_radius"];
+            for (name, k) in [("stability_radius_lo", 0), ("stability_radius_hi", 1)] {
+                assert_eq!(
+                    fields[name][v].as_f64(),
+                    rho[k].as_f64(),
+                    "{} node {v} {name}",
+                    f.display()
+                );
+            }
+            let code = kinds.iter().position(|&k| row["kind"] == k).expect("kind");
+            assert_eq!(fields["kind"][v].as_f64(), Some(code as f64));
+        }
+        // The duplicate (the last point) shows its vertex's values.
+        for name in ["stability_radius_lo", "stability_radius_hi", "kind"] {
+            assert_eq!(fields[name][pts.len() - 1], fields[name][17], "{name}");
+        }
+    }
+}

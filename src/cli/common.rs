@@ -58,3 +58,59 @@ impl InputArgs {
         Ok(Loaded { points, node_base })
     }
 }
+
+/// `--vtu FILE` and `--msh FILE`: the mesh for viewers (ParaView, Gmsh),
+/// with per-node fields (`io::mesh_view`).
+#[derive(ClapArgs, Debug, Default)]
+pub struct ViewArgs {
+    /// Also write the mesh as a VTK XML unstructured grid (ParaView), with the per-node fields.
+    #[arg(long, value_name = "FILE.vtu")]
+    pub vtu: Option<String>,
+    /// Also write the mesh as Gmsh .msh 4.1 ASCII, with the per-node fields as $NodeData.
+    #[arg(long, value_name = "FILE.msh")]
+    pub msh: Option<String>,
+}
+
+impl ViewArgs {
+    /// Adds the files asked for to `out`: every input point a node, the
+    /// given triangles, and `fields`.
+    pub fn add_to(
+        &self,
+        out: &mut crate::io::output::OutputSet,
+        nodes: &[[f64; 2]],
+        triangles: &[[u32; 3]],
+        fields: Vec<crate::io::mesh_view::NodeField>,
+    ) {
+        use crate::io::mesh_view::{write_msh, write_vtu, MeshView};
+        let m = MeshView {
+            nodes,
+            triangles,
+            fields,
+        };
+        if let Some(p) = &self.vtu {
+            out.add(p, write_vtu(&m));
+        }
+        if let Some(p) = &self.msh {
+            out.add(p, write_msh(&m));
+        }
+    }
+
+    pub fn any(&self) -> bool {
+        self.vtu.is_some() || self.msh.is_some()
+    }
+}
+
+/// The triangles of a mesh as shown: its tracked domain's (a `.poly`
+/// input), else all of them, canonical.
+pub fn shown_triangles(t: &crate::mesh::Triangulation) -> Vec<[u32; 3]> {
+    let faces = t.domain_faces();
+    if faces.is_empty() {
+        return t.canonical_triangles();
+    }
+    let mut tris: Vec<[u32; 3]> = faces
+        .iter()
+        .map(|&f| crate::mesh::delaunay::rotate_min_first(t.dcel().face_vertices(f)))
+        .collect();
+    tris.sort_unstable();
+    tris
+}

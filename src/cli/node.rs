@@ -3,6 +3,7 @@
 
 use super::common::InputArgs;
 use super::CliError;
+use crate::io::mesh_view::{kind_code, NodeField};
 use crate::io::output::OutputSet;
 use crate::io::region_json::on_segment_json;
 use crate::io::region_json::{free_region_json, interval_text, put_interval};
@@ -67,6 +68,11 @@ pub struct StabilityArgs {
     /// Print [{"node", "kind", "stability_radius": [lo, hi]}, ...].
     #[arg(long)]
     pub json: bool,
+    /// The mesh with the fields stability_radius_lo, stability_radius_hi (the printed
+    /// interval's ends, as f64 rounded outwards) and kind (0 interior, 1 hull_adjacent,
+    /// 2 hull, 3 segment, 4 corner).
+    #[command(flatten)]
+    pub view: super::common::ViewArgs,
     /// Relative precision of every printed interval: width at most 2^-BITS times the value
     /// (above 50, the ends are also printed as decimal strings, `<key>_decimal` in JSON).
     #[arg(long, value_name = "BITS", default_value_t = crate::stability::precision::DEFAULT_BITS, value_parser = clap::value_parser!(u32).range(1..=crate::stability::precision::MAX_BITS as i64))]
@@ -172,6 +178,42 @@ pub fn run_stability(a: StabilityArgs) -> Result<(), CliError> {
             Some((v, Row::Node(nb.kind.name(), rho, on)))
         })
         .collect();
+    if a.view.any() {
+        let mut fields = [f64::NAN; 3].map(|v| vec![v; t.num_points()]);
+        for (v, row) in &all {
+            let (k, [lo, hi]) = match row {
+                Row::Node(k, r, _) => (*k, r.to_f64_pair()),
+                Row::Segment(OnSegment::Piece(_, sl)) => ("segment", sl.radius.to_f64_pair()),
+                Row::Segment(OnSegment::Corner) => ("corner", [0.0, 0.0]),
+            };
+            for (f, x) in fields.iter_mut().zip([lo, hi, kind_code(k)]) {
+                f[*v as usize] = x;
+            }
+        }
+        // A duplicate shows the values of the vertex it repeats.
+        for &(kept, dup) in t.duplicates() {
+            for f in fields.iter_mut() {
+                f[dup as usize] = f[kept as usize];
+            }
+        }
+        let [lo, hi, kind] = fields;
+        let named = |name: &str, values| NodeField {
+            name: name.into(),
+            values,
+        };
+        let mut out = OutputSet::new();
+        a.view.add_to(
+            &mut out,
+            t.points().approx_all(),
+            &super::common::shown_triangles(&t),
+            vec![
+                named("stability_radius_lo", lo),
+                named("stability_radius_hi", hi),
+                named("kind", kind),
+            ],
+        );
+        out.commit()?;
+    }
     if a.json {
         let out: Vec<serde_json::Value> = all
             .iter()

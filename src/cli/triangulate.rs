@@ -27,6 +27,8 @@ pub struct Args {
     /// Also write the Voronoi diagram (exact vertices and ray directions): FILE.svg draws it over the triangulation, FILE.json lists it ({"vertices": [{"x", "y"}], "edges": [{"sites", "from", "to" | "direction"}]}).
     #[arg(long, value_name = "FILE.svg|FILE.json")]
     pub voronoi: Option<String>,
+    #[command(flatten)]
+    pub view: super::common::ViewArgs,
     /// For a .poly input: keep every triangle of the convex hull (holes are still removed).
     #[arg(long)]
     pub convex_hull: bool,
@@ -130,6 +132,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
     if let Some(path) = &a.voronoi {
         out.add(path, voronoi_file(&t, path)?);
     }
+    a.view.add_to(
+        &mut out,
+        t.points().approx_all(),
+        &t.canonical_triangles(),
+        Vec::new(),
+    );
     out.commit()?;
     if a.json {
         print!("{}", triangulation_json(&t));
@@ -188,6 +196,8 @@ fn run_poly(a: Args) -> Result<(), CliError> {
             triangle::write_poly(&pslg.points, &segments, &pslg.holes, pslg.base),
         );
     }
+    a.view
+        .add_to(&mut out, t.points().approx_all(), &tris, Vec::new());
     out.commit()?;
     if a.json {
         let j = serde_json::json!({"vertices": t.num_points(), "triangles": tris, "segments": segments, "holes": pslg.holes.len(), "duplicates": t.duplicates()});

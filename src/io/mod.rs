@@ -5,11 +5,13 @@
 //! - [`input`] detects formats and reads plain `x y` and JSON;
 //! - [`triangle`] reads and writes Triangle's `.node` and `.ele`;
 //! - [`dcel_text`] is the DCEL text format (docs/formats.md);
+//! - [`mesh_view`] writes meshes for viewers (VTK `.vtu`, Gmsh `.msh`) with node fields;
 //! - [`svg`] draws pictures; [`voronoi_out`] the Voronoi diagram as JSON and SVG;
 //! - [`output`] prints exact numbers and writes files all-or-nothing.
 
 pub mod dcel_text;
 pub mod input;
+pub mod mesh_view;
 pub mod output;
 pub mod region_json;
 pub mod relocate_json;
