@@ -19,8 +19,26 @@ pub struct Point {
 }
 
 impl Point {
+    /// The point (x, y), exact.
     pub fn new(x: Rational, y: Rational) -> Point {
         Point { x, y }
+    }
+
+    /// The integer point (x, y).
+    pub fn from_integers(x: i64, y: i64) -> Point {
+        Point {
+            x: Rational::from(x),
+            y: Rational::from(y),
+        }
+    }
+
+    /// The point of two exact rationals written as text ("3/4", "-2",
+    /// "0.125", "1e-3"): what the input files accept.
+    pub fn parse(x: &str, y: &str) -> Result<Point, crate::exact::ParseError> {
+        Ok(Point {
+            x: crate::exact::parse_rational(x)?,
+            y: crate::exact::parse_rational(y)?,
+        })
     }
 
     /// The exact value of an f64 pair (fails on NaN or infinity).

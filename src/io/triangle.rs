@@ -231,6 +231,31 @@ pub struct Pslg {
     pub base: u32,
 }
 
+impl Pslg {
+    /// The closed polygon through `points` in order (segments i → i+1 and
+    /// last → first), no holes, numbered from 0.
+    pub fn polygon(points: Vec<Point>) -> Pslg {
+        let n = points.len() as u32;
+        Pslg {
+            segments: (0..n).map(|i| (i, (i + 1) % n)).collect(),
+            points,
+            holes: Vec::new(),
+            base: 0,
+        }
+    }
+
+    /// Adds a closed polygonal hole: its boundary as segments, and `inside`,
+    /// a point strictly inside it, as the hole's seed.
+    pub fn with_hole(mut self, boundary: Vec<Point>, inside: Point) -> Pslg {
+        let (first, n) = (self.points.len() as u32, boundary.len() as u32);
+        self.segments
+            .extend((0..n).map(|i| (first + i, first + (i + 1) % n)));
+        self.points.extend(boundary);
+        self.holes.push(inside);
+        self
+    }
+}
+
 /// Parses a `.poly` file with its vertices inline: the `.node` block, then
 /// `<#segments> <#markers 0|1>` and `<segment#> <v0> <v1> [marker]`, then
 /// `<#holes>` and `<hole#> <x> <y>`; regional attributes after are ignored.

@@ -4,11 +4,16 @@
 //!   quality measures that are only displayed (angles, radius-edge ratio,
 //!   the thesis's aspect ratio);
 //! - [`iterative`]: the thesis's iterative refinements: centroid (CG),
-//!   circumcentre (CC) and quadrangulation.
+//!   circumcentre (CC) and quadrangulation;
+//! - [`ruppert`], [`stable`], [`smooth`], [`polish`]: Ruppert and Chew, the
+//!   stability-aware refinement and its stages;
+//! - [`builder`]: [`Refinement`] and [`PointRefinement`], the front to all
+//!   of them.
 //!
 //! Steiner points are exact rationals with `exact`, else rounded to the
 //! nearest f64 (every predicate stays exact on the rounded points).
 
+pub mod builder;
 pub mod iterative;
 pub mod measure;
 pub mod polish;
@@ -17,5 +22,6 @@ pub mod ruppert;
 pub mod smooth;
 pub mod stable;
 
-pub use iterative::{Mesh, Steiner};
+pub use builder::{Algorithm, PointRefinement, Refinement};
+pub use iterative::{CcVariant, Mesh, Steiner};
 pub use quality::AngleBound;

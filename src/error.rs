@@ -1,0 +1,75 @@
+//! [`Error`]: the one error type of the library front ([`crate::prelude`]).
+//! Each variant keeps the error of the layer it came from (its `source`),
+//! so a caller can match on what went wrong and print one line for it.
+
+use std::fmt;
+
+/// What can go wrong when using sadr as a library.
+#[derive(Debug)]
+pub enum Error {
+    /// A coordinate is NaN, infinite or beyond the f64 range.
+    Point(crate::geom::PointError),
+    /// No triangulation exists (too few distinct points, all collinear).
+    Triangulation(crate::mesh::TriangulationError),
+    /// Reading or writing a file, or a malformed one.
+    Io(crate::io::IoError),
+    /// A number that is not one.
+    Parse(crate::exact::ParseError),
+    /// A domain that cannot be meshed (crossing segments, a hole on a
+    /// segment, an empty domain, a bound no mesh can meet).
+    Domain(String),
+    /// A node that is not a vertex (out of range, or a duplicate's index).
+    NotAVertex(u64),
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::Point(e) => e.fmt(f),
+            Error::Triangulation(e) => e.fmt(f),
+            Error::Io(e) => e.fmt(f),
+            Error::Parse(e) => e.fmt(f),
+            Error::Domain(m) => f.write_str(m),
+            Error::NotAVertex(v) => write!(f, "node {v} is not a vertex of the triangulation"),
+        }
+    }
+}
+
+impl std::error::Error for Error {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Error::Point(e) => Some(e),
+            Error::Triangulation(e) => Some(e),
+            Error::Io(e) => Some(e),
+            Error::Parse(e) => Some(e),
+            Error::Domain(_) | Error::NotAVertex(_) => None,
+        }
+    }
+}
+
+impl From<crate::geom::PointError> for Error {
+    fn from(e: crate::geom::PointError) -> Error {
+        Error::Point(e)
+    }
+}
+
+impl From<crate::mesh::TriangulationError> for Error {
+    fn from(e: crate::mesh::TriangulationError) -> Error {
+        Error::Triangulation(e)
+    }
+}
+
+impl From<crate::io::IoError> for Error {
+    fn from(e: crate::io::IoError) -> Error {
+        Error::Io(e)
+    }
+}
+
+impl From<crate::exact::ParseError> for Error {
+    fn from(e: crate::exact::ParseError) -> Error {
+        Error::Parse(e)
+    }
+}
+
+/// `Result` with [`Error`].
+pub type Result<T, E = Error> = std::result::Result<T, E>;
