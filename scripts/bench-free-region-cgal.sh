@@ -27,13 +27,13 @@ if [ ! -f /usr/include/CGAL/Delaunay_triangulation_2.h ]; then
   echo "$0: CGAL is not installed (scripts/ensure-deps.sh --cgal)" >&2
   exit 2
 fi
-cargo build --release --quiet --example peers
+bin=$(scripts/tool-path.sh peers)
 cargo build --release --quiet
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 echo "building the CGAL program (about a minute)..." >&2
 g++ -O2 -std=c++17 tests/cgal/free_region.cpp -o "$tmp/cgal_free_region" -lgmp -lmpfr
-target/release/examples/peers dump "$n" "$tmp/points.f64"
+"$bin" dump "$n" "$tmp/points.f64"
 # Every f64 as the exact fraction it is.
 python3 - "$tmp/points.f64" "$tmp/points.txt" <<'EOF'
 import struct, sys

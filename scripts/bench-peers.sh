@@ -8,8 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 n=${1:-1000000}
 r=${2:-5}
-cargo build --release --quiet --example peers
-bin=target/release/examples/peers
+bin=$(scripts/tool-path.sh peers)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 peers=(sadr spade delaunator cdt)

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 area=${1:-1.5e-6}
 r=${2:-5}
 domain=${3:-square-hole}
-cargo build --release --quiet --example refine_peers
+bin=$(scripts/tool-path.sh refine_peers)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 peers=(sadr spade)
@@ -22,7 +22,7 @@ for _ in $(seq "$r"); do
     case "$p" in
       triangle) python3 scripts/peers/triangle_refine.py "$area" 30 "$domain" ;;
       cgal-mesh2) "$tmp/cgal_mesh2" "$area" 30 "$domain" ;;
-      *) target/release/examples/refine_peers "$p" "$area" 30 "$domain" ;;
+      *) "$bin" "$p" "$area" 30 "$domain" ;;
     esac
   done
 done | tee "$tmp/runs" >&2

@@ -1,6 +1,7 @@
 //! [`Error`]: the one error type of the library front ([`crate::prelude`]).
 //! Each variant keeps the error of the layer it came from (its `source`),
 //! so a caller can match on what went wrong and print one line for it.
+#![warn(missing_docs)]
 
 use std::fmt;
 

@@ -7,9 +7,9 @@
 //!
 //! | task | items |
 //! |---|---|
-//! | read points | [`read_points`] (a path: `.node`, JSON, `x y` text), [`parse_points`], [`Point::parse`], [`PointSet::from_f64`], [`PointSet::from_points`] |
+//! | read points | [`uniform_points`] (seeded), [`read_points`] (a path: `.node`, JSON, `x y` text), [`parse_points`], [`Point::parse`], [`PointSet::from_f64`], [`PointSet::from_points`] |
 //! | triangulate | [`Triangulation::new`] (exact Delaunay), [`Triangulation::of_domain`] (constrained, a `.poly` domain), then `triangles`, `neighbours`, `hull`, `locate`, `duplicates`, `cocircular_edges` |
-//! | free regions | [`free_region`] → [`FreeRegion`] (exact one-root vertices, certified `area_to`) |
+//! | free regions | [`free_region()`] → [`FreeRegion`] (exact one-root vertices, certified `area_to`) |
 //! | stability radius | [`stability_radius`] (one node, tight to 2^-bits), [`stability_radii`] (every node at once, f64 enclosures) |
 //! | relocation | [`relocate`] with [`Method::Cg`] or [`Method::Lec`] → [`Relocation`]; [`Certificate::of`], [`check`] |
 //! | refinement | [`Refinement`] (Ruppert, Chew, stable, Lloyd, ODT) on a [`Pslg`]; [`PointRefinement`] (CG, CC, quad) |
@@ -19,7 +19,7 @@
 
 pub use crate::error::{Error, Result};
 pub use crate::exact::{Interval, RootPoint, Sign};
-pub use crate::geom::{Point, PointSet};
+pub use crate::geom::{uniform_points, Point, PointSet};
 pub use crate::io::dcel_text::{read_dcel, write_dcel};
 pub use crate::io::input::{parse_points, read_points, Format, ParseMode, PointInput};
 pub use crate::io::mesh_view::{write_msh, write_vtu, MeshView, NodeField};

@@ -2,7 +2,6 @@
 
 use super::CliError;
 use crate::geom::PointSet;
-use crate::mesh::order::SplitMix64;
 use crate::mesh::Triangulation;
 use crate::stability::fast_region::FastRegion;
 use crate::stability::free_region::{free_region_boundary, Boundary};
@@ -227,11 +226,7 @@ pub struct SizeArgs {
     pub json: bool,
 }
 
-/// N points uniform in [0, 1)², each coordinate a 53-bit dyadic (exact f64).
-pub fn uniform_points(n: usize, seed: u64) -> Vec<[f64; 2]> {
-    let mut rng = SplitMix64(seed);
-    (0..n).map(|_| [rng.next_f64(), rng.next_f64()]).collect()
-}
+pub use crate::geom::uniform_points;
 
 impl SizeArgs {
     /// About this many bytes per point at the peak of the benches (the

@@ -16,9 +16,9 @@ pub struct Args {
 
 #[derive(Subcommand, Debug)]
 pub enum CorpusCommand {
-    /// Writes the corpus: manifest.json and cases/<family>/<case>.json (byte-identical for the same options).
+    /// Writes the corpus: manifest.json and `cases/<family>/<case>.json` (byte-identical for the same options).
     Generate(GenerateArgs),
-    /// Writes sadr's own answers, computed from each case's input, in the answer format (<OUT>/<family>/<case>.json).
+    /// Writes sadr's own answers, computed from each case's input, in the answer format (`<OUT>/<family>/<case>.json`).
     Answer(AnswerArgs),
     /// Checks another implementation's answers against the corpus; a table per family and quantity (exit 0 all agree, 1 one disagrees, 2 malformed).
     Verify(VerifyArgs),
@@ -59,7 +59,7 @@ pub struct AnswerArgs {
 pub struct VerifyArgs {
     /// A corpus folder (with manifest.json).
     pub dir: PathBuf,
-    /// A folder of answer files, <family>/<case>.json.
+    /// A folder of answer files, `<family>/<case>.json`.
     pub answers: PathBuf,
     #[arg(long)]
     pub json: bool,

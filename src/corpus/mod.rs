@@ -3,7 +3,7 @@
 //! specifies the files; `corpus/schema/` holds their JSON Schemas.
 //!
 //! - [`families`]: the deterministic generators of the cases;
-//! - [`reference`]: a case file — the input and sadr's reference answers
+//! - [`reference`](mod@reference): a case file — the input and sadr's reference answers
 //!   (Delaunay triangles, uniqueness, per node kind, components, radius in
 //!   closed form and as a tight interval, area, free region, relocations);
 //! - [`verify`]: another implementation's answers against the references;

@@ -86,7 +86,7 @@ fn reflex_link(t: &Triangulation, v: u32) -> bool {
 }
 
 /// x rounded to `DIGITS` significant decimal digits, down or up, as
-/// "<integer>e<exponent>" (exact: rationals throughout).
+/// `"<integer>e<exponent>"` (exact: rationals throughout).
 pub fn round_decimal(x: &Rational, up: bool) -> String {
     if *x == 0 {
         return "0".into();

@@ -21,6 +21,21 @@ pub struct OneRoot {
     pub d: Integer,
 }
 
+/// `a`, or `a + b√d` (`a - b√d` for b < 0), the rationals in lowest terms.
+impl std::fmt::Display for OneRoot {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.d == 0 || self.b == 0 {
+            return write!(f, "{}", self.a);
+        }
+        let (op, b) = if self.b < 0 {
+            ("-", Rational::from(-&self.b))
+        } else {
+            ("+", self.b.clone())
+        };
+        write!(f, "{} {op} {b}√{}", self.a, self.d)
+    }
+}
+
 fn sign_of(r: &Rational) -> Sign {
     Sign::of_ordering(r.cmp0())
 }

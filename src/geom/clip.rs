@@ -103,7 +103,7 @@ impl ClipCurve {
     /// `None` when the filter cannot (or cannot show r² > 0).
     ///
     /// The circle's box needs only an upper bound of r, in plain f64: with
-    /// r² ≤ h = r2b[1], √h is rounded once (correctly rounded: within a
+    /// r² ≤ h = `r2b[1]`, √h is rounded once (correctly rounded: within a
     /// relative u), so √h·(1 + 2u) ≥ r once its own product's rounding is
     /// covered; each side of the box is then the centre's box moved out by
     /// it, rounded outwards by `down` and `up` (a relative 4u, plus the

@@ -401,7 +401,7 @@ impl GCircle {
         GCircle::new(a, bx, by, c)
     }
 
-    /// g(q) = orient(p1, p2, q) = det[[X1,Y1,W1],[X2,Y2,W2],[qx,qy,1]]
+    /// g(q) = orient(p1, p2, q) = `det[[X1,Y1,W1],[X2,Y2,W2],[qx,qy,1]]`
     /// expanded along the last row.
     pub fn orient_of(p1: &Homogeneous, p2: &Homogeneous) -> Option<GCircle> {
         let bx = Integer::from(&p1.y * &p2.w) - Integer::from(&p1.w * &p2.y);

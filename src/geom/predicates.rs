@@ -9,7 +9,7 @@
 //!    homogeneous coordinates (no division, no gcd).
 //!
 //! Conventions (DESIGN.md section 2):
-//! - `orient(a,b,c)` = det [[ax,ay,1],[bx,by,1],[cx,cy,1]]
+//! - `orient(a,b,c)` = `det [[ax,ay,1],[bx,by,1],[cx,cy,1]]`
 //!   = (bx-ax)(cy-ay) - (by-ay)(cx-ax), > 0 when a, b, c turn left.
 //! - `incircle(a,b,c,d)` = det of the rows (x, y, x²+y², 1); subtracting
 //!   row d and expanding along the last column gives Shewchuk's 3x3 form
@@ -137,7 +137,7 @@ pub fn incircle_filter(a: [Ef; 2], b: [Ef; 2], c: [Ef; 2], d: [Ef; 2]) -> Option
     det.sign()
 }
 
-/// det [[Xa,Ya,Wa],[Xb,Yb,Wb],[Xc,Yc,Wc]]: row i is (xi, yi, 1) scaled by
+/// `det [[Xa,Ya,Wa],[Xb,Yb,Wb],[Xc,Yc,Wc]]`: row i is (xi, yi, 1) scaled by
 /// Wi > 0, so its sign is the orientation.
 pub fn orient_exact(a: &Homogeneous, b: &Homogeneous, c: &Homogeneous) -> Sign {
     let m0 = Integer::from(&b.y * &c.w) - Integer::from(&b.w * &c.y);

@@ -9,13 +9,16 @@
 //! node, numbered as in the input (from 0 in VTK, from 1 in Gmsh, whose
 //! tags start at 1); a duplicate is a node of no triangle, with the field
 //! values of the vertex it repeats.
+#![warn(missing_docs)]
 
 use std::fmt::Write as _;
 
 /// One per-node field: a name and one value per node (NaN where there is
 /// none, written `nan`).
 pub struct NodeField {
+    /// The field's name in the file (VTK `Name`, Gmsh's string tag).
     pub name: String,
+    /// One value per node, in node order.
     pub values: Vec<f64>,
 }
 
@@ -25,6 +28,7 @@ pub struct MeshView<'a> {
     pub nodes: &'a [[f64; 2]],
     /// Counter-clockwise triangles, 0-based node indices.
     pub triangles: &'a [[u32; 3]],
+    /// The per-node fields, written in this order.
     pub fields: Vec<NodeField>,
 }
 

@@ -13,6 +13,7 @@
 //! assert_eq!(r.below_bound, 0); // every angle ≥ 25°
 //! # Ok::<(), sadr::Error>(())
 //! ```
+#![warn(missing_docs)]
 
 use super::iterative::{refine_insert, refine_quad, CcVariant, Mesh, Steiner};
 use super::quality::AngleBound;
@@ -182,9 +183,12 @@ impl Refinement {
 /// result.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum PointRefinement {
+    /// The centroid of every skinny triangle (the thesis's CG refinement).
     Centroid,
-    /// Which triangles' circumcentres (`refine --cc-variant`).
+    /// The circumcentres of these triangles (the thesis's CC refinement;
+    /// `refine --cc-variant`).
     Circumcentre(CcVariant),
+    /// Edge midpoints and triangle centroids (the thesis's quadrangulation).
     Quad,
 }
 

@@ -151,7 +151,7 @@ pub struct Quality {
     pub needles: usize,
     pub caps: usize,
     pub max_aspect_ratio: f64,
-    /// Histogram of minimum angles in 10° bins: [0,10), ..., [50,60].
+    /// Histogram of minimum angles in 10° bins: `[0,10)`, ..., `[50,60]`.
     pub min_angle_histogram: [usize; 6],
 }
 

@@ -3,7 +3,7 @@
 //! - [`constraints`]: a node's neighbourhood, its `radial_triangles` and
 //!   `lateral_triangles`, and the constraints (generalized circles) that keep
 //!   the triangulation's combinatorics when the node moves;
-//! - [`free_region`]: the free region R = LR ∩ RR (and LR, RR, the thesis's
+//! - [`free_region`](mod@free_region): the free region R = LR ∩ RR (and LR, RR, the thesis's
 //!   lateral-disc variant) as exact curvilinear regions;
 //! - [`radius`]: the certified stability radius, O(k) per node.
 

@@ -113,7 +113,7 @@ fn filtered_radius(constraints: &[Constraint], p: &Point) -> Option<[f64; 2]> {
 
 /// The f64 enclosure of the distance from p to each constraint's curve,
 /// `None` when the filter cannot tell or some constraint does not hold
-/// strictly at p (as [`filtered_radius`]).
+/// strictly at p (as `filtered_radius`).
 pub fn constraint_enclosures(constraints: &[Constraint], p: &Point) -> Option<Vec<[f64; 2]>> {
     let q = ef_point(p);
     constraints
@@ -243,7 +243,7 @@ pub fn radius_at(
 
 /// ρ(P) in f64 with certified bounds, straight from the coordinates (no
 /// exact arithmetic): `None` when any decision is beyond the filter, or
-/// when its enclosure is wider than [`NARROW`] relatively (a ρ far below
+/// when its enclosure is wider than `NARROW` (2^-24) relatively (a ρ far below
 /// the size of the star, near a degeneracy: f64 gives it only to a few
 /// ulps of the coordinates); then [`stability_radius`] on the exact
 /// constraints decides, to MPFR's precision.

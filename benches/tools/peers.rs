@@ -1,6 +1,7 @@
 //! One Delaunay run of one implementation on N uniform points, in its own
 //! process, so that peak memory (VmHWM) is that implementation's alone.
-//! `cargo run --release --example peers -- sadr|spade|delaunator|cdt N [SEED]`
+//! `cargo bench --bench peers -- sadr|spade|delaunator|cdt N [SEED]`
+//! (`scripts/bench-peers.sh` runs it through `scripts/tool-path.sh`)
 //! (`dump N FILE` writes the points as raw little-endian f64 pairs for
 //! peers in other languages)
 //! prints {"peer", "n", "seconds", "triangles", "peak_rss_mb"}; the
@@ -14,7 +15,7 @@ use spade::Triangulation as _;
 use std::time::Instant;
 
 fn main() {
-    let args: Vec<String> = std::env::args().collect();
+    let args: Vec<String> = std::env::args().filter(|a| a != "--bench").collect();
     let peer = args.get(1).map(String::as_str).unwrap_or("sadr");
     let n: usize = args
         .get(2)

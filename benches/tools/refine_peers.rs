@@ -1,7 +1,7 @@
 //! Ruppert-style refinement of a benchmark domain (default: the unit square
 //! with the hole [0.4, 0.6]²; or the L-shape) by sadr and by spade, in one
 //! process each:
-//! `cargo run --release --example refine_peers -- sadr|spade [MAX_AREA] [MIN_ANGLE] [square-hole|l-shape]`
+//! `cargo bench --bench refine_peers -- sadr|spade [MAX_AREA] [MIN_ANGLE] [square-hole|l-shape]`
 //! prints {"peer", "seconds", "vertices", "triangles"} (triangles in the domain).
 
 use spade::{
@@ -10,7 +10,7 @@ use spade::{
 use std::time::Instant;
 
 fn main() {
-    let args: Vec<String> = std::env::args().collect();
+    let args: Vec<String> = std::env::args().filter(|a| a != "--bench").collect();
     let peer = args.get(1).map(String::as_str).unwrap_or("sadr");
     let area: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1.5e-6);
     let angle: f64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(30.0);

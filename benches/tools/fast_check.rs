@@ -13,7 +13,7 @@ use sadr::stability::{neighbourhood, RegionKind};
 use std::time::Instant;
 
 fn main() {
-    let mut args = std::env::args().skip(1);
+    let mut args = std::env::args().filter(|a| a != "--bench").skip(1);
     let n: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(100);
     let seed: u64 = args.next().and_then(|s| s.parse().ok()).unwrap_or(7);
     let passes: usize = std::env::var("PASSES")

@@ -8,6 +8,7 @@ use std::time::Instant;
 
 fn main() {
     let n: usize = std::env::args()
+        .filter(|a| a != "--bench")
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(20_000);

@@ -8,7 +8,7 @@ use sadr::mesh::Triangulation;
 use sadr::stability::relocate::{relocate, Method, Options};
 
 fn main() {
-    let mut args = std::env::args().skip(1);
+    let mut args = std::env::args().filter(|a| a != "--bench").skip(1);
     let n: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(5_000);
     let samples: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(16);
     let pts = uniform_points(n, 1);
