@@ -10,15 +10,20 @@
 //! curve i, needs only the curves that can attain the minimum: with each
 //! d_i enclosed in [l_i, h_i] and H = min_i h_i, a curve with l_i > H is
 //! farther than the minimum and can be dropped. The rest (one, or a few
-//! at a tie) are rebuilt exactly (integer coefficients) and their
-//! distances evaluated in MPFR at bits + 32 (at least 160) with outward
-//! rounding (`radius::distance_to_curve_at`): |s − t| / (√s + √t) is one
+//! at a tie) are rebuilt exactly (integer coefficients seen from P,
+//! `radius::tight_source_distance`, when the filter decided every sign;
+//! else primitive exact constraints, `radius::distance_to_curve_at`) and
+//! their distances evaluated in MPFR at bits + 32 (at least 160 on the
+//! exact path) with outward rounding: |s − t| / (√s + √t) is one
 //! exact rational over a sum of two correctly rounded square roots, so
 //! its relative width is a few units of 2^-(bits + 32) and the printed
 //! f64 pair, rounded outward, is within two ulps (2^-51 relatively).
 
 use super::constraints::{constraints_of, neighbourhood, sources, Source};
-use super::radius::{constraint_enclosures, source_enclosure, stability_radius_at};
+use super::radius::{
+    constraint_enclosures, source_enclosure, source_enclosure_and_sign, stability_radius_at,
+    tight_source_distance,
+};
 use super::relocate::{NeighbourChange, Relocation};
 use super::Constraint;
 use crate::exact::interval::PREC;
@@ -42,12 +47,15 @@ pub fn working_precision(bits: u32) -> u32 {
 /// boundary of its free region (then ρ = [0, 0] exactly); `None` when v is
 /// no vertex.
 pub fn stability_radius(t: &Triangulation, v: u32, bits: u32) -> Option<(Interval, bool)> {
+    let nb = neighbourhood(t, v)?;
+    let srcs = sources(t, &nb);
+    if let Some(rho) = tight_by_filter(t, v, &srcs, bits) {
+        return Some((rho, false));
+    }
     let (rho, on) = super::radius::stability_radius_of(t, v)?;
     if on || rho.is_tight(bits) {
         return Some((rho, on));
     }
-    let nb = neighbourhood(t, v)?;
-    let srcs = sources(t, &nb);
     let p = t.points().point(v);
     let prec = working_precision(bits);
     // The sources that can attain the minimum, by their f64 enclosures;
@@ -69,6 +77,40 @@ pub fn stability_radius(t: &Triangulation, v: u32, bits: u32) -> Option<(Interva
     };
     let (cs, _) = constraints_of(t, &candidates);
     Some(stability_radius_at(&cs, &p, prec))
+}
+
+/// ρ(P) tight to `bits` for a node certainly off its boundary: every
+/// source's f64 enclosure (certified, each constraint certainly positive
+/// at P by the filter, else `None`), then the sources that can attain the
+/// minimum evaluated from integer coefficients seen from P
+/// (`radius::tight_source_distance`: fixed-width for doubles) at
+/// bits + 32: no primitive form, no gcd, no exact sign (the filter decided
+/// them). `None` sends the caller to the exact path.
+fn tight_by_filter(t: &Triangulation, v: u32, srcs: &[Source], bits: u32) -> Option<Interval> {
+    let mut enclosed = Vec::with_capacity(srcs.len());
+    for s in srcs {
+        let (d, holds) = source_enclosure_and_sign(t, v, s)?;
+        if !holds {
+            return None;
+        }
+        enclosed.push(d);
+    }
+    let h = enclosed
+        .iter()
+        .map(|[_, h]| *h)
+        .fold(f64::INFINITY, f64::min);
+    let prec = bits + 32;
+    let mut rho: Option<Interval> = None;
+    for (s, [l, _]) in srcs.iter().zip(&enclosed) {
+        if *l <= h {
+            let d = tight_source_distance(t, v, s, prec)?;
+            rho = Some(match rho {
+                Some(r) => r.min(&d),
+                None => d,
+            });
+        }
+    }
+    rho.filter(|r| r.is_tight(bits))
 }
 
 /// A relocation's radii tight to `bits`: ρ before (the node's), ρ after

@@ -359,6 +359,90 @@ pub fn source_enclosure(
     filtered_source(t, v, src).map(|(d, _)| enclosure(d))
 }
 
+/// [`source_enclosure`] and whether the constraint certainly holds
+/// strictly at v (by the same filter).
+pub fn source_enclosure_and_sign(
+    t: &Triangulation,
+    v: u32,
+    src: &super::constraints::Source,
+) -> Option<([f64; 2], bool)> {
+    filtered_source(t, v, src).map(|(d, holds)| (enclosure(d), holds))
+}
+
+/// The distance from vertex v to one source's curve, enclosed at `prec`
+/// bits, for f64 points: the curve seen from P (`GCircle::seen_from_f64`:
+/// P at the origin, every coordinate an integer on the common scale 2^s,
+/// small fixed-width arithmetic, no gcd) has g(P) = c, so with D = 1 the
+/// integer formula of [`distance_to_curve_at`] becomes 2|c| / (√S + √T),
+/// S = bx² + by², T = S − 4ac, for a circle, and |c| / √S for a line
+/// (a = 0: two points, or three on a line), in units of 2^-s. One exact
+/// integer over correctly rounded roots: a few units of 2^-prec wide.
+/// Points that are not all doubles are taken relative to P exactly and
+/// scaled by the least common denominator D of their coordinates
+/// (integers Z = D(p − P)), the same formulas in units of 1/D. `None` when
+/// the constraint has no curve (the caller's exact path then decides).
+pub fn tight_source_distance(
+    t: &Triangulation,
+    v: u32,
+    src: &super::constraints::Source,
+    prec: u32,
+) -> Option<Interval> {
+    let ([a, bx, by, c], unit) = seen_from(t, v, &src.through)?;
+    let int = |x: &Integer| Interval::of_integer(x, prec);
+    let s2 = Integer::from(bx.square_ref()) + Integer::from(by.square_ref());
+    let unit = int(&unit);
+    let abs_c = Integer::from(c.abs_ref());
+    let d = if a == 0 {
+        int(&abs_c).div(&int(&s2).sqrt())?
+    } else {
+        let t2 = Integer::from(&s2 - Integer::from(&a * &c) * 4u32);
+        let den = int(&s2).sqrt().add(&int(&t2).sqrt());
+        int(&(abs_c * 2u32)).div(&den)?
+    };
+    d.div(&unit)
+}
+
+/// The curve through `through` (three points: incircle, two: orient) in
+/// integer coordinates centred on vertex v, and the unit: its coefficients
+/// [a, bx, by, c] (a positive multiple) in coordinates Z with p = P + Z/u.
+fn seen_from(t: &Triangulation, v: u32, through: &[u32]) -> Option<([Integer; 4], Integer)> {
+    use crate::geom::gcircle::{incircle_coefficients, orient_coefficients, GCircle};
+    let pts = t.points();
+    if pts.is_f64(v) && through.iter().all(|&i| pts.is_f64(i)) {
+        let f: Vec<[f64; 2]> = through.iter().map(|&i| pts.approx(i)).collect();
+        if let Some((g, s)) = GCircle::seen_from_f64(&f, pts.approx(v)) {
+            return Some((g, Integer::from(1) << s));
+        }
+    }
+    let p = pts.point(v);
+    let rel: Vec<rug::Rational> = through
+        .iter()
+        .flat_map(|&i| {
+            let q = pts.point(i);
+            [
+                rug::Rational::from(&q.x - &p.x),
+                rug::Rational::from(&q.y - &p.y),
+            ]
+        })
+        .collect();
+    let unit = rel.iter().fold(Integer::from(1), |l, r| l.lcm(r.denom()));
+    let z: Vec<Integer> = rel
+        .iter()
+        .map(|r| Integer::from(r.numer() * Integer::from(&unit / r.denom())))
+        .collect();
+    let g = match z.as_slice() {
+        [x1, y1, x2, y2, x3, y3] => {
+            incircle_coefficients([x1, y1, x2, y2, x3, y3].map(|x| x.clone()), 0)
+        }
+        [x1, y1, x2, y2] => {
+            let [bx, by, c] = orient_coefficients([x1, y1, x2, y2].map(|x| x.clone()), 0);
+            [Integer::new(), bx, by, c]
+        }
+        _ => return None,
+    };
+    g.iter().any(|x| *x != 0).then_some((g, unit))
+}
+
 /// `source_distance` of one source of vertex v, its points relative to v.
 fn filtered_source(
     t: &Triangulation,
