@@ -395,7 +395,7 @@ pub fn tight_source_distance(
     let d = if a == 0 {
         int(&abs_c).div(&int(&s2).sqrt())?
     } else {
-        let t2 = Integer::from(&s2 - Integer::from(&a * &c) * 4u32);
+        let t2 = &s2 - Integer::from(&a * &c) * 4u32;
         let den = int(&s2).sqrt().add(&int(&t2).sqrt());
         int(&(abs_c * 2u32)).div(&den)?
     };
@@ -428,7 +428,7 @@ fn seen_from(t: &Triangulation, v: u32, through: &[u32]) -> Option<([Integer; 4]
     let unit = rel.iter().fold(Integer::from(1), |l, r| l.lcm(r.denom()));
     let z: Vec<Integer> = rel
         .iter()
-        .map(|r| Integer::from(r.numer() * Integer::from(&unit / r.denom())))
+        .map(|r| r.numer() * Integer::from(&unit / r.denom()))
         .collect();
     let g = match z.as_slice() {
         [x1, y1, x2, y2, x3, y3] => {
