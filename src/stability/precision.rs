@@ -21,8 +21,8 @@
 
 use super::constraints::{constraints_of, neighbourhood, sources, Source};
 use super::radius::{
-    constraint_enclosures, source_enclosure, source_enclosure_and_sign, stability_radius_at,
-    tight_source_distance,
+    constraint_enclosures, distance_to_curve_at, source_enclosure, source_enclosure_and_sign,
+    stability_radius_at, tight_source_distance,
 };
 use super::relocate::{NeighbourChange, Relocation};
 use super::Constraint;
@@ -132,20 +132,21 @@ pub fn tighten_relocation(t: &Triangulation, r: &mut Relocation, bits: u32) {
 
 /// The distance from q to the nearest curve of `constraints`, tight to
 /// `bits`: only the curves whose f64 enclosure can attain the minimum are
-/// evaluated in MPFR (all of them when the filter cannot tell).
+/// evaluated in MPFR, at bits + 32 and with no exact sign (the enclosures
+/// exist only when the filter certified every constraint at q); all of
+/// them, signs decided exactly, when the filter cannot tell.
 fn radius_at_point(constraints: &[Constraint], q: &Point, bits: u32) -> Interval {
-    let prec = working_precision(bits);
     let Some(e) = constraint_enclosures(constraints, q) else {
-        return stability_radius_at(constraints, q, prec).0;
+        return stability_radius_at(constraints, q, working_precision(bits)).0;
     };
     let h = e.iter().map(|[_, h]| *h).fold(f64::INFINITY, f64::min);
-    let candidates: Vec<Constraint> = constraints
+    constraints
         .iter()
         .zip(&e)
         .filter(|(_, [l, _])| *l <= h)
-        .map(|(c, _)| c.clone())
-        .collect();
-    stability_radius_at(&candidates, q, prec).0
+        .map(|(c, _)| distance_to_curve_at(&c.g, q, bits + 32))
+        .reduce(|a, b| a.min(&b))
+        .unwrap_or_else(|| Interval::infinite(bits + 32))
 }
 
 /// `relocate::neighbour_changes` with both radii of each neighbour tight
