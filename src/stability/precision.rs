@@ -22,7 +22,7 @@
 use super::constraints::{constraints_of, neighbourhood, sources, Source};
 use super::radius::{
     constraint_enclosures, distance_to_curve_at, source_enclosure, source_enclosure_and_sign,
-    stability_radius_at, tight_source_distance,
+    stability_radius_at, star_enclosures, tight_source_distance,
 };
 use super::relocate::{NeighbourChange, Relocation};
 use super::Constraint;
@@ -47,6 +47,9 @@ pub fn working_precision(bits: u32) -> u32 {
 /// boundary of its free region (then ρ = [0, 0] exactly); `None` when v is
 /// no vertex.
 pub fn stability_radius(t: &Triangulation, v: u32, bits: u32) -> Option<(Interval, bool)> {
+    if let Some(rho) = tight_by_star(t, v, bits) {
+        return Some((rho, false));
+    }
     let nb = neighbourhood(t, v)?;
     let srcs = sources(t, &nb);
     if let Some(rho) = tight_by_filter(t, v, &srcs, bits) {
@@ -95,15 +98,36 @@ fn tight_by_filter(t: &Triangulation, v: u32, srcs: &[Source], bits: u32) -> Opt
         }
         enclosed.push(d);
     }
+    tightest(t, v, &enclosed, |i| srcs[i].through.clone(), bits)
+}
+
+/// [`tight_by_filter`] for a closed star of doubles, its enclosures from
+/// the star's static bounds (`radius::star_enclosures`, no allocation).
+fn tight_by_star(t: &Triangulation, v: u32, bits: u32) -> Option<Interval> {
+    let e = star_enclosures(t, v, 0.0)?;
+    let k = e.star.k;
+    tightest(t, v, &e.enclosures[..3 * k], |i| e.through(i), bits)
+}
+
+/// The minimum over the curves whose enclosure can attain it (lower end at
+/// most the least upper end) of their tight distance from v, at bits + 32;
+/// `None` when one is beyond `tight_source_distance` or the result is not
+/// tight.
+fn tightest(
+    t: &Triangulation,
+    v: u32,
+    enclosed: &[[f64; 2]],
+    through: impl Fn(usize) -> Vec<u32>,
+    bits: u32,
+) -> Option<Interval> {
     let h = enclosed
         .iter()
         .map(|[_, h]| *h)
         .fold(f64::INFINITY, f64::min);
-    let prec = bits + 32;
     let mut rho: Option<Interval> = None;
-    for (s, [l, _]) in srcs.iter().zip(&enclosed) {
+    for (i, [l, _]) in enclosed.iter().enumerate() {
         if *l <= h {
-            let d = tight_source_distance(t, v, s, prec)?;
+            let d = tight_source_distance(t, v, &through(i), bits + 32)?;
             rho = Some(match rho {
                 Some(r) => r.min(&d),
                 None => d,

@@ -13,6 +13,7 @@
 
 use super::constraints::{
     closed_star, constraints, neighbourhood, sources, ClosedStar, Constraint, ConstraintType,
+    MAX_STAR,
 };
 use super::fast_region::Src;
 use super::star_radius::{self, extent, Bounds, Triple, NARROW};
@@ -263,8 +264,53 @@ pub fn stability_radius_fast(t: &Triangulation, v: u32) -> Option<([f64; 2], boo
 /// the star's static bounds (`star_radius`), or else by the running-error
 /// filter; the minimum of enclosures [l_i, h_i] is in [min l_i, min h_i].
 fn star_radius(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
+    let least = |e: &StarEnclosures| {
+        e.enclosures[..3 * e.star.k]
+            .iter()
+            .fold([f64::INFINITY; 2], |[lo, hi], [l, h]| {
+                [lo.min(*l), hi.min(*h)]
+            })
+    };
+    let [mut lo, mut hi] = least(&star_enclosures(t, v, 0.0)?);
+    if hi - lo > NARROW * hi {
+        // A second pass, narrowing every enclosure that reaches below the
+        // least upper bound (filtered), when the first leaves ρ wide.
+        [lo, hi] = least(&star_enclosures(t, v, hi)?);
+    }
+    Some(([lo, hi], false))
+}
+
+/// Every source's enclosure of a closed star (`star_enclosures`): source r
+/// of spoke j (0 lateral, 1 radial, 2 orientation) at index 3j + r.
+pub struct StarEnclosures {
+    pub star: ClosedStar,
+    pub enclosures: [[f64; 2]; 3 * MAX_STAR],
+}
+
+impl StarEnclosures {
+    /// The points of source 3j + r, as `constraints::sources` lists them.
+    pub fn through(&self, index: usize) -> Vec<u32> {
+        let ClosedStar { k, link, far } = &self.star;
+        let j = index / 3;
+        let (xp, x, xn) = (link[(j + k - 1) % k], link[j], link[(j + 1) % k]);
+        match index % 3 {
+            0 => vec![xp, x, xn],
+            1 => vec![xn, x, far[j]],
+            _ => vec![x, xn],
+        }
+    }
+}
+
+/// The enclosures of the distance from P to each of its sources, for a
+/// node whose link is closed (not on the hull), every star point an f64
+/// and no far vertex the ghost: each decided and enclosed by the star's
+/// static bounds (`star_radius`), or else, and wherever the static
+/// enclosure's lower end is below `reach`, by the running-error filter.
+/// `None` when a sign is beyond both, or a constraint fails at P.
+pub fn star_enclosures(t: &Triangulation, v: u32, reach: f64) -> Option<StarEnclosures> {
     use crate::mesh::dcel::GHOST;
-    let ClosedStar { k, link, far } = closed_star(t, v)?;
+    let star = closed_star(t, v)?;
+    let ClosedStar { k, link, far } = star;
     let pts = t.points();
     if !pts.is_f64(v) {
         return None;
@@ -298,37 +344,25 @@ fn star_radius(t: &Triangulation, v: u32) -> Option<([f64; 2], bool)> {
         }?;
         holds.then(|| enclosure(dist))
     };
-    // One pass with the static bounds; a second, narrowing every
-    // enclosure that reaches below the least upper bound (filtered), when
-    // the first leaves ρ's enclosure wide.
-    let pass = |reach: f64| -> Option<[f64; 2]> {
-        let (mut lo, mut hi) = (f64::INFINITY, f64::INFINITY);
-        let mut xp = lx[k - 1];
-        for j in 0..k {
-            let (x, xn, w) = (lx[j], lx[j + 1], fx[j]);
-            let screened = [
-                star_radius::circle(&bounds, p, &Triple::of(xp, x, xn), false),
-                star_radius::circle(&bounds, p, &Triple::of(xn, x, w), true),
-                star_radius::line(&bounds, p, x, xn),
-            ];
-            xp = x;
-            for (r, s) in screened.into_iter().enumerate() {
-                let [l, h] = match s {
-                    Some(Some([l, h])) if l >= reach => [l, h],
-                    Some(None) => return None, // P on the boundary (the exact path says so)
-                    _ => filtered(j, r)?,
-                };
-                lo = lo.min(l);
-                hi = hi.min(h);
-            }
+    let mut enclosures = [[f64::INFINITY; 2]; 3 * MAX_STAR];
+    let mut xp = lx[k - 1];
+    for j in 0..k {
+        let (x, xn, w) = (lx[j], lx[j + 1], fx[j]);
+        let screened = [
+            star_radius::circle(&bounds, p, &Triple::of(xp, x, xn), false),
+            star_radius::circle(&bounds, p, &Triple::of(xn, x, w), true),
+            star_radius::line(&bounds, p, x, xn),
+        ];
+        xp = x;
+        for (r, s) in screened.into_iter().enumerate() {
+            enclosures[3 * j + r] = match s {
+                Some(Some([l, h])) if l >= reach => [l, h],
+                Some(None) => return None, // P on the boundary (the exact path says so)
+                _ => filtered(j, r)?,
+            };
         }
-        Some([lo, hi])
-    };
-    let [mut lo, mut hi] = pass(0.0)?;
-    if hi - lo > NARROW * hi {
-        [lo, hi] = pass(hi)?;
     }
-    Some(([lo, hi], false))
+    Some(StarEnclosures { star, enclosures })
 }
 
 /// The fast path through the general source list (hull nodes, high degree).
@@ -384,10 +418,10 @@ pub fn source_enclosure_and_sign(
 pub fn tight_source_distance(
     t: &Triangulation,
     v: u32,
-    src: &super::constraints::Source,
+    through: &[u32],
     prec: u32,
 ) -> Option<Interval> {
-    let ([a, bx, by, c], unit) = seen_from(t, v, &src.through)?;
+    let ([a, bx, by, c], unit) = seen_from(t, v, through)?;
     let int = |x: &Integer| Interval::of_integer(x, prec);
     let s2 = Integer::from(bx.square_ref()) + Integer::from(by.square_ref());
     let unit = int(&unit);
