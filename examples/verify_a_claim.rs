@@ -24,7 +24,7 @@ fn main() -> Result<()> {
             for v in 0..n as u32 {
                 let interior = sadr::stability::neighbourhood(&t, v)
                     .is_some_and(|nb| nb.kind == NodeKind::Interior);
-                let Some(r) = relocate(&t, v, method, &opts).filter(|_| interior) else {
+                let Some(r) = interior.then(|| relocate(&t, v, method, &opts)).flatten() else {
                     continue;
                 };
                 nodes += 1;
