@@ -70,3 +70,64 @@ fn a_node_on_the_circle_cannot_slide() {
     assert!(s.on_boundary);
     assert_eq!(s.radius.hi.to_f64(), 0.0);
 }
+
+/// The filtered interval (`slide_in_filtered`) against the exact one
+/// (`slide_in`) on every Steiner point inside a segment of a smoothed mesh
+/// (the stable refinement of a disc-like octagon, whose boundary points
+/// are not on axis-parallel lines): both enclose the same ends, so they
+/// overlap, and the filter decides nearly all of them with enclosures
+/// within 10⁻⁹ relative.
+#[test]
+fn the_filtered_interval_encloses_the_exact_one() {
+    use sadr::prelude::*;
+    use sadr::stability::slide::{segment_ends, slide_in, slide_in_filtered};
+    let octagon = [
+        ("3", "0"),
+        ("7", "0"),
+        ("10", "3"),
+        ("10", "7"),
+        ("7", "10"),
+        ("3", "10"),
+        ("0", "7"),
+        ("0", "3"),
+    ];
+    let points = octagon
+        .iter()
+        .map(|(x, y)| Point::parse(x, y).expect("point"))
+        .collect();
+    let domain = Pslg::polygon(points);
+    let r = Refinement::stable()
+        .min_angle(30.0)
+        .max_area(0.5)
+        .run(&domain)
+        .expect("refine");
+    let t = &r.triangulation;
+    let overlap =
+        |a: &sadr::exact::Interval, b: &sadr::exact::Interval| a.lo <= b.hi && b.lo <= a.hi;
+    let (mut nodes, mut filtered) = (0, 0);
+    for v in 8..t.num_points() as u32 {
+        let Some(ends) = t.is_vertex(v).then(|| segment_ends(t, v)).flatten() else {
+            continue;
+        };
+        nodes += 1;
+        let exact = slide_in(t, v, ends, false);
+        let fast = slide_in_filtered(t, v, ends, false);
+        assert_eq!(exact.on_boundary, fast.on_boundary, "node {v}");
+        for (e, f) in [
+            (&exact.t_minus, &fast.t_minus),
+            (&exact.t_plus, &fast.t_plus),
+            (&exact.radius, &fast.radius),
+        ] {
+            assert!(overlap(e, f), "node {v}: exact {e:?}, filtered {f:?}");
+            let width = (f.hi.to_f64() - f.lo.to_f64()).abs();
+            assert!(
+                width <= 1e-9 * f.hi.to_f64().abs().max(1e-300),
+                "node {v}: {f:?}"
+            );
+        }
+        let w = fast.radius.hi.to_f64() - fast.radius.lo.to_f64();
+        filtered += usize::from(w > 1e-40 * fast.radius.hi.to_f64());
+    }
+    assert!(nodes >= 20, "{nodes} boundary Steiner points");
+    assert!(10 * filtered >= 9 * nodes, "{filtered} of {nodes} filtered");
+}

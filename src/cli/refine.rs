@@ -499,7 +499,7 @@ fn stable_json(
         "smoothing": smooth_json(&s.smoothing),
         "bounded_smoothing": smooth_json(&s.bounded),
         "repair_points": s.repair_points,
-        "polish": {"rounds": s.polish.rounds, "tried": s.polish.tried, "moved": s.polish.moved, "refused_quality": s.polish.refused_quality, "refused_neighbours": s.polish.refused_neighbours, "seconds": s.polish.seconds, "unchanged": s.polish.unchanged, "slides_tried": s.polish.slides_tried, "slides": s.polish.slides},
+        "polish": {"rounds": s.polish.rounds, "tried": s.polish.tried, "moved": s.polish.moved, "refused_quality": s.polish.refused_quality, "outside_region": s.polish.outside_region, "refused_neighbours": s.polish.refused_neighbours, "seconds": s.polish.seconds, "unchanged": s.polish.unchanged, "slides_tried": s.polish.slides_tried, "slides": s.polish.slides},
         "rho_before": stats(&s.rho_before),
         "rho_after": stats(&s.rho_after),
         "zero_radius": s.zero.iter().map(|(v, why)| json!({"node": v, "why": why})).collect::<Vec<_>>(),

@@ -30,9 +30,11 @@ use super::stable::{off_boundary, StableOptions};
 use crate::geom::Point;
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
+use crate::stability::fast_cg::approximate_centroid;
+use crate::stability::fast_region::{fast_free_region_into, FastRegion};
 use crate::stability::radius::{stability_radii, stability_radius_bounds};
-use crate::stability::relocate::{relocate, Options};
-use crate::stability::slide::{segment_ends, slide_in, Slide};
+use crate::stability::relocate::{relocate, Method, Options};
+use crate::stability::slide::{segment_ends, slide_in_filtered, Slide};
 use rug::Rational;
 
 /// What the polish did.
@@ -45,6 +47,9 @@ pub struct PolishReport {
     pub moved: usize,
     /// Targets refused because a triangle would break the bounds.
     pub refused_quality: usize,
+    /// Targets outside the node's free region (an approximate centroid
+    /// past a thin region's edge): the exact test refused the move.
+    pub outside_region: usize,
     /// Targets refused because the local minimum of ρ/ℓ would not surely rise.
     pub refused_neighbours: usize,
     /// Visits skipped: the node's last try was refused and nothing that
@@ -261,7 +266,7 @@ fn slide_target(t: &Triangulation, v: u32, ends: (u32, u32), sl: &Slide, m: &Rat
 /// real triangle around v, in the domain or not, must stay valid), and
 /// certified bounds on its ρ/ℓ.
 fn slide_of(t: &Triangulation, v: u32, ends: (u32, u32)) -> (Slide, Option<[f64; 2]>) {
-    let sl = slide_in(t, v, ends, false);
+    let sl = slide_in_filtered(t, v, ends, false);
     let lo = sl.radius.lo.to_f64_round(rug::float::Round::Down);
     let hi = sl.radius.hi.to_f64_round(rug::float::Round::Up);
     let scaled = over_length(lo, hi, shortest_edge(t, v, &t.neighbours(v)));
@@ -315,6 +320,30 @@ fn slide_to_middle(
     }
 }
 
+/// Where the polish tries to move v. For the CG: the centroid of v's
+/// float-first free region in plain f64 (`fast_cg::approximate_centroid`),
+/// rounded to a double point: a target only, since the move is kept only
+/// when the exact tests keep the connectivity (v inside its free region)
+/// and the certified radii rise. Where the float-first region steps aside,
+/// and for the LEC, the certified relocation's target (`relocate`).
+fn target(
+    t: &Triangulation,
+    v: u32,
+    method: Method,
+    ropts: &Options,
+    region: &mut FastRegion,
+) -> Option<Point> {
+    if method == Method::Cg && t.points().is_f64(v) {
+        let c = fast_free_region_into(t, v, region).and_then(|()| approximate_centroid(region));
+        if let Some(c) = c {
+            let p = t.points().approx(v);
+            return Point::from_f64(p[0] + c[0], p[1] + c[1]);
+        }
+    }
+    let rel = relocate(t, v, method, ropts)?;
+    rel.improves.then_some(rel.target?)
+}
+
 /// Stage 5 (see the module's documentation). `free` are the movable nodes
 /// off the boundary, `boundary` the Steiner points on it.
 pub fn polish(
@@ -341,6 +370,7 @@ fn polish_with(
 ) -> PolishReport {
     let mut rep = PolishReport::default();
     let ropts = Options::default();
+    let mut region = FastRegion::default();
     let mut fresh = Freshness::new(t.num_points());
     for round in 0..so.polish_rounds {
         let clock = std::time::Instant::now();
@@ -363,10 +393,7 @@ fn polish_with(
             }
             rep.tried += 1;
             fresh.refused(v); // until the move below is kept
-            let Some(rel) = relocate(t, v, so.relocate, &ropts) else {
-                continue;
-            };
-            let (Some(q), true) = (rel.target, rel.improves) else {
+            let Some(q) = target(t, v, so.relocate, &ropts, &mut region) else {
                 continue;
             };
             let nodes = touched_by(t, v);
@@ -374,7 +401,8 @@ fn polish_with(
                 continue;
             };
             let old = t.points().point(v);
-            if t.move_point(v, q).is_err() {
+            if !t.move_keeping_connectivity(v, q) {
+                rep.outside_region += 1;
                 continue;
             }
             if !bounds.star_kept(t, v) {

@@ -14,6 +14,7 @@ use super::fast_cycle::{decide, propose, Decided, PreciseCycle};
 use super::fast_region::FastRegion;
 use crate::exact::filter::U;
 use crate::exact::{Ef, Interval, Sign};
+use crate::geom::clip::ClipPiece;
 use crate::mesh::Triangulation;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
@@ -41,7 +42,7 @@ pub fn fast_cg(
 ) -> Option<FastCg> {
     let cyc = PreciseCycle::new(t, p, fr, constraints)?;
     let origin = t.points().approx(p);
-    let [a, mx, my] = moments(&cyc)?;
+    let [a, mx, my] = precise_moments(&cyc)?;
     let c = [mx.div(a)?, my.div(a)?];
     let tol = diameter_lower(fr) * 0.5f64.powi(bits as i32);
     let q = propose(origin, c, tol)?;
@@ -74,6 +75,93 @@ fn diameter_lower(fr: &FastRegion) -> f64 {
     diam.max(hi[0] - lo[0]).max(hi[1] - lo[1]).max(0.0) * (1.0 - 4.0 * U)
 }
 
+/// The arithmetic the moments are taken in: `Ef` (enclosed, for the
+/// certified centroid) or plain `f64` (a relocation target,
+/// `approximate_centroid`).
+trait Moments:
+    Copy + std::ops::Add<Output = Self> + std::ops::Sub<Output = Self> + std::ops::Mul<Output = Self>
+{
+    /// A constant that is an f64 exactly (0, ½).
+    fn exact(v: f64) -> Self;
+    /// A constant rounded to the nearest f64 (⅙, 1/12).
+    fn constant(v: f64) -> Self;
+    /// The counter-clockwise angle from s to e about c, in (0, 2π].
+    fn sweep(c: &[Self; 2], whole: bool, s: &[Self; 2], e: &[Self; 2]) -> Option<Self>;
+    fn x_minus_sin(x: Self) -> Option<Self>;
+    fn flat_offset(theta: Self) -> Option<Self>;
+    fn value(self) -> f64;
+}
+
+impl Moments for Ef {
+    fn exact(v: f64) -> Ef {
+        Ef::exact(v)
+    }
+    fn constant(v: f64) -> Ef {
+        Ef::rounded(v)
+    }
+    fn sweep(c: &[Ef; 2], whole: bool, s: &[Ef; 2], e: &[Ef; 2]) -> Option<Ef> {
+        ccw_angle(c, whole, s, e)
+    }
+    fn x_minus_sin(x: Ef) -> Option<Ef> {
+        x_minus_sin(x)
+    }
+    fn flat_offset(theta: Ef) -> Option<Ef> {
+        flat_offset(theta)
+    }
+    fn value(self) -> f64 {
+        self.v
+    }
+}
+
+/// Plain f64, for a target: the same series where the closed forms
+/// cancel, with no remainders kept.
+impl Moments for f64 {
+    fn exact(v: f64) -> f64 {
+        v
+    }
+    fn constant(v: f64) -> f64 {
+        v
+    }
+    fn sweep(c: &[f64; 2], whole: bool, s: &[f64; 2], e: &[f64; 2]) -> Option<f64> {
+        if whole {
+            return Some(2.0 * PI);
+        }
+        let (sx, sy, ex, ey) = (s[0] - c[0], s[1] - c[1], e[0] - c[0], e[1] - c[1]);
+        let theta = (sx * ey - sy * ex).atan2(sx * ex + sy * ey);
+        let theta = if theta > 0.0 { theta } else { theta + 2.0 * PI };
+        (theta > 0.0 && theta.is_finite()).then_some(theta)
+    }
+    fn x_minus_sin(x: f64) -> Option<f64> {
+        if x > 0.5 {
+            return Some(x - x.sin());
+        }
+        // x³/6 - x⁵/120 + …: the terms fall by x²/20 or faster.
+        let (x2, mut term, mut sum) = (x * x, x * x * x / 6.0, 0.0);
+        for k in 1..12 {
+            sum += term;
+            let n = (2 * k + 2) * (2 * k + 3);
+            term *= -x2 / n as f64;
+        }
+        Some(sum)
+    }
+    fn flat_offset(theta: f64) -> Option<f64> {
+        // The series of `flat_offset` for Ef, in plain f64.
+        let h = theta / 2.0;
+        let h2 = h * h;
+        let mut p = h * h2 * h2 / 120.0;
+        let mut sum = 0.0;
+        for k in 2..14u32 {
+            let c = 1.5 + 3f64.powi(2 * k as i32 + 1) / 6.0 - 2.0 * (2 * k + 1) as f64;
+            sum += if k % 2 == 0 { c * p } else { -c * p };
+            p *= h2 / ((2 * k + 2) * (2 * k + 3)) as f64;
+        }
+        Some(sum / (4.0 * h.sin()))
+    }
+    fn value(self) -> f64 {
+        self
+    }
+}
+
 /// Area and first moments [A, Mx, My] of P's cycle about P (the origin of
 /// the fast region's coordinates), by Green's theorem piece by piece. A
 /// segment u → w gives A = ½(u × w), Mx = (wy - uy)(ux² + ux wx + wx²)/6,
@@ -88,35 +176,41 @@ fn diameter_lower(fr: &FastRegion) -> f64 {
 /// expansion about the centre (`geom::region_area`), nothing here is large
 /// and cancels: θ - sin θ is a short series in θ, and the error of θ
 /// enters through 1 - cos θ only.
-fn moments(cyc: &PreciseCycle) -> Option<[Ef; 3]> {
-    let zero = Ef::exact(0.0);
+///
+/// `curve(i)` is curve i as (centre, r², whether it is a disc) or `None`
+/// for a line; `vertex(v)` the cycle's vertex v.
+fn moments<N: Moments>(
+    pieces: &[ClipPiece],
+    curve: impl Fn(u32) -> Option<Option<([N; 2], N, bool)>>,
+    vertex: impl Fn(u32) -> [N; 2],
+) -> Option<[N; 3]> {
+    let zero = N::exact(0.0);
     let (half, sixth, twelfth) = (
-        Ef::exact(0.5),
-        Ef::rounded(1.0 / 6.0),
-        Ef::rounded(1.0 / 12.0),
+        N::exact(0.5),
+        N::constant(1.0 / 6.0),
+        N::constant(1.0 / 12.0),
     );
     let (mut a, mut mx, mut my) = (zero, zero, zero);
-    for pc in cyc.pieces() {
-        let here = cyc.curve(pc.curve)?;
-        let (u, w) = (cyc.vertex(pc.from), cyc.vertex(pc.to));
+    for pc in pieces {
+        let here = curve(pc.curve)?;
+        let (u, w) = (vertex(pc.from), vertex(pc.to));
         let ([ux, uy], [wx, wy]) = (u, w);
         a = a + half * (ux * wy - uy * wx);
         let qx = ux * ux + ux * wx + wx * wx;
         let qy = uy * uy + uy * wy + wy * wy;
         mx = mx + sixth * ((wy - uy) * qx);
         my = my - sixth * ((wx - ux) * qy);
-        let Some((c, r2)) = here.circle() else {
+        let Some((c, r2, disc)) = here else {
             continue;
         };
-        let disc = here.shape == Sign::Negative;
         let (s, e) = if disc { (u, w) } else { (w, u) };
-        let theta = ccw_angle(&c, pc.from == pc.to, &s, &e)?;
-        let seg = half * r2 * x_minus_sin(theta)?;
+        let theta = N::sweep(&c, pc.from == pc.to, &s, &e)?;
+        let seg = half * r2 * N::x_minus_sin(theta)?;
         let d = [e[0] - s[0], e[1] - s[1]];
-        let (sx, sy) = if theta.v <= 1.0 {
+        let (sx, sy) = if theta.value() <= 1.0 {
             // A flat arc (r ≫ |d|): about the chord's middle, so that no
             // two terms of size seg·r cancel (`flat_offset`).
-            let k = r2 * flat_offset(theta)?;
+            let k = r2 * N::flat_offset(theta)?;
             let mid = [half * (s[0] + e[0]), half * (s[1] + e[1])];
             (seg * mid[0] + k * d[1], seg * mid[1] - k * d[0])
         } else {
@@ -130,6 +224,36 @@ fn moments(cyc: &PreciseCycle) -> Option<[Ef; 3]> {
         }
     }
     Some([a, mx, my])
+}
+
+/// The enclosed moments of the precise cycle (`fast_cg`).
+fn precise_moments(cyc: &PreciseCycle) -> Option<[Ef; 3]> {
+    let curve = |i: u32| {
+        let c = cyc.curve(i)?;
+        Some(c.circle().map(|(m, r2)| (m, r2, c.shape == Sign::Negative)))
+    };
+    moments(cyc.pieces(), curve, |v| cyc.vertex(v))
+}
+
+/// The centroid of P's cycle of the float-first region, relative to P, in
+/// plain f64 from the region's approximate curves and vertices: a
+/// relocation target (where to try a move), not an enclosure; `None` for
+/// a degenerate cycle.
+pub fn approximate_centroid(fr: &FastRegion) -> Option<[f64; 2]> {
+    let curve = |i: u32| {
+        let c = fr.curves.get(i as usize)?;
+        Some(
+            c.circle()
+                .map(|(m, r2)| ([m[0].v, m[1].v], r2.v, c.shape == Sign::Negative)),
+        )
+    };
+    let vertex = |v: u32| {
+        let z = &fr.region.vertices[v as usize].z;
+        [z[0].v, z[1].v]
+    };
+    let [a, mx, my] = moments::<f64>(fr.region.cycle(fr.cycle), curve, vertex)?;
+    let c = [mx / a, my / a];
+    (a > 0.0 && c[0].is_finite() && c[1].is_finite()).then_some(c)
 }
 
 /// F(θ) with the first moment of a circular segment of sweep θ ≤ 1 about

@@ -27,7 +27,7 @@
 //! factor 1 ± 2⁻²⁴⁰). The stability radius is |d| · min(t₊, −t₋): the
 //! distance from P to the nearer end.
 
-use crate::exact::{Interval, Sign};
+use crate::exact::{Ef, Interval, Sign};
 use crate::geom::predicates::{incircle_rational, orient_rational};
 use crate::geom::Point;
 use crate::mesh::dcel::GHOST;
@@ -182,9 +182,6 @@ pub fn slide(
             conditions.push(quadratic(|q| -incircle_rational(q, px, py, pz), pp, dd));
         }
     }
-    let len =
-        float(&(Rational::from(d[0].square_ref()) + Rational::from(d[1].square_ref()))).sqrt();
-    let len = widened(len);
     if conditions.iter().any(|c| c[2] <= 0) {
         return Slide {
             ends,
@@ -194,9 +191,20 @@ pub fn slide(
             on_boundary: true,
         };
     }
+    let len =
+        float(&(Rational::from(d[0].square_ref()) + Rational::from(d[1].square_ref()))).sqrt();
+    assemble(ends, conditions.iter().map(nearest_roots), widened(len))
+}
+
+/// The free interval from each condition's nearest roots above and below
+/// 0 (enclosed) and |b − a| (enclosed), every condition holding at P.
+fn assemble(
+    ends: (u32, u32),
+    roots: impl Iterator<Item = (Option<Interval>, Option<Interval>)>,
+    len: Interval,
+) -> Slide {
     let (mut plus, mut minus): (Option<Interval>, Option<Interval>) = (None, None);
-    for c in &conditions {
-        let (pos, neg) = nearest_roots(c);
+    for (pos, neg) in roots {
         if let Some(r) = pos {
             plus = Some(match plus {
                 None => r,
@@ -230,6 +238,144 @@ pub fn slide(
         radius,
         on_boundary: false,
     }
+}
+
+/// The conditions' quadratics in running-error arithmetic from the points'
+/// enclosures,
+/// from their coefficients in closed form (coordinates relative to P, q
+/// = t·d): an orientation (q, x, y) is u × w − t (u − w) × d with u = x −
+/// P, w = y − P (A = 0 exactly); an incircle (q, x, y, z) translated by z,
+/// with m = P − z, X = x − z, Y = y − z and the cofactors M_x = X_y|Y|² −
+/// |X|²Y_y, M_y = |X|²Y_x − X_x|Y|², M_l = X × Y of the first row, is
+/// (m + t d)·M + |m + t d|² M_l: A = |d|² M_l, B = d·M + 2(m·d) M_l, C =
+/// m·M + |m|² M_l (negated: the condition is −incircle > 0).
+fn filtered_conditions(
+    pt: impl Fn(u32) -> [Ef; 2],
+    p: u32,
+    ends: (u32, u32),
+    star: &[[u32; 3]],
+    across: impl Fn(u32, u32) -> Option<u32>,
+) -> ([Ef; 2], Vec<[Ef; 3]>) {
+    let ef = &pt;
+    let sub = |a: [Ef; 2], b: [Ef; 2]| [a[0] - b[0], a[1] - b[1]];
+    let cross = |a: [Ef; 2], b: [Ef; 2]| a[0] * b[1] - a[1] * b[0];
+    let dot = |a: [Ef; 2], b: [Ef; 2]| a[0] * b[0] + a[1] * b[1];
+    let (a, b, pp) = (ef(ends.0), ef(ends.1), ef(p));
+    let d = sub(b, a);
+    let dd = dot(d, d);
+    let incircle = |x: u32, y: u32, z: u32| {
+        let pz = ef(z);
+        let (m, xx, yy) = (sub(pp, pz), sub(ef(x), pz), sub(ef(y), pz));
+        let (lx, ly) = (dot(xx, xx), dot(yy, yy));
+        let mm = [xx[1] * ly - lx * yy[1], lx * yy[0] - xx[0] * ly];
+        let ml = cross(xx, yy);
+        let md = dot(m, d);
+        [
+            -(dd * ml),
+            -(dot(d, mm) + (md * ml).twice()),
+            -(dot(m, mm) + dot(m, m) * ml),
+        ]
+    };
+    let mut out = Vec::with_capacity(3 * star.len());
+    for &[_, x, y] in star {
+        let (u, w) = (sub(ef(x), pp), sub(ef(y), pp));
+        out.push([Ef::exact(0.0), -cross(sub(u, w), d), cross(u, w)]);
+        if let Some(z) = across(y, x) {
+            out.push(incircle(x, y, z));
+        }
+        if let Some(z) = across(x, p) {
+            out.push(incircle(x, y, z));
+        }
+    }
+    (d, out)
+}
+
+/// The nearest roots above and below 0 of A t² + B t + C (C certainly
+/// positive) from enclosed coefficients, when every sign they turn on
+/// (A, unless it is exactly 0; B unless A < 0; the discriminant) is
+/// certain; else `None`. The same case analysis as `nearest_roots`.
+fn filtered_roots(q: &[Ef; 3]) -> Option<(Option<Interval>, Option<Interval>)> {
+    let [a, b, c] = *q;
+    let enclosed = |x: Ef| Interval::of_ef(x, PREC);
+    if a.v == 0.0 && a.e == 0.0 {
+        let r = || c.div(b).map(|x| enclosed(-x));
+        return Some(match b.sign()? {
+            Sign::Zero => (None, None),
+            Sign::Negative => (Some(r()?), None),
+            Sign::Positive => (None, Some(r()?)),
+        });
+    }
+    let a_sign = a.sign()?;
+    let disc = b.square() - (a * c).twice().twice();
+    let Some(b_sign) = b.sign() else {
+        // B undecided, so small against √D when A < 0 (then D > -4AC > 0
+        // and the roots, of product C/A < 0, lie on both sides of 0):
+        // (-B ∓ √D)/2A cancels nothing.
+        if a_sign != Sign::Negative {
+            return None;
+        }
+        let (root, two_a) = (disc.sqrt()?, a.twice());
+        let pos = (-b - root).div(two_a)?;
+        let neg = (root - b).div(two_a)?;
+        return Some((Some(enclosed(pos)), Some(enclosed(neg))));
+    };
+    match disc.sign()? {
+        Sign::Negative => return Some((None, None)),
+        Sign::Zero => return None,
+        Sign::Positive => {}
+    }
+    let (a_pos, b_pos) = (a_sign == Sign::Positive, b_sign != Sign::Negative);
+    if a_sign == Sign::Zero || b_sign == Sign::Zero {
+        return None;
+    }
+    let root = disc.sqrt()?;
+    let half = Ef::exact(0.5);
+    let qq = if b_pos {
+        -((b + root) * half)
+    } else {
+        (root - b) * half
+    };
+    let r1 = enclosed(qq.div(a)?);
+    let r2 = enclosed(c.div(qq)?);
+    let (r1_pos, r2_pos) = (b_pos != a_pos, !b_pos);
+    let (mut pos, mut neg): (Option<Interval>, Option<Interval>) = (None, None);
+    for (r, positive) in [(r1, r1_pos), (r2, r2_pos)] {
+        let slot = if positive { &mut pos } else { &mut neg };
+        *slot = Some(match slot.take() {
+            None => r,
+            Some(o) if positive => min_interval(o, r),
+            Some(o) => max_interval(o, r),
+        });
+    }
+    Some((pos, neg))
+}
+
+/// `slide` in running-error arithmetic from enclosures of the points, when every sign it
+/// turns on is certain (each condition certainly positive at P, so P is
+/// not on the interval's boundary); else `None`, and the caller takes the
+/// exact path. The ends' enclosures are as wide as the filter's bounds
+/// (10⁻¹² to 10⁻¹⁰ relative on refined meshes), not 2⁻²⁴⁰: for a test, not for printing.
+pub fn slide_filtered(
+    pt: impl Fn(u32) -> [Ef; 2],
+    p: u32,
+    ends: (u32, u32),
+    star: &[[u32; 3]],
+    across: impl Fn(u32, u32) -> Option<u32>,
+) -> Option<Slide> {
+    let (d, conditions) = filtered_conditions(pt, p, ends, star, across);
+    let mut roots = Vec::with_capacity(conditions.len());
+    for c in &conditions {
+        if c[2].sign()? != Sign::Positive {
+            return None;
+        }
+        roots.push(filtered_roots(c)?);
+    }
+    let len = (d[0].square() + d[1].square()).sqrt()?;
+    Some(assemble(
+        ends,
+        roots.into_iter(),
+        Interval::of_ef(len, PREC),
+    ))
 }
 
 impl Slide {
@@ -268,16 +414,12 @@ pub fn segment_ends(t: &Triangulation, v: u32) -> Option<(u32, u32)> {
     (t.points().orient(a, v, b) == Sign::Zero).then_some((a, b))
 }
 
-/// v's free interval along b − a (`ends` from [`segment_ends`]) in the
-/// triangulation: over the domain's triangles around v (`domain_only`: the
-/// mesh's own connectivity), or over every real triangle around it (the
-/// whole triangulation stays valid).
-pub fn slide_in(t: &Triangulation, v: u32, ends: (u32, u32), domain_only: bool) -> Slide {
-    let keep = |f: u32| !domain_only || t.in_domain(f);
-    let star: Vec<[u32; 3]> = t
-        .faces_around(v)
+/// v's star as counter-clockwise triangles starting at v, over the
+/// domain's triangles (`domain_only`) or every real one.
+fn star_of(t: &Triangulation, v: u32, domain_only: bool) -> Vec<[u32; 3]> {
+    t.faces_around(v)
         .into_iter()
-        .filter(|&f| keep(f))
+        .filter(|&f| !domain_only || t.in_domain(f))
         .map(|f| {
             let [a, b, c] = t.face_vertices(f);
             if a == v {
@@ -288,14 +430,36 @@ pub fn slide_in(t: &Triangulation, v: u32, ends: (u32, u32), domain_only: bool) 
                 [c, a, b]
             }
         })
-        .collect();
-    let across = |u: u32, w: u32| {
-        let e = t.half_edge(u, w)?;
-        let f = crate::mesh::dcel::face(e);
-        let x = t.apex(u, w)?;
-        (x != GHOST && keep(f)).then_some(x)
-    };
+        .collect()
+}
+
+/// The apex of the triangle on the left of u → w, when it is real and (with
+/// `domain_only`) in the domain.
+fn apex_across(t: &Triangulation, u: u32, w: u32, domain_only: bool) -> Option<u32> {
+    let e = t.half_edge(u, w)?;
+    let f = crate::mesh::dcel::face(e);
+    let x = t.apex(u, w)?;
+    (x != GHOST && (!domain_only || t.in_domain(f))).then_some(x)
+}
+
+/// v's free interval along b − a (`ends` from [`segment_ends`]) in the
+/// triangulation: over the domain's triangles around v (`domain_only`: the
+/// mesh's own connectivity), or over every real triangle around it (the
+/// whole triangulation stays valid).
+pub fn slide_in(t: &Triangulation, v: u32, ends: (u32, u32), domain_only: bool) -> Slide {
+    let star = star_of(t, v, domain_only);
+    let across = |u: u32, w: u32| apex_across(t, u, w, domain_only);
     slide(|u| t.points().point(u), v, ends, &star, across)
+}
+
+/// `slide_in` by the filter first (`slide_filtered` on the points' f64
+/// enclosures), the exact path when it cannot decide.
+pub fn slide_in_filtered(t: &Triangulation, v: u32, ends: (u32, u32), domain_only: bool) -> Slide {
+    let star = star_of(t, v, domain_only);
+    let across = |u: u32, w: u32| apex_across(t, u, w, domain_only);
+    let pts = t.points();
+    slide_filtered(|u| pts.ef(u), v, ends, &star, across)
+        .unwrap_or_else(|| slide(|u| pts.point(u), v, ends, &star, across))
 }
 
 /// A node of a mesh on its segments: inside a straight piece (its free
