@@ -1457,7 +1457,7 @@ fn long_runs_report_one_line_per_phase_or_nothing_when_quiet() {
         ],
         "{err}"
     );
-    assert!(phases[1].ends_with("(20 steps)"), "{err}");
+    assert!(phases[1].ends_with("(14 steps)"), "{err}");
     assert!(!err.contains('\r'), "no bar drawn on a pipe");
     let mut quiet = args.to_vec();
     quiet.push("--quiet");

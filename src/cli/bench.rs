@@ -72,7 +72,7 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
     use crate::refine::iterative::Steiner;
     use crate::refine::ruppert::{ruppert, RuppertOptions};
     use crate::refine::smooth::Smoother;
-    use crate::refine::stable::{smooth_refine, stable_refine, Smoothing, StableOptions};
+    use crate::refine::stable::{smooth_refine, stable_refine, unmeasured, Smoothing};
     use crate::refine::AngleBound;
     let bound = AngleBound::new(b.min_angle)
         .ok_or_else(|| CliError::new("--min-angle must be in (0, 90)"))?;
@@ -135,7 +135,7 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
                 )
                 .map(|r| r.0),
                 BenchAlgorithm::Stable => {
-                    stable_refine(p, s, h, o, StableOptions::default(), quiet).map(|r| r.0)
+                    stable_refine(p, s, h, o, unmeasured(), quiet).map(|r| r.0)
                 }
             }
             .map_err(CliError::new)?;

@@ -363,6 +363,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
                 polish_share: a.polish_share,
                 polish_below: a.polish_below,
                 move_input: a.move_input_points,
+                measure: true,
             };
             let (r, rep) = stable_refine(
                 domain.points,

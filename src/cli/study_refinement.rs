@@ -21,7 +21,7 @@ use crate::refine::measure::{boundary_flags, stability_of_mesh, Spread};
 use crate::refine::quality::quality;
 use crate::refine::ruppert::{ruppert, RuppertOptions};
 use crate::refine::smooth::Smoother;
-use crate::refine::stable::{smooth_refine, stable_refine, Smoothing, StableOptions};
+use crate::refine::stable::{smooth_refine, stable_refine, unmeasured, Smoothing};
 use crate::refine::AngleBound;
 use clap::{Args as ClapArgs, ValueEnum};
 use serde_json::json;
@@ -278,7 +278,7 @@ fn run_sadr(
         MethodArg::Odt => {
             smooth_refine(p, s, h, opts, baseline(Smoother::Odt, sweeps), quiet).map(|r| r.0)
         }
-        _ => stable_refine(p, s, h, opts, StableOptions::default(), quiet).map(|r| r.0),
+        _ => stable_refine(p, s, h, opts, unmeasured(), quiet).map(|r| r.0),
     }
     .map_err(CliError::new)?;
     let seconds = start.elapsed().as_secs_f64();

@@ -26,7 +26,7 @@
 //! node whose lower end does not exceed the minimum before (a refusal).
 
 use super::smooth::{shortest_edge, Bounds};
-use super::stable::{off_boundary, StableOptions};
+use super::stable::StableOptions;
 use crate::geom::Point;
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
@@ -79,27 +79,40 @@ fn scaled_radius(t: &Triangulation, v: u32) -> Option<[f64; 2]> {
 
 /// v, its link and the far vertex across each limit edge: the nodes whose
 /// constraints involve v (the constraints are symmetric in this: u is in
-/// v's set iff v is in u's).
+/// v's set iff v is in u's). From the half-edges: for each spoke v → x, x
+/// and the apex across the link edge that follows it in its face.
 fn closed_star_nodes(t: &Triangulation, v: u32) -> Vec<u32> {
-    let link = t.neighbours(v);
-    let mut out = vec![v];
-    let k = link.len();
-    for j in 0..k {
-        out.push(link[j]);
-        if let Some(w) = t.apex(link[(j + 1) % k], link[j]) {
-            out.push(w);
-        }
-    }
+    let mut out = Vec::with_capacity(16);
+    for_closed_star(t, v, |u| out.push(u));
     out.sort_unstable();
     out.dedup();
-    out.retain(|&u| u != GHOST);
     out
 }
 
-/// The nodes off the boundary whose constraints involve v.
-fn touched_by(t: &Triangulation, v: u32) -> Vec<u32> {
+/// Calls `f` on each node of `closed_star_nodes(t, v)`, some more than
+/// once, without allocating.
+fn for_closed_star(t: &Triangulation, v: u32, mut f: impl FnMut(u32)) {
+    use crate::mesh::dcel::{face, next};
+    let d = t.dcel();
+    f(v);
+    for e in d.outgoing(v) {
+        let x = d.dest(e);
+        if x != GHOST {
+            f(x);
+        }
+        if !d.is_ghost_face(face(e)) {
+            let w = d.dest(next(d.twin(next(e))));
+            if w != GHOST {
+                f(w);
+            }
+        }
+    }
+}
+
+/// The nodes off the boundary (`off`, by vertex) whose constraints involve v.
+fn touched_by(t: &Triangulation, v: u32, off: &[bool]) -> Vec<u32> {
     let mut out = closed_star_nodes(t, v);
-    out.retain(|&u| off_boundary(t, u));
+    out.retain(|&u| off[u as usize]);
     out
 }
 
@@ -136,13 +149,14 @@ impl Freshness {
 
     fn moved(&mut self, t: &Triangulation, z: u32) {
         self.clock += 1;
-        for u in closed_star_nodes(t, z) {
-            for w in closed_star_nodes(t, u) {
-                if let Some(c) = self.changed.get_mut(w as usize) {
-                    *c = self.clock;
+        let (changed, clock) = (&mut self.changed, self.clock);
+        for_closed_star(t, z, |u| {
+            for_closed_star(t, u, |w| {
+                if let Some(c) = changed.get_mut(w as usize) {
+                    *c = clock;
                 }
-            }
-        }
+            })
+        });
     }
 }
 
@@ -151,6 +165,9 @@ impl Freshness {
 /// module's documentation); and of the sliding Steiner points' own ρ/ℓ
 /// along their segment, each kept until a node of its closed star moves.
 struct ScaledRadii {
+    /// By vertex: off the boundary. The polish keeps the connectivity, so
+    /// this never changes while it runs.
+    off: Vec<bool>,
     known: Vec<Option<[f64; 2]>>,
     slid: Vec<Option<[f64; 2]>>,
     slider: Vec<bool>,
@@ -159,7 +176,7 @@ struct ScaledRadii {
 impl ScaledRadii {
     /// Every node of `nodes` from the all-node radii; `sliders` known as
     /// they are computed.
-    fn new(t: &Triangulation, nodes: &[u32], sliders: &[u32]) -> ScaledRadii {
+    fn new(t: &Triangulation, nodes: &[u32], sliders: &[u32], off: Vec<bool>) -> ScaledRadii {
         let radii = stability_radii(t);
         let mut known = vec![None; t.num_points()];
         for &v in nodes {
@@ -172,6 +189,7 @@ impl ScaledRadii {
             slider[v as usize] = true;
         }
         ScaledRadii {
+            off,
             known,
             slid: vec![None; t.num_points()],
             slider,
@@ -294,7 +312,7 @@ fn slide_to_middle(
     let Some(m) = sl.middle() else { return false };
     let q = slide_target(t, v, ends, &sl, &m);
     let p = t.points().point(v);
-    let nodes = touched_by(t, v);
+    let nodes = touched_by(t, v, &kept.off);
     let Some(others) = kept.upper_minimum(t, &nodes) else {
         return false;
     };
@@ -345,17 +363,24 @@ fn target(
 }
 
 /// Stage 5 (see the module's documentation). `free` are the movable nodes
-/// off the boundary, `boundary` the Steiner points on it.
+/// off the boundary, `boundary` the Steiner points on it, `off` by vertex
+/// whether it is off the boundary (the polish keeps the connectivity, so
+/// this holds throughout). Returns what it
+/// did and, by vertex, the certified enclosure of ρ/ℓ it holds for each
+/// node of `free` (and for the nodes off the boundary it read): those of
+/// the polished mesh.
 pub fn polish(
     t: &mut Triangulation,
     free: &[u32],
     boundary: &[u32],
     bounds: &Bounds,
     so: &StableOptions,
+    off: Vec<bool>,
     progress: impl FnMut(usize, usize),
-) -> PolishReport {
-    let mut kept = ScaledRadii::new(t, free, boundary);
-    polish_with(t, free, boundary, bounds, so, &mut kept, progress)
+) -> (PolishReport, Vec<Option<[f64; 2]>>) {
+    let mut kept = ScaledRadii::new(t, free, boundary, off);
+    let rep = polish_with(t, free, boundary, bounds, so, &mut kept, progress);
+    (rep, kept.known)
 }
 
 /// `polish` with the kept radii given (a test reads them afterwards).
@@ -372,6 +397,7 @@ fn polish_with(
     let ropts = Options::default();
     let mut region = FastRegion::default();
     let mut fresh = Freshness::new(t.num_points());
+    progress(0, so.polish_rounds); // the stage has begun
     for round in 0..so.polish_rounds {
         let clock = std::time::Instant::now();
         let mut order: Vec<(f64, u32)> = free
@@ -380,8 +406,13 @@ fn polish_with(
             .filter_map(|&v| kept.get(t, v).map(|[lo, _]| (lo, v)))
             .collect();
         order.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let take = ((order.len() as f64 * so.polish_share).ceil() as usize)
-            .min(order.partition_point(|x| x.0 < so.polish_below));
+        let below = order.partition_point(|x| x.0 < so.polish_below);
+        if 2 * below <= order.len() {
+            // At least half the nodes are certainly at `polish_below` or
+            // above: the median has reached the goal.
+            break;
+        }
+        let take = ((order.len() as f64 * so.polish_share).ceil() as usize).min(below);
         // The least stable share, visited in Hilbert order (near stars one
         // after the other; least first read a random star per visit).
         let chosen: Vec<u32> = order[..take].iter().map(|x| x.1).collect();
@@ -396,7 +427,7 @@ fn polish_with(
             let Some(q) = target(t, v, so.relocate, &ropts, &mut region) else {
                 continue;
             };
-            let nodes = touched_by(t, v);
+            let nodes = touched_by(t, v, &kept.off);
             let Some(before) = kept.upper_minimum(t, &nodes) else {
                 continue;
             };
@@ -444,6 +475,7 @@ mod tests {
     use super::*;
     use crate::refine::ruppert::{resume, ruppert, RuppertOptions};
     use crate::refine::smooth::{jitter, smooth, Smoother, Sweeps};
+    use crate::refine::stable::off_boundary;
     use crate::refine::{AngleBound, Steiner};
 
     /// After a polish, every kept enclosure of ρ/ℓ still encloses the value
@@ -484,7 +516,10 @@ mod tests {
             .collect();
         let bounds = Bounds::new(bound, opts.max_area.as_ref());
         let so = StableOptions::default();
-        let mut kept = ScaledRadii::new(t, &free, &boundary);
+        let off = (0..t.num_points() as u32)
+            .map(|v| off_boundary(t, v))
+            .collect();
+        let mut kept = ScaledRadii::new(t, &free, &boundary, off);
         let rep = polish_with(t, &free, &boundary, &bounds, &so, &mut kept, |_, _| {});
         assert!(rep.moved > 20, "{rep:?}");
         for &v in &free {

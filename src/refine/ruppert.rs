@@ -445,7 +445,7 @@ pub fn ruppert(
     }
     let inside = t.checked_domain(holes, opts.convex_hull || segments.is_empty())?;
     t.track_domain(inside);
-    refine_from(t, n_input, BTreeMap::new(), 0, opts, progress)
+    refine_from(t, n_input, BTreeMap::new(), 0, opts, Finish::Mesh, progress)
 }
 
 /// Ruppert's loop once more on a refined mesh whose free points have moved
@@ -463,8 +463,40 @@ pub fn resume(
         r.on_segment,
         r.steiner_points,
         opts,
+        Finish::Mesh,
         progress,
     )
+}
+
+/// `resume` for a caller that goes on moving the points: the result's
+/// `mesh` is left empty (its points are copies the caller would rebuild)
+/// and, with `Finish::Nothing`, so are `below_bound` and its reasons.
+pub fn resume_in_place(
+    r: RuppertResult,
+    opts: RuppertOptions,
+    finish: Finish,
+    progress: impl FnMut(usize, usize),
+) -> Result<RuppertResult, String> {
+    refine_from(
+        r.triangulation,
+        r.input_points,
+        r.on_segment,
+        r.steiner_points,
+        opts,
+        finish,
+        progress,
+    )
+}
+
+/// What `refine_from` builds after the loop.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Finish {
+    /// The mesh (points and triangles) and the triangles left below the bound.
+    Mesh,
+    /// The triangles left below the bound only.
+    BelowBound,
+    /// Neither.
+    Nothing,
 }
 
 /// The refinement loop on a constrained triangulation with its domain
@@ -475,6 +507,7 @@ fn refine_from(
     on_segment: BTreeMap<u32, (u32, u32)>,
     steiner: usize,
     opts: RuppertOptions,
+    finish: Finish,
     mut progress: impl FnMut(usize, usize),
 ) -> Result<RuppertResult, String> {
     let twice_max = opts.max_area.as_ref().map(|m| {
@@ -551,8 +584,12 @@ fn refine_from(
     // What remains below the bound, and why.
     let mut reasons: BTreeMap<&'static str, usize> = BTreeMap::new();
     let mut below = 0;
-    let faces = s.t.domain_faces();
-    let tris: Vec<[u32; 3]> = faces.iter().map(|&f| s.t.face_vertices(f)).collect();
+    let tris: Vec<[u32; 3]> = if finish == Finish::Nothing {
+        Vec::new()
+    } else {
+        let faces = s.t.domain_faces();
+        faces.iter().map(|&f| s.t.face_vertices(f)).collect()
+    };
     for &tri in &tris {
         if !s.skinny(tri) {
             continue;
@@ -567,7 +604,14 @@ fn refine_from(
         };
         *reasons.entry(reason).or_default() += 1;
     }
-    let points: Vec<Point> = (0..s.t.num_points() as u32).map(|v| s.pt(v)).collect();
+    let (points, tris) = if finish == Finish::Mesh {
+        (
+            (0..s.t.num_points() as u32).map(|v| s.pt(v)).collect(),
+            tris,
+        )
+    } else {
+        (Vec::new(), Vec::new())
+    };
     Ok(RuppertResult {
         segments: s.t.constrained_edges(),
         steiner_points: s.steiner,

@@ -18,34 +18,39 @@
 //!    fixed point of Lloyd's iteration): it moves the nodes off the grid
 //!    towards a centroidal Voronoi tessellation, whose triangles are close
 //!    to equilateral (every spoke far from cocircular). Each move is
-//!    over-relaxed (ω = 1.8: 20 such sweeps reach the medians of ρ/ℓ that
-//!    60 plain ones do). Connectivity changes by exact flips.
+//!    over-relaxed (ω = 1.8), 14 sweeps. Connectivity changes by exact
+//!    flips.
 //! 3. **Repair**: Ruppert's loop again (`ruppert::resume`) splits what the
 //!    smoothing made encroached, skinny or too large.
-//! 4. **Bounded smoothing**: more sweeps in which a move is taken only when
-//!    its star keeps the bounds; then Ruppert's loop once more, so that
-//!    every bound is re-decided exactly on the final points.
+//! 4. **Bounded smoothing** of the free points within three edges of the
+//!    repair's points (elsewhere stage 2 has done its work): more sweeps in
+//!    which a move is taken only when its star keeps the bounds; then
+//!    Ruppert's loop once more, so that every bound is re-decided exactly
+//!    on the final points.
 //! 5. **Polish** (`polish::polish`): rounds over the fifth of the free
 //!    nodes of least ρ/ℓ (ℓ the shortest edge at the node), those below
-//!    0.45, each relocated inside its own free region (CG by default, or
-//!    certified LEC) when its star keeps the bounds and the minimum of ρ/ℓ
-//!    over the node and every node whose constraints it enters certainly
-//!    rises; then the Steiner points inside segments slide to the middle of
-//!    their free interval on the same conditions.
+//!    0.45, each tried at the centroid of its free region (an f64 point
+//!    from the float-first region; or the certified LEC) and moved there
+//!    when the exact tests keep its connectivity, its star keeps the bounds
+//!    and the minimum of ρ/ℓ over the node and every node whose constraints
+//!    it enters certainly rises; then the Steiner points inside segments
+//!    slide to the middle of their free interval on the same conditions.
+//!    Rounds end early once at least half the free nodes are certainly at
+//!    0.45 or above.
 //!
 //! Guarantees (`proofs/stable-refinement.md`): the output is Ruppert's
 //! output for its own points (stage 4 ends with Ruppert's loop, stage 5
 //! keeps connectivity and bounds), so every property Ruppert's checks
-//! decide holds exactly; every stage ends (a fixed number of sweeps and
-//! rounds, and Ruppert's loop under its budget).
+//! decide holds exactly; every stage ends (a fixed number of sweeps, at
+//! most a fixed number of rounds, and Ruppert's loop under its budget).
 
-use super::ruppert::{resume, ruppert, RuppertOptions, RuppertResult};
+use super::ruppert::{resume_in_place, ruppert, Finish, RuppertOptions, RuppertResult};
 use super::smooth::{jitter, smooth, Bounds, SmoothReport, Smoother, Sweeps};
 use super::Mesh;
 use crate::geom::Point;
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
-use crate::stability::radius::stability_radii;
+use crate::stability::radius::{stability_radii, stability_radius_bounds, Radii};
 use crate::stability::relocate::Method;
 use crate::stability::slide::segment_ends;
 use std::collections::BTreeMap;
@@ -59,16 +64,17 @@ const JITTER_SEED: u64 = 0x5AD2;
 #[derive(Clone, Copy, Debug)]
 pub struct StableOptions {
     pub smoother: Smoother,
-    /// Sweeps of free smoothing (stage 2; default 20).
+    /// Sweeps of free smoothing (stage 2; default 14).
     pub sweeps: usize,
     /// Over-relaxation ω of the free smoothing (`smooth::Sweeps`; default 1.8).
     pub relaxation: f64,
-    /// Sweeps of bounded smoothing (stage 4).
+    /// Sweeps of bounded smoothing (stage 4, near the repair's points).
     pub bounded_sweeps: usize,
     /// Relocation of the polish (stage 5; default CG: as stable as LEC on
     /// the study's domains at about 60 % of its cost).
     pub relocate: Method,
-    /// Polish rounds (stage 5).
+    /// Polish rounds at most (stage 5; they end once the median of ρ/ℓ
+    /// certainly reaches `polish_below`).
     pub polish_rounds: usize,
     /// Share of the free nodes, lowest ρ/ℓ first, visited per round.
     pub polish_share: f64,
@@ -79,6 +85,11 @@ pub struct StableOptions {
     /// Move the input's free points too (those on no segment), not only the
     /// Steiner points: to smooth a given mesh (its `.poly`).
     pub move_input: bool,
+    /// Measure ρ of Ruppert's mesh and of the result for the report
+    /// (`StableReport::rho_before`, `rho_after`); two passes over every
+    /// node that the refinement itself does not need (the nodes left at ρ
+    /// = 0 are found either way).
+    pub measure: bool,
 }
 
 /// A baseline smoothing run (`smooth_refine`).
@@ -97,7 +108,7 @@ impl Default for StableOptions {
     fn default() -> StableOptions {
         StableOptions {
             smoother: Smoother::Lloyd,
-            sweeps: 20,
+            sweeps: 14,
             relaxation: 1.8,
             bounded_sweeps: 10,
             relocate: Method::Cg,
@@ -105,7 +116,17 @@ impl Default for StableOptions {
             polish_share: 0.2,
             polish_below: 0.45,
             move_input: false,
+            measure: true,
         }
+    }
+}
+
+/// The default options without the report's measurements
+/// (`StableOptions::measure`): what benchmarks and studies time.
+pub fn unmeasured() -> StableOptions {
+    StableOptions {
+        measure: false,
+        ..StableOptions::default()
     }
 }
 
@@ -122,7 +143,8 @@ pub struct StableReport {
     /// The free Steiner points after Ruppert and their radii (lower ends).
     pub ruppert_free: Vec<u32>,
     pub rho_before: Vec<f64>,
-    /// The free Steiner points of the result and their radii (lower ends).
+    /// The free Steiner points of the result and their radii (lower ends;
+    /// both empty unless `StableOptions::measure`).
     pub vertices: Vec<u32>,
     pub rho_after: Vec<f64>,
     /// Nodes off the boundary whose ρ is certainly 0 at the end, and why.
@@ -145,10 +167,10 @@ pub fn summary(v: &[f64]) -> [f64; 3] {
 
 /// Whether v is off the boundary: a vertex on no segment and not on the hull.
 pub fn off_boundary(t: &Triangulation, v: u32) -> bool {
-    t.is_vertex(v) && {
-        let nb = t.neighbours(v);
-        !nb.contains(&GHOST) && nb.iter().all(|&w| !t.is_constrained_pair(v, w))
-    }
+    let d = t.dcel();
+    t.is_vertex(v)
+        && d.outgoing(v)
+            .all(|e| d.dest(e) != GHOST && !t.is_constrained(e))
 }
 
 /// The Steiner points inside segments (they can slide along them).
@@ -172,8 +194,32 @@ fn free_steiner(r: &RuppertResult, move_input: bool) -> Vec<u32> {
     crate::mesh::order::hilbert_sorted(t.points().approx_all(), &ids)
 }
 
-fn lower_radii(t: &Triangulation, vs: &[u32]) -> Vec<f64> {
-    let radii = stability_radii(t);
+/// `free` (free points of a mesh before Ruppert's loop inserted the points
+/// numbered `first` and above, which deletes none) with the new ones off
+/// the boundary appended: a point off the boundary stays off it, since
+/// insertions only split segments at their new points and the hull's
+/// vertices are all on segments.
+fn grown(t: &Triangulation, free: &[u32], first: u32) -> Vec<u32> {
+    let mut out = free.to_vec();
+    out.extend((first..t.num_points() as u32).filter(|&v| off_boundary(t, v)));
+    out
+}
+
+/// By vertex: off the boundary, from `free` (those of the Steiner points,
+/// or every free point with `move_input`) and a test of each input point.
+fn off_boundary_flags(r: &RuppertResult, free: &[u32]) -> Vec<bool> {
+    let t = &r.triangulation;
+    let mut off = vec![false; t.num_points()];
+    for &v in free {
+        off[v as usize] = true;
+    }
+    for v in 0..r.input_points as u32 {
+        off[v as usize] = off_boundary(t, v);
+    }
+    off
+}
+
+fn lower_radii(radii: &Radii, vs: &[u32]) -> Vec<f64> {
     vs.iter()
         .map(|&v| radii.of(v).map(|r| r.0[0]).unwrap_or(0.0))
         .collect()
@@ -270,7 +316,9 @@ pub fn stable_refine(
         ..Default::default()
     };
     lap(&mut rep, "ruppert");
-    rep.rho_before = lower_radii(&r.triangulation, &rep.ruppert_free);
+    if so.measure {
+        rep.rho_before = lower_radii(&stability_radii(&r.triangulation), &rep.ruppert_free);
+    }
     // Stage 2: free smoothing.
     let free = rep.ruppert_free.clone();
     jitter(&mut r.triangulation, &free, JITTER, JITTER_SEED);
@@ -289,50 +337,109 @@ pub fn stable_refine(
     lap(&mut rep, "smoothing");
     // Stage 3: repair.
     let before = r.steiner_points;
-    r = resume(r, opts.clone(), |s, n| progress("repair", s, n))?;
+    let before_points = r.triangulation.num_points() as u32;
+    r = resume_in_place(r, opts.clone(), Finish::Nothing, |s, n| {
+        progress("repair", s, n)
+    })?;
     lap(&mut rep, "repair");
-    // Stage 4: bounded smoothing, then Ruppert's loop on the final points.
-    let free = free_steiner(&r, so.move_input);
+    // Stage 4: bounded smoothing near the repair's points, then Ruppert's
+    // loop on the final points.
+    let free = if opts.chew {
+        free_steiner(&r, so.move_input)
+    } else {
+        grown(&r.triangulation, &free, before_points)
+    };
+    let near = near_new_points(&r.triangulation, &free, before_points);
     rep.bounded = smooth(
         &mut r.triangulation,
-        &free,
+        &near,
         &[],
         Sweeps::plain(so.smoother, so.bounded_sweeps),
         Some(&bounds),
         |k, n| progress("bounded smoothing", k, n),
     );
     lap(&mut rep, "bounded smoothing");
-    r = resume(r, opts, |s, n| progress("repair", s, n))?;
+    let before_points = r.triangulation.num_points() as u32;
+    let chew = opts.chew;
+    r = resume_in_place(r, opts, Finish::BelowBound, |s, n| progress("repair", s, n))?;
     rep.repair_points = r.steiner_points - before;
     lap(&mut rep, "repair");
     // Stage 5: polish.
-    let free = free_steiner(&r, so.move_input);
+    let free = if chew {
+        free_steiner(&r, so.move_input)
+    } else {
+        grown(&r.triangulation, &free, before_points)
+    };
     let on_segments = on_segments(&r);
-    rep.polish = super::polish::polish(
+    let off = off_boundary_flags(&r, &free);
+    let (polish, kept) = super::polish::polish(
         &mut r.triangulation,
         &free,
         &on_segments,
         &bounds,
         &so,
+        off,
         |k, n| progress("polish", k, n),
     );
+    rep.polish = polish;
     lap(&mut rep, "polish");
     refresh(&mut r);
-    rep.vertices = free_steiner(&r, so.move_input);
-    rep.rho_after = lower_radii(&r.triangulation, &rep.vertices);
-    rep.zero = zero_radius_nodes(&r);
+    if so.measure {
+        rep.vertices = free_steiner(&r, so.move_input);
+        rep.rho_after = lower_radii(&stability_radii(&r.triangulation), &rep.vertices);
+    }
+    rep.zero = zero_radius_nodes(&r, &kept, &off_boundary_flags(&r, &free));
     lap(&mut rep, "report");
     Ok((r, rep))
 }
 
+/// How many rings of neighbours around the repair's points the bounded
+/// smoothing visits: elsewhere the free smoothing has done its work, and
+/// on the study's domains its sweeps there moved the quantiles of ρ/ℓ by
+/// under 0.01 after the polish.
+const REPAIR_RINGS: usize = 3;
+
+/// The vertices of `free` (kept in their order) within `REPAIR_RINGS`
+/// edges of a point numbered `first` or above (the repair's).
+fn near_new_points(t: &Triangulation, free: &[u32], first: u32) -> Vec<u32> {
+    let n = t.num_points();
+    let mut near = vec![false; n];
+    let mut frontier: Vec<u32> = (first..n as u32).filter(|&v| t.is_vertex(v)).collect();
+    for &v in &frontier {
+        near[v as usize] = true;
+    }
+    for _ in 0..REPAIR_RINGS {
+        let mut next = Vec::new();
+        for &v in &frontier {
+            for u in t.neighbours(v) {
+                if u != GHOST && !near[u as usize] {
+                    near[u as usize] = true;
+                    next.push(u);
+                }
+            }
+        }
+        frontier = next;
+    }
+    free.iter().copied().filter(|&v| near[v as usize]).collect()
+}
+
 /// Nodes off the boundary whose stability radius is certainly 0 (the upper
 /// end of its enclosure is 0), with the reason no stage moved them.
-fn zero_radius_nodes(r: &RuppertResult) -> Vec<(u32, &'static str)> {
+/// `kept`: certified enclosures of ρ/ℓ by vertex where known (the
+/// polish's); the others are computed.
+fn zero_radius_nodes(
+    r: &RuppertResult,
+    kept: &[Option<[f64; 2]>],
+    off: &[bool],
+) -> Vec<(u32, &'static str)> {
     let t = &r.triangulation;
-    let radii = stability_radii(t);
+    let upper = |v: u32| match kept.get(v as usize).copied().flatten() {
+        Some([_, hi]) => Some(hi),
+        None => stability_radius_bounds(t, v).map(|([_, hi], _)| hi),
+    };
     (0..t.num_points() as u32)
-        .filter(|&v| off_boundary(t, v))
-        .filter(|&v| radii.of(v).is_some_and(|([_, hi], _)| hi == 0.0))
+        .filter(|&v| off[v as usize])
+        .filter(|&v| upper(v) == Some(0.0))
         .map(|v| {
             let why = if (v as usize) < r.input_points {
                 "an input point (never moved)"

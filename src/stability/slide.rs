@@ -183,13 +183,7 @@ pub fn slide(
         }
     }
     if conditions.iter().any(|c| c[2] <= 0) {
-        return Slide {
-            ends,
-            t_minus: zero(),
-            t_plus: zero(),
-            radius: zero(),
-            on_boundary: true,
-        };
+        return on_its_boundary(ends);
     }
     let len =
         float(&(Rational::from(d[0].square_ref()) + Rational::from(d[1].square_ref()))).sqrt();
@@ -255,7 +249,7 @@ fn filtered_conditions(
     ends: (u32, u32),
     star: &[[u32; 3]],
     across: impl Fn(u32, u32) -> Option<u32>,
-) -> ([Ef; 2], Vec<[Ef; 3]>) {
+) -> ([Ef; 2], Vec<([Ef; 3], Condition)>) {
     let ef = &pt;
     let sub = |a: [Ef; 2], b: [Ef; 2]| [a[0] - b[0], a[1] - b[1]];
     let cross = |a: [Ef; 2], b: [Ef; 2]| a[0] * b[1] - a[1] * b[0];
@@ -279,12 +273,10 @@ fn filtered_conditions(
     let mut out = Vec::with_capacity(3 * star.len());
     for &[_, x, y] in star {
         let (u, w) = (sub(ef(x), pp), sub(ef(y), pp));
-        out.push([Ef::exact(0.0), -cross(sub(u, w), d), cross(u, w)]);
-        if let Some(z) = across(y, x) {
-            out.push(incircle(x, y, z));
-        }
-        if let Some(z) = across(x, p) {
-            out.push(incircle(x, y, z));
+        let orient = [Ef::exact(0.0), -cross(sub(u, w), d), cross(u, w)];
+        out.push((orient, Condition::Orient(x, y)));
+        for z in [across(y, x), across(x, p)].into_iter().flatten() {
+            out.push((incircle(x, y, z), Condition::Incircle(x, y, z)));
         }
     }
     (d, out)
@@ -350,25 +342,31 @@ fn filtered_roots(q: &[Ef; 3]) -> Option<(Option<Interval>, Option<Interval>)> {
     Some((pos, neg))
 }
 
-/// `slide` in running-error arithmetic from enclosures of the points, when every sign it
-/// turns on is certain (each condition certainly positive at P, so P is
-/// not on the interval's boundary); else `None`, and the caller takes the
-/// exact path. The ends' enclosures are as wide as the filter's bounds
-/// (10⁻¹² to 10⁻¹⁰ relative on refined meshes), not 2⁻²⁴⁰: for a test, not for printing.
+/// `slide` in running-error arithmetic from enclosures of the points,
+/// when every sign it turns on is certain; a condition's sign at P that
+/// the filter leaves open comes from `exact_at_p` (zero or negative: P is
+/// on the interval's boundary, ρ = 0). Else `None`, and the caller takes
+/// the exact path. The ends' enclosures are as wide as the filter's
+/// bounds (10⁻¹² to 10⁻¹⁰ relative on refined meshes), not 2⁻²⁴⁰: for a
+/// test, not for printing.
 pub fn slide_filtered(
     pt: impl Fn(u32) -> [Ef; 2],
     p: u32,
     ends: (u32, u32),
     star: &[[u32; 3]],
     across: impl Fn(u32, u32) -> Option<u32>,
+    exact_at_p: impl Fn(Condition) -> Sign,
 ) -> Option<Slide> {
     let (d, conditions) = filtered_conditions(pt, p, ends, star, across);
     let mut roots = Vec::with_capacity(conditions.len());
-    for c in &conditions {
-        if c[2].sign()? != Sign::Positive {
-            return None;
+    for (c, cond) in &conditions {
+        let sign = c[2].sign().unwrap_or_else(|| exact_at_p(*cond));
+        match sign {
+            Sign::Positive if c[2].sign().is_some() => roots.push(filtered_roots(c)?),
+            // Certainly positive but too close to 0 for the filter's roots.
+            Sign::Positive => return None,
+            _ => return Some(on_its_boundary(ends)),
         }
-        roots.push(filtered_roots(c)?);
     }
     let len = (d[0].square() + d[1].square()).sqrt()?;
     Some(assemble(
@@ -376,6 +374,25 @@ pub fn slide_filtered(
         roots.into_iter(),
         Interval::of_ef(len, PREC),
     ))
+}
+
+/// A condition of the free interval, by the points its predicate reads
+/// with q: orient(q, x, y) > 0, or incircle(q, x, y, z) < 0.
+#[derive(Clone, Copy, Debug)]
+pub enum Condition {
+    Orient(u32, u32),
+    Incircle(u32, u32, u32),
+}
+
+/// P on its interval's boundary: ρ = 0.
+fn on_its_boundary(ends: (u32, u32)) -> Slide {
+    Slide {
+        ends,
+        t_minus: zero(),
+        t_plus: zero(),
+        radius: zero(),
+        on_boundary: true,
+    }
 }
 
 impl Slide {
@@ -458,7 +475,12 @@ pub fn slide_in_filtered(t: &Triangulation, v: u32, ends: (u32, u32), domain_onl
     let star = star_of(t, v, domain_only);
     let across = |u: u32, w: u32| apex_across(t, u, w, domain_only);
     let pts = t.points();
-    slide_filtered(|u| pts.ef(u), v, ends, &star, across)
+    // The sign of a condition at q = P is a predicate on the points.
+    let exact = |c: Condition| match c {
+        Condition::Orient(x, y) => pts.orient(v, x, y),
+        Condition::Incircle(x, y, z) => pts.incircle(v, x, y, z).negate(),
+    };
+    slide_filtered(|u| pts.ef(u), v, ends, &star, across, exact)
         .unwrap_or_else(|| slide(|u| pts.point(u), v, ends, &star, across))
 }
 
