@@ -72,7 +72,7 @@ pub struct Triangulation {
     flip_stack: Vec<u32>,
     /// Constrained edges as (min, max) vertex pairs: never flipped
     /// (`cdt`); empty for a plain Delaunay triangulation.
-    constrained: cdt::EdgeSet,
+    constrained: cdt::ConstrainedEdges,
     /// Per face slot: in the meshing domain (`cdt::track_domain`); empty
     /// when not tracked. Kept through insertions: new faces inherit the
     /// flag of the face they were split from (flips never cross a

@@ -130,15 +130,14 @@ impl Bounds {
         }
         (0..3).any(|k| {
             let (w, x, y) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
-            if t.is_constrained_pair(w, x) && t.is_constrained_pair(w, y) {
-                return false;
-            }
-            self.angle
+            let below = self
+                .angle
                 .angle_below_filtered(pts.ef(w), pts.ef(x), pts.ef(y))
                 .unwrap_or_else(|| {
                     self.angle
                         .angle_below_exact(&pts.point(w), &pts.point(x), &pts.point(y))
-                })
+                });
+            below && !(t.is_constrained_pair(w, x) && t.is_constrained_pair(w, y))
         })
     }
 }

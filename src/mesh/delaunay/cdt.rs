@@ -39,8 +39,74 @@ impl std::hash::Hasher for IdHasher {
 }
 
 pub type IdBuild = std::hash::BuildHasherDefault<IdHasher>;
-/// Constrained edges as (min, max) vertex pairs.
+/// Edges as (min, max) vertex pairs.
 pub type EdgeSet = std::collections::HashSet<(u32, u32), IdBuild>;
+
+/// The constrained edges as (min, max) vertex pairs, with the number of
+/// them at each vertex: a vertex on none (most of a mesh) answers without
+/// hashing.
+#[derive(Clone, Debug, Default)]
+pub struct ConstrainedEdges {
+    set: EdgeSet,
+    at: Vec<u32>,
+}
+
+impl ConstrainedEdges {
+    fn count(&mut self, v: u32) -> &mut u32 {
+        let v = v as usize;
+        if self.at.len() <= v {
+            self.at.resize(v + 1, 0);
+        }
+        &mut self.at[v]
+    }
+
+    /// Adds the edge `k` = (min, max); whether it was new.
+    pub fn insert(&mut self, k: (u32, u32)) -> bool {
+        let new = self.set.insert(k);
+        if new {
+            *self.count(k.0) += 1;
+            *self.count(k.1) += 1;
+        }
+        new
+    }
+
+    /// Removes the edge `k`; whether it was there.
+    pub fn remove(&mut self, k: &(u32, u32)) -> bool {
+        let held = self.set.remove(k);
+        if held {
+            *self.count(k.0) -= 1;
+            *self.count(k.1) -= 1;
+        }
+        held
+    }
+
+    /// Whether vertex v is an end of some constrained edge.
+    pub fn touches(&self, v: u32) -> bool {
+        self.at.get(v as usize).is_some_and(|&c| c > 0)
+    }
+
+    pub fn contains(&self, k: &(u32, u32)) -> bool {
+        self.touches(k.0) && self.touches(k.1) && self.set.contains(k)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.set.is_empty()
+    }
+
+    pub fn iter(&self) -> impl Iterator<Item = &(u32, u32)> {
+        self.set.iter()
+    }
+}
+
+impl FromIterator<(u32, u32)> for ConstrainedEdges {
+    fn from_iter<I: IntoIterator<Item = (u32, u32)>>(iter: I) -> Self {
+        let mut out = ConstrainedEdges::default();
+        for k in iter {
+            out.insert(k);
+        }
+        out
+    }
+}
 
 /// The set key of the edge a–b.
 pub(super) fn key(a: u32, b: u32) -> (u32, u32) {
