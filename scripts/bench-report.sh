@@ -36,7 +36,7 @@ echo "bench-report: refinement peers" >&2
 scripts/bench-refine.sh 1.5e-6 "$rounds" 2> /dev/null > "$out/refine.md"
 echo "bench-report: stable refinement" >&2
 for d in square-hole docs/domains/key.poly; do
-  $sadr bench refine --algorithm stable --domain "$d" --json --quiet > "$out/stable-$(basename "$d" .poly).json"
+  $sadr bench refine --algorithm stable --domain "$d" --repeat "$rounds" --json --quiet > "$out/stable-$(basename "$d" .poly).json"
 done
 python3 scripts/bench_report.py "$out" "$(nproc)" "$(date -u +%F)" > docs/benchmarks.md
 echo "bench-report: wrote docs/benchmarks.md and docs/benchmarks/*.svg" >&2

@@ -39,7 +39,12 @@ pub struct RefineBench {
     /// square-hole, l-shape, or a .poly file.
     #[arg(long, default_value = "square-hole")]
     pub domain: String,
-    /// Print {"seconds", "vertices", "triangles", "min_angle_deg", ...; "ruppert_seconds" (the faster of a Ruppert run before and one after), "ruppert_runs", "ratio" for the others}.
+    /// Runs of the method, each after a Ruppert run, and one Ruppert run
+    /// more at the end: the fastest of each is compared (the host's speed
+    /// drifts by tens of percent from one run to the next).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=20))]
+    pub repeat: u32,
+    /// Print {"seconds" (the fastest run), "runs", "vertices", "triangles", "min_angle_deg", ...; "ruppert_seconds" (the fastest Ruppert run), "ruppert_runs", "ratio" for the others}.
     #[arg(long)]
     pub json: bool,
 }
@@ -141,23 +146,33 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
             .map_err(CliError::new)?;
             Ok((start.elapsed().as_secs_f64(), r))
         };
-    // Ruppert before and after the method, the faster of the two as the
-    // base of the ratio (the first run also pays the allocator's warm-up).
+    // Ruppert before each run of the method and once after the last, the
+    // fastest of each as the ratio's terms (the first run also pays the
+    // allocator's warm-up).
+    let other = b.algorithm != BenchAlgorithm::Ruppert;
     let mut ruppert_runs = Vec::new();
-    if b.algorithm != BenchAlgorithm::Ruppert {
+    let mut runs = Vec::new();
+    let mut last = None;
+    for _ in 0..b.repeat {
+        if other {
+            ruppert_runs.push(run(BenchAlgorithm::Ruppert)?.0);
+        }
+        let (t, r) = run(b.algorithm)?;
+        runs.push(t);
+        last = Some(r);
+    }
+    if other {
         ruppert_runs.push(run(BenchAlgorithm::Ruppert)?.0);
     }
-    let (seconds, r) = run(b.algorithm)?;
-    if b.algorithm != BenchAlgorithm::Ruppert {
-        ruppert_runs.push(run(BenchAlgorithm::Ruppert)?.0);
-    }
+    let r = last.expect("at least one run");
+    let seconds = runs.iter().copied().fold(f64::INFINITY, f64::min);
     let base = ruppert_runs.iter().copied().reduce(f64::min);
     let approx: Vec<[f64; 2]> = r.mesh.points.iter().map(|p| p.approx()).collect();
     let q = crate::refine::quality::quality(&r.mesh.points, &approx, &r.mesh.triangles, &bound);
     let vertices = r.mesh.vertex_count();
     let name = format!("{:?}", b.algorithm).to_lowercase();
     if b.json {
-        let mut v = serde_json::json!({"algorithm": name, "seconds": seconds, "vertices": vertices, "triangles": q.triangles, "min_angle_deg": q.min_angle_deg, "below_bound": r.below_bound});
+        let mut v = serde_json::json!({"algorithm": name, "seconds": seconds, "runs": runs, "vertices": vertices, "triangles": q.triangles, "min_angle_deg": q.min_angle_deg, "below_bound": r.below_bound});
         if let Some(t) = base {
             v["ruppert_seconds"] = serde_json::json!(t);
             v["ruppert_runs"] = serde_json::json!(ruppert_runs);
@@ -168,7 +183,7 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
         print!("refine ({name}): {vertices} vertices, {} triangles in {seconds:.3} s; minimum angle {:.3}°", q.triangles, q.min_angle_deg);
         match base {
             Some(t) => println!(
-                "; Ruppert in the same run {t:.3} s (the faster of a run before and one after), ratio {:.2}",
+                "; Ruppert in the same run {t:.3} s (the fastest of a run before each and one after), ratio {:.2}",
                 seconds / t
             ),
             None => println!(),

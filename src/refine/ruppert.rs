@@ -437,6 +437,19 @@ pub fn ruppert(
     opts: RuppertOptions,
     progress: impl FnMut(usize, usize),
 ) -> Result<RuppertResult, String> {
+    ruppert_with(points, segments, holes, opts, Finish::Mesh, progress)
+}
+
+/// `ruppert`, building after the loop only what `finish` says (as
+/// `resume_in_place`).
+pub fn ruppert_with(
+    points: Vec<Point>,
+    segments: &[(u32, u32)],
+    holes: &[Point],
+    opts: RuppertOptions,
+    finish: Finish,
+    progress: impl FnMut(usize, usize),
+) -> Result<RuppertResult, String> {
     let set = PointSet::from_points(points).map_err(|e| e.to_string())?;
     let n_input = set.len();
     let mut t = Triangulation::constrained(set, segments)?;
@@ -445,7 +458,7 @@ pub fn ruppert(
     }
     let inside = t.checked_domain(holes, opts.convex_hull || segments.is_empty())?;
     t.track_domain(inside);
-    refine_from(t, n_input, BTreeMap::new(), 0, opts, Finish::Mesh, progress)
+    refine_from(t, n_input, BTreeMap::new(), 0, opts, finish, progress)
 }
 
 /// Ruppert's loop once more on a refined mesh whose free points have moved

@@ -44,7 +44,9 @@
 //! decide holds exactly; every stage ends (a fixed number of sweeps, at
 //! most a fixed number of rounds, and Ruppert's loop under its budget).
 
-use super::ruppert::{resume_in_place, ruppert, Finish, RuppertOptions, RuppertResult};
+use super::ruppert::{
+    resume_in_place, ruppert, ruppert_with, Finish, RuppertOptions, RuppertResult,
+};
 use super::smooth::{jitter, smooth, Bounds, SmoothReport, Smoother, Sweeps};
 use super::Mesh;
 use crate::geom::Point;
@@ -225,6 +227,18 @@ fn lower_radii(radii: &Radii, vs: &[u32]) -> Vec<f64> {
         .collect()
 }
 
+/// The number of vertices of the domain's triangles (`Mesh::vertex_count`
+/// without the mesh).
+fn domain_vertices(t: &Triangulation) -> usize {
+    let mut used = vec![false; t.num_points()];
+    for f in t.domain_faces() {
+        for v in t.face_vertices(f) {
+            used[v as usize] = true;
+        }
+    }
+    used.iter().filter(|&&u| u).count()
+}
+
 /// The mesh the result carries, rebuilt from its triangulation (after
 /// moves and flips).
 fn refresh(r: &mut RuppertResult) {
@@ -307,11 +321,16 @@ pub fn stable_refine(
             .push((stage, clock.elapsed().as_secs_f64()));
         clock = std::time::Instant::now();
     };
-    let mut r = ruppert(points, segments, holes, opts.clone(), |s, n| {
-        progress("ruppert", s, n)
-    })?;
+    let mut r = ruppert_with(
+        points,
+        segments,
+        holes,
+        opts.clone(),
+        Finish::Nothing,
+        |s, n| progress("ruppert", s, n),
+    )?;
     let mut rep = StableReport {
-        ruppert_vertices: r.mesh.vertex_count(),
+        ruppert_vertices: domain_vertices(&r.triangulation),
         ruppert_free: free_steiner(&r, so.move_input),
         ..Default::default()
     };
