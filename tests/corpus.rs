@@ -233,6 +233,44 @@ fn reference_answers_hold_known_values() {
     assert!(case("degenerate/all-collinear")["error"].as_str().is_some());
 }
 
+/// The tags derived from the answers: a case carries `p-on-boundary`
+/// (`empty-interior`) exactly when one of its answered nodes is on its
+/// region's boundary (has a region without interior), and the manifest
+/// lists the case file's tags; the integer grid has both, the uniform
+/// doubles neither.
+#[test]
+fn cases_are_tagged_with_what_their_answers_contain() {
+    let manifest = read(&corpus().join("manifest.json"));
+    let listed: std::collections::HashMap<String, Value> = manifest["cases"]
+        .as_array()
+        .expect("cases")
+        .iter()
+        .map(|c| (c["id"].as_str().expect("id").to_string(), c["tags"].clone()))
+        .collect();
+    let mut tagged = 0;
+    for (id, path) in entries(&corpus()) {
+        let c = read(&path);
+        assert_eq!(listed[&id], c["tags"], "{id}: manifest and case file");
+        let tags: Vec<&str> = c["tags"]
+            .as_array()
+            .expect("tags")
+            .iter()
+            .map(|t| t.as_str().expect("tag"))
+            .collect();
+        let nodes = c["nodes"].as_array().cloned().unwrap_or_default();
+        let on = nodes.iter().any(|n| n["p_on_boundary"] == true);
+        let empty = nodes.iter().any(|n| n["components"] == 0);
+        assert_eq!(tags.contains(&"p-on-boundary"), on, "{id}: {tags:?}");
+        assert_eq!(tags.contains(&"empty-interior"), empty, "{id}: {tags:?}");
+        tagged += usize::from(on);
+    }
+    assert!(tagged >= 10, "{tagged} cases with a node on its boundary");
+    let tags_of = |id: &str| listed[id].as_array().expect("tags").clone();
+    assert!(tags_of("integer-grid/k5").contains(&json!("p-on-boundary")));
+    assert!(tags_of("integer-grid/k5").contains(&json!("empty-interior")));
+    assert!(!tags_of("uniform-f64/n100-s1").contains(&json!("p-on-boundary")));
+}
+
 #[test]
 fn the_committed_corpus_passes_its_check_and_a_corrupted_one_fails() {
     let o = sadr(&[

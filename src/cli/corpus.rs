@@ -6,6 +6,7 @@ use crate::corpus::{self, answer, check, reference, verify, Scale};
 use crate::io::output::OutputSet;
 use clap::{Args as ClapArgs, Subcommand, ValueEnum};
 use rayon::prelude::*;
+use serde_json::Value;
 use std::path::{Path, PathBuf};
 
 #[derive(ClapArgs, Debug)]
@@ -119,19 +120,20 @@ fn generate(a: GenerateArgs) -> Result<(), CliError> {
     // Largest first, so the parallel pool ends together.
     let mut order: Vec<usize> = (0..cases.len()).collect();
     order.sort_by_key(|&i| std::cmp::Reverse(cases[i].points.len()));
-    let mut made: Vec<(usize, String, usize)> = order
+    let mut made: Vec<(usize, String, usize, Value)> = order
         .par_iter()
         .map(|&i| {
             let (v, n) = reference::case_json(&cases[i]);
             bar.inc(1);
-            (i, corpus::file_text(&v), n)
+            (i, corpus::file_text(&v), n, v["tags"].clone())
         })
         .collect();
     bar.finish_and_clear();
     made.sort_by_key(|m| m.0);
     let texts: Vec<String> = made.iter().map(|m| m.1.clone()).collect();
     let nodes: Vec<usize> = made.iter().map(|m| m.2).collect();
-    let manifest = corpus::manifest(&generator, &cases, &texts, &nodes);
+    let tags: Vec<Value> = made.iter().map(|m| m.3.clone()).collect();
+    let manifest = corpus::manifest(&generator, &cases, &texts, &nodes, &tags);
     let bytes: usize = texts.iter().map(String::len).sum();
     let mut files: Vec<(String, String)> = cases.iter().map(|c| c.file()).zip(texts).collect();
     files.push(("manifest.json".into(), corpus::file_text(&manifest)));

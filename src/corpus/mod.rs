@@ -162,8 +162,15 @@ pub fn cases(names: &[String], scale: Scale, seed: u64) -> Result<Vec<Case>, Str
 }
 
 /// The manifest of a corpus: its format, how it was made, its families
-/// and, per case, its file, SHA-256, tags and size.
-pub fn manifest(generator: &str, cases: &[Case], texts: &[String], nodes: &[usize]) -> Value {
+/// and, per case, its file, SHA-256, tags (`tags`: those of its file) and
+/// size.
+pub fn manifest(
+    generator: &str,
+    cases: &[Case],
+    texts: &[String],
+    nodes: &[usize],
+    tags: &[Value],
+) -> Value {
     let families: Vec<Value> = families::FAMILIES
         .iter()
         .filter(|f| cases.iter().any(|c| c.family == f.name))
@@ -179,14 +186,15 @@ pub fn manifest(generator: &str, cases: &[Case], texts: &[String], nodes: &[usiz
         .iter()
         .zip(texts)
         .zip(nodes)
-        .map(|((c, text), &n)| {
+        .zip(tags)
+        .map(|(((c, text), &n), tags)| {
             json!({
                 "id": c.id,
                 "family": c.family,
                 "file": c.file(),
                 "sha256": sha256(text),
                 "bytes": text.len(),
-                "tags": c.tags,
+                "tags": tags,
                 "points": c.points.len(),
                 "nodes_answered": n,
             })

@@ -287,9 +287,34 @@ pub fn case_json(case: &Case) -> (Value, usize) {
         out["relocations"] = json!(relocations(&t, &nodes));
     }
     let answered = nodes.len();
+    let mut tags = case.tags.clone();
+    tags.extend(answered_tags(&nodes));
+    out["tags"] = json!(tags);
     out["nodes"] = json!(nodes);
     (out, answered)
 }
+
+/// The tags that the node answers show (`ANSWERED_TAGS`), each once, in
+/// that order: a case is tagged with what its computed answers contain,
+/// not only with what its generator aimed at.
+fn answered_tags(nodes: &[Value]) -> Vec<&'static str> {
+    ANSWERED_TAGS
+        .iter()
+        .filter(|(_, has)| nodes.iter().any(has))
+        .map(|&(tag, _)| tag)
+        .collect()
+}
+
+/// A tag and the node answers that earn it.
+type AnsweredTag = (&'static str, fn(&Value) -> bool);
+
+/// The tags derived from the node answers: `p-on-boundary`, some node lies
+/// on its own free region's boundary (ρ = 0); `empty-interior`, some
+/// node's free region has no interior (no component).
+pub const ANSWERED_TAGS: &[AnsweredTag] = &[
+    ("p-on-boundary", |n| n["p_on_boundary"] == true),
+    ("empty-interior", |n| n["components"] == 0),
+];
 
 /// The domain triangles of a constrained case's exact constrained
 /// Delaunay triangulation, canonical.
