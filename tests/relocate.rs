@@ -963,3 +963,51 @@ fn lec_bound_holds_against_a_brute_force_optimum() {
     }
     assert!(checked >= 100, "{checked} nodes");
 }
+
+/// The polish's target (`fast_cg::approximate_centroid`, plain f64 from the
+/// float-first region) against the certified centroid box of the CG
+/// relocation: on every node of 2000 uniform points whose region the
+/// float-first path builds, the approximate centroid lies within 10⁻⁹ of
+/// the region's extent of the box (a wrong moment formula, a sign error on
+/// a complement's segment, would put it far off).
+#[test]
+fn the_approximate_centroid_lies_in_the_certified_box() {
+    use sadr::stability::fast_cg::approximate_centroid;
+    use sadr::stability::fast_region::fast_free_region;
+    let t = tri(uniform(2000, 17, 1.0, 0.0));
+    let mut compared = 0;
+    for v in 0..t.num_points() as u32 {
+        let Some(fr) = fast_free_region(&t, v) else {
+            continue;
+        };
+        let Some(c) = approximate_centroid(&fr) else {
+            continue;
+        };
+        let Some(rel) = relocate(&t, v, Method::Cg, &Options::default()) else {
+            continue;
+        };
+        let Some(bx) = rel.centroid else { continue };
+        let p = t.points().approx(v);
+        // The region's extent about P: its cycle's farthest vertex.
+        let size = fr
+            .region
+            .cycle(fr.cycle)
+            .iter()
+            .map(|pc| {
+                let z = &fr.region.vertices[pc.from as usize].z;
+                z[0].v.abs().max(z[1].v.abs())
+            })
+            .fold(0.0, f64::max);
+        for k in 0..2 {
+            let (lo, hi) = (bx[k].lo.to_f64() - p[k], bx[k].hi.to_f64() - p[k]);
+            let slack = 1e-9 * size;
+            assert!(
+                lo - slack <= c[k] && c[k] <= hi + slack,
+                "node {v}: {:?} outside [{lo}, {hi}]",
+                c
+            );
+        }
+        compared += 1;
+    }
+    assert!(compared >= 1900, "{compared} nodes compared");
+}
