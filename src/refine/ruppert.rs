@@ -470,20 +470,13 @@ pub fn resume(
     opts: RuppertOptions,
     progress: impl FnMut(usize, usize),
 ) -> Result<RuppertResult, String> {
-    refine_from(
-        r.triangulation,
-        r.input_points,
-        r.on_segment,
-        r.steiner_points,
-        opts,
-        Finish::Mesh,
-        progress,
-    )
+    resume_in_place(r, opts, Finish::Mesh, progress)
 }
 
-/// `resume` for a caller that goes on moving the points: the result's
-/// `mesh` is left empty (its points are copies the caller would rebuild)
-/// and, with `Finish::Nothing`, so are `below_bound` and its reasons.
+/// `resume` building after the loop only what `finish` says: a caller
+/// that goes on moving the points leaves the result's `mesh` empty (its
+/// points are copies it would rebuild) and, with `Finish::Nothing`, also
+/// `below_bound` and its reasons.
 pub fn resume_in_place(
     r: RuppertResult,
     opts: RuppertOptions,

@@ -397,7 +397,7 @@ pub fn stable_refine(
         &on_segments,
         &bounds,
         &so,
-        off,
+        off.clone(),
         |k, n| progress("polish", k, n),
     );
     rep.polish = polish;
@@ -407,7 +407,7 @@ pub fn stable_refine(
         rep.vertices = free_steiner(&r, so.move_input);
         rep.rho_after = lower_radii(&stability_radii(&r.triangulation), &rep.vertices);
     }
-    rep.zero = zero_radius_nodes(&r, &kept, &off_boundary_flags(&r, &free));
+    rep.zero = zero_radius_nodes(&r, &kept, &off);
     lap(&mut rep, "report");
     Ok((r, rep))
 }
