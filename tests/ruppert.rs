@@ -301,6 +301,108 @@ fn stability_aware_refinement_leaves_no_node_at_zero_and_keeps_the_bounds() {
     assert!(after.p5 > 0.1 && after.median > 0.2, "{after:?}");
     assert!(rep.smoothing.moved > 0 && rep.polish.tried > 0);
     assert_eq!(rep.ruppert_vertices, plain.mesh.vertex_count());
+    // Ruppert's grid has every triangle at 97.7 % of the bound: slack
+    // points came first, and the result has at most 5 % more vertices
+    // (without them and the capped sweeps: 1301 against 833).
+    assert!(rep.slack_points > 0, "{}", rep.slack_points);
+    let (n, m) = (r.mesh.vertex_count(), plain.mesh.vertex_count());
+    assert!(n * 100 <= m * 105, "{n} vertices against Ruppert's {m}");
+}
+
+/// Twice the areas of the domain triangles, in f64.
+fn twice_areas(t: &sadr::mesh::Triangulation) -> Vec<f64> {
+    t.domain_faces()
+        .into_iter()
+        .map(|f| {
+            let [a, b, c] = t.face_vertices(f).map(|v| t.points().approx(v));
+            (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+        })
+        .collect()
+}
+
+/// Ruppert's mesh of the L-shape at 30° and area 1/2000: a grid of
+/// triangles at 97.7 % of the bound.
+fn tight_l_shape() -> RuppertResult {
+    let bound = AngleBound::new(30.0).expect("bound");
+    let (pts, segs, holes) = l_shape();
+    let opts = options(&bound, Some(q("1/2000")), Steiner::Rounded, 100_000, false);
+    ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("ruppert")
+}
+
+#[test]
+fn slack_points_bring_the_mean_area_of_a_tight_mesh_to_the_target() {
+    use sadr::refine::slack::{slack_points, SLACK_MEAN};
+    // The L-shape at 1/2000: 1536 triangles of area 1/2048 each (97.7 %).
+    let mut r = tight_l_shape();
+    let before = twice_areas(&r.triangulation);
+    assert!(before.iter().all(|&a| a == 2.0 / 2048.0));
+    assert_eq!(before.len(), 1536);
+    let vertices = r.mesh.vertex_count();
+    assert_eq!(vertices, 833);
+    let added = slack_points(&mut r.triangulation, 1.0 / 2000.0, vertices).expect("slack");
+    // (0.75 / (0.93 / 2000) − 1536) / 2 = 38.5…, at most ⌊4.5 % of 833⌋ = 37
+    // points, two triangles each: the mean falls from 97.7 % to 93.2 %.
+    assert_eq!(added.len(), 37);
+    let after = twice_areas(&r.triangulation);
+    assert_eq!(after.len(), 1536 + 74);
+    let mean = after.iter().sum::<f64>() / 2.0 / after.len() as f64;
+    assert!(
+        (mean * 2000.0 - 0.75 * 2000.0 / 1610.0).abs() < 1e-12,
+        "{mean}"
+    );
+    assert!(mean * 2000.0 < SLACK_MEAN + 0.0025, "{mean}");
+    assert!(added
+        .iter()
+        .all(|&v| sadr::refine::stable::off_boundary(&r.triangulation, v)));
+    r.triangulation.check_delaunay().expect("Delaunay");
+    // The square with the hole at 10⁻³ has room: no slack point.
+    let bound = AngleBound::new(30.0).expect("bound");
+    let (pts, segs, holes) = square_with_hole();
+    let opts = options(&bound, Some(q("1/1000")), Steiner::Rounded, 100_000, false);
+    let mut r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("ruppert");
+    let n = r.mesh.vertex_count();
+    assert!(slack_points(&mut r.triangulation, 1e-3, n)
+        .expect("slack")
+        .is_empty());
+}
+
+#[test]
+fn capped_sweeps_keep_the_areas_that_free_sweeps_push_over_the_bound() {
+    use sadr::refine::slack::{over_cap, slack_points};
+    use sadr::refine::smooth::{jitter, smooth, Smoother, Sweeps};
+    let mut r = tight_l_shape();
+    let t = &mut r.triangulation;
+    let mut free: Vec<u32> = (r.input_points as u32..t.num_points() as u32)
+        .filter(|&v| sadr::refine::stable::off_boundary(t, v))
+        .collect();
+    let m = 1.0 / 2000.0;
+    free.extend(slack_points(t, m, r.mesh.vertex_count()).expect("slack"));
+    jitter(t, &free, 0.2, 7);
+    let plan = Sweeps {
+        relaxation: 1.8,
+        ..Sweeps::plain(Smoother::Lloyd, 14)
+    };
+    smooth(t, &free, &[], plan, None, |_, _| {});
+    let over =
+        |t: &sadr::mesh::Triangulation| twice_areas(t).iter().filter(|&&a| a > 2.0 * m).count();
+    let pushed = over(t);
+    assert!(
+        pushed > 50,
+        "{pushed} triangles over the bound after free sweeps"
+    );
+    let near = over_cap(t, &free, 0.995 * m);
+    let plan = Sweeps {
+        area_cap: Some(0.995 * m),
+        ..Sweeps::plain(Smoother::Lloyd, 20)
+    };
+    let rep = smooth(t, &near, &[], plan, None, |_, _| {});
+    assert!(rep.moved > 0);
+    let left = over(t);
+    assert!(
+        left <= 2,
+        "{left} triangles over the bound after capped sweeps (from {pushed})"
+    );
+    t.check_delaunay().expect("Delaunay");
 }
 
 #[test]

@@ -81,6 +81,9 @@ pub struct Args {
     /// Stable: the over-relaxation ω of its free smoothing (1 = plain Lloyd or ODT steps).
     #[arg(long, default_value_t = StableOptions::default().relaxation)]
     pub relaxation: f64,
+    /// Stable: sweeps of capped smoothing after the free smoothing (targets kept under 0.995 of the area bound, near the triangles above it).
+    #[arg(long, default_value_t = StableOptions::default().capped_sweeps as u32, value_parser = clap::value_parser!(u32).range(0..=100_000))]
+    pub capped_sweeps: u32,
     /// Stable: sweeps of bounded smoothing (every move keeps the angle and area bounds).
     #[arg(long, default_value_t = StableOptions::default().bounded_sweeps as u32, value_parser = clap::value_parser!(u32).range(0..=100_000))]
     pub bounded_sweeps: u32,
@@ -358,6 +361,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
                     RelocateArg::Lec => crate::stability::relocate::Method::Lec,
                 },
                 polish_rounds: a.polish_rounds as usize,
+                capped_sweeps: a.capped_sweeps as usize,
                 bounded_sweeps: a.bounded_sweeps as usize,
                 relaxation: a.relaxation,
                 polish_share: a.polish_share,
@@ -468,8 +472,8 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         if let Some(s) = &stable {
             let ([b0, b1, _], [a0, a1, _]) = (summary(&s.rho_before), summary(&s.rho_after));
             println!(
-                "stable: Ruppert {} vertices; {} smoothing sweeps, {} repair points, polish moved {} of {} tried; free Steiner points' stability radius min {b0:.3e} -> {a0:.3e}, median {b1:.3e} -> {a1:.3e}; {} nodes off the boundary at rho = 0",
-                s.ruppert_vertices, s.smoothing.sweeps, s.repair_points, s.polish.moved, s.polish.tried, s.zero.len()
+                "stable: Ruppert {} vertices; {} slack points, {} smoothing sweeps, {} repair points, polish moved {} of {} tried; free Steiner points' stability radius min {b0:.3e} -> {a0:.3e}, median {b1:.3e} -> {a1:.3e}; {} nodes off the boundary at rho = 0",
+                s.ruppert_vertices, s.slack_points, s.smoothing.sweeps, s.repair_points, s.polish.moved, s.polish.tried, s.zero.len()
             );
         }
         if let Some(s) = &smoothing {
@@ -497,10 +501,12 @@ fn stable_json(
     };
     json!({
         "ruppert_vertices": s.ruppert_vertices,
+        "slack_points": s.slack_points,
         "smoothing": smooth_json(&s.smoothing),
+        "capped_smoothing": smooth_json(&s.capped),
         "bounded_smoothing": smooth_json(&s.bounded),
         "repair_points": s.repair_points,
-        "polish": {"rounds": s.polish.rounds, "tried": s.polish.tried, "moved": s.polish.moved, "refused_quality": s.polish.refused_quality, "outside_region": s.polish.outside_region, "refused_neighbours": s.polish.refused_neighbours, "seconds": s.polish.seconds, "unchanged": s.polish.unchanged, "slides_tried": s.polish.slides_tried, "slides": s.polish.slides},
+        "polish": {"rounds": s.polish.rounds, "tried": s.polish.tried, "moved": s.polish.moved, "refused_quality": s.polish.refused_quality, "capped": s.polish.capped, "outside_region": s.polish.outside_region, "refused_neighbours": s.polish.refused_neighbours, "seconds": s.polish.seconds, "unchanged": s.polish.unchanged, "slides_tried": s.polish.slides_tried, "slides": s.polish.slides},
         "rho_before": stats(&s.rho_before),
         "rho_after": stats(&s.rho_after),
         "zero_radius": s.zero.iter().map(|(v, why)| json!({"node": v, "why": why})).collect::<Vec<_>>(),

@@ -13,12 +13,14 @@
 //! Steiner points are exact rationals with `exact`, else rounded to the
 //! nearest f64 (every predicate stays exact on the rounded points).
 
+pub mod area_cap;
 pub mod builder;
 pub mod iterative;
 pub mod measure;
 pub mod polish;
 pub mod quality;
 pub mod ruppert;
+pub mod slack;
 pub mod smooth;
 pub mod stable;
 

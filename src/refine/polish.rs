@@ -25,6 +25,7 @@
 //! node, the nodes of least value first, and the test stops at the first
 //! node whose lower end does not exceed the minimum before (a refusal).
 
+use super::area_cap::capped_offset;
 use super::smooth::{shortest_edge, Bounds};
 use super::stable::StableOptions;
 use crate::geom::Point;
@@ -47,6 +48,9 @@ pub struct PolishReport {
     pub moved: usize,
     /// Targets refused because a triangle would break the bounds.
     pub refused_quality: usize,
+    /// Targets whose star broke the bounds taken nearer under the area
+    /// cap instead (`capped_move`).
+    pub capped: usize,
     /// Targets outside the node's free region (an approximate centroid
     /// past a thin region's edge): the exact test refused the move.
     pub outside_region: usize,
@@ -338,6 +342,44 @@ fn slide_to_middle(
     }
 }
 
+/// The area cap of a polish target whose star broke the bounds, relative
+/// to the bound (a margin for the f64 target's rounding).
+const POLISH_CAP: f64 = 0.999;
+
+/// A target q whose star broke the bounds, moved towards v's position
+/// until the star's areas are under `POLISH_CAP` of the bound
+/// (`area_cap::capped_offset`), then halved at most twice until the exact
+/// tests keep the connectivity and the bounds. Returns whether v moved
+/// (else it is where it was). Where the mesh is tight against the area
+/// bound, the free region's centroid is often past it: this keeps the
+/// direction's gain that fits.
+fn capped_move(t: &mut Triangulation, v: u32, q: &Point, bounds: &Bounds) -> bool {
+    let Some(m) = bounds.max_area_f64() else {
+        return false;
+    };
+    let p = t.points().approx(v);
+    let old = t.points().point(v);
+    let link = t.neighbours(v);
+    let offset = [q.x.to_f64() - p[0], q.y.to_f64() - p[1]];
+    let Some(d) = capped_offset(t, v, &link, offset, POLISH_CAP * m) else {
+        return false;
+    };
+    let mut f = 1.0;
+    for _ in 0..3 {
+        if let Some(q) = Point::from_f64(p[0] + f * d[0], p[1] + f * d[1]) {
+            if t.move_keeping_connectivity(v, q) {
+                if bounds.star_kept(t, v) {
+                    return true;
+                }
+                t.move_point(v, old.clone())
+                    .expect("the old position was a point");
+            }
+        }
+        f *= 0.5;
+    }
+    false
+}
+
 /// Where the polish tries to move v. For the CG: the centroid of v's
 /// float-first free region in plain f64 (`fast_cg::approximate_centroid`),
 /// rounded to a double point: a target only, since the move is kept only
@@ -432,14 +474,18 @@ fn polish_with(
                 continue;
             };
             let old = t.points().point(v);
-            if !t.move_keeping_connectivity(v, q) {
+            if !t.move_keeping_connectivity(v, q.clone()) {
                 rep.outside_region += 1;
                 continue;
             }
             if !bounds.star_kept(t, v) {
-                rep.refused_quality += 1;
-                t.move_point(v, old).expect("the old position was a point");
-                continue;
+                t.move_point(v, old.clone())
+                    .expect("the old position was a point");
+                if !capped_move(t, v, &q, bounds) {
+                    rep.refused_quality += 1;
+                    continue;
+                }
+                rep.capped += 1;
             }
             if kept.all_above(t, &nodes, before) {
                 rep.moved += 1;

@@ -29,6 +29,7 @@
 //! checks cover, are re-decided by the caller's final Ruppert pass
 //! (`ruppert::resume`).
 
+use super::area_cap::capped_offset;
 use super::quality::AngleBound;
 use crate::exact::{to_f64_nearest, Ef, Sign};
 use crate::geom::predicates::orient_rational;
@@ -45,6 +46,11 @@ pub struct Sweeps {
     /// converges in fewer sweeps (Gauss–Seidel SOR on the fixed-point
     /// map; `StableOptions::relaxation`).
     pub relaxation: f64,
+    /// When given, each target (after ω) is moved to the nearest point at
+    /// which the star's triangles have at most this area and the vertex
+    /// encroaches on no subsegment of its link (`area_cap::capped_offset`;
+    /// f64, a target), and taken with ω = 1.
+    pub area_cap: Option<f64>,
 }
 
 impl Sweeps {
@@ -54,6 +60,7 @@ impl Sweeps {
             smoother,
             count,
             relaxation: 1.0,
+            area_cap: None,
         }
     }
 }
@@ -93,6 +100,11 @@ impl Bounds {
             (t, f)
         });
         Bounds { angle, twice_max }
+    }
+
+    /// The area bound in f64 (nearest), when there is one: a target's cap.
+    pub fn max_area_f64(&self) -> Option<f64> {
+        self.twice_max.as_ref().map(|(_, f)| f.v / 2.0)
     }
 
     /// Twice the area bound, exactly.
@@ -441,8 +453,20 @@ pub fn smooth(
             let Some(offset) = target_offset(t, v, &link, plan.smoother) else {
                 continue;
             };
+            let (offset, relaxation) = match plan.area_cap {
+                None => (offset, plan.relaxation),
+                Some(cap) => {
+                    match capped_offset(t, v, &link, offset.map(|o| o * plan.relaxation), cap) {
+                        Some(o) => (o, 1.0),
+                        None => {
+                            rep.refused_bounds += 1;
+                            continue;
+                        }
+                    }
+                }
+            };
             let l = shortest_edge(t, v, &link);
-            match step(t, v, offset, plan.relaxation, bounds) {
+            match step(t, v, offset, relaxation, bounds) {
                 Ok(f) => {
                     rep.moved += 1;
                     let d = f * (offset[0] * offset[0] + offset[1] * offset[1]).sqrt() / l;

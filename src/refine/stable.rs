@@ -19,7 +19,13 @@
 //!    towards a centroidal Voronoi tessellation, whose triangles are close
 //!    to equilateral (every spoke far from cocircular). Each move is
 //!    over-relaxed (ω = 1.8), 14 sweeps. Connectivity changes by exact
-//!    flips.
+//!    flips. Before it, where Ruppert's mesh is tight against the area
+//!    bound (mean area above 93 % of it), slack points (`slack`) bring the
+//!    mean down to 93 %, at most 4.5 % more vertices; after it, 20 capped
+//!    sweeps (`area_cap`) near the triangles above 99.5 % of the bound and
+//!    the vertices inside a diametral circle move each target to the
+//!    nearest point that keeps the star under the cap and out of the
+//!    circles, so that the repair has little left to split.
 //! 3. **Repair**: Ruppert's loop again (`ruppert::resume`) splits what the
 //!    smoothing made encroached, skinny or too large.
 //! 4. **Bounded smoothing** of the free points within three edges of the
@@ -30,8 +36,11 @@
 //! 5. **Polish** (`polish::polish`): rounds over the fifth of the free
 //!    nodes of least ρ/ℓ (ℓ the shortest edge at the node), those below
 //!    0.45, each tried at the centroid of its free region (an f64 point
-//!    from the float-first region; or the certified LEC) and moved there
-//!    when the exact tests keep its connectivity, its star keeps the bounds
+//!    from the float-first region; or the certified LEC; when the star
+//!    there would break the bounds, the nearest point at which its areas
+//!    are under 99.9 % of the bound, halved towards the node at most
+//!    twice) and moved there when the exact tests keep its connectivity,
+//!    its star keeps the bounds
 //!    and the minimum of ρ/ℓ over the node and every node whose constraints
 //!    it enters certainly rises; then the Steiner points inside segments
 //!    slide to the middle of their free interval on the same conditions.
@@ -47,6 +56,7 @@
 use super::ruppert::{
     resume_in_place, ruppert, ruppert_with, Finish, RuppertOptions, RuppertResult,
 };
+use super::slack::{over_cap, slack_points, within_rings};
 use super::smooth::{jitter, smooth, Bounds, SmoothReport, Smoother, Sweeps};
 use super::Mesh;
 use crate::geom::Point;
@@ -56,6 +66,10 @@ use crate::stability::radius::{stability_radii, stability_radius_bounds, Radii};
 use crate::stability::relocate::Method;
 use crate::stability::slide::segment_ends;
 use std::collections::BTreeMap;
+
+/// The area cap of the capped sweeps, relative to the bound: under it by
+/// a margin that the f64 targets' rounding cannot cross.
+const SMOOTHING_CAP: f64 = 0.995;
 
 /// The tie-breaking offset before smoothing, relative to the shortest
 /// edge (`smooth::jitter`), and its seed.
@@ -70,6 +84,9 @@ pub struct StableOptions {
     pub sweeps: usize,
     /// Over-relaxation ω of the free smoothing (`smooth::Sweeps`; default 1.8).
     pub relaxation: f64,
+    /// Sweeps of capped smoothing after the free smoothing (stage 2, near
+    /// the triangles it left above the area cap; `area_cap`).
+    pub capped_sweeps: usize,
     /// Sweeps of bounded smoothing (stage 4, near the repair's points).
     pub bounded_sweeps: usize,
     /// Relocation of the polish (stage 5; default CG: as stable as LEC on
@@ -112,6 +129,7 @@ impl Default for StableOptions {
             smoother: Smoother::Lloyd,
             sweeps: 14,
             relaxation: 1.8,
+            capped_sweeps: 20,
             bounded_sweeps: 10,
             relocate: Method::Cg,
             polish_rounds: 5,
@@ -137,7 +155,12 @@ pub fn unmeasured() -> StableOptions {
 pub struct StableReport {
     /// Vertices after Ruppert (stage 1).
     pub ruppert_vertices: usize,
+    /// Points inserted before the smoothing to bring the mean area under
+    /// `slack::SLACK_MEAN` of the bound (0 unless Ruppert's mesh is tight).
+    pub slack_points: usize,
     pub smoothing: SmoothReport,
+    /// The capped sweeps of stage 2.
+    pub capped: SmoothReport,
     pub bounded: SmoothReport,
     /// Steiner points the repair passes added (stages 3 and 4).
     pub repair_points: usize,
@@ -338,8 +361,15 @@ pub fn stable_refine(
     if so.measure {
         rep.rho_before = lower_radii(&stability_radii(&r.triangulation), &rep.ruppert_free);
     }
-    // Stage 2: free smoothing.
-    let free = rep.ruppert_free.clone();
+    // Stage 2: slack points, free smoothing, capped smoothing.
+    let mut free = rep.ruppert_free.clone();
+    let max_area = bounds.max_area_f64();
+    if let Some(m) = max_area {
+        let slack = slack_points(&mut r.triangulation, m, rep.ruppert_vertices)?;
+        rep.slack_points = slack.len();
+        r.steiner_points += slack.len();
+        free.extend(slack);
+    }
     jitter(&mut r.triangulation, &free, JITTER, JITTER_SEED);
     rep.smoothing = smooth(
         &mut r.triangulation,
@@ -349,10 +379,22 @@ pub fn stable_refine(
             smoother: so.smoother,
             count: so.sweeps,
             relaxation: so.relaxation,
+            area_cap: None,
         },
         None,
         |k, n| progress(so.smoother.name(), k, n),
     );
+    if let Some(m) = max_area {
+        let cap = SMOOTHING_CAP * m;
+        let over = over_cap(&r.triangulation, &free, cap);
+        let plan = Sweeps {
+            area_cap: Some(cap),
+            ..Sweeps::plain(so.smoother, so.capped_sweeps)
+        };
+        rep.capped = smooth(&mut r.triangulation, &over, &[], plan, None, |k, n| {
+            progress("capped smoothing", k, n)
+        });
+    }
     lap(&mut rep, "smoothing");
     // Stage 3: repair.
     let before = r.steiner_points;
@@ -421,25 +463,8 @@ const REPAIR_RINGS: usize = 3;
 /// The vertices of `free` (kept in their order) within `REPAIR_RINGS`
 /// edges of a point numbered `first` or above (the repair's).
 fn near_new_points(t: &Triangulation, free: &[u32], first: u32) -> Vec<u32> {
-    let n = t.num_points();
-    let mut near = vec![false; n];
-    let mut frontier: Vec<u32> = (first..n as u32).filter(|&v| t.is_vertex(v)).collect();
-    for &v in &frontier {
-        near[v as usize] = true;
-    }
-    for _ in 0..REPAIR_RINGS {
-        let mut next = Vec::new();
-        for &v in &frontier {
-            for u in t.neighbours(v) {
-                if u != GHOST && !near[u as usize] {
-                    near[u as usize] = true;
-                    next.push(u);
-                }
-            }
-        }
-        frontier = next;
-    }
-    free.iter().copied().filter(|&v| near[v as usize]).collect()
+    let new = (first..t.num_points() as u32).filter(|&v| t.is_vertex(v));
+    within_rings(t, new, REPAIR_RINGS, free)
 }
 
 /// Nodes off the boundary whose stability radius is certainly 0 (the upper
