@@ -222,8 +222,8 @@ mod tests {
     }
 
     /// The subsegment (−1, 0)–(1, 0) and v at (0, 2): the half-plane is
-    /// d_y ≥ −1 (the tangent at (0, 1)), so a target 3 below stops at
-    /// (0, −1), on the diametral circle's top.
+    /// d_y ≥ −1 + ε (the tangent at the top of the circle of radius 1 + ε,
+    /// ε = `CIRCLE_MARGIN`), so a target 3 below stops at (0, −1 + ε).
     #[test]
     fn the_tangent_keeps_the_vertex_out_of_the_diametral_circle() {
         let c = [outside_diametral_circle(
@@ -231,7 +231,8 @@ mod tests {
             [-1.0, 0.0],
             [1.0, 0.0],
         )];
-        assert!(near(nearest_feasible([0.0, -3.0], &c), [0.0, -1.0]));
+        let top = [0.0, -1.0 + CIRCLE_MARGIN];
+        assert!(near(nearest_feasible([0.0, -3.0], &c), top));
         assert!(near(nearest_feasible([0.5, 1.0], &c), [0.5, 1.0]));
     }
 }
