@@ -69,7 +69,7 @@ pub struct Args {
     /// The minimum angle in degrees: triangles with a smaller angle are skinny.
     #[arg(long, default_value_t = 20.0)]
     pub min_angle: f64,
-    /// Refinement rounds (cg, cc, quad: default 4, at most 12), smoothing sweeps (lloyd, odt: default 100; stable: default 20).
+    /// Refinement rounds (cg, cc, quad: default 4, at most 12), smoothing sweeps (lloyd, odt: default 100; stable: default 14).
     #[arg(long, value_parser = clap::value_parser!(u32).range(0..=100_000))]
     pub iterations: Option<u32>,
     /// Stable: the smoother of its smoothing stages.

@@ -175,11 +175,13 @@ pub struct SmoothReport {
 
 /// The target of vertex v (with its counter-clockwise link), as an offset
 /// from v's position; `None` when a circumcentre cannot be formed.
+/// `cells`: scratch space for Lloyd's cell (its contents are replaced).
 pub fn target_offset(
     t: &Triangulation,
     v: u32,
     link: &[u32],
     smoother: Smoother,
+    cells: &mut Vec<[f64; 2]>,
 ) -> Option<[f64; 2]> {
     let pts = t.points();
     let p = pts.approx(v);
@@ -188,7 +190,7 @@ pub fn target_offset(
         [a[0] - p[0], a[1] - p[1]]
     };
     let k = link.len();
-    let mut cells: Vec<[f64; 2]> = Vec::with_capacity(k + 4);
+    cells.clear();
     let (mut sw, mut sx, mut sy) = (0.0, 0.0, 0.0);
     for j in 0..k {
         let (a, b) = (rel(link[j]), rel(link[(j + 1) % k]));
@@ -213,7 +215,7 @@ pub fn target_offset(
         for j in 0..k {
             let (x, y) = (link[j], link[(j + 1) % k]);
             if t.is_constrained_pair(x, y) {
-                cells = clip_left(&cells, rel(x), rel(y));
+                *cells = clip_left(cells, rel(x), rel(y));
             }
         }
         let n = cells.len();
@@ -357,9 +359,9 @@ fn unit_noise(seed: u64, v: u32, k: u32) -> f64 {
 /// ties to rounding noise, an exact one must break them itself. Returns the
 /// number of vertices moved.
 pub fn jitter(t: &mut Triangulation, movable: &[u32], amplitude: f64, seed: u64) -> usize {
-    let mut moved = 0;
+    let (mut moved, mut link) = (0, Vec::new());
     for &v in movable {
-        let link = t.neighbours(v);
+        t.neighbours_into(v, &mut link);
         let l = shortest_edge(t, v, &link);
         let offset = [
             amplitude * l * unit_noise(seed, v, 0),
@@ -434,7 +436,7 @@ pub fn smooth(
     mut progress: impl FnMut(usize, usize),
 ) -> SmoothReport {
     let mut rep = SmoothReport::default();
-    let mut link = Vec::new();
+    let (mut link, mut cells) = (Vec::new(), Vec::new());
     // The last sweep (plus one) in which each vertex moved by SETTLED·ℓ or more.
     let mut stirred = vec![0u32; t.num_points()];
     for &v in movable {
@@ -450,7 +452,7 @@ pub fn smooth(
                 rep.skipped += 1;
                 continue;
             }
-            let Some(offset) = target_offset(t, v, &link, plan.smoother) else {
+            let Some(offset) = target_offset(t, v, &link, plan.smoother, &mut cells) else {
                 continue;
             };
             let (offset, relaxation) = match plan.area_cap {

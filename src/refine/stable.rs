@@ -35,7 +35,7 @@
 //!    on the final points.
 //! 5. **Polish** (`polish::polish`): rounds over the fifth of the free
 //!    nodes of least ρ/ℓ (ℓ the shortest edge at the node), those below
-//!    0.45, each tried at the centroid of its free region (an f64 point
+//!    0.44, each tried at the centroid of its free region (an f64 point
 //!    from the float-first region; or the certified LEC; when the star
 //!    there would break the bounds, the nearest point at which its areas
 //!    are under 99.9 % of the bound, halved towards the node at most
@@ -45,7 +45,7 @@
 //!    it enters certainly rises; then the Steiner points inside segments
 //!    slide to the middle of their free interval on the same conditions.
 //!    Rounds end early once at least half the free nodes are certainly at
-//!    0.45 or above.
+//!    0.44 or above.
 //!
 //! Guarantees (`proofs/stable-refinement.md`): the output is Ruppert's
 //! output for its own points (stage 4 ends with Ruppert's loop, stage 5
@@ -98,8 +98,9 @@ pub struct StableOptions {
     /// Share of the free nodes, lowest ρ/ℓ first, visited per round.
     pub polish_share: f64,
     /// Nodes whose ρ/ℓ is certainly at least this are not visited by the
-    /// polish (within the share; default 0.45, near the median a smoothed
-    /// mesh reaches: above it a move rarely lifts a local minimum).
+    /// polish (within the share; default 0.44, above the median of CGAL
+    /// Mesh_2 + 100 Lloyd iterations on the study's domains, 0.39 to 0.42;
+    /// above it a move rarely lifts a local minimum).
     pub polish_below: f64,
     /// Move the input's free points too (those on no segment), not only the
     /// Steiner points: to smooth a given mesh (its `.poly`).
@@ -134,7 +135,7 @@ impl Default for StableOptions {
             relocate: Method::Cg,
             polish_rounds: 5,
             polish_share: 0.2,
-            polish_below: 0.45,
+            polish_below: 0.44,
             move_input: false,
             measure: true,
         }
@@ -198,10 +199,14 @@ pub fn off_boundary(t: &Triangulation, v: u32) -> bool {
             .all(|e| d.dest(e) != GHOST && !t.is_constrained(e))
 }
 
-/// The Steiner points inside segments (they can slide along them).
+/// The Steiner points inside segments (they can slide along them), in
+/// increasing order: of the points Ruppert put on segments
+/// (`RuppertResult::on_segment`), those still inside one.
 fn on_segments(r: &RuppertResult) -> Vec<u32> {
     let t = &r.triangulation;
-    (r.input_points as u32..t.num_points() as u32)
+    r.on_segment
+        .keys()
+        .copied()
         .filter(|&v| t.is_vertex(v) && segment_ends(t, v).is_some())
         .collect()
 }
@@ -384,6 +389,7 @@ pub fn stable_refine(
         None,
         |k, n| progress(so.smoother.name(), k, n),
     );
+    lap(&mut rep, "smoothing");
     if let Some(m) = max_area {
         let cap = SMOOTHING_CAP * m;
         let over = over_cap(&r.triangulation, &free, cap);
@@ -395,7 +401,7 @@ pub fn stable_refine(
             progress("capped smoothing", k, n)
         });
     }
-    lap(&mut rep, "smoothing");
+    lap(&mut rep, "capped smoothing");
     // Stage 3: repair.
     let before = r.steiner_points;
     let before_points = r.triangulation.num_points() as u32;

@@ -716,13 +716,37 @@ impl Triangulation {
 
     /// Whether every spoke and every link edge of v's star is locally
     /// Delaunay or constrained (exact incircle tests; a ghost side is
-    /// never in conflict here, as v is off the hull).
+    /// never in conflict here, as v is off the hull). Face (v, x, y) of
+    /// each spoke v → x carries two tests: the far vertex across the spoke
+    /// and the one across the link edge x → y. On points of class `Fast`
+    /// Shewchuk's first stage decides most of them inline
+    /// (`incircle_first_stage`); the others go to the exact predicate.
     fn star_locally_delaunay(&self, v: u32) -> bool {
-        let d = &self.dcel;
+        use crate::geom::point::Class;
+        let (d, pts) = (&self.dcel, &self.points);
+        let fast = |u: u32| pts.all_fast() || pts.class(u) == Class::Fast;
+        let p = pts.approx(v);
+        let v_fast = fast(v);
         d.outgoing(v).all(|e| {
+            let (x, y) = (d.dest(e), d.dest(next(e)));
+            let real = x != GHOST && y != GHOST;
+            let tri = real && v_fast && fast(x) && fast(y);
+            let (px, py) = if tri {
+                (pts.approx(x), pts.approx(y))
+            } else {
+                (p, p)
+            };
             [e, next(e)].into_iter().all(|h| {
                 let far = d.dest(next(d.twin(h)));
-                far == GHOST || !self.in_conflict(face(h), far) || self.is_constrained(h)
+                if far == GHOST || self.is_constrained(h) {
+                    return true;
+                }
+                if tri && fast(far) {
+                    if let Some(inside) = incircle_first_stage(p, px, py, pts.approx(far)) {
+                        return !inside;
+                    }
+                }
+                !self.in_conflict(face(h), far)
             })
         })
     }
@@ -768,5 +792,87 @@ impl Triangulation {
             .filter(|&f| domain.get(f as usize).copied().unwrap_or(false))
             .map(|f| self.dcel.face_vertices(f))
             .collect()
+    }
+}
+
+/// Shewchuk's first incircle stage (`incircle` in his `predicates.c`:
+/// the determinant translated by d, `det > errbound` with errbound =
+/// (10 + 96ε)ε · permanent, ε = 2⁻⁵³) on points of class `Fast`, where an
+/// answer of the stage is the exact sign (`proofs/filter.md`): `Some(true)`
+/// when d is strictly inside the circle through a, b, c (counter-
+/// clockwise), `Some(false)` when strictly outside, `None` when the stage
+/// cannot tell.
+#[inline]
+fn incircle_first_stage(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> Option<bool> {
+    const EPS: f64 = f64::EPSILON / 2.0;
+    const BOUND: f64 = (10.0 + 96.0 * EPS) * EPS;
+    let (adx, ady) = (a[0] - d[0], a[1] - d[1]);
+    let (bdx, bdy) = (b[0] - d[0], b[1] - d[1]);
+    let (cdx, cdy) = (c[0] - d[0], c[1] - d[1]);
+    let (bdxcdy, cdxbdy) = (bdx * cdy, cdx * bdy);
+    let (cdxady, adxcdy) = (cdx * ady, adx * cdy);
+    let (adxbdy, bdxady) = (adx * bdy, bdx * ady);
+    let alift = adx * adx + ady * ady;
+    let blift = bdx * bdx + bdy * bdy;
+    let clift = cdx * cdx + cdy * cdy;
+    let det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+    let permanent = (bdxcdy.abs() + cdxbdy.abs()) * alift
+        + (cdxady.abs() + adxcdy.abs()) * blift
+        + (adxbdy.abs() + bdxady.abs()) * clift;
+    let bound = BOUND * permanent;
+    if det > bound {
+        Some(true)
+    } else if -det > bound {
+        Some(false)
+    } else {
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::incircle_first_stage;
+    use crate::geom::predicates::incircle_rational;
+    use crate::geom::Point;
+
+    /// On grids with exact cocircularities, points a few ulps off them and
+    /// random points, every answer of the inline stage is the exact sign.
+    #[test]
+    fn the_inline_first_stage_agrees_with_the_exact_incircle() {
+        let mut rng = crate::mesh::order::SplitMix64(11);
+        let exact = |q: [[f64; 2]; 4]| {
+            let p = q.map(|[x, y]| Point::from_f64(x, y).expect("finite"));
+            incircle_rational(&p[0], &p[1], &p[2], &p[3])
+        };
+        let (mut decided, mut undecided) = (0, 0);
+        for k in 0..20_000 {
+            let mut q = [[0.0; 2]; 4];
+            for p in q.iter_mut() {
+                *p = if k % 2 == 0 {
+                    // A grid: many exact cocircularities.
+                    [
+                        (rng.next_u64() % 5) as f64 * 0.25,
+                        (rng.next_u64() % 5) as f64 * 0.25,
+                    ]
+                } else {
+                    [rng.next_f64(), rng.next_f64()]
+                };
+            }
+            if k % 3 == 0 {
+                // A few ulps off the grid point.
+                let ulps = (rng.next_u64() % 5) as f64 - 2.0;
+                q[3][0] += ulps * f64::EPSILON * q[3][0].abs().max(1e-300);
+            }
+            let s = exact(q);
+            match incircle_first_stage(q[0], q[1], q[2], q[3]) {
+                Some(inside) => {
+                    decided += 1;
+                    assert_eq!(inside, s > 0, "{q:?}");
+                    assert!(s != 0, "decided a cocircular case {q:?}");
+                }
+                None => undecided += 1,
+            }
+        }
+        assert!(decided > 10_000 && undecided > 100, "{decided} {undecided}");
     }
 }
