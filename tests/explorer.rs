@@ -649,26 +649,37 @@ fn ruppert_dialog_matches_sadr_refine() {
     });
 }
 
+/// The player's Ruppert options at 25° (the tests' angle), rounded
+/// Steiner points, with a Steiner budget.
+fn player_options(budget: usize) -> sadr::refine::ruppert::RuppertOptions {
+    sadr::refine::ruppert::RuppertOptions {
+        bound: sadr::refine::AngleBound::new(25.0).unwrap(),
+        max_area: None,
+        mode: sadr::refine::iterative::Steiner::Rounded,
+        budget,
+        convex_hull: false,
+        chew: false,
+    }
+}
+
+/// The ten-point preset in the player at 25°: its points.
+async fn player_on_ten_points(p: &Page) -> Vec<sadr::geom::Point> {
+    p.click("[data-preset=ten]").await;
+    p.set_value("#player-angle", "25").await;
+    points_of(&p.scene().await)
+}
+
 #[test]
 fn the_player_steps_through_ruppert() {
     with_page(|p| async move {
-        p.click("[data-preset=ten]").await;
-        let input = points_of(&p.scene().await);
-        p.set_value("#player-angle", "25").await;
+        let input = player_on_ten_points(&p).await;
         for _ in 0..3 {
             p.click("#player-step").await;
         }
         assert_eq!(p.text("#player-k").await, "3");
         assert_eq!(p.count("#next-point").await, 1);
         assert!(p.text("#player-status").await.contains("next: split"));
-        let opts = sadr::refine::ruppert::RuppertOptions {
-            bound: sadr::refine::AngleBound::new(25.0).unwrap(),
-            max_area: None,
-            mode: sadr::refine::iterative::Steiner::Rounded,
-            budget: 3,
-            convex_hull: false,
-            chew: false,
-        };
+        let opts = player_options(3);
         let r = sadr::refine::ruppert::ruppert(input, &[], &[], opts, |_, _| {}).unwrap();
         assert_eq!(
             points_of(&p.scene().await),
@@ -677,6 +688,54 @@ fn the_player_steps_through_ruppert() {
         p.screenshot("player").await;
         p.click("#player-end").await;
         assert!(p.text("#player-status").await.contains("done"));
+    });
+}
+
+#[test]
+fn the_player_goes_on_through_the_stable_stages() {
+    with_page(|p| async move {
+        let input = player_on_ten_points(&p).await;
+        p.click("#player-algorithm option[value=stable]").await;
+        let opts = player_options(100_000);
+        let r = sadr::refine::ruppert::ruppert(input.clone(), &[], &[], opts.clone(), |_, _| {})
+            .unwrap();
+        let inserted = r.steiner_points;
+        for _ in 0..inserted + 2 {
+            p.click("#player-step").await;
+        }
+        assert_eq!(p.text("#player-stage").await, "smoothing");
+        assert_eq!(p.text("#player-k").await, (inserted + 2).to_string());
+        assert!(p
+            .text("#player-status")
+            .await
+            .contains("next: stage: capped smoothing"));
+        assert_eq!(p.count("#next-point").await, 0);
+        for _ in 0..5 {
+            p.click("#player-step").await;
+        }
+        assert_eq!(p.text("#player-stage").await, "polish");
+        assert!(p.text("#player-status").await.ends_with("done"));
+        // The last stage is the kernel's whole stability-aware run.
+        let (whole, _) = sadr::refine::stable::stable_refine(
+            input,
+            &[],
+            &[],
+            opts,
+            sadr::refine::stable::StableOptions::default(),
+            |_, _, _| {},
+        )
+        .unwrap();
+        assert_eq!(
+            points_of(&p.scene().await),
+            whole
+                .mesh
+                .compacted(whole.input_points, &whole.segments)
+                .0
+                .points
+        );
+        let zero: usize = p.text("#player-zero").await.parse().unwrap();
+        assert_eq!(zero, 0);
+        p.screenshot("player-stable").await;
     });
 }
 

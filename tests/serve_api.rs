@@ -309,6 +309,61 @@ fn player_steps_are_prefixes_of_the_run() {
 }
 
 #[test]
+fn the_stable_player_goes_on_stage_by_stage_to_the_whole_run() {
+    let s = Server::start();
+    let request = |algorithm: &str, step: Option<u64>| {
+        let mut b = json!({
+            "scene": {"points": [[0, 0], [1, 0], [1, 1], [0, 1]], "segments": [[0, 1], [1, 2], [2, 3], [3, 0]]},
+            "algorithm": algorithm, "min_angle": 30, "max_area": 0.01,
+        });
+        if let Some(k) = step {
+            b["step"] = json!(k);
+        }
+        s.post("refine", &b).1
+    };
+    let inserted = request("ruppert", None)["steiner_points"].as_u64().unwrap();
+    let whole = request("stable", None);
+    // Ruppert's last insertion: not done, the next step is the first later stage.
+    let last = request("stable", Some(inserted));
+    assert_eq!(last["stage"], "ruppert", "{last}");
+    assert_eq!(last["done"], false);
+    assert_eq!(last["next"]["stage"], "slack points");
+    let stages = [
+        "slack points",
+        "smoothing",
+        "capped smoothing",
+        "repair",
+        "bounded smoothing",
+        "final repair",
+        "polish",
+    ];
+    let mut zero = Vec::new();
+    for (j, name) in stages.iter().enumerate() {
+        let k = inserted + j as u64 + 1;
+        let r = request("stable", Some(k));
+        assert_eq!(r["stage"], *name, "{r}");
+        assert_eq!(r["step"], k);
+        assert_eq!(r["done"], j + 1 == stages.len());
+        assert_eq!(
+            r["next"]["stage"],
+            stages.get(j + 1).map_or(Value::Null, |n| json!(n))
+        );
+        zero.push(r["stability"]["zero"].as_u64().unwrap());
+        if j + 1 == stages.len() {
+            // The player's last step is the whole run's mesh.
+            assert_eq!(r["scene"]["points"], whole["scene"]["points"]);
+            assert_eq!(r["steiner_points"], whole["steiner_points"]);
+            assert!(r["stability"]["median"].as_f64().unwrap() > 0.3, "{r}");
+        }
+    }
+    // Ruppert's grid: nodes at rho = 0 before the smoothing, none after the polish.
+    assert!(zero[0] > 0, "{zero:?}");
+    assert_eq!(zero[stages.len() - 1], 0, "{zero:?}");
+    // Steps past the end stay at the end.
+    assert_eq!(request("stable", Some(inserted + 50))["stage"], "polish");
+}
+
+#[test]
 fn concurrent_requests_are_answered_while_a_refinement_runs() {
     let s = Server::start();
     let (_, p) = s.post("preset", &json!({"name": "random", "n": 2000, "seed": 3}));

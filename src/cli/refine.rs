@@ -368,6 +368,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
                 polish_below: a.polish_below,
                 move_input: a.move_input_points,
                 measure: true,
+                until: None,
             };
             let (r, rep) = stable_refine(
                 domain.points,

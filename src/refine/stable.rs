@@ -110,6 +110,73 @@ pub struct StableOptions {
     /// node that the refinement itself does not need (the nodes left at ρ
     /// = 0 are found either way).
     pub measure: bool,
+    /// Stop after this stage (the explorer's player shows the mesh stage by
+    /// stage; `None`, the default, runs them all). The mesh of a stage
+    /// before the last repair need not keep the bounds.
+    pub until: Option<Stage>,
+}
+
+/// The stages of `stable_refine`, in order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    Ruppert,
+    SlackPoints,
+    Smoothing,
+    CappedSmoothing,
+    Repair,
+    BoundedSmoothing,
+    FinalRepair,
+    Polish,
+}
+
+impl Stage {
+    pub const ALL: [Stage; 8] = [
+        Stage::Ruppert,
+        Stage::SlackPoints,
+        Stage::Smoothing,
+        Stage::CappedSmoothing,
+        Stage::Repair,
+        Stage::BoundedSmoothing,
+        Stage::FinalRepair,
+        Stage::Polish,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Stage::Ruppert => "ruppert",
+            Stage::SlackPoints => "slack points",
+            Stage::Smoothing => "smoothing",
+            Stage::CappedSmoothing => "capped smoothing",
+            Stage::Repair => "repair",
+            Stage::BoundedSmoothing => "bounded smoothing",
+            Stage::FinalRepair => "final repair",
+            Stage::Polish => "polish",
+        }
+    }
+
+    /// What the stage does, in a sentence (the player's status line).
+    pub fn what(self) -> &'static str {
+        match self {
+            Stage::Ruppert => "Ruppert's refinement with the requested bounds",
+            Stage::SlackPoints => {
+                "points at the centroids of evenly spaced triangles bring a tight mesh's mean area to 93 % of the bound"
+            }
+            Stage::Smoothing => {
+                "a seeded offset breaks the grid's cocircular ties, then over-relaxed Lloyd sweeps, bounds not enforced"
+            }
+            Stage::CappedSmoothing => {
+                "sweeps near the triangles over the area cap move each target to the nearest point under it"
+            }
+            Stage::Repair => "Ruppert's loop splits what the smoothing made encroached, skinny or too large",
+            Stage::BoundedSmoothing => {
+                "sweeps near the repair's points, each move kept only when its star keeps the bounds"
+            }
+            Stage::FinalRepair => "Ruppert's loop once more: every bound decided exactly on the final points",
+            Stage::Polish => {
+                "the least stable nodes moved to the centre of gravity of their free region when the minimum of rho/l certainly rises"
+            }
+        }
+    }
 }
 
 /// A baseline smoothing run (`smooth_refine`).
@@ -138,6 +205,7 @@ impl Default for StableOptions {
             polish_below: 0.44,
             move_input: false,
             measure: true,
+            until: None,
         }
     }
 }
@@ -363,6 +431,16 @@ pub fn stable_refine(
         ..Default::default()
     };
     lap(&mut rep, "ruppert");
+    // The player's stop (`StableOptions::until`): the mesh as it is.
+    macro_rules! stop_after {
+        ($stage:expr) => {
+            if so.until == Some($stage) {
+                refresh(&mut r);
+                return Ok((r, rep));
+            }
+        };
+    }
+    stop_after!(Stage::Ruppert);
     if so.measure {
         rep.rho_before = lower_radii(&stability_radii(&r.triangulation), &rep.ruppert_free);
     }
@@ -375,6 +453,7 @@ pub fn stable_refine(
         r.steiner_points += slack.len();
         free.extend(slack);
     }
+    stop_after!(Stage::SlackPoints);
     jitter(&mut r.triangulation, &free, JITTER, JITTER_SEED);
     rep.smoothing = smooth(
         &mut r.triangulation,
@@ -390,6 +469,7 @@ pub fn stable_refine(
         |k, n| progress(so.smoother.name(), k, n),
     );
     lap(&mut rep, "smoothing");
+    stop_after!(Stage::Smoothing);
     if let Some(m) = max_area {
         let cap = SMOOTHING_CAP * m;
         let over = over_cap(&r.triangulation, &free, cap);
@@ -402,6 +482,7 @@ pub fn stable_refine(
         });
     }
     lap(&mut rep, "capped smoothing");
+    stop_after!(Stage::CappedSmoothing);
     // Stage 3: repair.
     let before = r.steiner_points;
     let before_points = r.triangulation.num_points() as u32;
@@ -409,6 +490,7 @@ pub fn stable_refine(
         progress("repair", s, n)
     })?;
     lap(&mut rep, "repair");
+    stop_after!(Stage::Repair);
     // Stage 4: bounded smoothing near the repair's points, then Ruppert's
     // loop on the final points.
     let free = if opts.chew {
@@ -426,11 +508,13 @@ pub fn stable_refine(
         |k, n| progress("bounded smoothing", k, n),
     );
     lap(&mut rep, "bounded smoothing");
+    stop_after!(Stage::BoundedSmoothing);
     let before_points = r.triangulation.num_points() as u32;
     let chew = opts.chew;
     r = resume_in_place(r, opts, Finish::BelowBound, |s, n| progress("repair", s, n))?;
     rep.repair_points = r.steiner_points - before;
     lap(&mut rep, "repair");
+    stop_after!(Stage::FinalRepair);
     // Stage 5: polish.
     let free = if chew {
         free_steiner(&r, so.move_input)

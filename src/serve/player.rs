@@ -5,7 +5,10 @@
 //! insertions of the full run); the step's "next" is what the run with
 //! budget k + 1 inserts, and why: the midpoint of an encroached segment,
 //! or the circumcentre of a skinny or too large triangle (decided exactly
-//! against the mesh of step k).
+//! against the mesh of step k). The stability-aware refinement's player
+//! goes on after Ruppert's last insertion with its later stages, one whole
+//! stage a step (`stable::Stage`), and reports how stable each stage's
+//! mesh is (ρ/ℓ of the nodes off the boundary, certified).
 
 use super::layers::{encroached, segments, skinny};
 use super::scene::Scene;
@@ -14,9 +17,10 @@ use crate::geom::construct::circumcircle;
 use crate::geom::predicates::orient_rational;
 use crate::geom::Point;
 use crate::refine::iterative::{refine_insert, refine_quad, steiner, CcVariant, Steiner};
+use crate::refine::measure::{boundary_flags, stability_of_mesh};
 use crate::refine::quality::quality;
 use crate::refine::ruppert::{ruppert, RuppertOptions, RuppertResult};
-use crate::refine::stable::{stable_refine, StableOptions};
+use crate::refine::stable::{stable_refine, StableOptions, Stage};
 use crate::refine::AngleBound;
 use rug::Rational;
 use serde_json::{json, Value};
@@ -210,6 +214,69 @@ fn step(scene: &Scene, r: &Request, k: usize, chew: bool) -> Result<Value, ApiEr
     }))
 }
 
+/// The next stage of the stable refinement after `stage` (as the player's
+/// "next").
+fn next_stage(stage: Option<Stage>) -> Value {
+    let at = stage.map_or(1, |s| {
+        Stage::ALL.iter().position(|&x| x == s).unwrap_or(0) + 1
+    });
+    match Stage::ALL.get(at) {
+        Some(n) => {
+            json!({"why": format!("stage: {}", n.name()), "stage": n.name(), "what": n.what()})
+        }
+        None => Value::Null,
+    }
+}
+
+/// One step of the stable refinement's player: step k up to Ruppert's
+/// number of insertions is Ruppert's step k; step k beyond it is the mesh
+/// after the (k − that number)-th later stage, the last one at the polish.
+fn stable_step(scene: &Scene, r: &Request, k: usize) -> Result<Value, ApiError> {
+    let full = run_ruppert(scene, options(scene, r, MAX_STEINER, false)?)?;
+    let inserted = full.steiner_points;
+    if k <= inserted {
+        let mut v = step(scene, r, k, false)?;
+        v["stage"] = json!(Stage::Ruppert.name());
+        if k == inserted {
+            v["done"] = json!(false);
+            v["next"] = next_stage(Some(Stage::Ruppert));
+        }
+        return Ok(v);
+    }
+    let at = (k - inserted).min(Stage::ALL.len() - 1);
+    let stage = Stage::ALL[at];
+    let so = StableOptions {
+        until: Some(stage),
+        measure: false,
+        ..StableOptions::default()
+    };
+    let (res, _) = stable_refine(
+        scene.points.clone(),
+        &scene.segments,
+        &scene.holes,
+        options(scene, r, MAX_STEINER, false)?,
+        so,
+        |_, _, _| {},
+    )
+    .map_err(ApiError::bad)?;
+    let st =
+        stability_of_mesh(&res.mesh, &boundary_flags(&res.triangulation)).map_err(ApiError::bad)?;
+    let s = scene_of(&res, &scene.holes);
+    let tris = s.triangulate()?.shown_triangles();
+    let i = &st.interior;
+    Ok(json!({
+        "scene": s.to_json(),
+        "step": inserted + at,
+        "steiner_points": res.steiner_points,
+        "stage": stage.name(),
+        "what": stage.what(),
+        "done": stage == Stage::Polish,
+        "next": next_stage(Some(stage)),
+        "quality": quality_json(&s.points, &tris, &r.bound),
+        "stability": {"nodes": i.nodes, "zero": i.zero, "min": i.min, "p1": i.p1, "p5": i.p5, "median": i.median},
+    }))
+}
+
 /// A refinement request: {"scene", "algorithm", "min_angle", "max_area",
 /// "step" (ruppert, chew), "iterations" and "cc_variant" (cg, cc, quad)}.
 pub fn refine(scene: &Scene, body: &Value) -> Result<Value, ApiError> {
@@ -223,6 +290,9 @@ pub fn refine(scene: &Scene, body: &Value) -> Result<Value, ApiError> {
             return Err(ApiError::bad(
                 "step by step is for ruppert, chew and stable",
             ));
+        }
+        if r.algorithm == "stable" {
+            return stable_step(scene, &r, k as usize);
         }
         return step(scene, &r, k as usize, chew);
     }

@@ -396,6 +396,7 @@ function drawPlayer(svg, xy) {
   const n = p.next;
   if (n.triangle) el('path', { d: triPath(xy, n.triangle), class: 'next-target' }, g);
   if (n.segment) line(g, xy[n.segment[0]], xy[n.segment[1]], 'enc');
+  if (!n.point) return; // the next stage of the stable refinement moves many
   const o = S.origin ? S.origin.map(num) : [0, 0];
   const c = toScreen([n.point[0] - o[0], n.point[1] - o[1]]);
   el('circle', { class: 'next', id: 'next-point', cx: c[0], cy: c[1], r: 5 }, g);
@@ -418,13 +419,22 @@ function playerRequest(extra) {
 async function playerStep(k) {
   const p = S.player || (S.player = { input: S.scene, k: 0 });
   const alg = $('player-algorithm').value;
-  const r = await api('refine', Object.assign(playerRequest({ step: k }), { scene: p.input, algorithm: alg === 'stable' ? 'ruppert' : alg }));
+  const r = await api('refine', Object.assign(playerRequest({ step: k }), { scene: p.input }));
   p.k = r.step; p.next = r.next; p.done = r.done;
   S.scene = r.scene; S.selected = null; S.nodeView = null;
   await refresh();
   histogram(r.quality.min_angle_histogram);
-  const why = r.next ? `next: ${r.next.why}` : (alg === 'stable' ? 'Ruppert done: "to end" smooths and relocates' : 'done');
-  $('player-status').innerHTML = `<span id="player-k">${r.step}</span> Steiner points; ${why}`;
+  const why = r.next ? `next: ${r.next.why}` : 'done';
+  const status = $('player-status');
+  if (r.stability) {
+    // A later stage of the stability-aware refinement: what it did, and
+    // how stable its mesh is (certified rho/l of the nodes off the boundary).
+    const st = r.stability;
+    status.innerHTML = `step <span id="player-k">${r.step}</span>, stage <b id="player-stage"></b> (<span id="player-steiner">${r.steiner_points}</span> Steiner points): <span id="player-what"></span>. rho/l off the boundary: min <span id="player-min">${st.min.toPrecision(3)}</span>, median <span id="player-median">${st.median.toPrecision(3)}</span>, <span id="player-zero">${st.zero}</span> of ${st.nodes} at rho = 0; ${why}`;
+    $('player-stage').textContent = r.stage; $('player-what').textContent = r.what;
+  } else {
+    status.innerHTML = `<span id="player-k">${r.step}</span> Steiner points; ${why}`;
+  }
   return r;
 }
 let playing = null;
