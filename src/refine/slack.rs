@@ -13,6 +13,7 @@
 //! `SLACK_SHARE` of the vertices; `over_cap` picks the vertices the capped
 //! sweeps (`area_cap`) then visit.
 
+use crate::exact::Sign;
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
 
@@ -65,10 +66,24 @@ pub fn slack_points(
     let chosen: Vec<usize> = (0..count)
         .map(|k| order[((k as f64 + 0.5) * step) as usize] as usize)
         .collect();
+    // Each point is kept only when it is strictly inside its triangle,
+    // decided exactly on the rounded centroid: the chosen triangles'
+    // interiors are disjoint and hold no vertex or segment, so a kept point
+    // is in the domain, off every segment and no duplicate, whatever the
+    // earlier insertions flipped (the triangle is the hint, not a premise).
+    let corners: Vec<[u32; 3]> = chosen.iter().map(|&k| t.face_vertices(faces[k])).collect();
     let mut added = Vec::with_capacity(count);
-    for k in chosen {
+    for (&k, &[a, b, c]) in chosen.iter().zip(&corners) {
         let [x, y] = centroids[k];
         let v = t.push_point_f64(x, y)?;
+        let pts = t.points();
+        let inside = [(a, b), (b, c), (c, a)]
+            .iter()
+            .all(|&(p, q)| pts.orient(p, q, v) == Sign::Positive);
+        if !inside {
+            t.pop_point();
+            continue;
+        }
         t.insert_point_near(v, faces[k]);
         added.push(v);
     }
