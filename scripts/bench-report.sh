@@ -15,6 +15,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rounds=${1:-3}
+# The peers a fresh machine lacks: CGAL (its programs are built on first
+# use) and Triangle.
+scripts/ensure-deps.sh --cgal --triangle
 cargo build --release --quiet
 sadr=target/release/sadr
 # The raw outputs stay beside the page: `python3 scripts/bench_report.py
