@@ -138,6 +138,66 @@ fn random_segments_on_a_grid() {
     }
 }
 
+/// The triangles as a set: each rotated to start at its least vertex, sorted.
+fn triangle_set(t: &Triangulation) -> Vec<[u32; 3]> {
+    let mut v: Vec<[u32; 3]> = t
+        .triangles()
+        .map(|[a, b, c]| {
+            let k = [a, b, c].iter().enumerate().min_by_key(|p| p.1).unwrap().0;
+            [[a, b, c][k], [a, b, c][(k + 1) % 3], [a, b, c][(k + 2) % 3]]
+        })
+        .collect();
+    v.sort_unstable();
+    v
+}
+
+#[test]
+fn a_vertex_moved_by_removal_and_insertion_gives_the_new_triangulation() {
+    for (seed, pts) in [
+        (3u64, uniform(200, 22, 1.0, 0.0)),
+        (4, grid_subset(10, 70, 5)),
+    ] {
+        let t = Triangulation::new(PointSet::from_points(pts.clone()).expect("p")).expect("dt");
+        let mut r = sadr::mesh::order::SplitMix64(seed);
+        let mut moved = 0;
+        for _ in 0..60 {
+            let v = (r.next_u64() % t.num_points() as u64) as u32;
+            // Anywhere in [-0.25, 1.25]² in steps of 1/64: inside the hull or
+            // out of it, onto grid points sometimes.
+            let c = |r: &mut sadr::mesh::order::SplitMix64| {
+                Rational::from((r.next_u64() % 97) as i64 - 16) / 64
+            };
+            let scale = if seed == 4 {
+                Rational::from(9)
+            } else {
+                Rational::from(1)
+            };
+            let target = Point::new(c(&mut r) * &scale, c(&mut r) * &scale);
+            let Some(after) = t.with_vertex_moved(v, target.clone()) else {
+                // Only a hull vertex, a duplicate or a target on a point is refused.
+                assert!(
+                    t.hull().contains(&v) || !t.is_vertex(v) || pts.contains(&target),
+                    "vertex {v}"
+                );
+                continue;
+            };
+            moved += 1;
+            after.check_delaunay().expect("Delaunay after the move");
+            let mut again = pts.clone();
+            again[v as usize] = target;
+            let fresh = Triangulation::new(PointSet::from_points(again).expect("p")).expect("dt");
+            if seed == 3 {
+                // No four cocircular points: the triangulation is unique.
+                assert_eq!(triangle_set(&after), triangle_set(&fresh), "vertex {v}");
+            } else {
+                assert_eq!(after.triangles().count(), fresh.triangles().count());
+            }
+            assert_eq!(after.hull().len(), fresh.hull().len());
+        }
+        assert!(moved > 20, "{moved}");
+    }
+}
+
 #[test]
 fn removing_free_vertices_keeps_a_delaunay_triangulation() {
     for (seed, pts) in [

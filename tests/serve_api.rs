@@ -492,6 +492,44 @@ fn a_started_drag_is_decided_by_the_free_region_inside_and_by_triangulation_outs
     assert_eq!(out["same"], false);
     assert_eq!(out["decided_by"], "triangulation");
     assert!(out["mesh"]["triangles"].is_array());
+    assert_eq!(out["moved"], json!(["0.5", "1.25"]));
+    // Outside R the kept triangulation with the node moved (removed and
+    // inserted again) is the moved set's: the same mesh as a new one.
+    let (_, p) = s.post("preset", &json!({"name": "random", "n": 300, "seed": 5}));
+    let scene = &p["scene"];
+    let (_, m) = s.post("mesh", &json!({"scene": scene}));
+    let hull = m["hull"].as_array().unwrap();
+    let node = (0..300u64).find(|v| !hull.contains(&json!(v))).unwrap();
+    let (_, d) = s.post("drag_start", &json!({"scene": scene, "node": node}));
+    let sorted = |m: &Value| {
+        let mut t: Vec<Vec<u64>> = m["mesh"]["triangles"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|t| {
+                let mut v: Vec<u64> = t
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|x| x.as_u64().unwrap())
+                    .collect();
+                let k = (0..3).min_by_key(|&k| v[k]).unwrap();
+                v.rotate_left(k);
+                v
+            })
+            .collect();
+        t.sort();
+        t
+    };
+    for to in [["0.3", "0.7"], ["0.91", "0.05"], ["1.5", "-0.25"]] {
+        let (_, kept) = s.post("drag", &json!({"token": d["token"], "to": to}));
+        let (_, fresh) = s.post("drag", &json!({"scene": scene, "node": node, "to": to}));
+        assert_eq!(kept["decided_by"], "triangulation", "{kept}");
+        assert_eq!(kept["same"], fresh["same"]);
+        assert_eq!(kept["broken"], fresh["broken"]);
+        assert_eq!(sorted(&kept), sorted(&fresh), "{to:?}");
+        assert_eq!(kept["mesh"]["xy"], fresh["mesh"]["xy"]);
+    }
     let (st, e) = s.post("drag", &json!({"token": 999_999_999, "to": ["0", "0"]}));
     assert_eq!(st, 400);
     assert!(e["error"].as_str().unwrap().contains("drag_start"), "{e}");

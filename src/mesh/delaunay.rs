@@ -219,6 +219,32 @@ impl Triangulation {
         self.points.set(v, q)
     }
 
+    /// The Delaunay triangulation of the points with vertex v moved to q
+    /// (anywhere), made from this one: v removed (`remove_free_vertex`),
+    /// moved, and inserted again (exact), work around v's old and new
+    /// positions instead of a new triangulation. Where cocircular points
+    /// leave a choice it may pick another Delaunay triangulation than a new
+    /// run would. `None` (nothing reused) for a triangulation with
+    /// segments, a v that is not a free vertex (on the hull, or a
+    /// duplicate) or has duplicates, and a q on another point.
+    pub fn with_vertex_moved(&self, v: u32, q: Point) -> Option<Triangulation> {
+        if !self.constrained.is_empty() || self.copies_of(v).next().is_some() {
+            return None;
+        }
+        let mut t = self.clone();
+        let near = *t.neighbours(v).first()?;
+        if !t.remove_free_vertex(v) {
+            return None;
+        }
+        t.points.set(v, q).ok()?;
+        // The walk starts next to v's old place: a drag moves it a little.
+        let start = t.faces_around(near).first().copied()?;
+        match t.insert_point_near(v, start) {
+            Location::Vertex(_) => None,
+            _ => Some(t),
+        }
+    }
+
     /// Sets point v's coordinates to the f64 point q without touching the
     /// connectivity: for trying a position (orientations, bounds) and
     /// putting the old one back. The caller restores validity.

@@ -101,10 +101,26 @@ impl Running {
     }
 }
 
+/// The loopback listener with Nagle's algorithm off (TCP_NODELAY, which
+/// the sockets it accepts inherit on Linux): with it on, an answer written
+/// in two pieces (tiny_http's headers, then the body) waited for the
+/// browser's delayed acknowledgement, 40 ms, on many drag moves.
+fn listener(port: u16) -> std::io::Result<std::net::TcpListener> {
+    use socket2::{Domain, Protocol, Socket, Type};
+    let s = Socket::new(Domain::IPV4, Type::STREAM, Some(Protocol::TCP))?;
+    s.set_reuse_address(true)?;
+    s.set_tcp_nodelay(true)?;
+    s.bind(&std::net::SocketAddr::from((Ipv4Addr::LOCALHOST, port)).into())?;
+    s.listen(128)?;
+    Ok(s.into())
+}
+
 /// Starts the server on 127.0.0.1:`port` (0 picks a free port). `initial`
 /// is what `GET /api/initial` answers: the named input's scene, or none.
 pub fn start(port: u16, initial: Value) -> Result<Running, String> {
-    let server = Server::http((Ipv4Addr::LOCALHOST, port))
+    let server = listener(port)
+        .map_err(|e| e.to_string())
+        .and_then(|l| Server::from_listener(l, None).map_err(|e| e.to_string()))
         .map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;
     let addr = server
         .server_addr()

@@ -186,31 +186,48 @@ fn drag_with(
     let mut moved = scene.clone();
     moved.points[v as usize] = q.clone();
     let after = moved.triangulate()?;
-    let same = after.duplicates() == t.duplicates() && triangle_set(&after) == triangle_set(t);
+    let mut out = drag_answer(t, &triangle_set(t), &after, &q, fr);
+    out["mesh"] = mesh_json(&after, moved.is_domain(), frame, &Wanted::default());
+    out["scene"] = moved.to_json();
+    Ok(out)
+}
+
+/// A move of v to q against the moved set's triangulation `after`
+/// (`before`: the triangle set of `t`, v's place at the press): whether
+/// the triangles are kept, which constraints of v's free region `fr` q
+/// breaks, whether q is in P's component of R.
+fn drag_answer(
+    t: &Triangulation,
+    before: &[[u32; 3]],
+    after: &Triangulation,
+    q: &Point,
+    fr: Option<&FreeRegion>,
+) -> Value {
+    let same = after.duplicates() == t.duplicates() && triangle_set(after) == before;
     let mut out = json!({"same": same});
     if let Some(fr) = fr {
         let broken: Vec<Value> = fr
             .constraints
             .iter()
             .enumerate()
-            .filter(|(_, c)| c.g.sign_at(&q) != Sign::Positive)
+            .filter(|(_, c)| c.g.sign_at(q) != Sign::Positive)
             .map(|(k, c)| json!({"index": k, "type": c.ty.name(), "through": c.through}))
             .collect();
         out["broken"] = json!(broken);
-        out["in_region"] = json!(in_component(fr, &q));
+        out["in_region"] = json!(in_component(fr, q));
     }
-    out["mesh"] = mesh_json(&after, moved.is_domain(), frame, &Wanted::default());
-    out["scene"] = moved.to_json();
-    Ok(out)
+    out
 }
 
-/// A drag in progress: the scene at the press, its triangulation and the
-/// dragged node's free region, kept so that each move costs only the exact
-/// test of the new position.
+/// A drag in progress: the scene at the press, its triangulation, its
+/// triangle set and the dragged node's free region, kept so that each move
+/// inside R costs only the exact test of the new position, and one outside
+/// R the node's removal and insertion at it.
 struct Drag {
     token: u64,
     scene: Scene,
     t: Triangulation,
+    triangles: Vec<[u32; 3]>,
     v: u32,
     fr: Option<FreeRegion>,
 }
@@ -232,10 +249,12 @@ pub fn drag_start(scene: Scene, t: Triangulation, v: u32) -> Value {
     if d.len() >= KEPT_DRAGS {
         d.pop_front();
     }
+    let triangles = triangle_set(&t);
     d.push_back(Arc::new(Drag {
         token,
         scene,
         t,
+        triangles,
         v,
         fr,
     }));
@@ -245,7 +264,11 @@ pub fn drag_start(scene: Scene, t: Triangulation, v: u32) -> Value {
 /// A move of a started drag to q. Inside P's component of R (decided
 /// exactly) the triangulation is the one at the press
 /// (`proofs/free-region.md`): {"same": true} and nothing else to redraw.
-/// Elsewhere the moved set is triangulated and compared, as [`drag`] does.
+/// Elsewhere the press's triangulation with v removed and inserted again
+/// at q (`Triangulation::with_vertex_moved`; the moved set triangulated
+/// anew where that does not apply) is compared with the press's, and the
+/// answer carries its mesh. Both give q as "moved" (exact strings): the
+/// page's scene is the press's with node v there.
 pub fn drag_move(token: u64, q: Point, frame: &Frame) -> Result<Value, ApiError> {
     let d = drags()
         .lock()
@@ -254,15 +277,26 @@ pub fn drag_move(token: u64, q: Point, frame: &Frame) -> Result<Value, ApiError>
         .find(|d| d.token == token)
         .cloned()
         .ok_or_else(|| ApiError::bad(format!("no drag {token} (start it with drag_start)")))?;
+    let exact = super::scene::exact_text;
+    let moved = json!([exact(&q.x), exact(&q.y)]);
     if let Some(fr) = &d.fr {
         if in_component(fr, &q) {
-            let exact = super::scene::exact_text;
             return Ok(
-                json!({"same": true, "in_region": true, "broken": [], "moved": [exact(&q.x), exact(&q.y)], "decided_by": "free region"}),
+                json!({"same": true, "in_region": true, "broken": [], "moved": moved, "decided_by": "free region"}),
             );
         }
     }
-    let mut out = drag_with(&d.scene, &d.t, d.v, q, frame, d.fr.as_ref())?;
+    let after = match d.t.with_vertex_moved(d.v, q.clone()) {
+        Some(after) => after,
+        None => {
+            let mut scene = d.scene.clone();
+            scene.points[d.v as usize] = q.clone();
+            scene.triangulate()?
+        }
+    };
+    let mut out = drag_answer(&d.t, &d.triangles, &after, &q, d.fr.as_ref());
+    out["mesh"] = mesh_json(&after, d.scene.is_domain(), frame, &Wanted::default());
+    out["moved"] = moved;
     out["decided_by"] = json!("triangulation");
     Ok(out)
 }

@@ -513,19 +513,20 @@ async function sendDrag(pos, t0) {
     const { token } = await d.ready;
     const r = await api('drag', { token, to: exactAt(pos), origin: S.origin });
     if (!S.dragging) return;
-    const moved = JSON.parse(d.start);
+    // The press's scene with the node at r.moved (parsed once a drag).
+    const start = d.startScene || (d.startScene = JSON.parse(d.start));
+    const moved = Object.assign({}, start, { points: start.points.slice() });
+    moved.points[d.node] = r.moved;
     if (r.same && !r.mesh) {
-      moved.points[d.node] = r.moved;
       if (d.changed) { S.mesh = Object.assign({}, d.mesh0, { xy: d.mesh0.xy.slice() }); d.changed = false; d.bg = null; draw(); }
       else if (S.mesh === d.mesh0) S.mesh = Object.assign({}, d.mesh0, { xy: d.mesh0.xy.slice() });
       dragFrame(d, pos);
-      d.last = { scene: moved };
     } else {
       S.mesh = r.mesh; d.changed = true; d.bg = null;
-      d.last = r;
       draw();
     }
-    S.scene = d.last.scene;
+    d.last = { scene: moved };
+    S.scene = moved;
     if (S.nodeView && S.selected === d.node) showNode(r.broken);
     const status = r.same ? 'inside R: the triangulation does not change' : `left R: ${(r.broken || []).map(c => c.type + ' constraint through ' + c.through.join(', ')).join('; ') || 'the triangulation changed'}`;
     message(status, !r.same);
