@@ -44,6 +44,16 @@ impl Server {
             addr,
         }
     }
+    /// A server whose requests may take at most `limit`.
+    fn with_limit(limit: Duration) -> Server {
+        let running =
+            sadr::serve::start_with(0, json!({"scene": null}), limit).expect("server starts");
+        let addr = running.addr.to_string();
+        Server {
+            running: Some(running),
+            addr,
+        }
+    }
     fn post(&self, name: &str, body: &Value) -> (u16, Value) {
         let (status, text) = http(
             &self.addr,
@@ -361,6 +371,28 @@ fn the_stable_player_goes_on_stage_by_stage_to_the_whole_run() {
     assert_eq!(zero[stages.len() - 1], 0, "{zero:?}");
     // Steps past the end stay at the end.
     assert_eq!(request("stable", Some(inserted + 50))["stage"], "polish");
+}
+
+#[test]
+fn a_request_past_the_time_limit_is_answered_with_an_error() {
+    let s = Server::with_limit(Duration::from_millis(150));
+    let (_, p) = s.post("preset", &json!({"name": "random", "n": 2000, "seed": 3}));
+    let body =
+        json!({"scene": p["scene"], "algorithm": "stable", "min_angle": 28, "max_area": 1.2e-5});
+    let t = Instant::now();
+    let (st, e) = s.post("refine", &body);
+    assert_eq!(st, 503, "{e}");
+    assert!(
+        e["error"]
+            .as_str()
+            .unwrap()
+            .contains("took more than 0.15 s"),
+        "{e}"
+    );
+    assert!(t.elapsed() < Duration::from_secs(2), "{:?}", t.elapsed());
+    // A quick call is still answered.
+    let (st, _) = s.post("preset", &json!({"name": "five"}));
+    assert_eq!(st, 200);
 }
 
 #[test]

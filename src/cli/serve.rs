@@ -16,6 +16,10 @@ pub struct Args {
     /// Open the page in the default browser (xdg-open).
     #[arg(long)]
     pub open: bool,
+    /// The longest one request is waited for, in seconds: past it the page
+    /// gets a 503 error (the computation ends in the background).
+    #[arg(long, default_value_t = crate::serve::MAX_SECONDS)]
+    pub max_seconds: f64,
 }
 
 /// The scene of the named input, read once at start.
@@ -37,7 +41,14 @@ fn initial(path: Option<&str>) -> Result<Value, CliError> {
 
 pub fn run(a: Args) -> Result<(), CliError> {
     let start = initial(a.input.as_deref())?;
-    let running = crate::serve::start(a.port, start).map_err(CliError::new)?;
+    if !(a.max_seconds > 0.0 && a.max_seconds <= 86_400.0) {
+        return Err(CliError::new(format!(
+            "--max-seconds must be in (0, 86400], got {}",
+            a.max_seconds
+        )));
+    }
+    let limit = std::time::Duration::from_secs_f64(a.max_seconds);
+    let running = crate::serve::start_with(a.port, start, limit).map_err(CliError::new)?;
     let url = running.url();
     println!("{url}");
     use std::io::Write as _;

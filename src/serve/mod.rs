@@ -30,6 +30,16 @@ use tiny_http::{Header, Method, Request, Response, Server};
 pub const MAX_BODY: usize = 32 << 20;
 /// Worker threads answering requests.
 pub const WORKERS: usize = 4;
+/// The default time limit of one API call, in seconds (`sadr serve
+/// --max-seconds`): past it the call is answered 503 with a JSON error.
+pub const MAX_SECONDS: f64 = 60.0;
+/// Calls past their time limit that may still be computing (a computation
+/// cannot be interrupted: it ends in the background, its answer dropped);
+/// while this many run, new calls are answered 503 at once.
+pub const MAX_OVERDUE: usize = 2;
+
+/// Calls past their time limit still computing.
+static OVERDUE: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
 const PAGE: &str = include_str!("assets/index.html");
 const SCRIPT: &str = include_str!("assets/app.js");
@@ -118,6 +128,11 @@ fn listener(port: u16) -> std::io::Result<std::net::TcpListener> {
 /// Starts the server on 127.0.0.1:`port` (0 picks a free port). `initial`
 /// is what `GET /api/initial` answers: the named input's scene, or none.
 pub fn start(port: u16, initial: Value) -> Result<Running, String> {
+    start_with(port, initial, Duration::from_secs_f64(MAX_SECONDS))
+}
+
+/// [`start`] with a time limit per API call other than `MAX_SECONDS`.
+pub fn start_with(port: u16, initial: Value, limit: Duration) -> Result<Running, String> {
     let server = listener(port)
         .map_err(|e| e.to_string())
         .and_then(|l| Server::from_listener(l, None).map_err(|e| e.to_string()))
@@ -135,7 +150,7 @@ pub fn start(port: u16, initial: Value) -> Result<Running, String> {
             std::thread::spawn(move || {
                 while !stop.load(Ordering::SeqCst) {
                     match server.recv_timeout(Duration::from_millis(100)) {
-                        Ok(Some(rq)) => answer(rq, addr, &initial),
+                        Ok(Some(rq)) => answer(rq, addr, &initial, limit),
                         Ok(None) => {}
                         Err(_) => std::thread::sleep(Duration::from_millis(10)),
                     }
@@ -208,7 +223,54 @@ pub fn call(name: &str, body: &str) -> (u16, Value) {
     }
 }
 
-fn answer(mut rq: Request, addr: SocketAddr, initial: &Value) {
+/// [`call`] on its own thread, answered within `limit`: past it, a 503
+/// JSON error while the computation ends in the background (its answer
+/// dropped); while `MAX_OVERDUE` such computations run, 503 at once.
+pub fn call_within(name: &str, body: String, limit: Duration) -> (u16, Value) {
+    let overdue = OVERDUE.load(Ordering::SeqCst);
+    if overdue >= MAX_OVERDUE {
+        return (
+            503,
+            json!({"error": format!("busy: {overdue} requests past the time limit are still computing; try again when they end")}),
+        );
+    }
+    // 0 computing, 1 abandoned (past the limit), 2 done.
+    let (tx, rx) = std::sync::mpsc::channel();
+    let state = Arc::new(std::sync::atomic::AtomicU8::new(0));
+    let (n, theirs) = (name.to_string(), state.clone());
+    std::thread::spawn(move || {
+        let answer = call(&n, &body);
+        if theirs.swap(2, Ordering::SeqCst) == 1 {
+            OVERDUE.fetch_sub(1, Ordering::SeqCst);
+        }
+        let _ = tx.send(answer);
+    });
+    if let Ok(answer) = rx.recv_timeout(limit) {
+        return answer;
+    }
+    // Counted before it is marked, so the computation's end (which
+    // uncounts it only once marked) never finds it uncounted.
+    OVERDUE.fetch_add(1, Ordering::SeqCst);
+    if state
+        .compare_exchange(0, 1, Ordering::SeqCst, Ordering::SeqCst)
+        .is_err()
+    {
+        // It ended between the timeout and the mark: its answer is sent.
+        OVERDUE.fetch_sub(1, Ordering::SeqCst);
+        return rx.recv().unwrap_or_else(|_| {
+            (
+                500,
+                json!({"error": format!("internal error in {name}: no answer")}),
+            )
+        });
+    }
+    (
+        503,
+        json!({"error": format!("{name} took more than {} s, the explorer's limit per request (`sadr serve --max-seconds`); use the command line for larger runs", limit.as_secs_f64())}),
+    )
+}
+
+fn answer(mut rq: Request, addr: SocketAddr, initial: &Value, limit: Duration) {
     let started = Instant::now();
     let url = rq.url().split('?').next().unwrap_or("").to_string();
     let respond = |rq: Request, status: u16, ty: &str, body: String, started: Instant| {
@@ -254,7 +316,7 @@ fn answer(mut rq: Request, addr: SocketAddr, initial: &Value) {
         (Method::Post, path) if path.starts_with("/api/") => {
             let name = path.trim_start_matches("/api/").to_string();
             let (status, v) = match body_of(&mut rq) {
-                Ok(body) => call(&name, &body),
+                Ok(body) => call_within(&name, body, limit),
                 Err(e) => (e.status, json!({"error": e.message})),
             };
             respond(rq, status, json_ty, v.to_string(), started)
