@@ -1450,6 +1450,7 @@ fn long_runs_report_one_line_per_phase_or_nothing_when_quiet() {
         [
             "refine: ruppert",
             "refine: lloyd",
+            "refine: capped smoothing",
             "refine: repair",
             "refine: bounded smoothing",
             "refine: repair",
