@@ -294,11 +294,18 @@ fn stability_aware_refinement_leaves_no_node_at_zero_and_keeps_the_bounds() {
         .expect("constrained Delaunay");
     check(&r, &segs, &bound, Some(&area));
     assert_eq!(r.below_bound, 0);
-    // No node off the boundary at ρ = 0, and a real margin at the 5 % point.
+    // No node off the boundary at ρ = 0, and above CGAL Mesh_2 + 100 Lloyd
+    // iterations on the same domain and bound (ρ/ℓ at 1 %, 5 % and the
+    // median: 0.0066, 0.073, 0.402; `sadr study refinement`).
     let after = interior_stability(&r);
     assert_eq!(after.zero, 0, "{after:?}");
     assert!(rep.zero.is_empty());
-    assert!(after.p5 > 0.1 && after.median > 0.2, "{after:?}");
+    assert!(
+        after.p1 > 0.1 && after.p5 > 0.2 && after.median > 0.42,
+        "{after:?}"
+    );
+    // A tight mesh: the free sweeps went on to the budget's count.
+    assert_eq!(rep.smoothing.sweeps, 100);
     assert!(rep.smoothing.moved > 0 && rep.polish.tried > 0);
     assert_eq!(rep.ruppert_vertices, plain.mesh.vertex_count());
     // Ruppert's grid has every triangle at 97.7 % of the bound: slack

@@ -21,7 +21,9 @@
 //!    over-relaxed (ω = 1.8), 14 sweeps. Connectivity changes by exact
 //!    flips. Before it, where Ruppert's mesh is tight against the area
 //!    bound (mean area above 93 % of it), slack points (`slack`) bring the
-//!    mean down to 93 %, at most 4.5 % more vertices; after it, 20 capped
+//!    mean down to 93 %, at most 4.5 % more vertices, and on such a mesh
+//!    the free sweeps go on to 100 and the polish visits half the nodes,
+//!    within a work budget (`effort`); after it, 20 capped
 //!    sweeps (`area_cap`) near the triangles above 99.5 % of the bound and
 //!    the vertices inside a diametral circle move each target to the
 //!    nearest point that keeps the star under the cap and out of the
@@ -70,6 +72,35 @@ use std::collections::BTreeMap;
 /// The area cap of the capped sweeps, relative to the bound: under it by
 /// a margin that the f64 targets' rounding cannot cross.
 const SMOOTHING_CAP: f64 = 0.995;
+
+/// Where Ruppert's mesh is tight against the area bound (slack points were
+/// needed), the capped sweeps can only keep what the free sweeps reached,
+/// so the free sweeps go on towards a centroidal Voronoi tessellation and
+/// the polish visits a larger share, within a work budget that keeps large
+/// meshes at the plain counts: sweeps up to `TIGHT_SWEEPS`, at most
+/// `TIGHT_MOVES` vertex moves in all; polish share `TIGHT_SHARE` while the
+/// free nodes are at most `TIGHT_POLISH_NODES`. On the L-shape and the
+/// unit square at areas 2·10⁻³, 10⁻³ and 5·10⁻⁴ (97.7 % of the bound) the
+/// median of ρ/ℓ rose from 0.31–0.38 to 0.43–0.45.
+const TIGHT_SWEEPS: usize = 100;
+const TIGHT_MOVES: usize = 2_000_000;
+const TIGHT_SHARE: f64 = 0.5;
+const TIGHT_POLISH_NODES: usize = 20_000;
+
+/// The free sweeps and the polish share for `free` nodes: the plain ones,
+/// or on a tight mesh the larger ones the budget allows (never fewer).
+fn effort(so: &StableOptions, tight: bool, free: usize) -> (usize, f64) {
+    if !tight {
+        return (so.sweeps, so.polish_share);
+    }
+    let sweeps = (TIGHT_MOVES / free.max(1)).clamp(so.sweeps, TIGHT_SWEEPS.max(so.sweeps));
+    let share = if free <= TIGHT_POLISH_NODES {
+        so.polish_share.max(TIGHT_SHARE)
+    } else {
+        so.polish_share
+    };
+    (sweeps, share)
+}
 
 /// The tie-breaking offset before smoothing, relative to the shortest
 /// edge (`smooth::jitter`), and its seed.
@@ -454,6 +485,7 @@ pub fn stable_refine(
         free.extend(slack);
     }
     stop_after!(Stage::SlackPoints);
+    let (sweeps, share) = effort(&so, rep.slack_points > 0, free.len());
     jitter(&mut r.triangulation, &free, JITTER, JITTER_SEED);
     rep.smoothing = smooth(
         &mut r.triangulation,
@@ -461,7 +493,7 @@ pub fn stable_refine(
         &[],
         Sweeps {
             smoother: so.smoother,
-            count: so.sweeps,
+            count: sweeps,
             relaxation: so.relaxation,
             area_cap: None,
         },
@@ -528,7 +560,10 @@ pub fn stable_refine(
         &free,
         &on_segments,
         &bounds,
-        &so,
+        &StableOptions {
+            polish_share: share,
+            ..so
+        },
         off.clone(),
         |k, n| progress("polish", k, n),
     );
