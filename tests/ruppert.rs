@@ -304,8 +304,9 @@ fn stability_aware_refinement_leaves_no_node_at_zero_and_keeps_the_bounds() {
         after.p1 > 0.1 && after.p5 > 0.2 && after.median > 0.42,
         "{after:?}"
     );
-    // A tight mesh: the free sweeps went on to the budget's count.
+    // A tight mesh: the free and capped sweeps went on to the budget's counts.
     assert_eq!(rep.smoothing.sweeps, 100);
+    assert_eq!(rep.capped.sweeps, 40);
     assert!(rep.smoothing.moved > 0 && rep.polish.tried > 0);
     assert_eq!(rep.ruppert_vertices, plain.mesh.vertex_count());
     // Ruppert's grid has every triangle at 97.7 % of the bound: slack

@@ -22,9 +22,9 @@
 //!    flips. Before it, where Ruppert's mesh is tight against the area
 //!    bound (mean area above 93 % of it), slack points (`slack`) bring the
 //!    mean down to 93 %, at most 4.5 % more vertices, and on such a mesh
-//!    the free sweeps go on to 100 and the polish visits half the nodes,
-//!    within a work budget (`effort`); after it, 20 capped
-//!    sweeps (`area_cap`) near the triangles above 99.5 % of the bound and
+//!    the free sweeps go on to 100, the capped ones below to 40, and the
+//!    polish visits half the nodes, within a work budget (`effort`); after
+//!    the free sweeps, 20 capped sweeps (`area_cap`) near the triangles above 99.5 % of the bound and
 //!    the vertices inside a diametral circle move each target to the
 //!    nearest point that keeps the star under the cap and out of the
 //!    circles, so that the repair has little left to split.
@@ -77,29 +77,37 @@ const SMOOTHING_CAP: f64 = 0.995;
 /// needed), the capped sweeps can only keep what the free sweeps reached,
 /// so the free sweeps go on towards a centroidal Voronoi tessellation and
 /// the polish visits a larger share, within a work budget that keeps large
-/// meshes at the plain counts: sweeps up to `TIGHT_SWEEPS`, at most
-/// `TIGHT_MOVES` vertex moves in all; polish share `TIGHT_SHARE` while the
-/// free nodes are at most `TIGHT_POLISH_NODES`. On the L-shape and the
-/// unit square at areas 2·10⁻³, 10⁻³ and 5·10⁻⁴ (97.7 % of the bound) the
-/// median of ρ/ℓ rose from 0.31–0.38 to 0.43–0.45.
+/// meshes at the plain counts: free sweeps up to `TIGHT_SWEEPS` and capped
+/// sweeps up to `TIGHT_CAPPED`, each at most `TIGHT_MOVES` vertex moves in
+/// all; polish share `TIGHT_SHARE` while the free nodes are at most
+/// `TIGHT_POLISH_NODES`. On the L-shape and the unit square at areas
+/// 2·10⁻³, 10⁻³ and 5·10⁻⁴ (97.7 % of the bound) the median of ρ/ℓ rose
+/// from 0.31–0.38 to 0.43–0.45, the vertices within +4.5 % of Ruppert's.
 const TIGHT_SWEEPS: usize = 100;
+const TIGHT_CAPPED: usize = 40;
 const TIGHT_MOVES: usize = 2_000_000;
 const TIGHT_SHARE: f64 = 0.5;
 const TIGHT_POLISH_NODES: usize = 20_000;
 
-/// The free sweeps and the polish share for `free` nodes: the plain ones,
-/// or on a tight mesh the larger ones the budget allows (never fewer).
-fn effort(so: &StableOptions, tight: bool, free: usize) -> (usize, f64) {
+/// The free sweeps, the capped sweeps and the polish share for `free`
+/// nodes: the plain ones, or on a tight mesh the larger ones the budget
+/// allows (never fewer).
+fn effort(so: &StableOptions, tight: bool, free: usize) -> (usize, usize, f64) {
     if !tight {
-        return (so.sweeps, so.polish_share);
+        return (so.sweeps, so.capped_sweeps, so.polish_share);
     }
-    let sweeps = (TIGHT_MOVES / free.max(1)).clamp(so.sweeps, TIGHT_SWEEPS.max(so.sweeps));
+    let budget =
+        |plain: usize, most: usize| (TIGHT_MOVES / free.max(1)).clamp(plain, most.max(plain));
     let share = if free <= TIGHT_POLISH_NODES {
         so.polish_share.max(TIGHT_SHARE)
     } else {
         so.polish_share
     };
-    (sweeps, share)
+    (
+        budget(so.sweeps, TIGHT_SWEEPS),
+        budget(so.capped_sweeps, TIGHT_CAPPED),
+        share,
+    )
 }
 
 /// The tie-breaking offset before smoothing, relative to the shortest
@@ -485,7 +493,7 @@ pub fn stable_refine(
         free.extend(slack);
     }
     stop_after!(Stage::SlackPoints);
-    let (sweeps, share) = effort(&so, rep.slack_points > 0, free.len());
+    let (sweeps, capped, share) = effort(&so, rep.slack_points > 0, free.len());
     jitter(&mut r.triangulation, &free, JITTER, JITTER_SEED);
     rep.smoothing = smooth(
         &mut r.triangulation,
@@ -507,7 +515,7 @@ pub fn stable_refine(
         let over = over_cap(&r.triangulation, &free, cap);
         let plan = Sweeps {
             area_cap: Some(cap),
-            ..Sweeps::plain(so.smoother, so.capped_sweeps)
+            ..Sweeps::plain(so.smoother, capped)
         };
         rep.capped = smooth(&mut r.triangulation, &over, &[], plan, None, |k, n| {
             progress("capped smoothing", k, n)
