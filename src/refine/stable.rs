@@ -24,8 +24,9 @@
 //!    mean down to 93 %, at most 4.5 % more vertices, and on such a mesh
 //!    the free sweeps go on to 100, the capped ones below to 40, and the
 //!    polish visits half the nodes, within a work budget (`effort`); after
-//!    the free sweeps, 20 capped sweeps (`area_cap`) near the triangles above 99.5 % of the bound and
-//!    the vertices inside a diametral circle move each target to the
+//!    the free sweeps, 20 capped sweeps (`area_cap`) near the triangles
+//!    above 99.5 % of the bound and the vertices inside a diametral circle
+//!    move each target to the
 //!    nearest point that keeps the star under the cap and out of the
 //!    circles, so that the repair has little left to split.
 //! 3. **Repair**: Ruppert's loop again (`ruppert::resume`) splits what the
@@ -81,8 +82,10 @@ const SMOOTHING_CAP: f64 = 0.995;
 /// sweeps up to `TIGHT_CAPPED`, each at most `TIGHT_MOVES` vertex moves in
 /// all; polish share `TIGHT_SHARE` while the free nodes are at most
 /// `TIGHT_POLISH_NODES`. On the L-shape and the unit square at areas
-/// 2·10⁻³, 10⁻³ and 5·10⁻⁴ (97.7 % of the bound) the median of ρ/ℓ rose
-/// from 0.31–0.38 to 0.43–0.45, the vertices within +4.5 % of Ruppert's.
+/// 2·10⁻³, 10⁻³ and 5·10⁻⁴ (97.7 % of the bound) the median of ρ/ℓ is
+/// 0.43–0.45 with these counts and 0.31–0.38 with the plain ones, the
+/// vertices within +4.6 % of Ruppert's (`sadr study refinement`,
+/// `docs/refinement.md`).
 const TIGHT_SWEEPS: usize = 100;
 const TIGHT_CAPPED: usize = 40;
 const TIGHT_MOVES: usize = 2_000_000;
