@@ -216,10 +216,11 @@ fn step(scene: &Scene, r: &Request, k: usize, chew: bool) -> Result<Value, ApiEr
 
 /// The next stage of the stable refinement after `stage` (as the player's
 /// "next").
-fn next_stage(stage: Option<Stage>) -> Value {
-    let at = stage.map_or(1, |s| {
-        Stage::ALL.iter().position(|&x| x == s).unwrap_or(0) + 1
-    });
+fn next_stage(stage: Stage) -> Value {
+    let at = Stage::ALL
+        .iter()
+        .position(|&x| x == stage)
+        .map_or(0, |k| k + 1);
     match Stage::ALL.get(at) {
         Some(n) => {
             json!({"why": format!("stage: {}", n.name()), "stage": n.name(), "what": n.what()})
@@ -239,7 +240,7 @@ fn stable_step(scene: &Scene, r: &Request, k: usize) -> Result<Value, ApiError> 
         v["stage"] = json!(Stage::Ruppert.name());
         if k == inserted {
             v["done"] = json!(false);
-            v["next"] = next_stage(Some(Stage::Ruppert));
+            v["next"] = next_stage(Stage::Ruppert);
         }
         return Ok(v);
     }
@@ -271,7 +272,7 @@ fn stable_step(scene: &Scene, r: &Request, k: usize) -> Result<Value, ApiError> 
         "stage": stage.name(),
         "what": stage.what(),
         "done": stage == Stage::Polish,
-        "next": next_stage(Some(stage)),
+        "next": next_stage(stage),
         "quality": quality_json(&s.points, &tris, &r.bound),
         "stability": {"nodes": i.nodes, "zero": i.zero, "min": i.min, "p1": i.p1, "p5": i.p5, "median": i.median},
     }))
