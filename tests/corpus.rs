@@ -234,8 +234,9 @@ fn reference_answers_hold_known_values() {
 }
 
 /// The tags derived from the answers: a case carries `p-on-boundary`
-/// (`empty-interior`) exactly when one of its answered nodes is on its
-/// region's boundary (has a region without interior), and the manifest
+/// (`empty-interior`, `pinch`, `tangent`) exactly when one of its
+/// answered nodes is on its region's boundary (has a region without
+/// interior, pinch vertices, tangent joins), and the manifest
 /// lists the case file's tags; the integer grid has both, the uniform
 /// doubles neither.
 #[test]
@@ -260,8 +261,12 @@ fn cases_are_tagged_with_what_their_answers_contain() {
         let nodes = c["nodes"].as_array().cloned().unwrap_or_default();
         let on = nodes.iter().any(|n| n["p_on_boundary"] == true);
         let empty = nodes.iter().any(|n| n["components"] == 0);
+        let pinch = nodes.iter().any(|n| n.get("pinch_vertices").is_some());
+        let tangent = nodes.iter().any(|n| n.get("tangent_joins").is_some());
         assert_eq!(tags.contains(&"p-on-boundary"), on, "{id}: {tags:?}");
         assert_eq!(tags.contains(&"empty-interior"), empty, "{id}: {tags:?}");
+        assert_eq!(tags.contains(&"pinch"), pinch, "{id}: {tags:?}");
+        assert_eq!(tags.contains(&"tangent"), tangent, "{id}: {tags:?}");
         tagged += usize::from(on);
     }
     assert!(tagged >= 10, "{tagged} cases with a node on its boundary");
@@ -543,4 +548,216 @@ fn a_python_script_on_the_standard_library_rechecks_the_corpus() {
         .expect("python3");
     assert!(o.status.success(), "{}", text(&o));
     assert!(text(&o).contains("0 failures"), "{}", text(&o));
+}
+
+/// A constraint of a case file's free region: α|q|² + β·q + γ (> 0 holds).
+struct Curve {
+    alpha: rug::Rational,
+    beta: [rug::Rational; 2],
+    gamma: rug::Rational,
+}
+
+impl Curve {
+    fn of(c: &Value) -> Curve {
+        let r = |v: &Value| sadr::exact::parse_rational(v.as_str().expect("s")).expect("rational");
+        Curve {
+            alpha: r(&c["alpha"]),
+            beta: [r(&c["beta"][0]), r(&c["beta"][1])],
+            gamma: r(&c["gamma"]),
+        }
+    }
+
+    fn holds_at(&self, x: &rug::Rational, y: &rug::Rational) -> bool {
+        let q2 = rug::Rational::from(x * x) + rug::Rational::from(y * y);
+        let v = rug::Rational::from(&self.alpha * &q2)
+            + rug::Rational::from(&self.beta[0] * x)
+            + rug::Rational::from(&self.beta[1] * y)
+            + &self.gamma;
+        v > 0
+    }
+
+    /// Centre and squared radius of a circle (α ≠ 0).
+    fn circle(&self) -> Option<([rug::Rational; 2], rug::Rational)> {
+        if self.alpha == 0 {
+            return None;
+        }
+        let two_a = rug::Rational::from(&self.alpha * 2u32);
+        let c = [
+            -rug::Rational::from(&self.beta[0] / &two_a),
+            -rug::Rational::from(&self.beta[1] / &two_a),
+        ];
+        let r2 = rug::Rational::from(&c[0] * &c[0]) + rug::Rational::from(&c[1] * &c[1])
+            - rug::Rational::from(&self.gamma / &self.alpha);
+        Some((c, r2))
+    }
+
+    /// Whether two curves (not both lines) touch: two circles with
+    /// (d² − r₁² − r₂²)² = 4r₁²r₂² (d the distance of their centres), a
+    /// circle and a line with (β·c + γ)² = r²|β|².
+    fn tangent_to(&self, o: &Curve) -> bool {
+        match (self.circle(), o.circle()) {
+            (Some((c1, r1)), Some((c2, r2))) => {
+                let dx = rug::Rational::from(&c1[0] - &c2[0]);
+                let dy = rug::Rational::from(&c1[1] - &c2[1]);
+                let d2 = dx.square() + dy.square();
+                let s = d2 - &r1 - &r2;
+                s.square() == rug::Rational::from(&r1 * &r2) * 4u32
+            }
+            (Some((c, r2)), None) | (None, Some((c, r2))) => {
+                let l = if self.alpha == 0 { self } else { o };
+                let v = rug::Rational::from(&l.beta[0] * &c[0])
+                    + rug::Rational::from(&l.beta[1] * &c[1])
+                    + &l.gamma;
+                let n2 = rug::Rational::from(&l.beta[0] * &l.beta[0])
+                    + rug::Rational::from(&l.beta[1] * &l.beta[1]);
+                v.square() == r2 * n2
+            }
+            (None, None) => false,
+        }
+    }
+}
+
+/// The feasible arcs around z: on the circle of radius ε about z, the
+/// number of maximal arcs where every constraint holds. Every curve's
+/// crossings with that circle are found in floating point and sorted; the
+/// sign pattern is constant between consecutive crossings, so one exact
+/// test at each gap's middle (a dyadic point near the circle) decides
+/// each arc, however thin (the cusps between tangent circles). An
+/// ordinary corner of the region has one arc; a pinch, two or more. ε is
+/// an eighth of the distance to the nearest other vertex, at most 2⁻¹⁰.
+fn feasible_runs(curves: &[Curve], z: [f64; 2], eps: f64) -> usize {
+    use std::f64::consts::TAU;
+    let mut angles: Vec<f64> = (0..16).map(|k| TAU * k as f64 / 16.0).collect();
+    for c in curves {
+        let f = |r: &rug::Rational| r.to_f64();
+        let (base, half) = match c.circle() {
+            Some((m, r2)) => {
+                let (dx, dy) = (f(&m[0]) - z[0], f(&m[1]) - z[1]);
+                let d = dx.hypot(dy);
+                let a = (d * d + eps * eps - f(&r2)) / (2.0 * d);
+                (dy.atan2(dx), (a / eps).clamp(-1.0, 1.0).acos())
+            }
+            None => {
+                let (bx, by) = (f(&c.beta[0]), f(&c.beta[1]));
+                let n = bx.hypot(by);
+                let s = (bx * z[0] + by * z[1] + f(&c.gamma)) / n;
+                // The foot of z on the line is at -s·β/|β| from z.
+                let foot = if s > 0.0 {
+                    (-by).atan2(-bx)
+                } else {
+                    by.atan2(bx)
+                };
+                (foot, (s.abs() / eps).clamp(-1.0, 1.0).acos())
+            }
+        };
+        angles.push((base + half).rem_euclid(TAU));
+        angles.push((base - half).rem_euclid(TAU));
+    }
+    angles.sort_by(f64::total_cmp);
+    let n = angles.len();
+    let ok: Vec<bool> = (0..n)
+        .map(|k| {
+            let next = if k + 1 < n {
+                angles[k + 1]
+            } else {
+                angles[0] + TAU
+            };
+            let t = (angles[k] + next) / 2.0;
+            let x = rug::Rational::from_f64(z[0] + eps * t.cos()).expect("finite");
+            let y = rug::Rational::from_f64(z[1] + eps * t.sin()).expect("finite");
+            curves.iter().all(|c| c.holds_at(&x, &y))
+        })
+        .collect();
+    (0..n).filter(|&k| ok[k] && !ok[(k + n - 1) % n]).count()
+}
+
+/// `pinch_vertices` and `tangent_joins` re-derived from a case file alone,
+/// at every node that carries its whole free region: the tangent joins
+/// from the constraints' coefficients (consecutive boundary pieces on two
+/// tangent curves, by the circle formulas), the pinches from the sign of
+/// every constraint on a small ring around each vertex. The searched
+/// cases show each at the nodes their description names.
+#[test]
+fn pinch_vertices_and_tangent_joins_hold_in_the_files() {
+    let (mut pinches, mut joins, mut nodes) = (0, 0, 0);
+    for (id, path) in entries(&corpus()) {
+        let c = read(&path);
+        for n in c["nodes"].as_array().cloned().unwrap_or_default() {
+            let Some(fr) = n.get("free_region") else {
+                continue;
+            };
+            if n["components"] == 0 || n["p_on_boundary"] == true {
+                continue;
+            }
+            nodes += 1;
+            let curves: Vec<Curve> = fr["constraints"]
+                .as_array()
+                .expect("constraints")
+                .iter()
+                .map(Curve::of)
+                .collect();
+            let b = fr["boundary"].as_array().expect("boundary");
+            let tangent = (0..b.len())
+                .filter(|&i| {
+                    let (p, q) = (&b[i], &b[(i + 1) % b.len()]);
+                    let (Some(c1), Some(c2)) = (p["constraint"].as_u64(), q["constraint"].as_u64())
+                    else {
+                        return false;
+                    };
+                    c1 != c2 && curves[c1 as usize].tangent_to(&curves[c2 as usize])
+                })
+                .count() as u64;
+            let count = |key: &str| n.get(key).map_or(0, |v| v.as_u64().expect("count"));
+            assert_eq!(tangent, count("tangent_joins"), "{id} node {}", n["node"]);
+            let zs: Vec<[f64; 2]> = fr["vertices"]
+                .as_array()
+                .expect("vertices")
+                .iter()
+                .map(|v| {
+                    [
+                        v["approx"][0].as_f64().expect("x"),
+                        v["approx"][1].as_f64().expect("y"),
+                    ]
+                })
+                .collect();
+            let pinched = zs
+                .iter()
+                .filter(|z| {
+                    let near = zs
+                        .iter()
+                        .map(|w| (w[0] - z[0]).hypot(w[1] - z[1]))
+                        .filter(|&d| d > 0.0)
+                        .fold(f64::INFINITY, f64::min);
+                    feasible_runs(&curves, **z, (near / 8.0).min(2f64.powi(-10))) > 1
+                })
+                .count() as u64;
+            assert_eq!(pinched, count("pinch_vertices"), "{id} node {}", n["node"]);
+            pinches += pinched;
+            joins += tangent;
+        }
+    }
+    assert!(nodes > 100, "{nodes} nodes with their regions");
+    assert!(
+        pinches >= 1 && joins >= 2,
+        "{pinches} pinches, {joins} tangent joins"
+    );
+    let named = |id: &str, feature: &str| {
+        let e = entries(&corpus());
+        let c = read(&e.iter().find(|e| e.0 == id).expect("case").1);
+        let d = c["description"].as_str().expect("description").to_string();
+        assert!(d.contains(feature), "{id}: {d}");
+        c
+    };
+    let p = named(
+        "stability/integer-features-s1952",
+        "pinch-vertex at node(s) [4]",
+    );
+    assert_eq!(p["nodes"][4]["pinch_vertices"], 1);
+    assert_eq!(p["nodes"][4]["components"], 2);
+    let t = named(
+        "stability/integer-features-s114",
+        "tangent-constraints at node(s) [10]",
+    );
+    assert_eq!(t["nodes"][10]["kind"], "interior");
+    assert_eq!(t["nodes"][10]["tangent_joins"], 2);
 }

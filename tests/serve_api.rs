@@ -566,3 +566,40 @@ fn a_started_drag_is_decided_by_the_free_region_inside_and_by_triangulation_outs
     assert_eq!(st, 400);
     assert!(e["error"].as_str().unwrap().contains("drag_start"), "{e}");
 }
+
+/// The feature presets select a node that has the feature: the pinch
+/// preset's node has a pinch vertex and two components, the tangent
+/// preset's an interior node whose boundary passes between two tangent
+/// curves (computed again from the scene's points by the library).
+#[test]
+fn the_pinch_and_tangent_presets_select_a_node_with_the_feature() {
+    use sadr::stability::shape::{pinch_vertices, tangent_joins};
+    use sadr::stability::{free_region, RegionKind};
+    let s = Server::start();
+    for name in ["pinch", "tangent"] {
+        let (st, p) = s.post("preset", &json!({"name": name}));
+        assert_eq!(st, 200, "{p}");
+        let points: Vec<sadr::geom::Point> = p["scene"]["points"]
+            .as_array()
+            .expect("points")
+            .iter()
+            .map(|q| {
+                let r = |v: &Value| {
+                    sadr::exact::parse_rational(v.as_str().expect("s")).expect("rational")
+                };
+                sadr::geom::Point::new(r(&q[0]), r(&q[1]))
+            })
+            .collect();
+        let t = sadr::corpus::reference::triangulate(&points).expect("triangulates");
+        let v = p["select"].as_u64().expect("a node") as u32;
+        let f = free_region(&t, v, RegionKind::Free).expect("a region");
+        assert!(!f.p_on_boundary, "{name}");
+        if name == "pinch" {
+            assert_eq!(pinch_vertices(&f).len(), 1);
+            assert_eq!(f.components, 2);
+        } else {
+            assert_eq!(f.kind, sadr::stability::constraints::NodeKind::Interior);
+            assert!(!tangent_joins(&f).is_empty());
+        }
+    }
+}

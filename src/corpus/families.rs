@@ -3,6 +3,7 @@
 //! rational coordinates. Every generator takes the seed and the scale and
 //! nothing else, so a corpus regenerates byte for byte.
 
+use super::reference::SearchSpace;
 use super::{Case, Scale};
 use crate::geom::Point;
 use crate::mesh::order::SplitMix64;
@@ -526,12 +527,36 @@ fn wheel(k: i64) -> Vec<Point> {
     rim
 }
 
-/// The first small uniform set (14 doubles; search seeds 0, 1, … mixed
-/// into `seed`) in which some node has `feature` (one of
+/// `n` distinct points of the integer grid {0, …, m − 1}², n in 8..=15
+/// and m in 6..=10 drawn from the seed too.
+fn small_integers(seed: u64) -> Vec<Point> {
+    let mut rng = SplitMix64(seed);
+    let n = 8 + (rng.next_u64() % 8) as usize;
+    let m = 6 + rng.next_u64() % 5;
+    let mut taken = std::collections::HashSet::new();
+    let mut out = Vec::with_capacity(n);
+    while out.len() < n {
+        let (x, y) = (rng.next_u64() % m, rng.next_u64() % m);
+        if taken.insert((x, y)) {
+            out.push(Point::from_integers(x as i64, y as i64));
+        }
+    }
+    out
+}
+
+/// The first set of the feature's search space (search seeds 0, 1, …
+/// mixed into `seed`) in which some node has `feature` (one of
 /// `reference::FEATURES`): the search seed, the points, those nodes.
 pub fn feature_example(feature: &str, seed: u64) -> Option<(u64, Vec<Point>, Vec<u32>)> {
+    let space = super::reference::FEATURES
+        .iter()
+        .find(|f| f.0 == feature)
+        .map_or(SearchSpace::Uniform, |f| f.2);
     (0..4000u64).find_map(|s| {
-        let pts = uniform(14, seed ^ (s << 20) ^ 0x57AB);
+        let pts = match space {
+            SearchSpace::Uniform => uniform(14, seed ^ (s << 20) ^ 0x57AB),
+            SearchSpace::SmallIntegers => small_integers(seed ^ (s << 20) ^ 0x1A77),
+        };
         let nodes = super::reference::feature_nodes(&pts, feature);
         (!nodes.is_empty()).then_some((s, pts, nodes))
     })
@@ -558,29 +583,40 @@ fn stability(scale: Scale, seed: u64) -> Vec<Case> {
             wheel(k),
         ));
     }
-    // Small random sets in which a node shows each feature: for each, the
-    // first seed whose set has it (so the case is fixed); a set that shows
-    // several is one case.
-    let mut found: Vec<(u64, Vec<Point>, Vec<Found>)> = Vec::new();
-    for &(feature, tag) in super::reference::FEATURES {
-        if let Some((s, pts, nodes)) = feature_example(feature, seed) {
-            match found.iter_mut().find(|f| f.0 == s) {
-                Some(f) => f.2.push((feature, tag, nodes)),
-                None => found.push((s, pts, vec![(feature, tag, nodes)])),
-            }
+    // Small random sets in which a node shows each feature: for each, a
+    // set found for an earlier feature that shows it too, else the first
+    // seed whose set has it (so the case is fixed).
+    let mut found: Vec<(SearchSpace, u64, Vec<Point>, Vec<Found>)> = Vec::new();
+    for &(feature, tag, space) in super::reference::FEATURES {
+        // A set already found that shows the feature too carries it.
+        let shown = found.iter_mut().filter(|f| f.0 == space).find_map(|f| {
+            let nodes = super::reference::feature_nodes(&f.2, feature);
+            (!nodes.is_empty()).then_some((f, nodes))
+        });
+        if let Some((f, nodes)) = shown {
+            f.3.push((feature, tag, nodes));
+        } else if let Some((s, pts, nodes)) = feature_example(feature, seed) {
+            found.push((space, s, pts, vec![(feature, tag, nodes)]));
         }
     }
-    for (s, points, features) in found {
+    for (space, s, points, features) in found {
         let tags: Vec<&'static str> = features.iter().map(|f| f.1).collect();
         let what: Vec<String> = features
             .iter()
             .map(|(f, _, nodes)| format!("{f} at node(s) {nodes:?}"))
             .collect();
+        let (id, set) = match space {
+            SearchSpace::Uniform => (format!("features-s{s}"), "14 uniform doubles".to_string()),
+            SearchSpace::SmallIntegers => (
+                format!("integer-features-s{s}"),
+                format!("{} points of a small integer grid", points.len()),
+            ),
+        };
         out.push(case(
             "stability",
-            format!("features-s{s}"),
+            id,
             &tags,
-            format!("14 uniform doubles (search seed {s}): {}", what.join("; ")),
+            format!("{set} (search seed {s}): {}", what.join("; ")),
             points,
         ));
     }

@@ -34,6 +34,7 @@ use crate::mesh::Triangulation;
 use crate::stability::certificate::Certificate;
 use crate::stability::constraints::{Constraint, NodeKind};
 use crate::stability::relocate::{relocate, Method, Options};
+use crate::stability::shape::{pinch_vertices, tangent_joins};
 use crate::stability::{free_region, RegionKind};
 use rug::{Integer, Rational};
 use serde_json::{json, Value};
@@ -46,12 +47,36 @@ pub const RELOCATED: usize = 3;
 /// Significant decimal digits of the printed tight intervals.
 pub const DIGITS: usize = 40;
 
-/// The features the `stability` family searches for, and their tags.
-pub const FEATURES: &[(&str, &str)] = &[
-    ("reflex-link-vertex", "reflex"),
-    ("disconnected-feasible-set", "disconnected"),
-    ("centroid-outside-region", "centroid-outside"),
-    ("unbounded-region", "unbounded"),
+/// Where the `stability` family searches for a feature.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SearchSpace {
+    /// 14 uniform doubles in the unit square.
+    Uniform,
+    /// 8 to 15 distinct points of a small integer grid (6×6 to 10×10),
+    /// where exact coincidences (tangencies, pinches) are common.
+    SmallIntegers,
+}
+
+/// The features the `stability` family searches for, their tags and
+/// where it searches. The last two are sought at nodes off their region's
+/// boundary (P inside: ρ > 0), where they are not a side effect of a
+/// cocircular neighbourhood; tangent constraints at interior nodes (the
+/// thesis's own), where the lateral and radial circles alone meet.
+pub const FEATURES: &[(&str, &str, SearchSpace)] = &[
+    ("reflex-link-vertex", "reflex", SearchSpace::Uniform),
+    (
+        "disconnected-feasible-set",
+        "disconnected",
+        SearchSpace::Uniform,
+    ),
+    (
+        "centroid-outside-region",
+        "centroid-outside",
+        SearchSpace::Uniform,
+    ),
+    ("unbounded-region", "unbounded", SearchSpace::Uniform),
+    ("pinch-vertex", "pinch", SearchSpace::SmallIntegers),
+    ("tangent-constraints", "tangent", SearchSpace::SmallIntegers),
 ];
 
 /// The Delaunay triangulation of a case's points, or why there is none.
@@ -75,6 +100,11 @@ pub fn feature_nodes(points: &[Point], feature: &str) -> Vec<u32> {
             "unbounded-region" => free_region(&t, v, RegionKind::Free).is_some_and(|f| !f.bounded),
             "centroid-outside-region" => relocate(&t, v, Method::Cg, &Options::default())
                 .is_some_and(|r| r.proposed.is_some() && !r.inside),
+            "pinch-vertex" => free_region(&t, v, RegionKind::Free)
+                .is_some_and(|f| !f.p_on_boundary && !pinch_vertices(&f).is_empty()),
+            "tangent-constraints" => free_region(&t, v, RegionKind::Free).is_some_and(|f| {
+                f.kind == NodeKind::Interior && !f.p_on_boundary && !tangent_joins(&f).is_empty()
+            }),
             _ => false,
         })
         .collect()
@@ -190,6 +220,16 @@ fn node_json(t: &Triangulation, v: u32, detail: bool) -> Option<Value> {
         "area": if finite { interval(area) } else { Value::Null },
         "area_decimal": if finite { decimal(area) } else { Value::Null },
     });
+    // Present only when there are some (absent means none), so that the
+    // common case costs no bytes.
+    let pinches = pinch_vertices(&fr).len();
+    if pinches > 0 {
+        n["pinch_vertices"] = json!(pinches);
+    }
+    let joins = tangent_joins(&fr).len();
+    if joins > 0 {
+        n["tangent_joins"] = json!(joins);
+    }
     if detail {
         n["free_region"] = free_region_json(t, &fr, crate::stability::precision::DEFAULT_BITS);
     }
@@ -288,7 +328,11 @@ pub fn case_json(case: &Case) -> (Value, usize) {
     }
     let answered = nodes.len();
     let mut tags = case.tags.clone();
-    tags.extend(answered_tags(&nodes));
+    for tag in answered_tags(&nodes) {
+        if !tags.contains(&tag) {
+            tags.push(tag);
+        }
+    }
     out["tags"] = json!(tags);
     out["nodes"] = json!(nodes);
     (out, answered)
@@ -310,10 +354,15 @@ type AnsweredTag = (&'static str, fn(&Value) -> bool);
 
 /// The tags derived from the node answers: `p-on-boundary`, some node lies
 /// on its own free region's boundary (ρ = 0); `empty-interior`, some
-/// node's free region has no interior (no component).
+/// node's free region has no interior (no component); `pinch`, some
+/// node's component has a pinch vertex; `tangent`, some node's boundary
+/// passes between two tangent constraint curves
+/// (`stability::shape::{pinch_vertices, tangent_joins}`).
 pub const ANSWERED_TAGS: &[AnsweredTag] = &[
     ("p-on-boundary", |n| n["p_on_boundary"] == true),
     ("empty-interior", |n| n["components"] == 0),
+    ("pinch", |n| n.get("pinch_vertices").is_some()),
+    ("tangent", |n| n.get("tangent_joins").is_some()),
 ];
 
 /// The domain triangles of a constrained case's exact constrained

@@ -287,6 +287,8 @@ fn preset(body: &Value) -> Result<Value, ApiError> {
         "reflex-link" => feature("reflex-link-vertex")?,
         "disconnected" => feature("disconnected-feasible-set")?,
         "centroid-outside" => feature("centroid-outside-region")?,
+        "pinch" => feature("pinch-vertex")?,
+        "tangent" => feature("tangent-constraints")?,
         _ => return Err(ApiError::bad(format!("no preset named {name}"))),
     };
     Ok(json!({"scene": scene.to_json(), "select": select}))

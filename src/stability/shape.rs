@@ -57,3 +57,52 @@ pub fn star_shaped(fr: &FreeRegion, p: &Point) -> bool {
         in_cap(u) && in_cap(w) && ccw_sweep_below_pi(&c, w, u)
     })
 }
+
+/// The vertices of P's component (indices into `fr.region.vertices`) at
+/// which the boundary of the whole feasible set passes more than once:
+/// there the component touches itself or another component in one point
+/// (a *pinch*), and the closure of the region is not a disc near it.
+/// Each boundary piece leaves its start vertex once, so a vertex is a
+/// pinch iff it starts two pieces of the region's cycles (one of them on
+/// P's). Empty when P has no component.
+pub fn pinch_vertices(fr: &FreeRegion) -> Vec<usize> {
+    let Some(k) = fr.cycle else { return Vec::new() };
+    let mut starts = vec![0u32; fr.region.vertices.len()];
+    for pc in fr.region.cycles.iter().flat_map(|c| &c.pieces) {
+        if let Some(v) = pc.from {
+            starts[v] += 1;
+        }
+    }
+    let mut out: Vec<usize> = fr.region.cycles[k]
+        .pieces
+        .iter()
+        .filter_map(|pc| pc.from)
+        .filter(|&v| starts[v] > 1)
+        .collect();
+    out.sort_unstable();
+    out.dedup();
+    out
+}
+
+/// The vertices of P's boundary (indices into `fr.vertices`) where it
+/// passes from one constraint curve to another that is *tangent* to it
+/// there: the two curves (not both lines) meet in that one point only, a
+/// double root of their intersection (`GCircle::intersect` gives one
+/// point exactly when the discriminant is zero): a cusp of the region, or
+/// a join without a corner.
+pub fn tangent_joins(fr: &FreeRegion) -> Vec<usize> {
+    let b = &fr.boundary;
+    let mut out: Vec<usize> = (0..b.len())
+        .filter_map(|i| {
+            let (p, q) = (&b[i], &b[(i + 1) % b.len()]);
+            let (c1, c2, v) = (p.constraint?, q.constraint?, p.to?);
+            let (g1, g2) = (&fr.constraints[c1].g, &fr.constraints[c2].g);
+            let tangent =
+                c1 != c2 && !(g1.is_line() && g2.is_line()) && g1.intersect(g2).len() == 1;
+            tangent.then_some(v)
+        })
+        .collect();
+    out.sort_unstable();
+    out.dedup();
+    out
+}
