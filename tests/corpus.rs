@@ -378,6 +378,22 @@ fn sadr_answers_agree_and_a_wrong_one_is_named() {
     write(&file, &a);
     let o = verify_text(&ans);
     assert!(o.status.success(), "{}", text(&o));
+    // The pinch node answered without its pinch: named, against 1.
+    let pinch_file = ans.join("stability/integer-features-s1952.json");
+    let mut p = read(&pinch_file);
+    assert_eq!(p["nodes"][4]["pinch_vertices"], 1);
+    assert_eq!(p["nodes"][0]["pinch_vertices"], 0);
+    p["nodes"][4]["pinch_vertices"] = json!(0);
+    write(&pinch_file, &p);
+    let o = verify_text(&ans);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+    assert!(
+        text(&o).contains("node 4: pinch_vertices 0 against the reference 1"),
+        "{}",
+        text(&o)
+    );
+    p["nodes"][4]["pinch_vertices"] = json!(1);
+    write(&pinch_file, &p);
     // A wrong kind; then a file that is not JSON (malformed: exit 2).
     a["nodes"][k]["kind"] = json!("hull");
     write(&file, &a);
@@ -760,4 +776,56 @@ fn pinch_vertices_and_tangent_joins_hold_in_the_files() {
     );
     assert_eq!(t["nodes"][10]["kind"], "interior");
     assert_eq!(t["nodes"][10]["tangent_joins"], 2);
+}
+
+/// `generate --detail all`: every node carries its whole free region, and
+/// every node off the hull and off its own boundary its CG and LEC
+/// relocations with certificates, which `corpus check` re-checks.
+#[test]
+fn detail_all_gives_every_region_and_every_relocation() {
+    let dir = tmp("detail-all");
+    let out = dir.join("c");
+    let o = sadr(&[
+        "corpus",
+        "generate",
+        "--families",
+        "uniform-f64",
+        "--detail",
+        "all",
+        "--out",
+        out.to_str().expect("p"),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let manifest = read(&out.join("manifest.json"));
+    assert!(manifest["generator"]
+        .as_str()
+        .expect("generator")
+        .contains("--detail all"));
+    let (mut nodes, mut moved) = (0, 0);
+    for (id, path) in entries(&out) {
+        let c = read(&path);
+        let ns = c["nodes"].as_array().expect("nodes");
+        assert!(ns.iter().all(|n| n.get("free_region").is_some()), "{id}");
+        let movable = ns
+            .iter()
+            .filter(|n| n["kind"] != "hull" && n["p_on_boundary"] == false)
+            .count();
+        let r = c["relocations"].as_array().expect("relocations");
+        assert_eq!(r.len(), 2 * movable, "{id}");
+        // A certificate wherever there is a target (a CG centroid outside
+        // R has none).
+        for m in r {
+            let has_target = !m["target"].is_null();
+            assert_eq!(m.get("certificate").is_some(), has_target, "{id}: {m}");
+            assert_eq!(m["inside"], has_target, "{id}: {m}");
+        }
+        nodes += ns.len();
+        moved += movable;
+    }
+    assert_eq!(nodes, 410);
+    assert!(moved > 300, "{moved}");
+    let o = sadr(&["corpus", "check", out.to_str().expect("p"), "--json"]);
+    assert!(o.status.success(), "{}", text(&o));
+    let _ = std::fs::remove_dir_all(dir);
 }

@@ -45,6 +45,19 @@ pub struct GenerateArgs {
     pub seed: u64,
     #[arg(long, value_enum, default_value = "small")]
     pub scale: ScaleArg,
+    /// How much each case file carries beyond the per-node answers: `small`,
+    /// whole free regions for cases of at most 20 points and the CG and LEC
+    /// relocations of their 3 least stable nodes off the hull; `all`, whole
+    /// free regions at every node and the relocations of every node off the
+    /// hull (large: about 12 kB a node).
+    #[arg(long, value_enum, default_value = "small")]
+    pub detail: DetailArg,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum DetailArg {
+    Small,
+    All,
 }
 
 #[derive(ClapArgs, Debug)]
@@ -100,12 +113,19 @@ fn generate(a: GenerateArgs) -> Result<(), CliError> {
         ScaleArg::Small => Scale::Small,
         ScaleArg::Full => Scale::Full,
     };
-    let cases = corpus::cases(&a.families, scale, a.seed).map_err(CliError::new)?;
+    let mut cases = corpus::cases(&a.families, scale, a.seed).map_err(CliError::new)?;
     let mut generator = format!(
         "sadr corpus generate --scale {} --seed {}",
         scale.name(),
         a.seed
     );
+    if a.detail == DetailArg::All {
+        generator.push_str(" --detail all");
+        for c in cases.iter_mut() {
+            c.detail = c.nodes;
+            c.relocated = usize::MAX;
+        }
+    }
     if !a.families.is_empty() {
         generator.push_str(&format!(" --families {}", a.families.join(",")));
     }

@@ -37,6 +37,7 @@ pub fn case_of(file: &Value) -> Result<Case, Malformed> {
         segments,
         holes,
         detail: false,
+        relocated: 0,
         nodes: file["nodes"].is_array(),
     })
 }
@@ -70,6 +71,9 @@ pub fn answer(file: &Value) -> Result<Value, Malformed> {
                 let mut a = json!({});
                 for k in keys {
                     a[k] = n[k].clone();
+                }
+                for k in ["pinch_vertices", "tangent_joins"] {
+                    a[k] = n.get(k).cloned().unwrap_or(json!(0));
                 }
                 a["stability_radius"] = n["stability_radius_decimal"].clone();
                 a["area"] = n["area_decimal"].clone();

@@ -133,6 +133,7 @@ fn case(
         tags: all,
         description,
         detail: points.len() <= super::reference::DETAIL_POINTS,
+        relocated: super::reference::RELOCATED,
         nodes: true,
         points,
         segments: Vec::new(),

@@ -78,8 +78,11 @@ pub struct Case {
     pub segments: Vec<(u32, u32)>,
     pub holes: Vec<Point>,
     /// Whether the case file carries each node's whole free region and the
-    /// relocations of its least stable interior nodes.
+    /// relocations of its least stable nodes off the hull.
     pub detail: bool,
+    /// How many of those nodes are relocated (`reference::RELOCATED`, or
+    /// every one with `corpus generate --detail all`).
+    pub relocated: usize,
     /// Whether the case file answers per node (not for `cgal-fixtures`,
     /// whose answers are CGAL's triangles).
     pub nodes: bool,

@@ -171,20 +171,37 @@ pub fn distance_form(c: &Constraint, p: &Point) -> (Rational, Rational, Interval
 }
 
 /// ρ in closed form over `constraints` and its tight enclosure.
+///
+/// Only the constraints that can attain the minimum get their closed form
+/// and 160-bit enclosure: those whose certified f64 enclosure
+/// (`radius::constraint_enclosures`) starts at or below the least upper
+/// end, or every constraint when the filter cannot tell. A constraint left
+/// out is certainly farther than the nearest by at least a double's
+/// spacing (its f64 lower end is above that upper end), far more than the
+/// 160-bit enclosures' width, so it is neither the nearest nor a tie, and
+/// the answer is the one the whole family gives.
 fn closed_form(constraints: &[Constraint], p: &Point) -> Option<(Value, Interval)> {
-    let forms: Vec<(Rational, Rational, Interval)> =
-        constraints.iter().map(|c| distance_form(c, p)).collect();
+    let candidates: Vec<usize> =
+        match crate::stability::radius::constraint_enclosures(constraints, p) {
+            Some(e) => {
+                let least_hi = e.iter().map(|b| b[1]).fold(f64::INFINITY, f64::min);
+                (0..e.len()).filter(|&k| e[k][0] <= least_hi).collect()
+            }
+            None => (0..constraints.len()).collect(),
+        };
+    let forms: Vec<(usize, (Rational, Rational, Interval))> = candidates
+        .iter()
+        .map(|&k| (k, distance_form(&constraints[k], p)))
+        .collect();
     let (best, (a, b, d)) = forms
         .iter()
-        .enumerate()
         .min_by(|x, y| x.1 .2.lo.total_cmp(&y.1 .2.lo))?;
     let ties: Vec<usize> = forms
         .iter()
-        .enumerate()
         .filter(|&(k, f)| k != best && f.2.lo <= d.hi)
-        .map(|(k, _)| k)
+        .map(|(k, _)| *k)
         .collect();
-    let c = &constraints[best];
+    let c = &constraints[*best];
     let form = json!({
         "constraint": best,
         "type": c.ty.name(),
@@ -195,7 +212,7 @@ fn closed_form(constraints: &[Constraint], p: &Point) -> Option<(Value, Interval
     });
     // The enclosure of the minimum over every curve (equal to d unless a
     // tie's enclosure reaches below it).
-    let rho = forms.iter().fold(d.clone(), |m, f| m.min(&f.2));
+    let rho = forms.iter().fold(d.clone(), |m, f| m.min(&f.1 .2));
     Some((form, rho))
 }
 
@@ -236,9 +253,10 @@ fn node_json(t: &Triangulation, v: u32, detail: bool) -> Option<Value> {
     Some(n)
 }
 
-/// The relocations (CG and LEC) of the least stable nodes off the hull, each
-/// with its certificate (the case's points left out).
-fn relocations(t: &Triangulation, nodes: &[Value]) -> Vec<Value> {
+/// The relocations (CG and LEC) of the `count` least stable nodes off the
+/// hull and off their own boundary, each with its certificate (the case's
+/// points left out).
+fn relocations(t: &Triangulation, nodes: &[Value], count: usize) -> Vec<Value> {
     let mut interior: Vec<(f64, u32)> = nodes
         .iter()
         .filter(|n| n["kind"] != NodeKind::Hull.name() && n["p_on_boundary"] == false)
@@ -251,7 +269,7 @@ fn relocations(t: &Triangulation, nodes: &[Value]) -> Vec<Value> {
         .collect();
     interior.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     let mut out = Vec::new();
-    for &(_, v) in interior.iter().take(RELOCATED) {
+    for &(_, v) in interior.iter().take(count) {
         for m in [Method::Cg, Method::Lec] {
             let Some(r) = relocate(t, v, m, &Options::default()) else {
                 continue;
@@ -324,7 +342,7 @@ pub fn case_json(case: &Case) -> (Value, usize) {
         .filter_map(|v| node_json(&t, v, detail))
         .collect();
     if detail {
-        out["relocations"] = json!(relocations(&t, &nodes));
+        out["relocations"] = json!(relocations(&t, &nodes, case.relocated));
     }
     let answered = nodes.len();
     let mut tags = case.tags.clone();

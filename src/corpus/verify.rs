@@ -6,8 +6,9 @@
 //!   where the triangulation is not unique; constrained: the same set of
 //!   canonical triangles;
 //! - `error`: the answer rejects the input exactly when the reference does;
-//! - `kind`, `components`, `p_on_boundary`, `bounded`, `region_vertices`:
-//!   equal;
+//! - `kind`, `components`, `p_on_boundary`, `bounded`, `region_vertices`,
+//!   `pinch_vertices`, `tangent_joins`: equal (the last two are absent
+//!   from a reference node when 0);
 //! - `stability_radius`, `area`: the answer (a number, a [lo, hi] pair or
 //!   an exact string) widened by the answer file's tolerance meets the
 //!   reference's tight decimal interval, compared exactly as rationals;
@@ -17,6 +18,7 @@
 use super::{ANSWER_FORMAT, FORMAT};
 use crate::exact::{format_rational, parse_rational, Sign};
 use crate::geom::{Point, PointSet};
+use rayon::prelude::*;
 use rug::Rational;
 use serde_json::Value;
 use std::collections::{BTreeMap, HashMap};
@@ -34,6 +36,8 @@ pub const QUANTITIES: &[&str] = &[
     "p_on_boundary",
     "bounded",
     "region_vertices",
+    "pinch_vertices",
+    "tangent_joins",
     "stability_radius",
     "stability_radius_closed_form",
     "area",
@@ -357,14 +361,20 @@ pub fn compare(case: &Value, answer: Option<&Value>, table: &mut Table) -> Resul
             "p_on_boundary",
             "bounded",
             "region_vertices",
+            "pinch_vertices",
+            "tangent_joins",
         ] {
+            let reference = match (q, &r[q]) {
+                ("pinch_vertices" | "tangent_joins", Value::Null) => Value::from(0),
+                (_, v) => v.clone(),
+            };
             let out = a.and_then(|a| match &a[q] {
                 Value::Null => None,
-                x if *x == r[q] => Some(Ok(())),
+                x if *x == reference => Some(Ok(())),
                 x => Some(Err(format!(
                     "{at}: {q} {} against the reference {}",
                     show(x),
-                    show(&r[q])
+                    show(&reference)
                 ))),
             });
             cmp.record(q, out);
@@ -438,20 +448,39 @@ pub fn verify(dir: &std::path::Path, answers: &std::path::Path) -> Result<Table,
     let entries = manifest["cases"]
         .as_array()
         .ok_or_else(|| Malformed("the manifest has no \"cases\" list".into()))?;
+    // Cases in parallel, each into its own table; merged in the manifest's
+    // order, so the first disagreement and the first malformed file are
+    // the same whatever the number of threads.
+    let tables: Vec<Result<Table, Malformed>> = entries
+        .par_iter()
+        .map(|e| {
+            let file = e["file"]
+                .as_str()
+                .ok_or_else(|| Malformed("a manifest entry has no \"file\"".into()))?;
+            let id = e["id"].as_str().unwrap_or("?");
+            let case = read_json(&dir.join(file))?;
+            let path = answers.join(format!("{id}.json"));
+            let answer = if path.exists() {
+                Some(read_json(&path)?)
+            } else {
+                None
+            };
+            let mut table = Table::new();
+            compare(&case, answer.as_ref(), &mut table)?;
+            Ok(table)
+        })
+        .collect();
     let mut table = Table::new();
-    for e in entries {
-        let file = e["file"]
-            .as_str()
-            .ok_or_else(|| Malformed("a manifest entry has no \"file\"".into()))?;
-        let id = e["id"].as_str().unwrap_or("?");
-        let case = read_json(&dir.join(file))?;
-        let path = answers.join(format!("{id}.json"));
-        let answer = if path.exists() {
-            Some(read_json(&path)?)
-        } else {
-            None
-        };
-        compare(&case, answer.as_ref(), &mut table)?;
+    for t in tables {
+        for (key, tally) in t? {
+            let into = table.entry(key).or_default();
+            into.agree += tally.agree;
+            into.disagree += tally.disagree;
+            into.not_answered += tally.not_answered;
+            if into.first.is_none() {
+                into.first = tally.first;
+            }
+        }
     }
     Ok(table)
 }

@@ -518,10 +518,33 @@ impl GCircle {
     }
 
     fn meet(&self, o: &GCircle, only: Option<usize>) -> Vec<RootPoint> {
-        let (circle, line) = match (self.is_line(), o.is_line()) {
-            (true, true) => return lines_meet(self, o).into_iter().collect(),
-            (false, true) => (self, o.clone()),
-            (true, false) => (o, self.clone()),
+        if self.is_line() && o.is_line() {
+            return lines_meet(self, o).into_iter().collect();
+        }
+        match self.circle_and_line(o) {
+            Some((circle, line)) => line_meets_circle(&line, circle, only),
+            None => Vec::new(),
+        }
+    }
+
+    /// Whether two curves, not both lines, have exactly one common point
+    /// (they touch: a double root of their intersection). Only the
+    /// discriminant of `intersect`'s quadratic is formed: zero.
+    pub fn touches(&self, o: &GCircle) -> bool {
+        if self.is_line() && o.is_line() {
+            return false;
+        }
+        self.circle_and_line(o)
+            .is_some_and(|(circle, line)| line_circle_discriminant(&line, circle).0 == 0)
+    }
+
+    /// For a circle and a curve: the circle and the line through their
+    /// common points (the other curve itself, or the radical line of two
+    /// circles); `None` for concentric circles (no radical line).
+    fn circle_and_line<'a>(&'a self, o: &'a GCircle) -> Option<(&'a GCircle, GCircle)> {
+        match (self.is_line(), o.is_line()) {
+            (false, true) => Some((self, o.clone())),
+            (true, _) => Some((o, self.clone())),
             (false, false) => {
                 let l = GCircle {
                     a: Integer::new(),
@@ -529,13 +552,9 @@ impl GCircle {
                     by: Integer::from(&o.a * &self.by) - Integer::from(&self.a * &o.by),
                     c: Integer::from(&o.a * &self.c) - Integer::from(&self.a * &o.c),
                 };
-                if l.bx == 0 && l.by == 0 {
-                    return Vec::new();
-                }
-                (self, l)
+                (l.bx != 0 || l.by != 0).then_some((self, l))
             }
-        };
-        line_meets_circle(&line, circle, only)
+        }
     }
 
     /// A rational point on the line g = 0 (a = 0): -c u / |u|².
@@ -899,7 +918,10 @@ fn lines_meet(l1: &GCircle, l2: &GCircle) -> Option<RootPoint> {
 /// t = (-B ± √D)/(2aU). Then, over the denominator 2aU:
 /// x = (-2a w ux + B uy) ∓ uy √D, y = (-2a w uy - B ux) ± ux √D.
 /// The `+` root (t = (-B + √D)/(2A)) comes first, as in `ApproxCircle::meet`.
-fn line_meets_circle(l: &GCircle, c: &GCircle, only: Option<usize>) -> Vec<RootPoint> {
+/// The discriminant D = B² − 4·a·C of the line's parameter quadratic on
+/// the circle, with |u|² and B (u = (l.bx, l.by)): see
+/// [`line_meets_circle`].
+fn line_circle_discriminant(l: &GCircle, c: &GCircle) -> (Integer, Integer, Integer) {
     let (ux, uy, w) = (&l.bx, &l.by, &l.c);
     let big_u = Integer::from(ux.square_ref()) + Integer::from(uy.square_ref());
     let big_b = Integer::from(&c.by * ux) - Integer::from(&c.bx * uy);
@@ -907,6 +929,12 @@ fn line_meets_circle(l: &GCircle, c: &GCircle, only: Option<usize>) -> Vec<RootP
     let cn = (&c.a * Integer::from(w.square_ref())) - Integer::from(w * &bu)
         + Integer::from(&c.c * &big_u);
     let d = Integer::from(big_b.square_ref()) - Integer::from(&c.a * &cn) * 4u32;
+    (d, big_u, big_b)
+}
+
+fn line_meets_circle(l: &GCircle, c: &GCircle, only: Option<usize>) -> Vec<RootPoint> {
+    let (ux, uy, w) = (&l.bx, &l.by, &l.c);
+    let (d, big_u, big_b) = line_circle_discriminant(l, c);
     if d < 0 {
         return Vec::new();
     }
@@ -1271,5 +1299,35 @@ mod tests {
         let m = GCircle::orient_of(&h(0, 2), &h(2, 0)).unwrap();
         let x = l.intersect(&m);
         assert!(x[0].same(&RootPoint::rational(Rational::from(1), Rational::from(1))));
+    }
+
+    /// x² + y² + bx·x + by·y + c (a = 1): centre (−bx/2, −by/2).
+    fn circle(cx: i64, cy: i64, r: i64) -> GCircle {
+        let c = cx * cx + cy * cy - r * r;
+        GCircle::new(1.into(), (-2 * cx).into(), (-2 * cy).into(), c.into()).unwrap()
+    }
+
+    #[test]
+    fn touching_curves_have_one_common_point() {
+        // Externally (centres 5 apart, radii 2 and 3) and internally
+        // (radii 5 and 2, centres 3 apart: the 3-4-5 direction).
+        assert!(circle(0, 0, 2).touches(&circle(5, 0, 3)));
+        assert!(circle(0, 0, 5).touches(&circle(-3, -4, 10)));
+        assert!(circle(0, 0, 2).touches(&circle(5, 0, 3).negated()));
+        // Crossing, apart, concentric.
+        assert!(!circle(0, 0, 2).touches(&circle(3, 0, 2)));
+        assert!(!circle(0, 0, 2).touches(&circle(9, 0, 2)));
+        assert!(!circle(0, 0, 2).touches(&circle(0, 0, 3)));
+        // The line x = 2 touches the circle of radius 2 about 0; x = 1 cuts it.
+        let x_is = |k: i64| GCircle::new(0.into(), 1.into(), 0.into(), (-k).into()).unwrap();
+        assert!(circle(0, 0, 2).touches(&x_is(2)));
+        assert!(x_is(-2).touches(&circle(0, 0, 2)));
+        assert!(!circle(0, 0, 2).touches(&x_is(1)));
+        // Two lines never touch.
+        let y_is = GCircle::new(0.into(), 0.into(), 1.into(), 0.into()).unwrap();
+        assert!(!x_is(2).touches(&y_is));
+        assert!(!x_is(2).touches(&x_is(3)));
+        // touches agrees with intersect's one double root.
+        assert_eq!(circle(0, 0, 2).intersect(&circle(5, 0, 3)).len(), 1);
     }
 }

@@ -87,9 +87,8 @@ pub fn pinch_vertices(fr: &FreeRegion) -> Vec<usize> {
 /// The vertices of P's boundary (indices into `fr.vertices`) where it
 /// passes from one constraint curve to another that is *tangent* to it
 /// there: the two curves (not both lines) meet in that one point only, a
-/// double root of their intersection (`GCircle::intersect` gives one
-/// point exactly when the discriminant is zero): a cusp of the region, or
-/// a join without a corner.
+/// double root of their intersection (`GCircle::touches`: a zero
+/// discriminant): a cusp of the region, or a join without a corner.
 pub fn tangent_joins(fr: &FreeRegion) -> Vec<usize> {
     let b = &fr.boundary;
     let mut out: Vec<usize> = (0..b.len())
@@ -97,8 +96,7 @@ pub fn tangent_joins(fr: &FreeRegion) -> Vec<usize> {
             let (p, q) = (&b[i], &b[(i + 1) % b.len()]);
             let (c1, c2, v) = (p.constraint?, q.constraint?, p.to?);
             let (g1, g2) = (&fr.constraints[c1].g, &fr.constraints[c2].g);
-            let tangent =
-                c1 != c2 && !(g1.is_line() && g2.is_line()) && g1.intersect(g2).len() == 1;
+            let tangent = c1 != c2 && g1.touches(g2);
             tangent.then_some(v)
         })
         .collect();
