@@ -1485,3 +1485,71 @@ fn long_runs_report_one_line_per_phase_or_nothing_when_quiet() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(!stderr(&o).contains("study stability:"), "{}", stderr(&o));
 }
+
+/// Ruppert with exact Steiner points reports the coordinates' size each
+/// time it has doubled (from 1 MB), with the largest point and the limit;
+/// `--quiet` keeps it silent.
+#[test]
+fn exact_ruppert_reports_the_coordinates_size_as_it_grows() {
+    let key = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/domains/key.poly");
+    let dir = tmp("exact-size");
+    let out = dir.join("m").to_string_lossy().to_string();
+    let args = [
+        "refine",
+        key,
+        "--algorithm",
+        "ruppert",
+        "--exact",
+        "--min-angle",
+        "30",
+        "--max-area",
+        "3e-4",
+        "-o",
+        &out,
+    ];
+    let o = sadr(&args, None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    let sizes: Vec<(f64, u64, u64)> = err
+        .lines()
+        .filter_map(|l| l.strip_prefix("refine: exact coordinates "))
+        .map(|l| {
+            let mb: f64 = l.split(' ').next().unwrap().parse().unwrap();
+            let after: u64 = l
+                .split("after ")
+                .nth(1)
+                .unwrap()
+                .split(' ')
+                .next()
+                .unwrap()
+                .parse()
+                .unwrap();
+            let largest: u64 = l
+                .split("largest point ")
+                .nth(1)
+                .unwrap()
+                .split(' ')
+                .next()
+                .unwrap()
+                .parse()
+                .unwrap();
+            assert!(l.ends_with("the limit is 256 MB)"), "{l}");
+            (mb, after, largest)
+        })
+        .collect();
+    assert!(sizes.len() >= 3, "{err}");
+    for (k, w) in sizes.windows(2).enumerate() {
+        // Each line at the next doubling, later in the run, never smaller.
+        assert!(
+            w[1].0 >= 2.0 * w[0].0 * 0.99 && w[1].1 > w[0].1 && w[1].2 >= w[0].2,
+            "line {k}: {err}"
+        );
+    }
+    assert!((1.0..2.0).contains(&sizes[0].0), "{err}");
+    let mut quiet = args.to_vec();
+    quiet.push("--quiet");
+    let o = sadr(&quiet, None);
+    assert!(o.status.success());
+    assert!(!stderr(&o).contains("exact coordinates"), "{}", stderr(&o));
+    let _ = std::fs::remove_dir_all(dir);
+}

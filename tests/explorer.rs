@@ -680,7 +680,7 @@ fn the_player_steps_through_ruppert() {
         assert_eq!(p.count("#next-point").await, 1);
         assert!(p.text("#player-status").await.contains("next: split"));
         let opts = player_options(3);
-        let r = sadr::refine::ruppert::ruppert(input, &[], &[], opts, |_, _| {}).unwrap();
+        let r = sadr::refine::ruppert::ruppert(input, &[], &[], opts, |_| {}).unwrap();
         assert_eq!(
             points_of(&p.scene().await),
             r.mesh.compacted(r.input_points, &r.segments).0.points
@@ -697,8 +697,8 @@ fn the_player_goes_on_through_the_stable_stages() {
         let input = player_on_ten_points(&p).await;
         p.click("#player-algorithm option[value=stable]").await;
         let opts = player_options(100_000);
-        let r = sadr::refine::ruppert::ruppert(input.clone(), &[], &[], opts.clone(), |_, _| {})
-            .unwrap();
+        let r =
+            sadr::refine::ruppert::ruppert(input.clone(), &[], &[], opts.clone(), |_| {}).unwrap();
         let inserted = r.steiner_points;
         for _ in 0..inserted + 2 {
             p.click("#player-step").await;

@@ -146,7 +146,7 @@ fn square_with_a_hole_at_thirty_degrees() {
         1_000_000,
         false,
     );
-    let r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("refine");
+    let r = ruppert(pts, &segs, &holes, opts, |_| {}).expect("refine");
     assert_eq!(r.below_bound, 0);
     assert!(!r.budget_reached);
     check(&r, &segs, &bound, Some(&area));
@@ -165,7 +165,7 @@ fn exact_mode_keeps_segment_points_on_their_segments() {
     let segs = vec![(0, 1), (1, 2), (2, 0)];
     let bound = AngleBound::new(25.0).expect("bound");
     let opts = options(&bound, None, Steiner::Exact, 10_000, false);
-    let r = ruppert(pts, &segs, &[], opts, |_, _| {}).expect("refine");
+    let r = ruppert(pts, &segs, &[], opts, |_| {}).expect("refine");
     check(&r, &segs, &bound, None);
     assert_eq!(r.below_bound, 0);
     // The vertex (2, 1/7) is inside; every subsegment end is exactly on an input segment.
@@ -188,7 +188,7 @@ fn a_small_input_angle_terminates_and_is_reported() {
     let segs = vec![(0, 1), (1, 2), (2, 0)];
     let bound = AngleBound::new(30.0).expect("bound");
     let opts = options(&bound, None, Steiner::Rounded, 20_000, false);
-    let r = ruppert(pts, &segs, &[], opts, |_, _| {}).expect("refine");
+    let r = ruppert(pts, &segs, &[], opts, |_| {}).expect("refine");
     check(&r, &segs, &bound, None);
     assert!(r.below_bound >= 1);
     assert!(
@@ -215,7 +215,7 @@ fn a_small_angle_between_free_segments_terminates() {
     for degrees in [28.0, 30.0] {
         let bound = AngleBound::new(degrees).expect("bound");
         let opts = options(&bound, None, Steiner::Rounded, 20_000, false);
-        let r = ruppert(pts.clone(), &segs, &[], opts, |_, _| {}).expect("refine");
+        let r = ruppert(pts.clone(), &segs, &[], opts, |_| {}).expect("refine");
         check(&r, &segs, &bound, None);
         assert!(
             !r.budget_reached && r.steiner_points < 500,
@@ -236,7 +236,7 @@ fn the_budget_ends_the_run() {
     let (pts, segs, holes) = square_with_hole();
     let bound = AngleBound::new(30.0).expect("bound");
     let opts = options(&bound, Some(q("1/10000")), Steiner::Rounded, 50, false);
-    let r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("refine");
+    let r = ruppert(pts, &segs, &holes, opts, |_| {}).expect("refine");
     assert!(r.budget_reached);
     assert_eq!(r.steiner_points, 50);
     check(&r, &segs, &bound, None);
@@ -276,7 +276,7 @@ fn stability_aware_refinement_leaves_no_node_at_zero_and_keeps_the_bounds() {
     let opts = options(&bound, Some(area.clone()), Steiner::Rounded, 100_000, false);
     // Ruppert alone: an exact dyadic grid, every node off the boundary
     // cocircular with its neighbours (certified ρ = 0).
-    let plain = ruppert(pts.clone(), &segs, &holes, opts.clone(), |_, _| {}).expect("ruppert");
+    let plain = ruppert(pts.clone(), &segs, &holes, opts.clone(), |_| {}).expect("ruppert");
     let before = interior_stability(&plain);
     assert_eq!(before.zero, before.nodes, "{before:?}");
     let (r, rep) = stable_refine(
@@ -334,7 +334,7 @@ fn tight_l_shape() -> RuppertResult {
     let bound = AngleBound::new(30.0).expect("bound");
     let (pts, segs, holes) = l_shape();
     let opts = options(&bound, Some(q("1/2000")), Steiner::Rounded, 100_000, false);
-    ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("ruppert")
+    ruppert(pts, &segs, &holes, opts, |_| {}).expect("ruppert")
 }
 
 #[test]
@@ -367,7 +367,7 @@ fn slack_points_bring_the_mean_area_of_a_tight_mesh_to_the_target() {
     let bound = AngleBound::new(30.0).expect("bound");
     let (pts, segs, holes) = square_with_hole();
     let opts = options(&bound, Some(q("1/1000")), Steiner::Rounded, 100_000, false);
-    let mut r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("ruppert");
+    let mut r = ruppert(pts, &segs, &holes, opts, |_| {}).expect("ruppert");
     let n = r.mesh.vertex_count();
     assert!(slack_points(&mut r.triangulation, 1e-3, n)
         .expect("slack")
@@ -422,7 +422,7 @@ fn smoothing_keeps_the_constrained_delaunay_triangulation_and_counts_what_breaks
     let area = q("1/1000");
     for smoother in [Smoother::Lloyd, Smoother::Odt] {
         let opts = options(&bound, Some(area.clone()), Steiner::Rounded, 100_000, false);
-        let plain = ruppert(pts.clone(), &segs, &holes, opts.clone(), |_, _| {}).expect("ruppert");
+        let plain = ruppert(pts.clone(), &segs, &holes, opts.clone(), |_| {}).expect("ruppert");
         let (r, rep) = smooth_refine(
             pts.clone(),
             &segs,
@@ -490,7 +490,7 @@ fn a_vertex_moves_only_inside_its_star_kernel() {
     let (pts, segs, holes) = square_with_hole();
     let bound = AngleBound::new(30.0).expect("bound");
     let opts = options(&bound, Some(q("1/500")), Steiner::Rounded, 100_000, false);
-    let mut r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("ruppert");
+    let mut r = ruppert(pts, &segs, &holes, opts, |_| {}).expect("ruppert");
     let t = &mut r.triangulation;
     let v = (r.input_points as u32..t.num_points() as u32)
         .find(|&v| sadr::refine::stable::off_boundary(t, v))
@@ -525,7 +525,7 @@ fn chews_second_algorithm_meets_the_bounds() {
         1_000_000,
         true,
     );
-    let r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("refine");
+    let r = ruppert(pts, &segs, &holes, opts, |_| {}).expect("refine");
     assert_eq!(r.below_bound, 0);
     assert!(!r.budget_reached);
     check(&r, &segs, &bound, Some(&area));
@@ -552,7 +552,7 @@ fn random_vertex_moves_keep_the_constrained_delaunay_triangulation() {
     let (pts, segs, holes) = square_with_hole();
     let bound = AngleBound::new(25.0).expect("bound");
     let opts = options(&bound, Some(q("1/300")), Steiner::Rounded, 100_000, false);
-    let mut r = ruppert(pts, &segs, &holes, opts, |_, _| {}).expect("ruppert");
+    let mut r = ruppert(pts, &segs, &holes, opts, |_| {}).expect("ruppert");
     let t = &mut r.triangulation;
     let free: Vec<u32> = (r.input_points as u32..t.num_points() as u32)
         .filter(|&v| sadr::refine::stable::off_boundary(t, v))

@@ -35,7 +35,7 @@ fn main() {
                 chew: false,
             };
             let r =
-                ruppert(pslg.points, &pslg.segments, &pslg.holes, opts, |_, _| {}).expect("refine");
+                ruppert(pslg.points, &pslg.segments, &pslg.holes, opts, |_| {}).expect("refine");
             (r.mesh.points.len(), r.mesh.triangles.len())
         }
         "spade" => {

@@ -110,7 +110,7 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
             );
             let quiet = |_: &str, _: usize, _: usize| {};
             let r = match alg {
-                BenchAlgorithm::Ruppert => ruppert(p, s, h, o, |_, _| {}),
+                BenchAlgorithm::Ruppert => ruppert(p, s, h, o, |_| {}),
                 BenchAlgorithm::Lloyd => smooth_refine(
                     p,
                     s,

@@ -309,7 +309,7 @@ fn refine_domain() -> Result<Refinement, CliError> {
     let (p, s, h) = (&pslg.points, &pslg.segments[..], &pslg.holes[..]);
     let none = |_: &str, _: usize, _: usize| {};
     let meshes = [
-        ("Ruppert", ruppert(p.clone(), s, h, opts.clone(), |_, _| {})),
+        ("Ruppert", ruppert(p.clone(), s, h, opts.clone(), |_| {})),
         (
             "Ruppert + 100 Lloyd sweeps",
             smooth_refine(

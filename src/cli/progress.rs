@@ -66,6 +66,17 @@ impl Phases {
         }
     }
 
+    /// A line about the run (above the bar on a terminal), unless quiet.
+    pub fn note(&mut self, line: &str) {
+        if quiet() {
+            return;
+        }
+        match &self.current {
+            Some((_, b)) if self.terminal => b.println(format!("{}: {line}", self.command)),
+            _ => eprintln!("{}: {line}", self.command),
+        }
+    }
+
     /// Clears the last bar (a finished command leaves no bar behind).
     pub fn finish(&mut self) {
         if let Some((_, b)) = self.current.take() {

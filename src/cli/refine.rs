@@ -342,10 +342,31 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
         (Some(d), Some(m)) if m > 0.0 => (0.6 * d / m).min(budget as f64) as u64,
         _ => 0,
     };
-    let mut phases = super::progress::Phases::new("refine");
-    let mut report = |stage: &str, k: usize, n: usize| match stage {
-        "ruppert" | "repair" => phases.update(stage, n as u64, expected.max(n as u64), "points"),
-        _ => phases.update(stage, k as u64, n as u64, "steps"),
+    let phases = std::cell::RefCell::new(super::progress::Phases::new("refine"));
+    let report = |stage: &str, k: usize, n: usize| {
+        let mut phases = phases.borrow_mut();
+        match stage {
+            "ruppert" | "repair" => {
+                phases.update(stage, n as u64, expected.max(n as u64), "points")
+            }
+            _ => phases.update(stage, k as u64, n as u64, "steps"),
+        }
+    };
+    // Exact Steiner points: their size, each time it has doubled.
+    let mut next_size = crate::refine::ruppert::FIRST_SIZE_REPORT_BITS;
+    let mut sized = |p: &crate::refine::ruppert::Progress| {
+        if p.exact_bits >= next_size {
+            while p.exact_bits >= next_size {
+                next_size *= 2;
+            }
+            phases.borrow_mut().note(&format!(
+                "exact coordinates {:.1} MB after {} Steiner points (the largest point {} bits; the limit is {} MB)",
+                p.exact_bits as f64 / 8.0 / f64::from(1 << 20),
+                p.steiner,
+                p.largest_bits,
+                crate::refine::iterative::EXACT_LIMIT_BITS / 8 / (1 << 20)
+            ));
+        }
     };
     let mut stable = None;
     let mut smoothing = None;
@@ -405,13 +426,10 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
             smoothing = Some(rep);
             r
         }
-        _ => ruppert(
-            domain.points,
-            &domain.segments,
-            &domain.holes,
-            opts,
-            |s, n| report("ruppert", s, n),
-        )
+        _ => ruppert(domain.points, &domain.segments, &domain.holes, opts, |p| {
+            report("ruppert", p.steiner, p.points);
+            sized(p);
+        })
         .map_err(CliError::new)?,
     };
     drop(phases);

@@ -271,7 +271,7 @@ fn run_sadr(
     let quiet = |_: &str, _: usize, _: usize| {};
     let start = Instant::now();
     let r = match method {
-        MethodArg::Ruppert => ruppert(p, s, h, opts, |_, _| {}),
+        MethodArg::Ruppert => ruppert(p, s, h, opts, |_| {}),
         MethodArg::Lloyd => {
             smooth_refine(p, s, h, opts, baseline(Smoother::Lloyd, sweeps), quiet).map(|r| r.0)
         }

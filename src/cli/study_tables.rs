@@ -128,7 +128,7 @@ pub fn run(a: TablesArgs) -> Result<(), CliError> {
             convex_hull: false,
             chew: false,
         };
-        let r = ruppert(hex.clone(), &segs, &[], opts, |_, _| {}).map_err(CliError::new)?;
+        let r = ruppert(hex.clone(), &segs, &[], opts, |_| {}).map_err(CliError::new)?;
         let _ = writeln!(
             md,
             "| 6 | {area} | 30 | {} | {} |",

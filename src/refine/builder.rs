@@ -160,7 +160,7 @@ impl Refinement {
         };
         let (p, s, h) = (domain.points.clone(), &domain.segments, &domain.holes);
         let r = match self.algorithm {
-            Algorithm::Ruppert | Algorithm::Chew => ruppert(p, s, h, opts, |_, _| {}),
+            Algorithm::Ruppert | Algorithm::Chew => ruppert(p, s, h, opts, |_| {}),
             Algorithm::Stable(so) => stable_refine(p, s, h, opts, so, |_, _, _| {}).map(|r| r.0),
             Algorithm::Smoothed(smoother, sweeps) => {
                 let run = Smoothing {

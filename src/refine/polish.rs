@@ -543,7 +543,7 @@ mod tests {
             convex_hull: false,
             chew: false,
         };
-        let mut r = ruppert(points, &segments, &[], opts.clone(), |_, _| {}).expect("ruppert");
+        let mut r = ruppert(points, &segments, &[], opts.clone(), |_| {}).expect("ruppert");
         let free = |t: &Triangulation| -> Vec<u32> {
             (4..t.num_points() as u32)
                 .filter(|&v| off_boundary(t, v))
@@ -554,7 +554,7 @@ mod tests {
         jitter(&mut r.triangulation, &moving, 0.2, 7);
         let plan = Sweeps::plain(Smoother::Lloyd, 10);
         smooth(&mut r.triangulation, &moving, &[], plan, None, |_, _| {});
-        let mut r = resume(r, opts.clone(), |_, _| {}).expect("repair");
+        let mut r = resume(r, opts.clone(), |_| {}).expect("repair");
         let t = &mut r.triangulation;
         let free = free(t);
         let boundary: Vec<u32> = (4..t.num_points() as u32)

@@ -80,6 +80,26 @@ pub(crate) fn encroaches(pts: &PointSet, a: u32, b: u32, p: u32) -> bool {
     d < 0
 }
 
+/// How far a run has got, as its progress callback sees it: when a stage
+/// begins, every 4096 Steiner points, and, with exact Steiner points,
+/// each time their total size has doubled (from 1 MiB on).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Progress {
+    /// Steiner points inserted so far (over every stage of the run).
+    pub steiner: usize,
+    /// Points of the triangulation.
+    pub points: usize,
+    /// With exact Steiner points (`Steiner::Exact`): the exact
+    /// circumcentres' total size in bits (numerators and denominators),
+    /// held under `iterative::EXACT_LIMIT_BITS`; 0 otherwise.
+    pub exact_bits: u64,
+    /// The largest of those circumcentres, in bits.
+    pub largest_bits: u64,
+}
+
+/// The first exact size reported (1 MiB), doubled after each report.
+pub const FIRST_SIZE_REPORT_BITS: u64 = 1 << 23;
+
 struct State {
     t: Triangulation,
     opts: RuppertOptions,
@@ -89,8 +109,11 @@ struct State {
     steiner: usize,
     budget_reached: bool,
     /// The size of the exact circumcentres inserted (`--exact`), in bits,
-    /// held under `iterative::EXACT_LIMIT_BITS`.
+    /// held under `iterative::EXACT_LIMIT_BITS`, and the largest one's.
     exact_bits: u64,
+    largest_bits: u64,
+    /// The size at which progress is reported next.
+    next_size_report: u64,
     /// Twice the area bound, exactly and as an f64 enclosure.
     twice_max: Option<(Rational, Ef)>,
     /// Points below this index are the input's.
@@ -102,6 +125,15 @@ struct State {
 }
 
 impl State {
+    fn progress(&self) -> Progress {
+        Progress {
+            steiner: self.steiner,
+            points: self.t.num_points(),
+            exact_bits: self.exact_bits,
+            largest_bits: self.largest_bits,
+        }
+    }
+
     fn pt(&self, v: u32) -> Point {
         self.t.points().point(v)
     }
@@ -246,6 +278,7 @@ impl State {
             Steiner::Exact => {
                 use super::iterative::{point_bits, too_large, EXACT_LIMIT_BITS};
                 self.exact_bits += point_bits(&c);
+                self.largest_bits = self.largest_bits.max(point_bits(&c));
                 if self.exact_bits > EXACT_LIMIT_BITS {
                     let when = format!(
                         "after {} Steiner points (the largest now {} bits)",
@@ -435,7 +468,7 @@ pub fn ruppert(
     segments: &[(u32, u32)],
     holes: &[Point],
     opts: RuppertOptions,
-    progress: impl FnMut(usize, usize),
+    progress: impl FnMut(&Progress),
 ) -> Result<RuppertResult, String> {
     ruppert_with(points, segments, holes, opts, Finish::Mesh, progress)
 }
@@ -448,7 +481,7 @@ pub fn ruppert_with(
     holes: &[Point],
     opts: RuppertOptions,
     finish: Finish,
-    progress: impl FnMut(usize, usize),
+    progress: impl FnMut(&Progress),
 ) -> Result<RuppertResult, String> {
     let set = PointSet::from_points(points).map_err(|e| e.to_string())?;
     let n_input = set.len();
@@ -468,7 +501,7 @@ pub fn ruppert_with(
 pub fn resume(
     r: RuppertResult,
     opts: RuppertOptions,
-    progress: impl FnMut(usize, usize),
+    progress: impl FnMut(&Progress),
 ) -> Result<RuppertResult, String> {
     resume_in_place(r, opts, Finish::Mesh, progress)
 }
@@ -481,7 +514,7 @@ pub fn resume_in_place(
     r: RuppertResult,
     opts: RuppertOptions,
     finish: Finish,
-    progress: impl FnMut(usize, usize),
+    progress: impl FnMut(&Progress),
 ) -> Result<RuppertResult, String> {
     refine_from(
         r.triangulation,
@@ -514,7 +547,7 @@ fn refine_from(
     steiner: usize,
     opts: RuppertOptions,
     finish: Finish,
-    mut progress: impl FnMut(usize, usize),
+    mut progress: impl FnMut(&Progress),
 ) -> Result<RuppertResult, String> {
     let twice_max = opts.max_area.as_ref().map(|m| {
         let t = Rational::from(m * 2u32);
@@ -527,6 +560,8 @@ fn refine_from(
         steiner,
         budget_reached: false,
         exact_bits: 0,
+        largest_bits: 0,
+        next_size_report: FIRST_SIZE_REPORT_BITS,
         twice_max,
         opts,
         t,
@@ -543,7 +578,7 @@ fn refine_from(
         .extend(faces.into_iter().map(|f| (f, s.t.face_vertices(f))));
     let mut exempt: BTreeMap<[u32; 3], &'static str> = BTreeMap::new();
     let mut reported = s.steiner;
-    progress(s.steiner, s.t.num_points()); // the stage has begun
+    progress(&s.progress()); // the stage has begun
     'refine: loop {
         while let Some((a, b, forced)) = s.segs.pop_front() {
             if !s.t.is_constrained_pair(a, b) || s.t.half_edge(a, b).is_none() {
@@ -582,9 +617,12 @@ fn refine_from(
                 );
             }
         }
-        if s.steiner >= reported + 4096 {
+        if s.steiner >= reported + 4096 || s.exact_bits >= s.next_size_report {
             reported = s.steiner;
-            progress(s.steiner, s.t.num_points());
+            while s.exact_bits >= s.next_size_report {
+                s.next_size_report *= 2;
+            }
+            progress(&s.progress());
         }
     }
     // What remains below the bound, and why.

@@ -412,8 +412,8 @@ pub fn smooth_refine(
         slide,
     } = run;
     let bounds = Bounds::new(opts.bound.clone(), opts.max_area.as_ref());
-    let mut r = ruppert(points, segments, holes, opts, |s, n| {
-        progress("ruppert", s, n)
+    let mut r = ruppert(points, segments, holes, opts, |p| {
+        progress("ruppert", p.steiner, p.points)
     })?;
     let free = free_steiner(&r, move_input);
     let sliding = if slide { on_segments(&r) } else { Vec::new() };
@@ -465,7 +465,7 @@ pub fn stable_refine(
         holes,
         opts.clone(),
         Finish::Nothing,
-        |s, n| progress("ruppert", s, n),
+        |p| progress("ruppert", p.steiner, p.points),
     )?;
     let mut rep = StableReport {
         ruppert_vertices: domain_vertices(&r.triangulation),
@@ -529,8 +529,8 @@ pub fn stable_refine(
     // Stage 3: repair.
     let before = r.steiner_points;
     let before_points = r.triangulation.num_points() as u32;
-    r = resume_in_place(r, opts.clone(), Finish::Nothing, |s, n| {
-        progress("repair", s, n)
+    r = resume_in_place(r, opts.clone(), Finish::Nothing, |p| {
+        progress("repair", p.steiner, p.points)
     })?;
     lap(&mut rep, "repair");
     stop_after!(Stage::Repair);
@@ -554,7 +554,9 @@ pub fn stable_refine(
     stop_after!(Stage::BoundedSmoothing);
     let before_points = r.triangulation.num_points() as u32;
     let chew = opts.chew;
-    r = resume_in_place(r, opts, Finish::BelowBound, |s, n| progress("repair", s, n))?;
+    r = resume_in_place(r, opts, Finish::BelowBound, |p| {
+        progress("repair", p.steiner, p.points)
+    })?;
     rep.repair_points = r.steiner_points - before;
     lap(&mut rep, "repair");
     stop_after!(Stage::FinalRepair);

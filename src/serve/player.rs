@@ -115,7 +115,7 @@ fn run_ruppert(scene: &Scene, opts: RuppertOptions) -> Result<RuppertResult, Api
         &scene.segments,
         &scene.holes,
         opts,
-        |_, _| {},
+        |_| {},
     )
     .map_err(ApiError::bad)
 }
