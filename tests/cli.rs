@@ -1553,3 +1553,50 @@ fn exact_ruppert_reports_the_coordinates_size_as_it_grows() {
     assert!(!stderr(&o).contains("exact coordinates"), "{}", stderr(&o));
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// `stability` and `triangulate` announce their phases on a large input
+/// (from `LARGE_INPUT` points) and stay silent below it; every `bench`
+/// announces its phases (outside its timings); `--quiet` silences both.
+#[test]
+fn large_inputs_and_benchmarks_announce_their_phases() {
+    let dir = tmp("phases");
+    let big = dir.join("big.txt");
+    let n = 100_000;
+    let mut rng = sadr::mesh::order::SplitMix64(7);
+    let text: String = (0..n)
+        .map(|_| format!("{:?} {:?}\n", rng.next_f64(), rng.next_f64()))
+        .collect();
+    std::fs::write(&big, text).unwrap();
+    let big = big.to_string_lossy().to_string();
+    let out = dir.join("t").to_string_lossy().to_string();
+    let o = sadr(&["stability", &big, "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stderr(&o), format!("stability: radii ({n} nodes)\n"));
+    let o = sadr(&["triangulate", &big, "-o", &out], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        stderr(&o),
+        format!("triangulate: triangulation ({n} points)\ntriangulate: output\n")
+    );
+    let o = sadr(&["stability", &big, "--json", "--quiet"], None);
+    assert_eq!(stderr(&o), "");
+    // Below the threshold: nothing on standard error.
+    let small = dir.join("small.txt");
+    std::fs::write(&small, "0 0\n1 0\n0 1\n1 1\n0.5 0.4\n").unwrap();
+    let o = sadr(&["stability", small.to_str().unwrap()], None);
+    assert!(o.status.success());
+    assert_eq!(stderr(&o), "");
+    let o = sadr(
+        &["bench", "free-region", "--n", "2000", "--repeat", "2"],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        stderr(&o),
+        "bench free-region: triangulation and radii (3 runs)\nbench free-region: free regions (2 runs)\nbench free-region: tightening\n"
+    );
+    let o = sadr(&["bench", "relocate", "--n", "300", "--quiet"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stderr(&o), "");
+    let _ = std::fs::remove_dir_all(dir);
+}

@@ -153,17 +153,25 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
     let mut ruppert_runs = Vec::new();
     let mut runs = Vec::new();
     let mut last = None;
+    // Progress between the timed runs only (outside every timing).
+    let total = (b.repeat as usize * (1 + usize::from(other)) + usize::from(other)) as u64;
+    let mut phases = super::progress::Phases::new("bench refine");
+    let mut step = |done: usize| phases.update("runs", done as u64, total, "runs");
+    step(0);
     for _ in 0..b.repeat {
         if other {
             ruppert_runs.push(run(BenchAlgorithm::Ruppert)?.0);
+            step(ruppert_runs.len() + runs.len());
         }
         let (t, r) = run(b.algorithm)?;
         runs.push(t);
         last = Some(r);
+        step(ruppert_runs.len() + runs.len());
     }
     if other {
         ruppert_runs.push(run(BenchAlgorithm::Ruppert)?.0);
     }
+    drop(phases);
     let r = last.expect("at least one run");
     let seconds = runs.iter().copied().fold(f64::INFINITY, f64::min);
     let base = ruppert_runs.iter().copied().reduce(f64::min);
@@ -458,7 +466,15 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
     let pool = thread_pool(b.threads)?;
     let (mut seconds, mut check_seconds, mut targets, mut held) = (0.0, 0.0, 0, 0);
     let (mut sample_points, mut tighten_seconds) = (0, 0.0);
-    for batch in interior.chunks(BATCH) {
+    let mut phases = super::progress::Phases::new("bench relocate");
+    for (k, batch) in interior.chunks(BATCH).enumerate() {
+        // Between batches, outside every timing.
+        phases.update(
+            "relocations",
+            (k * BATCH) as u64,
+            interior.len() as u64,
+            "nodes",
+        );
         // Each relocation handed to its tightening without a copy.
         let (relocations, s) = over(&pool, batch, |&v| {
             std::sync::Mutex::new(relocate(&t, v, method, &opts))
@@ -489,6 +505,7 @@ fn bench_relocate(b: RelocateBench) -> Result<(), CliError> {
         targets += claims.len();
         held += h.iter().filter(|&&h| h).count();
     }
+    drop(phases);
     let nodes = interior.len();
     let us = |sec: f64, m: usize| sec * 1e6 / m.max(1) as f64;
     if s.json {
@@ -535,14 +552,20 @@ pub fn run(a: Args) -> Result<(), CliError> {
                 let rho = time_stability_radii(&t, b.threads)?;
                 Ok((t, tri, rho))
             };
+            // One line (or bar) per phase, between the timings.
+            let mut phases = super::progress::Phases::new("bench free-region");
+            phases.update("triangulation and radii", 0, 3, "runs");
             let (mut t, mut tri_seconds, mut rho_seconds) = run()?;
-            for _ in 1..3 {
+            for k in 1..3 {
+                phases.update("triangulation and radii", k, 3, "runs");
                 let (again, tri, rho) = run()?;
                 (t, tri_seconds, rho_seconds) = (again, tri_seconds.min(tri), rho_seconds.min(rho));
             }
+            phases.update("free regions", 0, u64::from(b.repeat.max(1)), "runs");
             let (per, mut seconds) = time_boundaries(&t, b.threads)?;
             let mut runs = vec![seconds];
-            for _ in 1..b.repeat {
+            for k in 1..b.repeat {
+                phases.update("free regions", u64::from(k), u64::from(b.repeat), "runs");
                 let (_, again) = time_boundaries(&t, b.threads)?;
                 seconds = seconds.min(again);
                 runs.push(again);
@@ -550,11 +573,14 @@ pub fn run(a: Args) -> Result<(), CliError> {
             let nodes = per.len();
             let fast = per.iter().filter(|&&f| f).count() as f64 / nodes.max(1) as f64;
             let full = if b.full {
+                phases.update("full free regions", 0, 0, "runs");
                 Some(time_full_free_regions(&t, b.threads)?)
             } else {
                 None
             };
+            phases.update("tightening", 0, 0, "runs");
             let tightening = time_tightening(&t, b.threads)?;
+            drop(phases);
             let share = tightening / (seconds + tightening).max(f64::MIN_POSITIVE);
             let us = |sec: f64| sec * 1e6 / nodes.max(1) as f64;
             if s.json {
@@ -604,9 +630,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
         What::Delaunay(s) => {
             s.check()?;
             let pts = PointSet::from_f64(&uniform_points(s.n, s.seed))?;
+            let mut phases = super::progress::Phases::new("bench delaunay");
+            phases.update("triangulation", 0, s.n as u64, "points");
             let start = Instant::now();
             let t = Triangulation::new(pts)?;
             let seconds = start.elapsed().as_secs_f64();
+            drop(phases);
             let triangles = t.triangles().count();
             let rss = peak_rss_mb()
                 .map(|m| format!("{m:.1}"))

@@ -165,9 +165,19 @@ pub fn run_stability(a: StabilityArgs) -> Result<(), CliError> {
     let nodes: Vec<u32> = (0..t.num_points() as u32)
         .filter(|&v| t.is_vertex(v))
         .collect();
+    // A large input: a bar on a terminal (moved every 1024 nodes), else
+    // one line.
+    let mut phases = super::progress::Phases::new("stability");
+    if nodes.len() >= super::progress::LARGE_INPUT {
+        phases.update("radii", 0, nodes.len() as u64, "nodes");
+    }
+    let bar = phases.shared_bar();
     let all: Vec<(u32, Row)> = nodes
         .par_iter()
         .filter_map(|&v| {
+            if let Some(b) = bar.as_ref().filter(|_| v % 1024 == 0) {
+                b.inc(1024);
+            }
             if poly {
                 if let Some(s) = on_segment(&t, v) {
                     return Some((v, Row::Segment(s)));
@@ -178,6 +188,7 @@ pub fn run_stability(a: StabilityArgs) -> Result<(), CliError> {
             Some((v, Row::Node(nb.kind.name(), rho, on)))
         })
         .collect();
+    drop(phases);
     if a.view.any() {
         let mut fields = [f64::NAN; 3].map(|v| vec![v; t.num_points()]);
         for (v, row) in &all {

@@ -66,6 +66,15 @@ impl Phases {
         }
     }
 
+    /// The current phase's bar, to move from other threads (`None` when
+    /// nothing is drawn: no terminal, `--quiet`, no phase).
+    pub fn shared_bar(&self) -> Option<ProgressBar> {
+        match &self.current {
+            Some((_, b)) if self.terminal && !quiet() => Some(b.clone()),
+            _ => None,
+        }
+    }
+
     /// A line about the run (above the bar on a terminal), unless quiet.
     pub fn note(&mut self, line: &str) {
         if quiet() {
@@ -90,6 +99,11 @@ impl Drop for Phases {
         self.finish();
     }
 }
+
+/// Inputs from this many points on make `triangulate` and `stability`
+/// announce their phases (they run for seconds from about 10⁶ points on;
+/// smaller runs stay silent on standard error).
+pub const LARGE_INPUT: usize = 100_000;
 
 /// A bar for `total` items (a spinner with a count when 0), or a hidden
 /// one when standard error is no terminal or `--quiet` is given.

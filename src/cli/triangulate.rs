@@ -121,7 +121,15 @@ pub fn run(a: Args) -> Result<(), CliError> {
         return run_poly(a);
     }
     let loaded = a.input.load()?;
+    let large = loaded.points.len() >= super::progress::LARGE_INPUT;
+    let mut phases = super::progress::Phases::new("triangulate");
+    if large {
+        phases.update("triangulation", 0, loaded.points.len() as u64, "points");
+    }
     let t = Triangulation::new(loaded.points)?;
+    if large {
+        phases.update("output", 0, 0, "files");
+    }
     let mut out = outputs(
         &t,
         loaded.node_base,
@@ -139,6 +147,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         Vec::new(),
     );
     out.commit()?;
+    drop(phases);
     if a.json {
         print!("{}", triangulation_json(&t));
     } else {
