@@ -506,8 +506,11 @@ fn scale_sweep(scale: Scale, seed: u64) -> Vec<Case> {
                 format!("30 uniform doubles times 2^{k}"),
                 points,
             );
-            // The scaled copies' regions are e0's, scaled: listed once.
+            // The scaled copies' regions are e0's, scaled: listed once, and
+            // without relocations (the other detailed cases have them; the
+            // corpus stays under 5 MB).
             c.detail = k == 0;
+            c.relocated = 0;
             c
         })
         .collect()
