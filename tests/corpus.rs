@@ -564,6 +564,13 @@ fn a_python_script_on_the_standard_library_rechecks_the_corpus() {
         .expect("python3");
     assert!(o.status.success(), "{}", text(&o));
     assert!(text(&o).contains("0 failures"), "{}", text(&o));
+    // Every answered node's radius, hull nodes included.
+    let nodes = read(&corpus().join("manifest.json"))["nodes"].clone();
+    assert!(
+        text(&o).contains(&format!("{nodes} node radii re-checked")),
+        "{}",
+        text(&o)
+    );
 }
 
 /// A constraint of a case file's free region: α|q|² + β·q + γ (> 0 holds).

@@ -11,8 +11,10 @@ every case in corpus/manifest.json it checks:
    boundary one cycle equal to "hull" with no point strictly right of it, every
    distinct point used, interior edges locally Delaunay), and "duplicates",
    "cocircular_edges", "delaunay_unique" are as recomputed;
-3. nodes with a closed link ("interior", "hull_adjacent"): rho = min distance from
-   P to the lateral, radial (hull-edge) and orientation curves (DESIGN.md sec. 2),
+3. every node: rho = min distance from P to the lateral, radial (hull-edge) and
+   orientation curves (DESIGN.md sec. 2), and for a hull node (an open link from
+   its next hull vertex b to its previous one a) the convexity lines (b, a),
+   (a', a), (b, b') that keep the hull convex,
    exact (A, B) per curve, |sqrt A - sqrt B| = |A - B| / (sqrt A + sqrt B) with
    80-digit decimals, lies in "stability_radius_decimal", and the closed form is
    the (A, B) of a minimising curve.
@@ -106,7 +108,7 @@ class Checker:
 
     def __init__(self, root):
         self.root, self.failures = root, []
-        self.cases = self.tris = self.nodes = self.skipped = self.other = 0
+        self.cases = self.tris = self.nodes = self.other = 0
 
     def fail(self, case, msg):
         self.failures.append(f"{case}: {msg}")
@@ -220,7 +222,7 @@ class Checker:
         if data["delaunay_unique"] != (not cocirc):
             self.fail(cid, f"delaunay_unique is {data['delaunay_unique']} with "
                            f"{len(cocirc)} cocircular edges")
-        return apex, set(nxt)
+        return apex, nxt
 
     def check_boundary(self, cid, pts, keep, nxt):
         """No point strictly right of a boundary edge (float filter, exact fallback)."""
@@ -235,8 +237,10 @@ class Checker:
                 if orient(pts[a], pts[b], pts[i]) < 0:
                     self.fail(cid, f"point {i} is strictly right of boundary edge {[a, b]}")
 
-    def check_nodes(self, cid, data, pts, scale, apex, on_hull):
-        """Recompute rho of every node whose link is a closed cycle."""
+    def check_nodes(self, cid, data, pts, scale, apex, nxt):
+        """Recompute rho of every node (nxt: the hull's next vertex, ccw)."""
+        on_hull = set(nxt)
+        prv = {b: a for a, b in nxt.items()}
         link = {}
         for (a, b), c in apex.items():
             link.setdefault(c, {})[a] = b  # around c, ccw: a is followed by b
@@ -250,6 +254,14 @@ class Checker:
             nb = link[p]
             if p in on_hull:
                 kind = "hull"
+                # The open link, ccw from the next hull vertex b to the
+                # previous one a.
+                ring = [nxt[p]]
+                while ring[-1] in nb:
+                    ring.append(nb[ring[-1]])
+                if len(ring) != len(nb) + 1 or ring[-1] != prv[p]:
+                    self.fail(cid, f"node {p}: hull link is not one chain from b to a")
+                    continue
             else:
                 ring = [next(iter(nb))]
                 while nb[ring[-1]] != ring[0]:
@@ -261,23 +273,28 @@ class Checker:
                 kind = "hull_adjacent" if on_hull.intersection(ring) else "interior"
             if kind != node["kind"]:
                 self.fail(cid, f"node {p}: kind {node['kind']!r}, recomputed {kind!r}")
-            if kind == "hull":
-                # Hull nodes also need convexity constraints for their two hull
-                # neighbours (and the region may be unbounded); not re-derived here.
-                self.skipped += 1
-                continue
             self.nodes += 1
-            self.check_radius(cid, node, pts, scale, apex, ring)
+            hull = (prv[prv[p]], prv[p], nxt[p], nxt[nxt[p]]) if kind == "hull" else None
+            self.check_radius(cid, node, pts, scale, apex, ring, hull)
         if seen != set(link):
             self.fail(cid, f"nodes missing: {sorted(set(link) - seen)[:10]}")
 
-    def check_radius(self, cid, node, pts, scale, apex, ring):
-        """Compare one node's recomputed rho with its interval and closed form."""
+    def check_radius(self, cid, node, pts, scale, apex, ring, hull):
+        """Compare one node's recomputed rho with its interval and closed form.
+
+        ring: the link ccw (closed, or for a hull node open from b to a);
+        hull: for a hull node (a', a, b, b'), its hull neighbours and theirs.
+        """
         p, k, P = node["node"], len(ring), pts[node["node"]]
         curves = []
-        for j in range(k):
+        # Closed: every spoke and limit edge; open: the inner spokes 1..k-2
+        # and the limit edges between consecutive link vertices.
+        spokes = range(k) if hull is None else range(1, k - 1)
+        for j in spokes:
             u, v, w = ring[j - 1], ring[j], ring[(j + 1) % k]
             curves.append((("lateral", u, v, w), circle_curve(P, pts[u], pts[v], pts[w])))
+        for j in range(k if hull is None else k - 1):
+            v, w = ring[j], ring[(j + 1) % k]
             far = apex.get((w, v))
             if far is None:
                 curves.append((("hull_edge", v, w), line_curve(P, pts[v], pts[w])))
@@ -285,6 +302,12 @@ class Checker:
                 curves.append((("radial", w, v, far),
                                circle_curve(P, pts[w], pts[v], pts[far])))
             curves.append((("orientation", v, w), line_curve(P, pts[v], pts[w])))
+        if hull is not None:
+            # A hull node keeps its hull convex at a, P and b: the lines
+            # (b, a), (a', a) and (b, b').
+            a1, a, b, b1 = hull
+            for x, y in ((b, a), (a1, a), (b, b1)):
+                curves.append((("convexity", x, y), line_curve(P, pts[x], pts[y])))
         dist = [distance(c, scale) for _, c in curves]
         rho = min(dist)
         lo, hi = (decimal.Decimal(s) for s in node["stability_radius_decimal"])
@@ -315,8 +338,8 @@ def main():
         print("FAIL", msg)
     print(f"corpus_check: {chk.cases} cases, {chk.tris} triangulations checked "
           f"({chk.other} constrained/rejected cases checked for ccw/degeneracy only), "
-          f"{chk.nodes} node radii re-checked, {chk.skipped} hull nodes skipped "
-          f"(convexity constraints not re-derived), {len(chk.failures)} failures")
+          f"{chk.nodes} node radii re-checked (hull nodes with their convexity "
+          f"constraints), {len(chk.failures)} failures")
     return 1 if chk.failures else 0
 
 
