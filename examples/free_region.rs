@@ -10,8 +10,10 @@ fn main() -> Result<()> {
     let (points, node) = match args.as_slice() {
         [path, node] => (
             read_points(path, Format::Auto, ParseMode::Exact)?.points,
-            node.parse::<u32>()
-                .map_err(|_| Error::Domain(format!("not a node: {node}")))?,
+            node.parse::<u32>().map_err(|_| ParseError {
+                text: node.clone(),
+                why: "a node is a point index",
+            })?,
         ),
         _ => (
             uniform_points(30, 7)

@@ -33,7 +33,7 @@ fn main() -> Result<()> {
         svg += &format!("<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"3.5\" fill=\"rgb(200,{g},{b})\"><title>node {v}: ρ ≥ {r:.3e}</title></circle>\n");
     }
     svg += "</svg>\n";
-    std::fs::write(&out, svg).map_err(|e| Error::Domain(format!("{out}: {e}")))?;
+    std::fs::write(&out, svg).map_err(|e| sadr::io::IoError::new(format!("{out}: {e}")))?;
     let mut sorted = lo.clone();
     sorted.sort_by(f64::total_cmp);
     println!(

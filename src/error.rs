@@ -16,9 +16,21 @@ pub enum Error {
     Io(crate::io::IoError),
     /// A number that is not one.
     Parse(crate::exact::ParseError),
-    /// A domain that cannot be meshed (crossing segments, a hole on a
-    /// segment, an empty domain, a bound no mesh can meet).
-    Domain(String),
+    /// A domain that cannot be triangulated (crossing segments, a hole on
+    /// a segment, an empty domain).
+    Domain(crate::mesh::DomainError),
+    /// A refinement that cannot run or had to stop (its domain, the size
+    /// limit of exact Steiner points).
+    Refine(crate::refine::RefineError),
+    /// An option outside its range: `name` must be `expected`, got `value`.
+    Option {
+        /// What the option is ("minimum angle").
+        name: &'static str,
+        /// The range it must lie in ("in (0°, 90°)").
+        expected: &'static str,
+        /// What was given.
+        value: f64,
+    },
     /// A node that is not a vertex (out of range, or a duplicate's index).
     NotAVertex(u64),
 }
@@ -30,7 +42,13 @@ impl fmt::Display for Error {
             Error::Triangulation(e) => e.fmt(f),
             Error::Io(e) => e.fmt(f),
             Error::Parse(e) => e.fmt(f),
-            Error::Domain(m) => f.write_str(m),
+            Error::Domain(e) => e.fmt(f),
+            Error::Refine(e) => e.fmt(f),
+            Error::Option {
+                name,
+                expected,
+                value,
+            } => write!(f, "the {name} must be {expected}, got {value}"),
             Error::NotAVertex(v) => write!(f, "node {v} is not a vertex of the triangulation"),
         }
     }
@@ -43,7 +61,9 @@ impl std::error::Error for Error {
             Error::Triangulation(e) => Some(e),
             Error::Io(e) => Some(e),
             Error::Parse(e) => Some(e),
-            Error::Domain(_) | Error::NotAVertex(_) => None,
+            Error::Domain(e) => Some(e),
+            Error::Refine(e) => Some(e),
+            Error::Option { .. } | Error::NotAVertex(_) => None,
         }
     }
 }
@@ -63,6 +83,18 @@ impl From<crate::mesh::TriangulationError> for Error {
 impl From<crate::io::IoError> for Error {
     fn from(e: crate::io::IoError) -> Error {
         Error::Io(e)
+    }
+}
+
+impl From<crate::mesh::DomainError> for Error {
+    fn from(e: crate::mesh::DomainError) -> Error {
+        Error::Domain(e)
+    }
+}
+
+impl From<crate::refine::RefineError> for Error {
+    fn from(e: crate::refine::RefineError) -> Error {
+        Error::Refine(e)
     }
 }
 

@@ -18,16 +18,17 @@
 #![warn(missing_docs)]
 
 pub use crate::error::{Error, Result};
-pub use crate::exact::{Interval, RootPoint, Sign};
-pub use crate::geom::{uniform_points, Point, PointSet};
+pub use crate::exact::{Interval, ParseError, RootPoint, Sign};
+pub use crate::geom::{uniform_points, Point, PointError, PointSet};
 pub use crate::io::dcel_text::{read_dcel, write_dcel};
 pub use crate::io::input::{parse_points, read_points, Format, ParseMode, PointInput};
 pub use crate::io::mesh_view::{write_msh, write_vtu, MeshView, NodeField};
 pub use crate::io::svg::triangulation_svg;
 pub use crate::io::triangle::{parse_poly, read_poly, write_ele, write_node, write_poly, Pslg};
-pub use crate::mesh::{Location, Triangulation};
+pub use crate::mesh::{DomainError, Location, Triangulation, TriangulationError};
 pub use crate::refine::{
-    Algorithm as RefineAlgorithm, CcVariant, Mesh, PointRefinement, Refinement,
+    Algorithm as RefineAlgorithm, CcVariant, Mesh, PointRefinement, RefineError, Refinement,
+    SizeLimitAt,
 };
 pub use crate::stability::certificate::{check, Certificate, CheckReport};
 pub use crate::stability::precision::stability_radius;

@@ -8,13 +8,13 @@ use rug::Rational;
 use sadr::geom::predicates::orient_rational;
 use sadr::geom::{Point, PointSet};
 use sadr::io::triangle::parse_poly;
-use sadr::mesh::Triangulation;
+use sadr::mesh::{DomainError, Triangulation};
 
 fn pt(x: &str, y: &str) -> Point {
     Point::new(q(x), q(y))
 }
 
-fn cdt(points: Vec<Point>, segments: &[(u32, u32)]) -> Result<Triangulation, String> {
+fn cdt(points: Vec<Point>, segments: &[(u32, u32)]) -> Result<Triangulation, DomainError> {
     Triangulation::constrained(PointSet::from_points(points).expect("points"), segments)
 }
 
@@ -74,8 +74,17 @@ fn crossing_segments_are_an_error() {
         pt("2", "0"),
         pt("1", "3"),
     ];
+    // Segment 1 (2-3) crosses the constrained edge 0-1: typed, with the
+    // indices, and named in words.
     let e = cdt(pts, &[(0, 1), (2, 3)]).unwrap_err();
-    assert!(e.contains("intersect"), "{e}");
+    let DomainError::Segment { segment: 1, cause } = &e else {
+        panic!("{e:?}")
+    };
+    assert!(
+        matches!(**cause, DomainError::SegmentsIntersect { a: 2, b: 3, .. }),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("intersect"), "{e}");
 }
 
 /// Random segments among random points, kept when they cross none kept so

@@ -274,7 +274,7 @@ fn poly_target(text: &str) -> Result<(), String> {
             let _ = t.shown_triangles();
             Ok(())
         }
-        Err(e) => one_line(&e),
+        Err(e) => one_line(&e.to_string()),
     }
 }
 

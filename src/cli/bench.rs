@@ -143,7 +143,7 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
                     stable_refine(p, s, h, o, unmeasured(), quiet).map(|r| r.0)
                 }
             }
-            .map_err(CliError::new)?;
+            .map_err(CliError::from)?;
             Ok((start.elapsed().as_secs_f64(), r))
         };
     // Ruppert before each run of the method and once after the last, the

@@ -343,11 +343,11 @@ fn refine_domain() -> Result<Refinement, CliError> {
     let mut rows = Vec::new();
     let mut drawn = Vec::new();
     for (name, r) in meshes {
-        let r = r.map_err(CliError::new)?;
+        let r = r.map_err(CliError::from)?;
         let m = &r.mesh;
         let approx: Vec<[f64; 2]> = m.points.iter().map(|p| p.approx()).collect();
         let q = quality(&m.points, &approx, &m.triangles, &bound);
-        let st = stability_of_mesh(m, &boundary_flags(&r.triangulation)).map_err(CliError::new)?;
+        let st = stability_of_mesh(m, &boundary_flags(&r.triangulation)).map_err(CliError::from)?;
         rows.push((
             name,
             m.vertex_count(),

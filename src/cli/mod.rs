@@ -105,6 +105,9 @@ macro_rules! cli_error_from {
 cli_error_from!(
     crate::io::IoError,
     crate::mesh::TriangulationError,
+    crate::mesh::DomainError,
+    crate::refine::RefineError,
+    crate::Error,
     crate::geom::PointError,
     std::io::Error
 );

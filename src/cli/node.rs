@@ -98,7 +98,7 @@ pub fn triangulate(input: &InputArgs) -> Result<Triangulation, CliError> {
     if input.input.ends_with(".poly") {
         let p = crate::io::triangle::read_poly(&input.input)?;
         let set = crate::geom::PointSet::from_points(p.points)?;
-        return Triangulation::of_domain(set, &p.segments, &p.holes).map_err(CliError::new);
+        return Triangulation::of_domain(set, &p.segments, &p.holes).map_err(CliError::from);
     }
     let loaded = input.load()?;
     Ok(Triangulation::new(loaded.points)?)

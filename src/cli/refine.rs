@@ -204,7 +204,7 @@ fn run_iterative(a: Args, bound: AngleBound, cc: Option<CcVariant>) -> Result<()
     } else {
         refine_insert(points, iterations, &bound, cc, mode, progress)
     }
-    .map_err(CliError::new)?;
+    .map_err(CliError::from)?;
     let approx: Vec<[f64; 2]> = mesh.points.iter().map(|p| p.approx()).collect();
     let q = quality(&mesh.points, &approx, &mesh.triangles, &bound);
     if let Some(prefix) = &a.output {
@@ -399,7 +399,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
                 so,
                 report,
             )
-            .map_err(CliError::new)?;
+            .map_err(CliError::from)?;
             stable = Some(rep);
             r
         }
@@ -422,7 +422,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
                 },
                 report,
             )
-            .map_err(CliError::new)?;
+            .map_err(CliError::from)?;
             smoothing = Some(rep);
             r
         }
@@ -430,7 +430,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
             report("ruppert", p.steiner, p.points);
             sized(p);
         })
-        .map_err(CliError::new)?,
+        .map_err(CliError::from)?,
     };
     drop(phases);
     let approx: Vec<[f64; 2]> = r.mesh.points.iter().map(|p| p.approx()).collect();
@@ -450,7 +450,7 @@ fn run_ruppert(a: Args, bound: AngleBound) -> Result<(), CliError> {
     let name = format!("{:?}", a.algorithm).to_lowercase();
     let measured = if a.json {
         let flags = crate::refine::measure::boundary_flags(&r.triangulation);
-        Some(crate::refine::measure::stability_of_mesh(&r.mesh, &flags).map_err(CliError::new)?)
+        Some(crate::refine::measure::stability_of_mesh(&r.mesh, &flags).map_err(CliError::from)?)
     } else {
         None
     };

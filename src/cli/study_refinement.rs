@@ -280,7 +280,7 @@ fn run_sadr(
         }
         _ => stable_refine(p, s, h, opts, unmeasured(), quiet).map(|r| r.0),
     }
-    .map_err(CliError::new)?;
+    .map_err(CliError::from)?;
     let seconds = start.elapsed().as_secs_f64();
     Ok(Meshed {
         on_boundary: boundary_flags(&r.triangulation),
@@ -296,7 +296,7 @@ fn measure(
     m: Meshed,
     bound: &AngleBound,
 ) -> Result<Row, CliError> {
-    let st = stability_of_mesh(&m.mesh, &m.on_boundary).map_err(CliError::new)?;
+    let st = stability_of_mesh(&m.mesh, &m.on_boundary).map_err(CliError::from)?;
     let approx: Vec<[f64; 2]> = m.mesh.points.iter().map(|p| p.approx()).collect();
     let q = quality(&m.mesh.points, &approx, &m.mesh.triangles, bound);
     Ok(Row {

@@ -89,7 +89,7 @@ fn series(
     for &angle in angles {
         let b = AngleBound::new(angle).ok_or_else(|| CliError::new("bad angle"))?;
         let (_, rows) = refine_insert(pts.to_vec(), rounds, &b, cc, Steiner::Rounded, |_| {})
-            .map_err(CliError::new)?;
+            .map_err(CliError::from)?;
         table(
             md,
             &format!("{name} refinement, minimum angle {angle}"),
@@ -128,7 +128,7 @@ pub fn run(a: TablesArgs) -> Result<(), CliError> {
             convex_hull: false,
             chew: false,
         };
-        let r = ruppert(hex.clone(), &segs, &[], opts, |_| {}).map_err(CliError::new)?;
+        let r = ruppert(hex.clone(), &segs, &[], opts, |_| {}).map_err(CliError::from)?;
         let _ = writeln!(
             md,
             "| 6 | {area} | 30 | {} | {} |",

@@ -387,7 +387,7 @@ pub const ANSWERED_TAGS: &[AnsweredTag] = &[
 /// Delaunay triangulation, canonical.
 pub fn constrained_triangles(case: &Case) -> Result<Vec<[u32; 3]>, String> {
     let set = PointSet::from_points(case.points.clone()).map_err(|e| e.to_string())?;
-    let mut t = Triangulation::constrained(set, &case.segments)?;
+    let mut t = Triangulation::constrained(set, &case.segments).map_err(|e| e.to_string())?;
     let domain = t.domain(&case.holes, false);
     let mut tris: Vec<[u32; 3]> = t
         .domain_triangles(&domain)

@@ -4,8 +4,10 @@
 
 pub mod dcel;
 pub mod delaunay;
+pub mod domain_error;
 pub mod order;
 pub mod small_delaunay;
 pub mod voronoi;
 
 pub use delaunay::{Location, Renumbering, Triangulation, TriangulationError};
+pub use domain_error::DomainError;

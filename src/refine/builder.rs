@@ -131,19 +131,20 @@ impl Refinement {
     /// Refines the domain. The result's mesh lists the input points first;
     /// its triangles are the domain's, counter-clockwise.
     pub fn run(&self, domain: &Pslg) -> Result<RuppertResult, Error> {
-        let bound = AngleBound::new(self.min_angle).ok_or_else(|| {
-            Error::Domain(format!(
-                "the minimum angle must be in (0°, 90°), got {}",
-                self.min_angle
-            ))
+        let bound = AngleBound::new(self.min_angle).ok_or(Error::Option {
+            name: "minimum angle",
+            expected: "in (0°, 90°)",
+            value: self.min_angle,
         })?;
         let max_area = match self.max_area {
             None => None,
             Some(a) if a > 0.0 && a.is_finite() => Rational::from_f64(a),
             Some(a) => {
-                return Err(Error::Domain(format!(
-                    "the area bound must be finite and positive, got {a}"
-                )))
+                return Err(Error::Option {
+                    name: "area bound",
+                    expected: "finite and positive",
+                    value: a,
+                })
             }
         };
         let opts = RuppertOptions {
@@ -172,7 +173,7 @@ impl Refinement {
                 smooth_refine(p, s, h, opts, run, |_, _, _| {}).map(|r| r.0)
             }
         };
-        r.map_err(Error::Domain)
+        r.map_err(Error::Refine)
     }
 }
 
@@ -201,10 +202,10 @@ impl PointRefinement {
         iterations: usize,
         exact: bool,
     ) -> Result<Mesh, Error> {
-        let bound = AngleBound::new(min_angle).ok_or_else(|| {
-            Error::Domain(format!(
-                "the minimum angle must be in (0°, 90°), got {min_angle}"
-            ))
+        let bound = AngleBound::new(min_angle).ok_or(Error::Option {
+            name: "minimum angle",
+            expected: "in (0°, 90°)",
+            value: min_angle,
         })?;
         let mode = if exact {
             Steiner::Exact
@@ -220,6 +221,6 @@ impl PointRefinement {
                 refine_insert(points, iterations, &bound, Some(v), mode, |_| {})
             }
         };
-        r.map(|(mesh, _)| mesh).map_err(Error::Domain)
+        r.map(|(mesh, _)| mesh).map_err(Error::Refine)
     }
 }

@@ -16,6 +16,7 @@
 //! Midpoints and centroids of exact points are exact; with rounding they
 //! and circumcentres are rounded to the nearest f64 (`Steiner::Rounded`).
 
+use super::error::{RefineError, SizeLimitAt};
 use super::quality::AngleBound;
 use crate::exact::to_f64_nearest;
 use crate::geom::construct::circumcircle;
@@ -137,21 +138,11 @@ pub fn point_bits(p: &Point) -> u64 {
     b(&p.x) + b(&p.y)
 }
 
-/// The message of a run stopped by the exact-size limit: `when` it was
-/// reached, and the option besides `--exact` that bounds the run.
-pub fn too_large(limit: u64, when: &str, bound_it: &str) -> String {
-    format!(
-        "exact Steiner points would need more than the limit of {:.1} MB of coordinates {when}: leave out --exact (rounded Steiner points, exact predicates) or {bound_it}",
-        limit as f64 / 8.0 / f64::from(1 << 20)
-    )
-}
-
-fn round_too_large(round: usize, limit: u64) -> String {
-    too_large(
-        limit,
-        &format!("in round {round}"),
-        "ask for fewer --iterations",
-    )
+fn round_too_large(round: usize, limit: u64) -> RefineError {
+    RefineError::ExactSizeLimit {
+        limit_bits: limit,
+        at: SizeLimitAt::Round(round),
+    }
 }
 
 fn stats(iteration: usize, m: &Mesh, bound: &AngleBound) -> IterationStats {
@@ -193,9 +184,8 @@ pub fn midpoint(a: &Point, b: &Point) -> Point {
     )
 }
 
-fn delaunay(points: Vec<Point>) -> Result<Triangulation, String> {
-    let set = PointSet::from_points(points).map_err(|e| e.to_string())?;
-    Triangulation::new(set).map_err(|e| e.to_string())
+fn delaunay(points: Vec<Point>) -> Result<Triangulation, RefineError> {
+    Ok(Triangulation::new(PointSet::from_points(points)?)?)
 }
 
 /// Whether q is strictly inside the convex polygon `hull` (counter-clockwise).
@@ -213,7 +203,7 @@ pub fn refine_insert(
     cc: Option<CcVariant>,
     mode: Steiner,
     progress: impl FnMut(&IterationStats),
-) -> Result<(Mesh, Vec<IterationStats>), String> {
+) -> Result<(Mesh, Vec<IterationStats>), RefineError> {
     refine_insert_within(
         points,
         iterations,
@@ -234,7 +224,7 @@ fn refine_insert_within(
     mode: Steiner,
     limit: u64,
     mut progress: impl FnMut(&IterationStats),
-) -> Result<(Mesh, Vec<IterationStats>), String> {
+) -> Result<(Mesh, Vec<IterationStats>), RefineError> {
     let mut t = delaunay(points)?;
     let mut mesh = Mesh::of(&t);
     let mut rows = vec![stats(0, &mesh, bound)];
@@ -296,7 +286,7 @@ pub fn refine_quad(
     bound: &AngleBound,
     mode: Steiner,
     mut progress: impl FnMut(&IterationStats),
-) -> Result<(Mesh, Vec<IterationStats>), String> {
+) -> Result<(Mesh, Vec<IterationStats>), RefineError> {
     let mut mesh = Mesh::of(&delaunay(points)?);
     let mut rows = vec![stats(0, &mesh, bound)];
     progress(&rows[0]);
@@ -388,9 +378,17 @@ mod tests {
         let limit = rows[1].bits + 1;
         let e = refine_insert_within(square(), 3, &bound, cc, Steiner::Exact, limit, |_| {})
             .expect_err("over the limit");
+        assert_eq!(
+            e,
+            RefineError::ExactSizeLimit {
+                limit_bits: limit,
+                at: SizeLimitAt::Round(2)
+            }
+        );
+        let message = e.to_string();
         assert!(
-            e.contains("in round 2") && e.contains("leave out --exact"),
-            "{e}"
+            message.contains("in round 2") && message.contains("leave out --exact"),
+            "{message}"
         );
         // Rounded points are not limited (their size is bounded).
         let (_, rounded) =

@@ -11,6 +11,7 @@
 //! boundary of its free region); the quantiles are of the lower ends (so
 //! they never overstate).
 
+use super::error::RefineError;
 use crate::geom::{Point, PointSet};
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
@@ -76,7 +77,7 @@ pub struct MeshStability {
 pub fn stability_of_mesh(
     mesh: &super::Mesh,
     on_boundary: &[bool],
-) -> Result<MeshStability, String> {
+) -> Result<MeshStability, RefineError> {
     let mut renamed = vec![u32::MAX; mesh.points.len()];
     let (mut points, mut flags) = (Vec::new(), Vec::new());
     for &v in mesh.triangles.iter().flatten() {
@@ -103,9 +104,8 @@ pub fn mesh_stability(
     points: &[Point],
     triangles: &[[u32; 3]],
     on_boundary: &[bool],
-) -> Result<MeshStability, String> {
-    let set = PointSet::from_points(points.to_vec()).map_err(|e| e.to_string())?;
-    let t = Triangulation::new(set).map_err(|e| e.to_string())?;
+) -> Result<MeshStability, RefineError> {
+    let t = Triangulation::new(PointSet::from_points(points.to_vec())?)?;
     let radii = stability_radii(&t);
     let mut interior = Vec::new();
     let mut zi = 0;

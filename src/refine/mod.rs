@@ -15,6 +15,7 @@
 
 pub mod area_cap;
 pub mod builder;
+pub mod error;
 pub mod iterative;
 pub mod measure;
 pub mod polish;
@@ -25,5 +26,6 @@ pub mod smooth;
 pub mod stable;
 
 pub use builder::{Algorithm, PointRefinement, Refinement};
+pub use error::{RefineError, SizeLimitAt};
 pub use iterative::{CcVariant, Mesh, Steiner};
 pub use quality::AngleBound;

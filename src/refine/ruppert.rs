@@ -22,6 +22,7 @@
 //! Subsegments with one input-vertex end are split on concentric shells
 //! (powers of two from that vertex). Not yet: Chew's second algorithm.
 
+use super::error::{RefineError, SizeLimitAt};
 use super::iterative::{Mesh, Steiner};
 use super::quality::AngleBound;
 use crate::exact::{to_f64_nearest, Ef, Sign};
@@ -260,13 +261,13 @@ impl State {
     /// or (by default) the circumcentre computed in f64 from the f64
     /// shadows (within a few ulps of it; every later decision is exact on
     /// the point actually inserted), exact when the f64 formula fails.
-    fn push_circumcentre(&mut self, tri: [u32; 3]) -> Result<Option<u32>, String> {
+    fn push_circumcentre(&mut self, tri: [u32; 3]) -> Result<Option<u32>, RefineError> {
         if self.opts.mode == Steiner::Rounded {
             let pts = self.t.points();
             let [a, b, c] = tri.map(|v| pts.approx(v).map(Ef::exact));
             if let Some((m, _)) = approx_geom::circumcentre(a, b, c) {
                 if m[0].v.is_finite() && m[1].v.is_finite() {
-                    return self.t.push_point_f64(m[0].v, m[1].v).map(Some);
+                    return Ok(Some(self.t.push_point_f64(m[0].v, m[1].v)?));
                 }
             }
         }
@@ -276,20 +277,17 @@ impl State {
         };
         let c = match self.opts.mode {
             Steiner::Exact => {
-                use super::iterative::{point_bits, too_large, EXACT_LIMIT_BITS};
+                use super::iterative::{point_bits, EXACT_LIMIT_BITS};
                 self.exact_bits += point_bits(&c);
                 self.largest_bits = self.largest_bits.max(point_bits(&c));
                 if self.exact_bits > EXACT_LIMIT_BITS {
-                    let when = format!(
-                        "after {} Steiner points (the largest now {} bits)",
-                        self.steiner,
-                        point_bits(&c)
-                    );
-                    return Err(too_large(
-                        EXACT_LIMIT_BITS,
-                        &when,
-                        "bound the run with --budget",
-                    ));
+                    return Err(RefineError::ExactSizeLimit {
+                        limit_bits: EXACT_LIMIT_BITS,
+                        at: SizeLimitAt::Steiner {
+                            inserted: self.steiner,
+                            largest_bits: point_bits(&c),
+                        },
+                    });
                 }
                 c
             }
@@ -298,7 +296,7 @@ impl State {
                 Rational::from_f64(to_f64_nearest(&c.y)).unwrap_or(c.y),
             ),
         };
-        self.t.push_point(c).map(Some)
+        Ok(Some(self.t.push_point(c)?))
     }
 
     /// The face slot of a triangle given by its vertices, if still a face.
@@ -333,7 +331,7 @@ impl State {
     }
 
     /// Splits the subsegment a–b at its exact midpoint.
-    fn split_segment(&mut self, a: u32, b: u32) -> Result<(), String> {
+    fn split_segment(&mut self, a: u32, b: u32) -> Result<(), RefineError> {
         let (pa, pb) = (self.pt(a), self.pt(b));
         let t = self.split_parameter(a, b);
         let m = Point::new(
@@ -348,7 +346,13 @@ impl State {
         let near = self.t.faces_around(a).first().copied().unwrap_or(0);
         match self.t.insert_point_near(v, near) {
             Location::Edge(_) => {}
-            other => return Err(format!("the split point of {a}-{b} was found at {other:?}")),
+            other => {
+                return Err(RefineError::SplitPointLost {
+                    a,
+                    b,
+                    found: format!("{other:?}"),
+                })
+            }
         }
         self.after_insert(v);
         Ok(())
@@ -421,7 +425,7 @@ impl State {
     /// Handles one bad triangle (face f): Some(true) its circumcentre was
     /// inserted, Some(false) the subsegments in its way were queued and the
     /// triangle waits, None neither is possible (the triangle is exempt).
-    fn split_triangle(&mut self, f: u32, tri: [u32; 3]) -> Result<Option<bool>, String> {
+    fn split_triangle(&mut self, f: u32, tri: [u32; 3]) -> Result<Option<bool>, RefineError> {
         let Some(v) = self.push_circumcentre(tri)? else {
             return Ok(None);
         };
@@ -469,7 +473,7 @@ pub fn ruppert(
     holes: &[Point],
     opts: RuppertOptions,
     progress: impl FnMut(&Progress),
-) -> Result<RuppertResult, String> {
+) -> Result<RuppertResult, RefineError> {
     ruppert_with(points, segments, holes, opts, Finish::Mesh, progress)
 }
 
@@ -482,8 +486,8 @@ pub fn ruppert_with(
     opts: RuppertOptions,
     finish: Finish,
     progress: impl FnMut(&Progress),
-) -> Result<RuppertResult, String> {
-    let set = PointSet::from_points(points).map_err(|e| e.to_string())?;
+) -> Result<RuppertResult, RefineError> {
+    let set = PointSet::from_points(points)?;
     let n_input = set.len();
     let mut t = Triangulation::constrained(set, segments)?;
     if opts.convex_hull || segments.is_empty() {
@@ -502,7 +506,7 @@ pub fn resume(
     r: RuppertResult,
     opts: RuppertOptions,
     progress: impl FnMut(&Progress),
-) -> Result<RuppertResult, String> {
+) -> Result<RuppertResult, RefineError> {
     resume_in_place(r, opts, Finish::Mesh, progress)
 }
 
@@ -515,7 +519,7 @@ pub fn resume_in_place(
     opts: RuppertOptions,
     finish: Finish,
     progress: impl FnMut(&Progress),
-) -> Result<RuppertResult, String> {
+) -> Result<RuppertResult, RefineError> {
     refine_from(
         r.triangulation,
         r.input_points,
@@ -548,7 +552,7 @@ fn refine_from(
     opts: RuppertOptions,
     finish: Finish,
     mut progress: impl FnMut(&Progress),
-) -> Result<RuppertResult, String> {
+) -> Result<RuppertResult, RefineError> {
     let twice_max = opts.max_area.as_ref().map(|m| {
         let t = Rational::from(m * 2u32);
         let f = Ef::rounded(to_f64_nearest(&t));

@@ -46,7 +46,7 @@ pub fn slack_points(
     t: &mut Triangulation,
     max_area: f64,
     vertices: usize,
-) -> Result<Vec<u32>, String> {
+) -> Result<Vec<u32>, crate::mesh::DomainError> {
     let faces = t.domain_faces();
     let total: f64 = faces.iter().map(|&f| twice_area(t, f)).sum::<f64>() / 2.0;
     let need = (total / (SLACK_MEAN * max_area) - faces.len() as f64) / 2.0;

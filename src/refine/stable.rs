@@ -56,6 +56,7 @@
 //! decide holds exactly; every stage ends (a fixed number of sweeps, at
 //! most a fixed number of rounds, and Ruppert's loop under its budget).
 
+use super::error::RefineError;
 use super::ruppert::{
     resume_in_place, ruppert, ruppert_with, Finish, RuppertOptions, RuppertResult,
 };
@@ -404,7 +405,7 @@ pub fn smooth_refine(
     opts: RuppertOptions,
     run: Smoothing,
     mut progress: impl FnMut(&str, usize, usize),
-) -> Result<(RuppertResult, SmoothReport), String> {
+) -> Result<(RuppertResult, SmoothReport), RefineError> {
     let Smoothing {
         smoother,
         sweeps,
@@ -451,7 +452,7 @@ pub fn stable_refine(
     opts: RuppertOptions,
     so: StableOptions,
     mut progress: impl FnMut(&str, usize, usize),
-) -> Result<(RuppertResult, StableReport), String> {
+) -> Result<(RuppertResult, StableReport), RefineError> {
     let bounds = Bounds::new(opts.bound.clone(), opts.max_area.as_ref());
     let mut clock = std::time::Instant::now();
     let mut lap = |rep: &mut StableReport, stage: &'static str| {

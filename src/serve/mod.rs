@@ -53,10 +53,10 @@ pub struct ApiError {
 }
 
 impl ApiError {
-    pub fn bad(message: impl Into<String>) -> ApiError {
+    pub fn bad(message: impl std::fmt::Display) -> ApiError {
         ApiError {
             status: 400,
-            message: message.into(),
+            message: message.to_string(),
         }
     }
     pub fn not_found(message: impl Into<String>) -> ApiError {

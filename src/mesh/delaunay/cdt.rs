@@ -14,6 +14,7 @@
 use super::{Location, Sign, Triangulation};
 use crate::geom::Point;
 use crate::mesh::dcel::{face, next, GHOST};
+use crate::mesh::DomainError;
 use rug::Rational;
 use std::collections::VecDeque;
 
@@ -120,22 +121,27 @@ impl Triangulation {
     pub fn constrained(
         points: crate::geom::PointSet,
         segments: &[(u32, u32)],
-    ) -> Result<Triangulation, String> {
+    ) -> Result<Triangulation, DomainError> {
         let n = points.len() as u32;
-        let mut t = Triangulation::new(points).map_err(|e| e.to_string())?;
+        let mut t = Triangulation::new(points)?;
         let kept: std::collections::HashMap<u32, u32> =
             t.duplicates().iter().map(|&(k, d)| (d, k)).collect();
         let rep = |v: u32| kept.get(&v).copied().unwrap_or(v);
         for (k, &(a, b)) in segments.iter().enumerate() {
             if a >= n || b >= n {
-                return Err(format!("segment {k} names a vertex that does not exist"));
+                return Err(DomainError::MissingEnd { segment: k });
             }
             let (a, b) = (rep(a), rep(b));
             if a == b {
-                return Err(format!("segment {k} has both ends at point {a}"));
+                return Err(DomainError::DegenerateSegment {
+                    segment: k,
+                    point: a,
+                });
             }
-            t.insert_segment(a, b)
-                .map_err(|e| format!("segment {k}: {e}"))?;
+            t.insert_segment(a, b).map_err(|e| DomainError::Segment {
+                segment: k,
+                cause: Box::new(e),
+            })?;
         }
         Ok(t)
     }
@@ -148,7 +154,7 @@ impl Triangulation {
         points: crate::geom::PointSet,
         segments: &[(u32, u32)],
         holes: &[Point],
-    ) -> Result<Triangulation, String> {
+    ) -> Result<Triangulation, DomainError> {
         let mut t = Triangulation::constrained(points, segments)?;
         if segments.is_empty() {
             t.constrain_hull();
@@ -207,11 +213,9 @@ impl Triangulation {
     /// Forces the segment a–b into the triangulation. Returns the pieces
     /// it became (split at vertices lying exactly on it), each now a
     /// constrained edge.
-    pub fn insert_segment(&mut self, a: u32, b: u32) -> Result<Vec<(u32, u32)>, String> {
+    pub fn insert_segment(&mut self, a: u32, b: u32) -> Result<Vec<(u32, u32)>, DomainError> {
         if a == b || !self.is_vertex(a) || !self.is_vertex(b) {
-            return Err(format!(
-                "segment {a}-{b} does not join two distinct vertices"
-            ));
+            return Err(DomainError::NotTwoVertices { a, b });
         }
         let mut pieces = Vec::new();
         let mut from = a;
@@ -233,7 +237,7 @@ impl Triangulation {
     /// The edges crossed by the segment from a towards b, in order, as
     /// (right, left) vertex pairs, up to b or to the first vertex lying
     /// exactly on the segment (returned as the end).
-    fn crossed_edges(&self, a: u32, b: u32) -> Result<(Vec<(u32, u32)>, u32), String> {
+    fn crossed_edges(&self, a: u32, b: u32) -> Result<(Vec<(u32, u32)>, u32), DomainError> {
         let d = &self.dcel;
         let pts = &self.points;
         let mut first = None;
@@ -251,13 +255,12 @@ impl Triangulation {
                 break;
             }
         }
-        let mut ce =
-            first.ok_or_else(|| format!("segment {a}-{b}: no triangle at {a} towards {b}"))?;
+        let mut ce = first.ok_or(DomainError::NoTriangleTowards { a, b })?;
         let mut crossing = Vec::new();
         loop {
             let (u, v) = (d.origin(ce), d.dest(ce));
             if self.is_constrained(ce) {
-                return Err(format!("segments {a}-{b} and {u}-{v} intersect"));
+                return Err(DomainError::SegmentsIntersect { a, b, u, v });
             }
             crossing.push((u, v));
             let t = d.twin(ce); // v → u in the face (v, u, z)
@@ -266,7 +269,7 @@ impl Triangulation {
                 return Ok((crossing, b));
             }
             if z == GHOST {
-                return Err(format!("segment {a}-{b} leaves the convex hull"));
+                return Err(DomainError::LeavesHull { a, b });
             }
             ce = match pts.orient(a, b, z) {
                 Sign::Zero => return Ok((crossing, z)),
@@ -335,27 +338,17 @@ impl Triangulation {
         &mut self,
         holes: &[Point],
         keep_hull: bool,
-    ) -> Result<Vec<bool>, String> {
+    ) -> Result<Vec<bool>, DomainError> {
         let (inside, on_segment) = self.domain_faces_of(holes, keep_hull);
         if let Some(k) = on_segment {
             let h = &holes[k];
-            return Err(format!(
-                "hole {} at ({}, {}) lies on a segment: a hole point must be strictly inside the hole it removes",
-                k + 1,
-                h.x.to_f64(),
-                h.y.to_f64()
-            ));
+            return Err(DomainError::HoleOnSegment {
+                hole: k,
+                at: [h.x.to_f64(), h.y.to_f64()],
+            });
         }
         if !inside.iter().any(|&f| f) {
-            return Err(if holes.is_empty() {
-                "the domain is empty: no triangle is enclosed by the segments (--convex-hull meshes the whole hull)".to_string()
-            } else {
-                format!(
-                    "the domain is empty: {} remove{} every triangle (each removes what segments enclose around it; is one outside its hole?)",
-                    if holes.len() == 1 { "the hole point".to_string() } else { format!("the {} hole points", holes.len()) },
-                    if holes.len() == 1 { "s" } else { "" }
-                )
-            });
+            return Err(DomainError::EmptyDomain { holes: holes.len() });
         }
         Ok(inside)
     }
@@ -459,15 +452,15 @@ impl Triangulation {
     }
 
     /// Appends a point to the point set (not yet a vertex); its index.
-    pub fn push_point(&mut self, p: Point) -> Result<u32, String> {
-        let v = self.points.push(p).map_err(|e| e.to_string())?;
+    pub fn push_point(&mut self, p: Point) -> Result<u32, DomainError> {
+        let v = self.points.push(p)?;
         self.dcel.reserve_vertices(v as usize + 1);
         Ok(v)
     }
 
     /// Appends a point given by f64 coordinates (exact as they are).
-    pub fn push_point_f64(&mut self, x: f64, y: f64) -> Result<u32, String> {
-        let v = self.points.push_f64(x, y).map_err(|e| e.to_string())?;
+    pub fn push_point_f64(&mut self, x: f64, y: f64) -> Result<u32, DomainError> {
+        let v = self.points.push_f64(x, y)?;
         self.dcel.reserve_vertices(v as usize + 1);
         Ok(v)
     }
