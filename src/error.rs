@@ -33,6 +33,9 @@ pub enum Error {
     },
     /// A node that is not a vertex (out of range, or a duplicate's index).
     NotAVertex(u64),
+    /// A node index that names no vertex, and why
+    /// (`Triangulation::vertex_named`).
+    Node(crate::mesh::NodeError),
 }
 
 impl fmt::Display for Error {
@@ -50,6 +53,7 @@ impl fmt::Display for Error {
                 value,
             } => write!(f, "the {name} must be {expected}, got {value}"),
             Error::NotAVertex(v) => write!(f, "node {v} is not a vertex of the triangulation"),
+            Error::Node(e) => e.fmt(f),
         }
     }
 }
@@ -63,6 +67,7 @@ impl std::error::Error for Error {
             Error::Parse(e) => Some(e),
             Error::Domain(e) => Some(e),
             Error::Refine(e) => Some(e),
+            Error::Node(e) => Some(e),
             Error::Option { .. } | Error::NotAVertex(_) => None,
         }
     }
@@ -89,6 +94,12 @@ impl From<crate::io::IoError> for Error {
 impl From<crate::mesh::DomainError> for Error {
     fn from(e: crate::mesh::DomainError) -> Error {
         Error::Domain(e)
+    }
+}
+
+impl From<crate::mesh::NodeError> for Error {
+    fn from(e: crate::mesh::NodeError) -> Error {
+        Error::Node(e)
     }
 }
 

@@ -106,6 +106,7 @@ cli_error_from!(
     crate::io::IoError,
     crate::mesh::TriangulationError,
     crate::mesh::DomainError,
+    crate::mesh::NodeError,
     crate::refine::RefineError,
     crate::Error,
     crate::geom::PointError,

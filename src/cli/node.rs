@@ -106,7 +106,7 @@ pub fn triangulate(input: &InputArgs) -> Result<Triangulation, CliError> {
 
 /// Checks that `node` names a vertex of `t`.
 pub fn check_node(t: &Triangulation, node: u64) -> Result<u32, CliError> {
-    t.vertex_named(node).map_err(CliError::new)
+    Ok(t.vertex_named(node)?)
 }
 
 pub fn run_free_region(a: FreeRegionArgs) -> Result<(), CliError> {

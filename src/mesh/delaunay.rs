@@ -40,6 +40,35 @@ impl fmt::Display for TriangulationError {
 
 impl std::error::Error for TriangulationError {}
 
+/// Why a node index names no vertex ([`Triangulation::vertex_named`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum NodeError {
+    /// `node` is not below the number of points.
+    OutOfRange { node: u64, points: usize },
+    /// `node` repeats point `kept` and was merged into it.
+    Duplicate { node: u64, kept: u32 },
+}
+
+impl fmt::Display for NodeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            NodeError::OutOfRange { node, points } => write!(
+                f,
+                "node {node} does not exist: the input has {points} points (indices 0 to {})",
+                points.saturating_sub(1)
+            ),
+            NodeError::Duplicate { node, kept } => {
+                write!(
+                    f,
+                    "node {node} is a duplicate of point {kept}; use node {kept}"
+                )
+            }
+        }
+    }
+}
+
+impl std::error::Error for NodeError {}
+
 /// Where a point is with respect to the triangulation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Location {
@@ -580,15 +609,12 @@ impl Triangulation {
         self.duplicates = pairs;
     }
 
-    /// The vertex a user's node index names: an error (in words) when the
-    /// index is out of range or names a duplicate merged into another point.
-    pub fn vertex_named(&self, node: u64) -> Result<u32, String> {
+    /// The vertex a user's node index names, or why it names none: out of
+    /// range, or a duplicate merged into another point.
+    pub fn vertex_named(&self, node: u64) -> Result<u32, NodeError> {
         let n = self.num_points();
         if node >= n as u64 {
-            return Err(format!(
-                "node {node} does not exist: the input has {n} points (indices 0 to {})",
-                n.saturating_sub(1)
-            ));
+            return Err(NodeError::OutOfRange { node, points: n });
         }
         let v = node as u32;
         if !self.is_vertex(v) {
@@ -597,9 +623,7 @@ impl Triangulation {
                 .iter()
                 .find(|d| d.1 == v)
                 .map_or(v, |d| d.0);
-            return Err(format!(
-                "node {node} is a duplicate of point {kept}; use node {kept}"
-            ));
+            return Err(NodeError::Duplicate { node, kept });
         }
         Ok(v)
     }

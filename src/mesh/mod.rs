@@ -9,5 +9,5 @@ pub mod order;
 pub mod small_delaunay;
 pub mod voronoi;
 
-pub use delaunay::{Location, Renumbering, Triangulation, TriangulationError};
+pub use delaunay::{Location, NodeError, Renumbering, Triangulation, TriangulationError};
 pub use domain_error::DomainError;
