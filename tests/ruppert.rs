@@ -63,8 +63,16 @@ fn check(
             .segments
             .iter()
             .filter(|&&(u, v)| {
-                orient_rational(pa, pb, &p[u as usize]) == 0
-                    && orient_rational(pa, pb, &p[v as usize]) == 0
+                // On the line a–b and between a and b (another segment may
+                // lie on the same line: the U-shape's top edges).
+                [u, v].iter().all(|&w| {
+                    let q = &p[w as usize];
+                    let along = |s: &Point, e: &Point| {
+                        Rational::from(&q.x - &s.x) * Rational::from(&e.x - &s.x)
+                            + Rational::from(&q.y - &s.y) * Rational::from(&e.y - &s.y)
+                    };
+                    orient_rational(pa, pb, q) == 0 && along(pa, pb) >= 0 && along(pb, pa) >= 0
+                })
             })
             .collect();
         let len2 = |u: &Point, v: &Point| {
@@ -350,7 +358,8 @@ fn slack_points_bring_the_mean_area_of_a_tight_mesh_to_the_target() {
     let added = slack_points(&mut r.triangulation, 1.0 / 2000.0, vertices).expect("slack");
     // (0.75 / (0.93 / 2000) − 1536) / 2 = 38.5…, at most ⌊4.5 % of 833⌋ = 37
     // points, two triangles each: the mean falls from 97.7 % to 93.2 %.
-    assert_eq!(added.len(), 37);
+    assert_eq!(added.points.len(), 37);
+    assert!(added.whole_mesh);
     let after = twice_areas(&r.triangulation);
     assert_eq!(after.len(), 1536 + 74);
     let mean = after.iter().sum::<f64>() / 2.0 / after.len() as f64;
@@ -360,6 +369,7 @@ fn slack_points_bring_the_mean_area_of_a_tight_mesh_to_the_target() {
     );
     assert!(mean * 2000.0 < SLACK_MEAN + 0.0025, "{mean}");
     assert!(added
+        .points
         .iter()
         .all(|&v| sadr::refine::stable::off_boundary(&r.triangulation, v)));
     r.triangulation.check_delaunay().expect("Delaunay");
@@ -371,7 +381,78 @@ fn slack_points_bring_the_mean_area_of_a_tight_mesh_to_the_target() {
     let n = r.mesh.vertex_count();
     assert!(slack_points(&mut r.triangulation, 1e-3, n)
         .expect("slack")
+        .points
         .is_empty());
+}
+
+/// The U-shape of `docs/domains/u-shape.poly`: [0, 3] × [0, 2] without
+/// [1, 2] × [1, 2].
+fn u_shape() -> (Vec<Point>, Vec<(u32, u32)>, Vec<Point>) {
+    let c = [
+        (0, 0),
+        (3, 0),
+        (3, 2),
+        (2, 2),
+        (2, 1),
+        (1, 1),
+        (1, 2),
+        (0, 2),
+    ];
+    let pts = c
+        .iter()
+        .map(|&(x, y)| pt(&x.to_string(), &y.to_string()))
+        .collect();
+    let segs = (0..8).map(|k| (k, (k + 1) % 8)).collect();
+    (pts, segs, Vec::new())
+}
+
+/// A mesh tight in part: on the U-shape at 10⁻³, 2 671 of Ruppert's 6 483
+/// triangles are at 97.7 % of the bound but the mean is 77 %. The tight
+/// triangles' own count of slack points is taken (without them the repair
+/// inserted 583 points, +17 %), at the plain sweep counts.
+#[test]
+fn a_mesh_tight_in_part_gets_slack_points_and_stays_within_five_percent() {
+    use sadr::refine::slack::slack_points;
+    use sadr::refine::stable::{stable_refine, StableOptions};
+    let (pts, segs, holes) = u_shape();
+    let bound = AngleBound::new(30.0).expect("bound");
+    let area = q("1/1000");
+    let opts = options(&bound, Some(area.clone()), Steiner::Rounded, 100_000, false);
+    let mut plain = ruppert(pts.clone(), &segs, &holes, opts.clone(), |_| {}).expect("ruppert");
+    let m = plain.mesh.vertex_count();
+    assert_eq!(m, 3368);
+    let areas = twice_areas(&plain.triangulation);
+    let tight = areas.iter().filter(|&&a| a > 2.0 * 0.93e-3).count();
+    assert_eq!((tight, areas.len()), (2671, 6483));
+    let slack = slack_points(&mut plain.triangulation, 1e-3, m).expect("slack");
+    assert!(!slack.whole_mesh);
+    // The tight triangles' need: (Σ area / (0.93 · 10⁻³) − 2671) / 2 ≈ 65.7.
+    assert_eq!(slack.points.len(), 66);
+    let (r, rep) = stable_refine(
+        pts,
+        &segs,
+        &holes,
+        opts,
+        StableOptions::default(),
+        |_, _, _| {},
+    )
+    .expect("refine");
+    r.triangulation
+        .check_delaunay()
+        .expect("constrained Delaunay");
+    check(&r, &segs, &bound, Some(&area));
+    assert_eq!(rep.slack_points, 66);
+    assert_eq!(rep.smoothing.sweeps, StableOptions::default().sweeps);
+    let n = r.mesh.vertex_count();
+    assert!(n * 100 <= m * 105, "{n} vertices against Ruppert's {m}");
+    // Above CGAL Mesh_2 + 100 Lloyd iterations here (ρ/ℓ at 1 %, 5 % and
+    // the median: 0.0172, 0.0916, 0.420; `sadr study refinement`).
+    let after = interior_stability(&r);
+    assert_eq!(after.zero, 0, "{after:?}");
+    assert!(
+        after.p1 > 0.1 && after.p5 > 0.2 && after.median > 0.42,
+        "{after:?}"
+    );
 }
 
 #[test]
@@ -384,7 +465,11 @@ fn capped_sweeps_keep_the_areas_that_free_sweeps_push_over_the_bound() {
         .filter(|&v| sadr::refine::stable::off_boundary(t, v))
         .collect();
     let m = 1.0 / 2000.0;
-    free.extend(slack_points(t, m, r.mesh.vertex_count()).expect("slack"));
+    free.extend(
+        slack_points(t, m, r.mesh.vertex_count())
+            .expect("slack")
+            .points,
+    );
     jitter(t, &free, 0.2, 7);
     let plan = Sweeps {
         relaxation: 1.8,

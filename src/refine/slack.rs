@@ -12,6 +12,16 @@
 //! above `SLACK_MEAN` of the bound, so that the mean falls to it, at most
 //! `SLACK_SHARE` of the vertices; `over_cap` picks the vertices the capped
 //! sweeps (`area_cap`) then visit.
+//!
+//! The same holds of a tight *part* of a mesh: on a U-shaped domain (the
+//! rectangle [0, 3] × [0, 2] without [1, 2] × [1, 2]) at 10⁻³, 2 671 of
+//! Ruppert's 6 483 triangles have 97.7 % of the bound and the mean is only
+//! 77 %, yet the repair after the smoothing inserted 583 points (+17 %).
+//! So the count is taken over the tight triangles (those above
+//! `SLACK_MEAN`) as well, when it comes to `SLACK_GATE` of the vertices or
+//! more, and the points go into tight triangles. Below the gate the tight
+//! triangles are scattered among looser ones (0.1–0.8 % on the study's
+//! curved and slanted domains), where the smoothing evens the areas out.
 
 use crate::exact::Sign;
 use crate::mesh::dcel::GHOST;
@@ -26,6 +36,10 @@ pub const SLACK_MEAN: f64 = 0.93;
 /// and the repair may add a few).
 pub const SLACK_SHARE: f64 = 0.045;
 
+/// The tight triangles' own count of slack points is used from this share
+/// of the vertices on (see the module's documentation).
+pub const SLACK_GATE: f64 = 0.01;
+
 /// How many rings of neighbours around the triangles over the cap the
 /// capped sweeps visit.
 const CAP_RINGS: usize = 2;
@@ -36,24 +50,56 @@ fn twice_area(t: &Triangulation, f: u32) -> f64 {
     (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
 }
 
+/// How many points bring the mean area of triangles of total area `total`
+/// to `SLACK_MEAN` of `max_area` (each point adds two triangles).
+fn slack_need(total: f64, triangles: usize, max_area: f64) -> f64 {
+    (total / (SLACK_MEAN * max_area) - triangles as f64) / 2.0
+}
+
+/// The slack points inserted, and whether the whole mesh was tight (its
+/// mean area above `SLACK_MEAN` of the bound, not only a part of it).
+#[derive(Clone, Debug, Default)]
+pub struct Slack {
+    /// The new vertices, each inside a triangle's interior (off the boundary).
+    pub points: Vec<u32>,
+    /// The mean area of the whole mesh was above `SLACK_MEAN` of the bound.
+    pub whole_mesh: bool,
+}
+
 /// Inserts slack points into `t` (a mesh of `vertices` vertices under the
-/// area bound `max_area`): the f64 centroids of evenly spaced domain
-/// triangles in Hilbert order, as many as bring the mean area to
-/// `SLACK_MEAN` of the bound (each point adds two triangles), at most
-/// `SLACK_SHARE` of `vertices`. Returns the new vertices (off the
-/// boundary: each is inside a triangle's interior).
+/// area bound `max_area`): the f64 centroids of evenly spaced tight domain
+/// triangles (above `SLACK_MEAN` of the bound) in Hilbert order, as many
+/// as bring the mean area of the mesh, or of its tight triangles when that
+/// asks for `SLACK_GATE` of `vertices` or more, to `SLACK_MEAN` of the
+/// bound, at most `SLACK_SHARE` of `vertices`.
 pub fn slack_points(
     t: &mut Triangulation,
     max_area: f64,
     vertices: usize,
-) -> Result<Vec<u32>, crate::mesh::DomainError> {
-    let faces = t.domain_faces();
-    let total: f64 = faces.iter().map(|&f| twice_area(t, f)).sum::<f64>() / 2.0;
-    let need = (total / (SLACK_MEAN * max_area) - faces.len() as f64) / 2.0;
-    let most = (SLACK_SHARE * vertices as f64).floor();
+) -> Result<Slack, crate::mesh::DomainError> {
+    let all = t.domain_faces();
+    let areas: Vec<f64> = all.iter().map(|&f| twice_area(t, f) / 2.0).collect();
+    let whole = slack_need(areas.iter().sum(), all.len(), max_area);
+    let faces: Vec<u32> = all
+        .iter()
+        .zip(&areas)
+        .filter(|(_, &a)| a > SLACK_MEAN * max_area)
+        .map(|(&f, _)| f)
+        .collect();
+    let tight_area: f64 = areas.iter().filter(|&&a| a > SLACK_MEAN * max_area).sum();
+    let tight = slack_need(tight_area, faces.len(), max_area);
+    let need = if tight >= SLACK_GATE * vertices as f64 {
+        whole.max(tight)
+    } else {
+        whole
+    };
+    let most = (SLACK_SHARE * vertices as f64)
+        .floor()
+        .min(faces.len() as f64);
     let count = need.ceil().clamp(0.0, most) as usize;
+    let whole_mesh = whole > 0.0;
     if count == 0 {
-        return Ok(Vec::new());
+        return Ok(Slack::default());
     }
     let centroid = |f: u32| {
         let [a, b, c] = t.face_vertices(f).map(|v| t.points().approx(v));
@@ -87,7 +133,10 @@ pub fn slack_points(
         t.insert_point_near(v, faces[k]);
         added.push(v);
     }
-    Ok(added)
+    Ok(Slack {
+        points: added,
+        whole_mesh,
+    })
 }
 
 /// The vertices of `free` (in their order) within `CAP_RINGS` edges of a

@@ -75,8 +75,8 @@ use std::collections::BTreeMap;
 /// a margin that the f64 targets' rounding cannot cross.
 const SMOOTHING_CAP: f64 = 0.995;
 
-/// Where Ruppert's mesh is tight against the area bound (slack points were
-/// needed), the capped sweeps can only keep what the free sweeps reached,
+/// Where Ruppert's whole mesh is tight against the area bound (slack points
+/// were needed for its mean, `slack::Slack::whole_mesh`), the capped sweeps can only keep what the free sweeps reached,
 /// so the free sweeps go on towards a centroidal Voronoi tessellation and
 /// the polish visits a larger share, within a work budget that keeps large
 /// meshes at the plain counts: free sweeps up to `TIGHT_SWEEPS` and capped
@@ -86,7 +86,9 @@ const SMOOTHING_CAP: f64 = 0.995;
 /// 2·10⁻³, 10⁻³ and 5·10⁻⁴ (97.7 % of the bound) the median of ρ/ℓ is
 /// 0.43–0.45 with these counts and 0.31–0.38 with the plain ones, the
 /// vertices within +4.6 % of Ruppert's (`sadr study refinement`,
-/// `docs/refinement.md`).
+/// `docs/refinement.md`). Where only a part is tight (the U-shape and the
+/// square with two holes in `docs/domains/`), the plain counts do better:
+/// ρ/ℓ at 1 % is 0.18–0.26 with them and 0.001–0.06 with these.
 const TIGHT_SWEEPS: usize = 100;
 const TIGHT_CAPPED: usize = 40;
 const TIGHT_MOVES: usize = 2_000_000;
@@ -490,14 +492,16 @@ pub fn stable_refine(
     // Stage 2: slack points, free smoothing, capped smoothing.
     let mut free = rep.ruppert_free.clone();
     let max_area = bounds.max_area_f64();
+    let mut tight = false;
     if let Some(m) = max_area {
         let slack = slack_points(&mut r.triangulation, m, rep.ruppert_vertices)?;
-        rep.slack_points = slack.len();
-        r.steiner_points += slack.len();
-        free.extend(slack);
+        rep.slack_points = slack.points.len();
+        r.steiner_points += slack.points.len();
+        tight = slack.whole_mesh && !slack.points.is_empty();
+        free.extend(slack.points);
     }
     stop_after!(Stage::SlackPoints);
-    let (sweeps, capped, share) = effort(&so, rep.slack_points > 0, free.len());
+    let (sweeps, capped, share) = effort(&so, tight, free.len());
     jitter(&mut r.triangulation, &free, JITTER, JITTER_SEED);
     rep.smoothing = smooth(
         &mut r.triangulation,
