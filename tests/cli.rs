@@ -1208,8 +1208,10 @@ fn outputs_are_the_same_bytes_whatever_the_number_of_threads() {
                 "stable",
                 "--min-angle",
                 "30",
+                // 1.2·10⁵ vertices: the smoothing's sweeps and the polish's
+                // first round run as two runs at once (`refine::apart`).
                 "--max-area",
-                "1e-3",
+                "5e-6",
                 "-o",
                 prefix.to_str().expect("p"),
             ],

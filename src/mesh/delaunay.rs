@@ -110,7 +110,7 @@ pub struct Triangulation {
 }
 
 mod cdt;
-pub use cdt::{EdgeSet, IdBuild};
+pub use cdt::{EdgeSet, IdBuild, Relocated};
 
 impl Triangulation {
     /// The Delaunay triangulation of `points`; duplicates are merged into

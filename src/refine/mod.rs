@@ -6,13 +6,15 @@
 //! - [`iterative`]: the thesis's iterative refinements: centroid (CG),
 //!   circumcentre (CC) and quadrangulation;
 //! - [`ruppert`], [`stable`], [`smooth`], [`polish`]: Ruppert and Chew, the
-//!   stability-aware refinement and its stages;
+//!   stability-aware refinement and its stages ([`apart`]: their long
+//!   passes as two runs at once);
 //! - [`builder`]: [`Refinement`] and [`PointRefinement`], the front to all
 //!   of them.
 //!
 //! Steiner points are exact rationals with `exact`, else rounded to the
 //! nearest f64 (every predicate stays exact on the rounded points).
 
+pub mod apart;
 pub mod area_cap;
 pub mod builder;
 pub mod error;

@@ -25,6 +25,7 @@
 //! node, the nodes of least value first, and the test stops at the first
 //! node whose lower end does not exceed the minimum before (a refusal).
 
+use super::apart::{apart, APART_FROM};
 use super::area_cap::capped_offset;
 use super::smooth::{shortest_edge, Bounds};
 use super::stable::StableOptions;
@@ -64,6 +65,19 @@ pub struct PolishReport {
     pub slides: usize,
     /// Wall seconds of the relocations and of the slides (display).
     pub seconds: [f64; 2],
+}
+
+impl PolishReport {
+    /// Adds the counts of another run's visits.
+    fn absorb(&mut self, o: &PolishReport) {
+        self.tried += o.tried;
+        self.moved += o.moved;
+        self.refused_quality += o.refused_quality;
+        self.capped += o.capped;
+        self.outside_region += o.outside_region;
+        self.refused_neighbours += o.refused_neighbours;
+        self.unchanged += o.unchanged;
+    }
 }
 
 /// Certified bounds on ρ/ℓ from certified bounds [lo, hi] on ρ and ℓ
@@ -126,6 +140,7 @@ fn touched_by(t: &Triangulation, v: u32, off: &[bool]) -> Vec<u32> {
 /// own closed star, the acceptance on their radii), so after a move of z
 /// only the nodes within two such steps of z can decide differently; the
 /// others' refusals stand and they are not tried again.
+#[derive(Clone)]
 struct Freshness {
     changed: Vec<u64>,
     refused: Vec<u64>,
@@ -151,6 +166,18 @@ impl Freshness {
         self.refused[v as usize] = self.clock;
     }
 
+    /// Takes in what another run from the same state wrote: every clock
+    /// only rises, so the later of the two values is the one written.
+    fn absorb(&mut self, other: &Freshness) {
+        for (c, o) in self.changed.iter_mut().zip(&other.changed) {
+            *c = (*c).max(*o);
+        }
+        for (r, o) in self.refused.iter_mut().zip(&other.refused) {
+            *r = (*r).max(*o);
+        }
+        self.clock = self.clock.max(other.clock);
+    }
+
     fn moved(&mut self, t: &Triangulation, z: u32) {
         self.clock += 1;
         let (changed, clock) = (&mut self.changed, self.clock);
@@ -168,6 +195,7 @@ impl Freshness {
 /// until a kept move of a node of its closed star replaces it (see the
 /// module's documentation); and of the sliding Steiner points' own ρ/ℓ
 /// along their segment, each kept until a node of its closed star moves.
+#[derive(Clone)]
 struct ScaledRadii {
     /// By vertex: off the boundary. The polish keeps the connectivity, so
     /// this never changes while it runs.
@@ -175,6 +203,9 @@ struct ScaledRadii {
     known: Vec<Option<[f64; 2]>>,
     slid: Vec<Option<[f64; 2]>>,
     slider: Vec<bool>,
+    /// The vertices whose `known` or `slid` slot was written since the log
+    /// was last cleared (a run's writes, `refine::apart`).
+    written: Vec<u32>,
 }
 
 impl ScaledRadii {
@@ -197,6 +228,7 @@ impl ScaledRadii {
             known,
             slid: vec![None; t.num_points()],
             slider,
+            written: Vec::new(),
         }
     }
 
@@ -206,17 +238,18 @@ impl ScaledRadii {
         for w in closed_star_nodes(t, z) {
             if self.slider.get(w as usize) == Some(&true) {
                 self.slid[w as usize] = None;
+                self.written.push(w);
             }
         }
     }
 
     /// u's enclosure, computed now when none is kept.
     fn get(&mut self, t: &Triangulation, u: u32) -> Option<[f64; 2]> {
-        let slot = &mut self.known[u as usize];
-        if slot.is_none() {
-            *slot = scaled_radius(t, u);
+        if self.known[u as usize].is_none() {
+            self.known[u as usize] = scaled_radius(t, u);
+            self.written.push(u);
         }
-        *slot
+        self.known[u as usize]
     }
 
     /// The minimum over `nodes` of the upper ends: what a move must beat.
@@ -246,6 +279,7 @@ impl ScaledRadii {
         }
         for (u, r) in fresh {
             self.known[u as usize] = Some(r);
+            self.written.push(u);
         }
         true
     }
@@ -404,6 +438,75 @@ fn target(
     rel.improves.then_some(rel.target?)
 }
 
+/// What every visit of a polish run reads: the bounds and how a target is
+/// found.
+struct Goal<'a> {
+    bounds: &'a Bounds,
+    method: Method,
+    ropts: Options,
+}
+
+impl Goal<'_> {
+    /// Visits `nodes` in order on t (Gauss–Seidel; see the module's
+    /// documentation); returns the vertices it moved.
+    fn visit_all(
+        &self,
+        t: &mut Triangulation,
+        nodes: &[u32],
+        kept: &mut ScaledRadii,
+        fresh: &mut Freshness,
+        rep: &mut PolishReport,
+    ) -> Vec<u32> {
+        let mut region = FastRegion::default();
+        let mut moved = Vec::new();
+        for &v in nodes {
+            if fresh.stale(v) {
+                rep.unchanged += 1;
+                continue;
+            }
+            rep.tried += 1;
+            fresh.refused(v); // until the move below is kept
+            let Some(q) = target(t, v, self.method, &self.ropts, &mut region) else {
+                continue;
+            };
+            let nodes = touched_by(t, v, &kept.off);
+            let Some(before) = kept.upper_minimum(t, &nodes) else {
+                continue;
+            };
+            let old = t.points().point(v);
+            if !t.move_keeping_connectivity(v, q.clone()) {
+                rep.outside_region += 1;
+                continue;
+            }
+            if !self.bounds.star_kept(t, v) {
+                t.move_point(v, old.clone())
+                    .expect("the old position was a point");
+                if !capped_move(t, v, &q, self.bounds) {
+                    rep.refused_quality += 1;
+                    continue;
+                }
+                rep.capped += 1;
+            }
+            if kept.all_above(t, &nodes, before) {
+                rep.moved += 1;
+                kept.moved(t, v);
+                fresh.moved(t, v);
+                moved.push(v);
+            } else {
+                rep.refused_neighbours += 1;
+                t.move_point(v, old).expect("the old position was a point");
+            }
+        }
+        moved
+    }
+}
+
+/// How far a polish visit reaches, in edges: it reads positions within
+/// four edges of its node (the closed stars of the nodes whose constraints
+/// involve it) and writes within four (the freshness of the nodes two such
+/// steps away), see the module's documentation.
+const REACH: usize = 4;
+
 /// Stage 5 (see the module's documentation). `free` are the movable nodes
 /// off the boundary, `boundary` the Steiner points on it, `off` by vertex
 /// whether it is off the boundary (the polish keeps the connectivity, so
@@ -436,8 +539,11 @@ fn polish_with(
     mut progress: impl FnMut(usize, usize),
 ) -> PolishReport {
     let mut rep = PolishReport::default();
-    let ropts = Options::default();
-    let mut region = FastRegion::default();
+    let goal = Goal {
+        bounds,
+        method: so.relocate,
+        ropts: Options::default(),
+    };
     let mut fresh = Freshness::new(t.num_points());
     progress(0, so.polish_rounds); // the stage has begun
     for round in 0..so.polish_rounds {
@@ -459,42 +565,31 @@ fn polish_with(
         // after the other; least first read a random star per visit).
         let chosen: Vec<u32> = order[..take].iter().map(|x| x.1).collect();
         let chosen = crate::mesh::order::hilbert_sorted(t.points().approx_all(), &chosen);
-        for &v in &chosen {
-            if fresh.stale(v) {
-                rep.unchanged += 1;
-                continue;
+        kept.written.clear();
+        if chosen.len() >= APART_FROM {
+            // Two runs at once (`refine::apart`): the polish keeps the
+            // connectivity, so the merge is the moved positions, the kept
+            // radii the other run wrote and its freshness.
+            let split = apart(t, &chosen, REACH);
+            let (mut tb, mut kb, mut fb) = (t.clone(), kept.clone(), fresh.clone());
+            let mut rb = PolishReport::default();
+            let (_, moved_b) = rayon::join(
+                || goal.visit_all(t, &split.first, kept, &mut fresh, &mut rep),
+                || goal.visit_all(&mut tb, &split.second, &mut kb, &mut fb, &mut rb),
+            );
+            for v in moved_b {
+                t.move_point(v, tb.points().point(v))
+                    .expect("a point of the other run");
             }
-            rep.tried += 1;
-            fresh.refused(v); // until the move below is kept
-            let Some(q) = target(t, v, so.relocate, &ropts, &mut region) else {
-                continue;
-            };
-            let nodes = touched_by(t, v, &kept.off);
-            let Some(before) = kept.upper_minimum(t, &nodes) else {
-                continue;
-            };
-            let old = t.points().point(v);
-            if !t.move_keeping_connectivity(v, q.clone()) {
-                rep.outside_region += 1;
-                continue;
+            for &u in &kb.written {
+                kept.known[u as usize] = kb.known[u as usize];
+                kept.slid[u as usize] = kb.slid[u as usize];
             }
-            if !bounds.star_kept(t, v) {
-                t.move_point(v, old.clone())
-                    .expect("the old position was a point");
-                if !capped_move(t, v, &q, bounds) {
-                    rep.refused_quality += 1;
-                    continue;
-                }
-                rep.capped += 1;
-            }
-            if kept.all_above(t, &nodes, before) {
-                rep.moved += 1;
-                kept.moved(t, v);
-                fresh.moved(t, v);
-            } else {
-                rep.refused_neighbours += 1;
-                t.move_point(v, old).expect("the old position was a point");
-            }
+            fresh.absorb(&fb);
+            rep.absorb(&rb);
+            goal.visit_all(t, &split.band, kept, &mut fresh, &mut rep);
+        } else {
+            goal.visit_all(t, &chosen, kept, &mut fresh, &mut rep);
         }
         rep.seconds[0] += clock.elapsed().as_secs_f64();
         let clock = std::time::Instant::now();

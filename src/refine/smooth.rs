@@ -276,7 +276,9 @@ fn step(
     offset: [f64; 2],
     relaxation: f64,
     bounds: Option<&Bounds>,
+    flips: bool,
 ) -> Result<f64, Refusal> {
+    use crate::mesh::delaunay::Relocated;
     if !t.points().is_f64(v) {
         // An exact point (--exact) is not moved: trying positions writes
         // doubles over it, which would lose its exact value.
@@ -303,8 +305,10 @@ fn step(
                     }
                 }
             }
-            if t.relocate_free_vertex(v, q) {
-                return Ok(f);
+            match t.relocate_free_vertex_with(v, q, flips) {
+                Relocated::Moved => return Ok(f),
+                Relocated::NeedsFlips => return Err(Refusal::Flips),
+                Relocated::Refused => {}
             }
         }
         f *= 0.5;
@@ -316,6 +320,8 @@ fn step(
 enum Refusal {
     Kernel,
     Bounds,
+    /// The move needs flips, which the run does not make (`apart`).
+    Flips,
 }
 
 /// With v (an f64 point) at q: `None` when the star is valid and keeps the bounds, else
@@ -367,7 +373,7 @@ pub fn jitter(t: &mut Triangulation, movable: &[u32], amplitude: f64, seed: u64)
             amplitude * l * unit_noise(seed, v, 0),
             amplitude * l * unit_noise(seed, v, 1),
         ];
-        moved += usize::from(step(t, v, offset, 1.0, None).is_ok());
+        moved += usize::from(step(t, v, offset, 1.0, None, true).is_ok());
     }
     moved
 }
@@ -435,17 +441,71 @@ pub fn smooth(
     bounds: Option<&Bounds>,
     mut progress: impl FnMut(usize, usize),
 ) -> SmoothReport {
-    let mut rep = SmoothReport::default();
-    let (mut link, mut cells) = (Vec::new(), Vec::new());
-    // The last sweep (plus one) in which each vertex moved by SETTLED·ℓ or more.
-    let mut stirred = vec![0u32; t.num_points()];
+    let mut state = SweepState {
+        rep: SmoothReport::default(),
+        // The last sweep (plus one) in which each vertex moved by SETTLED·ℓ or more.
+        stirred: vec![0u32; t.num_points()],
+        largest: 0.0,
+        moved: Vec::new(),
+    };
     for &v in movable {
-        stirred[v as usize] = 1;
+        state.stirred[v as usize] = 1;
     }
     for sweep in 0..plan.count {
-        let mut largest: f64 = 0.0;
-        let s = sweep as u32;
-        for &v in movable {
+        let pass = Pass {
+            plan: &plan,
+            bounds,
+            sweep: sweep as u32,
+        };
+        state.largest = 0.0;
+        if movable.len() >= super::apart::APART_FROM {
+            pass.apart(t, movable, &mut state);
+        } else {
+            pass.run(t, movable, &mut state, true);
+        }
+        for &v in sliding {
+            state.rep.slid += usize::from(slide_along_segment(t, v, bounds));
+        }
+        state.rep.sweeps = sweep + 1;
+        state.rep.last_step = state.largest;
+        progress(sweep + 1, plan.count);
+    }
+    state.rep
+}
+
+/// What a sweep's visits write besides the mesh.
+struct SweepState {
+    rep: SmoothReport,
+    stirred: Vec<u32>,
+    /// The largest step of the sweep so far, relative to the shortest edge.
+    largest: f64,
+    /// The vertices moved by a run of `Pass::apart` (else empty).
+    moved: Vec<u32>,
+}
+
+/// One sweep's plan.
+struct Pass<'a> {
+    plan: &'a Sweeps,
+    bounds: Option<&'a Bounds>,
+    sweep: u32,
+}
+
+impl Pass<'_> {
+    /// Visits `nodes` in order (Gauss–Seidel). With `flips` false a move
+    /// that needs flips is not made and the node is returned, to be visited
+    /// again after (`apart`); the moved vertices are then listed in
+    /// `state.moved`.
+    fn run(
+        &self,
+        t: &mut Triangulation,
+        nodes: &[u32],
+        state: &mut SweepState,
+        flips: bool,
+    ) -> Vec<u32> {
+        let (mut link, mut cells, mut put_off) = (Vec::new(), Vec::new(), Vec::new());
+        let (plan, s, rep) = (self.plan, self.sweep, &mut state.rep);
+        let stirred = &mut state.stirred;
+        for &v in nodes {
             t.neighbours_into(v, &mut link);
             let recent = |u: u32| stirred.get(u as usize).is_some_and(|&k| k >= s);
             if !recent(v) && !link.iter().any(|&u| recent(u)) {
@@ -468,25 +528,76 @@ pub fn smooth(
                 }
             };
             let l = shortest_edge(t, v, &link);
-            match step(t, v, offset, relaxation, bounds) {
+            match step(t, v, offset, relaxation, self.bounds, flips) {
                 Ok(f) => {
                     rep.moved += 1;
                     let d = f * (offset[0] * offset[0] + offset[1] * offset[1]).sqrt() / l;
-                    largest = largest.max(d);
+                    state.largest = state.largest.max(d);
                     if d >= SETTLED {
                         stirred[v as usize] = s + 1;
+                    }
+                    if !flips {
+                        state.moved.push(v);
                     }
                 }
                 Err(Refusal::Kernel) => rep.outside_kernel += 1,
                 Err(Refusal::Bounds) => rep.refused_bounds += 1,
+                Err(Refusal::Flips) => put_off.push(v),
             }
         }
-        for &v in sliding {
-            rep.slid += usize::from(slide_along_segment(t, v, bounds));
-        }
-        rep.sweeps = sweep + 1;
-        rep.last_step = largest;
-        progress(sweep + 1, plan.count);
+        put_off
     }
-    rep
+
+    /// The sweep as two runs at once (`apart`): a visit reads positions
+    /// within two edges (its star's far vertices) and the settled marks of
+    /// its link, and writes its own position and mark; the runs make no
+    /// flip, so the connectivity is kept until the band pass, which visits
+    /// the band and the put-off nodes in the sweep's order, flips allowed.
+    fn apart(&self, t: &mut Triangulation, movable: &[u32], state: &mut SweepState) {
+        let split = super::apart::apart(t, movable, 2);
+        let mut other = SweepState {
+            rep: SmoothReport::default(),
+            stirred: state.stirred.clone(),
+            largest: 0.0,
+            moved: Vec::new(),
+        };
+        let mut other_t = t.clone();
+        let (put_off, other_put_off) = rayon::join(
+            || self.run(t, &split.first, state, false),
+            || self.run(&mut other_t, &split.second, &mut other, false),
+        );
+        for &v in &other.moved {
+            t.set_point_f64(v, other_t.points().approx(v))
+                .expect("a finite point of the other run");
+        }
+        state.absorb(&other);
+        let mut later = vec![false; t.num_points()];
+        for v in split.band.into_iter().chain(put_off).chain(other_put_off) {
+            later[v as usize] = true;
+        }
+        let band: Vec<u32> = movable
+            .iter()
+            .copied()
+            .filter(|&v| later[v as usize])
+            .collect();
+        self.run(t, &band, state, true);
+    }
+}
+
+impl SweepState {
+    /// Takes in another run's writes (its marks from the same state, its
+    /// counts from 0): the counts added, the marks the later of the two
+    /// (they only rise).
+    fn absorb(&mut self, o: &SweepState) {
+        let r = &mut self.rep;
+        r.moved += o.rep.moved;
+        r.outside_kernel += o.rep.outside_kernel;
+        r.refused_bounds += o.rep.refused_bounds;
+        r.skipped += o.rep.skipped;
+        for (m, x) in self.stirred.iter_mut().zip(&o.stirred) {
+            *m = (*m).max(*x);
+        }
+        self.largest = self.largest.max(o.largest);
+        self.moved.clear();
+    }
 }

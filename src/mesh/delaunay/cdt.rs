@@ -635,30 +635,44 @@ impl Triangulation {
     /// Returns false (nothing changed) when v is not such a vertex or q is
     /// not in the kernel.
     pub fn relocate_free_vertex(&mut self, v: u32, q: [f64; 2]) -> bool {
+        self.relocate_free_vertex_with(v, q, true) == Relocated::Moved
+    }
+
+    /// [`Self::relocate_free_vertex`], with `flips` false: the move is made
+    /// only when it needs no flip (`Relocated::NeedsFlips`, v left where it
+    /// was, otherwise), so the connectivity is kept.
+    pub fn relocate_free_vertex_with(&mut self, v: u32, q: [f64; 2], flips: bool) -> Relocated {
         if !self.is_vertex(v) || !self.points.is_f64(v) || !q[0].is_finite() || !q[1].is_finite() {
-            return false;
+            return Relocated::Refused;
         }
         let free = self.dcel.outgoing(v).all(|e| {
             let w = self.dcel.dest(e);
             w != GHOST && !self.is_constrained(e)
         });
         if !free || self.copies_of(v).next().is_some() {
-            return false; // on the hull or a segment; or duplicates would stay behind
+            return Relocated::Refused; // on the hull or a segment; or duplicates would stay behind
         }
         let old = self.points.approx(v);
         if self.points.set_f64(v, q[0], q[1]).is_err() {
-            return false;
+            return Relocated::Refused;
         }
-        if !self.star_oriented(v) {
-            self.points
+        let restore = |t: &mut Self| {
+            t.points
                 .set_f64(v, old[0], old[1])
-                .expect("the old position is finite");
-            return false;
+                .expect("the old position is finite")
+        };
+        if !self.star_oriented(v) {
+            restore(self);
+            return Relocated::Refused;
         }
         // Only edges whose incircle test involves v can have changed: the
         // spokes and the link edges. Most small moves flip none of them, so
         // test them by half-edge first and start Lawson's flips only then.
         if !self.star_locally_delaunay(v) {
+            if !flips {
+                restore(self);
+                return Relocated::NeedsFlips;
+            }
             let link = self.neighbours(v);
             let k = link.len();
             let mut edges: Vec<(u32, u32)> = Vec::with_capacity(2 * k);
@@ -668,7 +682,7 @@ impl Triangulation {
             }
             self.restore_delaunay(edges);
         }
-        true
+        Relocated::Moved
     }
 
     /// Moves vertex v to q keeping the connectivity, when with v at q every
@@ -786,6 +800,19 @@ impl Triangulation {
             .map(|f| self.dcel.face_vertices(f))
             .collect()
     }
+}
+
+/// What `Triangulation::relocate_free_vertex_with` did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Relocated {
+    /// v is at q (after Lawson's flips, where they were allowed).
+    Moved,
+    /// v is not a free f64 vertex, q is not a finite point strictly inside
+    /// the star's kernel: v is where it was.
+    Refused,
+    /// q is in the kernel but the move needs flips, which were not allowed:
+    /// v is where it was.
+    NeedsFlips,
 }
 
 /// Shewchuk's first incircle stage (`incircle` in his `predicates.c`:
