@@ -564,9 +564,14 @@ fn dragging_inside_the_region_keeps_the_triangles_and_leaving_it_names_the_const
             .await;
         let (x, y) = p.node_screen(4).await;
         let inside = (0.4 * rho).round();
+        p.js("window.sadrTimings.preview = []").await;
         p.mouse(press_at(x, y, vec![by(inside, 0.0), by(1.0, 0.0)]))
             .await;
         p.idle().await;
+        // Within the certified radius of the press the frame was drawn
+        // before the kernel's answer (which then agreed).
+        let previews = p.js("return window.sadrTimings.preview.length").await;
+        assert!(previews.as_u64().unwrap() >= 1, "{previews}");
         assert_eq!(
             p.js("return document.getElementById('message').dataset.same")
                 .await,
@@ -886,7 +891,7 @@ fn bench_explorer() {
                 p.js(&format!("return selectNode({v})")).await;
                 p.idle().await;
                 p.js(&format!(
-                    "const S = window.sadr; const q = S.mesh.xy[{v}]; S.view.cx = q[0]; S.view.cy = q[1]; S.view.scale = {px} / S.nodeView.stability_radius[0]; draw(); window.sadrTimings.drag = [];"
+                    "const S = window.sadr; const q = S.mesh.xy[{v}]; S.view.cx = q[0]; S.view.cy = q[1]; S.view.scale = {px} / S.nodeView.stability_radius[0]; draw(); window.sadrTimings.drag = []; window.sadrTimings.preview = [];"
                 ))
                 .await;
                 let (x, y) = p.node_screen(v as usize).await;
@@ -909,6 +914,7 @@ fn bench_explorer() {
                 p.mouse(steps).await;
                 p.idle().await;
                 let t = p.js("return window.sadrTimings.drag").await;
+                let pre = p.js("return window.sadrTimings.preview").await;
                 p.mouse(vec![PointerAction::Up {
                     button: MOUSE_BUTTON_LEFT,
                 }])
@@ -916,16 +922,21 @@ fn bench_explorer() {
                 p.idle().await;
                 p.click("#undo").await;
                 let rows = t.as_array().unwrap();
-                let med = |key: &str| {
+                let med_of = |rows: &[Value], key: &str| {
                     let mut v: Vec<f64> = rows.iter().filter_map(|r| r[key].as_f64()).collect();
                     v.sort_by(f64::total_cmp);
                     v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
                 };
+                let med = |key: &str| med_of(rows, key);
+                // Moves certainly within the certified radius, drawn before
+                // the answer (`previewDrag`).
+                let previews = pre.as_array().unwrap();
                 let fast = rows.iter().filter(|r| r["fast"] == json!(true)).count();
                 println!(
                     "{}",
                     json!({"measure": "drag", "case": case, "points": n, "moves": rows.len(), "decided_by_region": fast,
-                           "server_ms": med("server_ms"), "fetch_ms": med("fetch_ms"), "drawn_ms": med("drawn_ms"), "frame_ms": med("total_ms")})
+                           "server_ms": med("server_ms"), "fetch_ms": med("fetch_ms"), "drawn_ms": med("drawn_ms"), "frame_ms": med("total_ms"),
+                           "previewed": previews.len(), "preview_drawn_ms": med_of(previews, "drawn_ms"), "preview_frame_ms": med_of(previews, "total_ms")})
                 );
             }
             p.click("#mode-draw").await;

@@ -533,6 +533,10 @@ fn a_started_drag_is_decided_by_the_free_region_inside_and_by_triangulation_outs
     let hull = m["hull"].as_array().unwrap();
     let node = (0..300u64).find(|v| !hull.contains(&json!(v))).unwrap();
     let (_, d) = s.post("drag_start", &json!({"scene": scene, "node": node}));
+    // Its certified stability radius, the node view's.
+    let (_, view) = s.post("node", &json!({"scene": scene, "node": node}));
+    assert_eq!(d["rho"], view["stability_radius"], "{view}");
+    assert!(d["rho"][0].as_f64().unwrap() > 0.0);
     let sorted = |m: &Value| {
         let mut t: Vec<Vec<u64>> = m["mesh"]["triangles"]
             .as_array()

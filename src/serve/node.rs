@@ -249,6 +249,12 @@ pub fn drag_start(scene: Scene, t: Triangulation, v: u32) -> Value {
     if d.len() >= KEPT_DRAGS {
         d.pop_front();
     }
+    // The certified stability radius at the press: within it of P the
+    // triangulation certainly stays (the page draws such a move before the
+    // answer, which still decides it).
+    let rho = fr
+        .as_ref()
+        .map(|f| interval(&f.stability_radius_to(&t, crate::stability::precision::DEFAULT_BITS)));
     let triangles = triangle_set(&t);
     d.push_back(Arc::new(Drag {
         token,
@@ -258,7 +264,7 @@ pub fn drag_start(scene: Scene, t: Triangulation, v: u32) -> Value {
         v,
         fr,
     }));
-    json!({"token": token})
+    json!({"token": token, "rho": rho})
 }
 
 /// A move of a started drag to q. Inside P's component of R (decided

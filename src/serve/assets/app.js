@@ -5,8 +5,12 @@
 
 const $ = (id) => document.getElementById(id);
 const SVGNS = 'http://www.w3.org/2000/svg';
-// Above this many triangles the mesh is painted on a canvas, not as SVG elements.
-const SVG_TRIANGLES = 6000;
+// Above this many triangles (nodes) the mesh (its nodes) is painted on a
+// canvas, not as SVG elements: at 1000 points SVG elements took 11 ms for
+// the triangles and 5 ms for the nodes of each redraw, the canvas 2 ms for
+// both (`cargo test --release --test explorer -- --ignored bench`).
+const SVG_TRIANGLES = 1000;
+const SVG_NODES = 500;
 
 const S = {
   scene: { points: [], segments: [], holes: [] },
@@ -25,7 +29,7 @@ const S = {
   name: 'sadr',
 };
 window.sadr = S;
-window.sadrTimings = { drag: [], paint: [] };
+window.sadrTimings = { drag: [], paint: [], preview: [] };
 
 // ---------- API ----------
 let pending = 0;
@@ -179,8 +183,9 @@ function draw() {
   const skinnySet = new Set(m && m.skinny ? m.skinny : []);
   if (m && L.triangles !== false) {
     if (m.triangles.length <= SVG_TRIANGLES) {
+      // One string parsed once: a few times faster than an element each.
       const g = el('g', { id: 'triangles' }, svg);
-      m.triangles.forEach((tr, k) => el('path', { d: triPath(xy, tr), class: 'tri' + (skinnySet.has(k) ? ' skinny' : ''), 'data-k': k }, g));
+      g.innerHTML = m.triangles.map((tr, k) => `<path d="${triPath(xy, tr)}" class="tri${skinnySet.has(k) ? ' skinny' : ''}" data-k="${k}"/>`).join('');
     } else {
       paintTriangles(ctx, m, xy, null);
       el('g', { id: 'triangles', 'data-count': m.triangles.length, 'data-canvas': 'yes' }, svg);
@@ -274,17 +279,19 @@ function drawGrid(svg, w, h) {
 function drawNodes(svg, ctx, xy) {
   const n = xy.length;
   const colours = S.layers.stability && S.stability ? S.stability.colour : null;
-  if (n > 5000) {
+  if (n > SVG_NODES) {
     paintNodes(ctx, xy, null);
     el('g', { id: 'nodes', 'data-count': n, 'data-canvas': 'yes' }, svg);
   } else {
     const g = el('g', { id: 'nodes' }, svg);
     const r = n > 1000 ? 2 : 3.5;
+    const parts = new Array(n);
     for (let i = 0; i < n; i++) {
-      const p = toScreen(xy[i]);
-      const c = el('circle', { class: 'node' + (i === S.selected ? ' selected' : ''), cx: p[0], cy: p[1], r: i === S.selected ? r + 1.5 : r, 'data-node': i }, g);
-      if (colours && colours[i] && i !== S.selected) c.style.fill = colours[i];
+      const p = toScreen(xy[i]), sel = i === S.selected;
+      const fill = colours && colours[i] && !sel ? ` style="fill:${colours[i]}"` : '';
+      parts[i] = `<circle class="node${sel ? ' selected' : ''}" cx="${p[0]}" cy="${p[1]}" r="${sel ? r + 1.5 : r}" data-node="${i}"${fill}/>`;
     }
+    g.innerHTML = parts.join('');
   }
 }
 function drawLegend() {
@@ -454,7 +461,7 @@ function nodeAt(ev) {
   const t = ev.target;
   if (t && t.dataset && t.dataset.node !== undefined) return Number(t.dataset.node);
   const xy = pts();
-  if (xy.length <= 5000) return null;
+  if (xy.length <= SVG_NODES) return null;
   const r = $('stage').getBoundingClientRect();
   const x = ev.clientX - r.left, y = ev.clientY - r.top;
   let best = null, bd = 36;
@@ -476,7 +483,31 @@ function onDown(ev) {
       node: v, start: JSON.stringify(S.scene), mesh0: m, xy0: m.xy[v], star, changed: false,
       ready: api('drag_start', { scene: S.scene, node: v, origin: S.origin }),
     };
+    const d = S.dragging;
+    d.ready.then(r => { d.rho = r.rho; }, () => {});
   }
+}
+// Whether q is certainly within the certified stability radius of the
+// dragged node's press position (then the triangulation is the press's:
+// the frame is drawn at once, before the kernel's answer, which still
+// decides). The lower end ρ_lo is certified; the f64 distance is within a
+// few ulps of |q − P| in the view's frame (offsets from the exact origin),
+// which the margins 10⁻³ρ_lo and 10⁻¹²(|P| + |q|) cover many times over.
+function surelyInside(d, q) {
+  if (!d.rho || !(d.rho[0] > 0)) return false;
+  const p = d.xy0, dist = Math.hypot(q[0] - p[0], q[1] - p[1]);
+  const slack = 1e-12 * (Math.abs(p[0]) + Math.abs(p[1]) + Math.abs(q[0]) + Math.abs(q[1]));
+  return dist + slack < 0.999 * d.rho[0];
+}
+// A move drawn before its answer (see `surelyInside`).
+function previewDrag(d, q, t0) {
+  if (d.changed) return false; // the mesh on the page is another: wait
+  if (S.mesh === d.mesh0) S.mesh = Object.assign({}, d.mesh0, { xy: d.mesh0.xy.slice() });
+  dragFrame(d, q);
+  d.previewed = t0;
+  const drawn = performance.now() - t0;
+  requestAnimationFrame(() => window.sadrTimings.preview.push({ points: S.scene.points.length, drawn_ms: drawn, total_ms: performance.now() - t0 }));
+  return true;
 }
 // A frame of a drag inside R: the triangles are those at the press; only
 // the node's star moves. SVG elements are updated in place; what is on the
@@ -484,7 +515,7 @@ function onDown(ev) {
 function dragFrame(d, q) {
   const m = S.mesh, xy = m.xy, v = d.node;
   xy[v] = q;
-  const svgTris = m.triangles.length <= SVG_TRIANGLES, svgNodes = xy.length <= 5000;
+  const svgTris = m.triangles.length <= SVG_TRIANGLES, svgNodes = xy.length <= SVG_NODES;
   if (svgTris) for (const k of d.star) { const e = document.querySelector(`#triangles [data-k="${k}"]`); if (e) e.setAttribute('d', triPath(xy, m.triangles[k])); }
   if (svgNodes) { const c = document.querySelector(`#nodes [data-node="${v}"]`); if (c) { const p = toScreen(q); c.setAttribute('cx', p[0]); c.setAttribute('cy', p[1]); } }
   if (svgTris && svgNodes) return;
@@ -520,8 +551,10 @@ async function sendDrag(pos, t0) {
     if (r.same && !r.mesh) {
       if (d.changed) { S.mesh = Object.assign({}, d.mesh0, { xy: d.mesh0.xy.slice() }); d.changed = false; d.bg = null; draw(); }
       else if (S.mesh === d.mesh0) S.mesh = Object.assign({}, d.mesh0, { xy: d.mesh0.xy.slice() });
-      dragFrame(d, pos);
-    } else {
+      // A later move drawn already (`previewDrag`) stays.
+      if (!(d.previewed > t0)) dragFrame(d, pos);
+    } else if (!(d.previewed > t0)) {
+      // (an answer older than a move drawn already is not drawn over it)
       S.mesh = r.mesh; d.changed = true; d.bg = null;
       draw();
     }
@@ -547,7 +580,12 @@ function onMove(ev) {
   if (!down) return;
   if (Math.hypot(ev.clientX - down.x, ev.clientY - down.y) > 3) down.moved = true;
   if (!down.moved) return;
-  if (S.dragging) { sendDrag(p, performance.now()); return; }
+  if (S.dragging) {
+    const t0 = performance.now();
+    if (surelyInside(S.dragging, p)) previewDrag(S.dragging, p, t0);
+    sendDrag(p, t0);
+    return;
+  }
   S.view.cx = down.view.cx - (ev.clientX - down.x) / S.view.scale;
   S.view.cy = down.view.cy + (ev.clientY - down.y) / S.view.scale;
   draw();
