@@ -36,6 +36,9 @@ pub enum Error {
     /// A node index that names no vertex, and why
     /// (`Triangulation::vertex_named`).
     Node(crate::mesh::NodeError),
+    /// Triangles that make no triangulation, or a failed structural or
+    /// Delaunay check (`Triangulation::from_triangles`, `check_delaunay`).
+    Mesh(crate::mesh::MeshError),
 }
 
 impl fmt::Display for Error {
@@ -54,6 +57,7 @@ impl fmt::Display for Error {
             } => write!(f, "the {name} must be {expected}, got {value}"),
             Error::NotAVertex(v) => write!(f, "node {v} is not a vertex of the triangulation"),
             Error::Node(e) => e.fmt(f),
+            Error::Mesh(e) => e.fmt(f),
         }
     }
 }
@@ -68,6 +72,7 @@ impl std::error::Error for Error {
             Error::Domain(e) => Some(e),
             Error::Refine(e) => Some(e),
             Error::Node(e) => Some(e),
+            Error::Mesh(e) => Some(e),
             Error::Option { .. } | Error::NotAVertex(_) => None,
         }
     }
@@ -100,6 +105,12 @@ impl From<crate::mesh::DomainError> for Error {
 impl From<crate::mesh::NodeError> for Error {
     fn from(e: crate::mesh::NodeError) -> Error {
         Error::Node(e)
+    }
+}
+
+impl From<crate::mesh::MeshError> for Error {
+    fn from(e: crate::mesh::MeshError) -> Error {
+        Error::Mesh(e)
     }
 }
 

@@ -25,7 +25,9 @@ pub use crate::io::input::{parse_points, read_points, Format, ParseMode, PointIn
 pub use crate::io::mesh_view::{write_msh, write_vtu, MeshView, NodeField};
 pub use crate::io::svg::triangulation_svg;
 pub use crate::io::triangle::{parse_poly, read_poly, write_ele, write_node, write_poly, Pslg};
-pub use crate::mesh::{DomainError, Location, NodeError, Triangulation, TriangulationError};
+pub use crate::mesh::{
+    DomainError, Location, MeshError, NodeError, Triangulation, TriangulationError,
+};
 pub use crate::refine::{
     Algorithm as RefineAlgorithm, CcVariant, Mesh, PointRefinement, RefineError, Refinement,
     SizeLimitAt,

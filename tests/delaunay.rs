@@ -231,13 +231,24 @@ fn from_triangles_rejects_invalid_meshes() {
     ])
     .expect("points");
     assert!(Triangulation::from_triangles(pts.clone(), &[[0, 1, 2], [0, 2, 3]]).is_ok());
-    assert!(
-        Triangulation::from_triangles(pts.clone(), &[[0, 2, 1], [0, 3, 2]])
-            .unwrap_err()
-            .contains("counter-clockwise")
+    use sadr::mesh::MeshError;
+    let e = Triangulation::from_triangles(pts.clone(), &[[0, 2, 1], [0, 3, 2]]).unwrap_err();
+    assert_eq!(
+        e,
+        MeshError::ClockwiseTriangle {
+            triangle: [0, 2, 1]
+        }
     );
+    assert_eq!(e.to_string(), "triangle (0, 2, 1) is not counter-clockwise");
     assert!(Triangulation::from_triangles(pts.clone(), &[[0, 1, 2]]).is_ok());
-    assert!(Triangulation::from_triangles(pts.clone(), &[[0, 1, 2], [0, 1, 3]]).is_err());
+    assert_eq!(
+        Triangulation::from_triangles(pts.clone(), &[[0, 1, 2], [0, 1, 3]]).unwrap_err(),
+        MeshError::EdgeTwice { a: 0, b: 1 }
+    );
+    assert_eq!(
+        Triangulation::from_triangles(pts.clone(), &[[0, 1, 4]]).unwrap_err(),
+        MeshError::BadTriangle { index: 0 }
+    );
     let pts5 = PointSet::from_points(vec![
         f64_point(0.0, 0.0),
         f64_point(2.0, 0.0),
@@ -247,11 +258,9 @@ fn from_triangles_rejects_invalid_meshes() {
     ])
     .expect("points");
     // A non-convex boundary (vertex 2 reflex) is not a triangulation of the hull.
-    assert!(
-        Triangulation::from_triangles(pts5, &[[0, 2, 4], [2, 3, 4], [2, 1, 3]])
-            .unwrap_err()
-            .contains("convex")
-    );
+    let e = Triangulation::from_triangles(pts5, &[[0, 2, 4], [2, 3, 4], [2, 1, 3]]).unwrap_err();
+    assert_eq!(e, MeshError::NotConvex);
+    assert!(e.to_string().contains("convex"), "{e}");
 }
 
 proptest! {

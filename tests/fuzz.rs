@@ -244,7 +244,10 @@ fn delaunay(pts: Vec<Point>) -> Result<Option<Triangulation>, String> {
         .map_err(|e| e.to_string())
         .and_then(|s| Triangulation::new(s).map_err(|e| e.to_string()));
     match made {
-        Ok(t) => t.check_delaunay().map(|()| Some(t)),
+        Ok(t) => t
+            .check_delaunay()
+            .map(|()| Some(t))
+            .map_err(|e| e.to_string()),
         Err(e) => one_line(&e).map(|()| None),
     }
 }

@@ -107,6 +107,7 @@ cli_error_from!(
     crate::mesh::TriangulationError,
     crate::mesh::DomainError,
     crate::mesh::NodeError,
+    crate::mesh::MeshError,
     crate::refine::RefineError,
     crate::Error,
     crate::geom::PointError,

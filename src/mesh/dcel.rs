@@ -15,6 +15,8 @@
 //! Operations rewrite faces in place: [`Dcel::flip`], [`Dcel::split_face`],
 //! [`Dcel::split_edge`]. Deleted faces go to a free list and are reused.
 
+use super::MeshError;
+
 /// No half-edge / no vertex.
 pub const NONE: u32 = u32::MAX;
 /// The vertex at infinity.
@@ -313,12 +315,12 @@ impl Dcel {
 
     /// Topology of a triangle list (counter-clockwise triangles over vertices
     /// 0..n) whose boundary is one simple cycle, closed with ghost faces.
-    pub fn from_triangles(n: usize, triangles: &[[u32; 3]]) -> Result<Dcel, String> {
+    pub fn from_triangles(n: usize, triangles: &[[u32; 3]]) -> Result<Dcel, MeshError> {
         let mut d = Dcel::with_capacity(n, triangles.len() * 2 + 2);
         let mut edges: std::collections::HashMap<(u32, u32), u32> = Default::default();
         for (i, t) in triangles.iter().enumerate() {
             if t.iter().any(|&v| v as usize >= n) || t[0] == t[1] || t[1] == t[2] || t[2] == t[0] {
-                return Err(format!("triangle {i} has an invalid or repeated vertex"));
+                return Err(MeshError::BadTriangle { index: i });
             }
             let e = d.add_face(t[0], t[1], t[2]);
             for k in 0..3 {
@@ -326,11 +328,10 @@ impl Dcel {
                     .insert((t[k as usize], t[(k as usize + 1) % 3]), e + k)
                     .is_some()
                 {
-                    return Err(format!(
-                        "edge {}-{} is used twice in the same direction",
-                        t[k as usize],
-                        t[(k as usize + 1) % 3]
-                    ));
+                    return Err(MeshError::EdgeTwice {
+                        a: t[k as usize],
+                        b: t[(k as usize + 1) % 3],
+                    });
                 }
             }
         }
@@ -340,15 +341,13 @@ impl Dcel {
                 Some(&t) => d.he[e as usize][1] = t,
                 None => {
                     if boundary.insert(a, e).is_some() {
-                        return Err(format!(
-                            "vertex {a} is on the boundary twice (pinched mesh)"
-                        ));
+                        return Err(MeshError::PinchedBoundary { vertex: a });
                     }
                 }
             }
         }
         if boundary.is_empty() {
-            return Err("the mesh has no boundary".into());
+            return Err(MeshError::NoBoundary);
         }
         // Ghost (b, a, ∞) on each boundary edge a→b: slots b→a, a→∞, ∞→b.
         let mut ghost_of: std::collections::HashMap<u32, u32> = Default::default();
@@ -365,11 +364,11 @@ impl Dcel {
             let g = ghost_of[&a];
             let h = *ghost_of
                 .get(&b)
-                .ok_or_else(|| format!("the boundary is not closed at vertex {b}"))?;
+                .ok_or(MeshError::OpenBoundary { vertex: b })?;
             d.link(g + 2, h + 1); // ∞→b / b→∞
         }
         if d.outgoing(GHOST).count() != sorted.len() {
-            return Err("the boundary has several cycles (holes or several components)".into());
+            return Err(MeshError::SeveralBoundaries);
         }
         d.validate()?;
         Ok(d)
@@ -403,26 +402,26 @@ impl Dcel {
 
     /// Checks the structural invariants; returns a description of the first
     /// violation. Used by tests and by the DCEL reader.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), MeshError> {
         for e in 0..self.he.len() as u32 {
             if !self.is_live(face(e)) {
                 continue;
             }
             let t = self.twin(e);
             if t == NONE || t as usize >= self.he.len() {
-                return Err(format!("half-edge {e} has no twin"));
+                return Err(MeshError::NoTwin { half_edge: e });
             }
             if self.twin(t) != e {
-                return Err(format!("twin of twin of {e} is not {e}"));
+                return Err(MeshError::TwinOfTwin { half_edge: e });
             }
             if self.origin(t) != self.dest(e) || self.dest(t) != self.origin(e) {
-                return Err(format!("half-edge {e} and its twin do not share endpoints"));
+                return Err(MeshError::TwinEnds { half_edge: e });
             }
         }
         for v in 0..self.out.len() as u32 {
             let e = self.out[v as usize];
             if e != NONE && self.origin(e) != v {
-                return Err(format!("vertex {v}'s half-edge does not leave it"));
+                return Err(MeshError::OutEdge { vertex: v });
             }
         }
         Ok(())

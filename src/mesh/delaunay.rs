@@ -13,6 +13,7 @@
 
 use super::dcel::{face, prev, Dcel, GHOST, NONE};
 use super::order::{brio_hilbert, SplitMix64};
+use super::MeshError;
 use crate::exact::Sign;
 use crate::geom::{Point, PointSet};
 use std::fmt;
@@ -188,7 +189,7 @@ impl Triangulation {
     pub fn from_triangles(
         points: PointSet,
         triangles: &[[u32; 3]],
-    ) -> Result<Triangulation, String> {
+    ) -> Result<Triangulation, MeshError> {
         let dcel = Dcel::from_triangles(points.len(), triangles)?;
         let t = Triangulation {
             dcel,
@@ -202,10 +203,7 @@ impl Triangulation {
         };
         for tri in triangles {
             if t.points.orient(tri[0], tri[1], tri[2]) != Sign::Positive {
-                return Err(format!(
-                    "triangle ({}, {}, {}) is not counter-clockwise",
-                    tri[0], tri[1], tri[2]
-                ));
+                return Err(MeshError::ClockwiseTriangle { triangle: *tri });
             }
         }
         for e in t.dcel.outgoing(GHOST) {
@@ -214,9 +212,7 @@ impl Triangulation {
             let f = face(e);
             let far = t.dcel.origin(prev(t.dcel.twin(prev(e))));
             if far != GHOST && t.in_conflict(f, far) {
-                return Err(
-                    "the boundary is not convex: the triangles do not cover the convex hull".into(),
-                );
+                return Err(MeshError::NotConvex);
             }
         }
         Ok(t)
@@ -704,7 +700,7 @@ impl Triangulation {
     /// triangulation is Delaunay; constrained edges excepted, which makes it
     /// constrained Delaunay) and that the hull is convex. Returns the
     /// first offending half-edge.
-    pub fn check_delaunay(&self) -> Result<(), String> {
+    pub fn check_delaunay(&self) -> Result<(), MeshError> {
         let d = &self.dcel;
         d.validate()?;
         for f in 0..d.face_slots() {
@@ -713,7 +709,7 @@ impl Triangulation {
             }
             let [a, b, c] = d.face_vertices(f);
             if !d.is_ghost_face(f) && self.points.orient(a, b, c) != Sign::Positive {
-                return Err(format!("face ({a}, {b}, {c}) is not counter-clockwise"));
+                return Err(MeshError::ClockwiseFace { face: [a, b, c] });
             }
             for k in 0..3 {
                 let e = 3 * f + k;
@@ -722,11 +718,10 @@ impl Triangulation {
                     continue;
                 }
                 if self.in_conflict(f, opposite) {
-                    return Err(format!(
-                        "edge {}-{} is not locally Delaunay",
-                        d.origin(e),
-                        d.dest(e)
-                    ));
+                    return Err(MeshError::NotDelaunay {
+                        a: d.origin(e),
+                        b: d.dest(e),
+                    });
                 }
             }
         }

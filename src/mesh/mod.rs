@@ -5,9 +5,11 @@
 pub mod dcel;
 pub mod delaunay;
 pub mod domain_error;
+pub mod mesh_error;
 pub mod order;
 pub mod small_delaunay;
 pub mod voronoi;
 
 pub use delaunay::{Location, NodeError, Renumbering, Triangulation, TriangulationError};
 pub use domain_error::DomainError;
+pub use mesh_error::MeshError;

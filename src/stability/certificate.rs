@@ -204,7 +204,7 @@ pub fn check(cert: &Certificate) -> CheckReport {
         Some(_) => match t
             .with_moved_point(cert.claim.node, cert.claim.target.clone())
             .map_err(|e| e.to_string())
-            .and_then(|k| k.check_delaunay())
+            .and_then(|k| k.check_delaunay().map_err(|e| e.to_string()))
         {
             Ok(()) => (
                 true,
