@@ -607,3 +607,20 @@ fn the_pinch_and_tangent_presets_select_a_node_with_the_feature() {
         }
     }
 }
+
+#[test]
+fn a_port_in_use_is_a_listen_error_naming_it() {
+    let s = Server::start();
+    let port = s.running.as_ref().expect("running").addr.port();
+    let e = match sadr::serve::start(port, json!({"scene": null})) {
+        Ok(_) => panic!("a second server on port {port} started"),
+        Err(e) => e,
+    };
+    assert_eq!(e.port, port);
+    assert_eq!(e.cause.kind(), std::io::ErrorKind::AddrInUse, "{e}");
+    assert!(
+        e.to_string()
+            .starts_with(&format!("cannot listen on 127.0.0.1:{port}: ")),
+        "{e}"
+    );
+}

@@ -48,7 +48,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
         )));
     }
     let limit = std::time::Duration::from_secs_f64(a.max_seconds);
-    let running = crate::serve::start_with(a.port, start, limit).map_err(CliError::new)?;
+    let running =
+        crate::serve::start_with(a.port, start, limit).map_err(|e| CliError::new(e.to_string()))?;
     let url = running.url();
     println!("{url}");
     use std::io::Write as _;

@@ -80,9 +80,9 @@ pub const FEATURES: &[(&str, &str, SearchSpace)] = &[
 ];
 
 /// The Delaunay triangulation of a case's points, or why there is none.
-pub fn triangulate(points: &[Point]) -> Result<Triangulation, String> {
-    let set = PointSet::from_points(points.to_vec()).map_err(|e| e.to_string())?;
-    Triangulation::new(set).map_err(|e| e.to_string())
+pub fn triangulate(points: &[Point]) -> Result<Triangulation, crate::Error> {
+    let set = PointSet::from_points(points.to_vec())?;
+    Ok(Triangulation::new(set)?)
 }
 
 /// The nodes of the Delaunay triangulation of `points` that have `feature`.
@@ -328,7 +328,7 @@ pub fn case_json(case: &Case) -> (Value, usize) {
     let t = match triangulate(&case.points) {
         Ok(t) => t,
         Err(e) => {
-            out["error"] = json!(e);
+            out["error"] = json!(e.to_string());
             return (out, 0);
         }
     };

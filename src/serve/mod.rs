@@ -125,22 +125,45 @@ fn listener(port: u16) -> std::io::Result<std::net::TcpListener> {
     Ok(s.into())
 }
 
+/// Why the server could not start: the port and the system's reason.
+#[derive(Debug)]
+pub struct ListenError {
+    pub port: u16,
+    pub cause: std::io::Error,
+}
+
+impl std::fmt::Display for ListenError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "cannot listen on 127.0.0.1:{}: {}",
+            self.port, self.cause
+        )
+    }
+}
+
+impl std::error::Error for ListenError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        Some(&self.cause)
+    }
+}
+
 /// Starts the server on 127.0.0.1:`port` (0 picks a free port). `initial`
 /// is what `GET /api/initial` answers: the named input's scene, or none.
-pub fn start(port: u16, initial: Value) -> Result<Running, String> {
+pub fn start(port: u16, initial: Value) -> Result<Running, ListenError> {
     start_with(port, initial, Duration::from_secs_f64(MAX_SECONDS))
 }
 
 /// [`start`] with a time limit per API call other than `MAX_SECONDS`.
-pub fn start_with(port: u16, initial: Value, limit: Duration) -> Result<Running, String> {
+pub fn start_with(port: u16, initial: Value, limit: Duration) -> Result<Running, ListenError> {
+    let failed = |cause| ListenError { port, cause };
     let server = listener(port)
-        .map_err(|e| e.to_string())
-        .and_then(|l| Server::from_listener(l, None).map_err(|e| e.to_string()))
-        .map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;
+        .and_then(|l| Server::from_listener(l, None).map_err(std::io::Error::other))
+        .map_err(failed)?;
     let addr = server
         .server_addr()
         .to_ip()
-        .ok_or("the server has no IP address")?;
+        .ok_or_else(|| failed(std::io::Error::other("the server has no IP address")))?;
     let server = Arc::new(server);
     let stop = Arc::new(AtomicBool::new(false));
     let initial = Arc::new(initial);
