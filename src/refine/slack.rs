@@ -16,9 +16,10 @@
 //! The same holds of a tight *part* of a mesh: on a U-shaped domain (the
 //! rectangle [0, 3] × [0, 2] without [1, 2] × [1, 2]) at 10⁻³, 2 671 of
 //! Ruppert's 6 483 triangles have 97.7 % of the bound and the mean is only
-//! 77 %, yet the repair after the smoothing inserted 583 points (+17 %).
-//! So the count is taken over the tight triangles (those above
-//! `SLACK_MEAN`) as well, when it comes to `SLACK_GATE` of the vertices or
+//! 77 %: counted over the whole mesh, no slack point goes in, and the
+//! repair after the smoothing inserts 583 points (+17 %). So the count is
+//! also taken over the tight triangles (those above `SLACK_MEAN`), when it
+//! comes to `SLACK_GATE` of the vertices or
 //! more, and the points go into tight triangles. Below the gate the tight
 //! triangles are scattered among looser ones (0.1–0.8 % on the study's
 //! curved and slanted domains), where the smoothing evens the areas out.
