@@ -275,18 +275,15 @@ fn interior_stability(r: &RuppertResult) -> sadr::refine::measure::Spread {
     .interior
 }
 
-#[test]
-fn stability_aware_refinement_leaves_no_node_at_zero_and_keeps_the_bounds() {
+/// The stable refinement with its default options, its output checked
+/// exactly: constrained Delaunay and every property of Ruppert's (`check`).
+fn stable_checked(
+    (pts, segs, holes): (Vec<Point>, Vec<(u32, u32)>, Vec<Point>),
+    opts: RuppertOptions,
+    bound: &AngleBound,
+    area: &Rational,
+) -> (RuppertResult, sadr::refine::stable::StableReport) {
     use sadr::refine::stable::{stable_refine, StableOptions};
-    let (pts, segs, holes) = l_shape();
-    let bound = AngleBound::new(30.0).expect("bound");
-    let area = q("1/2000");
-    let opts = options(&bound, Some(area.clone()), Steiner::Rounded, 100_000, false);
-    // Ruppert alone: an exact dyadic grid, every node off the boundary
-    // cocircular with its neighbours (certified ρ = 0).
-    let plain = ruppert(pts.clone(), &segs, &holes, opts.clone(), |_| {}).expect("ruppert");
-    let before = interior_stability(&plain);
-    assert_eq!(before.zero, before.nodes, "{before:?}");
     let (r, rep) = stable_refine(
         pts,
         &segs,
@@ -296,11 +293,26 @@ fn stability_aware_refinement_leaves_no_node_at_zero_and_keeps_the_bounds() {
         |_, _, _| {},
     )
     .expect("refine");
-    // Every bound and Ruppert's output properties, exactly.
     r.triangulation
         .check_delaunay()
         .expect("constrained Delaunay");
-    check(&r, &segs, &bound, Some(&area));
+    check(&r, &segs, bound, Some(area));
+    (r, rep)
+}
+
+#[test]
+fn stability_aware_refinement_leaves_no_node_at_zero_and_keeps_the_bounds() {
+    let (pts, segs, holes) = l_shape();
+    let bound = AngleBound::new(30.0).expect("bound");
+    let area = q("1/2000");
+    let opts = options(&bound, Some(area.clone()), Steiner::Rounded, 100_000, false);
+    // Ruppert alone: an exact dyadic grid, every node off the boundary
+    // cocircular with its neighbours (certified ρ = 0).
+    let plain = ruppert(pts.clone(), &segs, &holes, opts.clone(), |_| {}).expect("ruppert");
+    let before = interior_stability(&plain);
+    assert_eq!(before.zero, before.nodes, "{before:?}");
+    // Every bound and Ruppert's output properties, exactly.
+    let (r, rep) = stable_checked((pts, segs.clone(), holes), opts, &bound, &area);
     assert_eq!(r.below_bound, 0);
     // No node off the boundary at ρ = 0, and above CGAL Mesh_2 + 100 Lloyd
     // iterations on the same domain and bound (ρ/ℓ at 1 %, 5 % and the
@@ -413,7 +425,7 @@ fn u_shape() -> (Vec<Point>, Vec<(u32, u32)>, Vec<Point>) {
 #[test]
 fn a_mesh_tight_in_part_gets_slack_points_and_stays_within_five_percent() {
     use sadr::refine::slack::slack_points;
-    use sadr::refine::stable::{stable_refine, StableOptions};
+    use sadr::refine::stable::StableOptions;
     let (pts, segs, holes) = u_shape();
     let bound = AngleBound::new(30.0).expect("bound");
     let area = q("1/1000");
@@ -428,19 +440,7 @@ fn a_mesh_tight_in_part_gets_slack_points_and_stays_within_five_percent() {
     assert!(!slack.whole_mesh);
     // The tight triangles' need: (Σ area / (0.93 · 10⁻³) − 2671) / 2 ≈ 65.7.
     assert_eq!(slack.points.len(), 66);
-    let (r, rep) = stable_refine(
-        pts,
-        &segs,
-        &holes,
-        opts,
-        StableOptions::default(),
-        |_, _, _| {},
-    )
-    .expect("refine");
-    r.triangulation
-        .check_delaunay()
-        .expect("constrained Delaunay");
-    check(&r, &segs, &bound, Some(&area));
+    let (r, rep) = stable_checked((pts, segs, holes), opts, &bound, &area);
     assert_eq!(rep.slack_points, 66);
     assert_eq!(rep.smoothing.sweeps, StableOptions::default().sweeps);
     let n = r.mesh.vertex_count();

@@ -447,19 +447,19 @@ struct Goal<'a> {
 }
 
 impl Goal<'_> {
-    /// Visits `nodes` in order on t (Gauss–Seidel; see the module's
+    /// Visits `visits` in order on t (Gauss–Seidel; see the module's
     /// documentation); returns the vertices it moved.
     fn visit_all(
         &self,
         t: &mut Triangulation,
-        nodes: &[u32],
+        visits: &[u32],
         kept: &mut ScaledRadii,
         fresh: &mut Freshness,
         rep: &mut PolishReport,
     ) -> Vec<u32> {
         let mut region = FastRegion::default();
         let mut moved = Vec::new();
-        for &v in nodes {
+        for &v in visits {
             if fresh.stale(v) {
                 rep.unchanged += 1;
                 continue;
