@@ -1208,8 +1208,9 @@ fn outputs_are_the_same_bytes_whatever_the_number_of_threads() {
                 "stable",
                 "--min-angle",
                 "30",
-                // 1.2·10⁵ vertices: the smoothing's sweeps and the polish's
-                // first round run as two runs at once (`refine::apart`).
+                // 1.2·10⁵ vertices: the smoothing's sweeps, the polish's
+                // first round and its 1.5·10³ slides run as two runs at
+                // once (`refine::apart`).
                 "--max-area",
                 "5e-6",
                 "-o",

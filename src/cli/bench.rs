@@ -44,7 +44,7 @@ pub struct RefineBench {
     /// drifts by tens of percent from one run to the next).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=20))]
     pub repeat: u32,
-    /// Print {"seconds" (the fastest run), "runs", "vertices", "triangles", "min_angle_deg", ...; "ruppert_seconds" (the fastest Ruppert run), "ruppert_runs", "ratio" for the others}.
+    /// Print {"seconds" (the fastest run), "runs", "vertices", "triangles", "min_angle_deg", ...; "ruppert_seconds" (the fastest Ruppert run), "ruppert_runs", "ratio" for the others; "stages" (seconds per stage of the fastest run) for stable}.
     #[arg(long)]
     pub json: bool,
 }
@@ -64,6 +64,9 @@ pub fn bench_domain(name: &str) -> Option<&'static str> {
         _ => None,
     }
 }
+
+/// The seconds of each stage of a stable run (`StableReport::stage_seconds`).
+type Stages = Vec<(&'static str, f64)>;
 
 #[derive(Clone, Copy, Debug, clap::ValueEnum, PartialEq, Eq)]
 pub enum BenchAlgorithm {
@@ -99,7 +102,7 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
     };
     // One timed run: the .poly parsed inside the timing.
     let run =
-        |alg: BenchAlgorithm| -> Result<(f64, crate::refine::ruppert::RuppertResult), CliError> {
+        |alg: BenchAlgorithm| -> Result<(f64, crate::refine::ruppert::RuppertResult, Stages), CliError> {
             let start = Instant::now();
             let pslg = crate::io::triangle::parse_poly(&b.domain, &text)?;
             let (p, s, h, o) = (
@@ -109,6 +112,7 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
                 opts.clone(),
             );
             let quiet = |_: &str, _: usize, _: usize| {};
+            let mut stages = Stages::new();
             let r = match alg {
                 BenchAlgorithm::Ruppert => ruppert(p, s, h, o, |_| {}),
                 BenchAlgorithm::Lloyd => smooth_refine(
@@ -140,11 +144,14 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
                 )
                 .map(|r| r.0),
                 BenchAlgorithm::Stable => {
-                    stable_refine(p, s, h, o, unmeasured(), quiet).map(|r| r.0)
+                    stable_refine(p, s, h, o, unmeasured(), quiet).map(|(r, rep)| {
+                        stages = rep.stage_seconds;
+                        r
+                    })
                 }
             }
             .map_err(CliError::from)?;
-            Ok((start.elapsed().as_secs_f64(), r))
+            Ok((start.elapsed().as_secs_f64(), r, stages))
         };
     // Ruppert before each run of the method and once after the last, the
     // fastest of each as the ratio's terms (the first run also pays the
@@ -153,6 +160,7 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
     let mut ruppert_runs = Vec::new();
     let mut runs = Vec::new();
     let mut last = None;
+    let mut fastest_stages = Stages::new();
     // Progress between the timed runs only (outside every timing).
     let total = (b.repeat as usize * (1 + usize::from(other)) + usize::from(other)) as u64;
     let mut phases = super::progress::Phases::new("bench refine");
@@ -163,7 +171,10 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
             ruppert_runs.push(run(BenchAlgorithm::Ruppert)?.0);
             step(ruppert_runs.len() + runs.len());
         }
-        let (t, r) = run(b.algorithm)?;
+        let (t, r, stages) = run(b.algorithm)?;
+        if runs.iter().all(|&u| t < u) {
+            fastest_stages = stages;
+        }
         runs.push(t);
         last = Some(r);
         step(ruppert_runs.len() + runs.len());
@@ -185,6 +196,9 @@ fn bench_refine(b: RefineBench) -> Result<(), CliError> {
             v["ruppert_seconds"] = serde_json::json!(t);
             v["ruppert_runs"] = serde_json::json!(ruppert_runs);
             v["ratio"] = serde_json::json!(seconds / t);
+        }
+        if !fastest_stages.is_empty() {
+            v["stages"] = serde_json::json!(fastest_stages);
         }
         println!("{v}");
     } else {

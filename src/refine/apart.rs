@@ -44,24 +44,17 @@ pub fn apart(t: &Triangulation, order: &[u32], reach: usize) -> Apart {
     const SECOND: u8 = 2;
     let (a, b) = order.split_at(order.len() / 2);
     let mut mark = vec![0u8; t.num_points()];
-    for &v in a {
-        mark[v as usize] |= FIRST;
-    }
-    for &v in b {
-        mark[v as usize] |= SECOND;
-    }
-    let d = t.dcel();
-    let mut spread = mark.clone();
-    for _ in 0..reach {
-        for f in (0..d.face_slots()).filter(|&f| d.is_live(f)) {
-            for e in 3 * f..3 * f + 3 {
-                let (o, w) = (d.origin(e), d.dest(e));
-                if o != GHOST && w != GHOST {
-                    spread[o as usize] |= mark[w as usize];
-                }
-            }
+    for (part, bit) in [(a, FIRST), (b, SECOND)] {
+        for &v in part {
+            mark[v as usize] |= bit;
         }
-        mark.copy_from_slice(&spread);
+    }
+    if order.len() * SHORT < t.num_points() {
+        for (part, bit) in [(a, FIRST), (b, SECOND)] {
+            search(t, &mut mark, part, bit, reach);
+        }
+    } else {
+        sweep(t, &mut mark, reach);
     }
     let alone = |part: &[u32], other: u8| -> Vec<u32> {
         part.iter()
@@ -74,6 +67,49 @@ pub fn apart(t: &Triangulation, order: &[u32], reach: usize) -> Apart {
         first: alone(a, SECOND),
         second: alone(b, FIRST),
         band: order.iter().copied().filter(|&v| both(v)).collect(),
+    }
+}
+
+/// A list under this share of the vertices (1/SHORT) is spread by a
+/// search from its nodes, a longer one by sweeps over every edge (faster
+/// per edge, memory in order).
+const SHORT: usize = 8;
+
+/// Spreads every mark over `reach` rounds of sweeps over the mesh's edges.
+fn sweep(t: &Triangulation, mark: &mut [u8], reach: usize) {
+    let d = t.dcel();
+    let mut spread = mark.to_vec();
+    for _ in 0..reach {
+        for f in (0..d.face_slots()).filter(|&f| d.is_live(f)) {
+            for e in 3 * f..3 * f + 3 {
+                let (o, w) = (d.origin(e), d.dest(e));
+                if o != GHOST && w != GHOST {
+                    spread[o as usize] |= mark[w as usize];
+                }
+            }
+        }
+        mark.copy_from_slice(&spread);
+    }
+}
+
+/// Sets `bit` on every vertex within `reach` edges of `part` (whose
+/// vertices have it already), by a breadth-first search.
+fn search(t: &Triangulation, mark: &mut [u8], part: &[u32], bit: u8, reach: usize) {
+    let d = t.dcel();
+    let mut frontier = part.to_vec();
+    let mut next = Vec::new();
+    for _ in 0..reach {
+        next.clear();
+        for &v in &frontier {
+            for e in d.outgoing(v) {
+                let w = d.dest(e);
+                if w != GHOST && mark[w as usize] & bit == 0 {
+                    mark[w as usize] |= bit;
+                    next.push(w);
+                }
+            }
+        }
+        std::mem::swap(&mut frontier, &mut next);
     }
 }
 
@@ -96,6 +132,19 @@ mod tests {
         let order = hilbert_sorted(t.points().approx_all(), &all);
         for reach in [1, 2, 4] {
             let s = apart(&t, &order, reach);
+            // The search and the sweeps mark the same vertices.
+            let mut by_search = vec![0u8; 3000];
+            let mut by_sweeps = vec![0u8; 3000];
+            for (k, &v) in order.iter().enumerate() {
+                let bit = if k < 1500 { 1 } else { 2 };
+                by_search[v as usize] |= bit;
+                by_sweeps[v as usize] |= bit;
+            }
+            let (a, b) = order.split_at(1500);
+            search(&t, &mut by_search, a, 1, reach);
+            search(&t, &mut by_search, b, 2, reach);
+            sweep(&t, &mut by_sweeps, reach);
+            assert_eq!(by_search, by_sweeps);
             assert_eq!(s.first.len() + s.second.len() + s.band.len(), 3000);
             assert!(!s.first.is_empty() && !s.second.is_empty() && !s.band.is_empty());
             // Distances from the second run by breadth-first search.

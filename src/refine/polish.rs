@@ -27,7 +27,7 @@
 
 use super::apart::{apart, APART_FROM};
 use super::area_cap::capped_offset;
-use super::smooth::{shortest_edge, Bounds};
+use super::smooth::{shortest_edge_at, Bounds};
 use super::stable::StableOptions;
 use crate::geom::Point;
 use crate::mesh::dcel::GHOST;
@@ -77,6 +77,8 @@ impl PolishReport {
         self.outside_region += o.outside_region;
         self.refused_neighbours += o.refused_neighbours;
         self.unchanged += o.unchanged;
+        self.slides_tried += o.slides_tried;
+        self.slides += o.slides;
     }
 }
 
@@ -92,7 +94,7 @@ fn over_length(lo: f64, hi: f64, l: f64) -> Option<[f64; 2]> {
 /// Certified bounds on ρ/ℓ at node v off the boundary.
 fn scaled_radius(t: &Triangulation, v: u32) -> Option<[f64; 2]> {
     let ([lo, hi], _) = stability_radius_bounds(t, v)?;
-    over_length(lo, hi, shortest_edge(t, v, &t.neighbours(v)))
+    over_length(lo, hi, shortest_edge_at(t, v))
 }
 
 /// v, its link and the far vertex across each limit edge: the nodes whose
@@ -212,12 +214,19 @@ impl ScaledRadii {
     /// Every node of `nodes` from the all-node radii; `sliders` known as
     /// they are computed.
     fn new(t: &Triangulation, nodes: &[u32], sliders: &[u32], off: Vec<bool>) -> ScaledRadii {
+        use rayon::prelude::*;
         let radii = stability_radii(t);
+        let scaled: Vec<Option<[f64; 2]>> = nodes
+            .par_iter()
+            .map(|&v| {
+                radii
+                    .of(v)
+                    .and_then(|([lo, hi], _)| over_length(lo, hi, shortest_edge_at(t, v)))
+            })
+            .collect();
         let mut known = vec![None; t.num_points()];
-        for &v in nodes {
-            known[v as usize] = radii.of(v).and_then(|([lo, hi], _)| {
-                over_length(lo, hi, shortest_edge(t, v, &t.neighbours(v)))
-            });
+        for (&v, s) in nodes.iter().zip(scaled) {
+            known[v as usize] = s;
         }
         let mut slider = vec![false; t.num_points()];
         for &v in sliders {
@@ -325,7 +334,7 @@ fn slide_of(t: &Triangulation, v: u32, ends: (u32, u32)) -> (Slide, Option<[f64;
     let sl = slide_in_filtered(t, v, ends, false);
     let lo = sl.radius.lo.to_f64_round(rug::float::Round::Down);
     let hi = sl.radius.hi.to_f64_round(rug::float::Round::Up);
-    let scaled = over_length(lo, hi, shortest_edge(t, v, &t.neighbours(v)));
+    let scaled = over_length(lo, hi, shortest_edge_at(t, v));
     (sl, scaled)
 }
 
@@ -347,6 +356,7 @@ fn slide_to_middle(
         return false;
     };
     kept.slid[v as usize] = Some(own);
+    kept.written.push(v);
     let Some(m) = sl.middle() else { return false };
     let q = slide_target(t, v, ends, &sl, &m);
     let p = t.points().point(v);
@@ -368,6 +378,7 @@ fn slide_to_middle(
         rep.slides += 1;
         kept.moved(t, v);
         kept.slid[v as usize] = own_after;
+        kept.written.push(v);
         true
     } else {
         rep.refused_neighbours += 1;
@@ -444,6 +455,17 @@ struct Goal<'a> {
     bounds: &'a Bounds,
     method: Method,
     ropts: Options,
+    /// Sliders whose own ρ/ℓ is certainly at least this are not slid.
+    below: f64,
+}
+
+/// What a polish visit does to its node.
+#[derive(Clone, Copy)]
+enum Visit {
+    /// A certified relocation inside its free region.
+    Relocation,
+    /// A slide of a Steiner point along its segment (`slide_to_middle`).
+    Slide,
 }
 
 impl Goal<'_> {
@@ -451,6 +473,7 @@ impl Goal<'_> {
     /// documentation); returns the vertices it moved.
     fn visit_all(
         &self,
+        kind: Visit,
         t: &mut Triangulation,
         visits: &[u32],
         kept: &mut ScaledRadii,
@@ -460,44 +483,106 @@ impl Goal<'_> {
         let mut region = FastRegion::default();
         let mut moved = Vec::new();
         for &v in visits {
-            if fresh.stale(v) {
+            let high = matches!(kind, Visit::Slide)
+                && kept.slid[v as usize].is_some_and(|r| r[0] >= self.below);
+            if high || fresh.stale(v) {
                 rep.unchanged += 1;
                 continue;
             }
-            rep.tried += 1;
-            fresh.refused(v); // until the move below is kept
-            let Some(q) = target(t, v, self.method, &self.ropts, &mut region) else {
-                continue;
+            fresh.refused(v); // until a move is kept
+            let done = match kind {
+                Visit::Relocation => self.relocate(t, v, kept, rep, &mut region),
+                Visit::Slide => slide_to_middle(t, v, self.bounds, kept, rep),
             };
-            let nodes = touched_by(t, v, &kept.off);
-            let Some(before) = kept.upper_minimum(t, &nodes) else {
-                continue;
-            };
-            let old = t.points().point(v);
-            if !t.move_keeping_connectivity(v, q.clone()) {
-                rep.outside_region += 1;
-                continue;
-            }
-            if !self.bounds.star_kept(t, v) {
-                t.move_point(v, old.clone())
-                    .expect("the old position was a point");
-                if !capped_move(t, v, &q, self.bounds) {
-                    rep.refused_quality += 1;
-                    continue;
-                }
-                rep.capped += 1;
-            }
-            if kept.all_above(t, &nodes, before) {
-                rep.moved += 1;
-                kept.moved(t, v);
+            if done {
                 fresh.moved(t, v);
                 moved.push(v);
-            } else {
-                rep.refused_neighbours += 1;
-                t.move_point(v, old).expect("the old position was a point");
             }
         }
         moved
+    }
+
+    /// Relocates v when that keeps the bounds and certainly raises the
+    /// minimum of ρ/ℓ over the nodes it touches; whether it moved.
+    fn relocate(
+        &self,
+        t: &mut Triangulation,
+        v: u32,
+        kept: &mut ScaledRadii,
+        rep: &mut PolishReport,
+        region: &mut FastRegion,
+    ) -> bool {
+        rep.tried += 1;
+        let Some(q) = target(t, v, self.method, &self.ropts, region) else {
+            return false;
+        };
+        let nodes = touched_by(t, v, &kept.off);
+        let Some(before) = kept.upper_minimum(t, &nodes) else {
+            return false;
+        };
+        let old = t.points().point(v);
+        if !t.move_keeping_connectivity(v, q.clone()) {
+            rep.outside_region += 1;
+            return false;
+        }
+        if !self.bounds.star_kept(t, v) {
+            t.move_point(v, old.clone())
+                .expect("the old position was a point");
+            if !capped_move(t, v, &q, self.bounds) {
+                rep.refused_quality += 1;
+                return false;
+            }
+            rep.capped += 1;
+        }
+        if kept.all_above(t, &nodes, before) {
+            rep.moved += 1;
+            kept.moved(t, v);
+            true
+        } else {
+            rep.refused_neighbours += 1;
+            t.move_point(v, old).expect("the old position was a point");
+            false
+        }
+    }
+
+    /// `visit_all(kind, visits)` as two runs at once when there are `from` visits
+    /// or more (`refine::apart`): the polish keeps the connectivity, so
+    /// the merge is the moved positions, the kept radii the other run
+    /// wrote and its freshness; then the band, in order.
+    #[allow(clippy::too_many_arguments)]
+    fn in_two_runs(
+        &self,
+        kind: Visit,
+        from: usize,
+        t: &mut Triangulation,
+        visits: &[u32],
+        kept: &mut ScaledRadii,
+        fresh: &mut Freshness,
+        rep: &mut PolishReport,
+    ) {
+        kept.written.clear();
+        if visits.len() < from {
+            self.visit_all(kind, t, visits, kept, fresh, rep);
+            return;
+        }
+        let split = apart(t, visits, REACH);
+        let (mut tb, mut kb, mut fb) = (t.clone(), kept.clone(), fresh.clone());
+        let mut rb = PolishReport::default();
+        let (_, moved_b) = rayon::join(
+            || self.visit_all(kind, t, &split.first, kept, fresh, rep),
+            || self.visit_all(kind, &mut tb, &split.second, &mut kb, &mut fb, &mut rb),
+        );
+        for v in moved_b {
+            t.move_point(v, tb.points().point(v))
+                .expect("a point of the other run");
+        }
+        for &u in &kb.written {
+            kept.known[u as usize] = kb.known[u as usize];
+            kept.slid[u as usize] = kb.slid[u as usize];
+        }
+        fresh.absorb(&fb);
+        rep.absorb(&rb);
+        self.visit_all(kind, t, &split.band, kept, fresh, rep);
     }
 }
 
@@ -506,6 +591,11 @@ impl Goal<'_> {
 /// involve it) and writes within four (the freshness of the nodes two such
 /// steps away), see the module's documentation.
 const REACH: usize = 4;
+
+/// From this many sliders on, the slides run as two runs at once too (a
+/// slide, with its exact free interval, costs about five relocations; it
+/// reaches as far, `REACH`).
+const SLIDES_APART_FROM: usize = 1_000;
 
 /// Stage 5 (see the module's documentation). `free` are the movable nodes
 /// off the boundary, `boundary` the Steiner points on it, `off` by vertex
@@ -543,8 +633,16 @@ fn polish_with(
         bounds,
         method: so.relocate,
         ropts: Options::default(),
+        below: so.polish_below,
     };
     let mut fresh = Freshness::new(t.num_points());
+    // Sliders to be split into two runs in Hilbert order (each run then
+    // one stretch of the boundary).
+    let sliders = if boundary.len() >= SLIDES_APART_FROM {
+        crate::mesh::order::hilbert_sorted(t.points().approx_all(), boundary)
+    } else {
+        boundary.to_vec()
+    };
     progress(0, so.polish_rounds); // the stage has begun
     for round in 0..so.polish_rounds {
         let clock = std::time::Instant::now();
@@ -565,45 +663,26 @@ fn polish_with(
         // after the other; least first read a random star per visit).
         let chosen: Vec<u32> = order[..take].iter().map(|x| x.1).collect();
         let chosen = crate::mesh::order::hilbert_sorted(t.points().approx_all(), &chosen);
-        kept.written.clear();
-        if chosen.len() >= APART_FROM {
-            // Two runs at once (`refine::apart`): the polish keeps the
-            // connectivity, so the merge is the moved positions, the kept
-            // radii the other run wrote and its freshness.
-            let split = apart(t, &chosen, REACH);
-            let (mut tb, mut kb, mut fb) = (t.clone(), kept.clone(), fresh.clone());
-            let mut rb = PolishReport::default();
-            let (_, moved_b) = rayon::join(
-                || goal.visit_all(t, &split.first, kept, &mut fresh, &mut rep),
-                || goal.visit_all(&mut tb, &split.second, &mut kb, &mut fb, &mut rb),
-            );
-            for v in moved_b {
-                t.move_point(v, tb.points().point(v))
-                    .expect("a point of the other run");
-            }
-            for &u in &kb.written {
-                kept.known[u as usize] = kb.known[u as usize];
-                kept.slid[u as usize] = kb.slid[u as usize];
-            }
-            fresh.absorb(&fb);
-            rep.absorb(&rb);
-            goal.visit_all(t, &split.band, kept, &mut fresh, &mut rep);
-        } else {
-            goal.visit_all(t, &chosen, kept, &mut fresh, &mut rep);
-        }
+        goal.in_two_runs(
+            Visit::Relocation,
+            APART_FROM,
+            t,
+            &chosen,
+            kept,
+            &mut fresh,
+            &mut rep,
+        );
         rep.seconds[0] += clock.elapsed().as_secs_f64();
         let clock = std::time::Instant::now();
-        for &v in boundary {
-            let above = kept.slid[v as usize].is_some_and(|r| r[0] >= so.polish_below);
-            if above || fresh.stale(v) {
-                rep.unchanged += 1;
-                continue;
-            }
-            fresh.refused(v);
-            if slide_to_middle(t, v, bounds, kept, &mut rep) {
-                fresh.moved(t, v);
-            }
-        }
+        goal.in_two_runs(
+            Visit::Slide,
+            SLIDES_APART_FROM,
+            t,
+            &sliders,
+            kept,
+            &mut fresh,
+            &mut rep,
+        );
         rep.seconds[1] += clock.elapsed().as_secs_f64();
         rep.rounds = round + 1;
         progress(round + 1, so.polish_rounds);

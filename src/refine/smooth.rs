@@ -254,11 +254,21 @@ fn clip_left(poly: &[[f64; 2]], a: [f64; 2], b: [f64; 2]) -> Vec<[f64; 2]> {
 /// The shortest edge at v (f64, display and scale): the square root of the
 /// smallest squared length.
 pub fn shortest_edge(t: &Triangulation, v: u32, link: &[u32]) -> f64 {
+    nearest(t, v, link.iter().copied())
+}
+
+/// [`shortest_edge`] with v's link read from the mesh (no allocation).
+pub fn shortest_edge_at(t: &Triangulation, v: u32) -> f64 {
+    let d = t.dcel();
+    nearest(t, v, d.outgoing(v).map(|e| d.dest(e)))
+}
+
+/// The distance (f64) from v to the nearest of `link`, GHOST left out.
+fn nearest(t: &Triangulation, v: u32, link: impl Iterator<Item = u32>) -> f64 {
     let pts = t.points();
     let p = pts.approx(v);
-    link.iter()
-        .filter(|&&u| u != crate::mesh::dcel::GHOST)
-        .map(|&u| {
+    link.filter(|&u| u != crate::mesh::dcel::GHOST)
+        .map(|u| {
             let a = pts.approx(u);
             let (dx, dy) = (a[0] - p[0], a[1] - p[1]);
             dx * dx + dy * dy
