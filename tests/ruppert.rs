@@ -456,6 +456,28 @@ fn a_mesh_tight_in_part_gets_slack_points_and_stays_within_five_percent() {
 }
 
 #[test]
+fn a_grid_at_the_bound_is_squeezed_under_it_without_repair_points() {
+    // The L-shape at 9.77·10⁻⁴: Ruppert's grid of 804 triangles of area
+    // 1/1024 each, 99.95 % of the bound. The capped sweeps leave a dozen
+    // triangles just over it; the squeeze takes them under it, so the
+    // repair inserts nothing and the vertices stay within 5 %.
+    let (pts, segs, holes) = l_shape();
+    let bound = AngleBound::new(30.0).expect("bound");
+    let area = q("977/1000000");
+    let opts = options(&bound, Some(area.clone()), Steiner::Rounded, 100_000, false);
+    let plain = ruppert(pts.clone(), &segs, &holes, opts.clone(), |_| {}).expect("ruppert");
+    let m = plain.mesh.vertex_count();
+    assert_eq!(m, 417);
+    let (r, rep) = stable_checked((pts, segs, holes), opts, &bound, &area);
+    assert_eq!((rep.slack_points, rep.repair_points), (18, 0), "{rep:?}");
+    assert!(rep.squeeze.sweeps > 0 && rep.squeeze.moved > 0, "{rep:?}");
+    let n = r.mesh.vertex_count();
+    assert!(n * 100 <= m * 105, "{n} vertices against Ruppert's {m}");
+    let after = interior_stability(&r);
+    assert_eq!(after.zero, 0, "{after:?}");
+}
+
+#[test]
 fn capped_sweeps_keep_the_areas_that_free_sweeps_push_over_the_bound() {
     use sadr::refine::slack::{over_cap, slack_points};
     use sadr::refine::smooth::{jitter, smooth, Smoother, Sweeps};

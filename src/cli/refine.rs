@@ -523,6 +523,7 @@ fn stable_json(
         "slack_points": s.slack_points,
         "smoothing": smooth_json(&s.smoothing),
         "capped_smoothing": smooth_json(&s.capped),
+        "squeeze": smooth_json(&s.squeeze),
         "bounded_smoothing": smooth_json(&s.bounded),
         "repair_points": s.repair_points,
         "polish": {"rounds": s.polish.rounds, "tried": s.polish.tried, "moved": s.polish.moved, "refused_quality": s.polish.refused_quality, "capped": s.polish.capped, "outside_region": s.polish.outside_region, "refused_neighbours": s.polish.refused_neighbours, "seconds": s.polish.seconds, "unchanged": s.polish.unchanged, "slides_tried": s.polish.slides_tried, "slides": s.polish.slides},

@@ -11,7 +11,8 @@
 //! vertices). `slack_points` inserts a few points first, where the mean is
 //! above `SLACK_MEAN` of the bound, so that the mean falls to it, at most
 //! `SLACK_SHARE` of the vertices; `over_cap` picks the vertices the capped
-//! sweeps (`area_cap`) then visit.
+//! sweeps (`area_cap`) then visit, and `squeeze` takes the triangles those
+//! sweeps leave over the cap under it.
 //!
 //! The same holds of a tight *part* of a mesh: on a U-shaped domain (the
 //! rectangle [0, 3] × [0, 2] without [1, 2] × [1, 2]) at 10⁻³, 2 671 of
@@ -24,6 +25,7 @@
 //! triangles are scattered among looser ones (0.1–0.8 % on the study's
 //! curved and slanted domains), where the smoothing evens the areas out.
 
+use super::smooth::{smooth, SmoothReport, Smoother, Sweeps};
 use crate::exact::Sign;
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
@@ -145,6 +147,12 @@ pub fn slack_points(
 /// diametral circle of a subsegment opposite it (f64 tests: the vertices
 /// whose capped targets differ from their plain ones).
 pub fn over_cap(t: &Triangulation, free: &[u32], cap: f64) -> Vec<u32> {
+    within_rings(t, over_cap_seeds(t, cap), CAP_RINGS, free)
+}
+
+/// The vertices of the domain triangles above `cap` in area and those
+/// inside the diametral circle of a subsegment opposite them (f64 tests).
+fn over_cap_seeds(t: &Triangulation, cap: f64) -> Vec<u32> {
     let pts = t.points();
     let mut seeds = Vec::new();
     for f in t.domain_faces() {
@@ -163,7 +171,62 @@ pub fn over_cap(t: &Triangulation, free: &[u32], cap: f64) -> Vec<u32> {
             }
         }
     }
-    within_rings(t, seeds, CAP_RINGS, free)
+    seeds
+}
+
+/// Sweeps of the squeeze at most.
+pub const SQUEEZE_SWEEPS: usize = 20;
+
+/// Takes the domain triangles left over the area bound `max_area` (f64)
+/// under `cap` by moving their vertices as little as that takes: sweeps
+/// over `over_cap`'s vertices of `free` whose target is the vertex itself,
+/// moved to the nearest point under the cap (`area_cap::capped_offset`: a
+/// vertex whose star is under it stays, one whose star cannot be brought
+/// under it shrinks its largest triangle most), until no triangle is over
+/// the bound and no vertex inside a diametral circle (what the repair
+/// would insert a point for), `SQUEEZE_SWEEPS` at most.
+///
+/// Why: the capped sweeps aim at Lloyd's or ODT's target, so a triangle
+/// whose vertices' targets lie beyond the cap stays pressed against it,
+/// and where no single vertex can bring its star under the cap (two
+/// opposite triangles of a star over it together) it stays over. On the
+/// square, the L-shape and the rectangle at 9.77·10⁻⁴ (Ruppert's grids at
+/// 99.95 % of the bound) the capped sweeps leave 12 to 19 triangles over
+/// the bound by up to 0.5 % (one by 6 %); after the squeeze none is, and
+/// the square and the L-shape need no repair point
+/// (`a_grid_at_the_bound_is_squeezed_under_it_without_repair_points` in
+/// `tests/ruppert.rs`; `sadr study refinement
+/// docs/domains/{square,l-shape,rectangle}.poly --max-area 9.77e-4`). The
+/// moves are targets: each is decided exactly (`smooth::step`) and the
+/// bounds by the repair after.
+pub fn squeeze(
+    t: &mut Triangulation,
+    free: &[u32],
+    cap: f64,
+    max_area: f64,
+    smoother: Smoother,
+    mut progress: impl FnMut(usize, usize),
+) -> SmoothReport {
+    let mut rep = SmoothReport::default();
+    for k in 0..SQUEEZE_SWEEPS {
+        if over_cap_seeds(t, max_area).is_empty() {
+            break;
+        }
+        let over = over_cap(t, free, cap);
+        // A relaxation of 0: the target is the vertex itself.
+        let plan = Sweeps {
+            smoother,
+            count: 1,
+            relaxation: 0.0,
+            area_cap: Some(cap),
+        };
+        let one = smooth(t, &over, &[], plan, None, |_, _| {});
+        rep.absorb(&one);
+        rep.sweeps = k + 1;
+        rep.last_step = one.last_step;
+        progress(k + 1, SQUEEZE_SWEEPS);
+    }
+    rep
 }
 
 /// The vertices of `free` (in their order) within `rings` edges of one of

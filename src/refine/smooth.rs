@@ -173,6 +173,17 @@ pub struct SmoothReport {
     pub last_step: f64,
 }
 
+impl SmoothReport {
+    /// Adds another run's counts (moves, refusals, skips, slides).
+    pub fn absorb(&mut self, o: &SmoothReport) {
+        self.moved += o.moved;
+        self.outside_kernel += o.outside_kernel;
+        self.refused_bounds += o.refused_bounds;
+        self.skipped += o.skipped;
+        self.slid += o.slid;
+    }
+}
+
 /// The target of vertex v (with its counter-clockwise link), as an offset
 /// from v's position; `None` when a circumcentre cannot be formed.
 /// `cells`: scratch space for Lloyd's cell (its contents are replaced).
@@ -599,11 +610,7 @@ impl SweepState {
     /// counts from 0): the counts added, the marks the later of the two
     /// (they only rise).
     fn absorb(&mut self, o: &SweepState) {
-        let r = &mut self.rep;
-        r.moved += o.rep.moved;
-        r.outside_kernel += o.rep.outside_kernel;
-        r.refused_bounds += o.rep.refused_bounds;
-        r.skipped += o.rep.skipped;
+        self.rep.absorb(&o.rep);
         for (m, x) in self.stirred.iter_mut().zip(&o.stirred) {
             *m = (*m).max(*x);
         }

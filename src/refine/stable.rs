@@ -60,7 +60,7 @@ use super::error::RefineError;
 use super::ruppert::{
     resume_in_place, ruppert, ruppert_with, Finish, RuppertOptions, RuppertResult,
 };
-use super::slack::{over_cap, slack_points, within_rings};
+use super::slack::{over_cap, slack_points, squeeze, within_rings};
 use super::smooth::{jitter, smooth, Bounds, SmoothReport, Smoother, Sweeps};
 use super::Mesh;
 use crate::geom::Point;
@@ -275,6 +275,8 @@ pub struct StableReport {
     pub smoothing: SmoothReport,
     /// The capped sweeps of stage 2.
     pub capped: SmoothReport,
+    /// The squeeze after them (`slack::squeeze`).
+    pub squeeze: SmoothReport,
     pub bounded: SmoothReport,
     /// Steiner points the repair passes added (stages 3 and 4).
     pub repair_points: usize,
@@ -527,6 +529,9 @@ pub fn stable_refine(
         };
         rep.capped = smooth(&mut r.triangulation, &over, &[], plan, None, |k, n| {
             progress("capped smoothing", k, n)
+        });
+        rep.squeeze = squeeze(&mut r.triangulation, &free, cap, m, so.smoother, |k, n| {
+            progress("squeeze", k, n)
         });
     }
     lap(&mut rep, "capped smoothing");
