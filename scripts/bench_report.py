@@ -179,6 +179,17 @@ for d, r in stable.items():
     rr = ", ".join(f"{x:.2f}" for x in r["ruppert_runs"])
     p(f"| {d} | {r['vertices']} | {r['seconds']:.2f} | {r['ruppert_seconds']:.3f} | {r['ratio']:.1f} | {runs} | {rr} |")
 p()
+p("Where the fastest stable run spent its time, in seconds per stage:")
+p()
+names = list(dict.fromkeys(n for r in stable.values() for n, _ in r.get("stages", [])))
+p("| domain | " + " | ".join(names) + " |")
+p("|---|" + "---|" * len(names))
+for d, r in stable.items():
+    per = {}
+    for n, x in r.get("stages", []):
+        per[n] = per.get(n, 0.0) + x
+    p(f"| {d} | " + " | ".join(f"{per.get(n, 0.0):.2f}" for n in names) + " |")
+p()
 over = [d for d, r in stable.items() if r["ratio"] > 10]
 verdict = "**met**" if not over else "**not met** on " + ", ".join(over)
 p(f"The target of issue 22 is a ratio of at most 10 at this size: {verdict}. At about 10⁴")
