@@ -39,6 +39,9 @@ pub enum Error {
     /// Triangles that make no triangulation, or a failed structural or
     /// Delaunay check (`Triangulation::from_triangles`, `check_delaunay`).
     Mesh(crate::mesh::MeshError),
+    /// Triangles given as an answer that are not a Delaunay triangulation
+    /// of their points (`corpus::verify::check_delaunay`).
+    NotDelaunay(crate::corpus::verify::NotDelaunay),
 }
 
 impl fmt::Display for Error {
@@ -58,6 +61,7 @@ impl fmt::Display for Error {
             Error::NotAVertex(v) => write!(f, "node {v} is not a vertex of the triangulation"),
             Error::Node(e) => e.fmt(f),
             Error::Mesh(e) => e.fmt(f),
+            Error::NotDelaunay(e) => e.fmt(f),
         }
     }
 }
@@ -73,6 +77,7 @@ impl std::error::Error for Error {
             Error::Refine(e) => Some(e),
             Error::Node(e) => Some(e),
             Error::Mesh(e) => Some(e),
+            Error::NotDelaunay(e) => Some(e),
             Error::Option { .. } | Error::NotAVertex(_) => None,
         }
     }
@@ -111,6 +116,12 @@ impl From<crate::mesh::NodeError> for Error {
 impl From<crate::mesh::MeshError> for Error {
     fn from(e: crate::mesh::MeshError) -> Error {
         Error::Mesh(e)
+    }
+}
+
+impl From<crate::corpus::verify::NotDelaunay> for Error {
+    fn from(e: crate::corpus::verify::NotDelaunay) -> Error {
+        Error::NotDelaunay(e)
     }
 }
 

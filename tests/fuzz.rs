@@ -294,7 +294,7 @@ fn certificate_target(text: &str) -> Result<(), String> {
             let _ = sadr::stability::certificate::check(&c);
             Ok(())
         }
-        Err(e) => one_line(&e),
+        Err(e) => one_line(&e.to_string()),
     }
 }
 

@@ -160,7 +160,7 @@ pub fn run_check(a: CheckArgs) -> Result<(), CliError> {
         code: 2,
     };
     let text = std::fs::read_to_string(&a.certificate).map_err(|e| malformed(e.to_string()))?;
-    let cert = parse_certificate(&text).map_err(malformed)?;
+    let cert = parse_certificate(&text).map_err(|e| malformed(e.to_string()))?;
     let report = check(&cert);
     if a.json {
         let checks: Vec<_> = report

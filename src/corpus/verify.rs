@@ -119,9 +119,71 @@ pub fn parse_triangles(v: &Value, what: &str) -> Result<Vec<[u32; 3]>, Malformed
 /// the hull is covered exactly once; (5) every distinct point is a vertex;
 /// (6) every interior edge is locally Delaunay (the opposite vertex not
 /// inside the circumcircle).
-pub fn check_delaunay(points: &[Point], tris: &[[u32; 3]]) -> Result<(), String> {
+/// Why triangles are not a Delaunay triangulation of their points
+/// ([`check_delaunay`]); `Display` is the line `corpus verify` and
+/// `corpus check` print.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum NotDelaunay {
+    /// A point is not finite in f64 (the points are no point set).
+    Points(crate::geom::PointError),
+    /// Triangle `index` names a point beyond the list.
+    IndexOutOfRange { index: usize, triangle: [u32; 3] },
+    /// Triangle `index` is clockwise or flat (exact orientation).
+    NotPositive { index: usize, triangle: [u32; 3] },
+    /// The directed edge a → b belongs to two triangles.
+    EdgeTwice { a: u32, b: u32 },
+    /// Point `point` lies right of the boundary edge a → b.
+    OutsideHull { a: u32, b: u32, point: u32 },
+    /// No boundary edge leaves `vertex`, which one ends at.
+    OpenBoundary { vertex: u32 },
+    /// The boundary edges make more than one cycle.
+    SeveralBoundaries,
+    /// There are no triangles.
+    NoTriangles,
+    /// Point `point` is no triangle's vertex.
+    NotAVertex { point: u32 },
+    /// The edge a–b is not locally Delaunay: `w` is inside the circle
+    /// through a, b and `z`.
+    NotLocallyDelaunay { a: u32, b: u32, z: u32, w: u32 },
+}
+
+impl std::fmt::Display for NotDelaunay {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            NotDelaunay::Points(e) => e.fmt(f),
+            NotDelaunay::IndexOutOfRange { index, triangle } => {
+                write!(f, "triangle {index} {triangle:?}: index out of range")
+            }
+            NotDelaunay::NotPositive { index, triangle } => {
+                write!(
+                    f,
+                    "triangle {index} {triangle:?} is not positively oriented"
+                )
+            }
+            NotDelaunay::EdgeTwice { a, b } => {
+                write!(f, "edge {a}→{b} belongs to two triangles on one side")
+            }
+            NotDelaunay::OutsideHull { a, b, point } => write!(
+                f,
+                "boundary edge {a}→{b} has point {point} on its right: not the convex hull"
+            ),
+            NotDelaunay::OpenBoundary { vertex } => write!(f, "the boundary stops at {vertex}"),
+            NotDelaunay::SeveralBoundaries => write!(f, "the boundary is not one cycle"),
+            NotDelaunay::NoTriangles => write!(f, "no triangle"),
+            NotDelaunay::NotAVertex { point } => write!(f, "point {point} is not a vertex"),
+            NotDelaunay::NotLocallyDelaunay { a, b, z, w } => write!(
+                f,
+                "edge {a}–{b} is not locally Delaunay ({w} inside the circle of {a}, {b}, {z})"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for NotDelaunay {}
+
+pub fn check_delaunay(points: &[Point], tris: &[[u32; 3]]) -> Result<(), NotDelaunay> {
     let n = points.len();
-    let set = PointSet::from_points(points.to_vec()).map_err(|e| e.to_string())?;
+    let set = PointSet::from_points(points.to_vec()).map_err(NotDelaunay::Points)?;
     // First index of each distinct point.
     let mut first: HashMap<(Rational, Rational), u32> = HashMap::new();
     let rep: Vec<u32> = points
@@ -132,15 +194,21 @@ pub fn check_delaunay(points: &[Point], tris: &[[u32; 3]]) -> Result<(), String>
     let mut edges: HashMap<(u32, u32), u32> = HashMap::new();
     for (k, t) in tris.iter().enumerate() {
         if t.iter().any(|&v| v as usize >= n) {
-            return Err(format!("triangle {k} {t:?}: index out of range"));
+            return Err(NotDelaunay::IndexOutOfRange {
+                index: k,
+                triangle: *t,
+            });
         }
         let [a, b, c] = t.map(|v| rep[v as usize]);
         if set.orient(a, b, c) != Sign::Positive {
-            return Err(format!("triangle {k} {t:?} is not positively oriented"));
+            return Err(NotDelaunay::NotPositive {
+                index: k,
+                triangle: *t,
+            });
         }
         for (x, y, z) in [(a, b, c), (b, c, a), (c, a, b)] {
             if edges.insert((x, y), z).is_some() {
-                return Err(format!("edge {x}→{y} belongs to two triangles on one side"));
+                return Err(NotDelaunay::EdgeTwice { a: x, b: y });
             }
         }
     }
@@ -155,14 +223,19 @@ pub fn check_delaunay(points: &[Point], tris: &[[u32; 3]]) -> Result<(), String>
         d.dedup();
         d
     };
-    for (&x, &y) in &boundary {
+    // In sorted order, so that the fault reported is the same on every run.
+    let mut boundary_edges: Vec<(u32, u32)> = boundary.iter().map(|(&x, &y)| (x, y)).collect();
+    boundary_edges.sort_unstable();
+    for &(x, y) in &boundary_edges {
         if let Some(&p) = distinct
             .iter()
             .find(|&&p| set.orient(x, y, p) == Sign::Negative)
         {
-            return Err(format!(
-                "boundary edge {x}→{y} has point {p} on its right: not the convex hull"
-            ));
+            return Err(NotDelaunay::OutsideHull {
+                a: x,
+                b: y,
+                point: p,
+            });
         }
     }
     if let Some((&start, _)) = boundary.iter().min() {
@@ -170,27 +243,29 @@ pub fn check_delaunay(points: &[Point], tris: &[[u32; 3]]) -> Result<(), String>
         loop {
             v = *boundary
                 .get(&v)
-                .ok_or_else(|| format!("the boundary stops at {v}"))?;
+                .ok_or(NotDelaunay::OpenBoundary { vertex: v })?;
             steps += 1;
             if v == start || steps > boundary.len() {
                 break;
             }
         }
         if steps != boundary.len() {
-            return Err("the boundary is not one cycle".into());
+            return Err(NotDelaunay::SeveralBoundaries);
         }
     } else {
-        return Err("no triangle".into());
+        return Err(NotDelaunay::NoTriangles);
     }
     let used: std::collections::HashSet<u32> = edges.keys().map(|e| e.0).collect();
     if let Some(p) = distinct.iter().find(|p| !used.contains(p)) {
-        return Err(format!("point {p} is not a vertex"));
+        return Err(NotDelaunay::NotAVertex { point: *p });
     }
-    for (&(x, y), &z) in &edges {
+    let mut interior: Vec<((u32, u32), u32)> = edges.iter().map(|(&e, &z)| (e, z)).collect();
+    interior.sort_unstable();
+    for &((x, y), z) in &interior {
         if x < y {
             if let Some(&w) = edges.get(&(y, x)) {
                 if set.incircle(x, y, z, w) == Sign::Positive {
-                    return Err(format!("edge {x}–{y} is not locally Delaunay ({w} inside the circle of {x}, {y}, {z})"));
+                    return Err(NotDelaunay::NotLocallyDelaunay { a: x, b: y, z, w });
                 }
             }
         }
@@ -338,7 +413,7 @@ pub fn compare(case: &Value, answer: Option<&Value>, table: &mut Table) -> Resul
                 }
             } else {
                 let points = parse_points(&case["points"], &id)?;
-                check_delaunay(&points, &tris)
+                check_delaunay(&points, &tris).map_err(|e| e.to_string())
             })
         }
     };
@@ -516,4 +591,62 @@ pub fn table_json(table: &Table) -> Value {
             })
             .collect(),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn points(xy: &[(i32, i32)]) -> Vec<Point> {
+        xy.iter()
+            .map(|&(x, y)| Point::new(Rational::from(x), Rational::from(y)))
+            .collect()
+    }
+
+    /// Each kind of fault is named, with the triangle, edge or point at fault.
+    #[test]
+    fn the_checker_names_what_is_not_delaunay() {
+        let square = points(&[(0, 0), (1, 0), (1, 1), (0, 1)]);
+        assert_eq!(check_delaunay(&square, &[[0, 1, 2], [0, 2, 3]]), Ok(()));
+        assert_eq!(
+            check_delaunay(&square, &[[0, 2, 1], [0, 2, 3]]),
+            Err(NotDelaunay::NotPositive {
+                index: 0,
+                triangle: [0, 2, 1]
+            })
+        );
+        assert_eq!(
+            check_delaunay(&square, &[[0, 1, 7]]),
+            Err(NotDelaunay::IndexOutOfRange {
+                index: 0,
+                triangle: [0, 1, 7]
+            })
+        );
+        assert_eq!(
+            check_delaunay(&square, &[[0, 1, 2]]),
+            Err(NotDelaunay::OutsideHull {
+                a: 2,
+                b: 0,
+                point: 3
+            })
+        );
+        assert_eq!(check_delaunay(&square, &[]), Err(NotDelaunay::NoTriangles));
+        let with_centre = points(&[(0, 0), (2, 0), (2, 2), (0, 2), (1, 1)]);
+        assert_eq!(
+            check_delaunay(&with_centre, &[[0, 1, 2], [0, 2, 3]]),
+            Err(NotDelaunay::NotAVertex { point: 4 })
+        );
+        // A kite split along its long diagonal: (2, 1) is inside the
+        // circle through (0, 0), (2, −1), (4, 0).
+        let kite = points(&[(0, 0), (2, -1), (4, 0), (2, 1)]);
+        let e = check_delaunay(&kite, &[[0, 1, 2], [0, 2, 3]]).unwrap_err();
+        assert!(
+            matches!(e, NotDelaunay::NotLocallyDelaunay { a: 0, b: 2, .. }),
+            "{e:?}"
+        );
+        assert_eq!(
+            e.to_string(),
+            "edge 0–2 is not locally Delaunay (1 inside the circle of 0, 2, 3)"
+        );
+    }
 }

@@ -200,15 +200,21 @@ pub fn parse_json(source: &str, text: &str) -> Result<PointInput, IoError> {
 }
 
 /// A JSON number (its exact text) or string as a rational.
-pub fn json_rational(v: &serde_json::Value) -> Result<Rational, String> {
+pub fn json_rational(v: &serde_json::Value) -> Result<Rational, IoError> {
     let text = match v {
         serde_json::Value::Number(n) => n.as_str().to_string(),
         serde_json::Value::String(s) => s.clone(),
-        _ => return Err(format!("coordinate {v} is neither a number nor a string")),
+        _ => {
+            return Err(IoError::new(format!(
+                "coordinate {v} is neither a number nor a string"
+            )))
+        }
     };
-    let r = parse_rational(&text).map_err(|e| e.to_string())?;
+    let r = parse_rational(&text).map_err(|e| IoError::new(e.to_string()))?;
     if !to_f64_nearest(&r).is_finite() {
-        return Err(format!("coordinate {text} is beyond the f64 range"));
+        return Err(IoError::new(format!(
+            "coordinate {text} is beyond the f64 range"
+        )));
     }
     Ok(r)
 }

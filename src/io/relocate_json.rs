@@ -5,6 +5,7 @@
 //! "clearance": [lo, hi]}`, constraints as in `free-region --json`.
 
 use super::region_json::{constraint_json, interval, put_interval};
+use super::IoError;
 use crate::exact::{format_rational, parse_rational, Interval};
 use crate::geom::gcircle::GCircle;
 use crate::geom::Point;
@@ -93,27 +94,28 @@ pub fn certificate_json(c: &Certificate) -> Value {
     })
 }
 
-/// Reads a certificate; the error says what is malformed.
-pub fn parse_certificate(text: &str) -> Result<Certificate, String> {
-    let v: Value = serde_json::from_str(text).map_err(|e| format!("not JSON: {e}"))?;
+/// Reads a certificate; the error (its message) says what is malformed.
+pub fn parse_certificate(text: &str) -> Result<Certificate, IoError> {
+    let bad = |m: String| IoError::new(m);
+    let v: Value = serde_json::from_str(text).map_err(|e| bad(format!("not JSON: {e}")))?;
     if v["format"] != FORMAT {
-        return Err(format!("\"format\" is not \"{FORMAT}\""));
+        return Err(bad(format!("\"format\" is not \"{FORMAT}\"")));
     }
-    let rat = |x: &Value, what: &str| -> Result<Rational, String> {
+    let rat = |x: &Value, what: &str| -> Result<Rational, IoError> {
         let s = x
             .as_str()
-            .ok_or_else(|| format!("{what} is not a string"))?;
-        parse_rational(s).map_err(|e| format!("{what}: {e}"))
+            .ok_or_else(|| bad(format!("{what} is not a string")))?;
+        parse_rational(s).map_err(|e| bad(format!("{what}: {e}")))
     };
-    let pt = |x: &Value, what: &str| -> Result<Point, String> {
+    let pt = |x: &Value, what: &str| -> Result<Point, IoError> {
         match x.as_array().map(|a| a.as_slice()) {
             Some([a, b]) => Ok(Point::new(rat(a, what)?, rat(b, what)?)),
-            _ => Err(format!("{what} is not a pair")),
+            _ => Err(bad(format!("{what} is not a pair"))),
         }
     };
     let points = v["points"]
         .as_array()
-        .ok_or("\"points\" is not an array")?
+        .ok_or_else(|| bad("\"points\" is not an array".into()))?
         .iter()
         .enumerate()
         .map(|(i, p)| pt(p, &format!("point {i}")))
@@ -121,39 +123,39 @@ pub fn parse_certificate(text: &str) -> Result<Certificate, String> {
     let node = v["node"]
         .as_u64()
         .and_then(|n| u32::try_from(n).ok())
-        .ok_or("\"node\" is not an index")?;
+        .ok_or_else(|| bad("\"node\" is not an index".into()))?;
     let target = pt(&v["target"], "\"target\"")?;
-    let int = |x: &Value, what: &str| -> Result<Integer, String> {
+    let int = |x: &Value, what: &str| -> Result<Integer, IoError> {
         x.as_str()
             .and_then(|s| s.parse::<Integer>().ok())
-            .ok_or_else(|| format!("{what} is not an integer string"))
+            .ok_or_else(|| bad(format!("{what} is not an integer string")))
     };
     let constraints = v["constraints"]
         .as_array()
-        .ok_or("\"constraints\" is not an array")?
+        .ok_or_else(|| bad("\"constraints\" is not an array".into()))?
         .iter()
         .enumerate()
-        .map(|(k, c)| -> Result<CertConstraint, String> {
+        .map(|(k, c)| -> Result<CertConstraint, IoError> {
             let what = format!("constraint {k}");
             let beta = c["beta"]
                 .as_array()
                 .filter(|b| b.len() == 2)
-                .ok_or(format!("{what}: \"beta\" is not a pair"))?;
+                .ok_or_else(|| bad(format!("{what}: \"beta\" is not a pair")))?;
             let g = GCircle::new(
                 int(&c["alpha"], &what)?,
                 int(&beta[0], &what)?,
                 int(&beta[1], &what)?,
                 int(&c["gamma"], &what)?,
             )
-            .ok_or(format!("{what} has all coefficients zero"))?;
+            .ok_or_else(|| bad(format!("{what} has all coefficients zero")))?;
             let through = c["through"]
                 .as_array()
-                .ok_or(format!("{what}: \"through\" is not an array"))?
+                .ok_or_else(|| bad(format!("{what}: \"through\" is not an array")))?
                 .iter()
                 .map(|i| {
                     i.as_u64()
                         .and_then(|n| u32::try_from(n).ok())
-                        .ok_or(format!("{what}: bad index"))
+                        .ok_or_else(|| bad(format!("{what}: bad index")))
                 })
                 .collect::<Result<Vec<_>, _>>()?;
             Ok(CertConstraint {
@@ -169,12 +171,12 @@ pub fn parse_certificate(text: &str) -> Result<Certificate, String> {
             let f = |x: &Value| match x.as_str() {
                 Some(_) => rat(x, "a \"clearance\" bound"),
                 None => x.as_f64().and_then(Rational::from_f64).ok_or_else(|| {
-                    "\"clearance\" bounds are not finite numbers or \"p/q\" strings".to_string()
+                    bad("\"clearance\" bounds are not finite numbers or \"p/q\" strings".into())
                 }),
             };
             [f(lo)?, f(hi)?]
         }
-        _ => return Err("\"clearance\" is not a pair [lo, hi]".into()),
+        _ => return Err(bad("\"clearance\" is not a pair [lo, hi]".into())),
     };
     Ok(Certificate {
         points,

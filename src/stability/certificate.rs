@@ -306,8 +306,10 @@ pub fn check_local(t: &Triangulation, cert: &Claim) -> CheckReport {
     report.push(
         "star",
         star.is_ok(),
-        star.err()
-            .unwrap_or_else(|| "the moved star is strictly Delaunay".into()),
+        star.err().map_or_else(
+            || "the moved star is strictly Delaunay".to_string(),
+            |e| e.to_string(),
+        ),
     );
 
     let [lo, hi] = &cert.clearance;
@@ -596,9 +598,38 @@ fn times(x: Integer, w: &Integer) -> Integer {
     }
 }
 
+/// What the moved star breaks (`star_check`); `Display` is the check's detail line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum StarFault {
+    /// The triangle (v, a, b) is not counter-clockwise.
+    Clockwise([u32; 3]),
+    /// The edge (x, y) is not strictly locally Delaunay.
+    NotDelaunay(u32, u32),
+    /// The hull is not strictly convex at this vertex.
+    NotConvex(u32),
+}
+
+impl std::fmt::Display for StarFault {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StarFault::Clockwise([v, a, b]) => write!(
+                f,
+                "triangle ({v}, {a}, {b}) is not counter-clockwise after the move"
+            ),
+            StarFault::NotDelaunay(x, y) => write!(
+                f,
+                "edge ({x}, {y}) is not strictly locally Delaunay after the move"
+            ),
+            StarFault::NotConvex(b) => {
+                write!(f, "the hull is not strictly convex at {b} after the move")
+            }
+        }
+    }
+}
+
 /// The star of v with v moved to q: triangles counter-clockwise, star
 /// edges strictly locally Delaunay, hull strictly convex at v.
-fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
+fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), StarFault> {
     let pts = t.points();
     // Each point's homogeneous form once (the star's points recur).
     let cache = std::cell::RefCell::new(vec![(v, Homogeneous::of(q))]);
@@ -646,9 +677,7 @@ fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
             continue;
         }
         if orient(v, a, b) != Sign::Positive {
-            return Err(format!(
-                "triangle ({v}, {a}, {b}) is not counter-clockwise after the move"
-            ));
+            return Err(StarFault::Clockwise([v, a, b]));
         }
         // The spoke (v, a) and the limit edge (a, b) of the triangle
         // (v, a, b), each with the apex across it; the spoke (b, v) is
@@ -660,9 +689,7 @@ fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
                 continue;
             }
             if incircle(x, y, z, w) != Sign::Negative {
-                return Err(format!(
-                    "edge ({x}, {y}) is not strictly locally Delaunay after the move"
-                ));
+                return Err(StarFault::NotDelaunay(x, y));
             }
         }
     }
@@ -679,9 +706,7 @@ fn star_check(t: &Triangulation, v: u32, q: &Point) -> Result<(), String> {
                 hull[(i + d + 2) % n],
             );
             if orient(a, b, c) != Sign::Positive {
-                return Err(format!(
-                    "the hull is not strictly convex at {b} after the move"
-                ));
+                return Err(StarFault::NotConvex(b));
             }
         }
     }
