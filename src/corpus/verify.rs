@@ -127,24 +127,61 @@ pub enum NotDelaunay {
     /// A point is not finite in f64 (the points are no point set).
     Points(crate::geom::PointError),
     /// Triangle `index` names a point beyond the list.
-    IndexOutOfRange { index: usize, triangle: [u32; 3] },
+    IndexOutOfRange {
+        /// The triangle's index.
+        index: usize,
+        /// Its vertices, as given.
+        triangle: [u32; 3],
+    },
     /// Triangle `index` is clockwise or flat (exact orientation).
-    NotPositive { index: usize, triangle: [u32; 3] },
+    NotPositive {
+        /// The triangle's index.
+        index: usize,
+        /// Its vertices, as given.
+        triangle: [u32; 3],
+    },
     /// The directed edge a → b belongs to two triangles.
-    EdgeTwice { a: u32, b: u32 },
+    EdgeTwice {
+        /// The edge's origin.
+        a: u32,
+        /// Its destination.
+        b: u32,
+    },
     /// Point `point` lies right of the boundary edge a → b.
-    OutsideHull { a: u32, b: u32, point: u32 },
+    OutsideHull {
+        /// The boundary edge's origin.
+        a: u32,
+        /// Its destination.
+        b: u32,
+        /// The point right of it.
+        point: u32,
+    },
     /// No boundary edge leaves `vertex`, which one ends at.
-    OpenBoundary { vertex: u32 },
+    OpenBoundary {
+        /// The vertex.
+        vertex: u32,
+    },
     /// The boundary edges make more than one cycle.
     SeveralBoundaries,
     /// There are no triangles.
     NoTriangles,
     /// Point `point` is no triangle's vertex.
-    NotAVertex { point: u32 },
+    NotAVertex {
+        /// The point's index.
+        point: u32,
+    },
     /// The edge a–b is not locally Delaunay: `w` is inside the circle
     /// through a, b and `z`.
-    NotLocallyDelaunay { a: u32, b: u32, z: u32, w: u32 },
+    NotLocallyDelaunay {
+        /// One end of the edge.
+        a: u32,
+        /// Its other end.
+        b: u32,
+        /// The apex of the triangle on the edge's left.
+        z: u32,
+        /// The apex on its right, inside the circle through a, b, z.
+        w: u32,
+    },
 }
 
 impl std::fmt::Display for NotDelaunay {

@@ -14,7 +14,9 @@ use std::fmt;
 /// An exact point of the plane.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Point {
+    /// The abscissa, exactly.
     pub x: Rational,
+    /// The ordinate, exactly.
     pub y: Rational,
 }
 
@@ -49,15 +51,26 @@ impl Point {
         })
     }
 
+    /// The nearest f64 of each coordinate (display and filters; never a decision).
     pub fn approx(&self) -> [f64; 2] {
         [to_f64_nearest(&self.x), to_f64_nearest(&self.y)]
     }
 }
 
+/// Why a point cannot be one of a [`PointSet`]'s.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum PointError {
-    NotFinite { index: usize },
-    OutOfRange { index: usize },
+    /// A coordinate of point `index` is NaN or infinite.
+    NotFinite {
+        /// The point's index.
+        index: usize,
+    },
+    /// A coordinate of point `index` is beyond the f64 range (the filters
+    /// need its nearest f64).
+    OutOfRange {
+        /// The point's index.
+        index: usize,
+    },
 }
 
 impl fmt::Display for PointError {

@@ -3,6 +3,8 @@
 //! indices a caller needs to point at the input; `Display` is the one-line
 //! message the command line prints.
 
+#![warn(missing_docs)]
+
 use super::TriangulationError;
 use crate::geom::PointError;
 use std::fmt;
@@ -15,29 +17,71 @@ pub enum DomainError {
     /// A point cannot be added (not finite).
     Point(PointError),
     /// Segment `segment` (0-based) names a point index beyond the points.
-    MissingEnd { segment: usize },
+    MissingEnd {
+        /// The segment's index.
+        segment: usize,
+    },
     /// Segment `segment` has both ends at point `point` (after duplicates
     /// are merged).
-    DegenerateSegment { segment: usize, point: u32 },
+    DegenerateSegment {
+        /// The segment's index.
+        segment: usize,
+        /// The point both ends are.
+        point: u32,
+    },
     /// Inserting segment `segment` failed for `cause`.
     Segment {
+        /// The segment's index.
         segment: usize,
+        /// Why its insertion failed.
         cause: Box<DomainError>,
     },
     /// A segment from `a` to `b` that does not join two distinct vertices.
-    NotTwoVertices { a: u32, b: u32 },
+    NotTwoVertices {
+        /// One end (a point index).
+        a: u32,
+        /// The other end.
+        b: u32,
+    },
     /// No triangle at `a` opens towards `b` (the segment starts outside the
     /// triangulation).
-    NoTriangleTowards { a: u32, b: u32 },
+    NoTriangleTowards {
+        /// The vertex the walk starts from.
+        a: u32,
+        /// The vertex it walks towards.
+        b: u32,
+    },
     /// Segment a–b crosses the constrained edge u–v.
-    SegmentsIntersect { a: u32, b: u32, u: u32, v: u32 },
+    SegmentsIntersect {
+        /// One end of the segment being inserted.
+        a: u32,
+        /// Its other end.
+        b: u32,
+        /// One end of the constrained edge it crosses.
+        u: u32,
+        /// That edge's other end.
+        v: u32,
+    },
     /// Segment a–b leaves the convex hull.
-    LeavesHull { a: u32, b: u32 },
+    LeavesHull {
+        /// One end of the segment.
+        a: u32,
+        /// Its other end.
+        b: u32,
+    },
     /// Hole point `hole` (0-based), at `at`, lies on a segment: which side
     /// it removes would be arbitrary.
-    HoleOnSegment { hole: usize, at: [f64; 2] },
+    HoleOnSegment {
+        /// The hole point's index.
+        hole: usize,
+        /// Where it is (display).
+        at: [f64; 2],
+    },
     /// No triangle is left in the domain; `holes` hole points were given.
-    EmptyDomain { holes: usize },
+    EmptyDomain {
+        /// How many hole points were given.
+        holes: usize,
+    },
 }
 
 impl fmt::Display for DomainError {

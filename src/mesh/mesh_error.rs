@@ -5,6 +5,8 @@
 //! edge, half-edge or vertex at fault; `Display` is the one-line message
 //! the command line prints.
 
+#![warn(missing_docs)]
+
 use std::fmt;
 
 /// The first fault found in a mesh.
@@ -12,34 +14,71 @@ use std::fmt;
 pub enum MeshError {
     /// Triangle `index` (0-based) names a vertex beyond the points or the
     /// same vertex twice.
-    BadTriangle { index: usize },
+    BadTriangle {
+        /// The triangle's index.
+        index: usize,
+    },
     /// The edge a → b belongs to two triangles in the same direction (they
     /// overlap or are not consistently oriented).
-    EdgeTwice { a: u32, b: u32 },
+    EdgeTwice {
+        /// The edge's origin.
+        a: u32,
+        /// Its destination.
+        b: u32,
+    },
     /// Vertex `vertex` starts two boundary edges (the mesh is pinched there).
-    PinchedBoundary { vertex: u32 },
+    PinchedBoundary {
+        /// The vertex.
+        vertex: u32,
+    },
     /// Every edge has a triangle on both sides.
     NoBoundary,
     /// No boundary edge leaves vertex `vertex`, which one ends at.
-    OpenBoundary { vertex: u32 },
+    OpenBoundary {
+        /// The vertex.
+        vertex: u32,
+    },
     /// The boundary is more than one cycle (holes, or several components).
     SeveralBoundaries,
     /// Half-edge `half_edge` has no twin.
-    NoTwin { half_edge: u32 },
+    NoTwin {
+        /// The half-edge.
+        half_edge: u32,
+    },
     /// The twin of the twin of `half_edge` is another half-edge.
-    TwinOfTwin { half_edge: u32 },
+    TwinOfTwin {
+        /// The half-edge.
+        half_edge: u32,
+    },
     /// `half_edge` and its twin do not join the same two vertices.
-    TwinEnds { half_edge: u32 },
+    TwinEnds {
+        /// The half-edge.
+        half_edge: u32,
+    },
     /// The half-edge stored for `vertex` does not leave it.
-    OutEdge { vertex: u32 },
+    OutEdge {
+        /// The vertex.
+        vertex: u32,
+    },
     /// A given triangle is not counter-clockwise (exact orientation).
-    ClockwiseTriangle { triangle: [u32; 3] },
+    ClockwiseTriangle {
+        /// Its vertices, as given.
+        triangle: [u32; 3],
+    },
     /// A face of the triangulation is not counter-clockwise.
-    ClockwiseFace { face: [u32; 3] },
+    ClockwiseFace {
+        /// Its vertices.
+        face: [u32; 3],
+    },
     /// The triangles do not cover the convex hull of their points.
     NotConvex,
     /// The edge a–b is not locally Delaunay (exact incircle test).
-    NotDelaunay { a: u32, b: u32 },
+    NotDelaunay {
+        /// One end of the edge.
+        a: u32,
+        /// Its other end.
+        b: u32,
+    },
 }
 
 impl fmt::Display for MeshError {

@@ -1,6 +1,8 @@
 //! [`RefineError`]: why a refinement cannot run or had to stop. `Display`
 //! is the one-line message the command line prints.
 
+#![warn(missing_docs)]
+
 use crate::mesh::{DomainError, TriangulationError};
 use std::fmt;
 
@@ -9,7 +11,12 @@ use std::fmt;
 pub enum SizeLimitAt {
     /// Ruppert or Chew, after `inserted` Steiner points, the last one
     /// `largest_bits` in size.
-    Steiner { inserted: usize, largest_bits: u64 },
+    Steiner {
+        /// Steiner points inserted so far.
+        inserted: usize,
+        /// Bits of the last one's coordinates.
+        largest_bits: u64,
+    },
     /// An iterative refinement (CG, CC, quadrangulation) in this round.
     Round(usize),
 }
@@ -21,11 +28,23 @@ pub enum RefineError {
     Domain(DomainError),
     /// Exact Steiner points would need more than `limit_bits` bits of
     /// coordinates in all (`iterative::EXACT_LIMIT_BITS`).
-    ExactSizeLimit { limit_bits: u64, at: SizeLimitAt },
+    ExactSizeLimit {
+        /// The limit, in bits of all coordinates.
+        limit_bits: u64,
+        /// Where it was reached.
+        at: SizeLimitAt,
+    },
     /// A segment's split point was not found at its place after its
     /// insertion (`found`: what the location said): an invariant of
     /// Ruppert's loop, reported rather than assumed.
-    SplitPointLost { a: u32, b: u32, found: String },
+    SplitPointLost {
+        /// One end of the segment.
+        a: u32,
+        /// Its other end.
+        b: u32,
+        /// What the point location found instead.
+        found: String,
+    },
 }
 
 impl fmt::Display for RefineError {
