@@ -3,6 +3,8 @@
 //! exact real value always lies in [lo, hi]. Used for everything that
 //! cannot be exact: distances (square roots), areas (angles), centroids.
 
+#![warn(missing_docs)]
+
 use super::oneroot::OneRoot;
 use rug::float::{Constant, Round};
 use rug::ops::{AddAssignRound, DivAssignRound, MulAssignRound, SubAssignRound};
@@ -11,17 +13,23 @@ use rug::{Float, Integer, Rational};
 /// Default working precision in bits.
 pub const PREC: u32 = 160;
 
+/// A certified enclosure [lo, hi] of a real value: the value is never
+/// below `lo` nor above `hi` (every operation rounds outward).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Interval {
+    /// The lower end, rounded down.
     pub lo: Float,
+    /// The upper end, rounded up.
     pub hi: Float,
 }
 
 impl Interval {
+    /// The rational v enclosed at `PREC` bits (a point when v is a float there).
     pub fn point(v: &Rational) -> Interval {
         Interval::of_rational(v, PREC)
     }
 
+    /// The rational v enclosed at `prec` bits.
     pub fn of_rational(v: &Rational, prec: u32) -> Interval {
         Interval {
             lo: Float::with_val_round(prec, v, Round::Down).0,
@@ -29,10 +37,12 @@ impl Interval {
         }
     }
 
+    /// The integer v enclosed at `prec` bits.
     pub fn of_integer(v: &Integer, prec: u32) -> Interval {
         Interval::of_rational(&Rational::from(v), prec)
     }
 
+    /// [0, 0] exactly.
     pub fn zero() -> Interval {
         Interval {
             lo: Float::new(PREC),
@@ -59,6 +69,7 @@ impl Interval {
         }
     }
 
+    /// π enclosed at `prec` bits.
     pub fn pi(prec: u32) -> Interval {
         Interval {
             lo: Float::with_val_round(prec, Constant::Pi, Round::Down).0,
@@ -87,6 +98,7 @@ impl Interval {
         Interval { lo, hi }
     }
 
+    /// The sum, rounded outward.
     pub fn add(&self, o: &Interval) -> Interval {
         let mut lo = self.lo.clone();
         lo.add_assign_round(&o.lo, Round::Down);
@@ -95,6 +107,7 @@ impl Interval {
         Interval { lo, hi }
     }
 
+    /// The difference, rounded outward.
     pub fn sub(&self, o: &Interval) -> Interval {
         let mut lo = self.lo.clone();
         lo.sub_assign_round(&o.hi, Round::Down);
@@ -103,6 +116,7 @@ impl Interval {
         Interval { lo, hi }
     }
 
+    /// The negation (exact).
     pub fn neg(&self) -> Interval {
         Interval {
             lo: -self.hi.clone(),
@@ -110,6 +124,7 @@ impl Interval {
         }
     }
 
+    /// The product, rounded outward (the extreme of the four corner products).
     pub fn mul(&self, o: &Interval) -> Interval {
         self.corners(o, |x, b, r| {
             x.mul_assign_round(b, r);
@@ -155,6 +170,7 @@ impl Interval {
         Interval { lo, hi }
     }
 
+    /// Whether 0 lies in [lo, hi].
     pub fn contains_zero(&self) -> bool {
         self.lo <= 0 && self.hi >= 0
     }
@@ -222,6 +238,7 @@ impl Interval {
         Interval { lo, hi }
     }
 
+    /// The larger of two intervals' values: [max lo, max hi].
     pub fn max(&self, o: &Interval) -> Interval {
         let lo = if self.lo > o.lo {
             self.lo.clone()
@@ -282,6 +299,7 @@ impl Interval {
         [s(&self.lo, Round::Down), s(&self.hi, Round::Up)]
     }
 
+    /// hi − lo, rounded up.
     pub fn width(&self) -> Float {
         let mut w = self.hi.clone();
         w.sub_assign_round(&self.lo, Round::Up);

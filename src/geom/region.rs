@@ -20,6 +20,8 @@
 //! 4. components: bounded cycles with positive area are outer boundaries,
 //!    with negative area holes; a point is located by ray parity.
 
+#![warn(missing_docs)]
+
 use super::approx::{apart, ef_point};
 use super::curve_order::{
     curvature_cmp, direction_cmp, line_direction, sample_point, strictly_between, travel_cmp,
@@ -38,8 +40,11 @@ use std::sync::OnceLock;
 /// input points it was built through: handled symbolically).
 #[derive(Clone, Debug)]
 pub struct Curve {
+    /// The curve g = 0 (a circle or a line), its side g > 0 the region's.
     pub g: GCircle,
+    /// A rational point on it.
     pub anchor: Point,
+    /// Rational points known to be on it.
     pub known: Vec<Point>,
 }
 
@@ -69,6 +74,7 @@ impl Clone for Vertex {
 }
 
 impl Vertex {
+    /// A vertex whose exact coordinates are known.
     pub fn exact(point: RootPoint, curves: Vec<usize>, approx: [Ef; 2]) -> Vertex {
         Vertex {
             exact: OnceLock::from(point),
@@ -78,6 +84,8 @@ impl Vertex {
         }
     }
 
+    /// A vertex kept as root `root` of the curves g1 = g2 = 0 until its
+    /// exact coordinates are needed.
     pub fn lazy(
         g1: &GCircle,
         g2: &GCircle,
@@ -321,11 +329,15 @@ fn filtered_sample(
 /// infinity.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Piece {
+    /// The curve (`None`: the circle at infinity).
     pub curve: Option<usize>,
+    /// Its first vertex (`None`: at infinity).
     pub from: Option<usize>,
+    /// Its last vertex (`None`: at infinity).
     pub to: Option<usize>,
 }
 
+/// What a boundary cycle bounds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CycleKind {
     /// Bounded, counter-clockwise: the outer boundary of a component.
@@ -336,17 +348,23 @@ pub enum CycleKind {
     Unbounded,
 }
 
+/// A closed boundary cycle of the region.
 #[derive(Clone, Debug)]
 pub struct Cycle {
+    /// Its pieces, in order, the region on their left.
     pub pieces: Vec<Piece>,
+    /// Outer, a hole, or through infinity.
     pub kind: CycleKind,
     /// Signed area (bounded cycles).
     pub area: Option<Interval>,
 }
 
+/// The open set where every curve's g > 0: its vertices and boundary cycles.
 #[derive(Clone, Debug)]
 pub struct Region {
+    /// The vertices of the boundary.
     pub vertices: Vec<Vertex>,
+    /// The boundary cycles.
     pub cycles: Vec<Cycle>,
     /// Two constraints on one curve with opposite sides: no interior at all.
     pub opposed: bool,

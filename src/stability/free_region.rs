@@ -7,6 +7,8 @@
 //! computed too, for comparison. The region is built by
 //! `geom::region::Region`; this module picks P's component and describes it.
 
+#![warn(missing_docs)]
+
 use super::constraints::{
     constraints, constraints_of, curves, neighbourhood, sources, Constraint, ConstraintType,
     NodeKind,
@@ -22,6 +24,8 @@ use crate::geom::Point;
 use crate::mesh::Triangulation;
 use std::sync::OnceLock;
 
+/// Which region of a node: its free region or one of its parts, as sadr
+/// defines them or as the thesis does.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum RegionKind {
     /// R(P): every constraint.
@@ -37,6 +41,7 @@ pub enum RegionKind {
 }
 
 impl RegionKind {
+    /// The name the command line and the JSON use.
     pub fn name(self) -> &'static str {
         match self {
             RegionKind::Free => "free",
@@ -54,34 +59,48 @@ impl RegionKind {
 /// infinity, or both `None` for a whole circle).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct BoundaryPiece {
+    /// The constraint it runs along (`None`: the circle at infinity).
     pub constraint: Option<usize>,
+    /// Its first vertex (`None`: at infinity).
     pub from: Option<usize>,
+    /// Its last vertex (`None`: at infinity).
     pub to: Option<usize>,
 }
 
+/// The free region of a node (or one of its parts, `which`), exactly: its
+/// constraint curves, the arrangement they cut, P's component with its
+/// boundary and exact vertices, its certified area and stability radius.
 #[derive(Clone, Debug)]
 pub struct FreeRegion {
+    /// The node (its input index).
     pub node: u32,
+    /// Where the node is: interior, next to the hull or on it.
     pub kind: NodeKind,
+    /// Which region this is.
     pub which: RegionKind,
     /// Every constraint of the node (the region uses `used` of them).
     pub constraints: Vec<Constraint>,
+    /// The indices of `constraints` that bound this region.
     pub used: Vec<usize>,
     /// The region's curves: those of `used`, then any clip-box lines.
     pub curves: Vec<Curve>,
+    /// The arrangement of `curves`: its vertices, edges and cycles.
     pub region: Region,
     /// P's cycle in `region` (or, P on the boundary, one whose closure has P).
     pub cycle: Option<usize>,
     /// Open components of the whole feasible set.
     pub components: usize,
+    /// P lies on the region's boundary (then ρ = 0 exactly).
     pub p_on_boundary: bool,
     /// P's component (or, P on the boundary, one whose closure has P) is bounded.
     pub bounded: bool,
     /// P's component, counter-clockwise, consecutive pieces on one curve merged.
     pub boundary: Vec<BoundaryPiece>,
+    /// The boundary's vertices, exact (coordinates a + b√d).
     pub vertices: Vec<RootPoint>,
     /// The area of P's component (see [`FreeRegion::area`]).
     area: OnceLock<Interval>,
+    /// The certified distance from P to the region's boundary.
     pub stability_radius: Interval,
 }
 
@@ -171,6 +190,7 @@ pub fn free_region_within(
 pub enum Boundary<'w> {
     /// Written over the caller's storage.
     Fast(&'w FastRegion),
+    /// Built by the exact construction (the float-first one stepped aside).
     Exact(Box<FreeRegion>),
 }
 

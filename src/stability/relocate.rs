@@ -22,6 +22,8 @@
 //! bounding box grown by its size on every side), and the result says so.
 //! `proofs/centroid-enclosure.md`, `proofs/largest-empty-circle.md`.
 
+#![warn(missing_docs)]
+
 use super::constraints::{constraints, neighbourhood, Constraint, NodeKind};
 use super::fast_cg::fast_cg;
 use super::fast_lec::fast_lec;
@@ -40,14 +42,21 @@ use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
 use rug::{Float, Rational};
 
+/// Where a node is moved to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Method {
+    /// The centre of gravity of its free region (a certified box, a
+    /// rational point inside it proposed).
     Cg,
+    /// The centre of gravity of the polygon through boundary samples (exact).
     CgPolygon,
+    /// The centre of the largest empty circle of its free region (from the
+    /// Voronoi vertices of boundary samples).
     Lec,
 }
 
 impl Method {
+    /// The name the command line and the JSON use.
     pub fn name(self) -> &'static str {
         match self {
             Method::Cg => "cg",
@@ -57,6 +66,7 @@ impl Method {
     }
 }
 
+/// How a relocation is computed.
 #[derive(Clone, Copy, Debug)]
 pub struct Options {
     /// Sample points per boundary piece (cg-polygon, lec).
@@ -97,10 +107,15 @@ pub struct LecDetail {
     pub optimum_upper: Option<Interval>,
 }
 
+/// A node's relocation: the target (decided exactly inside its free
+/// region), the radii before and after (certified), and what was found.
 #[derive(Clone, Debug)]
 pub struct Relocation {
+    /// The node (its input index).
     pub node: u32,
+    /// How the target was found.
     pub method: Method,
+    /// Where the node is: interior, next to the hull or on it.
     pub kind: NodeKind,
     /// Every constraint of the node (they do not depend on its position).
     pub constraints: Vec<Constraint>,
@@ -117,11 +132,13 @@ pub struct Relocation {
     pub target: Option<Point>,
     /// Why there is no target, or why it is no improvement.
     pub reason: Option<String>,
+    /// ρ at the node's position (certified).
     pub rho_before: Interval,
     /// ρ at the target: its certified clearance to the exact arcs.
     pub rho_after: Option<Interval>,
     /// Certainly more stable than P: rho_after.lo > rho_before.hi.
     pub improves: bool,
+    /// What the largest-empty-circle search found (lec only).
     pub lec: Option<LecDetail>,
 }
 
@@ -552,8 +569,11 @@ pub fn polygon_centroid(fr: &FreeRegion, s: usize) -> Option<Point> {
 /// A neighbour whose stability radius changed with the move.
 #[derive(Clone, Debug)]
 pub struct NeighbourChange {
+    /// The neighbour (its input index).
     pub node: u32,
+    /// Its ρ before the move (certified).
     pub before: Interval,
+    /// Its ρ after the move (certified).
     pub after: Interval,
 }
 
