@@ -7,6 +7,8 @@
 //! and their homogeneous integer form (X, Y, W), x = X/W, y = Y/W, W > 0,
 //! which the exact predicates use without any division.
 
+#![warn(missing_docs)]
+
 use crate::exact::rational::{is_exact_f64, to_f64_nearest};
 use rug::{Integer, Rational};
 use std::fmt;
@@ -94,8 +96,11 @@ impl std::error::Error for PointError {}
 /// Homogeneous integer coordinates: (x, y) = (X/W, Y/W), W > 0.
 #[derive(Clone, Debug)]
 pub struct Homogeneous {
+    /// X.
     pub x: Integer,
+    /// Y.
     pub y: Integer,
+    /// W, positive.
     pub w: Integer,
 }
 
@@ -112,6 +117,7 @@ impl Homogeneous {
         })
     }
 
+    /// The point's coordinates over the least common denominator.
     pub fn of(p: &Point) -> Homogeneous {
         let w = Integer::from(p.x.denom().lcm_ref(p.y.denom()));
         let x = Integer::from(&w / p.x.denom()) * p.x.numer();
@@ -180,10 +186,12 @@ fn tame(class: Class, a: [f64; 2]) -> bool {
 }
 
 impl PointSet {
+    /// No points.
     pub fn new() -> PointSet {
         PointSet::default()
     }
 
+    /// No points, room for `n`.
     pub fn with_capacity(n: usize) -> PointSet {
         PointSet {
             approx: Vec::with_capacity(n),
@@ -212,10 +220,12 @@ impl PointSet {
         Ok(set)
     }
 
+    /// How many points.
     pub fn len(&self) -> usize {
         self.approx.len()
     }
 
+    /// Whether there are none.
     pub fn is_empty(&self) -> bool {
         self.approx.is_empty()
     }
@@ -358,10 +368,12 @@ impl PointSet {
         self.approx[i as usize]
     }
 
+    /// Every point's f64 approximation, by index.
     pub fn approx_all(&self) -> &[[f64; 2]] {
         &self.approx
     }
 
+    /// How point `i` is stored, which picks the predicates' path.
     #[inline]
     pub fn class(&self, i: u32) -> Class {
         self.class[i as usize]

@@ -37,6 +37,8 @@
 //!    curves as 3. Where the quick form of 3 and 6 fails, both are redone
 //!    on the listed constraints as given, which names the one that fails.
 
+#![warn(missing_docs)]
+
 use super::constraints::{
     constraints, neighbourhood, raw_coefficients, sources, Constraint, ConstraintType,
     Neighbourhood,
@@ -54,18 +56,25 @@ use rug::{Integer, Rational};
 use std::borrow::Cow;
 use std::cmp::Ordering;
 
+/// A constraint as a certificate lists it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CertConstraint {
+    /// Its type's name (`free-region --json`'s "type").
     pub ty: Cow<'static, str>,
+    /// The points it is built through (indices into the certificate's points).
     pub through: Vec<u32>,
+    /// Its exact curve g = 0 (g > 0 where it holds).
     pub g: GCircle,
 }
 
 /// What a certificate claims about one node of its point set.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Claim {
+    /// The node moved (an index into the points).
     pub node: u32,
+    /// Where it moves to, exactly.
     pub target: Point,
+    /// Every constraint of the node, as the claim lists them.
     pub constraints: Vec<CertConstraint>,
     /// [lo, hi], exact (the f64 pair of the JSON, read exactly).
     pub clearance: [Rational; 2],
@@ -74,7 +83,9 @@ pub struct Claim {
 /// A point set and a claim about one of its nodes.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Certificate {
+    /// The point set, exactly.
     pub points: Vec<Point>,
+    /// What is claimed about one of its nodes.
     pub claim: Claim,
 }
 
@@ -124,6 +135,7 @@ impl Certificate {
 }
 
 impl CertConstraint {
+    /// The constraint as a certificate lists it.
     pub fn of(c: &Constraint) -> CertConstraint {
         CertConstraint {
             ty: Cow::Borrowed(c.ty.name()),
@@ -136,17 +148,23 @@ impl CertConstraint {
 /// One verified claim.
 #[derive(Clone, Debug)]
 pub struct Check {
+    /// Which check ("node", "retriangulation", "constraints", "strict", "star", "clearance").
     pub name: &'static str,
+    /// Whether it holds, decided exactly.
     pub holds: bool,
+    /// One line on what was found.
     pub detail: String,
 }
 
+/// Every check of a certificate, in order.
 #[derive(Clone, Debug)]
 pub struct CheckReport {
+    /// The checks made.
     pub checks: Vec<Check>,
 }
 
 impl CheckReport {
+    /// Whether every check holds (the certificate is verified).
     pub fn holds(&self) -> bool {
         self.checks.iter().all(|c| c.holds)
     }
@@ -482,18 +500,26 @@ fn seen_from(t: &Triangulation, c: &CertConstraint, q: [f64; 2]) -> Option<(GCir
 /// min(S, T)/d², its factor d² applied at the comparison: a shift for an
 /// f64 radius).
 pub enum DistanceForm {
+    /// g = 0 a line.
     Line {
+        /// C² (C = W² g(q)).
         c2: Integer,
+        /// |β|² W⁴.
         b2w4: Integer,
     },
+    /// g = 0 a circle.
     Circle {
+        /// |αC|.
         ac: Integer,
+        /// α² W².
         a2w2: Integer,
+        /// min(S, T)/d².
         small: Integer,
     },
 }
 
 impl DistanceForm {
+    /// The form of the curve g seen from q, given C = W² g(q).
     pub fn new(g: &GCircle, q: &Homogeneous, c_val: &Integer) -> DistanceForm {
         let w = |x: Integer| times(x, &q.w);
         if g.a == 0 {

@@ -21,12 +21,15 @@
 //! disc when v_j is reflex (not the disc the thesis intersects), a
 //! half-plane when the triple is collinear. `proofs/free-region.md`.
 
+#![warn(missing_docs)]
+
 use crate::geom::gcircle::{GCircle, Shape};
 use crate::geom::region::Curve;
 use crate::mesh::dcel::GHOST;
 use crate::mesh::Triangulation;
 use rug::Integer;
 
+/// Where a node is, which decides its constraint family.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum NodeKind {
     /// Neither P nor any neighbour is on the convex hull (the thesis's internal nodes).
@@ -38,6 +41,7 @@ pub enum NodeKind {
 }
 
 impl NodeKind {
+    /// The name the JSON uses.
     pub fn name(self) -> &'static str {
         match self {
             NodeKind::Interior => "interior",
@@ -47,16 +51,23 @@ impl NodeKind {
     }
 }
 
+/// What a constraint protects (the module's table).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ConstraintType {
+    /// A spoke P–v_j stays locally Delaunay.
     Lateral,
+    /// A limit edge v_j v_{j+1} stays locally Delaunay.
     Radial,
+    /// P stays inside a limit edge on the hull.
     HullEdge,
+    /// A triangle of the star stays counter-clockwise.
     Orientation,
+    /// A hull node's hull stays convex.
     Convexity,
 }
 
 impl ConstraintType {
+    /// The name the JSON uses (`free-region --json`'s "type").
     pub fn name(self) -> &'static str {
         match self {
             ConstraintType::Lateral => "lateral",
@@ -71,14 +82,18 @@ impl ConstraintType {
 /// One constraint: g > 0, with the input points its curve passes through.
 #[derive(Clone, Debug)]
 pub struct Constraint {
+    /// What it protects.
     pub ty: ConstraintType,
+    /// The input points its curve passes through.
     pub through: Vec<u32>,
+    /// Its exact curve: the constraint holds where g > 0.
     pub g: GCircle,
     /// Types of identical constraints merged into this one.
     pub merged: Vec<ConstraintType>,
 }
 
 impl Constraint {
+    /// Where it holds: a disc, a disc's complement or a half-plane.
     pub fn shape(&self) -> Shape {
         self.g.shape()
     }
@@ -87,7 +102,9 @@ impl Constraint {
 /// A node and its link.
 #[derive(Clone, Debug)]
 pub struct Neighbourhood {
+    /// The node.
     pub node: u32,
+    /// Where it is.
     pub kind: NodeKind,
     /// Neighbours counter-clockwise; for a hull node from the hull
     /// neighbour after P (b) round to the one before P (a).
@@ -167,8 +184,11 @@ pub const MAX_STAR: usize = 32;
 /// it) and, across each limit edge x_j x_{j+1}, the far vertex w_j (dest
 /// of next of the twin of the edge; the ghost next to the hull).
 pub struct ClosedStar {
+    /// The degree (how many of `link` and `far` are set).
     pub k: usize,
+    /// The link, counter-clockwise.
     pub link: [u32; MAX_STAR],
+    /// The far vertex across each limit edge.
     pub far: [u32; MAX_STAR],
 }
 
@@ -220,7 +240,9 @@ pub fn lateral_triangles(nb: &Neighbourhood) -> Vec<[u32; 3]> {
 /// for a radial constraint), two for a line (g = orient(p1, p2, q)).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Source {
+    /// What the constraint protects.
     pub ty: ConstraintType,
+    /// The input points its curve passes through.
     pub through: Vec<u32>,
 }
 
