@@ -9,13 +9,18 @@
 //! sign(X + c√e) with X = a + b√d is found the same way, comparing X²
 //! (again a one-root number in √d) with c²e.
 
+#![warn(missing_docs)]
+
 use super::Sign;
 use rug::{Integer, Rational};
 use std::cmp::Ordering;
 
+/// a + b√d, exactly (the module's documentation).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct OneRoot {
+    /// The rational part.
     pub a: Rational,
+    /// The coefficient of √d.
     pub b: Rational,
     /// The radicand; 0 when the number is rational.
     pub d: Integer,
@@ -84,6 +89,7 @@ pub fn sign_two(a: &Rational, b: &Rational, d: &Integer, c: &Rational, e: &Integ
 }
 
 impl OneRoot {
+    /// The rational a.
     pub fn rational(a: Rational) -> OneRoot {
         OneRoot {
             a,
@@ -105,10 +111,12 @@ impl OneRoot {
         OneRoot { a, b, d }
     }
 
+    /// Whether the number is rational (d = 0).
     pub fn is_rational(&self) -> bool {
         self.d == 0
     }
 
+    /// The exact sign.
     pub fn sign(&self) -> Sign {
         sign_one(&self.a, &self.b, &self.d)
     }
@@ -158,6 +166,7 @@ impl OneRoot {
         )
     }
 
+    /// The difference of two numbers with the same radicand (or a rational).
     pub fn sub(&self, o: &OneRoot) -> OneRoot {
         OneRoot::new(
             Rational::from(&self.a - &o.a),
@@ -175,6 +184,7 @@ impl OneRoot {
         OneRoot::new(a, b, d)
     }
 
+    /// self − r.
     pub fn sub_rational(&self, r: &Rational) -> OneRoot {
         OneRoot {
             a: Rational::from(&self.a - r),
@@ -183,6 +193,7 @@ impl OneRoot {
         }
     }
 
+    /// r · self.
     pub fn scale(&self, r: &Rational) -> OneRoot {
         OneRoot::new(
             Rational::from(&self.a * r),
@@ -191,6 +202,7 @@ impl OneRoot {
         )
     }
 
+    /// −self.
     pub fn neg(&self) -> OneRoot {
         OneRoot {
             a: Rational::from(-&self.a),
@@ -222,11 +234,14 @@ impl OneRoot {
 /// A point whose coordinates share one radicand: (ax + bx√d, ay + by√d).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct RootPoint {
+    /// The abscissa.
     pub x: OneRoot,
+    /// The ordinate.
     pub y: OneRoot,
 }
 
 impl RootPoint {
+    /// The rational point (x, y).
     pub fn rational(x: Rational, y: Rational) -> RootPoint {
         RootPoint {
             x: OneRoot::rational(x),
@@ -243,6 +258,7 @@ impl RootPoint {
         }
     }
 
+    /// Whether both coordinates are rational.
     pub fn is_rational(&self) -> bool {
         self.x.is_rational() && self.y.is_rational()
     }
@@ -252,6 +268,7 @@ impl RootPoint {
         self.x.cmp_exact(&o.x) == Ordering::Equal && self.y.cmp_exact(&o.y) == Ordering::Equal
     }
 
+    /// The nearest f64 of each coordinate (display and filters).
     pub fn approx(&self) -> [f64; 2] {
         [self.x.to_f64(), self.y.to_f64()]
     }

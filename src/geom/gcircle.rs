@@ -10,6 +10,8 @@
 //! multiple (`FastRegion::raw_constraints`; nothing compares them there),
 //! and [`GCircle::primitive`] gives the primitive form for output.
 
+#![warn(missing_docs)]
+
 use super::point::Homogeneous;
 use super::predicates::small_lifted_det;
 use super::Point;
@@ -20,14 +22,20 @@ use crate::exact::{Ef, Sign};
 use rug::{Integer, Rational};
 use std::ops::{Add, Mul, Neg, Shl, Sub};
 
+/// g(q) = a|q|² + bx·qx + by·qy + c, exactly (the module's documentation).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct GCircle {
+    /// The coefficient of |q|².
     pub a: Integer,
+    /// The coefficient of qx.
     pub bx: Integer,
+    /// The coefficient of qy.
     pub by: Integer,
+    /// The constant term.
     pub c: Integer,
 }
 
+/// The set g > 0 of a generalized circle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Shape {
     /// g > 0 inside a circle (a < 0).
@@ -39,6 +47,7 @@ pub enum Shape {
 }
 
 impl Shape {
+    /// The name the JSON uses.
     pub fn name(self) -> &'static str {
         match self {
             Shape::Disc => "disc",
@@ -410,6 +419,7 @@ impl GCircle {
         GCircle::new(Integer::new(), bx, by, c)
     }
 
+    /// −g: the same curve, the other side.
     pub fn negated(&self) -> GCircle {
         GCircle {
             a: -self.a.clone(),
@@ -419,10 +429,12 @@ impl GCircle {
         }
     }
 
+    /// Whether g = 0 is a line (a = 0).
     pub fn is_line(&self) -> bool {
         self.a == 0
     }
 
+    /// Where g > 0: a disc, a disc's complement or a half-plane.
     pub fn shape(&self) -> Shape {
         match self.a.cmp0() {
             std::cmp::Ordering::Less => Shape::Disc,
@@ -436,6 +448,7 @@ impl GCircle {
         self.sign_at_hom(&Homogeneous::of(p))
     }
 
+    /// [`GCircle::sign_at`] at a point in homogeneous coordinates.
     pub fn sign_at_hom(&self, h: &Homogeneous) -> Sign {
         let v = (&self.a * (Integer::from(h.x.square_ref()) + Integer::from(h.y.square_ref())))
             + Integer::from(&self.bx * &h.x) * &h.w
@@ -584,9 +597,13 @@ impl GCircle {
 /// f64 shadow of a generalized circle's coefficients, with error bounds.
 #[derive(Clone, Copy, Debug)]
 pub struct ApproxCircle {
+    /// a, with its error bound.
     pub a: Ef,
+    /// bx, with its error bound.
     pub bx: Ef,
+    /// by, with its error bound.
     pub by: Ef,
+    /// c, with its error bound.
     pub c: Ef,
 }
 
