@@ -110,15 +110,6 @@ pub fn parse_triangles(v: &Value, what: &str) -> Result<Vec<[u32; 3]>, Malformed
         .collect()
 }
 
-/// Whether `tris` is a Delaunay triangulation of `points`, decided
-/// exactly: after mapping each index to the first point equal to it,
-/// (1) every triangle is positively oriented; (2) no directed edge
-/// repeats; (3) every edge without its reverse (the boundary) has every
-/// point on or left of it, and (4) those edges form one closed cycle: a
-/// convex polygon run once counter-clockwise, so with (1) every point of
-/// the hull is covered exactly once; (5) every distinct point is a vertex;
-/// (6) every interior edge is locally Delaunay (the opposite vertex not
-/// inside the circumcircle).
 /// Why triangles are not a Delaunay triangulation of their points
 /// ([`check_delaunay`]); `Display` is the line `corpus verify` and
 /// `corpus check` print.
@@ -218,6 +209,15 @@ impl std::fmt::Display for NotDelaunay {
 
 impl std::error::Error for NotDelaunay {}
 
+/// Whether `tris` is a Delaunay triangulation of `points`, decided
+/// exactly: after mapping each index to the first point equal to it,
+/// (1) every triangle is positively oriented; (2) no directed edge
+/// repeats; (3) every edge without its reverse (the boundary) has every
+/// point on or left of it, and (4) those edges form one closed cycle: a
+/// convex polygon run once counter-clockwise, so with (1) every point of
+/// the hull is covered exactly once; (5) every distinct point is a vertex;
+/// (6) every interior edge is locally Delaunay (the opposite vertex not
+/// inside the circumcircle).
 pub fn check_delaunay(points: &[Point], tris: &[[u32; 3]]) -> Result<(), NotDelaunay> {
     let n = points.len();
     let set = PointSet::from_points(points.to_vec()).map_err(NotDelaunay::Points)?;

@@ -184,7 +184,8 @@ pub const SQUEEZE_SWEEPS: usize = 20;
 /// vertex whose star is under it stays, one whose star cannot be brought
 /// under it shrinks its largest triangle most), until no triangle is over
 /// the bound and no vertex inside a diametral circle (what the repair
-/// would insert a point for), `SQUEEZE_SWEEPS` at most.
+/// would insert a point for) or a sweep moves nothing, `SQUEEZE_SWEEPS`
+/// at most.
 ///
 /// Why: the capped sweeps aim at Lloyd's or ODT's target, so a triangle
 /// whose vertices' targets lie beyond the cap stays pressed against it,
@@ -225,6 +226,9 @@ pub fn squeeze(
         rep.sweeps = k + 1;
         rep.last_step = one.last_step;
         progress(k + 1, SQUEEZE_SWEEPS);
+        if one.moved == 0 {
+            break; // what is left over, no move of these vertices mends
+        }
     }
     rep
 }
